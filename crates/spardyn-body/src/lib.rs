@@ -1,0 +1,188 @@
+//! Rigid-body kinematics shared by every load model of the spar.
+//!
+//! The spar's six degrees of freedom are taken at its centre of gravity (CG):
+//! `x = [surge, sway, heave, roll, pitch, yaw]` (m, m, m, rad, rad, rad), displacements from the
+//! reference position of the CG, in the global frame (X along the wave, Z up). The rotation is
+//! the Tait-Bryan sequence `R = Rz(yaw) Ry(pitch) Rx(roll)`, so that a point fixed to the body at
+//! `r` (body frame, relative to the CG) sits at
+//!
+//! ```text
+//! p(x) = p_CG + t + R(roll, pitch, yaw) r,      t = (surge, sway, heave)
+//! ```
+//!
+//! Every load (mooring, Morison strips, keel pressure) is turned into the generalized force
+//! conjugate to `x` through the point Jacobian `J = dp/dx` (3x6): `Q = J^T F`. For small
+//! rotations `Q` is the force and the moment about the CG; for any rotation it is the exact
+//! virtual-work equivalent, so a conservative load gives a symmetric tangent stiffness.
+#![allow(non_snake_case)]
+
+use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
+
+/// Rotation of the body and its first and second derivatives with respect to the three angles.
+#[derive(Clone, Debug)]
+pub struct Kinematics {
+    /// `R = Rz(yaw) Ry(pitch) Rx(roll)`.
+    pub R: Matrix3<f64>,
+    /// `dR/d angle_k`, k = roll, pitch, yaw.
+    pub dR: [Matrix3<f64>; 3],
+    /// `d2R/(d angle_k d angle_l)`.
+    pub ddR: [[Matrix3<f64>; 3]; 3],
+    /// The translation `t` (m).
+    pub translation: Vector3<f64>,
+}
+
+fn axis_rotation(axis: usize, angle: f64) -> [Matrix3<f64>; 3] {
+    let (s, c) = angle.sin_cos();
+    // Each returns (R, dR, d2R) for a rotation about one axis.
+    match axis {
+        0 => [
+            Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
+            Matrix3::new(0.0, 0.0, 0.0, 0.0, -s, -c, 0.0, c, -s),
+            Matrix3::new(0.0, 0.0, 0.0, 0.0, -c, s, 0.0, -s, -c),
+        ],
+        1 => [
+            Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c),
+            Matrix3::new(-s, 0.0, c, 0.0, 0.0, 0.0, -c, 0.0, -s),
+            Matrix3::new(-c, 0.0, -s, 0.0, 0.0, 0.0, s, 0.0, -c),
+        ],
+        _ => [
+            Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+            Matrix3::new(-s, -c, 0.0, c, -s, 0.0, 0.0, 0.0, 0.0),
+            Matrix3::new(-c, s, 0.0, -s, -c, 0.0, 0.0, 0.0, 0.0),
+        ],
+    }
+}
+
+impl Kinematics {
+    /// Kinematics of the pose `x = [surge, sway, heave, roll, pitch, yaw]`.
+    #[must_use]
+    pub fn new(x: &Vector6<f64>) -> Self {
+        let rx = axis_rotation(0, x[3]);
+        let ry = axis_rotation(1, x[4]);
+        let rz = axis_rotation(2, x[5]);
+        // Derivative order of each factor for a derivative with respect to angles (k, l).
+        let product = |order: [usize; 3]| rz[order[2]] * ry[order[1]] * rx[order[0]];
+        let mut dR = [Matrix3::zeros(); 3];
+        let mut ddR = [[Matrix3::zeros(); 3]; 3];
+        for k in 0..3 {
+            let mut order = [0; 3];
+            order[k] += 1;
+            dR[k] = product(order);
+            for l in 0..3 {
+                let mut order2 = order;
+                order2[l] += 1;
+                ddR[k][l] = product(order2);
+            }
+        }
+        Self {
+            R: product([0, 0, 0]),
+            dR,
+            ddR,
+            translation: Vector3::new(x[0], x[1], x[2]),
+        }
+    }
+
+    /// Displacement of the body point `r` (body frame, m, relative to the CG) from the CG's
+    /// reference position: `t + R r` (m).
+    #[must_use]
+    pub fn point(&self, r: &Vector3<f64>) -> Vector3<f64> {
+        self.translation + self.R * r
+    }
+
+    /// Point Jacobian `J = dp/dx` (3x6) of the body point `r`.
+    #[must_use]
+    pub fn jacobian(&self, r: &Vector3<f64>) -> Matrix3x6<f64> {
+        let mut J = Matrix3x6::zeros();
+        J.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
+        for k in 0..3 {
+            J.set_column(3 + k, &(self.dR[k] * r));
+        }
+        J
+    }
+
+    /// Velocity of the body point `r` for generalized velocities `v` (m/s): `J v`.
+    #[must_use]
+    pub fn point_velocity(&self, r: &Vector3<f64>, v: &Vector6<f64>) -> Vector3<f64> {
+        self.jacobian(r) * v
+    }
+
+    /// Generalized force `Q = J^T F` of the force `F` (N) acting at the body point `r`.
+    #[must_use]
+    pub fn generalized_force(&self, r: &Vector3<f64>, F: &Vector3<f64>) -> Vector6<f64> {
+        self.jacobian(r).transpose() * F
+    }
+
+    /// The part of `dQ/dx` that comes from the point moving with the pose while the force is
+    /// held fixed: `d(J^T)/dx F`, non-zero only in the rotation block
+    /// (`(d2R/d angle_k d angle_l r) . F`).
+    #[must_use]
+    pub fn geometric_stiffness(&self, r: &Vector3<f64>, F: &Vector3<f64>) -> Matrix6<f64> {
+        let mut G = Matrix6::zeros();
+        for k in 0..3 {
+            for l in 0..3 {
+                G[(3 + k, 3 + l)] = (self.ddR[k][l] * r).dot(F);
+            }
+        }
+        G
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+    use proptest::prelude::*;
+
+    fn pose(a: [f64; 6]) -> Vector6<f64> {
+        Vector6::from_row_slice(&a)
+    }
+
+    #[test]
+    fn zero_pose_gives_cross_product_jacobian() {
+        // For zero rotation dR/d angle_k r = e_k x r, the small-rotation rigid-body rule.
+        let k = Kinematics::new(&Vector6::zeros());
+        let r = Vector3::new(1.0, 2.0, 3.0);
+        let J = k.jacobian(&r);
+        for axis in 0..3 {
+            let e = Vector3::ith(axis, 1.0);
+            assert_relative_eq!(J.column(3 + axis).into_owned(), e.cross(&r), epsilon = 1e-15);
+        }
+    }
+
+    #[test]
+    fn rotation_is_orthonormal_and_pitch_tilts_x_toward_minus_z() {
+        let k = Kinematics::new(&pose([0.0, 0.0, 0.0, 0.3, -0.2, 1.1]));
+        assert_relative_eq!(k.R * k.R.transpose(), Matrix3::identity(), epsilon = 1e-14);
+        // A positive pitch about +Y carries a point above the CG toward +X.
+        let k = Kinematics::new(&pose([0.0, 0.0, 0.0, 0.0, 0.1, 0.0]));
+        let p = k.point(&Vector3::new(0.0, 0.0, 10.0));
+        assert_relative_eq!(p.x, 10.0 * 0.1_f64.sin(), epsilon = 1e-12);
+    }
+
+    proptest! {
+        #[test]
+        fn jacobian_and_second_derivatives_match_central_differences(
+            a in prop::array::uniform6(-0.5f64..0.5),
+            r in prop::array::uniform3(-30.0f64..30.0),
+            f in prop::array::uniform3(-1e3f64..1e3),
+        ) {
+            let x = pose(a);
+            let r = Vector3::from_row_slice(&r);
+            let F = Vector3::from_row_slice(&f);
+            let k = Kinematics::new(&x);
+            let h = 1e-6;
+            let J = k.jacobian(&r);
+            let G = k.geometric_stiffness(&r, &F);
+            for j in 0..6 {
+                let mut xp = x; xp[j] += h;
+                let mut xm = x; xm[j] -= h;
+                let kp = Kinematics::new(&xp);
+                let km = Kinematics::new(&xm);
+                let dp = (kp.point(&r) - km.point(&r)) / (2.0 * h);
+                prop_assert!((dp - J.column(j)).norm() < 1e-6 * (1.0 + r.norm()));
+                let dQ = (kp.generalized_force(&r, &F) - km.generalized_force(&r, &F)) / (2.0 * h);
+                prop_assert!((dQ - G.column(j)).norm() < 1e-5 * (1.0 + r.norm() * F.norm()));
+            }
+        }
+    }
+}
