@@ -1,0 +1,329 @@
+//! The integrator: one iterated Newmark step at a time.
+
+use nalgebra::{Const, DimMin, SMatrix, SVector};
+
+use crate::config::{Constants, NewmarkConfig};
+use crate::error::NewmarkError;
+use crate::state::{NewmarkState, StepInfo};
+use crate::system::{Load, StructuralSystem};
+
+/// The iterative Newmark-beta integrator of a [`StructuralSystem`] with `N` degrees of freedom.
+///
+/// Built at an initial state with [`new`](Self::new), advanced by [`step`](Self::step), one
+/// time step `dt` at a time. A failed step returns the error and leaves the state unchanged.
+#[derive(Clone, Debug)]
+pub struct Newmark<S, const N: usize> {
+    system: S,
+    config: NewmarkConfig<N>,
+    constants: Constants,
+    mass: SMatrix<f64, N, N>,
+    damping: SMatrix<f64, N, N>,
+    /// `a0 M + a1 C`, the part of the effective stiffness that never changes.
+    inertia_damping: SMatrix<f64, N, N>,
+    /// `(K_0 + a0 M + a1 C)^-1` for [`IterationScheme::Paper`](crate::IterationScheme::Paper).
+    /// An inverse rather than a factorisation is enough: the fixed point of the iteration is
+    /// `r(x) = 0` whatever matrix multiplies the residual, so its rounding only affects the rate.
+    frozen_inverse: Option<SMatrix<f64, N, N>>,
+    state: NewmarkState<N>,
+    initial_time: f64,
+    /// Completed steps; the time is `initial_time + steps dt`, which does not drift as a running
+    /// sum would.
+    steps: u64,
+}
+
+impl<S, const N: usize> Newmark<S, N>
+where
+    S: StructuralSystem<N>,
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    /// Starts at time `time` (s) from `displacement` and `velocity`.
+    ///
+    /// Validates the configuration, reads `M` and `C`, and evaluates the load once for the
+    /// initial acceleration `a0 = M^-1 (L(t0, x0, v0) - C v0)` (and, for
+    /// [`IterationScheme::Paper`](crate::IterationScheme::Paper), the frozen tangent `K_0`).
+    ///
+    /// # Errors
+    /// [`NewmarkError::InvalidConfig`] for a bad configuration or a non-finite `time`,
+    /// [`NewmarkError::NonFinite`] for a non-finite initial state, `M`, `C` or initial load,
+    /// [`NewmarkError::SingularMass`], [`NewmarkError::SingularEffectiveStiffness`] (frozen
+    /// matrix), [`NewmarkError::System`].
+    pub fn new(
+        mut system: S,
+        config: NewmarkConfig<N>,
+        time: f64,
+        displacement: SVector<f64, N>,
+        velocity: SVector<f64, N>,
+    ) -> Result<Self, NewmarkError<S::Error>> {
+        if let Some((field, value)) = config.first_invalid() {
+            return Err(NewmarkError::InvalidConfig { field, value });
+        }
+        if !time.is_finite() {
+            return Err(NewmarkError::InvalidConfig {
+                field: "time",
+                value: time,
+            });
+        }
+        let mass = *system.mass();
+        let damping = *system.damping();
+        for values in [
+            displacement.as_slice(),
+            velocity.as_slice(),
+            mass.as_slice(),
+            damping.as_slice(),
+        ] {
+            ensure_finite::<S::Error, N>(values, time)?;
+        }
+        let load = system
+            .load(time, &displacement, &velocity)
+            .map_err(NewmarkError::System)?;
+        ensure_finite_load(&load, time)?;
+        let acceleration = solve(mass, load.force - damping * velocity)
+            .filter(|acceleration| acceleration.iter().all(|a| a.is_finite()))
+            .ok_or(NewmarkError::SingularMass { time })?;
+
+        let constants = Constants::new(config.beta, config.gamma, config.time_step);
+        let inertia_damping = constants.a0 * mass + constants.a1 * damping;
+        let frozen_inverse = match config.iteration {
+            crate::IterationScheme::Newton => None,
+            crate::IterationScheme::Paper => Some(
+                inverse(load.stiffness + inertia_damping)
+                    .ok_or(NewmarkError::SingularEffectiveStiffness { time })?,
+            ),
+        };
+        Ok(Self {
+            system,
+            config,
+            constants,
+            mass,
+            damping,
+            inertia_damping,
+            frozen_inverse,
+            state: NewmarkState {
+                time,
+                displacement,
+                velocity,
+                acceleration,
+            },
+            initial_time: time,
+            steps: 0,
+        })
+    }
+
+    /// Advances the state by one time step `dt`.
+    ///
+    /// Solves `r(x) = L(t + dt, x, v(x)) - M a(x) - C v(x) = 0` for the displacement `x` at
+    /// `t + dt`, from the predictor `x = x_n + dt v_n + dt^2/2 a_n` (constant acceleration),
+    /// until the relative change of `x` in one iteration is below the tolerance.
+    ///
+    /// # Errors
+    /// [`NewmarkError::NotConverged`], [`NewmarkError::SingularEffectiveStiffness`],
+    /// [`NewmarkError::NonFinite`] (load, tangent or correction), [`NewmarkError::System`].
+    /// The state is unchanged after an error.
+    pub fn step(&mut self) -> Result<StepInfo, NewmarkError<S::Error>> {
+        let dt = self.config.time_step;
+        let time = self.initial_time + (self.steps + 1) as f64 * dt;
+        let Constants {
+            a0,
+            a1,
+            a2,
+            a3,
+            a6,
+            a7,
+            ..
+        } = self.constants;
+        let NewmarkState {
+            displacement: start,
+            velocity: start_velocity,
+            acceleration: start_acceleration,
+            ..
+        } = self.state;
+        // The Newmark relations are affine in the increment u = x - x_n:
+        // a = a0 u + acceleration_offset, v = a1 u + velocity_offset (a7 a0 = a1), which
+        // avoids the cancellation of `(a0 M + a1 C) x - R^` when dt is small.
+        let acceleration_offset = -a2 * start_velocity - a3 * start_acceleration;
+        let velocity_offset = start_velocity + a6 * start_acceleration + a7 * acceleration_offset;
+        let mut increment = dt * start_velocity + (0.5 * dt * dt) * start_acceleration;
+        let mut worst = (0, f64::INFINITY);
+        for iteration in 1..=self.config.maximum_iterations {
+            let acceleration = a0 * increment + acceleration_offset;
+            let velocity = a1 * increment + velocity_offset;
+            let load = self
+                .system
+                .load(time, &(start + increment), &velocity)
+                .map_err(NewmarkError::System)?;
+            ensure_finite_load(&load, time)?;
+            let residual = load.force - self.mass * acceleration - self.damping * velocity;
+            let correction = match &self.frozen_inverse {
+                Some(frozen_inverse) => frozen_inverse * residual,
+                None => {
+                    let mut effective = load.stiffness + self.inertia_damping;
+                    if let Some(tangent_damping) = load.damping {
+                        effective += a1 * tangent_damping;
+                    }
+                    solve(effective, residual)
+                        .ok_or(NewmarkError::SingularEffectiveStiffness { time })?
+                }
+            };
+            ensure_finite::<S::Error, N>(correction.as_slice(), time)?;
+            increment += correction;
+            let displacement = start + increment;
+            worst = largest_relative_change(
+                &correction,
+                &displacement,
+                &self.config.displacement_scale,
+            );
+            if worst.1 <= self.config.tolerance {
+                let state = NewmarkState {
+                    time,
+                    displacement,
+                    velocity: a1 * increment + velocity_offset,
+                    acceleration: a0 * increment + acceleration_offset,
+                };
+                // A finite correction can still overflow the state.
+                for values in [
+                    state.displacement.as_slice(),
+                    state.velocity.as_slice(),
+                    state.acceleration.as_slice(),
+                ] {
+                    ensure_finite::<S::Error, N>(values, time)?;
+                }
+                self.state = state;
+                self.steps += 1;
+                return Ok(StepInfo {
+                    iterations: iteration,
+                    increment_norm: worst.1,
+                });
+            }
+        }
+        Err(NewmarkError::NotConverged {
+            time,
+            dof: worst.0,
+            residual: worst.1,
+            iterations: self.config.maximum_iterations,
+        })
+    }
+}
+
+impl<S, const N: usize> Newmark<S, N> {
+    /// The state at the last completed step.
+    pub fn state(&self) -> &NewmarkState<N> {
+        &self.state
+    }
+
+    /// The configuration the integrator runs with.
+    pub fn config(&self) -> &NewmarkConfig<N> {
+        &self.config
+    }
+
+    /// The structural system.
+    pub fn system(&self) -> &S {
+        &self.system
+    }
+
+    /// The structural system, mutably (to read or reset its caches). `M` and `C` were read at
+    /// construction: changing them here has no effect on the integration.
+    pub fn system_mut(&mut self) -> &mut S {
+        &mut self.system
+    }
+
+    /// Gives the structural system back.
+    pub fn into_system(self) -> S {
+        self.system
+    }
+}
+
+/// `NonFinite` for the first non-finite entry of a column-major `N`-row array, reported by row.
+fn ensure_finite<E, const N: usize>(values: &[f64], time: f64) -> Result<(), NewmarkError<E>> {
+    match values.iter().position(|value| !value.is_finite()) {
+        Some(index) => Err(NewmarkError::NonFinite {
+            time,
+            dof: index % N,
+        }),
+        None => Ok(()),
+    }
+}
+
+fn ensure_finite_load<E, const N: usize>(load: &Load<N>, time: f64) -> Result<(), NewmarkError<E>> {
+    ensure_finite::<E, N>(load.force.as_slice(), time)?;
+    ensure_finite::<E, N>(load.stiffness.as_slice(), time)?;
+    match &load.damping {
+        Some(damping) => ensure_finite::<E, N>(damping.as_slice(), time),
+        None => Ok(()),
+    }
+}
+
+/// `(dof, max_i |dx_i| / (|x_i| + scale_i))`.
+fn largest_relative_change<const N: usize>(
+    correction: &SVector<f64, N>,
+    displacement: &SVector<f64, N>,
+    scale: &SVector<f64, N>,
+) -> (usize, f64) {
+    let mut worst = (0, 0.0);
+    for dof in 0..N {
+        let change = correction[dof].abs() / (displacement[dof].abs() + scale[dof]);
+        if change > worst.1 {
+            worst = (dof, change);
+        }
+    }
+    worst
+}
+
+/// LU factorisation with partial pivoting, `None` when a pivot is below `N eps` times the
+/// largest: singular to working precision (nalgebra only rejects exact zeros).
+fn factor<const N: usize>(
+    matrix: SMatrix<f64, N, N>,
+) -> Option<nalgebra::LU<f64, Const<N>, Const<N>>>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    let lu = matrix.lu();
+    let pivots = lu.u().diagonal().abs();
+    let threshold = N as f64 * f64::EPSILON * pivots.max();
+    // `>` is false for NaN, so a non-finite matrix is rejected too.
+    pivots.iter().all(|&pivot| pivot > threshold).then_some(lu)
+}
+
+fn solve<const N: usize>(
+    matrix: SMatrix<f64, N, N>,
+    rhs: SVector<f64, N>,
+) -> Option<SVector<f64, N>>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    factor(matrix)?.solve(&rhs)
+}
+
+fn inverse<const N: usize>(matrix: SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    factor(matrix)?.try_inverse()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix2, Vector2};
+
+    #[test]
+    fn near_singular_matrices_are_rejected() {
+        let singular = Matrix2::new(1.0, 2.0, 2.0, 4.0 + 1e-17);
+        assert!(solve(singular, Vector2::new(1.0, 1.0)).is_none());
+        assert!(solve(Matrix2::new(f64::NAN, 0.0, 0.0, 1.0), Vector2::zeros()).is_none());
+        // Badly scaled but regular (units of m and rad on one spar) is fine.
+        let scaled = Matrix2::new(1e4, 0.0, 0.0, 1e14);
+        let x = solve(scaled, Vector2::new(1e4, 1e14)).expect("regular");
+        assert_eq!(x, Vector2::new(1.0, 1.0));
+    }
+
+    #[test]
+    fn worst_relative_change_uses_the_scale() {
+        let change = largest_relative_change(
+            &Vector2::new(1e-3, 1e-9),
+            &Vector2::new(10.0, 0.0),
+            &Vector2::new(1e-6, 1e-6),
+        );
+        assert_eq!(change.0, 1);
+        assert!((change.1 - 1e-3).abs() < 1e-15);
+    }
+}
