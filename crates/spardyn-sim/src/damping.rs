@@ -1,0 +1,75 @@
+//! Structural damping from the initial mass and stiffness (paper eq. 19).
+//!
+//! Modal: `Phi^T C Phi = diag(2 xi omega_i m_i)`; with M-orthonormal shapes (`m_i = 1`) and
+//! `Phi^-1 = Phi^T M` this is `C = M Phi diag(2 xi omega_i) Phi^T M`.
+//! Rayleigh: `C = a M + b K` with `a = 2 xi w1 w2 / (w1 + w2)`, `b = 2 xi / (w1 + w2)`, which
+//! gives the ratio xi exactly at w1 and w2.
+#![allow(non_snake_case)]
+
+use nalgebra::Matrix6;
+
+use crate::modal::Modes;
+
+/// `C = M Phi diag(2 xi omega_i) Phi^T M` (N s/m, N m s/rad).
+#[must_use]
+pub fn modal_damping(M: &Matrix6<f64>, modes: &Modes, ratio: f64) -> Matrix6<f64> {
+    let diagonal = Matrix6::from_diagonal(&(modes.omega * (2.0 * ratio)));
+    let MPhi = M * modes.shapes;
+    MPhi * diagonal * MPhi.transpose()
+}
+
+/// `C = a M + b K` with the ratio `ratio` at the circular frequencies `omega1`, `omega2` (rad/s).
+#[must_use]
+pub fn rayleigh_damping(
+    M: &Matrix6<f64>,
+    K: &Matrix6<f64>,
+    ratio: f64,
+    omega1: f64,
+    omega2: f64,
+) -> Matrix6<f64> {
+    let a = 2.0 * ratio * omega1 * omega2 / (omega1 + omega2);
+    let b = 2.0 * ratio / (omega1 + omega2);
+    M * a + K * b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::modal::modes;
+    use approx::assert_relative_eq;
+    use nalgebra::Vector6;
+
+    fn system() -> (Matrix6<f64>, Matrix6<f64>) {
+        let M = Matrix6::from_diagonal(&Vector6::new(2.0, 3.0, 1.0, 5.0, 5.0, 4.0));
+        let mut K = Matrix6::from_diagonal(&Vector6::new(8.0, 3.0, 9.0, 20.0, 45.0, 4.0));
+        K[(0, 4)] = 2.0;
+        K[(4, 0)] = 2.0;
+        (M, K)
+    }
+
+    #[test]
+    fn modal_damping_is_diagonal_in_modal_coordinates() {
+        let (M, K) = system();
+        let m = modes(&M, &K).unwrap();
+        let C = modal_damping(&M, &m, 0.05);
+        let modal = m.shapes.transpose() * C * m.shapes;
+        for i in 0..6 {
+            for j in 0..6 {
+                let expected = if i == j { 2.0 * 0.05 * m.omega[i] } else { 0.0 };
+                assert_relative_eq!(modal[(i, j)], expected, epsilon = 1e-12);
+            }
+        }
+        assert_relative_eq!(C, C.transpose(), epsilon = 1e-12);
+    }
+
+    #[test]
+    fn rayleigh_damping_has_the_ratio_at_both_frequencies() {
+        let (M, K) = system();
+        let m = modes(&M, &K).unwrap();
+        let (w1, w2) = (m.omega[1], m.omega[4]);
+        let C = rayleigh_damping(&M, &K, 0.03, w1, w2);
+        let modal = m.shapes.transpose() * C * m.shapes;
+        assert_relative_eq!(modal[(1, 1)] / (2.0 * w1), 0.03, epsilon = 1e-12);
+        assert_relative_eq!(modal[(4, 4)] / (2.0 * w2), 0.03, epsilon = 1e-12);
+    }
+}

@@ -1,0 +1,158 @@
+//! Natural periods and mode shapes: the generalized eigenproblem `K phi = omega^2 M phi`.
+//!
+//! `M` (6x6, symmetric positive definite) is factored `M = L L^T` (faer Cholesky); the symmetric
+//! part of `K` is transformed to `A = L^-1 K L^-T`, whose self-adjoint eigendecomposition
+//! `A y = lambda y` gives `omega = sqrt(lambda)` and the M-orthonormal shapes `phi = L^-T y`
+//! (`phi_i^T M phi_j = delta_ij`). Each mode is assigned to the degree of freedom that holds the
+//! largest share of its kinetic energy, `e_i = phi_i (M phi)_i` (the shares sum to one).
+#![allow(non_snake_case)]
+
+use faer::{Mat, Side};
+use nalgebra::{Matrix6, Vector6};
+
+use crate::error::SimError;
+
+/// Natural frequencies and M-orthonormal mode shapes, ordered by degree of freedom.
+#[derive(Clone, Debug)]
+pub struct Modes {
+    /// omega of the mode assigned to each DOF (rad/s); zero for a DOF without restoring.
+    pub omega: Vector6<f64>,
+    /// Column i is the mode assigned to DOF i, normalised to `phi^T M phi = 1`.
+    pub shapes: Matrix6<f64>,
+}
+
+impl Modes {
+    /// Natural periods `2 pi / omega` (s); infinite where a DOF has no restoring.
+    #[must_use]
+    pub fn periods(&self) -> Vector6<f64> {
+        self.omega.map(|w| if w > 0.0 { std::f64::consts::TAU / w } else { f64::INFINITY })
+    }
+}
+
+fn to_faer(A: &Matrix6<f64>) -> Mat<f64> {
+    Mat::from_fn(6, 6, |i, j| A[(i, j)])
+}
+
+/// Solves the generalized eigenproblem of the mass `M` and the stiffness `K` (its symmetric part).
+pub fn modes(M: &Matrix6<f64>, K: &Matrix6<f64>) -> Result<Modes, SimError> {
+    let llt = to_faer(M)
+        .llt(Side::Lower)
+        .map_err(|_| SimError::MassNotPositiveDefinite)?;
+    let L = llt.L();
+    // L^-1 by forward substitution (6x6).
+    let mut Linv = Matrix6::<f64>::zeros();
+    for col in 0..6 {
+        for row in col..6 {
+            let mut sum = if row == col { 1.0 } else { 0.0 };
+            for k in col..row {
+                sum -= L[(row, k)] * Linv[(k, col)];
+            }
+            Linv[(row, col)] = sum / L[(row, row)];
+        }
+    }
+    let K_sym = 0.5 * (K + K.transpose());
+    let A = Linv * K_sym * Linv.transpose();
+    let evd = to_faer(&A)
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|_| SimError::EigenNotConverged)?;
+    let eigenvalues = evd.S().column_vector();
+    let U = evd.U();
+    let Y = Matrix6::from_fn(|i, j| U[(i, j)]);
+    let Phi = Linv.transpose() * Y;
+
+    // Energy share of each DOF (row) in each mode (column).
+    let MPhi = M * Phi;
+    let share = Matrix6::from_fn(|i, j| (Phi[(i, j)] * MPhi[(i, j)]).abs());
+    let mut pairs: Vec<(usize, usize)> = (0..6).flat_map(|i| (0..6).map(move |j| (i, j))).collect();
+    pairs.sort_by(|a, b| share[*b].total_cmp(&share[*a]));
+    let mut dof_of_mode = [usize::MAX; 6];
+    let mut mode_of_dof = [usize::MAX; 6];
+    for (dof, mode) in pairs {
+        if dof_of_mode[mode] == usize::MAX && mode_of_dof[dof] == usize::MAX {
+            dof_of_mode[mode] = dof;
+            mode_of_dof[dof] = mode;
+        }
+    }
+    let mut omega = Vector6::zeros();
+    let mut shapes = Matrix6::zeros();
+    for dof in 0..6 {
+        let mode = mode_of_dof[dof];
+        omega[dof] = eigenvalues[mode].max(0.0).sqrt();
+        shapes.set_column(dof, &Phi.column(mode));
+    }
+    Ok(Modes { omega, shapes })
+}
+
+/// The paper's natural periods: each DOF alone, `T_i = 2 pi sqrt(M_ii / K_ii)` (s), infinite where
+/// `K_ii <= 0`.
+#[must_use]
+pub fn diagonal_periods(M: &Matrix6<f64>, K: &Matrix6<f64>) -> Vector6<f64> {
+    Vector6::from_fn(|i, _| {
+        if K[(i, i)] > 0.0 {
+            std::f64::consts::TAU * (M[(i, i)] / K[(i, i)]).sqrt()
+        } else {
+            f64::INFINITY
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn coupled_pair() -> (Matrix6<f64>, Matrix6<f64>) {
+        let M = Matrix6::from_diagonal(&Vector6::new(2.0, 3.0, 1.0, 5.0, 5.0, 4.0));
+        let mut K = Matrix6::from_diagonal(&Vector6::new(8.0, 3.0, 9.0, 20.0, 45.0, 4.0));
+        K[(0, 4)] = 2.0;
+        K[(4, 0)] = 2.0;
+        (M, K)
+    }
+
+    #[test]
+    fn uncoupled_system_gives_the_single_dof_frequencies() {
+        let M = Matrix6::from_diagonal(&Vector6::new(2.0, 3.0, 1.0, 5.0, 7.0, 4.0));
+        let K = Matrix6::from_diagonal(&Vector6::new(8.0, 27.0, 9.0, 20.0, 7.0, 100.0));
+        let m = modes(&M, &K).unwrap();
+        for i in 0..6 {
+            assert_relative_eq!(m.omega[i], (K[(i, i)] / M[(i, i)]).sqrt(), epsilon = 1e-12);
+        }
+        assert_relative_eq!(diagonal_periods(&M, &K)[0], std::f64::consts::PI, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn shapes_are_m_orthonormal_eigenvectors() {
+        let (M, K) = coupled_pair();
+        let m = modes(&M, &K).unwrap();
+        let Phi = m.shapes;
+        assert_relative_eq!(Phi.transpose() * M * Phi, Matrix6::identity(), epsilon = 1e-12);
+        for i in 0..6 {
+            let phi = Phi.column(i);
+            let residual = K * phi - m.omega[i].powi(2) * (M * phi);
+            assert!(residual.norm() < 1e-10, "mode {i}: {residual}");
+        }
+        // The surge-pitch pair: 2x2 closed form det(K - w2 M) = 0.
+        let (a, b, c) = (2.0 * 5.0, -(8.0 * 5.0 + 45.0 * 2.0), 8.0 * 45.0 - 4.0);
+        let disc: f64 = b * b - 4.0 * a * c;
+        let w2_low = (-b - disc.sqrt()) / (2.0 * a);
+        let w2_high = (-b + disc.sqrt()) / (2.0 * a);
+        assert_relative_eq!(m.omega[0].powi(2), w2_low, epsilon = 1e-12);
+        assert_relative_eq!(m.omega[4].powi(2), w2_high, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn a_dof_without_restoring_has_an_infinite_period() {
+        let M = Matrix6::identity();
+        let mut K = Matrix6::identity();
+        K[(5, 5)] = 0.0;
+        let m = modes(&M, &K).unwrap();
+        assert!(m.periods()[5].is_infinite());
+        assert!(diagonal_periods(&M, &K)[5].is_infinite());
+    }
+
+    #[test]
+    fn indefinite_mass_is_an_error() {
+        let M = -Matrix6::<f64>::identity();
+        assert!(matches!(modes(&M, &Matrix6::identity()), Err(SimError::MassNotPositiveDefinite)));
+    }
+}
