@@ -77,7 +77,7 @@ where
             .load(time, &displacement, &velocity)
             .map_err(NewmarkError::System)?;
         ensure_finite_load(&load, time)?;
-        let acceleration = solve(mass, load.force - damping * velocity)
+        let acceleration = solve(mass, load.force - damping * velocity, mass.amax())
             .filter(|acceleration| acceleration.iter().all(|a| a.is_finite()))
             .ok_or(NewmarkError::SingularMass { time })?;
 
@@ -86,8 +86,11 @@ where
         let frozen_inverse = match config.iteration {
             crate::IterationScheme::Newton => None,
             crate::IterationScheme::Paper => Some(
-                inverse(load.stiffness + inertia_damping)
-                    .ok_or(NewmarkError::SingularEffectiveStiffness { time })?,
+                inverse(
+                    load.stiffness + inertia_damping,
+                    load.stiffness.amax() + inertia_damping.amax(),
+                )
+                .ok_or(NewmarkError::SingularEffectiveStiffness { time })?,
             ),
         };
         Ok(Self {
@@ -157,10 +160,12 @@ where
                 Some(frozen_inverse) => frozen_inverse * residual,
                 None => {
                     let mut effective = load.stiffness + self.inertia_damping;
+                    let mut scale = load.stiffness.amax() + self.inertia_damping.amax();
                     if let Some(tangent_damping) = load.damping {
                         effective += a1 * tangent_damping;
+                        scale += a1 * tangent_damping.amax();
                     }
-                    solve(effective, residual)
+                    solve(effective, residual, scale)
                         .ok_or(NewmarkError::SingularEffectiveStiffness { time })?
                 }
             };
@@ -268,17 +273,20 @@ fn largest_relative_change<const N: usize>(
     worst
 }
 
-/// LU factorisation with partial pivoting, `None` when a pivot is below `N eps` times the
-/// largest: singular to working precision (nalgebra only rejects exact zeros).
+/// LU factorisation with partial pivoting, `None` when a pivot is below `N eps scale`:
+/// singular to working precision (nalgebra only rejects exact zeros). `scale` is the size of
+/// the terms the matrix was summed from, so that a cancellation such as `K_t = -a0 M` is caught
+/// even when it leaves only rounding.
 fn factor<const N: usize>(
     matrix: SMatrix<f64, N, N>,
+    scale: f64,
 ) -> Option<nalgebra::LU<f64, Const<N>, Const<N>>>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
     let lu = matrix.lu();
     let pivots = lu.u().diagonal().abs();
-    let threshold = N as f64 * f64::EPSILON * pivots.max();
+    let threshold = N as f64 * f64::EPSILON * scale;
     // `>` is false for NaN, so a non-finite matrix is rejected too.
     pivots.iter().all(|&pivot| pivot > threshold).then_some(lu)
 }
@@ -286,33 +294,38 @@ where
 fn solve<const N: usize>(
     matrix: SMatrix<f64, N, N>,
     rhs: SVector<f64, N>,
+    scale: f64,
 ) -> Option<SVector<f64, N>>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    factor(matrix)?.solve(&rhs)
+    factor(matrix, scale)?.solve(&rhs)
 }
 
-fn inverse<const N: usize>(matrix: SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>>
+fn inverse<const N: usize>(matrix: SMatrix<f64, N, N>, scale: f64) -> Option<SMatrix<f64, N, N>>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    factor(matrix)?.try_inverse()
+    factor(matrix, scale)?.try_inverse()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::{Matrix2, Vector2};
+    use nalgebra::{Matrix1, Matrix2, Vector1, Vector2};
 
     #[test]
     fn near_singular_matrices_are_rejected() {
-        let singular = Matrix2::new(1.0, 2.0, 2.0, 4.0 + 1e-17);
-        assert!(solve(singular, Vector2::new(1.0, 1.0)).is_none());
-        assert!(solve(Matrix2::new(f64::NAN, 0.0, 0.0, 1.0), Vector2::zeros()).is_none());
+        // Rank one up to rounding: the last pivot is 1e-16 of the entries.
+        let singular = Matrix2::new(3.0, 1.0, 1.0, 1.0 / 3.0 + 1e-16);
+        assert!(solve(singular, Vector2::new(1.0, 1.0), 3.0).is_none());
+        assert!(solve(Matrix2::new(f64::NAN, 0.0, 0.0, 1.0), Vector2::zeros(), 1.0).is_none());
+        // A sum that cancels to rounding: 400 - 400 (1 + eps) on terms of size 400.
+        let cancelled = Matrix1::new(-400.0 + 400.0 * (1.0 + f64::EPSILON));
+        assert!(solve(cancelled, Vector1::new(1.0), 800.0).is_none());
         // Badly scaled but regular (units of m and rad on one spar) is fine.
         let scaled = Matrix2::new(1e4, 0.0, 0.0, 1e14);
-        let x = solve(scaled, Vector2::new(1e4, 1e14)).expect("regular");
+        let x = solve(scaled, Vector2::new(1e4, 1e14), 1e14).expect("regular");
         assert_eq!(x, Vector2::new(1.0, 1.0));
     }
 

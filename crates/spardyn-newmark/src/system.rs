@@ -22,6 +22,12 @@ pub trait StructuralSystem<const N: usize> {
     ///
     /// `&mut self` lets a system cache work between calls (warm starts of inner solvers);
     /// the integrator may call it several times per step at trial states that are not kept.
+    ///
+    /// # Errors
+    /// The system's own; the integrator returns it as [`NewmarkError::System`] and leaves its
+    /// state at the last completed step.
+    ///
+    /// [`NewmarkError::System`]: crate::NewmarkError::System
     fn load(
         &mut self,
         time: f64,
