@@ -1,0 +1,96 @@
+"""Shared fixtures: stand-ins for the native core and the simulation layer, so the command line
+and the case layer can be tested on their own."""
+
+from __future__ import annotations
+
+import sys
+import types
+from typing import Any
+
+import numpy as np
+import pytest
+from hypothesis import settings
+
+# Case loading takes milliseconds, but CI machines are small and shared: no per-example deadline.
+settings.register_profile("spardyn", deadline=None)
+settings.load_profile("spardyn")
+
+DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+
+
+def fake_curve(case: dict[str, Any], excursions: np.ndarray) -> dict[str, Any]:
+    """A force-excursion curve shaped like ``spardyn._native.mooring_curve``'s (not physics)."""
+    force = case["mooring"]["initial_horizontal_force"]
+    horizontal = force * np.exp(excursions / 40.0)
+    return {
+        "excursion_m": excursions.copy(),
+        "horizontal_force_N": horizontal,
+        "vertical_force_N": horizontal * 0.577,
+        "horizontal_stiffness_N_per_m": horizontal / 40.0,
+        "vertical_stiffness_N_per_m": horizontal * 0.577 / 40.0,
+        "regime": ["clump_grounded" if x < 20 else "clump_lifted" for x in excursions],
+        "touchdown_segment": ["clump" if x < 20 else None for x in excursions],
+        "initial": {
+            "horizontal_force_N": force,
+            "vertical_force_N": force * 0.577,
+            "hanging_length_m": {"mooring_line": 1200.0, "clump": 12.5, "anchor_line": 0.0},
+            "grounded_length_m": 827.5,
+            "anchor_radius_m": 2900.0,
+            "span_m": 1100.0,
+            "fairlead_height_m": 808.86,
+            "mooring_line_length_m": 1200.0,
+        },
+    }
+
+
+def fake_periods(case: dict[str, Any], about: Any = None) -> dict[str, list[float]]:
+    return {"diagonal": [215.43, 215.43, 28.04, 50.84, 50.84, 102.97], "eigen": [215.0, 215.0, 28.0, 50.0, 50.0, 103.0]}
+
+
+class FakeResult:
+    """What ``spardyn.simulation.simulate`` returns: ``summary``, ``dataset``, ``case``."""
+
+    def __init__(self, case: Any) -> None:
+        from spardyn.results import dataset_from_arrays
+
+        time = np.arange(0.0, 60.0, 0.5)
+        displacement = np.zeros((time.size, 6))
+        displacement[:, 0] = -12.0 + np.sin(2 * np.pi * time / 12.5)
+        displacement[:, 2] = -1.5 + 0.2 * np.cos(2 * np.pi * time / 12.5)
+        displacement[:, 4] = -0.03 + 0.005 * np.sin(2 * np.pi * time / 12.5)
+        self.case = case
+        self.dataset = dataset_from_arrays(
+            time, displacement, np.gradient(displacement, time, axis=0), np.cos(2 * np.pi * time / 12.5),
+            np.full((time.size, 4), 2.9e6), np.full(time.size, 3), {"case": case},
+        )
+        self.summary = {
+            dof: {"max": -1.0, "min": -2.0, "mean": -1.5, "amplitude": 0.5, "record_max": 0.0, "record_min": -2.5}
+            for dof in DOFS
+        }
+
+
+@pytest.fixture
+def fake_core(monkeypatch: pytest.MonkeyPatch) -> types.SimpleNamespace:
+    """Install stand-ins for ``_native.mooring_curve``/``periods`` and the ``spardyn.simulation``
+    module; returns a namespace recording the calls."""
+    import spardyn._native
+
+    calls = types.SimpleNamespace(mooring=[], simulate=[], progress=[])
+
+    def mooring_curve(case: dict[str, Any], excursions: np.ndarray) -> dict[str, Any]:
+        assert isinstance(excursions, np.ndarray) and excursions.dtype == np.float64
+        calls.mooring.append((case, excursions))
+        return fake_curve(case, excursions)
+
+    def simulate(case: Any, progress: Any = None) -> FakeResult:
+        calls.simulate.append(case)
+        calls.progress.append(progress)
+        return FakeResult(case)
+
+    simulation = types.ModuleType("spardyn.simulation")
+    simulation.simulate = simulate  # type: ignore[attr-defined]
+    simulation.steady_periods = lambda case: fake_periods(case.native())  # type: ignore[attr-defined]
+    monkeypatch.setattr(spardyn._native, "mooring_curve", mooring_curve, raising=False)
+    monkeypatch.setattr(spardyn._native, "periods", fake_periods, raising=False)
+    monkeypatch.setitem(sys.modules, "spardyn.simulation", simulation)
+    return calls
