@@ -1,0 +1,325 @@
+//! The spar's mooring system: N lines between fairleads on the body and fixed anchors,
+//! giving the generalized restoring force on the 6 DOF and its tangent stiffness.
+#![allow(non_snake_case)]
+
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use spardyn_body::Kinematics;
+
+use crate::error::MooringError;
+use crate::line::{Equilibrium, Line};
+
+/// One line of a mooring system.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MooredLine {
+    /// The line, fairlead first.
+    pub line: Line,
+    /// Fairlead position in the body frame, relative to the CG (m).
+    pub fairlead: Vector3<f64>,
+    /// Anchor position in the global frame relative to the CG's reference position (m);
+    /// `anchor.z` is the seabed's `z`.
+    pub anchor: Vector3<f64>,
+}
+
+/// How the line forces depend on the pose.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum SystemForm {
+    /// Geometrically exact: each fairlead's position from the 6-DOF pose gives the line's span,
+    /// height and heading to its anchor; the force follows the line. Conservative, so the
+    /// stiffness is symmetric at any pose.
+    #[default]
+    Exact,
+    /// The paper's eqs. (15)-(17): each line is a nonlinear horizontal spring along its
+    /// initial heading. The fairlead's horizontal displacement projected on that heading is the
+    /// excursion; H and V come from the line at its initial fairlead height (heave does not
+    /// change them) and act at the displaced fairlead.
+    PaperSprings,
+}
+
+/// Generalized mooring load at a pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MooringLoad {
+    /// `Q = sum of J^T F` over the lines (N, N m), F the line's force on its fairlead.
+    pub force: Vector6<f64>,
+    /// `K = -dQ/dx` (N/m, N, N m/rad).
+    pub stiffness: Matrix6<f64>,
+}
+
+/// Per-line warm starts and last solutions, preallocated by [`MooringSystem::state`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct MooringState {
+    equilibria: Vec<Option<Equilibrium>>,
+}
+
+impl MooringState {
+    /// Each line's solution at the last evaluated pose (`None` before the first evaluation).
+    /// After a failed evaluation the lines before the failing one hold the new pose's
+    /// solutions.
+    #[must_use]
+    pub fn equilibria(&self) -> &[Option<Equilibrium>] {
+        &self.equilibria
+    }
+}
+
+/// Geometry of a line at the zero pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Reference {
+    span: f64,
+    height: f64,
+    /// Horizontal unit vector from the fairlead to the anchor.
+    direction: Vector3<f64>,
+}
+
+/// The mooring system of the spar.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MooringSystem {
+    lines: Vec<MooredLine>,
+    references: Vec<Reference>,
+    seabed_z: f64,
+    water_depth: f64,
+    form: SystemForm,
+}
+
+fn invalid(field: &'static str, value: f64, reason: &'static str) -> MooringError {
+    MooringError::InvalidInput {
+        field,
+        value,
+        reason,
+    }
+}
+
+impl MooringSystem {
+    /// A system of `lines` over the seabed at `seabed_z` (m, relative to the CG's reference
+    /// position, negative) in water `water_depth` (m) deep. Every anchor must lie on the
+    /// seabed and every fairlead between the seabed and the still water level at the zero
+    /// pose, at a positive horizontal distance from its anchor.
+    pub fn new(
+        lines: Vec<MooredLine>,
+        seabed_z: f64,
+        water_depth: f64,
+        form: SystemForm,
+    ) -> Result<Self, MooringError> {
+        if !(seabed_z.is_finite() && seabed_z < 0.0) {
+            return Err(invalid("seabed_z", seabed_z, "must be finite and negative"));
+        }
+        if !(water_depth.is_finite() && water_depth > 0.0) {
+            return Err(invalid(
+                "water_depth",
+                water_depth,
+                "must be finite and positive",
+            ));
+        }
+        let mut references = Vec::with_capacity(lines.len());
+        for (index, moored) in lines.iter().enumerate() {
+            let in_line = |source| MooringError::InLine {
+                line: index,
+                source: Box::new(source),
+            };
+            let (f, a) = (moored.fairlead, moored.anchor);
+            if let Some(&bad) = f.iter().chain(a.iter()).find(|v| !v.is_finite()) {
+                return Err(in_line(invalid("fairlead/anchor", bad, "must be finite")));
+            }
+            if (a.z - seabed_z).abs() > 1e-9 * seabed_z.abs() {
+                return Err(in_line(invalid("anchor.z", a.z, "must equal seabed_z")));
+            }
+            let offset = Vector3::new(a.x - f.x, a.y - f.y, 0.0);
+            let span = offset.norm();
+            if span <= 0.0 {
+                return Err(in_line(invalid(
+                    "anchor",
+                    span,
+                    "must be horizontally away from the fairlead",
+                )));
+            }
+            let height = f.z - seabed_z;
+            check_height(height, water_depth).map_err(in_line)?;
+            references.push(Reference {
+                span,
+                height,
+                direction: offset / span,
+            });
+        }
+        Ok(Self {
+            lines,
+            references,
+            seabed_z,
+            water_depth,
+            form,
+        })
+    }
+
+    /// Copies of `line` at `headings` (rad, direction from the spar to each anchor, from +X
+    /// toward +Y), fairleads at `fairlead_radius` (m) from the spar axis and
+    /// `fairlead_above_cg` (m) above the CG, anchors `initial_span` (m) beyond the fairleads on
+    /// the seabed at `seabed_z`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn from_headings(
+        line: &Line,
+        headings: &[f64],
+        fairlead_radius: f64,
+        fairlead_above_cg: f64,
+        initial_span: f64,
+        seabed_z: f64,
+        water_depth: f64,
+        form: SystemForm,
+    ) -> Result<Self, MooringError> {
+        if !(fairlead_radius.is_finite() && fairlead_radius >= 0.0) {
+            return Err(invalid(
+                "fairlead_radius",
+                fairlead_radius,
+                "must be finite and non-negative",
+            ));
+        }
+        if !(initial_span.is_finite() && initial_span > 0.0) {
+            return Err(invalid(
+                "initial_span",
+                initial_span,
+                "must be finite and positive",
+            ));
+        }
+        if let Some(&bad) = headings.iter().find(|h| !h.is_finite()) {
+            return Err(invalid("headings", bad, "must be finite"));
+        }
+        let lines = headings
+            .iter()
+            .map(|heading| {
+                let (sin, cos) = heading.sin_cos();
+                let radial = Vector3::new(cos, sin, 0.0);
+                MooredLine {
+                    line: line.clone(),
+                    fairlead: radial * fairlead_radius + Vector3::z() * fairlead_above_cg,
+                    anchor: radial * (fairlead_radius + initial_span) + Vector3::z() * seabed_z,
+                }
+            })
+            .collect();
+        Self::new(lines, seabed_z, water_depth, form)
+    }
+
+    /// The lines.
+    #[must_use]
+    pub fn lines(&self) -> &[MooredLine] {
+        &self.lines
+    }
+
+    /// The force model.
+    #[must_use]
+    pub fn form(&self) -> SystemForm {
+        self.form
+    }
+
+    /// Seabed `z` relative to the CG's reference position (m).
+    #[must_use]
+    pub fn seabed_z(&self) -> f64 {
+        self.seabed_z
+    }
+
+    /// Water depth (m).
+    #[must_use]
+    pub fn water_depth(&self) -> f64 {
+        self.water_depth
+    }
+
+    /// A state for [`MooringSystem::evaluate`], allocated once.
+    #[must_use]
+    pub fn state(&self) -> MooringState {
+        MooringState {
+            equilibria: vec![None; self.lines.len()],
+        }
+    }
+
+    /// Restoring force and tangent stiffness at the pose `x = [surge, sway, heave, roll,
+    /// pitch, yaw]` (m, rad). `state` supplies each line's warm start and receives its new
+    /// solution; no allocation unless an error is returned.
+    ///
+    /// Each line pulls its fairlead with `F = H e_h - V e_z`, `e_h` the horizontal unit vector
+    /// toward the anchor (the initial heading for [`SystemForm::PaperSprings`]). With
+    /// `A = dF/dp` from the line's `d(H, V)/d(span, height)` and the heading's turn
+    /// `d e_h/dp = -(I_h - e_h e_h^T) / span`, `K = -sum (J^T A J + d(J^T)/dx F)`.
+    pub fn evaluate(
+        &self,
+        x: &Vector6<f64>,
+        state: &mut MooringState,
+    ) -> Result<MooringLoad, MooringError> {
+        if state.equilibria.len() != self.lines.len() {
+            return Err(invalid(
+                "state",
+                state.equilibria.len() as f64,
+                "was made for a system with a different number of lines",
+            ));
+        }
+        if let Some(&bad) = x.iter().find(|v| !v.is_finite()) {
+            return Err(invalid("pose", bad, "must be finite"));
+        }
+        let kinematics = Kinematics::new(x);
+        let mut force = Vector6::zeros();
+        let mut stiffness = Matrix6::zeros();
+        let ez = Vector3::z();
+        for (index, ((moored, reference), slot)) in self
+            .lines
+            .iter()
+            .zip(&self.references)
+            .zip(state.equilibria.iter_mut())
+            .enumerate()
+        {
+            let in_line = |source| MooringError::InLine {
+                line: index,
+                source: Box::new(source),
+            };
+            let r = &moored.fairlead;
+            let p = kinematics.point(r);
+            let (span, height) = match self.form {
+                SystemForm::Exact => {
+                    let height = p.z - self.seabed_z;
+                    check_height(height, self.water_depth).map_err(in_line)?;
+                    ((moored.anchor.x - p.x).hypot(moored.anchor.y - p.y), height)
+                }
+                SystemForm::PaperSprings => {
+                    let excursion = -(p - r).dot(&reference.direction);
+                    (reference.span + excursion, reference.height)
+                }
+            };
+            let guess = slot.as_ref().map(|e| e.predict(span, height));
+            let e = moored
+                .line
+                .equilibrium(span, height, guess)
+                .map_err(in_line)?;
+            *slot = Some(e);
+            let (H, V, K) = (e.horizontal_force, e.vertical_force, e.stiffness);
+            let (direction, A) = match self.form {
+                SystemForm::Exact => {
+                    let to_anchor = moored.anchor - p;
+                    let u = Vector3::new(to_anchor.x, to_anchor.y, 0.0) / span;
+                    // d span/dp = -u, d height/dp = e_z.
+                    let dH = -u * K[(0, 0)] + ez * K[(0, 1)];
+                    let dV = -u * K[(1, 0)] + ez * K[(1, 1)];
+                    let turn = (Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 0.0))
+                        - u * u.transpose())
+                        * (-H / span);
+                    (u, u * dH.transpose() + turn - ez * dV.transpose())
+                }
+                SystemForm::PaperSprings => {
+                    let u = reference.direction;
+                    // d span/dp = -u; the height and the direction are fixed.
+                    (u, (ez * K[(1, 0)] - u * K[(0, 0)]) * u.transpose())
+                }
+            };
+            let F = direction * H - ez * V;
+            let J = kinematics.jacobian(r);
+            force += J.transpose() * F;
+            stiffness -= J.transpose() * A * J + kinematics.geometric_stiffness(r, &F);
+        }
+        Ok(MooringLoad { force, stiffness })
+    }
+}
+
+fn check_height(height: f64, water_depth: f64) -> Result<(), MooringError> {
+    if height <= 0.0 {
+        Err(MooringError::FairleadBelowSeabed { height })
+    } else if height > water_depth {
+        Err(MooringError::FairleadAboveWater {
+            height,
+            water_depth,
+        })
+    } else {
+        Ok(())
+    }
+}
