@@ -1,0 +1,344 @@
+//! Hull geometry: a stack of cylinders and cone frustums, from the keel up.
+//!
+//! Heights `zeta` are measured along the hull axis from the keel (m). A section's diameter
+//! varies linearly from `bottom_diameter` to `top_diameter`, so its cross-section area
+//! `A(zeta) = pi D(zeta)^2 / 4` is quadratic in `zeta`; the integrals below (volume, centroid,
+//! moments) are polynomials of degree at most 5 in `zeta` per section and are evaluated
+//! exactly by 3-point Gauss-Legendre quadrature.
+
+use std::f64::consts::PI;
+
+use crate::error::{HydroError, at_least, positive, strictly_between};
+
+/// One axisymmetric section of the hull: a cylinder when both diameters are equal, else a cone
+/// frustum. Lengths and diameters in m; the Morison coefficients are dimensionless.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Section {
+    /// Length along the hull axis (m).
+    pub length: f64,
+    /// Diameter at the section's lower end (m).
+    pub bottom_diameter: f64,
+    /// Diameter at the section's upper end (m).
+    pub top_diameter: f64,
+    /// Morison drag coefficient `Cd` (-).
+    pub drag_coefficient: f64,
+    /// Morison inertia coefficient `Cm = 1 + Ca` (-): 1 for the Froude-Krylov part plus the
+    /// added-mass coefficient `Ca`.
+    pub inertia_coefficient: f64,
+}
+
+impl Section {
+    /// A cylinder of `length` (m) and `diameter` (m) with Morison coefficients `Cd`, `Cm`.
+    #[must_use]
+    pub fn cylinder(
+        length: f64,
+        diameter: f64,
+        drag_coefficient: f64,
+        inertia_coefficient: f64,
+    ) -> Self {
+        Self {
+            length,
+            bottom_diameter: diameter,
+            top_diameter: diameter,
+            drag_coefficient,
+            inertia_coefficient,
+        }
+    }
+
+    /// Diameter (m) at `height` (m) above the section's lower end (linear in height).
+    #[must_use]
+    pub fn diameter_at(&self, height: f64) -> f64 {
+        self.bottom_diameter + (self.top_diameter - self.bottom_diameter) * (height / self.length)
+    }
+
+    fn validate(&self, index: usize) -> Result<(), HydroError> {
+        let name = |field: &str| format!("sections[{index}].{field}");
+        positive(name("length"), self.length)?;
+        positive(name("bottom_diameter"), self.bottom_diameter)?;
+        positive(name("top_diameter"), self.top_diameter)?;
+        at_least(name("drag_coefficient"), self.drag_coefficient, 0.0)?;
+        // Cm < 1 would be a negative added mass: an indefinite mass matrix.
+        at_least(name("inertia_coefficient"), self.inertia_coefficient, 1.0)?;
+        Ok(())
+    }
+}
+
+/// Cross-section area `pi D^2 / 4` (m^2) of a circle of diameter `D` (m).
+#[must_use]
+pub fn circle_area(diameter: f64) -> f64 {
+    0.25 * PI * diameter * diameter
+}
+
+/// The validated hull: sections from the keel up, the draft and the height of the CG.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hull {
+    sections: Vec<Section>,
+    /// Height of each section's lower end above the keel (m).
+    bottoms: Vec<f64>,
+    height: f64,
+    draft: f64,
+    cg_above_keel: f64,
+}
+
+impl Hull {
+    /// The hull of `sections` (from the keel up) floating upright at `draft` (m), with its
+    /// centre of gravity `cg_above_keel` (m) above the keel on the axis.
+    ///
+    /// # Errors
+    /// [`HydroError::NoSections`]; [`HydroError::NotPositive`] for a length or diameter;
+    /// [`HydroError::BelowMinimum`] for `Cd < 0` or `Cm < 1`; [`HydroError::OutOfRange`] for a
+    /// draft or CG height outside `(0, total height)`. Each names the field, e.g.
+    /// `sections[2].top_diameter`.
+    pub fn new(
+        sections: Vec<Section>,
+        draft: f64,
+        cg_above_keel: f64,
+    ) -> Result<Self, HydroError> {
+        if sections.is_empty() {
+            return Err(HydroError::NoSections);
+        }
+        let mut bottoms = Vec::with_capacity(sections.len());
+        let mut height = 0.0;
+        for (index, section) in sections.iter().enumerate() {
+            section.validate(index)?;
+            bottoms.push(height);
+            height += section.length;
+        }
+        strictly_between("draft", draft, 0.0, height)?;
+        strictly_between("cg_above_keel", cg_above_keel, 0.0, height)?;
+        Ok(Self {
+            sections,
+            bottoms,
+            height,
+            draft,
+            cg_above_keel,
+        })
+    }
+
+    /// The sections, from the keel up.
+    #[must_use]
+    pub fn sections(&self) -> &[Section] {
+        &self.sections
+    }
+
+    /// Height above the keel of each section's lower end (m).
+    #[must_use]
+    pub fn section_bottoms(&self) -> &[f64] {
+        &self.bottoms
+    }
+
+    /// Total height of the hull, keel to top (m).
+    #[must_use]
+    pub fn height(&self) -> f64 {
+        self.height
+    }
+
+    /// Draft: depth of the keel below the still water level at rest (m).
+    #[must_use]
+    pub fn draft(&self) -> f64 {
+        self.draft
+    }
+
+    /// Height of the centre of gravity above the keel (m).
+    #[must_use]
+    pub fn cg_above_keel(&self) -> f64 {
+        self.cg_above_keel
+    }
+
+    /// Reference height of the CG in the global frame, `z_G = -draft + cg_above_keel` (m).
+    #[must_use]
+    pub fn cg_elevation(&self) -> f64 {
+        self.cg_above_keel - self.draft
+    }
+
+    /// Diameter of the keel face (m).
+    #[must_use]
+    pub fn keel_diameter(&self) -> f64 {
+        self.sections[0].bottom_diameter
+    }
+
+    /// Diameter (m) at `height` (m) above the keel, `None` outside the hull. At a section
+    /// boundary the lower section's top diameter is returned.
+    #[must_use]
+    pub fn diameter_at(&self, height: f64) -> Option<f64> {
+        if !(0.0..=self.height).contains(&height) {
+            return None;
+        }
+        let (bottom, section) = self
+            .bottoms
+            .iter()
+            .zip(&self.sections)
+            .find(|(bottom, section)| height <= *bottom + section.length)?;
+        Some(section.diameter_at(height - bottom))
+    }
+
+    /// `int_from^to f(zeta, section, D(zeta)) dzeta` over the hull between heights `from` and
+    /// `to` (m above the keel, clipped to the hull), exact for integrands polynomial of degree
+    /// at most 5 within each section.
+    pub(crate) fn integrate(
+        &self,
+        from: f64,
+        to: f64,
+        f: impl Fn(f64, &Section, f64) -> f64,
+    ) -> f64 {
+        // 3-point Gauss-Legendre nodes on [-1, 1] and weights.
+        const NODES: [f64; 3] = [-0.774_596_669_241_483_4, 0.0, 0.774_596_669_241_483_4];
+        const WEIGHTS: [f64; 3] = [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0];
+        let mut total = 0.0;
+        for (bottom, section) in self.bottoms.iter().zip(&self.sections) {
+            let lower = from.max(*bottom);
+            let upper = to.min(bottom + section.length);
+            if upper <= lower {
+                continue;
+            }
+            let (middle, half) = (0.5 * (upper + lower), 0.5 * (upper - lower));
+            for (node, weight) in NODES.iter().zip(WEIGHTS) {
+                let zeta = middle + half * node;
+                total += weight * half * f(zeta, section, section.diameter_at(zeta - bottom));
+            }
+        }
+        total
+    }
+
+    /// Total volume of the hull, keel to top (m^3).
+    #[must_use]
+    pub fn volume(&self) -> f64 {
+        self.integrate(0.0, self.height, |_, _, d| circle_area(d))
+    }
+
+    /// Submerged (displaced) volume of the upright hull at its draft (m^3).
+    #[must_use]
+    pub fn submerged_volume(&self) -> f64 {
+        self.integrate(0.0, self.draft, |_, _, d| circle_area(d))
+    }
+
+    /// Height of the centre of buoyancy above the keel, the centroid of the submerged volume (m).
+    #[must_use]
+    pub fn centre_of_buoyancy_above_keel(&self) -> f64 {
+        self.integrate(0.0, self.draft, |zeta, _, d| zeta * circle_area(d))
+            / self.submerged_volume()
+    }
+
+    /// Diameter of the hull at the still water line (m).
+    #[must_use]
+    pub fn waterline_diameter(&self) -> f64 {
+        // The draft lies strictly inside the hull (validated), so the lookup succeeds.
+        self.diameter_at(self.draft).unwrap_or(0.0)
+    }
+
+    /// Waterplane area `A_wp = pi D_wl^2 / 4` (m^2).
+    #[must_use]
+    pub fn waterplane_area(&self) -> f64 {
+        circle_area(self.waterline_diameter())
+    }
+
+    /// Second moment of the waterplane area about a horizontal diameter,
+    /// `I_wp = pi D_wl^4 / 64` (m^4).
+    #[must_use]
+    pub fn waterplane_inertia(&self) -> f64 {
+        let d = self.waterline_diameter();
+        PI * d.powi(4) / 64.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn frustum(length: f64, bottom: f64, top: f64) -> Section {
+        Section {
+            length,
+            bottom_diameter: bottom,
+            top_diameter: top,
+            drag_coefficient: 1.0,
+            inertia_coefficient: 2.0,
+        }
+    }
+
+    #[test]
+    fn uniform_cylinder_closed_forms() {
+        let (d, draft) = (40.52, 198.14);
+        let hull = Hull::new(vec![Section::cylinder(216.4, d, 1.0, 2.0)], draft, 92.4).unwrap();
+        let area = PI * d * d / 4.0;
+        assert_relative_eq!(hull.submerged_volume(), area * draft, max_relative = 1e-14);
+        assert_relative_eq!(hull.volume(), area * 216.4, max_relative = 1e-14);
+        assert_relative_eq!(hull.centre_of_buoyancy_above_keel(), draft / 2.0, max_relative = 1e-14);
+        assert_relative_eq!(hull.waterplane_area(), area, max_relative = 1e-15);
+        assert_relative_eq!(hull.waterplane_inertia(), PI * d.powi(4) / 64.0, max_relative = 1e-15);
+        assert_relative_eq!(hull.cg_elevation(), 92.4 - 198.14, max_relative = 1e-15);
+    }
+
+    #[test]
+    fn frustum_cut_by_the_waterline_matches_the_cone_formulas() {
+        // Keel cylinder 10 m x 12 m, then a 20 m frustum from 12 m to 6 m cut at mid height,
+        // then a 15 m cylinder of 6 m.
+        let hull = Hull::new(
+            vec![
+                Section::cylinder(10.0, 12.0, 1.0, 2.0),
+                frustum(20.0, 12.0, 6.0),
+                Section::cylinder(15.0, 6.0, 1.0, 2.0),
+            ],
+            20.0,
+            12.0,
+        )
+        .unwrap();
+        // The wetted part of the frustum: 10 m from D = 12 m to D = 9 m.
+        let (r1, r2, l) = (6.0_f64, 4.5_f64, 10.0);
+        let cone = PI * l * (r1 * r1 + r1 * r2 + r2 * r2) / 3.0;
+        let cone_centroid =
+            l * (r1 * r1 + 2.0 * r1 * r2 + 3.0 * r2 * r2) / (4.0 * (r1 * r1 + r1 * r2 + r2 * r2));
+        let cylinder = PI * 36.0 * 10.0;
+        let volume = cylinder + cone;
+        assert_relative_eq!(hull.submerged_volume(), volume, max_relative = 1e-14);
+        let centroid = (cylinder * 5.0 + cone * (10.0 + cone_centroid)) / volume;
+        assert_relative_eq!(hull.centre_of_buoyancy_above_keel(), centroid, max_relative = 1e-14);
+        assert_relative_eq!(hull.waterline_diameter(), 9.0, max_relative = 1e-15);
+        assert_eq!(hull.diameter_at(30.0), Some(6.0));
+        assert_eq!(hull.diameter_at(10.0), Some(12.0));
+        assert_eq!(hull.diameter_at(-0.1), None);
+        assert_eq!(hull.diameter_at(45.1), None);
+        assert_eq!(hull.section_bottoms(), &[0.0, 10.0, 30.0]);
+    }
+
+    #[test]
+    fn paper_spar_centre_of_buoyancy_is_6_67_m_above_the_cg() {
+        let hull =
+            Hull::new(vec![Section::cylinder(216.4, 40.52, 1.0, 2.0)], 198.14, 92.4).unwrap();
+        assert_relative_eq!(
+            hull.centre_of_buoyancy_above_keel() - hull.cg_above_keel(),
+            6.67,
+            epsilon = 1e-12
+        );
+    }
+
+    #[test]
+    fn invalid_hulls_name_the_field_and_value() {
+        let good = Section::cylinder(10.0, 5.0, 1.0, 2.0);
+        let cases: Vec<(Vec<Section>, f64, f64, &str)> = vec![
+            (vec![good, good, frustum(5.0, 5.0, -1.0)], 5.0, 5.0, "sections[2].top_diameter"),
+            (vec![frustum(0.0, 5.0, 5.0)], 5.0, 5.0, "sections[0].length"),
+            (vec![frustum(f64::INFINITY, 5.0, 5.0)], 5.0, 5.0, "sections[0].length"),
+            (vec![good, frustum(5.0, f64::NAN, 5.0)], 5.0, 5.0, "sections[1].bottom_diameter"),
+            (vec![Section::cylinder(10.0, 5.0, -0.1, 2.0)], 5.0, 5.0, "sections[0].drag_coefficient"),
+            (vec![Section::cylinder(10.0, 5.0, 1.0, 0.5)], 5.0, 5.0, "sections[0].inertia_coefficient"),
+            (vec![good], 10.0, 5.0, "draft"),
+            (vec![good], 0.0, 5.0, "draft"),
+            (vec![good], 5.0, 10.5, "cg_above_keel"),
+        ];
+        for (sections, draft, cg, name) in cases {
+            let error = Hull::new(sections, draft, cg).unwrap_err();
+            let field = match &error {
+                HydroError::NotPositive { field, .. }
+                | HydroError::BelowMinimum { field, .. }
+                | HydroError::OutOfRange { field, .. } => field.clone(),
+                other => panic!("unexpected error {other:?}"),
+            };
+            assert_eq!(field, name, "{error}");
+            assert!(error.to_string().starts_with(name));
+        }
+        assert_eq!(Hull::new(vec![], 1.0, 1.0), Err(HydroError::NoSections));
+        let message = Hull::new(vec![good], 12.0, 5.0).unwrap_err().to_string();
+        assert!(message.contains("12") && message.contains("draft"), "{message}");
+    }
+}

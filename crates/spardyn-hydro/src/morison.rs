@@ -1,0 +1,600 @@
+//! Wave loads on the moving hull: Morison strips, Froude-Krylov pressure on the keel and on
+//! horizontal-facing areas, integrated up to the instantaneous free surface (MODEL.md section 4,
+//! paper eqs. 29-31).
+//!
+//! The hull axis is cut into strips once ([`MorisonModel::new`]); every call of
+//! [`MorisonModel::loads`] places them at the displaced pose. For a strip of length `dl`,
+//! diameter `D`, area `A = pi D^2 / 4`, centre `r = (0, 0, zeta - zeta_G)` in body axes, with
+//! `e` the displaced axis, `(.)_n = (.) - e (e . (.))` the part normal to it, `u`, `du/dt`, `p`
+//! the (ramped, stretched) fluid velocity, acceleration and dynamic pressure at the strip and
+//! `v_s = J(r) v` the strip's velocity:
+//!
+//! ```text
+//! f = Cm rho A (du/dt)_n dl                               inertia: Froude-Krylov + diffraction
+//!   + 0.5 rho Cd D |(u - v_s)_n| (u - v_s)_n dl            drag on the relative velocity
+//!   + p dA e                                               axial pressure on a taper
+//! ```
+//!
+//! and the axial point loads, all along `e` on the axis:
+//!
+//! ```text
+//! keel:   (p A_keel + m_keel e . du/dt) e          m_keel = rho D_keel^3 / 6 (keel disc)
+//! step:   p (A_above - A_below) e                  (an upward-facing annulus pushes down)
+//! top:    -p A_top e                               only when the surface is above the top
+//! ```
+//!
+//! The generalized force is `Q = sum J(r)^T f` ([`spardyn_body::Kinematics`]). Every point lies
+//! on the axis, `r = lambda e_z` in body axes, so `J(r)^T f = [f; lambda (dR/d angle_k e_z) . f]`
+//! and `Q` needs only `sum f` and `sum lambda f`: no 3x6 Jacobian per strip.
+//!
+//! The structure's own added-mass reaction `-(Cm - 1) rho A (d2x/dt2)_n` is not here: it is the
+//! constant added-mass matrix of [`crate::added_mass`].
+//!
+//! # Wetted length and stretching
+//! The wetted part of the axis runs from the keel to where the displaced axis crosses the
+//! ramped surface `eta(x, y, t)` (a secant iteration along the axis, converged to 1e-6 m; the
+//! strip that the surface cuts is integrated over its wetted part only, so the loads vary
+//! smoothly as the surface moves through it). With `eta_c` the elevation at that crossing
+//! and `h` the water depth, a wetted point at height `z` takes the linear kinematics at `z'`:
+//!
+//! - [`Stretching::Wheeler`]: `z' = (z - eta_c) h / (h + eta_c)`, so `z = eta_c` maps to the
+//!   still water level and the seabed to itself;
+//! - [`Stretching::Extrapolation`]: `z' = min(z, 0)`, the `z = 0` values held above it;
+//! - [`Stretching::None`]: `z' = z`, integrated only up to the still water level `z = 0`.
+//!
+//! **Choice:** the Wheeler elevation is the column's `eta_c`, not the elevation above each
+//! point. For an upright hull they are the same; a tilted hull's lower strips lie a few metres
+//! downwave, where the two differ by `k eta` times the tilt, far below the Morison model's
+//! accuracy. It makes the stretched strip positions evenly spaced again, which the regular wave
+//! exploits ([`WaveField::for_each_on_line`]).
+//!
+//! # Heave
+//! **Choice** (the paper is silent, MODEL.md section 4): the vertical load is the dynamic
+//! (Froude-Krylov) pressure on the keel face and on every horizontal-facing area (steps,
+//! tapers, a submerged top), plus the keel disc's inertia term `m_keel e . du/dt` with the
+//! keel-disc added mass `rho D_keel^3 / 6` (the diffraction force matching
+//! [`HeaveAddedMass::KeelDisk`]; kept for [`HeaveAddedMass::Lateral`], which only changes the
+//! mass matrix, and dropped for [`HeaveAddedMass::None`]). These act at the keel point along the
+//! axis, through `J^T`: on a tilted hull they give a surge component. There is no axial drag,
+//! and the pressure's variation across the keel face (a moment of order `rho |du/dt| I_keel`,
+//! about 1e-4 of the strips' pitch moment for the paper's spar) is neglected.
+
+use nalgebra::{Vector3, Vector6};
+use spardyn_body::Kinematics;
+
+use crate::error::HydroError;
+use crate::fluid::Fluid;
+use crate::geometry::{Hull, Section, circle_area};
+use crate::mass::{HeaveAddedMass, keel_disk_added_mass};
+use crate::waves::{FluidKinematics, WaveField};
+
+/// How the linear wave kinematics are carried up to the instantaneous free surface.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Stretching {
+    /// Wheeler stretching to the instantaneous surface (module docs). The default.
+    #[default]
+    Wheeler,
+    /// Linear theory as is: integrate only up to the still water level `z = 0`.
+    None,
+    /// Up to the instantaneous surface, with the `z = 0` kinematics held above `z = 0`.
+    Extrapolation,
+}
+
+impl Stretching {
+    /// Height `z'` (m) at which the linear kinematics are evaluated for a wetted point at height
+    /// `z` (m), under the surface elevation `eta` (m), in water `water_depth` (m) deep.
+    #[must_use]
+    pub fn evaluation_height(self, z: f64, eta: f64, water_depth: f64) -> f64 {
+        StretchMap::new(self, eta, water_depth).apply(z)
+    }
+}
+
+/// The stretching as the affine map `z -> scale z + offset`, optionally capped at `z = 0`.
+#[derive(Clone, Copy, Debug)]
+struct StretchMap {
+    scale: f64,
+    offset: f64,
+    cap_at_still_water: bool,
+}
+
+impl StretchMap {
+    fn new(stretching: Stretching, eta: f64, water_depth: f64) -> Self {
+        let identity = |cap_at_still_water| Self {
+            scale: 1.0,
+            offset: 0.0,
+            cap_at_still_water,
+        };
+        match stretching {
+            Stretching::Wheeler => {
+                // A trough at the seabed would leave no water: keep the map finite regardless.
+                let scale = water_depth / (water_depth + eta).max(1e-6 * water_depth);
+                Self {
+                    scale,
+                    offset: -eta * scale,
+                    cap_at_still_water: false,
+                }
+            }
+            Stretching::None => identity(false),
+            Stretching::Extrapolation => identity(true),
+        }
+    }
+
+    fn apply(&self, z: f64) -> f64 {
+        let z = self.scale * z + self.offset;
+        if self.cap_at_still_water { z.min(0.0) } else { z }
+    }
+}
+
+/// Options of the Morison model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MorisonOptions {
+    /// Total number of strips over the whole hull, keel to top (at least one per section;
+    /// shared among the sections in proportion to their lengths).
+    pub strip_count: usize,
+    /// How the kinematics reach the instantaneous surface.
+    pub stretching: Stretching,
+    /// The heave added-mass model; it sets the keel disc's inertia term (module docs).
+    pub heave_added_mass: HeaveAddedMass,
+}
+
+impl Default for MorisonOptions {
+    /// 40 strips, Wheeler stretching, keel-disc heave added mass.
+    fn default() -> Self {
+        Self {
+            strip_count: 40,
+            stretching: Stretching::Wheeler,
+            heave_added_mass: HeaveAddedMass::KeelDisk,
+        }
+    }
+}
+
+/// Constants of one strip (or of the wetted part of one).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Strip {
+    /// Height of the strip's centre above the CG along the axis, `zeta - zeta_G` (m).
+    lever: f64,
+    /// `Cm rho A dl` (kg).
+    inertia: f64,
+    /// `0.5 rho Cd D dl` (kg/m).
+    drag: f64,
+    /// `rho (A_top - A_bottom)` (kg/m^3 m^2): times `p / rho`, the axial pressure on a taper.
+    pressure_area: f64,
+}
+
+impl Strip {
+    /// The strip of `section` (whose lower end is at `section_bottom`) between the heights
+    /// `lower` and `upper` above the keel (m), integrated by the midpoint rule.
+    fn new(section: &Section, section_bottom: f64, lower: f64, upper: f64, density: f64, cg: f64) -> Self {
+        let middle = 0.5 * (lower + upper);
+        let length = upper - lower;
+        let diameter = section.diameter_at(middle - section_bottom);
+        let area_at = |height: f64| circle_area(section.diameter_at(height - section_bottom));
+        Self {
+            lever: middle - cg,
+            inertia: section.inertia_coefficient * density * circle_area(diameter) * length,
+            drag: 0.5 * density * section.drag_coefficient * diameter * length,
+            pressure_area: density * (area_at(upper) - area_at(lower)),
+        }
+    }
+}
+
+/// The strips of one hull section: evenly spaced, `count` of them from `strips[first]`.
+#[derive(Clone, Debug, PartialEq)]
+struct SectionStrips {
+    section: Section,
+    /// Heights of the section's ends above the keel (m).
+    bottom: f64,
+    top: f64,
+    spacing: f64,
+    first: usize,
+    count: usize,
+    /// `rho (A_bottom - A_below)` of the step at the section's lower end (zero for the keel
+    /// section, whose face is the keel).
+    step_pressure_area: f64,
+}
+
+/// Where the displaced hull axis meets the free surface.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Waterline {
+    /// Height of the crossing above the keel along the axis (m), clamped to the hull: 0 when
+    /// the keel is out of the water, the hull height when the top is under it.
+    pub height_above_keel: f64,
+    /// Surface elevation at the crossing (m), ramp included.
+    pub elevation: f64,
+}
+
+/// The pose seen along the hull axis: positions and velocities of axis points.
+struct AxisFrame {
+    /// Displaced position of the CG (m).
+    origin: Vector3<f64>,
+    /// Displaced axis direction `R e_z`.
+    axis: Vector3<f64>,
+    /// `dR/d angle_k e_z`: `J(lambda e_z)^T f` has the rotation rows `lambda lever_k . f`.
+    lever_directions: [Vector3<f64>; 3],
+    /// Velocity of the CG (m/s).
+    velocity: Vector3<f64>,
+    /// `sum_k v_{3+k} dR/d angle_k e_z` (1/s): an axis point at `lambda` moves at
+    /// `velocity + lambda spin`.
+    spin: Vector3<f64>,
+}
+
+impl AxisFrame {
+    fn new(cg_elevation: f64, x: &Vector6<f64>, v: &Vector6<f64>, kinematics: &Kinematics) -> Self {
+        let lever_directions = kinematics.dR.map(|dR| dR.column(2).into_owned());
+        Self {
+            origin: Vector3::new(x[0], x[1], cg_elevation + x[2]),
+            axis: kinematics.R.column(2).into_owned(),
+            lever_directions,
+            velocity: Vector3::new(v[0], v[1], v[2]),
+            spin: lever_directions[0] * v[3] + lever_directions[1] * v[4] + lever_directions[2] * v[5],
+        }
+    }
+
+    fn point(&self, lever: f64) -> Vector3<f64> {
+        self.origin + self.axis * lever
+    }
+}
+
+/// Running `sum f` and `sum lambda f` of the loads on axis points.
+#[derive(Default)]
+struct Resultant {
+    force: Vector3<f64>,
+    lever_force: Vector3<f64>,
+}
+
+impl Resultant {
+    fn add(&mut self, lever: f64, force: Vector3<f64>) {
+        self.force += force;
+        self.lever_force += force * lever;
+    }
+
+    /// The Morison and taper-pressure load of `strip` in the fluid state `fluid`.
+    fn add_strip(&mut self, frame: &AxisFrame, strip: &Strip, fluid: &FluidKinematics) {
+        let axis = &frame.axis;
+        let acceleration = fluid.acceleration - axis * fluid.acceleration.dot(axis);
+        let relative = fluid.velocity - (frame.velocity + frame.spin * strip.lever);
+        let relative = relative - axis * relative.dot(axis);
+        let force = acceleration * strip.inertia
+            + relative * (strip.drag * relative.norm())
+            + axis * (strip.pressure_area * fluid.dynamic_pressure);
+        self.add(strip.lever, force);
+    }
+
+    fn generalized(&self, frame: &AxisFrame) -> Vector6<f64> {
+        let [roll, pitch, yaw] = frame.lever_directions.map(|d| d.dot(&self.lever_force));
+        Vector6::new(self.force.x, self.force.y, self.force.z, roll, pitch, yaw)
+    }
+}
+
+/// The wave as sampled along the displaced axis in one call: ramped and stretched.
+struct Column<'a, W> {
+    wave: &'a W,
+    ramp: f64,
+    t: f64,
+    frame: &'a AxisFrame,
+    map: StretchMap,
+}
+
+impl<W: WaveField> Column<'_, W> {
+    /// Kinematics at the axis point `lever` (m above the CG).
+    fn at(&self, lever: f64) -> FluidKinematics {
+        let p = self.frame.point(lever);
+        self.wave
+            .kinematics(p.x, p.y, self.map.apply(p.z), self.t)
+            .scaled(self.ramp)
+    }
+
+    /// `visit(i, kinematics)` at the `count` axis points `first_lever + i spacing`.
+    fn along(
+        &self,
+        first_lever: f64,
+        spacing: f64,
+        count: usize,
+        mut visit: impl FnMut(usize, &FluidKinematics),
+    ) {
+        let p = self.frame.point(first_lever);
+        let step = self.frame.axis * spacing;
+        let map = &self.map;
+        let start = Vector3::new(p.x, p.y, map.scale * p.z + map.offset);
+        let stretched_step = Vector3::new(step.x, step.y, map.scale * step.z);
+        let ramp = self.ramp;
+        if !map.cap_at_still_water {
+            self.wave
+                .for_each_on_line(&start, &stretched_step, count, self.t, |i, kin| {
+                    visit(i, &kin.scaled(ramp));
+                });
+        } else if stretched_step.z > 0.0 {
+            // Points at or below z = 0 first, then the rest held at z = 0.
+            let below = ((-start.z / stretched_step.z).floor() + 1.0).clamp(0.0, count as f64) as usize;
+            self.wave
+                .for_each_on_line(&start, &stretched_step, below, self.t, |i, kin| {
+                    visit(i, &kin.scaled(ramp));
+                });
+            let mut held = start + stretched_step * below as f64;
+            held.z = 0.0;
+            let level_step = Vector3::new(step.x, step.y, 0.0);
+            self.wave
+                .for_each_on_line(&held, &level_step, count - below, self.t, |i, kin| {
+                    visit(below + i, &kin.scaled(ramp));
+                });
+        } else {
+            // An axis pointing down (a capsized hull): no line structure worth exploiting.
+            for i in 0..count {
+                visit(i, &self.at(first_lever + spacing * i as f64));
+            }
+        }
+    }
+}
+
+/// The hull cut into Morison strips, with the keel and step areas: built once, evaluated at
+/// every pose ([`MorisonModel::loads`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MorisonModel {
+    strips: Vec<Strip>,
+    sections: Vec<SectionStrips>,
+    stretching: Stretching,
+    density: f64,
+    water_depth: f64,
+    cg_above_keel: f64,
+    cg_elevation: f64,
+    height: f64,
+    /// `rho A_keel`, `rho A_top` (kg/m).
+    keel_pressure_area: f64,
+    top_pressure_area: f64,
+    /// Keel disc inertia mass `m_keel` (kg).
+    keel_added_mass: f64,
+}
+
+/// Strips per section: proportional to length (largest remainder), at least one each.
+fn allocate_strips(lengths: &[f64], total: usize) -> Vec<usize> {
+    let height: f64 = lengths.iter().sum();
+    let ideal: Vec<f64> = lengths.iter().map(|l| total as f64 * l / height).collect();
+    let mut counts: Vec<usize> = ideal.iter().map(|x| (x.floor() as usize).max(1)).collect();
+    let shortfall = |counts: &[usize], i: usize| ideal[i] - counts[i] as f64;
+    let mut assigned: usize = counts.iter().sum();
+    while assigned < total {
+        let i = (0..counts.len())
+            .max_by(|&a, &b| shortfall(&counts, a).total_cmp(&shortfall(&counts, b)))
+            .unwrap_or(0);
+        counts[i] += 1;
+        assigned += 1;
+    }
+    while assigned > total {
+        let Some(i) = (0..counts.len())
+            .filter(|&i| counts[i] > 1)
+            .min_by(|&a, &b| shortfall(&counts, a).total_cmp(&shortfall(&counts, b)))
+        else {
+            break;
+        };
+        counts[i] -= 1;
+        assigned -= 1;
+    }
+    counts
+}
+
+impl MorisonModel {
+    /// Cut `hull` into `options.strip_count` strips in `fluid`.
+    ///
+    /// # Errors
+    /// [`HydroError::TooFewStrips`] if there are fewer strips than sections;
+    /// [`HydroError::KeelBelowSeabed`] if the draft is not less than the water depth.
+    pub fn new(hull: &Hull, fluid: &Fluid, options: &MorisonOptions) -> Result<Self, HydroError> {
+        let sections = hull.sections();
+        if options.strip_count < sections.len() {
+            return Err(HydroError::TooFewStrips {
+                strip_count: options.strip_count,
+                sections: sections.len(),
+            });
+        }
+        if hull.draft() >= fluid.water_depth() {
+            return Err(HydroError::KeelBelowSeabed {
+                draft: hull.draft(),
+                water_depth: fluid.water_depth(),
+            });
+        }
+        let density = fluid.density();
+        let cg = hull.cg_above_keel();
+        let lengths: Vec<f64> = sections.iter().map(|s| s.length).collect();
+        let counts = allocate_strips(&lengths, options.strip_count);
+        let mut strips = Vec::with_capacity(options.strip_count);
+        let mut section_strips = Vec::with_capacity(sections.len());
+        let mut area_below = 0.0;
+        for ((section, &bottom), count) in sections.iter().zip(hull.section_bottoms()).zip(counts) {
+            let spacing = section.length / count as f64;
+            let first = strips.len();
+            strips.extend((0..count).map(|i| {
+                let lower = bottom + spacing * i as f64;
+                Strip::new(section, bottom, lower, lower + spacing, density, cg)
+            }));
+            let bottom_area = circle_area(section.bottom_diameter);
+            section_strips.push(SectionStrips {
+                section: *section,
+                bottom,
+                top: bottom + section.length,
+                spacing,
+                first,
+                count,
+                step_pressure_area: if first == 0 { 0.0 } else { density * (bottom_area - area_below) },
+            });
+            area_below = circle_area(section.top_diameter);
+        }
+        Ok(Self {
+            strips,
+            sections: section_strips,
+            stretching: options.stretching,
+            density,
+            water_depth: fluid.water_depth(),
+            cg_above_keel: cg,
+            cg_elevation: hull.cg_elevation(),
+            height: hull.height(),
+            keel_pressure_area: density * circle_area(hull.keel_diameter()),
+            top_pressure_area: density * area_below,
+            keel_added_mass: match options.heave_added_mass {
+                HeaveAddedMass::KeelDisk | HeaveAddedMass::Lateral => {
+                    keel_disk_added_mass(fluid, hull.keel_diameter())
+                }
+                HeaveAddedMass::None => 0.0,
+            },
+        })
+    }
+
+    /// Total number of strips.
+    #[must_use]
+    pub fn strip_count(&self) -> usize {
+        self.strips.len()
+    }
+
+    /// The stretching in use.
+    #[must_use]
+    pub fn stretching(&self) -> Stretching {
+        self.stretching
+    }
+
+    /// Generalized wave load `Q = sum J^T f` (N, N m) on the hull at the pose `x` moving at `v`,
+    /// at time `t` (s), with the wave's kinematics and elevation multiplied by `ramp` (in
+    /// [0, 1]; the caller's start-up ramp). `kinematics` must be `Kinematics::new(x)`.
+    #[must_use]
+    pub fn loads<W: WaveField>(
+        &self,
+        wave: &W,
+        ramp: f64,
+        t: f64,
+        x: &Vector6<f64>,
+        v: &Vector6<f64>,
+        kinematics: &Kinematics,
+    ) -> Vector6<f64> {
+        let frame = AxisFrame::new(self.cg_elevation, x, v, kinematics);
+        let surface = self.wetted(wave, ramp, t, &frame);
+        let wetted = surface.height_above_keel;
+        if wetted <= 0.0 {
+            return Vector6::zeros();
+        }
+        let column = Column {
+            wave,
+            ramp,
+            t,
+            frame: &frame,
+            map: StretchMap::new(self.stretching, surface.elevation, self.water_depth),
+        };
+        let cg = self.cg_above_keel;
+        let axis = frame.axis;
+        let mut total = Resultant::default();
+        for group in &self.sections {
+            if group.bottom >= wetted {
+                break;
+            }
+            if group.step_pressure_area != 0.0 {
+                let lever = group.bottom - cg;
+                let pressure = column.at(lever).dynamic_pressure;
+                total.add(lever, axis * (group.step_pressure_area * pressure));
+            }
+            let full = if wetted >= group.top {
+                group.count
+            } else {
+                (((wetted - group.bottom) / group.spacing).floor() as usize).min(group.count)
+            };
+            let strips = &self.strips[group.first..group.first + full];
+            if let Some(first) = strips.first() {
+                column.along(first.lever, group.spacing, full, |i, fluid| {
+                    total.add_strip(&frame, &strips[i], fluid);
+                });
+            }
+            let lower = group.bottom + group.spacing * full as f64;
+            if full < group.count && wetted > lower {
+                let partial = Strip::new(&group.section, group.bottom, lower, wetted, self.density, cg);
+                total.add_strip(&frame, &partial, &column.at(partial.lever));
+            }
+        }
+        let keel = column.at(-cg);
+        let keel_force = self.keel_pressure_area * keel.dynamic_pressure
+            + self.keel_added_mass * keel.acceleration.dot(&axis);
+        total.add(-cg, axis * keel_force);
+        if wetted >= self.height {
+            let lever = self.height - cg;
+            let pressure = column.at(lever).dynamic_pressure;
+            total.add(lever, axis * (-self.top_pressure_area * pressure));
+        }
+        total.generalized(&frame)
+    }
+
+    /// Where the displaced axis crosses the ramped free surface, whatever the stretching: the
+    /// wave elevation at the spar for output.
+    #[must_use]
+    pub fn waterline<W: WaveField>(
+        &self,
+        wave: &W,
+        ramp: f64,
+        t: f64,
+        x: &Vector6<f64>,
+        kinematics: &Kinematics,
+    ) -> Waterline {
+        let frame = AxisFrame::new(self.cg_elevation, x, &Vector6::zeros(), kinematics);
+        self.axis_crossing(&frame, |p| ramp * wave.elevation(p.x, p.y, t))
+    }
+
+    /// Length of the axis (m, from the keel) over which [`MorisonModel::loads`] integrates:
+    /// to the instantaneous surface, or to `z = 0` for [`Stretching::None`].
+    #[must_use]
+    pub fn wetted_length<W: WaveField>(
+        &self,
+        wave: &W,
+        ramp: f64,
+        t: f64,
+        x: &Vector6<f64>,
+        kinematics: &Kinematics,
+    ) -> f64 {
+        let frame = AxisFrame::new(self.cg_elevation, x, &Vector6::zeros(), kinematics);
+        self.wetted(wave, ramp, t, &frame).height_above_keel
+    }
+
+    fn wetted<W: WaveField>(&self, wave: &W, ramp: f64, t: f64, frame: &AxisFrame) -> Waterline {
+        match self.stretching {
+            Stretching::None => self.axis_crossing(frame, |_| 0.0),
+            Stretching::Wheeler | Stretching::Extrapolation => {
+                self.axis_crossing(frame, |p| ramp * wave.elevation(p.x, p.y, t))
+            }
+        }
+    }
+
+    /// Root of `z(zeta) - eta(x(zeta), y(zeta))` along the axis, `zeta` in [0, height]: a
+    /// Newton step with the slope `e_z` from the crossing of `z = 0`, then secant steps (the
+    /// gap is linear in `zeta` up to the small slope of the surface along the tilted axis).
+    fn axis_crossing(&self, frame: &AxisFrame, surface: impl Fn(&Vector3<f64>) -> f64) -> Waterline {
+        const TOLERANCE: f64 = 1e-6; // m
+        const MAXIMUM_ITERATIONS: usize = 50;
+        let cg = self.cg_above_keel;
+        let height = self.height;
+        let gap = |zeta: f64| {
+            let p = frame.point(zeta - cg);
+            let eta = surface(&p);
+            (p.z - eta, eta)
+        };
+        // A floor on the slope keeps the first step bounded for a hull lying flat.
+        let slope = frame.axis.z.max(0.1);
+        let mut previous = (cg - frame.origin.z / slope).clamp(0.0, height);
+        let (mut previous_gap, mut elevation) = gap(previous);
+        let mut current = (previous - previous_gap / slope).clamp(0.0, height);
+        for _ in 0..MAXIMUM_ITERATIONS {
+            if (current - previous).abs() <= TOLERANCE {
+                break;
+            }
+            let (current_gap, eta) = gap(current);
+            elevation = eta;
+            let next = if current_gap == previous_gap {
+                current
+            } else {
+                current - current_gap * (current - previous) / (current_gap - previous_gap)
+            };
+            (previous, previous_gap, current) = (current, current_gap, next.clamp(0.0, height));
+        }
+        // At an interior crossing the axis point lies on the surface; at a bound (keel dry, top
+        // submerged) the last evaluated elevation is the one at that bound.
+        if current > 0.0 && current < height {
+            elevation = frame.point(current - cg).z;
+        }
+        Waterline {
+            height_above_keel: current,
+            elevation,
+        }
+    }
+}

@@ -1,0 +1,503 @@
+//! Wave fields: the free-surface elevation and the fluid kinematics below it.
+//!
+//! [`WaveField`] is what the Morison model needs from a sea state, so irregular seas can be
+//! added later; [`AiryWave`] is the regular linear (Airy) wave of MODEL.md eqs. 24-28 travelling
+//! along the heading `beta` (from +X toward +Y). With `s = z + h` the height above the seabed,
+//! `a = H/2`, the unit direction `d = (cos beta, sin beta, 0)` and the phase
+//! `theta = k (x cos beta + y sin beta) - omega t`:
+//!
+//! ```text
+//! eta       = a cos theta
+//! u_h       = omega a cosh(k s)/sinh(k h) cos theta       (horizontal, along d)
+//! w         = omega a sinh(k s)/sinh(k h) sin theta
+//! du_h/dt   = omega^2 a cosh(k s)/sinh(k h) sin theta
+//! dw/dt     = -omega^2 a sinh(k s)/sinh(k h) cos theta
+//! p / rho   = g a cosh(k s)/cosh(k h) cos theta            (dynamic pressure)
+//! omega^2   = g k tanh(k h)                                (dispersion)
+//! ```
+//!
+//! The hyperbolic ratios are evaluated as
+//! `cosh(k s)/sinh(k h) = (e^{k z} + e^{-k (z + 2h)}) / (1 - e^{-2 k h})` (and alike), which
+//! cannot overflow however deep the water: `e^{k z} <= 1` for `z <= 0`.
+
+use nalgebra::Vector3;
+
+use crate::error::{HydroError, finite, positive, strictly_between};
+
+/// Fluid velocity, acceleration and dynamic pressure at a point.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FluidKinematics {
+    /// Fluid velocity (m/s).
+    pub velocity: Vector3<f64>,
+    /// Fluid acceleration, the local `du/dt` of linear theory (m/s^2).
+    pub acceleration: Vector3<f64>,
+    /// Dynamic pressure per unit density, `p / rho` (m^2/s^2 = Pa per kg/m^3): a wave field is
+    /// kinematic and does not know the density; multiply by `rho` for Pa.
+    pub dynamic_pressure: f64,
+}
+
+impl FluidKinematics {
+    /// Every quantity multiplied by `factor` (the start-up ramp).
+    #[must_use]
+    pub fn scaled(&self, factor: f64) -> Self {
+        Self {
+            velocity: self.velocity * factor,
+            acceleration: self.acceleration * factor,
+            dynamic_pressure: self.dynamic_pressure * factor,
+        }
+    }
+}
+
+/// A sea state: the free-surface elevation and the fluid kinematics below it, in the global
+/// frame (X, Y horizontal, Z up, z = 0 the still water level).
+pub trait WaveField {
+    /// Free-surface elevation `eta` (m) above the still water level at `(x, y)` (m), time `t` (s).
+    fn elevation(&self, x: f64, y: f64, t: f64) -> f64;
+
+    /// Kinematics at `(x, y, z)` (m) and time `t` (s). In linear theory they are meant for
+    /// `-h <= z <= 0`; above `z = 0` the caller applies a stretching (see `morison`).
+    fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics;
+
+    /// Calls `visit(i, kinematics)` for the `count` evenly spaced points `start + i step`
+    /// (m), in any order. The Morison model samples its strips through this; the default
+    /// calls [`WaveField::kinematics`] per point, and a field may override it with a cheaper
+    /// recurrence.
+    fn for_each_on_line<F>(
+        &self,
+        start: &Vector3<f64>,
+        step: &Vector3<f64>,
+        count: usize,
+        t: f64,
+        mut visit: F,
+    ) where
+        Self: Sized,
+        F: FnMut(usize, &FluidKinematics),
+    {
+        for i in 0..count {
+            let p = start + step * i as f64;
+            visit(i, &self.kinematics(p.x, p.y, p.z, t));
+        }
+    }
+}
+
+/// Wavenumber `k` (rad/m) of the finite-depth dispersion relation `omega^2 = g k tanh(k h)` for
+/// the angular frequency `omega` (rad/s), depth `h` (m) and gravity `g` (m/s^2).
+///
+/// Newton's method on `x tanh x = omega^2 h / g` (x = k h) from the explicit approximation of
+/// Fenton & McKee (1990), `x0 = y / tanh(y^(3/4))^(2/3)` (within 2 %), to machine precision.
+///
+/// # Errors
+/// [`HydroError::NotPositive`] for a non-positive or non-finite input;
+/// [`HydroError::DispersionNotConverged`] if Newton stalls (not observed in practice).
+pub fn wavenumber(omega: f64, water_depth: f64, gravity: f64) -> Result<f64, HydroError> {
+    positive("angular_frequency", omega)?;
+    positive("water_depth", water_depth)?;
+    positive("gravity", gravity)?;
+    let y = omega * omega * water_depth / gravity;
+    let mut x = y / y.powf(0.75).tanh().powf(2.0 / 3.0);
+    for _ in 0..50 {
+        let tanh = x.tanh();
+        // d(x tanh x)/dx = tanh x + x sech^2 x, with sech^2 = 1 - tanh^2 (no overflow).
+        let step = (x * tanh - y) / (tanh + x * (1.0 - tanh * tanh));
+        x -= step;
+        if step.abs() <= 4.0 * f64::EPSILON * x {
+            break;
+        }
+    }
+    let residual = (x * x.tanh() - y).abs() / y;
+    if x.is_finite() && x > 0.0 && residual <= 1e-13 {
+        Ok(x / water_depth)
+    } else {
+        Err(HydroError::DispersionNotConverged {
+            period: std::f64::consts::TAU / omega,
+            water_depth,
+            residual,
+        })
+    }
+}
+
+/// A regular linear (Airy) wave of finite depth (module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AiryWave {
+    height: f64,
+    period: f64,
+    heading: f64,
+    water_depth: f64,
+    gravity: f64,
+    omega: f64,
+    k: f64,
+    cos_heading: f64,
+    sin_heading: f64,
+    /// `omega a / (1 - e^{-2kh})`: velocity amplitude over the depth factor.
+    velocity_scale: f64,
+    /// `omega^2 a / (1 - e^{-2kh})`.
+    acceleration_scale: f64,
+    /// `g a / (1 + e^{-2kh})`.
+    pressure_scale: f64,
+}
+
+impl AiryWave {
+    /// The wave of `height` H (m, crest to trough) and `period` T (s) travelling along
+    /// `heading_rad` (rad, from +X toward +Y) in water `water_depth` (m) deep under `gravity`
+    /// (m/s^2).
+    ///
+    /// # Errors
+    /// [`HydroError::NotPositive`] for a non-positive period, depth or gravity;
+    /// [`HydroError::OutOfRange`] for a height outside `[0, 2 h)` (the trough must stay above
+    /// the seabed; `height = 0` is still water); [`HydroError::NotFinite`] for the heading.
+    pub fn new(
+        height: f64,
+        period: f64,
+        heading_rad: f64,
+        water_depth: f64,
+        gravity: f64,
+    ) -> Result<Self, HydroError> {
+        positive("period", period)?;
+        positive("water_depth", water_depth)?;
+        positive("gravity", gravity)?;
+        finite("heading", heading_rad)?;
+        if height != 0.0 {
+            strictly_between("height", height, 0.0, 2.0 * water_depth)?;
+        }
+        let omega = std::f64::consts::TAU / period;
+        let k = wavenumber(omega, water_depth, gravity)?;
+        let amplitude = 0.5 * height;
+        // 1 - e^{-2kh} without cancellation in shallow water.
+        let sinh_denominator = -(-2.0 * k * water_depth).exp_m1();
+        let cosh_denominator = 1.0 + (-2.0 * k * water_depth).exp();
+        let (sin_heading, cos_heading) = heading_rad.sin_cos();
+        Ok(Self {
+            height,
+            period,
+            heading: heading_rad,
+            water_depth,
+            gravity,
+            omega,
+            k,
+            cos_heading,
+            sin_heading,
+            velocity_scale: omega * amplitude / sinh_denominator,
+            acceleration_scale: omega * omega * amplitude / sinh_denominator,
+            pressure_scale: gravity * amplitude / cosh_denominator,
+        })
+    }
+
+    /// Wave height H (m).
+    #[must_use]
+    pub fn height(&self) -> f64 {
+        self.height
+    }
+
+    /// Amplitude `a = H/2` (m).
+    #[must_use]
+    pub fn amplitude(&self) -> f64 {
+        0.5 * self.height
+    }
+
+    /// Period T (s).
+    #[must_use]
+    pub fn period(&self) -> f64 {
+        self.period
+    }
+
+    /// Heading (rad): the direction of travel, from +X toward +Y.
+    #[must_use]
+    pub fn heading(&self) -> f64 {
+        self.heading
+    }
+
+    /// Water depth h (m).
+    #[must_use]
+    pub fn water_depth(&self) -> f64 {
+        self.water_depth
+    }
+
+    /// Gravity g (m/s^2).
+    #[must_use]
+    pub fn gravity(&self) -> f64 {
+        self.gravity
+    }
+
+    /// Angular frequency `omega = 2 pi / T` (rad/s).
+    #[must_use]
+    pub fn angular_frequency(&self) -> f64 {
+        self.omega
+    }
+
+    /// Wavenumber k (rad/m).
+    #[must_use]
+    pub fn wavenumber(&self) -> f64 {
+        self.k
+    }
+
+    /// Wavelength `2 pi / k` (m).
+    #[must_use]
+    pub fn wavelength(&self) -> f64 {
+        std::f64::consts::TAU / self.k
+    }
+
+    fn phase(&self, x: f64, y: f64, t: f64) -> f64 {
+        self.k * (x * self.cos_heading + y * self.sin_heading) - self.omega * t
+    }
+
+    /// `e^{k z}` and `e^{-k (z + 2h)}`, the two halves of the depth factors.
+    fn depth_exponentials(&self, z: f64) -> (f64, f64) {
+        (
+            (self.k * z).exp(),
+            (-self.k * (z + 2.0 * self.water_depth)).exp(),
+        )
+    }
+
+    /// The kinematics from `sin theta`, `cos theta` and the depth exponentials: the one place
+    /// the formulas of the module docs are written.
+    fn kinematics_from(&self, sin: f64, cos: f64, rising: f64, falling: f64) -> FluidKinematics {
+        let cosh = rising + falling;
+        let sinh = rising - falling;
+        let horizontal_velocity = self.velocity_scale * cosh * cos;
+        let horizontal_acceleration = self.acceleration_scale * cosh * sin;
+        FluidKinematics {
+            velocity: Vector3::new(
+                horizontal_velocity * self.cos_heading,
+                horizontal_velocity * self.sin_heading,
+                self.velocity_scale * sinh * sin,
+            ),
+            acceleration: Vector3::new(
+                horizontal_acceleration * self.cos_heading,
+                horizontal_acceleration * self.sin_heading,
+                -self.acceleration_scale * sinh * cos,
+            ),
+            dynamic_pressure: self.pressure_scale * cosh * cos,
+        }
+    }
+}
+
+impl WaveField for AiryWave {
+    fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
+        self.amplitude() * self.phase(x, y, t).cos()
+    }
+
+    fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
+        let (sin, cos) = self.phase(x, y, t).sin_cos();
+        let (rising, falling) = self.depth_exponentials(z);
+        self.kinematics_from(sin, cos, rising, falling)
+    }
+
+    /// Two `sin_cos` and three `exp` for the whole line: the phase advances by a rotation and
+    /// the depth exponentials by constant factors.
+    fn for_each_on_line<F>(
+        &self,
+        start: &Vector3<f64>,
+        step: &Vector3<f64>,
+        count: usize,
+        t: f64,
+        mut visit: F,
+    ) where
+        F: FnMut(usize, &FluidKinematics),
+    {
+        if count == 0 {
+            return;
+        }
+        // Walk downward from the end nearest the surface, so that `e^{kz}` only shrinks: where
+        // it underflows it is negligible, whereas a recurrence growing from an underflowed
+        // value would stay zero.
+        let last = count - 1;
+        let upward = step.z > 0.0;
+        let (origin, delta) = if upward {
+            (start + step * last as f64, -step)
+        } else {
+            (*start, *step)
+        };
+        let (mut sin, mut cos) = self.phase(origin.x, origin.y, t).sin_cos();
+        let (sin_step, cos_step) = (self.k * (delta.x * self.cos_heading
+            + delta.y * self.sin_heading))
+            .sin_cos();
+        let (mut rising, mut falling) = self.depth_exponentials(origin.z);
+        let rising_factor = (self.k * delta.z).exp();
+        // `e^{-k(z + 2h)}` grows downward by the inverse factor; it is at most `e^{-kh}` in the
+        // water column, so it cannot overflow there.
+        let falling_factor = if rising_factor > 0.0 {
+            rising_factor.recip()
+        } else {
+            0.0
+        };
+        for n in 0..count {
+            let index = if upward { last - n } else { n };
+            visit(index, &self.kinematics_from(sin, cos, rising, falling));
+            (sin, cos) = (sin * cos_step + cos * sin_step, cos * cos_step - sin * sin_step);
+            rising *= rising_factor;
+            falling *= falling_factor;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+    use std::f64::consts::{PI, TAU};
+
+    fn paper_wave(heading: f64) -> AiryWave {
+        AiryWave::new(7.0, 12.5, heading, 914.4, 9.81).unwrap()
+    }
+
+    #[test]
+    fn dispersion_is_solved_to_machine_precision_over_all_depths() {
+        for period in [0.5, 3.0, 12.5, 40.0, 300.0] {
+            for depth in [0.05, 1.0, 30.0, 914.4, 1.0e5] {
+                let omega = TAU / period;
+                let k = wavenumber(omega, depth, 9.81).unwrap();
+                let residual = (omega * omega - 9.81 * k * (k * depth).tanh()).abs();
+                assert!(residual <= 4e-15 * omega * omega, "T {period} h {depth}: {residual}");
+            }
+        }
+    }
+
+    #[test]
+    fn dispersion_limits() {
+        // Deep water: k = omega^2 / g.
+        let omega = TAU / 12.5;
+        assert_relative_eq!(wavenumber(omega, 1.0e4, 9.81).unwrap(), omega * omega / 9.81, max_relative = 1e-15);
+        // Shallow water: k h -> 0, omega = k sqrt(g h) (1 - (kh)^2 / 6 + ...).
+        let (omega, depth) = (TAU / 500.0, 1.0);
+        let k = wavenumber(omega, depth, 9.81).unwrap();
+        let shallow = omega / (9.81 * depth).sqrt();
+        assert!((k * depth) < 1e-2);
+        assert_relative_eq!(k, shallow * (1.0 + (shallow * depth).powi(2) / 6.0), max_relative = 1e-8);
+        // The paper's wave: deep water, lambda = g T^2 / (2 pi) = 243.96 m.
+        assert_relative_eq!(paper_wave(0.0).wavelength(), 9.81 * 12.5 * 12.5 / TAU, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn deep_water_profile_is_exponential_and_overflow_free() {
+        let wave = AiryWave::new(2.0, 8.0, 0.0, 500.0, 9.81).unwrap();
+        let k = wave.wavenumber();
+        let surface = wave.kinematics(0.0, 0.0, 0.0, 0.0);
+        for z in [-1.0, -10.0, -40.0, -100.0] {
+            let below = wave.kinematics(0.0, 0.0, z, 0.0);
+            assert_relative_eq!(below.velocity.x / surface.velocity.x, (k * z).exp(), max_relative = 1e-12);
+        }
+        // k h = 1e4: no overflow, no NaN, and the seabed is still.
+        let depth = 914.4;
+        let k: f64 = 1.0e4 / depth;
+        let period = TAU / (9.81 * k).sqrt();
+        let wave = AiryWave::new(0.1, period, 0.3, depth, 9.81).unwrap();
+        assert_relative_eq!(wave.wavenumber() * depth, 1.0e4, max_relative = 1e-12);
+        for z in [0.0, -0.01, -1.0, -depth / 2.0, -depth] {
+            let kin = wave.kinematics(1.0, 2.0, z, 0.7);
+            let values = [kin.velocity.norm(), kin.acceleration.norm(), kin.dynamic_pressure];
+            assert!(values.iter().all(|v| v.is_finite()), "z {z}: {kin:?}");
+        }
+        let seabed = wave.kinematics(1.0, 2.0, -depth, 0.7);
+        assert_eq!(seabed.velocity.norm(), 0.0);
+        let surface = wave.kinematics(0.0, 0.0, 0.0, 0.0);
+        assert_relative_eq!(surface.velocity.norm(), wave.angular_frequency() * 0.05, max_relative = 1e-12);
+    }
+
+    /// Central difference of `f` at `x` with step `h`.
+    fn derivative(f: impl Fn(f64) -> f64, x: f64, h: f64) -> f64 {
+        (f(x + h) - f(x - h)) / (2.0 * h)
+    }
+
+    #[test]
+    fn kinematics_are_consistent_with_linear_theory() {
+        // Intermediate depth and an oblique heading exercise every term.
+        let wave = AiryWave::new(3.0, 9.0, 0.6, 40.0, 9.81).unwrap();
+        let (x, y, t) = (13.0, -7.0, 2.3);
+        for z in [0.0, -5.0, -22.0, -39.0] {
+            let kin = wave.kinematics(x, y, z, t);
+            let scale = kin.velocity.norm() + 1e-3;
+            // Acceleration is the time derivative of the velocity.
+            for i in 0..3 {
+                let fd = derivative(|t| wave.kinematics(x, y, z, t).velocity[i], t, 1e-4);
+                assert_relative_eq!(kin.acceleration[i], fd, epsilon = 1e-7 * scale);
+            }
+            // Continuity: du/dx + dv/dy + dw/dz = 0.
+            let divergence = derivative(|x| wave.kinematics(x, y, z, t).velocity.x, x, 1e-3)
+                + derivative(|y| wave.kinematics(x, y, z, t).velocity.y, y, 1e-3)
+                + derivative(|z| wave.kinematics(x, y, z, t).velocity.z, z, 1e-3);
+            assert!(divergence.abs() < 1e-7 * scale, "z {z}: {divergence}");
+            // Linearized Euler: du/dt = -grad(p / rho).
+            let gradient = [
+                derivative(|x| wave.kinematics(x, y, z, t).dynamic_pressure, x, 1e-3),
+                derivative(|y| wave.kinematics(x, y, z, t).dynamic_pressure, y, 1e-3),
+                derivative(|z| wave.kinematics(x, y, z, t).dynamic_pressure, z, 1e-3),
+            ];
+            for i in 0..3 {
+                assert_relative_eq!(kin.acceleration[i], -gradient[i], epsilon = 1e-6 * scale);
+            }
+        }
+        // Free surface: w = d eta / dt (kinematic) and p / rho = g eta (dynamic), at z = 0.
+        let surface = wave.kinematics(x, y, 0.0, t);
+        let deta_dt = derivative(|t| wave.elevation(x, y, t), t, 1e-4);
+        assert_relative_eq!(surface.velocity.z, deta_dt, max_relative = 1e-7);
+        assert_relative_eq!(surface.dynamic_pressure, 9.81 * wave.elevation(x, y, t), max_relative = 1e-12);
+        // The seabed is impermeable.
+        assert!(wave.kinematics(x, y, -40.0, t).velocity.z.abs() < 1e-14);
+    }
+
+    #[test]
+    fn heading_turns_the_horizontal_motion() {
+        let along_x = paper_wave(0.0);
+        let along_y = paper_wave(PI / 2.0);
+        let a = along_x.kinematics(5.0, 0.0, -10.0, 1.0);
+        let b = along_y.kinematics(0.0, 5.0, -10.0, 1.0);
+        assert_relative_eq!(a.velocity.x, b.velocity.y, max_relative = 1e-12);
+        assert!(b.velocity.x.abs() < 1e-12 * a.velocity.x.abs());
+        assert_relative_eq!(a.velocity.z, b.velocity.z, max_relative = 1e-12);
+        assert_relative_eq!(along_x.elevation(5.0, 0.0, 1.0), along_y.elevation(0.0, 5.0, 1.0), max_relative = 1e-12);
+    }
+
+    #[test]
+    fn line_recurrence_matches_pointwise_evaluation() {
+        for wave in [paper_wave(0.4), AiryWave::new(1.0, 6.0, -2.0, 20.0, 9.81).unwrap()] {
+            let start = Vector3::new(3.0, -2.0, -19.5);
+            for step in [Vector3::new(0.2, 0.1, 0.45), Vector3::new(-0.3, 0.05, -0.002)] {
+                let count = 40;
+                let mut seen = vec![false; count];
+                wave.for_each_on_line(&start, &step, count, 4.2, |i, kin| {
+                    let p = start + step * i as f64;
+                    let direct = wave.kinematics(p.x, p.y, p.z, 4.2);
+                    let scale = direct.velocity.norm() + direct.acceleration.norm();
+                    assert!((kin.velocity - direct.velocity).norm() <= 1e-13 * scale);
+                    assert!((kin.acceleration - direct.acceleration).norm() <= 1e-13 * scale);
+                    assert!((kin.dynamic_pressure - direct.dynamic_pressure).abs() <= 1e-12 * 9.81 * scale);
+                    seen[i] = true;
+                });
+                assert!(seen.iter().all(|s| *s));
+            }
+        }
+        // Very deep water (k h = 1e4): the recurrence may not start from an underflowed value.
+        let k: f64 = 1.0e4 / 914.4;
+        let wave = AiryWave::new(0.1, TAU / (9.81 * k).sqrt(), 0.0, 914.4, 9.81).unwrap();
+        let start = Vector3::new(0.0, 0.0, -900.0);
+        let step = Vector3::new(0.0, 0.0, 900.0 / 39.0);
+        let surface = wave.kinematics(0.0, 0.0, 0.0, 0.0).velocity.x;
+        let mut top = 0.0;
+        wave.for_each_on_line(&start, &step, 40, 0.0, |i, kin| {
+            let direct = wave.kinematics(0.0, 0.0, -900.0 + 900.0 / 39.0 * i as f64, 0.0);
+            assert!(kin.velocity.x.is_finite());
+            // Relative to the surface value: deeper values underflow in both evaluations.
+            assert!((kin.velocity.x - direct.velocity.x).abs() <= 1e-13 * surface);
+            if i == 39 {
+                top = kin.velocity.x;
+            }
+        });
+        assert_relative_eq!(top, surface, max_relative = 1e-13);
+    }
+
+    #[test]
+    fn invalid_waves_are_rejected_by_name() {
+        let name = |r: Result<AiryWave, HydroError>| match r {
+            Err(HydroError::NotPositive { field, .. } | HydroError::OutOfRange { field, .. } | HydroError::NotFinite { field, .. }) => field,
+            other => panic!("unexpected {other:?}"),
+        };
+        assert_eq!(name(AiryWave::new(7.0, 0.0, 0.0, 914.4, 9.81)), "period");
+        assert_eq!(name(AiryWave::new(-7.0, 12.5, 0.0, 914.4, 9.81)), "height");
+        assert_eq!(name(AiryWave::new(30.0, 12.5, 0.0, 10.0, 9.81)), "height");
+        assert_eq!(name(AiryWave::new(7.0, 12.5, f64::NAN, 914.4, 9.81)), "heading");
+        assert_eq!(name(AiryWave::new(7.0, 12.5, 0.0, 0.0, 9.81)), "water_depth");
+        assert_eq!(name(AiryWave::new(7.0, 12.5, 0.0, 914.4, -9.81)), "gravity");
+        let calm = AiryWave::new(0.0, 12.5, 0.0, 914.4, 9.81).unwrap();
+        assert_eq!(calm.kinematics(0.0, 0.0, -3.0, 1.0), FluidKinematics::default());
+    }
+}
