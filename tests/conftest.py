@@ -75,7 +75,7 @@ def fake_core(monkeypatch: pytest.MonkeyPatch) -> types.SimpleNamespace:
     module; returns a namespace recording the calls."""
     import spardyn._native
 
-    calls = types.SimpleNamespace(mooring=[], simulate=[], progress=[])
+    calls = types.SimpleNamespace(mooring=[], simulate=[], progress=[], steady=[])
 
     def mooring_curve(case: dict[str, Any], excursions: np.ndarray) -> dict[str, Any]:
         assert isinstance(excursions, np.ndarray) and excursions.dtype == np.float64
@@ -89,7 +89,12 @@ def fake_core(monkeypatch: pytest.MonkeyPatch) -> types.SimpleNamespace:
 
     simulation = types.ModuleType("spardyn.simulation")
     simulation.simulate = simulate  # type: ignore[attr-defined]
-    simulation.steady_periods = lambda case: fake_periods(case.native())  # type: ignore[attr-defined]
+    def steady_periods(case: Any, result: Any = None) -> dict[str, dict[str, float]]:
+        # The simulation layer labels the periods by degree of freedom.
+        calls.steady.append(result)
+        return {kind: dict(zip(DOFS, values)) for kind, values in fake_periods(case.native()).items()}
+
+    simulation.steady_periods = steady_periods  # type: ignore[attr-defined]
     monkeypatch.setattr(spardyn._native, "mooring_curve", mooring_curve, raising=False)
     monkeypatch.setattr(spardyn._native, "periods", fake_periods, raising=False)
     monkeypatch.setitem(sys.modules, "spardyn.simulation", simulation)

@@ -1,0 +1,355 @@
+"""The ``spardyn`` command.
+
+::
+
+    spardyn [run] [--case NAME|PATH] [--set DOTTED.PATH=VALUE]... [--out DIR] [--json]
+    spardyn mooring [--excursions START:STOP:STEP] [--json] [--csv FILE] [--plot FILE]
+    spardyn periods [--json]
+    spardyn reproduce [--out DIR] [--json] [--quick]
+    spardyn sweep SPEC.toml [--threads N] [--dask ADDRESS] [--out FILE.nc] [--json]
+
+Every command takes ``--case`` (a shipped case name or a TOML file, default ``paper-A``) and
+repeatable ``--set`` overrides. A bad case or a failed solve prints ``spardyn: error: ...`` and
+exits with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import csv
+import importlib
+import json
+import math
+import os
+import sys
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from pathlib import Path
+from typing import Any, TextIO
+
+import numpy as np
+
+from spardyn._format import jsonable
+from spardyn.cases import Case, load_case
+from spardyn.errors import SpardynError
+from spardyn.results import DOFS, summary_table, write_outputs
+
+__all__ = ["build_parser", "main", "parse_args", "parse_excursions", "progress_callback"]
+
+DEFAULT_CASE = "paper-A"
+COMMANDS = ("run", "mooring", "periods", "reproduce", "sweep")
+_MAXIMUM_POINTS = 1_000_001
+
+
+def parse_excursions(spec: str) -> np.ndarray:
+    """``"START:STOP:STEP"`` (m) -> the excursions from START by STEP, STOP included when it
+    falls on the grid (to a relative 1e-9). Raises ``argparse.ArgumentTypeError``."""
+    parts = spec.split(":")
+    try:
+        if len(parts) != 3:
+            raise ValueError
+        start, stop, step = (float(part) for part in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected START:STOP:STEP in m, e.g. -60:60:1, got {spec!r}") from None
+    if not all(math.isfinite(value) for value in (start, stop, step)):
+        raise argparse.ArgumentTypeError(f"START, STOP and STEP must be finite numbers, got {spec!r}")
+    if step <= 0.0:
+        raise argparse.ArgumentTypeError(f"STEP must be > 0, got {step:g}")
+    if stop < start:
+        raise argparse.ArgumentTypeError(f"STOP must not be less than START, got {start:g}:{stop:g}")
+    intervals = (stop - start) / step
+    count = math.floor(intervals + 1e-9 * max(1.0, intervals)) + 1
+    if count > _MAXIMUM_POINTS:
+        raise argparse.ArgumentTypeError(f"{spec!r} gives {count} excursions, more than {_MAXIMUM_POINTS}")
+    excursions = start + step * np.arange(count, dtype=np.float64)
+    excursions[-1] = min(excursions[-1], stop)  # a rounded grid must not overshoot STOP
+    return excursions
+
+
+def _common(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--case", default=DEFAULT_CASE, metavar="NAME|PATH",
+        help=f"a shipped case name or a TOML case file (default: {DEFAULT_CASE})",
+    )
+    parser.add_argument(
+        "--set", action="append", default=[], metavar="DOTTED.PATH=VALUE", dest="set",
+        help="override a case value, e.g. --set waves.height=5 (repeatable)",
+    )
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``spardyn`` command."""
+    from spardyn import __version__
+
+    parser = argparse.ArgumentParser(
+        prog="spardyn",
+        description="Moored offshore spar platforms in regular waves (Agarwal & Jain 2003). "
+        "With no command: run.",
+    )
+    parser.add_argument("--version", action="version", version=f"spardyn {__version__}")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    run = commands.add_parser("run", help="simulate a case and summarise its steady-state response")
+    _common(run)
+    run.add_argument("--out", type=Path, metavar="DIR", help="write timeseries.nc, summary.json and figures here")
+    run.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    run.set_defaults(handler=_run)
+
+    mooring = commands.add_parser("mooring", help="force-excursion curve of one mooring line (Fig. 7)")
+    _common(mooring)
+    mooring.add_argument(
+        "--excursions", type=parse_excursions, default=parse_excursions("-60:60:1"), metavar="START:STOP:STEP",
+        help="fairlead excursions in m (default -60:60:1, STOP included)",
+    )
+    mooring.add_argument("--json", action="store_true", help="print the curve as one JSON object")
+    mooring.add_argument("--csv", type=Path, metavar="FILE", help="write the curve as CSV")
+    mooring.add_argument("--plot", type=Path, metavar="FILE", help="draw the curve (Fig. 7) into an image file")
+    mooring.set_defaults(handler=_mooring)
+
+    periods = commands.add_parser("periods", help="natural periods at t = 0 and in the steady state (Table 3)")
+    _common(periods)
+    periods.add_argument("--json", action="store_true", help="print the periods as one JSON object")
+    periods.set_defaults(handler=_periods)
+
+    reproduce = commands.add_parser("reproduce", help="run the paper's cases and compare with its tables")
+    _common(reproduce)
+    reproduce.add_argument("--out", type=Path, metavar="DIR", help="write the comparison and figures here")
+    reproduce.add_argument("--json", action="store_true", help="print the comparison as one JSON object")
+    reproduce.add_argument("--quick", action="store_true", help="shorter runs, for a smoke test")
+    reproduce.set_defaults(handler=_dispatch("spardyn.reproduce"))
+
+    sweep = commands.add_parser("sweep", help="run a parameter sweep described by a TOML file")
+    _common(sweep)
+    sweep.add_argument("spec", type=Path, metavar="SPEC.toml", help="the sweep description")
+    sweep.add_argument("--threads", type=_positive_int, metavar="N", help="worker threads (default: all cores)")
+    sweep.add_argument("--dask", metavar="ADDRESS", help="run on this dask distributed scheduler")
+    sweep.add_argument("--out", type=Path, metavar="FILE.nc", help="write the sweep's dataset here")
+    sweep.add_argument("--json", action="store_true", help="print the sweep's summary as one JSON object")
+    sweep.set_defaults(handler=_dispatch("spardyn.sweeps"))
+    return parser
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
+    return value
+
+
+def _with_default_command(argv: list[str]) -> list[str]:
+    # No command: run. ``--excursions -60:60:1`` is glued into one token, or argparse would take
+    # the negative value for an option.
+    glued: list[str] = []
+    for token in argv:
+        if glued and glued[-1] == "--excursions" and token.startswith("-"):
+            glued[-1] = f"--excursions={token}"
+        else:
+            glued.append(token)
+    if not glued or (glued[0] not in COMMANDS and glued[0] not in ("-h", "--help", "--version")):
+        glued.insert(0, "run")
+    return glued
+
+
+def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
+    """Parse the command line (``sys.argv[1:]`` when ``argv`` is ``None``); exits on bad syntax."""
+    return build_parser().parse_args(_with_default_command(list(sys.argv[1:] if argv is None else argv)))
+
+
+@contextlib.contextmanager
+def progress_callback(description: str, stream: TextIO | None = None) -> Iterator[Callable[[float], None] | None]:
+    """A ``progress(fraction)`` callable drawing a tqdm bar on ``stream`` (stderr) when it is a
+    terminal, else ``None``; the bar closes when the ``with`` block ends."""
+    stream = sys.stderr if stream is None else stream
+    if not (hasattr(stream, "isatty") and stream.isatty()):
+        yield None
+        return
+    from tqdm import tqdm
+
+    steps = 1000
+    with tqdm(total=steps, desc=description, file=stream, leave=False,
+              bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}") as bar:
+
+        def update(fraction: float) -> None:
+            done = int(min(max(float(fraction), 0.0), 1.0) * steps)
+            if done > bar.n:
+                bar.update(done - bar.n)
+
+        yield update
+
+
+def _load(args: argparse.Namespace) -> Case:
+    return load_case(args.case, args.set)
+
+
+def _print_json(value: Any) -> None:
+    print(json.dumps(jsonable(value), allow_nan=False))
+
+
+def _run(args: argparse.Namespace) -> int:
+    case = _load(args)
+    from spardyn.simulation import simulate
+
+    with progress_callback(f"simulating {case.name}") as progress:
+        result = simulate(case, progress=progress)
+    if args.json:
+        _print_json(result.summary)
+    else:
+        window = case.native()["simulation"]["output_window"]
+        print(f"case {case.name} ({case.source}): response over t = {window[0]:g} to {window[1]:g} s")
+        print(summary_table(result.summary))
+    if args.out is not None:
+        for path in write_outputs(result, args.out).values():
+            print(f"wrote {path}", file=sys.stderr)
+    return 0
+
+
+_INITIAL_ROWS = (
+    ("horizontal_force_N", "horizontal force", 1e-3, "kN"),
+    ("vertical_force_N", "vertical force", 1e-3, "kN"),
+    ("grounded_length_m", "grounded length", 1.0, "m"),
+    ("anchor_radius_m", "anchor radius", 1.0, "m"),
+    ("span_m", "span", 1.0, "m"),
+    ("fairlead_height_m", "fairlead height", 1.0, "m"),
+    ("mooring_line_length_m", "mooring line length", 1.0, "m"),
+)
+
+
+def _format_initial(initial: dict[str, Any]) -> list[str]:
+    lines = ["initial configuration of one line:"]
+    for key, label, scale, unit in _INITIAL_ROWS[:2]:
+        if key in initial:
+            lines.append(f"  {label:<22}{initial[key] * scale:12.6g} {unit}")
+    for segment, length in dict(initial.get("hanging_length_m", {})).items():
+        lines.append(f"  {'hanging ' + segment:<22}{length:12.6g} m")
+    for key, label, scale, unit in _INITIAL_ROWS[2:]:
+        if key in initial:
+            lines.append(f"  {label:<22}{initial[key] * scale:12.6g} {unit}")
+    return lines
+
+
+def mooring_table(case: Case, curve: dict[str, Any]) -> str:
+    """The text the ``mooring`` command prints: the initial configuration, then the curve."""
+    lines = [f"case {case.name} ({case.source})", *_format_initial(curve["initial"]), ""]
+    lines.append(f"{'excursion (m)':>13}  {'H (kN)':>12}  {'V (kN)':>12}  regime")
+    for excursion, horizontal, vertical, regime in zip(
+        curve["excursion_m"], curve["horizontal_force_N"], curve["vertical_force_N"], curve["regime"], strict=True
+    ):
+        lines.append(f"{excursion:13.6g}  {horizontal / 1e3:12.1f}  {vertical / 1e3:12.1f}  {regime}")
+    return "\n".join(lines)
+
+
+_CURVE_COLUMNS = (
+    "excursion_m",
+    "horizontal_force_N",
+    "vertical_force_N",
+    "horizontal_stiffness_N_per_m",
+    "vertical_stiffness_N_per_m",
+    "regime",
+    "touchdown_segment",
+)
+
+
+def write_curve_csv(curve: dict[str, Any], path: Path) -> None:
+    """Write a force-excursion curve as CSV, one row an excursion."""
+    columns = [column for column in _CURVE_COLUMNS if column in curve]
+    with path.open("w", newline="", encoding="utf-8") as file:
+        writer = csv.writer(file)
+        writer.writerow(columns)
+        for row in zip(*(jsonable(curve[column]) for column in columns), strict=True):
+            writer.writerow(["" if value is None else value for value in row])
+
+
+def _mooring(args: argparse.Namespace) -> int:
+    case = _load(args)
+    from spardyn import _native
+
+    curve = _native.mooring_curve(case.native(), np.ascontiguousarray(args.excursions, dtype=np.float64))
+    if args.json:
+        _print_json({"case": case.name, **curve})
+    else:
+        print(mooring_table(case, curve))
+    if args.csv is not None:
+        write_curve_csv(curve, args.csv)
+        print(f"wrote {args.csv}", file=sys.stderr)
+    if args.plot is not None:
+        from spardyn import plots
+
+        force = case.data["mooring"]["initial_horizontal_force"]
+        plots.force_excursion({f"H0 = {force / 1e3:g} kN": curve}, args.plot)
+        print(f"wrote {args.plot}", file=sys.stderr)
+    return 0
+
+
+_METHODS = ("diagonal", "eigen")
+
+
+def _periods_by_dof(periods: Mapping[str, Any]) -> dict[str, dict[str, float]]:
+    """``{"diagonal": [6 periods] or {dof: period}, "eigen": ...}`` -> ``{method: {dof: s}}``."""
+    out = {}
+    for method in _METHODS:
+        values = periods[method]
+        if isinstance(values, Mapping):
+            values = [values[dof] for dof in DOFS]
+        out[method] = dict(zip(DOFS, (float(value) for value in values), strict=True))
+    return out
+
+
+def periods_table(case: Case, periods: Mapping[str, Mapping[str, Mapping[str, float]]]) -> str:
+    """Table 3 of the paper: natural periods in s, by instant (``t0``, ``steady``) and method
+    (``diagonal``, ``eigen``), one column a degree of freedom."""
+    names = {"t0": "t = 0", "steady": "steady state"}
+    lines = [f"natural periods (s), case {case.name}"]
+    lines.append(f"{'instant':<13} {'method':<9}" + "".join(f"{dof:>9}" for dof in DOFS))
+    for instant, by_method in periods.items():
+        for method in _METHODS:
+            values = "".join(f"{by_method[method][dof]:9.2f}" for dof in DOFS)
+            lines.append(f"{names.get(instant, instant):<13} {method:<9}{values}")
+    return "\n".join(lines)
+
+
+def _periods(args: argparse.Namespace) -> int:
+    case = _load(args)
+    from spardyn import _native
+    from spardyn.simulation import simulate, steady_periods
+
+    initial = _periods_by_dof(_native.periods(case.native(), about=None))
+    with progress_callback(f"simulating {case.name} to its steady state") as progress:
+        result = simulate(case, progress=progress)
+    periods = {"t0": initial, "steady": _periods_by_dof(steady_periods(case, result=result))}
+    if args.json:
+        _print_json(periods)
+    else:
+        print(periods_table(case, periods))
+    return 0
+
+
+def _dispatch(module: str) -> Callable[[argparse.Namespace], int]:
+    def handler(args: argparse.Namespace) -> int:
+        status = importlib.import_module(module).main(args)
+        return 0 if status is None else int(status)
+
+    return handler
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``spardyn`` command; returns the exit status."""
+    args = parse_args(argv)
+    try:
+        return args.handler(args)
+    except SpardynError as error:
+        print(f"spardyn: error: {error}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        # The reader (``| head``) went away: stop quietly.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
+    except OSError as error:
+        print(f"spardyn: error: {error}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
