@@ -3,8 +3,10 @@ and the case layer can be tested on their own."""
 
 from __future__ import annotations
 
+import contextlib
 import sys
 import types
+import warnings
 from typing import Any
 
 import numpy as np
@@ -14,6 +16,13 @@ from hypothesis import settings
 # Case loading takes milliseconds, but CI machines are small and shared: no per-example deadline.
 settings.register_profile("spardyn", deadline=None)
 settings.load_profile("spardyn")
+
+# Hypothesis imports libcst to suggest a patch when a property test fails; an old libcst warns on
+# import, which ``filterwarnings = error`` turns into an INTERNALERROR hiding the failure. Import
+# it once here, quietly.
+with warnings.catch_warnings(), contextlib.suppress(ImportError):
+    warnings.simplefilter("ignore", DeprecationWarning)
+    import libcst  # noqa: F401
 
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 

@@ -473,6 +473,11 @@ def _fairlead_depth(data: Mapping[str, Any]) -> float:
 
 
 def _cross_check(data: Mapping[str, Any]) -> None:
+    for check in (_check_spar, _check_mooring, _check_damping, _check_simulation):
+        check(data)
+
+
+def _check_spar(data: Mapping[str, Any]) -> None:
     spar = data["spar"]
     for index, section in enumerate(spar["sections"]):
         here: _KeyPath = ("spar", "sections", index)
@@ -491,7 +496,7 @@ def _cross_check(data: Mapping[str, Any]) -> None:
     if not spar["draft"] < total:
         raise _FieldError(
             ("spar", "draft"),
-            f"must be less than the spar's length {total!r} m (the sum of the section lengths), got {spar['draft']!r}",
+            f"must be less than the spar's length {total:.6g} m (the sum of the section lengths), got {spar['draft']!r}",
         )
     depth = data["site"]["water_depth"]
     if not spar["draft"] < depth:
@@ -500,10 +505,12 @@ def _cross_check(data: Mapping[str, Any]) -> None:
         )
     if not spar["cg_above_keel"] < total:
         raise _FieldError(
-            ("spar", "cg_above_keel"), f"must be less than the spar's length {total!r} m, got {spar['cg_above_keel']!r}"
+            ("spar", "cg_above_keel"), f"must be less than the spar's length {total:.6g} m, got {spar['cg_above_keel']!r}"
         )
 
-    mooring = data["mooring"]
+
+def _check_mooring(data: Mapping[str, Any]) -> None:
+    spar, mooring, depth = data["spar"], data["mooring"], data["site"]["water_depth"]
     seen: dict[str, int] = {}
     for index, segment in enumerate(mooring["segments"]):
         here = ("mooring", "segments", index)
@@ -530,6 +537,8 @@ def _cross_check(data: Mapping[str, Any]) -> None:
             f"must be between 0 and site.water_depth = {depth!r} m",
         )
 
+
+def _check_damping(data: Mapping[str, Any]) -> None:
     damping = data["damping"]
     if "rayleigh_periods" in damping:
         first, second = damping["rayleigh_periods"]
@@ -538,6 +547,8 @@ def _cross_check(data: Mapping[str, Any]) -> None:
                 ("damping", "rayleigh_periods"), f"must be [T1, T2] with T1 < T2, got [{first!r}, {second!r}]"
             )
 
+
+def _check_simulation(data: Mapping[str, Any]) -> None:
     simulation = data["simulation"]
     step, duration = simulation["time_step"], simulation["duration"]
     if not step < duration:
