@@ -11,7 +11,6 @@
 //! ```
 //!
 //! with `a - b = w L / H` computed directly, so a short or light segment keeps full precision.
-#![allow(non_snake_case)]
 
 use nalgebra::Matrix2;
 
@@ -243,3 +242,6 @@ pub(crate) fn closure(segments: &[Segment], elasticity: Elasticity<'_>, H: f64, 
         touchdown,
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -83,3 +83,6 @@ pub fn force_excursion(
     }
     Ok(points.into_iter().flatten().collect())
 }
+
+#[cfg(test)]
+mod tests;

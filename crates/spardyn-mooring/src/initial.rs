@@ -1,6 +1,5 @@
 //! The initial configuration of a line (paper section 6): given the fairlead forces and
 //! height, find the unknown length of the first (mooring-line) segment.
-#![allow(non_snake_case)]
 
 use crate::catenary::{Elasticity, closure, segment_loads};
 use crate::error::MooringError;
@@ -192,3 +191,6 @@ pub fn initial_configuration(
         line,
     })
 }
+
+#[cfg(test)]
+mod tests;

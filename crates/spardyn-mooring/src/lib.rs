@@ -80,3 +80,6 @@ pub use system::{MooredLine, MooringLoad, MooringState, MooringSystem, SystemFor
 
 /// Default largest strain `T / EA` a segment may take (1 %, beyond steel's elastic range).
 pub const STRAIN_LIMIT: f64 = 0.01;
+
+#[cfg(test)]
+mod test_lines;

@@ -1,6 +1,5 @@
 //! A multi-segment mooring line from the fairlead to an anchor on the seabed, solved for its
 //! end forces by Newton's method on the closure equations.
-#![allow(non_snake_case)]
 
 use nalgebra::{Matrix2, Vector2};
 
@@ -11,8 +10,11 @@ use crate::root::bracketed_root;
 use crate::segment::Segment;
 
 /// Newton stops when both closure residuals are below this fraction of
-/// `span + height + line length` (m): 1e-10 of a 3 km line is 0.3 um.
-const RESIDUAL_TOLERANCE: f64 = 1e-10;
+/// `span + height + line length` (m): 1e-12 of a 3 km line is 3 nm.
+const RESIDUAL_TOLERANCE: f64 = 1e-12;
+/// If rounding stops the residual from decreasing further, a residual below this fraction is
+/// accepted as converged.
+const RESIDUAL_FLOOR_TOLERANCE: f64 = 1e-9;
 /// Newton iterations before giving up. A step may change H or V by at most a factor 10, so
 /// a cold start far from the answer can need a few tens.
 const MAXIMUM_ITERATIONS: usize = 100;
@@ -511,7 +513,8 @@ impl Line {
     ) -> Result<Equilibrium, MooringError> {
         let elasticity = self.elasticity();
         let exact = matches!(elasticity, Elasticity::Exact);
-        let tolerance = RESIDUAL_TOLERANCE * (span + height + self.total_length);
+        let scale = span + height + self.total_length;
+        let tolerance = RESIDUAL_TOLERANCE * scale;
         let floor = SLACK_FORCE_FRACTION * self.total_weight;
         H = H.max(floor);
         let evaluate = |H: f64, V: f64| {
@@ -526,6 +529,7 @@ impl Line {
         };
         let (mut c, mut r, mut merit) = evaluate(H, V);
         let mut iterations = 0;
+        let mut stalled = false;
         let not_converged = |iterations, residual| MooringError::NotConverged {
             iterations,
             residual,
@@ -537,7 +541,7 @@ impl Line {
             if !(residual.is_finite() && merit.is_finite()) {
                 return Err(not_converged(iterations, residual));
             }
-            if residual <= tolerance {
+            if residual <= tolerance || (stalled && residual <= RESIDUAL_FLOOR_TOLERANCE * scale) {
                 let stiffness = c
                     .jacobian
                     .try_inverse()
@@ -607,6 +611,10 @@ impl Line {
                 t *= 0.5;
             }
             if !accepted {
+                if r.amax() <= RESIDUAL_FLOOR_TOLERANCE * scale {
+                    stalled = true;
+                    continue;
+                }
                 return Err(not_converged(iterations, r.amax()));
             }
         }
@@ -748,3 +756,6 @@ fn check_geometry(span: f64, height: f64) -> Result<(), MooringError> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests;

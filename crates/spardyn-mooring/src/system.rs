@@ -1,6 +1,5 @@
 //! The spar's mooring system: N lines between fairleads on the body and fixed anchors,
 //! giving the generalized restoring force on the 6 DOF and its tangent stiffness.
-#![allow(non_snake_case)]
 
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use spardyn_body::Kinematics;
@@ -323,3 +322,6 @@ fn check_height(height: f64, water_depth: f64) -> Result<(), MooringError> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,168 @@
+use approx::assert_relative_eq;
+use nalgebra::Matrix2;
+use proptest::prelude::*;
+
+use super::*;
+use crate::line::StretchModel;
+use crate::test_lines::{paper_a, segment};
+
+fn paper_segments() -> Vec<Segment> {
+    paper_a(StretchModel::Exact).0.segments().to_vec()
+}
+
+/// Central-difference Jacobian of the closure (relative steps).
+fn numerical_jacobian(segments: &[Segment], e: Elasticity<'_>, H: f64, V: f64) -> Matrix2<f64> {
+    let (hH, hV) = (1e-6 * H, 1e-6 * V);
+    let dH = |s: f64| closure(segments, e, H + s * hH, V);
+    let dV = |s: f64| closure(segments, e, H, V + s * hV);
+    let (hp, hm, vp, vm) = (dH(1.0), dH(-1.0), dV(1.0), dV(-1.0));
+    Matrix2::new(
+        (hp.x - hm.x) / (2.0 * hH),
+        (vp.x - vm.x) / (2.0 * hV),
+        (hp.z - hm.z) / (2.0 * hH),
+        (vp.z - vm.z) / (2.0 * hV),
+    )
+}
+
+fn assert_jacobian_close(analytic: Matrix2<f64>, numeric: Matrix2<f64>) {
+    let scale = analytic.norm();
+    assert!(
+        (analytic - numeric).norm() <= 1e-6 * scale,
+        "analytic {analytic} numeric {numeric}"
+    );
+}
+
+#[test]
+fn uniform_segment_matches_the_textbook_catenary() {
+    // A single inextensible chain with touchdown, written out by hand:
+    // x = (H/w) asinh(V/H) + L - V/w, z = (H/w)(sqrt(1 + (V/H)^2) - 1).
+    let (L, w, H, V): (f64, f64, f64, f64) = (1000.0, 800.0, 2.0e5, 4.0e5);
+    let c = closure(&[segment("s", L, w, 1.0)], Elasticity::Rigid, H, V);
+    assert_relative_eq!(
+        c.x,
+        H / w * (V / H).asinh() + L - V / w,
+        max_relative = 1e-14
+    );
+    assert_relative_eq!(
+        c.z,
+        H / w * ((1.0 + (V / H).powi(2)).sqrt() - 1.0),
+        max_relative = 1e-14
+    );
+    assert_eq!(c.touchdown, Some(0));
+    // Fully suspended: the two-point catenary between Vt = V and Vb = V - wL.
+    let V = 1.2e6;
+    let c = closure(&[segment("s", L, w, 1.0)], Elasticity::Rigid, H, V);
+    let (a, b) = (V / H, (V - w * L) / H);
+    assert_relative_eq!(c.x, H / w * (a.asinh() - b.asinh()), max_relative = 1e-13);
+    let z = H / w * ((1.0 + a * a).sqrt() - (1.0 + b * b).sqrt());
+    assert_relative_eq!(c.z, z, max_relative = 1e-13);
+    assert_eq!(c.touchdown, None);
+}
+
+#[test]
+fn elastic_terms_match_the_integrated_strain() {
+    // Fully suspended: x gains H L/EA, z gains L (Vt + Vb)/(2 EA) over the rigid line.
+    let (L, w, EA, H, V) = (500.0, 300.0, 1e8, 1e5, 2e5);
+    let s = [segment("s", L, w, EA)];
+    let (exact, rigid) = (
+        closure(&s, Elasticity::Exact, H, V),
+        closure(&s, Elasticity::Rigid, H, V),
+    );
+    assert_relative_eq!(exact.x - rigid.x, H * L / EA, max_relative = 1e-9);
+    let vb = V - w * L;
+    assert_relative_eq!(
+        exact.z - rigid.z,
+        L * (V + vb) / (2.0 * EA),
+        max_relative = 1e-8
+    );
+    // Touchdown: the hanging part (V/w long) and the grounded rest both stretch.
+    let V = 0.5 * w * L;
+    let (exact, rigid) = (
+        closure(&s, Elasticity::Exact, H, V),
+        closure(&s, Elasticity::Rigid, H, V),
+    );
+    assert_relative_eq!(exact.x - rigid.x, H * L / EA, max_relative = 1e-9);
+    assert_relative_eq!(
+        exact.z - rigid.z,
+        V * V / (2.0 * w * EA),
+        max_relative = 1e-8
+    );
+}
+
+#[test]
+fn paper_stretch_scales_each_segment_by_its_mean_tension() {
+    // Eq. (8): a grounded segment at tension H stretches by L (H - T0)/EA; eq. (9) keeps its
+    // weight, so a hanging segment's shape scales by the same factor.
+    let (L, w, EA, H) = (800.0, 293.2, 6.4e8, 3e6);
+    let s = [segment("a", 100.0, w, EA), segment("b", L, w, EA)];
+    let T0 = [0.0, 2e6];
+    let V = 0.5 * w * 100.0;
+    let paper = closure(&s, Elasticity::Paper(&T0), H, V);
+    let rigid = closure(&s, Elasticity::Rigid, H, V);
+    let hanging = rigid.x - L;
+    let top = H.hypot(V);
+    let lambda = 1.0 + (0.5 * (top + H) - T0[0]) / EA;
+    let grounded = L * (1.0 + (H - T0[1]) / EA);
+    assert_relative_eq!(paper.x, lambda * hanging + grounded, max_relative = 1e-13);
+    assert_relative_eq!(paper.z, lambda * rigid.z, max_relative = 1e-13);
+}
+
+#[test]
+fn regime_boundaries_are_c1() {
+    // At V equal to the weight above a junction the touchdown moves to the next segment;
+    // x, z and the Jacobian must agree from both sides (the second derivatives need not).
+    let segments = paper_segments();
+    let H = 2.5e6;
+    let T0: Vec<f64> = vec![2.6e6, 2.55e6, 2.5e6];
+    let mut boundary = 0.0;
+    for segment in &segments {
+        boundary += segment.weight();
+        for e in [Elasticity::Exact, Elasticity::Rigid, Elasticity::Paper(&T0)] {
+            let below = closure(&segments, e, H, boundary * (1.0 - 1e-12));
+            let above = closure(&segments, e, H, boundary * (1.0 + 1e-12));
+            assert_ne!(below.touchdown, above.touchdown);
+            assert_relative_eq!(below.x, above.x, max_relative = 1e-9);
+            assert_relative_eq!(below.z, above.z, max_relative = 1e-9);
+            assert!((below.jacobian - above.jacobian).norm() < 1e-7 * below.jacobian.norm());
+        }
+    }
+}
+
+proptest! {
+    #[test]
+    fn jacobian_matches_central_differences(
+        H in 1e4f64..2e7,
+        fraction in 0.02f64..1.5,
+        reference in prop::array::uniform3(0.0f64..3e6),
+    ) {
+        let segments = paper_segments();
+        let total: f64 = segments.iter().map(Segment::weight).sum();
+        let V = fraction * total;
+        for e in [Elasticity::Exact, Elasticity::Rigid, Elasticity::Paper(&reference)] {
+            let c = closure(&segments, e, H, V);
+            assert_jacobian_close(c.jacobian, numerical_jacobian(&segments, e, H, V));
+        }
+    }
+
+    #[test]
+    fn exact_closure_is_the_gradient_of_a_convex_potential(
+        H in 1e4f64..2e7,
+        fraction in 0.02f64..1.5,
+    ) {
+        let segments = paper_segments();
+        let total: f64 = segments.iter().map(Segment::weight).sum();
+        let V = fraction * total;
+        let c = closure(&segments, Elasticity::Exact, H, V);
+        let (hH, hV) = (1e-5 * H, 1e-5 * V);
+        let p = |H, V| closure(&segments, Elasticity::Exact, H, V).potential;
+        let dH = (p(H + hH, V) - p(H - hH, V)) / (2.0 * hH);
+        let dV = (p(H, V + hV) - p(H, V - hV)) / (2.0 * hV);
+        let scale = c.x.abs() + c.z.abs();
+        prop_assert!((dH - c.x).abs() < 1e-6 * scale, "dPi/dH {} x {}", dH, c.x);
+        prop_assert!((dV - c.z).abs() < 1e-6 * scale, "dPi/dV {} z {}", dV, c.z);
+        // Symmetric positive definite Hessian.
+        let J = c.jacobian;
+        prop_assert!((J[(0, 1)] - J[(1, 0)]).abs() <= 1e-12 * J.norm());
+        prop_assert!(J[(0, 0)] > 0.0 && J.determinant() > 0.0);
+    }
+}
