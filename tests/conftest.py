@@ -69,8 +69,13 @@ class FakeResult:
         displacement[:, 4] = -0.03 + 0.005 * np.sin(2 * np.pi * time / 12.5)
         self.case = case
         self.dataset = dataset_from_arrays(
-            time, displacement, np.gradient(displacement, time, axis=0), np.cos(2 * np.pi * time / 12.5),
-            np.full((time.size, 4), 2.9e6), np.full(time.size, 3), {"case": case},
+            time,
+            displacement,
+            np.gradient(displacement, time, axis=0),
+            np.cos(2 * np.pi * time / 12.5),
+            np.full((time.size, 4), 2.9e6),
+            np.full(time.size, 3),
+            {"case": case},
         )
         self.summary = {
             dof: {"max": -1.0, "min": -2.0, "mean": -1.5, "amplitude": 0.5, "record_max": 0.0, "record_min": -2.5}
@@ -98,10 +103,11 @@ def fake_core(monkeypatch: pytest.MonkeyPatch) -> types.SimpleNamespace:
 
     simulation = types.ModuleType("spardyn.simulation")
     simulation.simulate = simulate  # type: ignore[attr-defined]
+
     def steady_periods(case: Any, result: Any = None) -> dict[str, dict[str, float]]:
         # The simulation layer labels the periods by degree of freedom.
         calls.steady.append(result)
-        return {kind: dict(zip(DOFS, values)) for kind, values in fake_periods(case.native()).items()}
+        return {kind: dict(zip(DOFS, values, strict=True)) for kind, values in fake_periods(case.native()).items()}
 
     simulation.steady_periods = steady_periods  # type: ignore[attr-defined]
     monkeypatch.setattr(spardyn._native, "mooring_curve", mooring_curve, raising=False)

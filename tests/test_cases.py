@@ -35,7 +35,9 @@ def case_error(action: Callable[[], Any]) -> CaseError:
     with pytest.raises(CaseError) as info:
         action()
     error = info.value
-    assert str(error) == f"{error.file}: {error.field}: {error.reason}" if error.field else f"{error.file}: {error.reason}"
+    assert (
+        str(error) == f"{error.file}: {error.field}: {error.reason}" if error.field else f"{error.file}: {error.reason}"
+    )
     return error
 
 
@@ -124,17 +126,25 @@ def test_native_section_coefficients_follow_hydrodynamics_unless_given() -> None
 def test_native_tapered_section_and_given_axial_stiffness() -> None:
     case = PAPER_A.with_overrides(
         {
-            "spar.sections": [{"length": 200.0, "diameter": 40.0}, {"length": 16.4, "bottom_diameter": 40.0, "top_diameter": 20.0}],
+            "spar.sections": [
+                {"length": 200.0, "diameter": 40.0},
+                {"length": 16.4, "bottom_diameter": 40.0, "top_diameter": 20.0},
+            ],
             "mooring.segments[0].axial_stiffness": 1.0e9,
         }
     )
     native = case.native()
-    assert [(s["bottom_diameter"], s["top_diameter"]) for s in native["spar"]["sections"]] == [(40.0, 40.0), (40.0, 20.0)]
+    assert [(s["bottom_diameter"], s["top_diameter"]) for s in native["spar"]["sections"]] == [
+        (40.0, 40.0),
+        (40.0, 20.0),
+    ]
     assert native["mooring"]["segments"][0]["axial_stiffness"] == 1.0e9
 
 
 def test_derived_output_window_follows_the_duration() -> None:
-    case = PAPER_A.with_overrides({"simulation.output_window": None, "simulation.duration": 900.0, "simulation.ramp_duration": 100})
+    case = PAPER_A.with_overrides(
+        {"simulation.output_window": None, "simulation.duration": 900.0, "simulation.ramp_duration": 100}
+    )
     assert "output_window" not in case.data["simulation"]
     assert case.native()["simulation"]["output_window"] == [600.0, 900.0]
     assert case.get("simulation.output_window") == [600.0, 900.0]
@@ -171,9 +181,11 @@ NUMERIC = {
 }
 
 
-@given(st.dictionaries(st.sampled_from(sorted(NUMERIC)), st.none(), min_size=1).flatmap(
-    lambda keys: st.fixed_dictionaries({key: NUMERIC[key] for key in keys})
-))
+@given(
+    st.dictionaries(st.sampled_from(sorted(NUMERIC)), st.none(), min_size=1).flatmap(
+        lambda keys: st.fixed_dictionaries({key: NUMERIC[key] for key in keys})
+    )
+)
 def test_round_trip_of_random_valid_overrides(overrides: dict[str, Any]) -> None:
     case = PAPER_A.with_overrides(overrides)
     for dotted, value in overrides.items():
@@ -298,8 +310,16 @@ def _delete(path: str) -> Callable[[dict[str, Any]], None]:
 BAD_FILES = {
     # unknown keys
     "unknown top-level key": (_set("colour", "red"), "colour", "valid keys of the top level: name, description"),
-    "unknown key in a table": (_set("waves.hieght", 7.0), "waves.hieght", "valid keys of [waves]: kind, height, period, heading"),
-    "unknown key in a section": (_set("spar.sections[0].colour", 1), "spar.sections[0].colour", "valid keys of [spar.sections[0]]"),
+    "unknown key in a table": (
+        _set("waves.hieght", 7.0),
+        "waves.hieght",
+        "valid keys of [waves]: kind, height, period, heading",
+    ),
+    "unknown key in a section": (
+        _set("spar.sections[0].colour", 1),
+        "spar.sections[0].colour",
+        "valid keys of [spar.sections[0]]",
+    ),
     # types
     "string for a number": (_set("waves.height", "7"), "waves.height", 'must be a number, got the string "7"'),
     "bool for a float": (_set("waves.height", True), "waves.height", "must be a number, got the boolean true"),
@@ -317,58 +337,111 @@ BAD_FILES = {
     "cm below 1": (_set("hydrodynamics.inertia_coefficient", 0.5), "hydrodynamics.inertia_coefficient", "must be >= 1"),
     "negative depth": (_set("site.water_depth", -1.0), "site.water_depth", "must be > 0, got -1.0"),
     "weightless segment": (
-        _set("mooring.segments[1].weight_per_length", 0.0), "mooring.segments[1].weight_per_length", "must be > 0, got 0.0",
+        _set("mooring.segments[1].weight_per_length", 0.0),
+        "mooring.segments[1].weight_per_length",
+        "must be > 0, got 0.0",
     ),
-    "negative section drag": (_set("spar.sections[0].drag_coefficient", -0.1), "spar.sections[0].drag_coefficient", ">= 0"),
+    "negative section drag": (
+        _set("spar.sections[0].drag_coefficient", -0.1),
+        "spar.sections[0].drag_coefficient",
+        ">= 0",
+    ),
     "zero iterations": (_set("simulation.maximum_iterations", 0), "simulation.maximum_iterations", "must be >= 1"),
     # NaN and infinities
     "nan period": (_set("waves.period", math.nan), "waves.period", "must be a finite number, got nan"),
-    "infinite heading": (_set("mooring.headings", [0.0, math.inf]), "mooring.headings[1]", "must be a finite number, got inf"),
-    "nan in a matrix": (
-        _set("spar.additional_stiffness", [[0.0] * 6, [0.0] * 6, [0.0, 0.0, 0.0, math.nan, 0.0, 0.0]] + [[0.0] * 6] * 3),
-        "spar.additional_stiffness[2][3]", "finite",
+    "infinite heading": (
+        _set("mooring.headings", [0.0, math.inf]),
+        "mooring.headings[1]",
+        "must be a finite number, got inf",
     ),
-    "short matrix row": (_set("spar.additional_damping", [[0.0] * 6] * 5 + [[0.0] * 5]), "spar.additional_damping[5]", "row of 6"),
+    "nan in a matrix": (
+        _set(
+            "spar.additional_stiffness", [[0.0] * 6, [0.0] * 6, [0.0, 0.0, 0.0, math.nan, 0.0, 0.0]] + [[0.0] * 6] * 3
+        ),
+        "spar.additional_stiffness[2][3]",
+        "finite",
+    ),
+    "short matrix row": (
+        _set("spar.additional_damping", [[0.0] * 6] * 5 + [[0.0] * 5]),
+        "spar.additional_damping[5]",
+        "row of 6",
+    ),
     # choices
-    "misspelt choice": (_set("hydrodynamics.stretching", "wheelr"), "hydrodynamics.stretching", '"wheeler", "none", "extrapolation"'),
+    "misspelt choice": (
+        _set("hydrodynamics.stretching", "wheelr"),
+        "hydrodynamics.stretching",
+        '"wheeler", "none", "extrapolation"',
+    ),
     "unknown wave kind": (_set("waves.kind", "irregular"), "waves.kind", 'must be one of "regular"'),
     "unknown inertia": (_set("spar.inertia", "box"), "spar.inertia", '"solid_cylinder" or a table {roll, pitch, yaw}'),
-    "inertia missing yaw": (_set("spar.inertia", {"roll": 1.0, "pitch": 1.0}), "spar.inertia.yaw", "required key missing"),
+    "inertia missing yaw": (
+        _set("spar.inertia", {"roll": 1.0, "pitch": 1.0}),
+        "spar.inertia.yaw",
+        "required key missing",
+    ),
     "negative inertia": (_set("spar.inertia", {"roll": -1.0, "pitch": 1.0, "yaw": 1.0}), "spar.inertia.roll", "> 0"),
     # missing
     "missing depth": (_delete("site.water_depth"), "site.water_depth", "required key missing"),
     "missing waves": (_delete("waves"), "waves.height", "required key missing"),
     "missing second length": (_delete("mooring.segments[1].length"), "mooring.segments[1].length", "only the first"),
     "missing diameter": (_delete("spar.sections[0].diameter"), "spar.sections[0].diameter", "required key missing"),
-    "missing area": (_delete("mooring.segments[0].effective_area"), "mooring.segments[0].effective_area", "axial_stiffness"),
+    "missing area": (
+        _delete("mooring.segments[0].effective_area"),
+        "mooring.segments[0].effective_area",
+        "axial_stiffness",
+    ),
     "missing name": (_delete("name"), None, None),  # defaults to the file's stem: valid
     "empty name": (_set("name", " "), "name", "must not be empty"),
     "no segments": (_set("mooring.segments", []), "mooring.segments", "at least 1"),
     # cross-field
-    "duplicate segment names": (_set("mooring.segments[2].name", "clump"), "mooring.segments[2].name", 'duplicate name "clump"'),
+    "duplicate segment names": (
+        _set("mooring.segments[2].name", "clump"),
+        "mooring.segments[2].name",
+        'duplicate name "clump"',
+    ),
     "fairlead above the water": (_set("spar.cg_above_keel", 198.0), "mooring.fairlead_above_cg", "above the water"),
     "fairlead below the seabed": (
         lambda t: (_set("site.water_depth", 200.0)(t), _set("mooring.fairlead_above_cg", -150.0)(t)),
-        "mooring.fairlead_above_cg", "below the seabed",
+        "mooring.fairlead_above_cg",
+        "below the seabed",
     ),
     "draft beyond the hull": (_set("spar.draft", 216.4), "spar.draft", "less than the spar's length 216.4"),
     "keel in the seabed": (
-        lambda t: (_set("site.water_depth", 150.0)(t)), "spar.draft", "less than site.water_depth",
+        lambda t: _set("site.water_depth", 150.0)(t),
+        "spar.draft",
+        "less than site.water_depth",
     ),
     "cg above the hull": (_set("spar.cg_above_keel", 300.0), "spar.cg_above_keel", "less than the spar's length"),
     "two diameter forms": (_set("spar.sections[0].top_diameter", 30.0), "spar.sections[0].diameter", "not both"),
     "half a taper": (
         lambda t: (_delete("spar.sections[0].diameter")(t), _set("spar.sections[0].top_diameter", 30.0)(t)),
-        "spar.sections[0].bottom_diameter", "goes with top_diameter",
+        "spar.sections[0].bottom_diameter",
+        "goes with top_diameter",
     ),
-    "window past the end": (_set("simulation.output_window", [2400.0, 3700.0]), "simulation.output_window", "must end by"),
+    "window past the end": (
+        _set("simulation.output_window", [2400.0, 3700.0]),
+        "simulation.output_window",
+        "must end by",
+    ),
     "window reversed": (_set("simulation.output_window", [3000.0, 2400.0]), "simulation.output_window", "t0 < t1"),
     "window negative": (_set("simulation.output_window", [-1.0, 2400.0]), "simulation.output_window[0]", ">= 0"),
     "window of three": (_set("simulation.output_window", [0.0, 1.0, 2.0]), "simulation.output_window", "two times"),
-    "window shorter than a step": (_set("simulation.output_window", [3599.99, 3600.0]), "simulation.output_window", "one time step"),
-    "step longer than the run": (_set("simulation.time_step", 3600.0), "simulation.time_step", "less than simulation.duration"),
+    "window shorter than a step": (
+        _set("simulation.output_window", [3599.99, 3600.0]),
+        "simulation.output_window",
+        "one time step",
+    ),
+    "step longer than the run": (
+        _set("simulation.time_step", 3600.0),
+        "simulation.time_step",
+        "less than simulation.duration",
+    ),
     "ramp longer than the run": (_set("simulation.ramp_duration", 4000.0), "simulation.ramp_duration", "at most"),
-    "rayleigh periods reversed": (_set("damping.rayleigh_periods", [100.0, 10.0]), "damping.rayleigh_periods", "T1 < T2"),
+    "rayleigh periods reversed": (
+        _set("damping.rayleigh_periods", [100.0, 10.0]),
+        "damping.rayleigh_periods",
+        "T1 < T2",
+    ),
 }
 
 

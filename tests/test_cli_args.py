@@ -99,9 +99,15 @@ def test_reproduce_and_sweep_arguments() -> None:
     args = cli.parse_args(["reproduce", "--out", "out", "--json", "--quick"])
     assert (args.out, args.json, args.quick) == (Path("out"), True, True)
     assert not cli.parse_args(["reproduce"]).quick
-    args = cli.parse_args(["sweep", "s.toml", "--threads", "4", "--dask", "tcp://127.0.0.1:8786", "--out", "s.nc", "--json"])
+    args = cli.parse_args(
+        ["sweep", "s.toml", "--threads", "4", "--dask", "tcp://127.0.0.1:8786", "--out", "s.nc", "--json"]
+    )
     assert (args.spec, args.threads, args.dask, args.out, args.json) == (
-        Path("s.toml"), 4, "tcp://127.0.0.1:8786", Path("s.nc"), True,
+        Path("s.toml"),
+        4,
+        "tcp://127.0.0.1:8786",
+        Path("s.nc"),
+        True,
     )
     args = cli.parse_args(["sweep", "s.toml"])
     assert (args.threads, args.dask, args.out, args.json) == (None, None, None, False)
@@ -149,7 +155,9 @@ def test_case_errors_exit_2_without_a_traceback(
     assert captured.out == ""
 
 
-@pytest.mark.parametrize("error", [CatenaryError("line 2 is taut at excursion 61 m"), ConvergenceError("no convergence")])
+@pytest.mark.parametrize(
+    "error", [CatenaryError("line 2 is taut at excursion 61 m"), ConvergenceError("no convergence")]
+)
 def test_core_errors_exit_2(
     error: Exception, fake_core: Any, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -167,7 +175,10 @@ def test_the_installed_command_exits_2(tmp_path: Path) -> None:
     bad = tmp_path / "bad.toml"
     bad.write_text('extends = "paper-A"\n[waves]\nperiod = -3\n')
     done = subprocess.run(
-        [sys.executable, "-m", "spardyn.cli", "mooring", "--case", str(bad)], capture_output=True, text=True, timeout=120
+        [sys.executable, "-m", "spardyn.cli", "mooring", "--case", str(bad)],
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     assert done.returncode == 2
     assert done.stderr == f"spardyn: error: {bad}: waves.period: must be > 0, got -3.0\n"
@@ -176,9 +187,11 @@ def test_the_installed_command_exits_2(tmp_path: Path) -> None:
 # --- mooring -------------------------------------------------------------------------------
 
 
-def test_mooring_prints_the_initial_configuration_and_the_curve(fake_core: Any, capsys: pytest.CaptureFixture[str]) -> None:
+def test_mooring_prints_the_initial_configuration_and_the_curve(
+    fake_core: Any, capsys: pytest.CaptureFixture[str]
+) -> None:
     assert cli.main(["mooring", "--excursions", "-20:20:10", "--set", "mooring.initial_horizontal_force=2e6"]) == 0
-    (native, excursions), = fake_core.mooring
+    ((native, excursions),) = fake_core.mooring
     assert native == load_case("paper-A", ["mooring.initial_horizontal_force=2e6"]).native()
     np.testing.assert_array_equal(excursions, [-20.0, -10.0, 0.0, 10.0, 20.0])
     out = capsys.readouterr().out
@@ -187,7 +200,7 @@ def test_mooring_prints_the_initial_configuration_and_the_curve(fake_core: Any, 
     assert "hanging clump                 12.5 m" in out
     lines = out.splitlines()
     header = lines.index(next(line for line in lines if line.lstrip().startswith("excursion (m)")))
-    rows = [line.split() for line in lines[header + 1:]]
+    rows = [line.split() for line in lines[header + 1 :]]
     assert [row[0] for row in rows] == ["-20", "-10", "0", "10", "20"]
     assert rows[2] == ["0", "2000.0", "1154.0", "clump_grounded"]
     assert rows[-1][-1] == "clump_lifted"
@@ -259,7 +272,7 @@ def test_periods_table_and_json(fake_core: Any, capsys: pytest.CaptureFixture[st
     assert cli.main(["periods", "--json"]) == 0
     periods = json.loads(capsys.readouterr().out)
     assert set(periods) == {"t0", "steady"}
-    assert periods["t0"]["diagonal"] == dict(zip(DOFS, [215.43, 215.43, 28.04, 50.84, 50.84, 102.97]))
+    assert periods["t0"]["diagonal"] == dict(zip(DOFS, [215.43, 215.43, 28.04, 50.84, 50.84, 102.97], strict=True))
     assert periods["steady"]["eigen"]["yaw"] == 103.0
 
 
@@ -315,14 +328,25 @@ def test_dataset_from_arrays_checks_shapes() -> None:
     from spardyn.results import dataset_from_arrays
 
     n = 5
-    good = dict(time=np.arange(n), displacement=np.zeros((n, 6)), velocity=np.zeros((n, 6)),
-                wave_elevation=np.zeros(n), fairlead_tension=np.zeros((n, 3)), iterations=np.ones(n, dtype=int))
+    good = dict(
+        time=np.arange(n),
+        displacement=np.zeros((n, 6)),
+        velocity=np.zeros((n, 6)),
+        wave_elevation=np.zeros(n),
+        fairlead_tension=np.zeros((n, 3)),
+        iterations=np.ones(n, dtype=int),
+    )
     dataset = dataset_from_arrays(**good, attrs={"coupled": True, "window": [1.0, 2.0], "none": None})
     assert dataset.sizes == {"time": n, "dof": 6, "line": 3}
     assert list(dataset["dof_unit"].values) == ["m", "m", "m", "rad", "rad", "rad"]
     assert dataset.attrs["coupled"] == "true" and "none" not in dataset.attrs
-    for name, bad in (("displacement", np.zeros((n, 5))), ("velocity", np.zeros((n + 1, 6))),
-                      ("wave_elevation", np.zeros((n, 1))), ("fairlead_tension", np.zeros(n)), ("iterations", np.ones(n - 1))):
+    for name, bad in (
+        ("displacement", np.zeros((n, 5))),
+        ("velocity", np.zeros((n + 1, 6))),
+        ("wave_elevation", np.zeros((n, 1))),
+        ("fairlead_tension", np.zeros(n)),
+        ("iterations", np.ones(n - 1)),
+    ):
         with pytest.raises(InputError, match=name):
             dataset_from_arrays(**{**good, name: bad})
 

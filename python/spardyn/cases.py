@@ -171,7 +171,11 @@ def _as_list(value: Any, what: str) -> list[Any]:
 
 
 def _numbers(
-    element: Callable[[Any], float], *, length: int | None = None, min_length: int = 0, what: str = "an array of numbers"
+    element: Callable[[Any], float],
+    *,
+    length: int | None = None,
+    min_length: int = 0,
+    what: str = "an array of numbers",
 ) -> Callable[[Any], list[float]]:
     def check(value: Any) -> list[float]:
         items = _as_list(value, what)
@@ -496,16 +500,19 @@ def _check_spar(data: Mapping[str, Any]) -> None:
     if not spar["draft"] < total:
         raise _FieldError(
             ("spar", "draft"),
-            f"must be less than the spar's length {total:.6g} m (the sum of the section lengths), got {spar['draft']!r}",
+            f"must be less than the spar's length {total:.6g} m (the sum of the section lengths), "
+            f"got {spar['draft']!r}",
         )
     depth = data["site"]["water_depth"]
     if not spar["draft"] < depth:
         raise _FieldError(
-            ("spar", "draft"), f"must be less than site.water_depth = {depth!r} m (keel above the seabed), got {spar['draft']!r}"
+            ("spar", "draft"),
+            f"must be less than site.water_depth = {depth!r} m (keel above the seabed), got {spar['draft']!r}",
         )
     if not spar["cg_above_keel"] < total:
         raise _FieldError(
-            ("spar", "cg_above_keel"), f"must be less than the spar's length {total:.6g} m, got {spar['cg_above_keel']!r}"
+            ("spar", "cg_above_keel"),
+            f"must be less than the spar's length {total:.6g} m, got {spar['cg_above_keel']!r}",
         )
 
 
@@ -627,7 +634,9 @@ def _overrides(overrides: Sequence[str] | Mapping[str, Any] | str) -> list[tuple
     for dotted, value in items:
         path = _parse_path(dotted) if isinstance(dotted, str) else None
         if path is None:
-            raise CaseError(_OVERRIDE, str(dotted), "is not a dotted path like waves.height or mooring.segments[1].length")
+            raise CaseError(
+                _OVERRIDE, str(dotted), "is not a dotted path like waves.height or mooring.segments[1].length"
+            )
         if path[0] == "extends":
             raise CaseError(_OVERRIDE, dotted, "cannot be overridden: load the other case instead")
         out.append((path, value))
@@ -759,7 +768,9 @@ def _resolve(
     if "extends" in table:
         parent_name = table["extends"]
         if not isinstance(parent_name, str) or not parent_name.strip():
-            raise CaseError(source, "extends", f"must be a shipped case name or a path to a .toml file, got {_kind(parent_name)}")
+            raise CaseError(
+                source, "extends", f"must be a shipped case name or a path to a .toml file, got {_kind(parent_name)}"
+            )
         parent = _read(parent_name, base, (source, "extends"))
         if parent.source in chain:
             cycle = " -> ".join((*chain, parent.source))
@@ -807,9 +818,7 @@ class Case:
         self._set(raw, provenance, source, overrides, default_name=None)
 
     @classmethod
-    def from_toml(
-        cls, text: str, source: str = "<string>", overrides: Sequence[str] | Mapping[str, Any] = ()
-    ) -> Case:
+    def from_toml(cls, text: str, source: str = "<string>", overrides: Sequence[str] | Mapping[str, Any] = ()) -> Case:
         """The case a TOML text describes (a relative ``extends`` is relative to the working
         directory)."""
         file = _File(text, source, Path.cwd(), source)

@@ -68,11 +68,17 @@ def parse_excursions(spec: str) -> np.ndarray:
 
 def _common(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "--case", default=DEFAULT_CASE, metavar="NAME|PATH",
+        "--case",
+        default=DEFAULT_CASE,
+        metavar="NAME|PATH",
         help=f"a shipped case name or a TOML case file (default: {DEFAULT_CASE})",
     )
     parser.add_argument(
-        "--set", action="append", default=[], metavar="DOTTED.PATH=VALUE", dest="set",
+        "--set",
+        action="append",
+        default=[],
+        metavar="DOTTED.PATH=VALUE",
+        dest="set",
         help="override a case value, e.g. --set waves.height=5 (repeatable)",
     )
 
@@ -83,8 +89,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = argparse.ArgumentParser(
         prog="spardyn",
-        description="Moored offshore spar platforms in regular waves (Agarwal & Jain 2003). "
-        "With no command: run.",
+        description="Moored offshore spar platforms in regular waves (Agarwal & Jain 2003). With no command: run.",
     )
     parser.add_argument("--version", action="version", version=f"spardyn {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND")
@@ -98,7 +103,10 @@ def build_parser() -> argparse.ArgumentParser:
     mooring = commands.add_parser("mooring", help="force-excursion curve of one mooring line (Fig. 7)")
     _common(mooring)
     mooring.add_argument(
-        "--excursions", type=parse_excursions, default=parse_excursions("-60:60:1"), metavar="START:STOP:STEP",
+        "--excursions",
+        type=parse_excursions,
+        default=parse_excursions("-60:60:1"),
+        metavar="START:STOP:STEP",
         help="fairlead excursions in m (default -60:60:1, STOP included)",
     )
     mooring.add_argument("--json", action="store_true", help="print the curve as one JSON object")
@@ -169,8 +177,13 @@ def progress_callback(description: str, stream: TextIO | None = None) -> Iterato
     from tqdm import tqdm
 
     steps = 1000
-    with tqdm(total=steps, desc=description, file=stream, leave=False,
-              bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}") as bar:
+    with tqdm(
+        total=steps,
+        desc=description,
+        file=stream,
+        leave=False,
+        bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}",
+    ) as bar:
 
         def update(fraction: float) -> None:
             done = int(min(max(float(fraction), 0.0), 1.0) * steps)

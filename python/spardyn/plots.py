@@ -48,10 +48,19 @@ def force_excursion(curves: Mapping[str, Mapping[str, Any]], path: str | Path | 
     for index, (label, curve) in enumerate(curves.items()):
         colour = f"C{index}"
         excursion = np.asarray(curve["excursion_m"], dtype=float)
-        axes.plot(excursion, np.asarray(curve["horizontal_force_N"], dtype=float) / 1e3, color=colour,
-                  label=f"horizontal force, {label}")
-        axes.plot(excursion, np.asarray(curve["vertical_force_N"], dtype=float) / 1e3, color=colour,
-                  linestyle="--", label=f"vertical force, {label}")
+        axes.plot(
+            excursion,
+            np.asarray(curve["horizontal_force_N"], dtype=float) / 1e3,
+            color=colour,
+            label=f"horizontal force, {label}",
+        )
+        axes.plot(
+            excursion,
+            np.asarray(curve["vertical_force_N"], dtype=float) / 1e3,
+            color=colour,
+            linestyle="--",
+            label=f"vertical force, {label}",
+        )
     axes.set_xlabel("excursion (m)")
     axes.set_ylabel("force (kN)")
     axes.set_title("Force-excursion relationship of a single mooring line")

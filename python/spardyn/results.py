@@ -37,7 +37,9 @@ _SUMMARY_COLUMNS = (
 
 def _array(name: str, value: Any, shape: tuple[int | None, ...]) -> np.ndarray:
     array = np.asarray(value, dtype=float)
-    if array.ndim != len(shape) or any(want is not None and got != want for got, want in zip(array.shape, shape)):
+    if array.ndim != len(shape) or any(
+        want is not None and got != want for got, want in zip(array.shape, shape, strict=True)
+    ):
         expected = "(" + ", ".join("any" if want is None else str(want) for want in shape) + ")"
         raise InputError(f"dataset_from_arrays: {name} must have shape {expected}, got {array.shape}")
     return array
@@ -107,7 +109,10 @@ def dataset_from_arrays(
             "velocity": (
                 ("time", "dof"),
                 velocity,
-                {"long_name": "velocity of the centre of gravity", "units": "m/s (surge, sway, heave), rad/s (roll, pitch, yaw)"},
+                {
+                    "long_name": "velocity of the centre of gravity",
+                    "units": "m/s (surge, sway, heave), rad/s (roll, pitch, yaw)",
+                },
             ),
             "wave_elevation": (("time",), wave_elevation, {"long_name": "wave elevation", "units": "m"}),
             "fairlead_tension": (
@@ -116,7 +121,11 @@ def dataset_from_arrays(
                 {"long_name": "line tension at the fairlead", "units": "N"},
             ),
             # int32: netCDF 3 has no 64-bit integers.
-            "iterations": (("time",), iterations.astype(np.int32), {"long_name": "iterations of the time step", "units": "1"}),
+            "iterations": (
+                ("time",),
+                iterations.astype(np.int32),
+                {"long_name": "iterations of the time step", "units": "1"},
+            ),
         },
         coords={
             "time": ("time", time, {"long_name": "time", "units": "s"}),
