@@ -6,6 +6,7 @@ pub mod geometry;
 pub mod hydrostatics;
 pub mod mass;
 pub mod morison;
+pub mod reference;
 pub mod waves;
 
 pub use error::HydroError;

@@ -598,3 +598,6 @@ impl MorisonModel {
         }
     }
 }
+
+#[cfg(test)]
+mod tests;
