@@ -30,7 +30,7 @@ from typing import Any, TextIO
 import numpy as np
 
 from spardyn._format import jsonable
-from spardyn.cases import Case, load_case
+from spardyn.cases import Case, load_case, shipped_cases
 from spardyn.errors import SpardynError
 from spardyn.results import DOFS, summary_table, write_outputs
 
@@ -90,6 +90,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="spardyn",
         description="Moored offshore spar platforms in regular waves (Agarwal & Jain 2003). With no command: run.",
+        epilog=f"shipped cases: {', '.join(shipped_cases())}. The case format: docs/case-format.md.",
     )
     parser.add_argument("--version", action="version", version=f"spardyn {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND")
