@@ -525,7 +525,9 @@ def _dask_client(dask: Any) -> Iterator[Client]:
     if isinstance(dask, Client):
         yield dask
     elif dask == "local":
-        with LocalCluster(processes=True, dashboard_address=None) as cluster, Client(cluster) as client:
+        # Port 0: the scheduler's HTTP server on any free port, as 8787 may be taken.
+        options = {"processes": True, "dashboard_address": ":0", "scheduler_kwargs": {"dashboard": False}}
+        with LocalCluster(**options) as cluster, Client(cluster) as client:
             yield client
     elif isinstance(dask, str) and dask.strip():
         with Client(dask.strip()) as client:

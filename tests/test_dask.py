@@ -1,0 +1,104 @@
+"""Sweeps on a real Dask cluster: two worker processes on loopback give the local result exactly.
+
+The cluster is started once for the module and closed at its end (``filterwarnings = error``
+would turn a leaked cluster's warnings into failures).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+import pytest
+
+from spardyn.cases import load_case
+from spardyn.sweeps import main, sweep
+
+distributed = pytest.importorskip("distributed")
+
+pytestmark = pytest.mark.timeout(300)
+
+SHORT = {
+    "simulation.duration": 60.0,
+    "simulation.time_step": 0.2,
+    "simulation.output_window": [30.0, 60.0],
+    "simulation.ramp_duration": 20.0,
+}
+# The attributes that describe where a sweep ran, not what it computed.
+RUN_ATTRIBUTES = {"threads", "wall_seconds", "dask_scheduler", "dask_workers", "chunk_size"}
+
+
+@pytest.fixture(scope="module")
+def client():
+    with (
+        distributed.LocalCluster(
+            n_workers=2,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            # No dashboard, and the scheduler's HTTP server on a free port: 8787 may be taken.
+            dashboard_address=":0",
+            scheduler_kwargs={"dashboard": False},
+        ) as cluster,
+        distributed.Client(cluster) as client,
+    ):
+        yield client
+
+
+@pytest.fixture(scope="module")
+def base():
+    return load_case("paper-A", SHORT)
+
+
+def assert_same(local, remote) -> None:
+    assert set(local.variables) == set(remote.variables)
+    for name in local.variables:
+        a, b = local[name], remote[name]
+        assert a.dims == b.dims, name
+        assert np.array_equal(a.values, b.values, equal_nan=a.dtype.kind == "f"), name
+    assert {key: value for key, value in local.attrs.items() if key not in RUN_ATTRIBUTES} == {
+        key: value for key, value in remote.attrs.items() if key not in RUN_ATTRIBUTES
+    }
+
+
+def test_grid_on_dask_equals_the_local_run(client, base):
+    grid = {"waves.height": [3.0, -1.0, 5.0], "waves.period": [10.0, 12.5, 14.0]}  # -1 m: three failed members
+    local = sweep(base, grid=grid, threads=2)
+    remote = sweep(base, grid=grid, dask=client, chunk_size=2)
+    assert remote.attrs["dask_workers"] == 2 and remote.attrs["threads"] == 2
+    assert remote.attrs["chunk_size"] == 2
+    assert (remote["status"].sel({"waves.height": -1.0}) == "failed").all()
+    assert (remote["status"].sel({"waves.height": [3.0, 5.0]}) == "ok").all()
+    assert "must be >= 0" in str(remote["message"].values[1, 0])
+    assert_same(local, remote)
+
+
+def test_members_with_histories_on_dask_by_address(client, base):
+    members = [{"waves.height": 4.0}, {"waves.period": "long"}, {"mooring.headings": [0.0, 120.0, 240.0]}, {}]
+    local = sweep(base, members=members, histories=True)
+    remote = sweep(base, members=members, histories=True, dask=client.scheduler.address)
+    assert remote["status"].values.tolist() == ["ok", "failed", "ok", "ok"]
+    assert remote["error_kind"].values[1] == "CaseError"
+    assert_same(local, remote)
+
+
+def test_command_on_dask(client, base, tmp_path, capsys):
+    spec = tmp_path / "spec.toml"
+    spec.write_text('base = "paper-A"\n[grid]\n"waves.height" = [3.0, -1.0]\n', encoding="utf-8")
+    overrides = [f"{path}={json.dumps(value)}" for path, value in SHORT.items()]
+    args = argparse.Namespace(
+        spec=spec, threads=None, dask=client.scheduler.address, out=None, json=True, case="paper-A", set=overrides
+    )
+    assert main(args) == 0
+    facts = json.loads(capsys.readouterr().out)
+    assert facts["members"] == 2 and facts["failed"] == 1 and facts["threads"] == 2
+    assert facts["dask"] == client.scheduler.address
+
+
+def test_a_local_cluster_for_the_run(base):
+    # dask="local" starts its own LocalCluster and closes it afterwards.
+    members = [{"waves.height": 3.0}, {"waves.height": 4.0}]
+    remote = sweep(base, members=members, dask="local")
+    assert_same(sweep(base, members=members), remote)
+    assert remote.attrs["dask_workers"] >= 1
