@@ -47,6 +47,22 @@
 //! `omega dt / (2 atan(omega dt / 2))`. It does not damp spurious high-frequency content
 //! either; if the system has some, `gamma > 1/2` (with `beta = (gamma + 1/2)^2 / 4`) does.
 //!
+//! ```
+//! use spardyn_newmark::{NewmarkConfig, test_models::free_oscillator};
+//!
+//! // m = 2 kg, k = 8 N/m released from 0.5 m: x_n = A cos(n 2 atan(omega dt / 2)).
+//! let (problem, reference) = free_oscillator();
+//! let config = NewmarkConfig { time_step: 0.05, ..NewmarkConfig::default() };
+//! let mut solver = problem.integrator(config)?;
+//! for _ in 0..100 {
+//!     let info = solver.step()?;
+//!     assert!(info.iterations <= 2);
+//! }
+//! let expected = reference.average_acceleration_displacement(100, 0.05);
+//! assert!((solver.state().displacement[0] - expected).abs() < 1e-12);
+//! # Ok::<(), spardyn_newmark::NewmarkError<std::convert::Infallible>>(())
+//! ```
+//!
 //! Everything per step is on the stack (`SVector`, `SMatrix`, an `N x N` LU per Newton
 //! iteration); the load evaluations are the system's cost.
 #![allow(non_snake_case)]

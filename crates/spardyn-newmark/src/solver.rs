@@ -2,7 +2,7 @@
 
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 
-use crate::config::{Constants, NewmarkConfig};
+use crate::config::{Constants, IterationScheme, NewmarkConfig};
 use crate::error::NewmarkError;
 use crate::state::{NewmarkState, StepInfo};
 use crate::system::{Load, StructuralSystem};
@@ -20,7 +20,7 @@ pub struct Newmark<S, const N: usize> {
     damping: SMatrix<f64, N, N>,
     /// `a0 M + a1 C`, the part of the effective stiffness that never changes.
     inertia_damping: SMatrix<f64, N, N>,
-    /// `(K_0 + a0 M + a1 C)^-1` for [`IterationScheme::Paper`](crate::IterationScheme::Paper).
+    /// `(K_0 + a0 M + a1 C)^-1` for [`IterationScheme::Paper`].
     /// An inverse rather than a factorisation is enough: the fixed point of the iteration is
     /// `r(x) = 0` whatever matrix multiplies the residual, so its rounding only affects the rate.
     frozen_inverse: Option<SMatrix<f64, N, N>>,
@@ -39,12 +39,13 @@ where
     /// Starts at time `time` (s) from `displacement` and `velocity`.
     ///
     /// Validates the configuration, reads `M` and `C`, and evaluates the load once for the
-    /// initial acceleration `a0 = M^-1 (L(t0, x0, v0) - C v0)` (and, for
-    /// [`IterationScheme::Paper`](crate::IterationScheme::Paper), the frozen tangent `K_0`).
+    /// initial acceleration `a_0 = M^-1 (L(t_0, x_0, v_0) - C v_0)` (and, for
+    /// [`IterationScheme::Paper`], the frozen tangent `K_0`).
     ///
     /// # Errors
     /// [`NewmarkError::InvalidConfig`] for a bad configuration or a non-finite `time`,
-    /// [`NewmarkError::NonFinite`] for a non-finite initial state, `M`, `C` or initial load,
+    /// [`NewmarkError::NonFinite`] for a non-finite initial state, `M`, `C`, initial load or
+    /// initial acceleration,
     /// [`NewmarkError::SingularMass`], [`NewmarkError::SingularEffectiveStiffness`] (frozen
     /// matrix), [`NewmarkError::System`].
     pub fn new(
@@ -78,14 +79,14 @@ where
             .map_err(NewmarkError::System)?;
         ensure_finite_load(&load, time)?;
         let acceleration = solve(mass, load.force - damping * velocity, mass.amax())
-            .filter(|acceleration| acceleration.iter().all(|a| a.is_finite()))
             .ok_or(NewmarkError::SingularMass { time })?;
+        ensure_finite::<S::Error, N>(acceleration.as_slice(), time)?;
 
         let constants = Constants::new(config.beta, config.gamma, config.time_step);
         let inertia_damping = constants.a0 * mass + constants.a1 * damping;
         let frozen_inverse = match config.iteration {
-            crate::IterationScheme::Newton => None,
-            crate::IterationScheme::Paper => Some(
+            IterationScheme::Newton => None,
+            IterationScheme::Paper => Some(
                 inverse(
                     load.stiffness + inertia_damping,
                     load.stiffness.amax() + inertia_damping.amax(),
