@@ -205,7 +205,11 @@ def test_progress_reaches_one(base):
         ({"members": []}, "members", "non-empty"),
         ({"random": {"count": 0, "seed": 1, "parameters": {"waves.height": [1, 2]}}}, "random.count", ">= 1"),
         ({"random": {"count": 2, "parameters": {"waves.height": [1, 2]}}}, "random.seed", "required"),
-        ({"random": {"count": 2, "seed": 1, "parameters": {"waves.height": [2, 1]}}}, 'random.parameters."waves.height"', "low < high"),
+        (
+            {"random": {"count": 2, "seed": 1, "parameters": {"waves.height": [2, 1]}}},
+            'random.parameters."waves.height"',
+            "low < high",
+        ),
     ],
 )
 def test_a_bad_sweep_description_is_a_case_error(base, arguments, field, reason):
@@ -318,11 +322,23 @@ def test_random_and_members_specs(tmp_path, short_case):
         ('base = "paper-A"\n[grid]\n"waves.height" = [1.0]\n[random]\ncount = 1\n', "", "got grid and random"),
         ('base = "paper-A"\n[grid]\n"waves.height" = []\n', 'grid."waves.height"', "non-empty"),
         ('base = "paper-A"\n[grid]\n"waves.heigth" = [1.0]\n', 'grid."waves.heigth"', "not a parameter"),
-        ('base = "paper-A"\n[random]\ncount = 2\nseed = -1\n[random.parameters]\n"waves.height" = [1, 2]\n', "random.seed", ">= 0"),
+        (
+            'base = "paper-A"\n[random]\ncount = 2\nseed = -1\n[random.parameters]\n"waves.height" = [1, 2]\n',
+            "random.seed",
+            ">= 0",
+        ),
         ('base = "paper-A"\n[random]\ncount = 2\nseed = 1\nparameters = {}\n', "random.parameters", "non-empty"),
         ('base = "paper-A"\n[grid]\n"waves.height" = [1.0]\n[options]\nthreads = 0\n', "options.threads", ">= 1"),
-        ('base = "paper-A"\n[grid]\n"waves.height" = [1.0]\n[options]\nhistories = 1\n', "options.histories", "true or false"),
-        ('base = "paper-A"\n[grid]\n"waves.height" = [1.0]\n[options]\nprogress = true\n', "options.progress", "unknown key"),
+        (
+            'base = "paper-A"\n[grid]\n"waves.height" = [1.0]\n[options]\nhistories = 1\n',
+            "options.histories",
+            "true or false",
+        ),
+        (
+            'base = "paper-A"\n[grid]\n"waves.height" = [1.0]\n[options]\nprogress = true\n',
+            "options.progress",
+            "unknown key",
+        ),
         ('base = "paper-A"\nmembers = [1, 2]\n', "members[0]", "table of overrides"),
         ('base = "paper-A"\n[grid\n', "", "not valid TOML"),
     ],

@@ -271,7 +271,9 @@ def _random_plan(base: Case, random: Any) -> _Plan:
     if not _is_integer(seed) or seed < 0:
         raise _SpecError("random.seed", f"must be an integer >= 0, got {_kind(seed)}")
     if not isinstance(parameters, Mapping) or not parameters:
-        raise _SpecError("random.parameters", f"must be a non-empty table of parameter = [low, high], got {_kind(parameters)}")
+        raise _SpecError(
+            "random.parameters", f"must be a non-empty table of parameter = [low, high], got {_kind(parameters)}"
+        )
     bounds = []
     for path, raw in parameters.items():
         field_name = _quoted("random.parameters", str(path))
@@ -288,9 +290,7 @@ def _random_plan(base: Case, random: Any) -> _Plan:
     samples = low + (high - low) * np.random.Generator(np.random.PCG64(int(seed))).random((count, len(bounds)))
     paths = list(parameters)
     overrides = [dict(zip(paths, (float(value) for value in row), strict=True)) for row in samples]
-    coords: dict[str, tuple[tuple[str, ...], np.ndarray]] = {
-        "member": (("member",), np.arange(count, dtype=np.int64))
-    }
+    coords: dict[str, tuple[tuple[str, ...], np.ndarray]] = {"member": (("member",), np.arange(count, dtype=np.int64))}
     coords.update({path: (("member",), samples[:, column].copy()) for column, path in enumerate(paths)})
     return _Plan("random", overrides, ("member",), (count,), coords, {"seed": int(seed)})
 
@@ -386,13 +386,19 @@ class _Results:
             data[f"{dof}_{stat}"] = (dims, shaped(values), {"long_name": f"{dof} {_STAT_NAMES[stat]}", "units": unit})
         maximum, minimum = self._tensions()
         data["tension_max"] = (
-            (*dims, "line"), shaped(maximum), {"long_name": "maximum fairlead tension over the record", "units": "N"}
+            (*dims, "line"),
+            shaped(maximum),
+            {"long_name": "maximum fairlead tension over the record", "units": "N"},
         )
         data["tension_min"] = (
-            (*dims, "line"), shaped(minimum), {"long_name": "minimum fairlead tension over the record", "units": "N"}
+            (*dims, "line"),
+            shaped(minimum),
+            {"long_name": "minimum fairlead tension over the record", "units": "N"},
         )
         data["mean_iterations"] = (
-            dims, shaped(self.mean_iterations), {"long_name": "mean Newmark iterations per time step", "units": "1"}
+            dims,
+            shaped(self.mean_iterations),
+            {"long_name": "mean Newmark iterations per time step", "units": "1"},
         )
         data["status"] = (dims, shaped(self.status), {"long_name": 'member status: "ok", "failed" or "cancelled"'})
         data["error_kind"] = (dims, shaped(self.error_kind), {"long_name": "error class of a failed member"})
@@ -458,9 +464,7 @@ class _Progress:
             self.bar.close()
 
 
-def _validated(
-    base: Case, plan: _Plan, members: range, results: _Results
-) -> tuple[list[dict[str, Any]], np.ndarray]:
+def _validated(base: Case, plan: _Plan, members: range, results: _Results) -> tuple[list[dict[str, Any]], np.ndarray]:
     """The native dicts of the members of ``members`` that validate, and their indices; the
     others are recorded as failed."""
     natives, indices = [], []
@@ -533,9 +537,7 @@ def _dask_client(dask: Any) -> Iterator[Client]:
         with Client(dask.strip()) as client:
             yield client
     else:
-        raise InputError(
-            f'sweep: dask must be a scheduler address, "local" or a distributed.Client, got {_kind(dask)}'
-        )
+        raise InputError(f'sweep: dask must be a scheduler address, "local" or a distributed.Client, got {_kind(dask)}')
 
 
 def _run_dask(
@@ -911,10 +913,7 @@ def _parameters_of(dataset: xr.Dataset, flat_members: Sequence[int]) -> list[dic
     for member in flat_members:
         position = dict(zip(dims, np.unravel_index(int(member), shape), strict=True))
         out.append(
-            {
-                name: _plain(dataset[name].values[tuple(position[dim] for dim in dataset[name].dims)])
-                for name in names
-            }
+            {name: _plain(dataset[name].values[tuple(position[dim] for dim in dataset[name].dims)]) for name in names}
         )
     return out
 
@@ -972,10 +971,11 @@ def sweep_table(dataset: xr.Dataset) -> str:
     members, else the range of those over the members; then the failed members' messages."""
     facts = sweep_summary(dataset)
     dims = ", ".join(f"{dim} x{size}" for dim, size in facts["dimensions"].items())
-    lines = [
+    header_line = (
         f"sweep of {facts['base']} ({facts['kind']}: {dims}): {facts['members']} members, {facts['ok']} ok, "
         f"{facts['failed']} failed, {facts['wall_seconds']:.3g} s on {facts['threads']} threads"
-    ]
+    )
+    lines = [header_line]
     columns = {
         "surge amp (m)": _flat(dataset, "surge_amplitude"),
         "heave amp (m)": _flat(dataset, "heave_amplitude"),
