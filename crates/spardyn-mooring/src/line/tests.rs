@@ -243,7 +243,8 @@ fn paper_stretch_reproduces_its_reference_and_stays_close_to_the_exact_model() {
 #[test]
 fn errors_name_the_bad_input() {
     let good = segment("chain", 100.0, 10.0, 1e8);
-    let fields: [(&str, fn(&mut Segment)); 6] = [
+    type Spoil = fn(&mut Segment);
+    let fields: [(&str, Spoil); 6] = [
         ("length", |s| s.length = 0.0),
         ("weight_per_length", |s| s.weight_per_length = -1.0),
         ("axial_stiffness", |s| s.axial_stiffness = f64::NAN),
