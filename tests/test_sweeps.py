@@ -352,6 +352,15 @@ def test_bad_specs_name_the_file_and_the_key(tmp_path, text, field, reason):
     assert reason in caught.value.reason
 
 
+def test_the_shipped_example_spec_loads():
+    from importlib import resources
+
+    with resources.as_file(resources.files("spardyn") / "sweeps_examples" / "wave-grid.toml") as path:
+        spec = load_sweep_spec(path)
+    assert spec.kind == "grid" and spec.base.name == "paper-A"
+    assert spec.grid == {"waves.height": [3.0, 5.0, 7.0, 9.0], "waves.period": [10.0, 12.5, 15.0]}
+
+
 def test_a_base_case_that_does_not_validate_names_its_own_file(tmp_path):
     write(tmp_path / "broken.toml", 'extends = "paper-A"\n[waves]\nheight = -2.0\n')
     path = write(tmp_path / "spec.toml", 'base = "broken.toml"\n[grid]\n"waves.period" = [10.0]\n')

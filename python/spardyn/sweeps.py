@@ -90,6 +90,7 @@ _STAT_NAMES = {
 }
 _LOCAL_CHUNK = 1024  # members per local ensemble call: a few MB of case dicts
 _TASKS_PER_THREAD = 4  # Dask chunks per worker thread, so a slow worker does not hold the end
+_WORKER_WAIT_SECONDS = 60.0
 _KINDS = ("grid", "members", "random")
 
 
@@ -292,7 +293,9 @@ def _random_plan(base: Case, random: Any) -> _Plan:
     overrides = [dict(zip(paths, (float(value) for value in row), strict=True)) for row in samples]
     coords: dict[str, tuple[tuple[str, ...], np.ndarray]] = {"member": (("member",), np.arange(count, dtype=np.int64))}
     coords.update({path: (("member",), samples[:, column].copy()) for column, path in enumerate(paths)})
-    return _Plan("random", overrides, ("member",), (count,), coords, {"seed": int(seed)})
+    # netCDF 3 attributes hold 32-bit integers: a larger seed is kept as its decimal text.
+    seed_attribute: int | str = int(seed) if seed < 2**31 else str(seed)
+    return _Plan("random", overrides, ("member",), (count,), coords, {"seed": seed_attribute})
 
 
 def _plan(base: Case, grid: Any, members: Any, random: Any) -> _Plan:
@@ -552,9 +555,15 @@ def _run_dask(
     from distributed import as_completed
 
     with _dask_client(dask) as client:
+        if not client.nthreads():  # a cluster just started: its workers may still be joining
+            try:
+                client.wait_for_workers(1, timeout=_WORKER_WAIT_SECONDS)
+            except TimeoutError:
+                raise InputError(
+                    f"sweep: the Dask cluster at {client.scheduler.address} has no workers "
+                    f"(waited {_WORKER_WAIT_SECONDS:g} s)"
+                ) from None
         worker_threads = sum(client.nthreads().values())
-        if worker_threads < 1:
-            raise InputError(f"sweep: the Dask cluster at {client.scheduler.address} has no workers")
         count = len(plan.overrides)
         size = chunk_size or max(1, math.ceil(count / (_TASKS_PER_THREAD * worker_threads)))
         # Each task's ensemble runs on one thread unless told otherwise: the worker's threads
@@ -666,6 +675,9 @@ def sweep(
     CaseError
         A bad sweep description (no or several member kinds, an empty grid axis, a parameter
         the base case does not have, a bad random range) or a base case that does not load.
+    InputError
+        ``threads`` or ``chunk_size`` not a whole number >= 1; a bad ``dask`` value, or a
+        cluster without workers.
     """
     start = time.perf_counter()
     base = _as_case(base_case)
@@ -1017,12 +1029,15 @@ def main(args: argparse.Namespace) -> int:
     applied to the spec's base case). Returns the exit status: 0 when the sweep ran (failed
     members are reported, not fatal), 2 on a bad spec, 130 when interrupted.
     """
+    out = getattr(args, "out", None)
     try:
         spec = load_sweep_spec(args.spec)
         overrides = getattr(args, "set", None)
         if overrides:
             spec = spec.with_base(spec.base.with_overrides(overrides))
-    except CaseError as error:
+        if out is not None and not Path(out).parent.is_dir():  # before the run, not after it
+            raise InputError(f"--out {out}: no such directory {Path(out).parent}")
+    except InputError as error:
         print(f"spardyn: error: {error}", file=sys.stderr)
         return 2
     try:
@@ -1030,7 +1045,6 @@ def main(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         print("spardyn: sweep interrupted", file=sys.stderr)
         return 130
-    out = getattr(args, "out", None)
     if out is not None:
         write_netcdf(dataset, out)
     if args.json:
