@@ -13,4 +13,23 @@ pub enum SimError {
     EigenNotConverged,
     #[error("cancelled before it finished")]
     Cancelled,
+    #[error("the stiffness matrix is singular: no static equilibrium step")]
+    SingularStiffness,
+    #[error("no still-water equilibrium found (residual {residual:e} N)")]
+    NoEquilibrium { residual: f64 },
+    #[error("mooring: {0}")]
+    Mooring(#[from] spardyn_mooring::MooringError),
+    #[error("hydrodynamics: {0}")]
+    Hydro(#[from] spardyn_hydro::HydroError),
+    #[error("at t = {time} s: {source}")]
+    Load { time: f64, source: Box<SimError> },
+    #[error(
+        "Newmark step to t = {time} s not converged after {iterations} iterations: \
+         relative displacement change {residual:e} in {dof}"
+    )]
+    NotConverged { time: f64, dof: &'static str, residual: f64, iterations: usize },
+    #[error("non-finite {dof} at t = {time} s")]
+    NonFinite { time: f64, dof: &'static str },
+    #[error("singular effective stiffness at t = {time} s")]
+    SingularEffectiveStiffness { time: f64 },
 }

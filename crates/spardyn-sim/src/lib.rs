@@ -5,8 +5,14 @@
 pub mod damping;
 pub mod error;
 pub mod modal;
+pub mod model;
 pub mod parallel;
+pub mod reference;
+pub mod simulate;
 pub mod spec;
 pub mod summary;
 
 pub use error::SimError;
+
+/// Names of the six degrees of freedom, in order.
+pub const DOF_NAMES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];

@@ -1,0 +1,361 @@
+//! The assembled spar: hull, mass, hydrostatics, mooring and wave loads of one case, and its
+//! still-water equilibrium, damping and natural periods.
+//!
+//! Equation of motion (paper eq. 18), `x` the pose from the design position (m, rad):
+//!
+//! ```text
+//! M x'' + C x' = Q_wave(t, x, x') + Q_s(x)
+//! Q_s(x) = Q_mooring(x) + (B0 - W) e_z - K_hs x - K_add x
+//! ```
+//!
+//! `M` = rigid-body mass + Morison added mass (constant), `B0` the buoyancy at the design draft,
+//! `W` the weight, `K_hs` the hydrostatic stiffness of the upright hull, `K_add` the case's
+//! additional stiffness. The still-water equilibrium `Q_s(x_eq) = 0` is solved by Newton with
+//! the tangent `K_s = -dQ_s/dx`; the time-domain run starts from it at rest.
+//!
+//! With `stiffness.coupled = false` (the paper's uncoupled stiffness) each DOF is restored by
+//! its own displacement from the equilibrium only: `Q_s,i(x_eq + (x_i - x_eq,i) e_i)`, with the
+//! diagonal tangent.
+use nalgebra::{Matrix6, Vector3, Vector6};
+use spardyn_hydro::{
+    AiryWave, Fluid, HeaveAddedMass, Hull, Hydrostatics, MorisonModel, MorisonOptions, Section, Stretching,
+    added_mass, rigid_body_mass, solid_cylinder_inertia,
+};
+use spardyn_mooring::{
+    InitialConfiguration, MooringState, MooringSystem, Segment, StretchModel, SystemForm, initial_configuration,
+};
+
+use crate::damping::{modal_damping, rayleigh_damping};
+use crate::error::SimError;
+use crate::modal::{Modes, diagonal_periods, modes};
+use crate::spec::{
+    AngleReference, CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec, MooringModel, StretchSpec,
+    StretchingSpec,
+};
+
+/// Natural periods (s) at one pose.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Periods {
+    /// The paper's way: `2 pi sqrt(m_ii / K_ii)` with the dry (structural) mass.
+    pub diagonal: Vector6<f64>,
+    /// The same with the added mass on the diagonal.
+    pub diagonal_added_mass: Vector6<f64>,
+    /// The generalized eigenproblem with the full mass (added mass included) and stiffness.
+    pub eigen: Vector6<f64>,
+}
+
+/// One case, assembled.
+#[derive(Clone, Debug)]
+pub struct Spar {
+    pub fluid: Fluid,
+    pub hull: Hull,
+    pub hydrostatics: Hydrostatics,
+    /// Weight carried in the model (N); differs from the case's with `imbalance = "ballast"`.
+    pub weight: f64,
+    pub structural_mass: Matrix6<f64>,
+    pub added_mass: Matrix6<f64>,
+    /// `M` = structural + added.
+    pub mass: Matrix6<f64>,
+    pub initial: InitialConfiguration,
+    pub mooring: MooringSystem,
+    pub morison: MorisonModel,
+    pub wave: AiryWave,
+    pub additional_stiffness: Matrix6<f64>,
+    pub coupled: bool,
+    /// Still-water equilibrium from the design position (m, rad).
+    pub equilibrium: Vector6<f64>,
+    /// Tangent stiffness the integrator starts with (coupled, or its diagonal).
+    pub initial_stiffness: Matrix6<f64>,
+    /// `C` (structural, from the initial M and K, plus the case's additional damping).
+    pub damping: Matrix6<f64>,
+    /// Modes at the equilibrium.
+    pub modes: Modes,
+}
+
+fn invalid(field: &str, value: impl std::fmt::Display, reason: &str) -> SimError {
+    SimError::InvalidInput { field: field.to_owned(), value: value.to_string(), reason: reason.to_owned() }
+}
+
+fn matrix6(field: &str, rows: Option<&Vec<Vec<f64>>>) -> Result<Matrix6<f64>, SimError> {
+    let Some(rows) = rows else { return Ok(Matrix6::zeros()) };
+    if rows.len() != 6 || rows.iter().any(|r| r.len() != 6) {
+        return Err(invalid(field, format!("{} rows", rows.len()), "must be a 6x6 matrix"));
+    }
+    let m = Matrix6::from_fn(|i, j| rows[i][j]);
+    if m.iter().any(|v| !v.is_finite()) {
+        return Err(invalid(field, "a non-finite entry", "entries must be finite"));
+    }
+    Ok(m)
+}
+
+impl Spar {
+    /// Assembles the case and solves its still-water equilibrium.
+    pub fn build(spec: &CaseSpec) -> Result<Self, SimError> {
+        let site = &spec.site;
+        let fluid = Fluid::new(site.water_density, site.gravity, site.water_depth)?;
+        let sections = spec
+            .spar
+            .sections
+            .iter()
+            .map(|s| Section {
+                length: s.length,
+                bottom_diameter: s.bottom_diameter,
+                top_diameter: s.top_diameter,
+                drag_coefficient: s.drag_coefficient,
+                inertia_coefficient: s.inertia_coefficient,
+            })
+            .collect();
+        let hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
+        let hydrostatics = Hydrostatics::new(&hull, &fluid);
+        let heave = match spec.hydrodynamics.heave_added_mass {
+            HeaveAddedMassSpec::KeelDisk => HeaveAddedMass::KeelDisk,
+            HeaveAddedMassSpec::None => HeaveAddedMass::None,
+            HeaveAddedMassSpec::Lateral => HeaveAddedMass::Lateral,
+        };
+        let added = added_mass(&hull, &fluid, heave);
+        let morison = MorisonModel::new(
+            &hull,
+            &fluid,
+            &MorisonOptions {
+                strip_count: spec.hydrodynamics.strip_count,
+                stretching: match spec.hydrodynamics.stretching {
+                    StretchingSpec::Wheeler => Stretching::Wheeler,
+                    StretchingSpec::None => Stretching::None,
+                    StretchingSpec::Extrapolation => Stretching::Extrapolation,
+                },
+                heave_added_mass: heave,
+            },
+        )?;
+        let waves = &spec.waves;
+        let wave = AiryWave::new(waves.height, waves.period, waves.heading.to_radians(), site.water_depth, site.gravity)?;
+        let (initial, mooring) = build_mooring(spec, &hull)?;
+
+        let mut weight = spec.spar.weight;
+        if !(weight.is_finite() && weight > 0.0) {
+            return Err(invalid("spar.weight", weight, "must be positive and finite"));
+        }
+        let additional_stiffness = matrix6("spar.additional_stiffness", spec.spar.additional_stiffness.as_ref())?;
+        let additional_damping = matrix6("spar.additional_damping", spec.spar.additional_damping.as_ref())?;
+        if spec.spar.imbalance == Imbalance::Ballast {
+            let mut state = mooring.state();
+            let pull = mooring.evaluate(&Vector6::zeros(), &mut state)?.force[2];
+            weight = hydrostatics.buoyancy + pull;
+            if weight <= 0.0 {
+                return Err(invalid("spar.imbalance", "ballast", "the mooring pull exceeds the buoyancy"));
+            }
+        }
+        let mass = weight / site.gravity;
+        let inertia = match &spec.spar.inertia {
+            InertiaSpec::Named(name) if name == "solid_cylinder" => solid_cylinder_inertia(mass, &hull)?,
+            InertiaSpec::Named(name) => {
+                return Err(invalid("spar.inertia", name, "must be \"solid_cylinder\" or a {roll, pitch, yaw} table"));
+            }
+            InertiaSpec::Given { roll, pitch, yaw } => [*roll, *pitch, *yaw],
+        };
+        let structural_mass = rigid_body_mass(mass, inertia)?;
+        let full_mass = structural_mass + added;
+
+        let mut spar = Self {
+            fluid,
+            hull,
+            hydrostatics,
+            weight,
+            structural_mass,
+            added_mass: added,
+            mass: full_mass,
+            initial,
+            mooring,
+            morison,
+            wave,
+            additional_stiffness,
+            coupled: spec.stiffness.coupled,
+            equilibrium: Vector6::zeros(),
+            initial_stiffness: Matrix6::zeros(),
+            damping: Matrix6::zeros(),
+            modes: Modes { omega: Vector6::zeros(), shapes: Matrix6::identity() },
+        };
+        spar.equilibrium = spar.solve_equilibrium()?;
+        let mut state = spar.mooring.state();
+        let tangent = spar.static_load(&spar.equilibrium, &mut state)?.1;
+        spar.initial_stiffness = if spar.coupled { tangent } else { Matrix6::from_diagonal(&tangent.diagonal()) };
+        spar.modes = modes(&spar.mass, &spar.initial_stiffness)?;
+        let ratio = spec.damping.ratio;
+        if !(ratio.is_finite() && (0.0..1.0).contains(&ratio)) {
+            return Err(invalid("damping.ratio", ratio, "must be in [0, 1)"));
+        }
+        let structural_damping = match spec.damping.form {
+            DampingForm::Modal => modal_damping(&spar.mass, &spar.modes, ratio),
+            DampingForm::Rayleigh => {
+                let (w1, w2) = match spec.damping.rayleigh_periods {
+                    Some([t1, t2]) => {
+                        if !(t1 > 0.0 && t2 > t1 && t2.is_finite()) {
+                            return Err(invalid("damping.rayleigh_periods", format!("[{t1}, {t2}]"), "need 0 < T1 < T2"));
+                        }
+                        (std::f64::consts::TAU / t2, std::f64::consts::TAU / t1)
+                    }
+                    None => {
+                        let positive = spar.modes.omega.iter().copied().filter(|w| *w > 0.0);
+                        let low = positive.clone().fold(f64::INFINITY, f64::min);
+                        let high = positive.fold(0.0, f64::max);
+                        if !(low.is_finite() && high > low) {
+                            return Err(invalid("damping.form", "rayleigh", "needs two distinct natural frequencies"));
+                        }
+                        (low, high)
+                    }
+                };
+                rayleigh_damping(&spar.mass, &spar.initial_stiffness, ratio, w1, w2)
+            }
+        };
+        spar.damping = structural_damping + additional_damping;
+        Ok(spar)
+    }
+
+    /// The static (still-water) load `Q_s(x)` and its tangent `K_s = -dQ_s/dx`, coupled.
+    pub fn static_load(
+        &self,
+        x: &Vector6<f64>,
+        state: &mut MooringState,
+    ) -> Result<(Vector6<f64>, Matrix6<f64>), SimError> {
+        let mooring = self.mooring.evaluate(x, state)?;
+        let linear = self.hydrostatics.stiffness + self.additional_stiffness;
+        let mut force = mooring.force - linear * x;
+        force[2] += self.hydrostatics.buoyancy - self.weight;
+        Ok((force, mooring.stiffness + linear))
+    }
+
+    /// The static load the integrator sees: [`Spar::static_load`] when coupled, else each DOF
+    /// from its own displacement about the equilibrium (`states` holds one mooring state per
+    /// DOF; the first is used when coupled).
+    pub fn restoring(
+        &self,
+        x: &Vector6<f64>,
+        states: &mut [MooringState],
+    ) -> Result<(Vector6<f64>, Matrix6<f64>), SimError> {
+        if self.coupled {
+            return self.static_load(x, &mut states[0]);
+        }
+        let mut force = Vector6::zeros();
+        let mut stiffness = Matrix6::zeros();
+        for (i, state) in states.iter_mut().enumerate().take(6) {
+            let mut alone = self.equilibrium;
+            alone[i] = x[i];
+            let (q, k) = self.static_load(&alone, state)?;
+            force[i] = q[i];
+            stiffness[(i, i)] = k[(i, i)];
+        }
+        Ok((force, stiffness))
+    }
+
+    /// Mooring states for [`Spar::restoring`].
+    #[must_use]
+    pub fn mooring_states(&self) -> Vec<MooringState> {
+        (0..if self.coupled { 1 } else { 6 }).map(|_| self.mooring.state()).collect()
+    }
+
+    fn solve_equilibrium(&self) -> Result<Vector6<f64>, SimError> {
+        let mut state = self.mooring.state();
+        let mut x = Vector6::zeros();
+        let (mut q, mut k) = self.static_load(&x, &mut state)?;
+        let scale = self.weight.max(1.0);
+        for _ in 0..100 {
+            let step = k.lu().solve(&q).ok_or(SimError::SingularStiffness)?;
+            // Backtrack if the full Newton step increases the residual (strongly nonlinear lines).
+            let mut factor = 1.0;
+            loop {
+                let trial = x + step * factor;
+                match self.static_load(&trial, &mut state) {
+                    Ok((q_trial, k_trial)) if q_trial.norm() < q.norm() || factor < 1e-3 => {
+                        x = trial;
+                        q = q_trial;
+                        k = k_trial;
+                        break;
+                    }
+                    Ok(_) | Err(_) if factor >= 1e-3 => factor *= 0.5,
+                    Ok(_) => unreachable!("accepted above"),
+                    Err(error) => return Err(error),
+                }
+            }
+            if q.norm() <= 1e-10 * scale && (step * factor).amax() <= 1e-10 {
+                return Ok(x);
+            }
+        }
+        Err(SimError::NoEquilibrium { residual: q.norm() })
+    }
+
+    /// Natural periods at the pose `x` (from the design position).
+    pub fn periods(&self, x: &Vector6<f64>) -> Result<Periods, SimError> {
+        let mut states = self.mooring_states();
+        let (_, tangent) = self.restoring(x, &mut states)?;
+        let K = if self.coupled { tangent } else { Matrix6::from_diagonal(&tangent.diagonal()) };
+        Ok(Periods {
+            diagonal: diagonal_periods(&self.structural_mass, &K),
+            diagonal_added_mass: diagonal_periods(&self.mass, &K),
+            eigen: modes(&self.mass, &K)?.periods(),
+        })
+    }
+
+    /// Fairlead positions relative to the CG, for output.
+    #[must_use]
+    pub fn fairleads(&self) -> Vec<Vector3<f64>> {
+        self.mooring.lines().iter().map(|l| l.fairlead).collect()
+    }
+}
+
+/// The paper's initial configuration (section 6) and the line system built on it.
+fn build_mooring(spec: &CaseSpec, hull: &Hull) -> Result<(InitialConfiguration, MooringSystem), SimError> {
+    let m = &spec.mooring;
+    let segments: Vec<Segment> = m
+        .segments
+        .iter()
+        .enumerate()
+        .map(|(index, s)| Segment {
+            name: s.name.clone(),
+            // The first segment's length is the unknown of the initial configuration.
+            length: if index == 0 { s.length.unwrap_or(1.0) } else { s.length.unwrap_or(f64::NAN) },
+            weight_per_length: s.weight_per_length,
+            axial_stiffness: s.axial_stiffness,
+            diameter: s.diameter,
+            maximum_tension: s.maximum_tension,
+        })
+        .collect();
+    if let Some(index) = m.segments.iter().skip(1).position(|s| s.length.is_none()) {
+        return Err(invalid(&format!("mooring.segments[{}].length", index + 1), "missing", "only the first segment's length is derived"));
+    }
+    let angle = match m.fairlead_angle_from {
+        AngleReference::Horizontal => m.fairlead_angle,
+        AngleReference::Vertical => 90.0 - m.fairlead_angle,
+    };
+    let cg_depth = -hull.cg_elevation();
+    let fairlead_depth = cg_depth - m.fairlead_above_cg;
+    let water_depth = spec.site.water_depth;
+    if !(fairlead_depth > 0.0 && fairlead_depth < water_depth) {
+        return Err(invalid("mooring.fairlead_above_cg", m.fairlead_above_cg, "puts the fairlead above the water or below the seabed"));
+    }
+    let stretch = match m.stretch {
+        StretchSpec::Exact => StretchModel::Exact,
+        StretchSpec::Paper => StretchModel::Paper,
+    };
+    let initial = initial_configuration(
+        &segments,
+        m.initial_horizontal_force,
+        angle.to_radians(),
+        water_depth - fairlead_depth,
+        stretch,
+    )?;
+    let headings: Vec<f64> = m.headings.iter().map(|h| h.to_radians()).collect();
+    let form = match m.model {
+        MooringModel::Exact => SystemForm::Exact,
+        MooringModel::Paper => SystemForm::PaperSprings,
+    };
+    let system = MooringSystem::from_headings(
+        &initial.line,
+        &headings,
+        m.fairlead_radius,
+        m.fairlead_above_cg,
+        initial.span,
+        -(water_depth - cg_depth),
+        water_depth,
+        form,
+    )?;
+    Ok((initial, system))
+}

@@ -1,0 +1,84 @@
+//! Reference cases shared by the tests and the benchmarks: the paper's case A, built in code
+//! with the values of `python/spardyn/cases/paper-A.toml` (the TOML is the source of truth for
+//! users; a test in `tests/test_native.py` checks the two agree).
+use crate::spec::{
+    AngleReference, CaseSpec, DampingForm, DampingSpec, HeaveAddedMassSpec, HydrodynamicsSpec, Imbalance,
+    InertiaSpec, IterationSpec, MooringModel, MooringSpec, SectionSpec, SegmentSpec, SimulationSpec, SiteSpec,
+    SparSpec, StartSpec, StiffnessSpec, StretchSpec, StretchingSpec, WaveKind, WavesSpec,
+};
+
+fn segment(name: &str, length: Option<f64>, weight_per_length: f64, diameter: f64, area: f64) -> SegmentSpec {
+    SegmentSpec {
+        name: name.to_owned(),
+        length,
+        weight_per_length,
+        diameter,
+        effective_area: Some(area),
+        axial_stiffness: 2.0e11 * area,
+        maximum_tension: None,
+    }
+}
+
+/// Agarwal & Jain (2003) case A: H0 = 2500 kN, coupled, 5 % damping, Cm = 2.0, Cd = 1.0.
+#[must_use]
+pub fn paper_a() -> CaseSpec {
+    CaseSpec {
+        name: "paper-A".into(),
+        description: String::new(),
+        extends: None,
+        site: SiteSpec { water_depth: 914.4, water_density: 1025.0, gravity: 9.81 },
+        spar: SparSpec {
+            weight: 2.6e9,
+            draft: 198.14,
+            cg_above_keel: 92.4,
+            inertia: InertiaSpec::Named("solid_cylinder".into()),
+            imbalance: Imbalance::Sink,
+            sections: vec![SectionSpec {
+                length: 216.4,
+                diameter: None,
+                bottom_diameter: 40.52,
+                top_diameter: 40.52,
+                drag_coefficient: 1.0,
+                inertia_coefficient: 2.0,
+            }],
+            additional_stiffness: None,
+            additional_damping: None,
+        },
+        mooring: MooringSpec {
+            initial_horizontal_force: 2.5e6,
+            fairlead_angle: 30.0,
+            fairlead_angle_from: AngleReference::Horizontal,
+            headings: vec![0.0, 90.0, 180.0, 270.0],
+            fairlead_radius: 20.26,
+            fairlead_above_cg: 0.2,
+            youngs_modulus: 2.0e11,
+            model: MooringModel::Exact,
+            stretch: StretchSpec::Exact,
+            segments: vec![
+                segment("mooring_line", None, 293.2, 0.0889, 0.0032),
+                segment("clump", Some(40.0), 25000.0, 1.055, 0.8742),
+                segment("anchor_line", Some(800.0), 293.2, 0.0889, 0.0032),
+            ],
+        },
+        hydrodynamics: HydrodynamicsSpec {
+            drag_coefficient: 1.0,
+            inertia_coefficient: 2.0,
+            stretching: StretchingSpec::Wheeler,
+            heave_added_mass: HeaveAddedMassSpec::KeelDisk,
+            strip_count: 40,
+        },
+        waves: WavesSpec { kind: WaveKind::Regular, height: 7.0, period: 12.5, heading: 0.0 },
+        damping: DampingSpec { ratio: 0.05, form: DampingForm::Modal, rayleigh_periods: None },
+        stiffness: StiffnessSpec { coupled: true },
+        simulation: SimulationSpec {
+            time_step: 0.05,
+            duration: 3600.0,
+            start: StartSpec::Ramp,
+            ramp_duration: 400.0,
+            tolerance: 1e-4,
+            maximum_iterations: 30,
+            iteration: IterationSpec::Newton,
+            output_window: [2400.0, 3600.0],
+        },
+    }
+}

@@ -1,0 +1,284 @@
+//! The time-domain run: the assembled spar advanced by the iterative Newmark integrator from its
+//! still-water equilibrium at rest, under the wave ramped in smoothly or applied abruptly.
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use nalgebra::{Matrix6, Vector6};
+use spardyn_body::Kinematics;
+use spardyn_mooring::MooringState;
+use spardyn_newmark::{IterationScheme, Load, Newmark, NewmarkConfig, NewmarkError, StructuralSystem};
+
+use crate::error::SimError;
+use crate::model::Spar;
+use crate::spec::{CaseSpec, IterationSpec, SimulationSpec, StartSpec};
+use crate::summary::{Summary, SummaryAccumulator};
+
+/// Absolute scale of the Newmark convergence test (its `displacement_scale`): 1 mm for the
+/// translations, 1e-5 rad for the rotations, so that a DOF at rest is tested on
+/// `|dx| <= tolerance * scale` rather than on a meaningless relative change.
+const DISPLACEMENT_SCALE: [f64; 6] = [1e-3, 1e-3, 1e-3, 1e-5, 1e-5, 1e-5];
+
+/// Start-up of the wave: `r(t) = (1 - cos(pi t / T_r)) / 2` for `t < T_r`, then 1; or 1 from
+/// `t = 0` for the paper's abrupt start.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ramp {
+    /// `T_r` (s); zero for an abrupt start.
+    pub duration: f64,
+}
+
+impl Ramp {
+    #[must_use]
+    pub fn at(&self, t: f64) -> f64 {
+        if t >= self.duration {
+            1.0
+        } else if t <= 0.0 {
+            0.0
+        } else {
+            0.5 * (1.0 - (std::f64::consts::PI * t / self.duration).cos())
+        }
+    }
+}
+
+/// The spar as the integrator sees it: `M x'' + C x' = Q_wave + Q_s`.
+struct SparSystem<'a> {
+    spar: &'a Spar,
+    states: Vec<MooringState>,
+    ramp: Ramp,
+}
+
+impl StructuralSystem<6> for SparSystem<'_> {
+    type Error = SimError;
+
+    fn mass(&self) -> &Matrix6<f64> {
+        &self.spar.mass
+    }
+
+    fn damping(&self) -> &Matrix6<f64> {
+        &self.spar.damping
+    }
+
+    fn load(&mut self, t: f64, x: &Vector6<f64>, v: &Vector6<f64>) -> Result<Load<6>, SimError> {
+        let kinematics = Kinematics::new(x);
+        let wave = self.spar.morison.loads(&self.spar.wave, self.ramp.at(t), t, x, v, &kinematics);
+        let (force, stiffness) = self.spar.restoring(x, &mut self.states)?;
+        Ok(Load { force: wave + force, stiffness, damping: None })
+    }
+}
+
+/// Everything recorded at one instant.
+#[derive(Clone, Copy, Debug)]
+pub struct Sample<'a> {
+    pub index: usize,
+    /// Time (s).
+    pub time: f64,
+    /// Response from the still-water equilibrium (m, rad).
+    pub displacement: &'a Vector6<f64>,
+    /// Velocity (m/s, rad/s).
+    pub velocity: &'a Vector6<f64>,
+    /// Wave elevation at the spar's reference axis, ramp included (m).
+    pub wave_elevation: f64,
+    /// Fairlead tension of each line (N).
+    pub fairlead_tension: &'a [f64],
+    /// Newmark iterations of the step that reached this instant (0 for the initial state).
+    pub iterations: usize,
+}
+
+/// Shared flags of a run.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Monitor<'a> {
+    /// Incremented once per completed step.
+    pub steps: Option<&'a AtomicUsize>,
+    /// Checked every few steps; when set the run stops with [`SimError::Cancelled`].
+    pub cancel: Option<&'a AtomicBool>,
+}
+
+/// Number of samples (steps + 1) of a run.
+#[must_use]
+pub fn sample_count(simulation: &SimulationSpec) -> usize {
+    step_count(simulation) + 1
+}
+
+fn step_count(simulation: &SimulationSpec) -> usize {
+    let steps = (simulation.duration / simulation.time_step).round();
+    if steps.is_finite() && steps >= 1.0 { steps as usize } else { 0 }
+}
+
+fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
+    let bad = |field: &str, value: f64, reason: &str| SimError::InvalidInput {
+        field: format!("simulation.{field}"),
+        value: value.to_string(),
+        reason: reason.to_owned(),
+    };
+    let s = simulation;
+    if !(s.time_step.is_finite() && s.time_step > 0.0) {
+        return Err(bad("time_step", s.time_step, "must be positive and finite"));
+    }
+    if !(s.duration.is_finite() && s.duration >= s.time_step) {
+        return Err(bad("duration", s.duration, "must be finite and at least one time step"));
+    }
+    if step_count(s) > 100_000_000 {
+        return Err(bad("duration", s.duration, "more than 1e8 time steps"));
+    }
+    if !(s.ramp_duration.is_finite() && s.ramp_duration >= 0.0) {
+        return Err(bad("ramp_duration", s.ramp_duration, "must be finite and non-negative"));
+    }
+    let [t0, t1] = s.output_window;
+    if !(t0.is_finite() && t1.is_finite() && t0 < t1) {
+        return Err(bad("output_window", t0, "must be [t0, t1] with t0 < t1"));
+    }
+    Ok(())
+}
+
+/// Runs the assembled `spar` for `simulation`, calling `observe` at every instant from t = 0,
+/// and returns the response statistics.
+pub fn run(
+    spar: &Spar,
+    simulation: &SimulationSpec,
+    monitor: Monitor<'_>,
+    mut observe: impl FnMut(&Sample<'_>),
+) -> Result<Summary, SimError> {
+    validate(simulation)?;
+    let ramp = Ramp {
+        duration: match simulation.start {
+            StartSpec::Ramp => simulation.ramp_duration,
+            StartSpec::Abrupt => 0.0,
+        },
+    };
+    let config = NewmarkConfig {
+        time_step: simulation.time_step,
+        tolerance: simulation.tolerance,
+        maximum_iterations: simulation.maximum_iterations,
+        iteration: match simulation.iteration {
+            IterationSpec::Newton => IterationScheme::Newton,
+            IterationSpec::Paper => IterationScheme::Paper,
+        },
+        displacement_scale: Vector6::from_row_slice(&DISPLACEMENT_SCALE),
+        ..NewmarkConfig::default()
+    };
+    let system = SparSystem { spar, states: spar.mooring_states(), ramp };
+    let mut newmark = Newmark::new(system, config, 0.0, spar.equilibrium, Vector6::zeros())
+        .map_err(|e| integration_error(e, 0.0))?;
+    let lines = spar.mooring.lines().len();
+    let mut summary = SummaryAccumulator::new(simulation.output_window, lines);
+    let mut tensions = vec![0.0; lines];
+    // Tensions for output: coupled runs reuse the integrator's last mooring solve; the uncoupled
+    // form solves the lines once more at the converged pose.
+    let mut output_state = spar.mooring.state();
+
+    let steps = step_count(simulation);
+    for index in 0..=steps {
+        let iterations = if index == 0 {
+            0
+        } else {
+            let time = newmark.state().time + simulation.time_step;
+            let info = newmark.step().map_err(|e| integration_error(e, time))?;
+            summary.add_iterations(info.iterations);
+            info.iterations
+        };
+        let state = newmark.state();
+        let states = &newmark.system().states;
+        let equilibria = if spar.coupled {
+            states[0].equilibria()
+        } else {
+            spar.mooring.evaluate(&state.displacement, &mut output_state)?;
+            output_state.equilibria()
+        };
+        for (tension, equilibrium) in tensions.iter_mut().zip(equilibria) {
+            *tension = equilibrium.map_or(f64::NAN, |e| e.fairlead_tension());
+        }
+        let response = state.displacement - spar.equilibrium;
+        let kinematics = Kinematics::new(&state.displacement);
+        let wave_elevation =
+            spar.morison.waterline(&spar.wave, ramp.at(state.time), state.time, &state.displacement, &kinematics).elevation;
+        summary.add(state.time, &response, &tensions);
+        observe(&Sample {
+            index,
+            time: state.time,
+            displacement: &response,
+            velocity: &state.velocity,
+            wave_elevation,
+            fairlead_tension: &tensions,
+            iterations,
+        });
+        if index > 0 {
+            if let Some(counter) = monitor.steps {
+                counter.fetch_add(1, Ordering::Relaxed);
+            }
+            if index % 256 == 0 && monitor.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Err(SimError::Cancelled);
+            }
+        }
+    }
+    Ok(summary.finish())
+}
+
+fn integration_error(error: NewmarkError<SimError>, time: f64) -> SimError {
+    match error {
+        NewmarkError::System(source) => SimError::Load { time, source: Box::new(source) },
+        NewmarkError::NotConverged { time, dof, residual, iterations } => {
+            SimError::NotConverged { time, dof: crate::DOF_NAMES[dof], residual, iterations }
+        }
+        NewmarkError::NonFinite { time, dof } => SimError::NonFinite { time, dof: crate::DOF_NAMES[dof] },
+        NewmarkError::SingularMass { time } | NewmarkError::SingularEffectiveStiffness { time } => {
+            SimError::SingularEffectiveStiffness { time }
+        }
+        NewmarkError::InvalidConfig { field, value } => SimError::InvalidInput {
+            field: format!("simulation.{field}"),
+            value: value.to_string(),
+            reason: "must be positive and finite".into(),
+        },
+    }
+}
+
+/// Time histories of a run, one row per instant.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Histories {
+    pub time: Vec<f64>,
+    /// Response from the equilibrium, `[surge, sway, heave, roll, pitch, yaw]` per instant.
+    pub displacement: Vec<[f64; 6]>,
+    pub velocity: Vec<[f64; 6]>,
+    pub wave_elevation: Vec<f64>,
+    /// Fairlead tensions, `lines` values per instant (N).
+    pub fairlead_tension: Vec<f64>,
+    pub iterations: Vec<u32>,
+    pub lines: usize,
+}
+
+impl Histories {
+    fn with_capacity(samples: usize, lines: usize) -> Self {
+        Self {
+            time: Vec::with_capacity(samples),
+            displacement: Vec::with_capacity(samples),
+            velocity: Vec::with_capacity(samples),
+            wave_elevation: Vec::with_capacity(samples),
+            fairlead_tension: Vec::with_capacity(samples * lines),
+            iterations: Vec::with_capacity(samples),
+            lines,
+        }
+    }
+
+    fn push(&mut self, sample: &Sample<'_>) {
+        self.time.push(sample.time);
+        self.displacement.push((*sample.displacement).into());
+        self.velocity.push((*sample.velocity).into());
+        self.wave_elevation.push(sample.wave_elevation);
+        self.fairlead_tension.extend_from_slice(sample.fairlead_tension);
+        self.iterations.push(u32::try_from(sample.iterations).unwrap_or(u32::MAX));
+    }
+}
+
+/// A finished run of one case.
+#[derive(Clone, Debug)]
+pub struct RunOutput {
+    pub summary: Summary,
+    pub histories: Histories,
+    /// Still-water equilibrium from the design position (m, rad).
+    pub equilibrium: Vector6<f64>,
+}
+
+/// Builds and runs a case, keeping its time histories.
+pub fn simulate(spec: &CaseSpec, monitor: Monitor<'_>) -> Result<RunOutput, SimError> {
+    let spar = Spar::build(spec)?;
+    let mut histories = Histories::with_capacity(sample_count(&spec.simulation), spar.mooring.lines().len());
+    let summary = run(&spar, &spec.simulation, monitor, |sample| histories.push(sample))?;
+    Ok(RunOutput { summary, histories, equilibrium: spar.equilibrium })
+}
