@@ -42,7 +42,10 @@ fn line_solve(criterion: &mut Criterion) {
         });
     });
     group.bench_function("cold", |bencher| {
-        bencher.iter(|| line.equilibrium(black_box(target), height, None).expect("solves"));
+        bencher.iter(|| {
+            line.equilibrium(black_box(target), height, None)
+                .expect("solves")
+        });
     });
     group.finish();
 }
