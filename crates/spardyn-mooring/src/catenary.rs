@@ -177,7 +177,9 @@ fn piece(segment: &Segment, load: &SegmentLoad, H: f64, s_top: f64) -> Piece {
                 s_bottom,
                 a,
                 b,
-                potential: H * H / (2.0 * w) * (a * s_top - b * s_bottom + asinh),
+                // a s_a - b s_b = p (1 + a^2 + b^2) / (a s_a + b s_b), without cancellation.
+                potential: H * H / (2.0 * w)
+                    * (p * (1.0 + a * a + b * b) / (a * s_top + b * s_bottom) + asinh),
             }
         }
     }

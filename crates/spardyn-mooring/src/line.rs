@@ -4,7 +4,7 @@
 use nalgebra::{Matrix2, Vector2};
 
 use crate::STRAIN_LIMIT;
-use crate::catenary::{Contact, Elasticity, closure, segment_loads};
+use crate::catenary::{Contact, Elasticity, SegmentLoad, closure, segment_loads};
 use crate::error::MooringError;
 use crate::root::bracketed_root;
 use crate::segment::Segment;
@@ -33,8 +33,9 @@ pub enum StretchModel {
     /// The paper's approximation, eqs. (8)-(9): each segment of length `S0` (its length in the
     /// reference state) stretches uniformly to `S = S0 [1 + (T - T0) / EA]`, `T` the mean of its
     /// end tensions and `T0` that mean in the reference state, with weight per length
-    /// `S0 w0 / S`; the inextensible catenary is then taken on `S`. `T0 = 0` unless set by
-    /// [`Line::with_paper_stretch`] (then `S0` is the unstretched length).
+    /// `S0 w0 / S`; the inextensible catenary is then taken on `S`. [`Line::new`] sets
+    /// `T0 = 0` (so `S0` is the unstretched length); [`Line::with_paper_stretch`] and
+    /// [`crate::initial_configuration`] set it from a reference state.
     Paper,
 }
 
@@ -124,7 +125,8 @@ impl Equilibrium {
     }
 
     /// First-order prediction of the forces at a nearby `(span, height)` from the stiffness;
-    /// falls back to this solution's forces where the prediction is not positive.
+    /// keeps this solution's force wherever the prediction falls below half of it (a step too
+    /// large for a linear prediction).
     #[must_use]
     pub fn predict(&self, span: f64, height: f64) -> LineGuess {
         let change = self.stiffness * Vector2::new(span - self.span, height - self.height);
@@ -688,7 +690,7 @@ struct SegmentShape {
 }
 
 impl SegmentShape {
-    fn new(line: &Line, index: usize, load: &crate::catenary::SegmentLoad, H: f64) -> Self {
+    fn new(line: &Line, index: usize, load: &SegmentLoad, H: f64) -> Self {
         let segment = &line.segments[index];
         let EA = segment.axial_stiffness;
         let (exact, lambda) = match line.elasticity() {

@@ -227,7 +227,9 @@ impl MooringSystem {
 
     /// Restoring force and tangent stiffness at the pose `x = [surge, sway, heave, roll,
     /// pitch, yaw]` (m, rad). `state` supplies each line's warm start and receives its new
-    /// solution; no allocation unless an error is returned.
+    /// solution; no allocation unless an error is returned. In the exact form a fairlead
+    /// below the seabed or above the water is an error; the spring form keeps the initial
+    /// heights.
     ///
     /// Each line pulls its fairlead with `F = H e_h - V e_z`, `e_h` the horizontal unit vector
     /// toward the anchor (the initial heading for [`SystemForm::PaperSprings`]). With

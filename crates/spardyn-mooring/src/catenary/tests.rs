@@ -10,18 +10,30 @@ fn paper_segments() -> Vec<Segment> {
     paper_a(StretchModel::Exact).0.segments().to_vec()
 }
 
-/// Central-difference Jacobian of the closure (relative steps).
-fn numerical_jacobian(segments: &[Segment], e: Elasticity<'_>, H: f64, V: f64) -> Matrix2<f64> {
-    let (hH, hV) = (1e-6 * H, 1e-6 * V);
+/// Central-difference Jacobian of the closure (relative steps); `None` if the steps cross a
+/// regime boundary, where the second derivatives jump and the differences lose an order.
+fn numerical_jacobian(
+    segments: &[Segment],
+    e: Elasticity<'_>,
+    H: f64,
+    V: f64,
+) -> Option<Matrix2<f64>> {
+    // The catenary varies on the scale of H in both forces; steps of 1e-5 of it keep the
+    // truncation (1e-10) and the rounding of x (kilometres) small.
+    let (hH, hV) = (1e-5 * H, 1e-5 * V.min(H));
     let dH = |s: f64| closure(segments, e, H + s * hH, V);
     let dV = |s: f64| closure(segments, e, H, V + s * hV);
     let (hp, hm, vp, vm) = (dH(1.0), dH(-1.0), dV(1.0), dV(-1.0));
-    Matrix2::new(
+    let centre = closure(segments, e, H, V).touchdown;
+    if [hp, hm, vp, vm].iter().any(|c| c.touchdown != centre) {
+        return None;
+    }
+    Some(Matrix2::new(
         (hp.x - hm.x) / (2.0 * hH),
         (vp.x - vm.x) / (2.0 * hV),
         (hp.z - hm.z) / (2.0 * hH),
         (vp.z - vm.z) / (2.0 * hV),
-    )
+    ))
 }
 
 fn assert_jacobian_close(analytic: Matrix2<f64>, numeric: Matrix2<f64>) {
@@ -140,7 +152,11 @@ proptest! {
         let V = fraction * total;
         for e in [Elasticity::Exact, Elasticity::Rigid, Elasticity::Paper(&reference)] {
             let c = closure(&segments, e, H, V);
-            assert_jacobian_close(c.jacobian, numerical_jacobian(&segments, e, H, V));
+            let numeric = numerical_jacobian(&segments, e, H, V);
+            prop_assume!(numeric.is_some(), "steps cross a regime boundary");
+            if let Some(numeric) = numeric {
+                assert_jacobian_close(c.jacobian, numeric);
+            }
         }
     }
 

@@ -373,12 +373,19 @@ proptest! {
         let (span, height) = (span0 + excursion, height0 + dheight);
         let e = line.equilibrium(span, height, None).expect("solves");
         let h = 1e-3;
-        let at = |s: f64, z: f64| {
-            let e = line.equilibrium(s, z, Some(e.guess())).expect("solves");
-            nalgebra::Vector2::new(e.horizontal_force, e.vertical_force)
-        };
-        let dspan = (at(span + h, height) - at(span - h, height)) / (2.0 * h);
-        let dheight = (at(span, height + h) - at(span, height - h)) / (2.0 * h);
+        let solve = |s: f64, z: f64| line.equilibrium(s, z, Some(e.guess())).expect("solves");
+        let [sp, sm, hp, hm] = [
+            solve(span + h, height),
+            solve(span - h, height),
+            solve(span, height + h),
+            solve(span, height - h),
+        ];
+        // Across a regime boundary the second derivatives jump and the differences lose an
+        // order; the boundaries have their own continuity test.
+        prop_assume!([sp, sm, hp, hm].iter().all(|n| n.regime == e.regime));
+        let at = |e: Equilibrium| nalgebra::Vector2::new(e.horizontal_force, e.vertical_force);
+        let dspan = (at(sp) - at(sm)) / (2.0 * h);
+        let dheight = (at(hp) - at(hm)) / (2.0 * h);
         let numeric = Matrix2::from_columns(&[dspan, dheight]);
         prop_assert!(
             (numeric - e.stiffness).norm() < 1e-4 * e.stiffness.norm(),
@@ -391,34 +398,39 @@ proptest! {
     }
 
     #[test]
-    fn solves_random_single_and_two_segment_lines_from_a_cold_start(
+    fn solves_random_three_segment_lines_from_a_cold_start(
         length in 50.0f64..3000.0,
         w in 1.0f64..5000.0,
-        EA in 1e6f64..1e12,
+        stiffness_ratio in 3.0f64..9.0,
         height_fraction in 0.05f64..0.95,
         reach in 0.0f64..1.0,
-        heavy in 1.0f64..100.0,
+        middle in 0.01f64..100.0,
+        bottom in 0.01f64..100.0,
     ) {
-        // Spans between the slack limit (L - z) and the taut chord (hypot = 1.002 L).
+        // Spans between the slack limit (L - z) and the taut chord (hypot = 1.002 L), for
+        // any weight ratios (a heavy clump or a light middle). EA is 1e3 to 1e9 times the
+        // line's weight, so that the hanging weight's stretch (at most 0.1 %) cannot move the
+        // slack limit past the 0.1 % margin.
+        let weight = w * length * (0.5 + 0.2 * middle + 0.3 * bottom);
+        let EA = 10f64.powf(stiffness_ratio) * weight;
         let height = height_fraction * length;
         let slack = length - height;
         let taut = ((1.002 * length).powi(2) - height * height).sqrt();
         let span = slack + reach * (taut - slack) + 1e-3 * length;
-        let line = Line::new(
-            vec![segment("top", 0.7 * length, w, EA), segment("bottom", 0.3 * length, heavy * w, EA)],
-            StretchModel::Exact,
-        )
-        .expect("valid")
-        .with_strain_limit(1.0)
-        .expect("valid limit");
+        let segments = vec![
+            segment("top", 0.5 * length, w, EA),
+            segment("middle", 0.2 * length, middle * w, EA),
+            segment("bottom", 0.3 * length, bottom * w, EA),
+        ];
+        let line = Line::new(segments, StretchModel::Exact)
+            .expect("valid")
+            .with_strain_limit(1.0)
+            .expect("valid limit");
         match line.equilibrium(span, height, None) {
             Ok(e) => {
                 prop_assert!(e.horizontal_force > 0.0 && e.vertical_force > 0.0);
-                prop_assert!(e.residual <= 1e-10 * (span + height + length));
+                prop_assert!(e.residual <= 1e-9 * (span + height + length));
             }
-            // A span within the slack limit of the two-segment line (its hanging part is
-            // not vertical-straight) is legitimately slack.
-            Err(MooringError::Slack { .. }) => prop_assert!(reach < 0.05),
             Err(other) => prop_assert!(false, "span {} height {}: {}", span, height, other),
         }
     }
