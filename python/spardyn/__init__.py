@@ -1,5 +1,27 @@
-"""spardyn: moored offshore spar platforms in waves."""
+"""spardyn: moored offshore spar platforms in waves.
+
+A Rust core (``spardyn._native``) with a Python front: validated TOML case files, the
+time-domain simulation of Agarwal & Jain (2003), natural periods, mooring force-excursion
+curves, parametric sweeps (locally on all cores, or on a Dask cluster) and plots.
+"""
 
 from spardyn._native import __version__
+from spardyn.cases import Case, load_case, shipped_cases
+from spardyn.errors import CaseError, CatenaryError, ConvergenceError, InputError, SpardynError
+from spardyn.simulation import Result, periods, simulate, steady_periods
 
-__all__ = ["__version__"]
+__all__ = [
+    "Case",
+    "CaseError",
+    "CatenaryError",
+    "ConvergenceError",
+    "InputError",
+    "Result",
+    "SpardynError",
+    "__version__",
+    "load_case",
+    "periods",
+    "shipped_cases",
+    "simulate",
+    "steady_periods",
+]

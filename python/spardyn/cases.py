@@ -329,6 +329,7 @@ _SCHEMA = _Table(
                 "fairlead_radius": _Field(_nonnegative),
                 "fairlead_above_cg": _Field(_finite),
                 "youngs_modulus": _Field(_positive, 2.0e11),
+                "maximum_strain": _Field(_number(gt=0.0, le=0.2), 0.02),
                 "model": _Field(_choice("exact", "paper"), "exact"),
                 "stretch": _Field(_choice("exact", "paper"), "exact"),
                 "segments": _Tables(_SEGMENT),

@@ -1,8 +1,24 @@
 //! The `spardyn._native` extension module: a table of the exposed functions, nothing else.
+//! Each function converts its arguments, calls one core function with the GIL released, and
+//! converts the result back (numpy arrays are moved out of Rust vectors without a copy).
 use pyo3::prelude::*;
+
+mod case;
+mod detached;
+mod ensemble;
+mod errors;
+mod mooring;
+mod simulation;
 
 #[pymodule(gil_used = false)]
 mod _native {
+    #[pymodule_export]
+    use super::ensemble::ensemble;
+    #[pymodule_export]
+    use super::mooring::{line_profile, mooring_curve};
+    #[pymodule_export]
+    use super::simulation::{periods, simulate};
+
     use super::*;
 
     #[pymodule_init]

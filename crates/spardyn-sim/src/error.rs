@@ -6,7 +6,11 @@ use thiserror::Error;
 pub enum SimError {
     /// A case field with a value the core cannot use.
     #[error("{field}: {reason} (got {value})")]
-    InvalidInput { field: String, value: String, reason: String },
+    InvalidInput {
+        field: String,
+        value: String,
+        reason: String,
+    },
     #[error("the mass matrix is not positive definite")]
     MassNotPositiveDefinite,
     #[error("the eigenvalue solver did not converge")]
@@ -27,9 +31,73 @@ pub enum SimError {
         "Newmark step to t = {time} s not converged after {iterations} iterations: \
          relative displacement change {residual:e} in {dof}"
     )]
-    NotConverged { time: f64, dof: &'static str, residual: f64, iterations: usize },
+    NotConverged {
+        time: f64,
+        dof: &'static str,
+        residual: f64,
+        iterations: usize,
+    },
     #[error("non-finite {dof} at t = {time} s")]
     NonFinite { time: f64, dof: &'static str },
     #[error("singular effective stiffness at t = {time} s")]
     SingularEffectiveStiffness { time: f64 },
+}
+
+/// What kind of failure an error is, for front ends: bad input, a mooring line that cannot be
+/// solved, a solver that did not converge, or a cancelled run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ErrorKind {
+    Input,
+    Catenary,
+    Convergence,
+    Cancelled,
+}
+
+impl ErrorKind {
+    /// The name of the Python exception class (`spardyn.errors`) for this kind.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Input => "InputError",
+            Self::Catenary => "CatenaryError",
+            Self::Convergence => "ConvergenceError",
+            Self::Cancelled => "Cancelled",
+        }
+    }
+}
+
+fn mooring_kind(error: &spardyn_mooring::MooringError) -> ErrorKind {
+    use spardyn_mooring::MooringError as E;
+    match error {
+        E::InvalidSegment { .. }
+        | E::InvalidInput { .. }
+        | E::FairleadBelowSeabed { .. }
+        | E::FairleadAboveWater { .. } => ErrorKind::Input,
+        E::Slack { .. }
+        | E::Overstretched { .. }
+        | E::TensionLimit { .. }
+        | E::NoInitialConfiguration { .. } => ErrorKind::Catenary,
+        E::NotConverged { .. } => ErrorKind::Convergence,
+        E::InLine { source, .. } => mooring_kind(source),
+    }
+}
+
+impl SimError {
+    #[must_use]
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            Self::InvalidInput { .. } | Self::MassNotPositiveDefinite | Self::Hydro(_) => {
+                ErrorKind::Input
+            }
+            Self::Mooring(error) => mooring_kind(error),
+            Self::Load { source, .. } => source.kind(),
+            Self::Cancelled => ErrorKind::Cancelled,
+            Self::EigenNotConverged
+            | Self::SingularStiffness
+            | Self::NoEquilibrium { .. }
+            | Self::NotConverged { .. }
+            | Self::NonFinite { .. }
+            | Self::SingularEffectiveStiffness { .. } => ErrorKind::Convergence,
+        }
+    }
 }

@@ -2,7 +2,9 @@
 //! and the time-domain response.
 #![allow(non_snake_case)]
 
+pub mod curve;
 pub mod damping;
+pub mod ensemble;
 pub mod error;
 pub mod modal;
 pub mod model;
@@ -12,7 +14,7 @@ pub mod simulate;
 pub mod spec;
 pub mod summary;
 
-pub use error::SimError;
+pub use error::{ErrorKind, SimError};
 
 /// Names of the six degrees of freedom, in order.
 pub const DOF_NAMES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];

@@ -25,7 +25,13 @@ impl Modes {
     /// Natural periods `2 pi / omega` (s); infinite where a DOF has no restoring.
     #[must_use]
     pub fn periods(&self) -> Vector6<f64> {
-        self.omega.map(|w| if w > 0.0 { std::f64::consts::TAU / w } else { f64::INFINITY })
+        self.omega.map(|w| {
+            if w > 0.0 {
+                std::f64::consts::TAU / w
+            } else {
+                f64::INFINITY
+            }
+        })
     }
 }
 
@@ -117,7 +123,11 @@ mod tests {
         for i in 0..6 {
             assert_relative_eq!(m.omega[i], (K[(i, i)] / M[(i, i)]).sqrt(), epsilon = 1e-12);
         }
-        assert_relative_eq!(diagonal_periods(&M, &K)[0], std::f64::consts::PI, epsilon = 1e-12);
+        assert_relative_eq!(
+            diagonal_periods(&M, &K)[0],
+            std::f64::consts::PI,
+            epsilon = 1e-12
+        );
     }
 
     #[test]
@@ -125,7 +135,11 @@ mod tests {
         let (M, K) = coupled_pair();
         let m = modes(&M, &K).unwrap();
         let Phi = m.shapes;
-        assert_relative_eq!(Phi.transpose() * M * Phi, Matrix6::identity(), epsilon = 1e-12);
+        assert_relative_eq!(
+            Phi.transpose() * M * Phi,
+            Matrix6::identity(),
+            epsilon = 1e-12
+        );
         for i in 0..6 {
             let phi = Phi.column(i);
             let residual = K * phi - m.omega[i].powi(2) * (M * phi);
@@ -153,6 +167,9 @@ mod tests {
     #[test]
     fn indefinite_mass_is_an_error() {
         let M = -Matrix6::<f64>::identity();
-        assert!(matches!(modes(&M, &Matrix6::identity()), Err(SimError::MassNotPositiveDefinite)));
+        assert!(matches!(
+            modes(&M, &Matrix6::identity()),
+            Err(SimError::MassNotPositiveDefinite)
+        ));
     }
 }

@@ -18,19 +18,20 @@
 //! diagonal tangent.
 use nalgebra::{Matrix6, Vector3, Vector6};
 use spardyn_hydro::{
-    AiryWave, Fluid, HeaveAddedMass, Hull, Hydrostatics, MorisonModel, MorisonOptions, Section, Stretching,
-    added_mass, rigid_body_mass, solid_cylinder_inertia,
+    AiryWave, Fluid, HeaveAddedMass, Hull, Hydrostatics, MorisonModel, MorisonOptions, Section,
+    Stretching, added_mass, rigid_body_mass, solid_cylinder_inertia,
 };
 use spardyn_mooring::{
-    InitialConfiguration, MooringState, MooringSystem, Segment, StretchModel, SystemForm, initial_configuration,
+    InitialConfiguration, MooringState, MooringSystem, Segment, StretchModel, SystemForm,
+    initial_configuration,
 };
 
 use crate::damping::{modal_damping, rayleigh_damping};
 use crate::error::SimError;
 use crate::modal::{Modes, diagonal_periods, modes};
 use crate::spec::{
-    AngleReference, CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec, MooringModel, StretchSpec,
-    StretchingSpec,
+    AngleReference, CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec,
+    MooringModel, StretchSpec, StretchingSpec,
 };
 
 /// Natural periods (s) at one pose.
@@ -73,17 +74,31 @@ pub struct Spar {
 }
 
 fn invalid(field: &str, value: impl std::fmt::Display, reason: &str) -> SimError {
-    SimError::InvalidInput { field: field.to_owned(), value: value.to_string(), reason: reason.to_owned() }
+    SimError::InvalidInput {
+        field: field.to_owned(),
+        value: value.to_string(),
+        reason: reason.to_owned(),
+    }
 }
 
 fn matrix6(field: &str, rows: Option<&Vec<Vec<f64>>>) -> Result<Matrix6<f64>, SimError> {
-    let Some(rows) = rows else { return Ok(Matrix6::zeros()) };
+    let Some(rows) = rows else {
+        return Ok(Matrix6::zeros());
+    };
     if rows.len() != 6 || rows.iter().any(|r| r.len() != 6) {
-        return Err(invalid(field, format!("{} rows", rows.len()), "must be a 6x6 matrix"));
+        return Err(invalid(
+            field,
+            format!("{} rows", rows.len()),
+            "must be a 6x6 matrix",
+        ));
     }
     let m = Matrix6::from_fn(|i, j| rows[i][j]);
     if m.iter().any(|v| !v.is_finite()) {
-        return Err(invalid(field, "a non-finite entry", "entries must be finite"));
+        return Err(invalid(
+            field,
+            "a non-finite entry",
+            "entries must be finite",
+        ));
     }
     Ok(m)
 }
@@ -93,18 +108,7 @@ impl Spar {
     pub fn build(spec: &CaseSpec) -> Result<Self, SimError> {
         let site = &spec.site;
         let fluid = Fluid::new(site.water_density, site.gravity, site.water_depth)?;
-        let sections = spec
-            .spar
-            .sections
-            .iter()
-            .map(|s| Section {
-                length: s.length,
-                bottom_diameter: s.bottom_diameter,
-                top_diameter: s.top_diameter,
-                drag_coefficient: s.drag_coefficient,
-                inertia_coefficient: s.inertia_coefficient,
-            })
-            .collect();
+        let sections = spec.spar.sections.iter().map(section_of).collect();
         let hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
         let hydrostatics = Hydrostatics::new(&hull, &fluid);
         let heave = match spec.hydrodynamics.heave_added_mass {
@@ -127,28 +131,54 @@ impl Spar {
             },
         )?;
         let waves = &spec.waves;
-        let wave = AiryWave::new(waves.height, waves.period, waves.heading.to_radians(), site.water_depth, site.gravity)?;
+        let wave = AiryWave::new(
+            waves.height,
+            waves.period,
+            waves.heading.to_radians(),
+            site.water_depth,
+            site.gravity,
+        )?;
         let (initial, mooring) = build_mooring(spec, &hull)?;
 
         let mut weight = spec.spar.weight;
         if !(weight.is_finite() && weight > 0.0) {
-            return Err(invalid("spar.weight", weight, "must be positive and finite"));
+            return Err(invalid(
+                "spar.weight",
+                weight,
+                "must be positive and finite",
+            ));
         }
-        let additional_stiffness = matrix6("spar.additional_stiffness", spec.spar.additional_stiffness.as_ref())?;
-        let additional_damping = matrix6("spar.additional_damping", spec.spar.additional_damping.as_ref())?;
+        let additional_stiffness = matrix6(
+            "spar.additional_stiffness",
+            spec.spar.additional_stiffness.as_ref(),
+        )?;
+        let additional_damping = matrix6(
+            "spar.additional_damping",
+            spec.spar.additional_damping.as_ref(),
+        )?;
         if spec.spar.imbalance == Imbalance::Ballast {
             let mut state = mooring.state();
             let pull = mooring.evaluate(&Vector6::zeros(), &mut state)?.force[2];
             weight = hydrostatics.buoyancy + pull;
             if weight <= 0.0 {
-                return Err(invalid("spar.imbalance", "ballast", "the mooring pull exceeds the buoyancy"));
+                return Err(invalid(
+                    "spar.imbalance",
+                    "ballast",
+                    "the mooring pull exceeds the buoyancy",
+                ));
             }
         }
         let mass = weight / site.gravity;
         let inertia = match &spec.spar.inertia {
-            InertiaSpec::Named(name) if name == "solid_cylinder" => solid_cylinder_inertia(mass, &hull)?,
+            InertiaSpec::Named(name) if name == "solid_cylinder" => {
+                solid_cylinder_inertia(mass, &hull)?
+            }
             InertiaSpec::Named(name) => {
-                return Err(invalid("spar.inertia", name, "must be \"solid_cylinder\" or a {roll, pitch, yaw} table"));
+                return Err(invalid(
+                    "spar.inertia",
+                    name,
+                    "must be \"solid_cylinder\" or a {roll, pitch, yaw} table",
+                ));
             }
             InertiaSpec::Given { roll, pitch, yaw } => [*roll, *pitch, *yaw],
         };
@@ -172,12 +202,19 @@ impl Spar {
             equilibrium: Vector6::zeros(),
             initial_stiffness: Matrix6::zeros(),
             damping: Matrix6::zeros(),
-            modes: Modes { omega: Vector6::zeros(), shapes: Matrix6::identity() },
+            modes: Modes {
+                omega: Vector6::zeros(),
+                shapes: Matrix6::identity(),
+            },
         };
         spar.equilibrium = spar.solve_equilibrium()?;
         let mut state = spar.mooring.state();
         let tangent = spar.static_load(&spar.equilibrium, &mut state)?.1;
-        spar.initial_stiffness = if spar.coupled { tangent } else { Matrix6::from_diagonal(&tangent.diagonal()) };
+        spar.initial_stiffness = if spar.coupled {
+            tangent
+        } else {
+            Matrix6::from_diagonal(&tangent.diagonal())
+        };
         spar.modes = modes(&spar.mass, &spar.initial_stiffness)?;
         let ratio = spec.damping.ratio;
         if !(ratio.is_finite() && (0.0..1.0).contains(&ratio)) {
@@ -189,7 +226,11 @@ impl Spar {
                 let (w1, w2) = match spec.damping.rayleigh_periods {
                     Some([t1, t2]) => {
                         if !(t1 > 0.0 && t2 > t1 && t2.is_finite()) {
-                            return Err(invalid("damping.rayleigh_periods", format!("[{t1}, {t2}]"), "need 0 < T1 < T2"));
+                            return Err(invalid(
+                                "damping.rayleigh_periods",
+                                format!("[{t1}, {t2}]"),
+                                "need 0 < T1 < T2",
+                            ));
                         }
                         (std::f64::consts::TAU / t2, std::f64::consts::TAU / t1)
                     }
@@ -198,7 +239,11 @@ impl Spar {
                         let low = positive.clone().fold(f64::INFINITY, f64::min);
                         let high = positive.fold(0.0, f64::max);
                         if !(low.is_finite() && high > low) {
-                            return Err(invalid("damping.form", "rayleigh", "needs two distinct natural frequencies"));
+                            return Err(invalid(
+                                "damping.form",
+                                "rayleigh",
+                                "needs two distinct natural frequencies",
+                            ));
                         }
                         (low, high)
                     }
@@ -249,7 +294,9 @@ impl Spar {
     /// Mooring states for [`Spar::restoring`].
     #[must_use]
     pub fn mooring_states(&self) -> Vec<MooringState> {
-        (0..if self.coupled { 1 } else { 6 }).map(|_| self.mooring.state()).collect()
+        (0..if self.coupled { 1 } else { 6 })
+            .map(|_| self.mooring.state())
+            .collect()
     }
 
     fn solve_equilibrium(&self) -> Result<Vector6<f64>, SimError> {
@@ -286,7 +333,11 @@ impl Spar {
     pub fn periods(&self, x: &Vector6<f64>) -> Result<Periods, SimError> {
         let mut states = self.mooring_states();
         let (_, tangent) = self.restoring(x, &mut states)?;
-        let K = if self.coupled { tangent } else { Matrix6::from_diagonal(&tangent.diagonal()) };
+        let K = if self.coupled {
+            tangent
+        } else {
+            Matrix6::from_diagonal(&tangent.diagonal())
+        };
         Ok(Periods {
             diagonal: diagonal_periods(&self.structural_mass, &K),
             diagonal_added_mass: diagonal_periods(&self.mass, &K),
@@ -301,8 +352,30 @@ impl Spar {
     }
 }
 
+/// The case's initial line configuration and mooring system, without the rest of the model.
+pub fn build_mooring_of(
+    spec: &CaseSpec,
+) -> Result<(InitialConfiguration, MooringSystem), SimError> {
+    let sections = spec.spar.sections.iter().map(section_of).collect();
+    let hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
+    build_mooring(spec, &hull)
+}
+
+fn section_of(s: &crate::spec::SectionSpec) -> Section {
+    Section {
+        length: s.length,
+        bottom_diameter: s.bottom_diameter,
+        top_diameter: s.top_diameter,
+        drag_coefficient: s.drag_coefficient,
+        inertia_coefficient: s.inertia_coefficient,
+    }
+}
+
 /// The paper's initial configuration (section 6) and the line system built on it.
-fn build_mooring(spec: &CaseSpec, hull: &Hull) -> Result<(InitialConfiguration, MooringSystem), SimError> {
+fn build_mooring(
+    spec: &CaseSpec,
+    hull: &Hull,
+) -> Result<(InitialConfiguration, MooringSystem), SimError> {
     let m = &spec.mooring;
     let segments: Vec<Segment> = m
         .segments
@@ -311,7 +384,11 @@ fn build_mooring(spec: &CaseSpec, hull: &Hull) -> Result<(InitialConfiguration, 
         .map(|(index, s)| Segment {
             name: s.name.clone(),
             // The first segment's length is the unknown of the initial configuration.
-            length: if index == 0 { s.length.unwrap_or(1.0) } else { s.length.unwrap_or(f64::NAN) },
+            length: if index == 0 {
+                s.length.unwrap_or(1.0)
+            } else {
+                s.length.unwrap_or(f64::NAN)
+            },
             weight_per_length: s.weight_per_length,
             axial_stiffness: s.axial_stiffness,
             diameter: s.diameter,
@@ -319,7 +396,11 @@ fn build_mooring(spec: &CaseSpec, hull: &Hull) -> Result<(InitialConfiguration, 
         })
         .collect();
     if let Some(index) = m.segments.iter().skip(1).position(|s| s.length.is_none()) {
-        return Err(invalid(&format!("mooring.segments[{}].length", index + 1), "missing", "only the first segment's length is derived"));
+        return Err(invalid(
+            &format!("mooring.segments[{}].length", index + 1),
+            "missing",
+            "only the first segment's length is derived",
+        ));
     }
     let angle = match m.fairlead_angle_from {
         AngleReference::Horizontal => m.fairlead_angle,
@@ -329,19 +410,24 @@ fn build_mooring(spec: &CaseSpec, hull: &Hull) -> Result<(InitialConfiguration, 
     let fairlead_depth = cg_depth - m.fairlead_above_cg;
     let water_depth = spec.site.water_depth;
     if !(fairlead_depth > 0.0 && fairlead_depth < water_depth) {
-        return Err(invalid("mooring.fairlead_above_cg", m.fairlead_above_cg, "puts the fairlead above the water or below the seabed"));
+        return Err(invalid(
+            "mooring.fairlead_above_cg",
+            m.fairlead_above_cg,
+            "puts the fairlead above the water or below the seabed",
+        ));
     }
     let stretch = match m.stretch {
         StretchSpec::Exact => StretchModel::Exact,
         StretchSpec::Paper => StretchModel::Paper,
     };
-    let initial = initial_configuration(
+    let mut initial = initial_configuration(
         &segments,
         m.initial_horizontal_force,
         angle.to_radians(),
         water_depth - fairlead_depth,
         stretch,
     )?;
+    initial.line = initial.line.with_strain_limit(m.maximum_strain)?;
     let headings: Vec<f64> = m.headings.iter().map(|h| h.to_radians()).collect();
     let form = match m.model {
         MooringModel::Exact => SystemForm::Exact,

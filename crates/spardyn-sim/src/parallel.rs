@@ -24,7 +24,10 @@ pub struct Parallelism {
 impl Parallelism {
     #[must_use]
     pub fn with_threads(threads: Option<usize>) -> Self {
-        Self { threads, ..Self::default() }
+        Self {
+            threads,
+            ..Self::default()
+        }
     }
 
     #[must_use]
@@ -34,7 +37,12 @@ impl Parallelism {
 
     /// Maps `run` over `inputs` (with each member's mutable output slot) on a pool of
     /// `self.threads` threads, in input order.
-    pub fn map<I, O, R, F>(&self, inputs: &[I], outputs: &mut [O], run: F) -> Result<Vec<Result<R, SimError>>, SimError>
+    pub fn map<I, O, R, F>(
+        &self,
+        inputs: &[I],
+        outputs: &mut [O],
+        run: F,
+    ) -> Result<Vec<Result<R, SimError>>, SimError>
     where
         I: Sync,
         O: Send,
@@ -69,7 +77,11 @@ impl Parallelism {
                 .par_iter()
                 .zip(outputs.par_iter_mut())
                 .map(|(input, output)| {
-                    let result = if self.cancelled() { Err(SimError::Cancelled) } else { run(input, output) };
+                    let result = if self.cancelled() {
+                        Err(SimError::Cancelled)
+                    } else {
+                        run(input, output)
+                    };
                     self.completed.fetch_add(1, Ordering::Relaxed);
                     result
                 })
@@ -93,14 +105,20 @@ mod tests {
         let inputs: Vec<u64> = (0..200).collect();
         let run = |&i: &u64, out: &mut f64| {
             if i == 17 {
-                return Err(SimError::InvalidInput { field: "i".into(), value: i.to_string(), reason: "odd one".into() });
+                return Err(SimError::InvalidInput {
+                    field: "i".into(),
+                    value: i.to_string(),
+                    reason: "odd one".into(),
+                });
             }
             *out = (i as f64).sqrt();
             Ok(i * i)
         };
         let mut one = vec![0.0; 200];
         let mut two = vec![0.0; 200];
-        let serial = Parallelism::with_threads(Some(1)).map(&inputs, &mut one, run).unwrap();
+        let serial = Parallelism::with_threads(Some(1))
+            .map(&inputs, &mut one, run)
+            .unwrap();
         let par = Parallelism::with_threads(Some(2));
         let parallel = par.map(&inputs, &mut two, run).unwrap();
         assert_eq!(par.completed.load(Ordering::Relaxed), 200);
@@ -120,7 +138,11 @@ mod tests {
         par.cancel.store(true, Ordering::Relaxed);
         let mut out = vec![(); 5];
         let results = par.map(&[1, 2, 3, 4, 5], &mut out, |_, ()| Ok(())).unwrap();
-        assert!(results.iter().all(|r| matches!(r, Err(SimError::Cancelled))));
+        assert!(
+            results
+                .iter()
+                .all(|r| matches!(r, Err(SimError::Cancelled)))
+        );
     }
 
     #[test]

@@ -2,12 +2,19 @@
 //! with the values of `python/spardyn/cases/paper-A.toml` (the TOML is the source of truth for
 //! users; a test in `tests/test_native.py` checks the two agree).
 use crate::spec::{
-    AngleReference, CaseSpec, DampingForm, DampingSpec, HeaveAddedMassSpec, HydrodynamicsSpec, Imbalance,
-    InertiaSpec, IterationSpec, MooringModel, MooringSpec, SectionSpec, SegmentSpec, SimulationSpec, SiteSpec,
-    SparSpec, StartSpec, StiffnessSpec, StretchSpec, StretchingSpec, WaveKind, WavesSpec,
+    AngleReference, CaseSpec, DampingForm, DampingSpec, HeaveAddedMassSpec, HydrodynamicsSpec,
+    Imbalance, InertiaSpec, IterationSpec, MooringModel, MooringSpec, SectionSpec, SegmentSpec,
+    SimulationSpec, SiteSpec, SparSpec, StartSpec, StiffnessSpec, StretchSpec, StretchingSpec,
+    WaveKind, WavesSpec,
 };
 
-fn segment(name: &str, length: Option<f64>, weight_per_length: f64, diameter: f64, area: f64) -> SegmentSpec {
+fn segment(
+    name: &str,
+    length: Option<f64>,
+    weight_per_length: f64,
+    diameter: f64,
+    area: f64,
+) -> SegmentSpec {
     SegmentSpec {
         name: name.to_owned(),
         length,
@@ -26,7 +33,11 @@ pub fn paper_a() -> CaseSpec {
         name: "paper-A".into(),
         description: String::new(),
         extends: None,
-        site: SiteSpec { water_depth: 914.4, water_density: 1025.0, gravity: 9.81 },
+        site: SiteSpec {
+            water_depth: 914.4,
+            water_density: 1025.0,
+            gravity: 9.81,
+        },
         spar: SparSpec {
             weight: 2.6e9,
             draft: 198.14,
@@ -52,6 +63,7 @@ pub fn paper_a() -> CaseSpec {
             fairlead_radius: 20.26,
             fairlead_above_cg: 0.2,
             youngs_modulus: 2.0e11,
+            maximum_strain: 0.02,
             model: MooringModel::Exact,
             stretch: StretchSpec::Exact,
             segments: vec![
@@ -67,8 +79,17 @@ pub fn paper_a() -> CaseSpec {
             heave_added_mass: HeaveAddedMassSpec::KeelDisk,
             strip_count: 40,
         },
-        waves: WavesSpec { kind: WaveKind::Regular, height: 7.0, period: 12.5, heading: 0.0 },
-        damping: DampingSpec { ratio: 0.05, form: DampingForm::Modal, rayleigh_periods: None },
+        waves: WavesSpec {
+            kind: WaveKind::Regular,
+            height: 7.0,
+            period: 12.5,
+            heading: 0.0,
+        },
+        damping: DampingSpec {
+            ratio: 0.05,
+            form: DampingForm::Modal,
+            rayleigh_periods: None,
+        },
         stiffness: StiffnessSpec { coupled: true },
         simulation: SimulationSpec {
             time_step: 0.05,

@@ -5,7 +5,9 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use nalgebra::{Matrix6, Vector6};
 use spardyn_body::Kinematics;
 use spardyn_mooring::MooringState;
-use spardyn_newmark::{IterationScheme, Load, Newmark, NewmarkConfig, NewmarkError, StructuralSystem};
+use spardyn_newmark::{
+    IterationScheme, Load, Newmark, NewmarkConfig, NewmarkError, StructuralSystem,
+};
 
 use crate::error::SimError;
 use crate::model::Spar;
@@ -58,9 +60,16 @@ impl StructuralSystem<6> for SparSystem<'_> {
 
     fn load(&mut self, t: f64, x: &Vector6<f64>, v: &Vector6<f64>) -> Result<Load<6>, SimError> {
         let kinematics = Kinematics::new(x);
-        let wave = self.spar.morison.loads(&self.spar.wave, self.ramp.at(t), t, x, v, &kinematics);
+        let wave = self
+            .spar
+            .morison
+            .loads(&self.spar.wave, self.ramp.at(t), t, x, v, &kinematics);
         let (force, stiffness) = self.spar.restoring(x, &mut self.states)?;
-        Ok(Load { force: wave + force, stiffness, damping: None })
+        Ok(Load {
+            force: wave + force,
+            stiffness,
+            damping: None,
+        })
     }
 }
 
@@ -99,7 +108,11 @@ pub fn sample_count(simulation: &SimulationSpec) -> usize {
 
 fn step_count(simulation: &SimulationSpec) -> usize {
     let steps = (simulation.duration / simulation.time_step).round();
-    if steps.is_finite() && steps >= 1.0 { steps as usize } else { 0 }
+    if steps.is_finite() && steps >= 1.0 {
+        steps as usize
+    } else {
+        0
+    }
 }
 
 fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
@@ -113,13 +126,21 @@ fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
         return Err(bad("time_step", s.time_step, "must be positive and finite"));
     }
     if !(s.duration.is_finite() && s.duration >= s.time_step) {
-        return Err(bad("duration", s.duration, "must be finite and at least one time step"));
+        return Err(bad(
+            "duration",
+            s.duration,
+            "must be finite and at least one time step",
+        ));
     }
     if step_count(s) > 100_000_000 {
         return Err(bad("duration", s.duration, "more than 1e8 time steps"));
     }
     if !(s.ramp_duration.is_finite() && s.ramp_duration >= 0.0) {
-        return Err(bad("ramp_duration", s.ramp_duration, "must be finite and non-negative"));
+        return Err(bad(
+            "ramp_duration",
+            s.ramp_duration,
+            "must be finite and non-negative",
+        ));
     }
     let [t0, t1] = s.output_window;
     if !(t0.is_finite() && t1.is_finite() && t0 < t1) {
@@ -154,7 +175,11 @@ pub fn run(
         displacement_scale: Vector6::from_row_slice(&DISPLACEMENT_SCALE),
         ..NewmarkConfig::default()
     };
-    let system = SparSystem { spar, states: spar.mooring_states(), ramp };
+    let system = SparSystem {
+        spar,
+        states: spar.mooring_states(),
+        ramp,
+    };
     let mut newmark = Newmark::new(system, config, 0.0, spar.equilibrium, Vector6::zeros())
         .map_err(|e| integration_error(e, 0.0))?;
     let lines = spar.mooring.lines().len();
@@ -179,7 +204,8 @@ pub fn run(
         let equilibria = if spar.coupled {
             states[0].equilibria()
         } else {
-            spar.mooring.evaluate(&state.displacement, &mut output_state)?;
+            spar.mooring
+                .evaluate(&state.displacement, &mut output_state)?;
             output_state.equilibria()
         };
         for (tension, equilibrium) in tensions.iter_mut().zip(equilibria) {
@@ -187,8 +213,16 @@ pub fn run(
         }
         let response = state.displacement - spar.equilibrium;
         let kinematics = Kinematics::new(&state.displacement);
-        let wave_elevation =
-            spar.morison.waterline(&spar.wave, ramp.at(state.time), state.time, &state.displacement, &kinematics).elevation;
+        let wave_elevation = spar
+            .morison
+            .waterline(
+                &spar.wave,
+                ramp.at(state.time),
+                state.time,
+                &state.displacement,
+                &kinematics,
+            )
+            .elevation;
         summary.add(state.time, &response, &tensions);
         observe(&Sample {
             index,
@@ -213,11 +247,25 @@ pub fn run(
 
 fn integration_error(error: NewmarkError<SimError>, time: f64) -> SimError {
     match error {
-        NewmarkError::System(source) => SimError::Load { time, source: Box::new(source) },
-        NewmarkError::NotConverged { time, dof, residual, iterations } => {
-            SimError::NotConverged { time, dof: crate::DOF_NAMES[dof], residual, iterations }
-        }
-        NewmarkError::NonFinite { time, dof } => SimError::NonFinite { time, dof: crate::DOF_NAMES[dof] },
+        NewmarkError::System(source) => SimError::Load {
+            time,
+            source: Box::new(source),
+        },
+        NewmarkError::NotConverged {
+            time,
+            dof,
+            residual,
+            iterations,
+        } => SimError::NotConverged {
+            time,
+            dof: crate::DOF_NAMES[dof],
+            residual,
+            iterations,
+        },
+        NewmarkError::NonFinite { time, dof } => SimError::NonFinite {
+            time,
+            dof: crate::DOF_NAMES[dof],
+        },
         NewmarkError::SingularMass { time } | NewmarkError::SingularEffectiveStiffness { time } => {
             SimError::SingularEffectiveStiffness { time }
         }
@@ -261,8 +309,10 @@ impl Histories {
         self.displacement.push((*sample.displacement).into());
         self.velocity.push((*sample.velocity).into());
         self.wave_elevation.push(sample.wave_elevation);
-        self.fairlead_tension.extend_from_slice(sample.fairlead_tension);
-        self.iterations.push(u32::try_from(sample.iterations).unwrap_or(u32::MAX));
+        self.fairlead_tension
+            .extend_from_slice(sample.fairlead_tension);
+        self.iterations
+            .push(u32::try_from(sample.iterations).unwrap_or(u32::MAX));
     }
 }
 
@@ -278,7 +328,14 @@ pub struct RunOutput {
 /// Builds and runs a case, keeping its time histories.
 pub fn simulate(spec: &CaseSpec, monitor: Monitor<'_>) -> Result<RunOutput, SimError> {
     let spar = Spar::build(spec)?;
-    let mut histories = Histories::with_capacity(sample_count(&spec.simulation), spar.mooring.lines().len());
-    let summary = run(&spar, &spec.simulation, monitor, |sample| histories.push(sample))?;
-    Ok(RunOutput { summary, histories, equilibrium: spar.equilibrium })
+    let mut histories =
+        Histories::with_capacity(sample_count(&spec.simulation), spar.mooring.lines().len());
+    let summary = run(&spar, &spec.simulation, monitor, |sample| {
+        histories.push(sample)
+    })?;
+    Ok(RunOutput {
+        summary,
+        histories,
+        equilibrium: spar.equilibrium,
+    })
 }

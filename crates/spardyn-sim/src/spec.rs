@@ -106,6 +106,8 @@ pub struct MooringSpec {
     pub fairlead_above_cg: f64,
     /// Young's modulus used for segments given by effective area (Pa).
     pub youngs_modulus: f64,
+    /// Largest mean strain `T/EA` a segment may take before it counts as overstretched.
+    pub maximum_strain: f64,
     pub model: MooringModel,
     pub stretch: StretchSpec,
     /// Segments from the fairlead to the anchor.

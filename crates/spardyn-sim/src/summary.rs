@@ -92,7 +92,12 @@ impl SummaryAccumulator {
             self.window_sum += x;
             self.window_samples += 1;
         }
-        for ((max, min), &tension) in self.tension_max.iter_mut().zip(&mut self.tension_min).zip(tensions) {
+        for ((max, min), &tension) in self
+            .tension_max
+            .iter_mut()
+            .zip(&mut self.tension_min)
+            .zip(tensions)
+        {
             *max = max.max(tension);
             *min = min.min(tension);
         }
@@ -125,14 +130,22 @@ impl SummaryAccumulator {
                 amplitude: 0.5 * (max - min),
                 record_max,
                 record_min,
-                record_peak: if record_max.abs() >= record_min.abs() { record_max } else { record_min },
+                record_peak: if record_max.abs() >= record_min.abs() {
+                    record_max
+                } else {
+                    record_min
+                },
             }
         });
         Summary {
             dofs,
             tension_max: self.tension_max.clone(),
             tension_min: self.tension_min.clone(),
-            mean_iterations: if self.steps > 0 { self.iterations as f64 / self.steps as f64 } else { 0.0 },
+            mean_iterations: if self.steps > 0 {
+                self.iterations as f64 / self.steps as f64
+            } else {
+                0.0
+            },
         }
     }
 }

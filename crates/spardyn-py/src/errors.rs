@@ -1,0 +1,40 @@
+//! One mapping from core errors to the Python exception hierarchy of `spardyn.errors`.
+use pyo3::PyErr;
+use pyo3::exceptions::PyKeyboardInterrupt;
+use spardyn_sim::{ErrorKind, SimError};
+
+pyo3::import_exception!(spardyn.errors, InputError);
+pyo3::import_exception!(spardyn.errors, CatenaryError);
+pyo3::import_exception!(spardyn.errors, ConvergenceError);
+
+/// A core error on its way to Python (a newtype, for the orphan rule).
+pub struct PyCoreErr(pub SimError);
+
+impl From<SimError> for PyCoreErr {
+    fn from(error: SimError) -> Self {
+        Self(error)
+    }
+}
+
+impl From<spardyn_mooring::MooringError> for PyCoreErr {
+    fn from(error: spardyn_mooring::MooringError) -> Self {
+        Self(SimError::from(error))
+    }
+}
+
+impl From<PyCoreErr> for PyErr {
+    fn from(PyCoreErr(error): PyCoreErr) -> Self {
+        let message = error.to_string();
+        match error.kind() {
+            ErrorKind::Input => InputError::new_err(message),
+            ErrorKind::Catenary => CatenaryError::new_err(message),
+            ErrorKind::Convergence => ConvergenceError::new_err(message),
+            ErrorKind::Cancelled => PyKeyboardInterrupt::new_err(message),
+        }
+    }
+}
+
+/// A case dict that does not have the shape of a case.
+pub fn case_shape_error(error: &pythonize::PythonizeError) -> PyErr {
+    InputError::new_err(format!("case: {error}"))
+}

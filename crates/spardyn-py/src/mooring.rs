@@ -1,0 +1,121 @@
+//! `mooring_curve` and `line_profile`: one line of a case (paper sections 6-7).
+use numpy::{PyArray1, PyReadonlyArray1};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::case::extract_case;
+use crate::errors::PyCoreErr;
+
+/// Force-excursion curve of one line of `case` (paper section 7, Fig. 7).
+///
+/// Parameters
+/// ----------
+/// case : dict
+///     A validated case (``Case.native()``).
+/// excursions : numpy.ndarray
+///     Horizontal fairlead excursions (m), positive away from the anchor.
+///
+/// Returns
+/// -------
+/// dict
+///     ``excursion_m``, ``horizontal_force_N``, ``vertical_force_N``,
+///     ``horizontal_stiffness_N_per_m``, ``vertical_stiffness_N_per_m`` (arrays), ``regime`` and
+///     ``touchdown_segment`` (lists), ``initial`` (the initial configuration).
+#[pyfunction]
+#[pyo3(signature = (case, excursions))]
+pub fn mooring_curve<'py>(
+    py: Python<'py>,
+    case: &Bound<'py, PyAny>,
+    excursions: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let spec = extract_case(case)?;
+    let excursions = excursions.as_slice()?.to_vec();
+    let curve = py
+        .detach(|| spardyn_sim::curve::mooring_curve(&spec, &excursions))
+        .map_err(PyCoreErr)?;
+    let names: Vec<&str> = spec
+        .mooring
+        .segments
+        .iter()
+        .map(|s| s.name.as_str())
+        .collect();
+    let column = |f: fn(&spardyn_mooring::ExcursionPoint) -> f64| {
+        curve.points.iter().map(f).collect::<Vec<_>>()
+    };
+    let out = PyDict::new(py);
+    out.set_item(
+        "excursion_m",
+        PyArray1::from_vec(py, column(|p| p.excursion)),
+    )?;
+    out.set_item(
+        "horizontal_force_N",
+        PyArray1::from_vec(py, column(|p| p.horizontal_force)),
+    )?;
+    out.set_item(
+        "vertical_force_N",
+        PyArray1::from_vec(py, column(|p| p.vertical_force)),
+    )?;
+    out.set_item(
+        "horizontal_stiffness_N_per_m",
+        PyArray1::from_vec(py, column(|p| p.horizontal_stiffness)),
+    )?;
+    out.set_item(
+        "vertical_stiffness_N_per_m",
+        PyArray1::from_vec(py, column(|p| p.vertical_stiffness)),
+    )?;
+    out.set_item(
+        "fairlead_tension_N",
+        PyArray1::from_vec(py, column(|p| p.fairlead_tension)),
+    )?;
+    let line = &curve.initial.line;
+    out.set_item(
+        "regime",
+        curve
+            .points
+            .iter()
+            .map(|p| line.regime_name(p.regime))
+            .collect::<Vec<_>>(),
+    )?;
+    out.set_item(
+        "touchdown_segment",
+        curve
+            .points
+            .iter()
+            .map(|p| p.touchdown_segment.map(|i| names[i]))
+            .collect::<Vec<_>>(),
+    )?;
+    let initial = PyDict::new(py);
+    let i = &curve.initial;
+    initial.set_item("horizontal_force_N", i.horizontal_force)?;
+    initial.set_item("vertical_force_N", i.vertical_force)?;
+    let hanging = PyDict::new(py);
+    for (name, length) in names.iter().zip(&i.suspended_lengths) {
+        hanging.set_item(name, length)?;
+    }
+    initial.set_item("hanging_length_m", hanging)?;
+    initial.set_item("grounded_length_m", i.grounded_length)?;
+    initial.set_item("anchor_radius_m", curve.anchor_radius)?;
+    initial.set_item("span_m", i.span)?;
+    initial.set_item("fairlead_height_m", i.height)?;
+    initial.set_item("mooring_line_length_m", line.segments()[0].length)?;
+    initial.set_item("touchdown_segment", names[i.touchdown_segment])?;
+    out.set_item("initial", initial)?;
+    Ok(out)
+}
+
+/// Points along one line of `case` with its fairlead moved by `excursion` (m): arrays of the
+/// horizontal distance from the anchor and the height above the seabed (m).
+#[pyfunction]
+#[pyo3(signature = (case, excursion=0.0, points_per_segment=50))]
+pub fn line_profile<'py>(
+    py: Python<'py>,
+    case: &Bound<'py, PyAny>,
+    excursion: f64,
+    points_per_segment: usize,
+) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    let spec = extract_case(case)?;
+    let points = spardyn_sim::curve::line_profile(&spec, excursion, points_per_segment)
+        .map_err(PyCoreErr)?;
+    let (x, z): (Vec<f64>, Vec<f64>) = points.into_iter().unzip();
+    Ok((PyArray1::from_vec(py, x), PyArray1::from_vec(py, z)))
+}

@@ -1,0 +1,171 @@
+//! `simulate` and `periods`: one case in the time domain, and its natural periods.
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use numpy::ndarray::{Array1, Array2};
+use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use spardyn_sim::summary::Summary;
+use spardyn_sim::{DOF_NAMES, simulate::Monitor};
+
+use crate::case::extract_case;
+use crate::detached::run_detached;
+use crate::errors::{InputError, PyCoreErr};
+
+/// The summary as `{dof: {stat: value}}`.
+pub fn summary_dict<'py>(py: Python<'py>, summary: &Summary) -> PyResult<Bound<'py, PyDict>> {
+    let out = PyDict::new(py);
+    for (name, d) in DOF_NAMES.iter().zip(&summary.dofs) {
+        let dof = PyDict::new(py);
+        for (key, value) in [
+            ("max", d.max),
+            ("min", d.min),
+            ("mean", d.mean),
+            ("amplitude", d.amplitude),
+            ("record_max", d.record_max),
+            ("record_min", d.record_min),
+            ("record_peak", d.record_peak),
+        ] {
+            dof.set_item(key, value)?;
+        }
+        out.set_item(name, dof)?;
+    }
+    Ok(out)
+}
+
+fn shape_error(error: impl std::fmt::Display) -> PyErr {
+    pyo3::exceptions::PyRuntimeError::new_err(error.to_string())
+}
+
+/// Runs `case` in the time domain with the GIL released.
+///
+/// Parameters
+/// ----------
+/// case : dict
+///     A validated case (``Case.native()``).
+/// progress : callable, optional
+///     Called from this thread a few times a second with the fraction done (0 to 1).
+///
+/// Returns
+/// -------
+/// dict
+///     ``time`` (n,), ``displacement`` and ``velocity`` (n, 6) from the still-water equilibrium,
+///     ``wave_elevation`` (n,), ``fairlead_tension`` (n, lines), ``iterations`` (n,),
+///     ``equilibrium`` (6,), ``summary``, ``tension_max``, ``tension_min``, ``mean_iterations``.
+#[pyfunction]
+#[pyo3(signature = (case, progress=None))]
+pub fn simulate<'py>(
+    py: Python<'py>,
+    case: &Bound<'py, PyAny>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let spec = extract_case(case)?;
+    let total = spardyn_sim::simulate::sample_count(&spec.simulation)
+        .saturating_sub(1)
+        .max(1) as f64;
+    let (done, cancel) = (AtomicUsize::new(0), AtomicBool::new(false));
+    let fraction = progress.map(|callback| -> PyResult<Py<PyAny>> {
+        // Turn the step counter into a fraction before it reaches the user's callable.
+        let code = c"lambda callback, total: (lambda done: callback(min(done / total, 1.0)))";
+        let make = py.eval(code, None, None)?;
+        Ok(make.call1((callback, total))?.unbind())
+    });
+    let fraction = fraction.transpose()?;
+    let output = run_detached(py, &done, &cancel, fraction.as_ref(), || {
+        spardyn_sim::simulate::simulate(
+            &spec,
+            Monitor {
+                steps: Some(&done),
+                cancel: Some(&cancel),
+            },
+        )
+    })?
+    .map_err(PyCoreErr)?;
+    let h = output.histories;
+    let n = h.time.len();
+    let out = PyDict::new(py);
+    out.set_item("time", h.time.into_pyarray(py))?;
+    let flat =
+        |rows: Vec<[f64; 6]>| Array2::from_shape_vec((n, 6), rows.into_iter().flatten().collect());
+    out.set_item(
+        "displacement",
+        flat(h.displacement).map_err(shape_error)?.into_pyarray(py),
+    )?;
+    out.set_item(
+        "velocity",
+        flat(h.velocity).map_err(shape_error)?.into_pyarray(py),
+    )?;
+    out.set_item("wave_elevation", h.wave_elevation.into_pyarray(py))?;
+    out.set_item(
+        "fairlead_tension",
+        Array2::from_shape_vec((n, h.lines), h.fairlead_tension)
+            .map_err(shape_error)?
+            .into_pyarray(py),
+    )?;
+    out.set_item(
+        "iterations",
+        Array1::from_vec(h.iterations).into_pyarray(py),
+    )?;
+    out.set_item(
+        "equilibrium",
+        PyArray1::from_slice(py, output.equilibrium.as_slice()),
+    )?;
+    out.set_item("summary", summary_dict(py, &output.summary)?)?;
+    out.set_item(
+        "tension_max",
+        PyArray1::from_vec(py, output.summary.tension_max.clone()),
+    )?;
+    out.set_item(
+        "tension_min",
+        PyArray1::from_vec(py, output.summary.tension_min.clone()),
+    )?;
+    out.set_item("mean_iterations", output.summary.mean_iterations)?;
+    out.set_item("steps_completed", done.load(Ordering::Relaxed))?;
+    Ok(out)
+}
+
+/// Natural periods (s) of `case` about its still-water equilibrium, or about the pose `about`
+/// (m, rad, from the design position).
+///
+/// Returns
+/// -------
+/// dict
+///     ``diagonal`` (the paper's way, dry mass), ``diagonal_added_mass`` and ``eigen`` (the
+///     generalized eigenproblem with added mass), each a list of six periods; ``equilibrium``.
+#[pyfunction]
+#[pyo3(signature = (case, about=None))]
+pub fn periods<'py>(
+    py: Python<'py>,
+    case: &Bound<'py, PyAny>,
+    about: Option<PyReadonlyArray1<'py, f64>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let spec = extract_case(case)?;
+    let about = match about {
+        Some(array) => {
+            let values = array.as_slice()?;
+            if values.len() != 6 || values.iter().any(|v| !v.is_finite()) {
+                return Err(InputError::new_err(
+                    "about: must be six finite numbers (m, rad)",
+                ));
+            }
+            Some(nalgebra::Vector6::from_column_slice(values))
+        }
+        None => None,
+    };
+    let (periods, equilibrium) = py
+        .detach(|| -> Result<_, spardyn_sim::SimError> {
+            let spar = spardyn_sim::model::Spar::build(&spec)?;
+            let pose = about.unwrap_or(spar.equilibrium);
+            Ok((spar.periods(&pose)?, spar.equilibrium))
+        })
+        .map_err(PyCoreErr)?;
+    let out = PyDict::new(py);
+    out.set_item("diagonal", periods.diagonal.as_slice().to_vec())?;
+    out.set_item(
+        "diagonal_added_mass",
+        periods.diagonal_added_mass.as_slice().to_vec(),
+    )?;
+    out.set_item("eigen", periods.eigen.as_slice().to_vec())?;
+    out.set_item("equilibrium", equilibrium.as_slice().to_vec())?;
+    Ok(out)
+}

@@ -1,0 +1,159 @@
+//! Many cases at once: every member built and run on its own thread of a rayon pool, results in
+//! input order and identical whatever the thread count (each member is computed by the same
+//! sequential code; nothing is reduced across members).
+//!
+//! Two output modes: summary only (a few hundred bytes per member), or the full displacement
+//! histories written into one preallocated `members x samples x 6` block (NaN-padded where a
+//! member has fewer samples or failed).
+use crate::error::SimError;
+use crate::model::Spar;
+use crate::parallel::Parallelism;
+use crate::simulate::{Monitor, run, sample_count};
+use crate::spec::CaseSpec;
+use crate::summary::{DofSummary, Summary};
+
+/// How a member ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MemberStatus {
+    Ok,
+    Failed,
+    Cancelled,
+}
+
+impl MemberStatus {
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Ok => "ok",
+            Self::Failed => "failed",
+            Self::Cancelled => "cancelled",
+        }
+    }
+}
+
+/// The result of one member: its status, and its statistics (NaN when it did not finish).
+#[derive(Clone, Debug)]
+pub struct MemberOutcome {
+    pub status: MemberStatus,
+    /// The error's kind name (`InputError`, `CatenaryError`, `ConvergenceError`), if it failed.
+    pub error_kind: Option<&'static str>,
+    pub message: String,
+    pub summary: Summary,
+}
+
+/// Displacement histories of every member: `time[m * samples + k]`,
+/// `displacement[(m * samples + k) * 6 + dof]`.
+#[derive(Clone, Debug, Default)]
+pub struct EnsembleHistories {
+    pub samples: usize,
+    pub time: Vec<f64>,
+    pub displacement: Vec<f64>,
+}
+
+/// Every member's outcome, in input order, and the histories if asked for.
+#[derive(Clone, Debug)]
+pub struct EnsembleOutput {
+    pub members: Vec<MemberOutcome>,
+    pub histories: Option<EnsembleHistories>,
+    pub threads: usize,
+}
+
+fn failed(error: &SimError) -> MemberOutcome {
+    let kind = error.kind();
+    MemberOutcome {
+        status: if kind == crate::ErrorKind::Cancelled {
+            MemberStatus::Cancelled
+        } else {
+            MemberStatus::Failed
+        },
+        error_kind: Some(kind.name()),
+        message: error.to_string(),
+        summary: Summary {
+            dofs: [DofSummary::NAN; 6],
+            tension_max: Vec::new(),
+            tension_min: Vec::new(),
+            mean_iterations: f64::NAN,
+        },
+    }
+}
+
+/// Runs every member of `specs` (members whose case could not even be read are given as
+/// `Err(error)` and reported failed) with `parallelism`.
+pub fn run_ensemble(
+    specs: &[Result<CaseSpec, SimError>],
+    parallelism: &Parallelism,
+    keep_histories: bool,
+) -> Result<EnsembleOutput, SimError> {
+    let samples = if keep_histories {
+        specs
+            .iter()
+            .filter_map(|s| s.as_ref().ok())
+            .map(|s| sample_count(&s.simulation))
+            .max()
+            .unwrap_or(0)
+    } else {
+        0
+    };
+    let members = specs.len();
+    let mut time = vec![f64::NAN; members * samples];
+    let mut displacement = vec![f64::NAN; members * samples * 6];
+    let mut slots: Vec<(&mut [f64], &mut [f64])> = if samples > 0 {
+        time.chunks_mut(samples)
+            .zip(displacement.chunks_mut(samples * 6))
+            .collect()
+    } else {
+        (0..members).map(|_| (&mut [][..], &mut [][..])).collect()
+    };
+    let results = parallelism.map(specs, &mut slots, |spec, (time, displacement)| {
+        let spec = spec.as_ref().map_err(|error| SimError::InvalidInput {
+            field: "case".into(),
+            value: String::new(),
+            reason: error.to_string(),
+        })?;
+        let spar = Spar::build(spec)?;
+        let monitor = Monitor {
+            steps: None,
+            cancel: Some(&parallelism.cancel),
+        };
+        run(&spar, &spec.simulation, monitor, |sample| {
+            if keep_histories {
+                time[sample.index] = sample.time;
+                displacement[sample.index * 6..sample.index * 6 + 6]
+                    .copy_from_slice(sample.displacement.as_slice());
+            }
+        })
+    })?;
+    drop(slots);
+    let members = results
+        .into_iter()
+        .zip(specs)
+        .map(|(result, spec)| match (result, spec) {
+            (Ok(summary), _) => MemberOutcome {
+                status: MemberStatus::Ok,
+                error_kind: None,
+                message: String::new(),
+                summary,
+            },
+            (Err(_), Err(original)) => failed(original),
+            (Err(error), Ok(_)) => failed(&error),
+        })
+        .collect::<Vec<_>>();
+    // A failed member's partial history is not a result.
+    if samples > 0 {
+        for (index, member) in members.iter().enumerate() {
+            if member.status != MemberStatus::Ok {
+                time[index * samples..(index + 1) * samples].fill(f64::NAN);
+                displacement[index * samples * 6..(index + 1) * samples * 6].fill(f64::NAN);
+            }
+        }
+    }
+    Ok(EnsembleOutput {
+        members,
+        histories: keep_histories.then_some(EnsembleHistories {
+            samples,
+            time,
+            displacement,
+        }),
+        threads: parallelism.thread_count(),
+    })
+}

@@ -1,0 +1,108 @@
+"""Running one case: the time-domain response, natural periods and their summaries.
+
+The physics is in the Rust core (`spardyn._native`); this module converts a validated
+:class:`~spardyn.cases.Case` into the core's plain dict, calls it, and labels the arrays it returns.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from spardyn import _native
+from spardyn.cases import Case, load_case
+from spardyn.results import dataset_from_arrays
+
+DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+
+
+@dataclass(frozen=True)
+class Result:
+    """One simulated case.
+
+    Attributes
+    ----------
+    case : the case that was run.
+    summary : per DOF, ``max``, ``min``, ``mean``, ``amplitude`` (half the peak-to-peak) over the
+        output window and ``record_max``, ``record_min``, ``record_peak`` over the whole record
+        (m or rad, relative to the still-water equilibrium).
+    dataset : the time histories (``displacement``, ``velocity``, ``wave_elevation``,
+        ``fairlead_tension``, ``iterations``) as an xarray Dataset.
+    equilibrium : the still-water equilibrium pose from the design position (m, rad).
+    """
+
+    case: Case
+    summary: dict[str, dict[str, float]]
+    dataset: xr.Dataset
+    equilibrium: np.ndarray
+
+    @property
+    def mean_offset(self) -> np.ndarray:
+        """The mean pose over the output window, from the design position (m, rad)."""
+        return self.equilibrium + np.array([self.summary[d]["mean"] for d in DOFS])
+
+
+def _as_case(case: Case | str, overrides: Sequence[str] | dict[str, Any]) -> Case:
+    if isinstance(case, Case):
+        return case.with_overrides(overrides) if overrides else case
+    return load_case(case, overrides)
+
+
+def simulate(
+    case: Case | str = "paper-A",
+    overrides: Sequence[str] | dict[str, Any] = (),
+    *,
+    progress: Callable[[float], None] | None = None,
+) -> Result:
+    """Runs a case in the time domain.
+
+    Parameters
+    ----------
+    case : a :class:`Case`, a shipped case name or a TOML path.
+    overrides : ``"dotted.path=value"`` strings or a ``{path: value}`` mapping applied first.
+    progress : called now and then with the fraction done (0 to 1), from the calling thread.
+    """
+    case = _as_case(case, overrides)
+    raw = _native.simulate(case.native(), progress=progress)
+    attrs = {
+        "case": case.name,
+        "source": str(case.source),
+        "case_toml": case.to_toml(),
+        "equilibrium": np.asarray(raw["equilibrium"], dtype=float),
+        "mean_iterations": float(raw["mean_iterations"]),
+    }
+    dataset = dataset_from_arrays(
+        raw["time"],
+        raw["displacement"],
+        raw["velocity"],
+        raw["wave_elevation"],
+        raw["fairlead_tension"],
+        raw["iterations"],
+        attrs,
+    )
+    summary = {dof: {k: float(v) for k, v in raw["summary"][dof].items()} for dof in DOFS}
+    return Result(case, summary, dataset, np.asarray(raw["equilibrium"], dtype=float))
+
+
+def periods(case: Case | str = "paper-A", about: Sequence[float] | None = None) -> dict[str, dict[str, float]]:
+    """Natural periods (s) about the still-water equilibrium, or about the pose ``about``.
+
+    ``diagonal`` is the paper's method (each DOF alone, dry mass and the diagonal of the tangent
+    stiffness); ``eigen`` the generalized eigenproblem with the full mass (added mass included)
+    and the full tangent stiffness, the physical answer.
+    """
+    case = _as_case(case, ())
+    pose = None if about is None else np.asarray(about, dtype=float)
+    raw = _native.periods(case.native(), about=pose)
+    return {kind: dict(zip(DOFS, map(float, values), strict=True)) for kind, values in raw.items()}
+
+
+def steady_periods(case: Case | str = "paper-A", result: Result | None = None) -> dict[str, dict[str, float]]:
+    """Natural periods about the mean offset of a finished run (Table 3, "steady state")."""
+    case = _as_case(case, ())
+    result = result if result is not None else simulate(case)
+    return periods(case, about=result.mean_offset)
