@@ -364,6 +364,7 @@ _SCHEMA = _Table(
                 "tolerance": _Field(_number(gt=0.0, le=0.1), 1.0e-4),
                 "maximum_iterations": _Field(_integer(ge=1), 30),
                 "iteration": _Field(_choice("newton", "paper"), "newton"),
+                "initial_position": _Field(_choice("equilibrium", "design"), "equilibrium"),
                 "output_window": _Field(
                     _numbers(_nonnegative, length=2, what="an array [t0, t1] of two times"), _ABSENT
                 ),

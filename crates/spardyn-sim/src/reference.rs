@@ -3,9 +3,9 @@
 //! users; a test in `tests/test_native.py` checks the two agree).
 use crate::spec::{
     AngleReference, CaseSpec, DampingForm, DampingSpec, HeaveAddedMassSpec, HydrodynamicsSpec,
-    Imbalance, InertiaSpec, IterationSpec, MooringModel, MooringSpec, SectionSpec, SegmentSpec,
-    SimulationSpec, SiteSpec, SparSpec, StartSpec, StiffnessSpec, StretchSpec, StretchingSpec,
-    WaveKind, WavesSpec,
+    Imbalance, InertiaSpec, InitialPosition, IterationSpec, MooringModel, MooringSpec, SectionSpec,
+    SegmentSpec, SimulationSpec, SiteSpec, SparSpec, StartSpec, StiffnessSpec, StretchSpec,
+    StretchingSpec, WaveKind, WavesSpec,
 };
 
 fn segment(
@@ -99,6 +99,7 @@ pub fn paper_a() -> CaseSpec {
             tolerance: 1e-4,
             maximum_iterations: 30,
             iteration: IterationSpec::Newton,
+            initial_position: InitialPosition::Equilibrium,
             output_window: [2400.0, 3600.0],
         },
     }

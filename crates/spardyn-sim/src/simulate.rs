@@ -11,7 +11,7 @@ use spardyn_newmark::{
 
 use crate::error::SimError;
 use crate::model::Spar;
-use crate::spec::{CaseSpec, IterationSpec, SimulationSpec, StartSpec};
+use crate::spec::{CaseSpec, InitialPosition, IterationSpec, SimulationSpec, StartSpec};
 use crate::summary::{Summary, SummaryAccumulator};
 
 /// Absolute scale of the Newmark convergence test (its `displacement_scale`): 1 mm for the
@@ -180,7 +180,11 @@ pub fn run(
         states: spar.mooring_states(),
         ramp,
     };
-    let mut newmark = Newmark::new(system, config, 0.0, spar.equilibrium, Vector6::zeros())
+    let start = match simulation.initial_position {
+        InitialPosition::Equilibrium => spar.equilibrium,
+        InitialPosition::Design => Vector6::zeros(),
+    };
+    let mut newmark = Newmark::new(system, config, 0.0, start, Vector6::zeros())
         .map_err(|e| integration_error(e, 0.0))?;
     let lines = spar.mooring.lines().len();
     let mut summary = SummaryAccumulator::new(simulation.output_window, lines);

@@ -241,6 +241,8 @@ pub struct SimulationSpec {
     pub tolerance: f64,
     pub maximum_iterations: usize,
     pub iteration: IterationSpec,
+    /// Where the platform is at rest at t = 0.
+    pub initial_position: InitialPosition,
     /// Time window of the steady-state statistics (s).
     pub output_window: [f64; 2],
 }
@@ -252,6 +254,16 @@ pub enum StartSpec {
     Ramp,
     /// The paper's start: the full wave at t = 0 on a platform at rest.
     Abrupt,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum InitialPosition {
+    /// The solved still-water equilibrium.
+    Equilibrium,
+    /// The design position (zero pose): weight, buoyancy and mooring pull need not balance
+    /// there, so the platform starts moving toward its equilibrium.
+    Design,
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
