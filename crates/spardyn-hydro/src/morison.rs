@@ -235,41 +235,77 @@ impl AxisFrame {
     }
 }
 
-/// Running `sum f` and `sum lambda f` of the loads on axis points.
-#[derive(Default)]
+/// Running sums of the loads on axis points, `sum f` and `sum lambda f`, kept in two parts: the
+/// transverse loads before their projection normal to the axis (the projection is the same for
+/// every point of the straight axis, so it is applied once, in [`Resultant::generalized`]) and
+/// the axial loads as scalars along it. The wave terms are multiplied by `ramp` here.
 struct Resultant {
-    force: Vector3<f64>,
-    lever_force: Vector3<f64>,
+    ramp: f64,
+    transverse: Vector3<f64>,
+    transverse_lever: Vector3<f64>,
+    axial: f64,
+    axial_lever: f64,
 }
 
 impl Resultant {
-    fn add(&mut self, lever: f64, force: Vector3<f64>) {
-        self.force += force;
-        self.lever_force += force * lever;
+    fn new(ramp: f64) -> Self {
+        Self {
+            ramp,
+            transverse: Vector3::zeros(),
+            transverse_lever: Vector3::zeros(),
+            axial: 0.0,
+            axial_lever: 0.0,
+        }
     }
 
-    /// The Morison and taper-pressure load of `strip` in the fluid state `fluid`.
-    fn add_strip(&mut self, frame: &AxisFrame, strip: &Strip, fluid: &FluidKinematics) {
-        let axis = &frame.axis;
-        let acceleration = fluid.acceleration - axis * fluid.acceleration.dot(axis);
-        let relative = fluid.velocity - (frame.velocity + frame.spin * strip.lever);
-        let relative = relative - axis * relative.dot(axis);
-        let force = acceleration * strip.inertia
-            + relative * (strip.drag * relative.norm())
-            + axis * (strip.pressure_area * fluid.dynamic_pressure);
-        self.add(strip.lever, force);
+    /// An axial force `force` (N, along the axis) at `lever` (m above the CG).
+    #[inline]
+    fn add_axial(&mut self, lever: f64, force: f64) {
+        self.axial += force;
+        self.axial_lever += force * lever;
+    }
+
+    /// The Morison load of `strip` in the (unramped) fluid state `fluid`, and the axial pressure
+    /// on its taper if `tapered`.
+    #[inline]
+    fn add_strip(
+        &mut self,
+        frame: &AxisFrame,
+        strip: &Strip,
+        fluid: &FluidKinematics,
+        tapered: bool,
+    ) {
+        let relative = fluid.velocity * self.ramp - (frame.velocity + frame.spin * strip.lever);
+        // |u_n|^2 = |u|^2 - (u . e)^2. The force is summed before its projection normal to the
+        // axis, which `generalized` applies once. The cancellation for a nearly axial flow costs
+        // at most sqrt(eps) |u|^2 of a drag that is then negligible.
+        let along = relative.dot(&frame.axis);
+        let normal_speed = (relative.norm_squared() - along * along).max(0.0).sqrt();
+        let force = fluid.acceleration * (self.ramp * strip.inertia)
+            + relative * (strip.drag * normal_speed);
+        self.transverse += force;
+        self.transverse_lever += force * strip.lever;
+        if tapered {
+            self.add_axial(
+                strip.lever,
+                self.ramp * strip.pressure_area * fluid.dynamic_pressure,
+            );
+        }
     }
 
     fn generalized(&self, frame: &AxisFrame) -> Vector6<f64> {
-        let [roll, pitch, yaw] = frame.lever_directions.map(|d| d.dot(&self.lever_force));
-        Vector6::new(self.force.x, self.force.y, self.force.z, roll, pitch, yaw)
+        let axis = &frame.axis;
+        let normal = |v: &Vector3<f64>| v - axis * v.dot(axis);
+        let force = normal(&self.transverse) + axis * self.axial;
+        let lever_force = normal(&self.transverse_lever) + axis * self.axial_lever;
+        let [roll, pitch, yaw] = frame.lever_directions.map(|d| d.dot(&lever_force));
+        Vector6::new(force.x, force.y, force.z, roll, pitch, yaw)
     }
 }
 
-/// The wave as sampled along the displaced axis in one call: ramped and stretched.
+/// The wave as sampled along the displaced axis in one call, stretched (not ramped).
 struct Column<'a, W> {
     wave: &'a W,
-    ramp: f64,
     t: f64,
     frame: &'a AxisFrame,
     map: StretchMap,
@@ -279,12 +315,15 @@ impl<W: WaveField> Column<'_, W> {
     /// Kinematics at the axis point `lever` (m above the CG).
     fn at(&self, lever: f64) -> FluidKinematics {
         let p = self.frame.point(lever);
-        self.wave
-            .kinematics(p.x, p.y, self.map.apply(p.z), self.t)
-            .scaled(self.ramp)
+        self.wave.kinematics(p.x, p.y, self.map.apply(p.z), self.t)
     }
 
     /// `visit(i, kinematics)` at the `count` axis points `first_lever + i spacing`.
+    ///
+    /// The stretched points lie on a line, except that [`Stretching::Extrapolation`] holds the
+    /// ones above `z = 0` at `z = 0`: a second line. Both go through one call site so that the
+    /// compiler can inline `visit` into the wave's loop.
+    #[inline]
     fn along(
         &self,
         first_lever: f64,
@@ -296,32 +335,39 @@ impl<W: WaveField> Column<'_, W> {
         let step = self.frame.axis * spacing;
         let map = &self.map;
         let start = Vector3::new(p.x, p.y, map.scale * p.z + map.offset);
-        let stretched_step = Vector3::new(step.x, step.y, map.scale * step.z);
-        let ramp = self.ramp;
-        if !map.cap_at_still_water {
-            self.wave
-                .for_each_on_line(&start, &stretched_step, count, self.t, |i, kin| {
-                    visit(i, &kin.scaled(ramp));
-                });
-        } else if stretched_step.z > 0.0 {
-            // Points at or below z = 0 first, then the rest held at z = 0.
-            let below = ((-start.z / stretched_step.z).floor() + 1.0).clamp(0.0, count as f64) as usize;
-            self.wave
-                .for_each_on_line(&start, &stretched_step, below, self.t, |i, kin| {
-                    visit(i, &kin.scaled(ramp));
-                });
-            let mut held = start + stretched_step * below as f64;
-            held.z = 0.0;
-            let level_step = Vector3::new(step.x, step.y, 0.0);
-            self.wave
-                .for_each_on_line(&held, &level_step, count - below, self.t, |i, kin| {
-                    visit(below + i, &kin.scaled(ramp));
-                });
+        let step = Vector3::new(step.x, step.y, map.scale * step.z);
+        let held = |from: usize| {
+            let mut point = start + step * from as f64;
+            point.z = 0.0;
+            (point, Vector3::new(step.x, step.y, 0.0))
+        };
+        // (first index, end index, start point, step) of up to two lines.
+        let lines = if !map.cap_at_still_water {
+            [(0, count, start, step), (count, count, start, step)]
         } else {
-            // An axis pointing down (a capsized hull): no line structure worth exploiting.
-            for i in 0..count {
-                visit(i, &self.at(first_lever + spacing * i as f64));
+            // Index where the points cross z = 0 (they are in index order along the axis).
+            let crossing = -start.z / step.z;
+            let split = |boundary: f64| boundary.clamp(0.0, count as f64) as usize;
+            if step.z > 0.0 {
+                let below = split(crossing.floor() + 1.0);
+                let (point, level) = held(below);
+                [(0, below, start, step), (below, count, point, level)]
+            } else if step.z < 0.0 {
+                let above = split(crossing.ceil());
+                let (point, level) = held(0);
+                let first_below = start + step * above as f64;
+                [(0, above, point, level), (above, count, first_below, step)]
+            } else {
+                let (point, level) = held(0);
+                let end = if start.z <= 0.0 { 0 } else { count };
+                [(0, end, point, level), (end, count, start, step)]
             }
+        };
+        for (first, end, point, direction) in lines {
+            self.wave
+                .for_each_on_line(&point, &direction, end - first, self.t, |i, kin| {
+                    visit(first + i, kin);
+                });
         }
     }
 }
@@ -471,14 +517,12 @@ impl MorisonModel {
         }
         let column = Column {
             wave,
-            ramp,
             t,
             frame: &frame,
             map: StretchMap::new(self.stretching, surface.elevation, self.water_depth),
         };
         let cg = self.cg_above_keel;
-        let axis = frame.axis;
-        let mut total = Resultant::default();
+        let mut total = Resultant::new(ramp);
         for group in &self.sections {
             if group.bottom >= wetted {
                 break;
@@ -486,7 +530,7 @@ impl MorisonModel {
             if group.step_pressure_area != 0.0 {
                 let lever = group.bottom - cg;
                 let pressure = column.at(lever).dynamic_pressure;
-                total.add(lever, axis * (group.step_pressure_area * pressure));
+                total.add_axial(lever, ramp * group.step_pressure_area * pressure);
             }
             let full = if wetted >= group.top {
                 group.count
@@ -494,25 +538,27 @@ impl MorisonModel {
                 (((wetted - group.bottom) / group.spacing).floor() as usize).min(group.count)
             };
             let strips = &self.strips[group.first..group.first + full];
+            let tapered = group.section.bottom_diameter != group.section.top_diameter;
             if let Some(first) = strips.first() {
                 column.along(first.lever, group.spacing, full, |i, fluid| {
-                    total.add_strip(&frame, &strips[i], fluid);
+                    total.add_strip(&frame, &strips[i], fluid, tapered);
                 });
             }
             let lower = group.bottom + group.spacing * full as f64;
             if full < group.count && wetted > lower {
-                let partial = Strip::new(&group.section, group.bottom, lower, wetted, self.density, cg);
-                total.add_strip(&frame, &partial, &column.at(partial.lever));
+                let partial =
+                    Strip::new(&group.section, group.bottom, lower, wetted, self.density, cg);
+                total.add_strip(&frame, &partial, &column.at(partial.lever), tapered);
             }
         }
         let keel = column.at(-cg);
         let keel_force = self.keel_pressure_area * keel.dynamic_pressure
-            + self.keel_added_mass * keel.acceleration.dot(&axis);
-        total.add(-cg, axis * keel_force);
+            + self.keel_added_mass * keel.acceleration.dot(&frame.axis);
+        total.add_axial(-cg, ramp * keel_force);
         if wetted >= self.height {
             let lever = self.height - cg;
             let pressure = column.at(lever).dynamic_pressure;
-            total.add(lever, axis * (-self.top_pressure_area * pressure));
+            total.add_axial(lever, -ramp * self.top_pressure_area * pressure);
         }
         total.generalized(&frame)
     }

@@ -36,18 +36,6 @@ pub struct FluidKinematics {
     pub dynamic_pressure: f64,
 }
 
-impl FluidKinematics {
-    /// Every quantity multiplied by `factor` (the start-up ramp).
-    #[must_use]
-    pub fn scaled(&self, factor: f64) -> Self {
-        Self {
-            velocity: self.velocity * factor,
-            acceleration: self.acceleration * factor,
-            dynamic_pressure: self.dynamic_pressure * factor,
-        }
-    }
-}
-
 /// A sea state: the free-surface elevation and the fluid kinematics below it, in the global
 /// frame (X, Y horizontal, Z up, z = 0 the still water level).
 pub trait WaveField {
@@ -134,6 +122,8 @@ pub struct AiryWave {
     acceleration_scale: f64,
     /// `g a / (1 + e^{-2kh})`.
     pressure_scale: f64,
+    /// `e^{-2kh}`.
+    exp_minus_2kh: f64,
 }
 
 impl AiryWave {
@@ -164,7 +154,8 @@ impl AiryWave {
         let amplitude = 0.5 * height;
         // 1 - e^{-2kh} without cancellation in shallow water.
         let sinh_denominator = -(-2.0 * k * water_depth).exp_m1();
-        let cosh_denominator = 1.0 + (-2.0 * k * water_depth).exp();
+        let exp_minus_2kh = (-2.0 * k * water_depth).exp();
+        let cosh_denominator = 1.0 + exp_minus_2kh;
         let (sin_heading, cos_heading) = heading_rad.sin_cos();
         Ok(Self {
             height,
@@ -179,6 +170,7 @@ impl AiryWave {
             velocity_scale: omega * amplitude / sinh_denominator,
             acceleration_scale: omega * omega * amplitude / sinh_denominator,
             pressure_scale: gravity * amplitude / cosh_denominator,
+            exp_minus_2kh,
         })
     }
 
@@ -240,12 +232,17 @@ impl AiryWave {
         self.k * (x * self.cos_heading + y * self.sin_heading) - self.omega * t
     }
 
-    /// `e^{k z}` and `e^{-k (z + 2h)}`, the two halves of the depth factors.
+    /// `e^{k z}` and `e^{-k (z + 2h)} = e^{-2kh} / e^{k z}`, the two halves of the depth
+    /// factors. Where `e^{k z}` underflows (k h > 745 at the seabed) so does `e^{-2kh}`, and the
+    /// second half, at most `e^{-kh}`, is zero to machine precision.
     fn depth_exponentials(&self, z: f64) -> (f64, f64) {
-        (
-            (self.k * z).exp(),
-            (-self.k * (z + 2.0 * self.water_depth)).exp(),
-        )
+        let rising = (self.k * z).exp();
+        let falling = if rising > 0.0 {
+            self.exp_minus_2kh / rising
+        } else {
+            0.0
+        };
+        (rising, falling)
     }
 
     /// The kinematics from `sin theta`, `cos theta` and the depth exponentials: the one place
@@ -282,8 +279,9 @@ impl WaveField for AiryWave {
         self.kinematics_from(sin, cos, rising, falling)
     }
 
-    /// Two `sin_cos` and three `exp` for the whole line: the phase advances by a rotation and
+    /// Two `sin_cos` and two `exp` for the whole line: the phase advances by a rotation and
     /// the depth exponentials by constant factors.
+    #[inline]
     fn for_each_on_line<F>(
         &self,
         start: &Vector3<f64>,
