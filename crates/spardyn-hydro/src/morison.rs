@@ -523,6 +523,16 @@ impl MorisonModel {
         };
         let cg = self.cg_above_keel;
         let mut total = Resultant::new(ramp);
+        // The point loads first: their evaluations then overlap with the strips' loop.
+        let keel = column.at(-cg);
+        let keel_force = self.keel_pressure_area * keel.dynamic_pressure
+            + self.keel_added_mass * keel.acceleration.dot(&frame.axis);
+        total.add_axial(-cg, ramp * keel_force);
+        if wetted >= self.height {
+            let lever = self.height - cg;
+            let pressure = column.at(lever).dynamic_pressure;
+            total.add_axial(lever, -ramp * self.top_pressure_area * pressure);
+        }
         for group in &self.sections {
             if group.bottom >= wetted {
                 break;
@@ -537,28 +547,19 @@ impl MorisonModel {
             } else {
                 (((wetted - group.bottom) / group.spacing).floor() as usize).min(group.count)
             };
-            let strips = &self.strips[group.first..group.first + full];
             let tapered = group.section.bottom_diameter != group.section.top_diameter;
-            if let Some(first) = strips.first() {
-                column.along(first.lever, group.spacing, full, |i, fluid| {
-                    total.add_strip(&frame, &strips[i], fluid, tapered);
-                });
-            }
             let lower = group.bottom + group.spacing * full as f64;
             if full < group.count && wetted > lower {
                 let partial =
                     Strip::new(&group.section, group.bottom, lower, wetted, self.density, cg);
                 total.add_strip(&frame, &partial, &column.at(partial.lever), tapered);
             }
-        }
-        let keel = column.at(-cg);
-        let keel_force = self.keel_pressure_area * keel.dynamic_pressure
-            + self.keel_added_mass * keel.acceleration.dot(&frame.axis);
-        total.add_axial(-cg, ramp * keel_force);
-        if wetted >= self.height {
-            let lever = self.height - cg;
-            let pressure = column.at(lever).dynamic_pressure;
-            total.add_axial(lever, -ramp * self.top_pressure_area * pressure);
+            let strips = &self.strips[group.first..group.first + full];
+            if let Some(first) = strips.first() {
+                column.along(first.lever, group.spacing, full, |i, fluid| {
+                    total.add_strip(&frame, &strips[i], fluid, tapered);
+                });
+            }
         }
         total.generalized(&frame)
     }
