@@ -63,23 +63,31 @@ def assert_same(local, remote) -> None:
 
 
 def test_grid_on_dask_equals_the_local_run(client, base):
-    grid = {"waves.height": [3.0, -1.0, 5.0], "waves.period": [10.0, 12.5, 14.0]}  # -1 m: three failed members
+    # -1 m fails validation (never sent to a worker); 200 m fails in the core (a line overstretched).
+    grid = {"waves.height": [3.0, -1.0, 200.0, 5.0], "waves.period": [10.0, 12.5, 14.0]}
     local = sweep(base, grid=grid, threads=2)
     remote = sweep(base, grid=grid, dask=client, chunk_size=2)
     assert remote.attrs["dask_workers"] == 2 and remote.attrs["threads"] == 2
     assert remote.attrs["chunk_size"] == 2
-    assert (remote["status"].sel({"waves.height": -1.0}) == "failed").all()
+    assert (remote["error_kind"].sel({"waves.height": -1.0}) == "CaseError").all()
+    assert (remote["error_kind"].sel({"waves.height": 200.0}) == "CatenaryError").all()
     assert (remote["status"].sel({"waves.height": [3.0, 5.0]}) == "ok").all()
     assert "must be >= 0" in str(remote["message"].values[1, 0])
     assert_same(local, remote)
 
 
 def test_members_with_histories_on_dask_by_address(client, base):
-    members = [{"waves.height": 4.0}, {"waves.period": "long"}, {"mooring.headings": [0.0, 120.0, 240.0]}, {}]
+    members = [
+        {"waves.height": 4.0},
+        {"waves.period": "long"},
+        {"mooring.headings": [0.0, 120.0, 240.0]},
+        {"mooring.initial_horizontal_force": 1.0},
+        {},
+    ]
     local = sweep(base, members=members, histories=True)
     remote = sweep(base, members=members, histories=True, dask=client.scheduler.address)
-    assert remote["status"].values.tolist() == ["ok", "failed", "ok", "ok"]
-    assert remote["error_kind"].values[1] == "CaseError"
+    assert remote["status"].values.tolist() == ["ok", "failed", "ok", "failed", "ok"]
+    assert remote["error_kind"].values.tolist() == ["", "CaseError", "", "CatenaryError", ""]
     assert_same(local, remote)
 
 

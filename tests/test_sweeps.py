@@ -114,24 +114,36 @@ def test_grid_over_strings_and_booleans(base):
 # Member lists and random samples.
 
 
-def test_a_member_that_does_not_validate_fails_alone(base):
-    members = [{"waves.height": 4.0}, {"waves.height": -1.0}, {"waves.hieght": 5.0}, {"damping.ratio": 0.02}]
+# A member the core cannot run: no initial mooring configuration with a 1 N pretension.
+NO_MOORING = {"mooring.initial_horizontal_force": 1.0}
+
+
+def test_failed_members_fail_alone(base):
+    members = [
+        {"waves.height": 4.0},
+        NO_MOORING,  # fails in the core
+        {"waves.height": -1.0},  # fails validation: never reaches the core
+        {"waves.hieght": 5.0},
+        {"damping.ratio": 0.02},
+    ]
     ds = sweep(base, members=members)
-    assert ds["status"].values.tolist() == ["ok", "failed", "failed", "ok"]
-    assert ds["error_kind"].values.tolist() == ["", "CaseError", "CaseError", ""]
-    assert "waves.height" in ds["message"].values[1] and "must be >= 0" in ds["message"].values[1]
-    assert "waves.hieght" in ds["message"].values[2] and "unknown key" in ds["message"].values[2]
-    for name in [*SUMMARY_VARIABLES, "mean_iterations"]:
-        assert np.isnan(ds[name].values[1:3]).all(), name
-    assert np.isnan(ds["tension_max"].values[1:3]).all()
+    assert ds["status"].values.tolist() == ["ok", "failed", "failed", "failed", "ok"]
+    assert ds["error_kind"].values.tolist() == ["", "CatenaryError", "CaseError", "CaseError", ""]
+    assert "no initial configuration" in ds["message"].values[1]
+    assert "waves.height" in ds["message"].values[2] and "must be >= 0" in ds["message"].values[2]
+    assert "waves.hieght" in ds["message"].values[3] and "unknown key" in ds["message"].values[3]
+    for name in [*SUMMARY_VARIABLES, "mean_iterations", "tension_max", "tension_min"]:
+        assert np.isnan(ds[name].values[1:4]).all(), name
     # The others are exactly what they would be alone.
-    alone = sweep(base, members=[members[0], members[3]])
+    alone = sweep(base, members=[members[0], members[4]])
     for name in [*SUMMARY_VARIABLES, "tension_max", "tension_min", "mean_iterations"]:
-        assert np.array_equal(ds[name].values[[0, 3]], alone[name].values), name
+        assert np.isfinite(alone[name].values).all(), name
+        assert np.array_equal(ds[name].values[[0, 4]], alone[name].values), name
     # Coordinates: the value each member asked for, else the base case's.
-    assert ds["waves.height"].values.tolist() == [4.0, -1.0, 7.0, 7.0]
-    assert ds["damping.ratio"].values.tolist() == [0.05, 0.05, 0.05, 0.02]
-    assert ds.attrs["failed"] == 2
+    assert ds["waves.height"].values.tolist() == [4.0, 7.0, -1.0, 7.0, 7.0]
+    assert ds["damping.ratio"].values.tolist() == [0.05, 0.05, 0.05, 0.05, 0.02]
+    assert ds["mooring.initial_horizontal_force"].values.tolist() == [2.5e6, 1.0, 2.5e6, 2.5e6, 2.5e6]
+    assert ds.attrs["failed"] == 3
 
 
 def test_random_samples_are_reproducible_by_seed(base):
@@ -158,11 +170,13 @@ def test_random_samples_are_reproducible_by_seed(base):
 
 def test_one_thread_equals_two_threads_exactly(base):
     members = [{"waves.height": h, "waves.period": t} for h, t in [(3.0, 10.0), (6.0, 12.5), (4.5, 14.0)]]
-    members.insert(1, {"waves.period": 0.0})  # a failed member in the middle
+    members.insert(1, {"waves.period": 0.0})  # failed members in the middle: validation,
+    members.insert(3, {"waves.height": 200.0})  # the core (a line overstretched at t = 19.8 s)
     one = sweep(base, members=members, threads=1, histories=True)
     two = sweep(base, members=members, threads=2, histories=True)
     assert one.attrs["threads"] == 1 and two.attrs["threads"] == 2
-    assert one["status"].values.tolist() == ["ok", "failed", "ok", "ok"]
+    assert one["status"].values.tolist() == ["ok", "failed", "ok", "failed", "ok"]
+    assert one["error_kind"].values.tolist() == ["", "CaseError", "", "CatenaryError", ""]
     assert_same(one, two)
     # Chunking (one ensemble call per member) changes nothing either.
     assert_same(one, sweep(base, members=members, threads=2, histories=True, chunk_size=1))
@@ -180,6 +194,16 @@ def test_histories_are_the_summarised_response(base):
     assert np.array_equal(surge.min("time").values, ds["surge_record_min"].values)
     window = surge.sel(time=slice(30.0 - 1e-6, 60.0 + 1e-6))
     assert np.array_equal(window.max("time").values, ds["surge_max"].values)
+
+
+def test_members_with_different_time_steps_keep_their_own_times(base):
+    ds = sweep(base, members=[{}, {"simulation.time_step": 0.25}], histories=True)
+    assert "time" not in ds.coords
+    times = ds["member_time"].values
+    assert ds["member_time"].dims == ("member", "time") and times.shape == (2, 301)
+    assert np.diff(times[0]) == pytest.approx(0.2, rel=1e-9)
+    assert np.diff(times[1, :241]) == pytest.approx(0.25, rel=1e-9)
+    assert np.isnan(times[1, 241:]).all() and np.isnan(ds["displacement"].values[1, 241:]).all()
 
 
 def test_progress_reaches_one(base):
