@@ -89,11 +89,7 @@ impl Hull {
     /// [`HydroError::BelowMinimum`] for `Cd < 0` or `Cm < 1`; [`HydroError::OutOfRange`] for a
     /// draft or CG height outside `(0, total height)`. Each names the field, e.g.
     /// `sections[2].top_diameter`.
-    pub fn new(
-        sections: Vec<Section>,
-        draft: f64,
-        cg_above_keel: f64,
-    ) -> Result<Self, HydroError> {
+    pub fn new(sections: Vec<Section>, draft: f64, cg_above_keel: f64) -> Result<Self, HydroError> {
         if sections.is_empty() {
             return Err(HydroError::NoSections);
         }
@@ -263,9 +259,17 @@ mod tests {
         let area = PI * d * d / 4.0;
         assert_relative_eq!(hull.submerged_volume(), area * draft, max_relative = 1e-14);
         assert_relative_eq!(hull.volume(), area * 216.4, max_relative = 1e-14);
-        assert_relative_eq!(hull.centre_of_buoyancy_above_keel(), draft / 2.0, max_relative = 1e-14);
+        assert_relative_eq!(
+            hull.centre_of_buoyancy_above_keel(),
+            draft / 2.0,
+            max_relative = 1e-14
+        );
         assert_relative_eq!(hull.waterplane_area(), area, max_relative = 1e-15);
-        assert_relative_eq!(hull.waterplane_inertia(), PI * d.powi(4) / 64.0, max_relative = 1e-15);
+        assert_relative_eq!(
+            hull.waterplane_inertia(),
+            PI * d.powi(4) / 64.0,
+            max_relative = 1e-15
+        );
         assert_relative_eq!(hull.cg_elevation(), 92.4 - 198.14, max_relative = 1e-15);
     }
 
@@ -292,7 +296,11 @@ mod tests {
         let volume = cylinder + cone;
         assert_relative_eq!(hull.submerged_volume(), volume, max_relative = 1e-14);
         let centroid = (cylinder * 5.0 + cone * (10.0 + cone_centroid)) / volume;
-        assert_relative_eq!(hull.centre_of_buoyancy_above_keel(), centroid, max_relative = 1e-14);
+        assert_relative_eq!(
+            hull.centre_of_buoyancy_above_keel(),
+            centroid,
+            max_relative = 1e-14
+        );
         assert_relative_eq!(hull.waterline_diameter(), 9.0, max_relative = 1e-15);
         assert_eq!(hull.diameter_at(30.0), Some(6.0));
         assert_eq!(hull.diameter_at(10.0), Some(12.0));
@@ -303,8 +311,12 @@ mod tests {
 
     #[test]
     fn paper_spar_centre_of_buoyancy_is_6_67_m_above_the_cg() {
-        let hull =
-            Hull::new(vec![Section::cylinder(216.4, 40.52, 1.0, 2.0)], 198.14, 92.4).unwrap();
+        let hull = Hull::new(
+            vec![Section::cylinder(216.4, 40.52, 1.0, 2.0)],
+            198.14,
+            92.4,
+        )
+        .unwrap();
         assert_relative_eq!(
             hull.centre_of_buoyancy_above_keel() - hull.cg_above_keel(),
             6.67,
@@ -316,12 +328,37 @@ mod tests {
     fn invalid_hulls_name_the_field_and_value() {
         let good = Section::cylinder(10.0, 5.0, 1.0, 2.0);
         let cases: Vec<(Vec<Section>, f64, f64, &str)> = vec![
-            (vec![good, good, frustum(5.0, 5.0, -1.0)], 5.0, 5.0, "sections[2].top_diameter"),
+            (
+                vec![good, good, frustum(5.0, 5.0, -1.0)],
+                5.0,
+                5.0,
+                "sections[2].top_diameter",
+            ),
             (vec![frustum(0.0, 5.0, 5.0)], 5.0, 5.0, "sections[0].length"),
-            (vec![frustum(f64::INFINITY, 5.0, 5.0)], 5.0, 5.0, "sections[0].length"),
-            (vec![good, frustum(5.0, f64::NAN, 5.0)], 5.0, 5.0, "sections[1].bottom_diameter"),
-            (vec![Section::cylinder(10.0, 5.0, -0.1, 2.0)], 5.0, 5.0, "sections[0].drag_coefficient"),
-            (vec![Section::cylinder(10.0, 5.0, 1.0, 0.5)], 5.0, 5.0, "sections[0].inertia_coefficient"),
+            (
+                vec![frustum(f64::INFINITY, 5.0, 5.0)],
+                5.0,
+                5.0,
+                "sections[0].length",
+            ),
+            (
+                vec![good, frustum(5.0, f64::NAN, 5.0)],
+                5.0,
+                5.0,
+                "sections[1].bottom_diameter",
+            ),
+            (
+                vec![Section::cylinder(10.0, 5.0, -0.1, 2.0)],
+                5.0,
+                5.0,
+                "sections[0].drag_coefficient",
+            ),
+            (
+                vec![Section::cylinder(10.0, 5.0, 1.0, 0.5)],
+                5.0,
+                5.0,
+                "sections[0].inertia_coefficient",
+            ),
             (vec![good], 10.0, 5.0, "draft"),
             (vec![good], 0.0, 5.0, "draft"),
             (vec![good], 5.0, 10.5, "cg_above_keel"),
@@ -339,6 +376,9 @@ mod tests {
         }
         assert_eq!(Hull::new(vec![], 1.0, 1.0), Err(HydroError::NoSections));
         let message = Hull::new(vec![good], 12.0, 5.0).unwrap_err().to_string();
-        assert!(message.contains("12") && message.contains("draft"), "{message}");
+        assert!(
+            message.contains("12") && message.contains("draft"),
+            "{message}"
+        );
     }
 }

@@ -82,7 +82,11 @@ mod tests {
         // GM = z_B - z_G + I_wp / Vol = 25 - 20 + (D^2 / 16) / draft.
         let gm = 5.0 + d * d / 16.0 / draft;
         for i in [3, 4] {
-            assert_relative_eq!(h.stiffness[(i, i)], rho * g * volume * gm, max_relative = 1e-13);
+            assert_relative_eq!(
+                h.stiffness[(i, i)],
+                rho * g * volume * gm,
+                max_relative = 1e-13
+            );
         }
         let mut rest = h.stiffness;
         for i in [2, 3, 4] {
@@ -93,8 +97,12 @@ mod tests {
 
     #[test]
     fn paper_spar() {
-        let hull =
-            Hull::new(vec![Section::cylinder(216.4, 40.52, 1.0, 2.0)], 198.14, 92.4).unwrap();
+        let hull = Hull::new(
+            vec![Section::cylinder(216.4, 40.52, 1.0, 2.0)],
+            198.14,
+            92.4,
+        )
+        .unwrap();
         let fluid = Fluid::new(1025.0, 9.81, 914.4).unwrap();
         let h = Hydrostatics::new(&hull, &fluid);
         assert_relative_eq!(

@@ -118,13 +118,21 @@ mod tests {
     use std::f64::consts::PI;
 
     fn cylinder_hull() -> Hull {
-        Hull::new(vec![Section::cylinder(216.4, 40.52, 1.0, 2.0)], 198.14, 92.4).unwrap()
+        Hull::new(
+            vec![Section::cylinder(216.4, 40.52, 1.0, 2.0)],
+            198.14,
+            92.4,
+        )
+        .unwrap()
     }
 
     #[test]
     fn rigid_body_mass_is_diagonal_and_validated() {
         let M = rigid_body_mass(2.0, [3.0, 4.0, 5.0]).unwrap();
-        assert_eq!(M, Matrix6::from_diagonal(&Vector6::new(2.0, 2.0, 2.0, 3.0, 4.0, 5.0)));
+        assert_eq!(
+            M,
+            Matrix6::from_diagonal(&Vector6::new(2.0, 2.0, 2.0, 3.0, 4.0, 5.0))
+        );
         let error = rigid_body_mass(2.0, [3.0, 0.0, 5.0]).unwrap_err();
         assert_eq!(
             error,
@@ -153,7 +161,10 @@ mod tests {
     fn stepped_and_conical_solids_match_composite_closed_forms() {
         // Two cylinders: masses by volume, parallel-axis theorem about the CG.
         let hull = Hull::new(
-            vec![Section::cylinder(10.0, 8.0, 1.0, 2.0), Section::cylinder(20.0, 4.0, 1.0, 2.0)],
+            vec![
+                Section::cylinder(10.0, 8.0, 1.0, 2.0),
+                Section::cylinder(20.0, 4.0, 1.0, 2.0),
+            ],
             15.0,
             9.0,
         )
@@ -165,7 +176,11 @@ mod tests {
             mass * (r * r / 4.0 + l * l / 12.0) + mass * (centre - 9.0).powi(2)
         };
         let [ixx, _, izz] = solid_cylinder_inertia(m, &hull).unwrap();
-        assert_relative_eq!(ixx, part(m1, 4.0, 10.0, 5.0) + part(m2, 2.0, 20.0, 20.0), max_relative = 1e-13);
+        assert_relative_eq!(
+            ixx,
+            part(m1, 4.0, 10.0, 5.0) + part(m2, 2.0, 20.0, 20.0),
+            max_relative = 1e-13
+        );
         assert_relative_eq!(izz, m1 * 8.0 + m2 * 2.0, max_relative = 1e-13);
 
         // A cone (a frustum with a vanishing top): Izz = 3/10 m R^2, and about its centroid
@@ -181,7 +196,11 @@ mod tests {
         let hull = Hull::new(vec![cone], 6.0, l / 4.0).unwrap();
         let [ixx, _, izz] = solid_cylinder_inertia(m, &hull).unwrap();
         assert_relative_eq!(izz, 0.3 * m * r * r, max_relative = 1e-9);
-        assert_relative_eq!(ixx, 0.15 * m * r * r + 3.0 / 80.0 * m * l * l, max_relative = 1e-9);
+        assert_relative_eq!(
+            ixx,
+            0.15 * m * r * r + 3.0 / 80.0 * m * l * l,
+            max_relative = 1e-9
+        );
     }
 
     #[test]
@@ -192,7 +211,11 @@ mod tests {
         let a = 1025.0 * PI * d * d / 4.0; // (Cm - 1) = 1
         let A = added_mass(&hull, &fluid, HeaveAddedMass::KeelDisk);
         assert_relative_eq!(A[(0, 0)], a * draft, max_relative = 1e-14);
-        assert_relative_eq!(A[(0, 4)], a * (draft * draft / 2.0 - cg * draft), max_relative = 1e-13);
+        assert_relative_eq!(
+            A[(0, 4)],
+            a * (draft * draft / 2.0 - cg * draft),
+            max_relative = 1e-13
+        );
         assert_relative_eq!(A[(1, 3)], -A[(0, 4)], max_relative = 1e-15);
         let second = a * ((draft - cg).powi(3) + cg.powi(3)) / 3.0;
         assert_relative_eq!(A[(3, 3)], second, max_relative = 1e-13);
@@ -201,7 +224,10 @@ mod tests {
         assert_eq!(A[(5, 5)], 0.0);
         assert_eq!(A, A.transpose());
         assert_eq!(added_mass(&hull, &fluid, HeaveAddedMass::None)[(2, 2)], 0.0);
-        assert_eq!(added_mass(&hull, &fluid, HeaveAddedMass::Lateral)[(2, 2)], A[(0, 0)]);
+        assert_eq!(
+            added_mass(&hull, &fluid, HeaveAddedMass::Lateral)[(2, 2)],
+            A[(0, 0)]
+        );
         // With the paper's data the lateral added mass about equals the structure's mass:
         // the Table 3 heave period ratio 39.79 / 28.04 is sqrt(2.01).
         assert_relative_eq!(A[(0, 0)] / (2.6e9 / 9.81), 1.0, max_relative = 0.02);
@@ -238,11 +264,18 @@ mod tests {
                     let a = (section.inertia_coefficient - 1.0) * 1000.0 * circle_area(d);
                     a * (J.transpose() * projection * J)[(i, j)]
                 });
-                let reference = if (i, j) == (2, 2) { 1000.0 * 20.0_f64.powi(3) / 6.0 } else { reference };
+                let reference = if (i, j) == (2, 2) {
+                    1000.0 * 20.0_f64.powi(3) / 6.0
+                } else {
+                    reference
+                };
                 assert_relative_eq!(A[(i, j)], reference, epsilon = 1e-9 * A.norm());
             }
         }
         let eigenvalues = A.symmetric_eigen().eigenvalues;
-        assert!(eigenvalues.min() > -1e-12 * eigenvalues.max(), "{eigenvalues}");
+        assert!(
+            eigenvalues.min() > -1e-12 * eigenvalues.max(),
+            "{eigenvalues}"
+        );
     }
 }

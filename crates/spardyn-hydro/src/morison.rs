@@ -121,7 +121,11 @@ impl StretchMap {
 
     fn apply(&self, z: f64) -> f64 {
         let z = self.scale * z + self.offset;
-        if self.cap_at_still_water { z.min(0.0) } else { z }
+        if self.cap_at_still_water {
+            z.min(0.0)
+        } else {
+            z
+        }
     }
 }
 
@@ -164,7 +168,14 @@ struct Strip {
 impl Strip {
     /// The strip of `section` (whose lower end is at `section_bottom`) between the heights
     /// `lower` and `upper` above the keel (m), integrated by the midpoint rule.
-    fn new(section: &Section, section_bottom: f64, lower: f64, upper: f64, density: f64, cg: f64) -> Self {
+    fn new(
+        section: &Section,
+        section_bottom: f64,
+        lower: f64,
+        upper: f64,
+        density: f64,
+        cg: f64,
+    ) -> Self {
         let middle = 0.5 * (lower + upper);
         let length = upper - lower;
         let diameter = section.diameter_at(middle - section_bottom);
@@ -226,7 +237,9 @@ impl AxisFrame {
             axis: kinematics.R.column(2).into_owned(),
             lever_directions,
             velocity: Vector3::new(v[0], v[1], v[2]),
-            spin: lever_directions[0] * v[3] + lever_directions[1] * v[4] + lever_directions[2] * v[5],
+            spin: lever_directions[0] * v[3]
+                + lever_directions[1] * v[4]
+                + lever_directions[2] * v[5],
         }
     }
 
@@ -460,7 +473,11 @@ impl MorisonModel {
                 spacing,
                 first,
                 count,
-                step_pressure_area: if first == 0 { 0.0 } else { density * (bottom_area - area_below) },
+                step_pressure_area: if first == 0 {
+                    0.0
+                } else {
+                    density * (bottom_area - area_below)
+                },
             });
             area_below = circle_area(section.top_diameter);
         }
@@ -550,8 +567,14 @@ impl MorisonModel {
             let tapered = group.section.bottom_diameter != group.section.top_diameter;
             let lower = group.bottom + group.spacing * full as f64;
             if full < group.count && wetted > lower {
-                let partial =
-                    Strip::new(&group.section, group.bottom, lower, wetted, self.density, cg);
+                let partial = Strip::new(
+                    &group.section,
+                    group.bottom,
+                    lower,
+                    wetted,
+                    self.density,
+                    cg,
+                );
                 total.add_strip(&frame, &partial, &column.at(partial.lever), tapered);
             }
             let strips = &self.strips[group.first..group.first + full];
@@ -606,7 +629,11 @@ impl MorisonModel {
     /// Root of `z(zeta) - eta(x(zeta), y(zeta))` along the axis, `zeta` in [0, height]: a
     /// Newton step with the slope `e_z` from the crossing of `z = 0`, then secant steps (the
     /// gap is linear in `zeta` up to the small slope of the surface along the tilted axis).
-    fn axis_crossing(&self, frame: &AxisFrame, surface: impl Fn(&Vector3<f64>) -> f64) -> Waterline {
+    fn axis_crossing(
+        &self,
+        frame: &AxisFrame,
+        surface: impl Fn(&Vector3<f64>) -> f64,
+    ) -> Waterline {
         const TOLERANCE: f64 = 1e-6; // m
         const MAXIMUM_ITERATIONS: usize = 50;
         let cg = self.cg_above_keel;

@@ -46,7 +46,12 @@ impl PaperSpar {
     pub fn new(drag_coefficient: f64, inertia_coefficient: f64) -> Result<Self, HydroError> {
         Ok(Self {
             hull: Hull::new(
-                vec![Section::cylinder(HEIGHT, DIAMETER, drag_coefficient, inertia_coefficient)],
+                vec![Section::cylinder(
+                    HEIGHT,
+                    DIAMETER,
+                    drag_coefficient,
+                    inertia_coefficient,
+                )],
                 DRAFT,
                 CG_ABOVE_KEEL,
             )?,

@@ -306,9 +306,8 @@ impl WaveField for AiryWave {
             (*start, *step)
         };
         let (mut sin, mut cos) = self.phase(origin.x, origin.y, t).sin_cos();
-        let (sin_step, cos_step) = (self.k * (delta.x * self.cos_heading
-            + delta.y * self.sin_heading))
-            .sin_cos();
+        let (sin_step, cos_step) =
+            (self.k * (delta.x * self.cos_heading + delta.y * self.sin_heading)).sin_cos();
         let (mut rising, mut falling) = self.depth_exponentials(origin.z);
         let rising_factor = (self.k * delta.z).exp();
         // `e^{-k(z + 2h)}` grows downward by the inverse factor; it is at most `e^{-kh}` in the
@@ -321,7 +320,10 @@ impl WaveField for AiryWave {
         for n in 0..count {
             let index = if upward { last - n } else { n };
             visit(index, &self.kinematics_from(sin, cos, rising, falling));
-            (sin, cos) = (sin * cos_step + cos * sin_step, cos * cos_step - sin * sin_step);
+            (sin, cos) = (
+                sin * cos_step + cos * sin_step,
+                cos * cos_step - sin * sin_step,
+            );
             rising *= rising_factor;
             falling *= falling_factor;
         }
@@ -345,7 +347,10 @@ mod tests {
                 let omega = TAU / period;
                 let k = wavenumber(omega, depth, 9.81).unwrap();
                 let residual = (omega * omega - 9.81 * k * (k * depth).tanh()).abs();
-                assert!(residual <= 4e-15 * omega * omega, "T {period} h {depth}: {residual}");
+                assert!(
+                    residual <= 4e-15 * omega * omega,
+                    "T {period} h {depth}: {residual}"
+                );
             }
         }
     }
@@ -354,15 +359,27 @@ mod tests {
     fn dispersion_limits() {
         // Deep water: k = omega^2 / g.
         let omega = TAU / 12.5;
-        assert_relative_eq!(wavenumber(omega, 1.0e4, 9.81).unwrap(), omega * omega / 9.81, max_relative = 1e-15);
+        assert_relative_eq!(
+            wavenumber(omega, 1.0e4, 9.81).unwrap(),
+            omega * omega / 9.81,
+            max_relative = 1e-15
+        );
         // Shallow water: k h -> 0, omega = k sqrt(g h) (1 - (kh)^2 / 6 + ...).
         let (omega, depth) = (TAU / 500.0, 1.0);
         let k = wavenumber(omega, depth, 9.81).unwrap();
         let shallow = omega / (9.81 * depth).sqrt();
         assert!((k * depth) < 1e-2);
-        assert_relative_eq!(k, shallow * (1.0 + (shallow * depth).powi(2) / 6.0), max_relative = 1e-8);
+        assert_relative_eq!(
+            k,
+            shallow * (1.0 + (shallow * depth).powi(2) / 6.0),
+            max_relative = 1e-8
+        );
         // The paper's wave: deep water, lambda = g T^2 / (2 pi) = 243.96 m.
-        assert_relative_eq!(paper_wave(0.0).wavelength(), 9.81 * 12.5 * 12.5 / TAU, max_relative = 1e-12);
+        assert_relative_eq!(
+            paper_wave(0.0).wavelength(),
+            9.81 * 12.5 * 12.5 / TAU,
+            max_relative = 1e-12
+        );
     }
 
     #[test]
@@ -372,7 +389,11 @@ mod tests {
         let surface = wave.kinematics(0.0, 0.0, 0.0, 0.0);
         for z in [-1.0, -10.0, -40.0, -100.0] {
             let below = wave.kinematics(0.0, 0.0, z, 0.0);
-            assert_relative_eq!(below.velocity.x / surface.velocity.x, (k * z).exp(), max_relative = 1e-12);
+            assert_relative_eq!(
+                below.velocity.x / surface.velocity.x,
+                (k * z).exp(),
+                max_relative = 1e-12
+            );
         }
         // k h = 1e4: no overflow, no NaN, and the seabed is still.
         let depth = 914.4;
@@ -382,13 +403,21 @@ mod tests {
         assert_relative_eq!(wave.wavenumber() * depth, 1.0e4, max_relative = 1e-12);
         for z in [0.0, -0.01, -1.0, -depth / 2.0, -depth] {
             let kin = wave.kinematics(1.0, 2.0, z, 0.7);
-            let values = [kin.velocity.norm(), kin.acceleration.norm(), kin.dynamic_pressure];
+            let values = [
+                kin.velocity.norm(),
+                kin.acceleration.norm(),
+                kin.dynamic_pressure,
+            ];
             assert!(values.iter().all(|v| v.is_finite()), "z {z}: {kin:?}");
         }
         let seabed = wave.kinematics(1.0, 2.0, -depth, 0.7);
         assert_eq!(seabed.velocity.norm(), 0.0);
         let surface = wave.kinematics(0.0, 0.0, 0.0, 0.0);
-        assert_relative_eq!(surface.velocity.norm(), wave.angular_frequency() * 0.05, max_relative = 1e-12);
+        assert_relative_eq!(
+            surface.velocity.norm(),
+            wave.angular_frequency() * 0.05,
+            max_relative = 1e-12
+        );
     }
 
     /// Central difference of `f` at `x` with step `h`.
@@ -420,15 +449,19 @@ mod tests {
                 derivative(|y| wave.kinematics(x, y, z, t).dynamic_pressure, y, 1e-3),
                 derivative(|z| wave.kinematics(x, y, z, t).dynamic_pressure, z, 1e-3),
             ];
-            for i in 0..3 {
-                assert_relative_eq!(kin.acceleration[i], -gradient[i], epsilon = 1e-6 * scale);
+            for (acceleration, gradient) in kin.acceleration.iter().zip(gradient) {
+                assert_relative_eq!(*acceleration, -gradient, epsilon = 1e-6 * scale);
             }
         }
         // Free surface: w = d eta / dt (kinematic) and p / rho = g eta (dynamic), at z = 0.
         let surface = wave.kinematics(x, y, 0.0, t);
         let deta_dt = derivative(|t| wave.elevation(x, y, t), t, 1e-4);
         assert_relative_eq!(surface.velocity.z, deta_dt, max_relative = 1e-7);
-        assert_relative_eq!(surface.dynamic_pressure, 9.81 * wave.elevation(x, y, t), max_relative = 1e-12);
+        assert_relative_eq!(
+            surface.dynamic_pressure,
+            9.81 * wave.elevation(x, y, t),
+            max_relative = 1e-12
+        );
         // The seabed is impermeable.
         assert!(wave.kinematics(x, y, -40.0, t).velocity.z.abs() < 1e-14);
     }
@@ -442,14 +475,24 @@ mod tests {
         assert_relative_eq!(a.velocity.x, b.velocity.y, max_relative = 1e-12);
         assert!(b.velocity.x.abs() < 1e-12 * a.velocity.x.abs());
         assert_relative_eq!(a.velocity.z, b.velocity.z, max_relative = 1e-12);
-        assert_relative_eq!(along_x.elevation(5.0, 0.0, 1.0), along_y.elevation(0.0, 5.0, 1.0), max_relative = 1e-12);
+        assert_relative_eq!(
+            along_x.elevation(5.0, 0.0, 1.0),
+            along_y.elevation(0.0, 5.0, 1.0),
+            max_relative = 1e-12
+        );
     }
 
     #[test]
     fn line_recurrence_matches_pointwise_evaluation() {
-        for wave in [paper_wave(0.4), AiryWave::new(1.0, 6.0, -2.0, 20.0, 9.81).unwrap()] {
+        for wave in [
+            paper_wave(0.4),
+            AiryWave::new(1.0, 6.0, -2.0, 20.0, 9.81).unwrap(),
+        ] {
             let start = Vector3::new(3.0, -2.0, -19.5);
-            for step in [Vector3::new(0.2, 0.1, 0.45), Vector3::new(-0.3, 0.05, -0.002)] {
+            for step in [
+                Vector3::new(0.2, 0.1, 0.45),
+                Vector3::new(-0.3, 0.05, -0.002),
+            ] {
                 let count = 40;
                 let mut seen = vec![false; count];
                 wave.for_each_on_line(&start, &step, count, 4.2, |i, kin| {
@@ -458,7 +501,10 @@ mod tests {
                     let scale = direct.velocity.norm() + direct.acceleration.norm();
                     assert!((kin.velocity - direct.velocity).norm() <= 1e-13 * scale);
                     assert!((kin.acceleration - direct.acceleration).norm() <= 1e-13 * scale);
-                    assert!((kin.dynamic_pressure - direct.dynamic_pressure).abs() <= 1e-12 * 9.81 * scale);
+                    assert!(
+                        (kin.dynamic_pressure - direct.dynamic_pressure).abs()
+                            <= 1e-12 * 9.81 * scale
+                    );
                     seen[i] = true;
                 });
                 assert!(seen.iter().all(|s| *s));
@@ -486,16 +532,29 @@ mod tests {
     #[test]
     fn invalid_waves_are_rejected_by_name() {
         let name = |r: Result<AiryWave, HydroError>| match r {
-            Err(HydroError::NotPositive { field, .. } | HydroError::OutOfRange { field, .. } | HydroError::NotFinite { field, .. }) => field,
+            Err(
+                HydroError::NotPositive { field, .. }
+                | HydroError::OutOfRange { field, .. }
+                | HydroError::NotFinite { field, .. },
+            ) => field,
             other => panic!("unexpected {other:?}"),
         };
         assert_eq!(name(AiryWave::new(7.0, 0.0, 0.0, 914.4, 9.81)), "period");
         assert_eq!(name(AiryWave::new(-7.0, 12.5, 0.0, 914.4, 9.81)), "height");
         assert_eq!(name(AiryWave::new(30.0, 12.5, 0.0, 10.0, 9.81)), "height");
-        assert_eq!(name(AiryWave::new(7.0, 12.5, f64::NAN, 914.4, 9.81)), "heading");
-        assert_eq!(name(AiryWave::new(7.0, 12.5, 0.0, 0.0, 9.81)), "water_depth");
+        assert_eq!(
+            name(AiryWave::new(7.0, 12.5, f64::NAN, 914.4, 9.81)),
+            "heading"
+        );
+        assert_eq!(
+            name(AiryWave::new(7.0, 12.5, 0.0, 0.0, 9.81)),
+            "water_depth"
+        );
         assert_eq!(name(AiryWave::new(7.0, 12.5, 0.0, 914.4, -9.81)), "gravity");
         let calm = AiryWave::new(0.0, 12.5, 0.0, 914.4, 9.81).unwrap();
-        assert_eq!(calm.kinematics(0.0, 0.0, -3.0, 1.0), FluidKinematics::default());
+        assert_eq!(
+            calm.kinematics(0.0, 0.0, -3.0, 1.0),
+            FluidKinematics::default()
+        );
     }
 }

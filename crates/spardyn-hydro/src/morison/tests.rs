@@ -36,7 +36,12 @@ impl<W: WaveField> WaveField for Pointwise<'_, W> {
     }
 }
 
-fn model(spar: &PaperSpar, strip_count: usize, stretching: Stretching, heave: HeaveAddedMass) -> MorisonModel {
+fn model(
+    spar: &PaperSpar,
+    strip_count: usize,
+    stretching: Stretching,
+    heave: HeaveAddedMass,
+) -> MorisonModel {
     let options = MorisonOptions {
         strip_count,
         stretching,
@@ -50,7 +55,13 @@ fn at_rest<W: WaveField>(model: &MorisonModel, wave: &W, t: f64) -> Vector6<f64>
     model.loads(wave, 1.0, t, &x, &x, &Kinematics::new(&x))
 }
 
-fn loads_at<W: WaveField>(model: &MorisonModel, wave: &W, t: f64, x: &Vector6<f64>, v: &Vector6<f64>) -> Vector6<f64> {
+fn loads_at<W: WaveField>(
+    model: &MorisonModel,
+    wave: &W,
+    t: f64,
+    x: &Vector6<f64>,
+    v: &Vector6<f64>,
+) -> Vector6<f64> {
     model.loads(wave, 1.0, t, x, v, &Kinematics::new(x))
 }
 
@@ -60,7 +71,8 @@ fn loads_at<W: WaveField>(model: &MorisonModel, wave: &W, t: f64, x: &Vector6<f6
 fn closed_form_inertia(wave: &AiryWave, cm: f64, t: f64) -> (f64, f64) {
     let (k, h, d) = (wave.wavenumber(), WATER_DEPTH, DRAFT);
     let omega = wave.angular_frequency();
-    let amplitude = cm * DENSITY * AREA * omega * omega * wave.amplitude() * (-omega * t).sin() / (k * h).sinh();
+    let amplitude = cm * DENSITY * AREA * omega * omega * wave.amplitude() * (-omega * t).sin()
+        / (k * h).sinh();
     let force = amplitude * ((k * h).sinh() - (k * (h - d)).sinh()) / k;
     let c = h + Z_G;
     let primitive = |s: f64| (s - c) * (k * s).sinh() / k - (k * s).cosh() / (k * k);
@@ -81,10 +93,16 @@ fn fixed_upright_cylinder_matches_the_closed_form_inertia_load() {
         assert_relative_eq!(q[4], moment, epsilon = 1e-6 * scale.1.abs());
         // Heave: the dynamic pressure on the keel, p = rho g a cosh(k (h - d)) / cosh(k h) cos theta.
         let k = spar.wave.wavenumber();
-        let keel_pressure = DENSITY * 9.81 * spar.wave.amplitude() * (k * (WATER_DEPTH - DRAFT)).cosh()
-            / (k * WATER_DEPTH).cosh()
-            * (-spar.wave.angular_frequency() * t).cos();
-        assert_relative_eq!(q[2], keel_pressure * AREA, max_relative = 1e-12, epsilon = 1.0);
+        let keel_pressure =
+            DENSITY * 9.81 * spar.wave.amplitude() * (k * (WATER_DEPTH - DRAFT)).cosh()
+                / (k * WATER_DEPTH).cosh()
+                * (-spar.wave.angular_frequency() * t).cos();
+        assert_relative_eq!(
+            q[2],
+            keel_pressure * AREA,
+            max_relative = 1e-12,
+            epsilon = 1.0
+        );
         for i in [1, 3, 5] {
             assert!(q[i].abs() < 1e-9 * scale.0.abs(), "{q}");
         }
@@ -103,7 +121,10 @@ fn keel_disc_inertia_adds_its_added_mass_times_the_vertical_acceleration() {
     let difference = at_rest(&with, &spar.wave, t) - at_rest(&without, &spar.wave, t);
     let expected = DENSITY * DIAMETER.powi(3) / 6.0 * keel.acceleration.z;
     assert_relative_eq!(difference[2], expected, max_relative = 1e-9);
-    assert_eq!(at_rest(&with, &spar.wave, t), at_rest(&lateral, &spar.wave, t));
+    assert_eq!(
+        at_rest(&with, &spar.wave, t),
+        at_rest(&lateral, &spar.wave, t)
+    );
 }
 
 #[test]
@@ -114,8 +135,15 @@ fn strip_integration_converges_at_second_order() {
     let errors: Vec<(f64, f64)> = [10, 20, 40, 80, 160]
         .iter()
         .map(|&n| {
-            let q = at_rest(&model(&spar, n, Stretching::None, HeaveAddedMass::None), &spar.wave, t);
-            ((q[0] - force).abs() / force.abs(), (q[4] - moment).abs() / moment.abs())
+            let q = at_rest(
+                &model(&spar, n, Stretching::None, HeaveAddedMass::None),
+                &spar.wave,
+                t,
+            );
+            (
+                (q[0] - force).abs() / force.abs(),
+                (q[4] - moment).abs() / moment.abs(),
+            )
         })
         .collect();
     // Least-squares slope of log(error) against log(N).
@@ -127,7 +155,10 @@ fn strip_integration_converges_at_second_order() {
             .collect();
         let mean_x = points.iter().map(|p| p.0).sum::<f64>() / 5.0;
         let mean_y = points.iter().map(|p| p.1).sum::<f64>() / 5.0;
-        points.iter().map(|p| (p.0 - mean_x) * (p.1 - mean_y)).sum::<f64>()
+        points
+            .iter()
+            .map(|p| (p.0 - mean_x) * (p.1 - mean_y))
+            .sum::<f64>()
             / points.iter().map(|p| (p.0 - mean_x).powi(2)).sum::<f64>()
     };
     assert!(slope(|e| e.0) < -1.9, "surge errors {errors:?}");
@@ -151,7 +182,11 @@ fn drag_in_a_uniform_current_on_the_wetted_length() {
     let spar = PaperSpar::new(1.0, 2.0).unwrap();
     let drag = 0.5 * DENSITY * 1.0 * DIAMETER;
     let (u, hull_velocity) = (2.0, 0.5);
-    for stretching in [Stretching::Wheeler, Stretching::None, Stretching::Extrapolation] {
+    for stretching in [
+        Stretching::Wheeler,
+        Stretching::None,
+        Stretching::Extrapolation,
+    ] {
         let model = model(&spar, 40, stretching, HeaveAddedMass::KeelDisk);
         let flow = current(Vector3::new(u, 0.0, 0.3));
         let q = at_rest(&model, &flow, 0.0);
@@ -161,7 +196,11 @@ fn drag_in_a_uniform_current_on_the_wetted_length() {
         let x = Vector6::zeros();
         let v = Vector6::new(hull_velocity, 0.0, 0.0, 0.0, 0.0, 0.0);
         let q = loads_at(&model, &flow, 0.0, &x, &v);
-        assert_relative_eq!(q[0], drag * (u - hull_velocity).powi(2) * DRAFT, max_relative = 1e-12);
+        assert_relative_eq!(
+            q[0],
+            drag * (u - hull_velocity).powi(2) * DRAFT,
+            max_relative = 1e-12
+        );
         // Against the flow.
         let q = loads_at(&model, &current(Vector3::new(-u, 0.0, 0.0)), 0.0, &x, &x);
         assert_relative_eq!(q[0], -drag * u * u * DRAFT, max_relative = 1e-12);
@@ -171,10 +210,18 @@ fn drag_in_a_uniform_current_on_the_wetted_length() {
     let model = model(&spar, 2000, Stretching::Wheeler, HeaveAddedMass::KeelDisk);
     let omega = 0.01;
     let v = Vector6::new(0.0, 0.0, 0.0, 0.0, omega, 0.0);
-    let q = loads_at(&model, &current(Vector3::new(u, 0.0, 0.0)), 0.0, &Vector6::zeros(), &v);
+    let q = loads_at(
+        &model,
+        &current(Vector3::new(u, 0.0, 0.0)),
+        0.0,
+        &Vector6::zeros(),
+        &v,
+    );
     let (a, b) = (-CG_ABOVE_KEEL, DRAFT - CG_ABOVE_KEEL);
     let force = |l: f64| -(u - l * omega).powi(3) / (3.0 * omega);
-    let moment = |l: f64| u * u * l * l / 2.0 - 2.0 * u * omega * l.powi(3) / 3.0 + omega * omega * l.powi(4) / 4.0;
+    let moment = |l: f64| {
+        u * u * l * l / 2.0 - 2.0 * u * omega * l.powi(3) / 3.0 + omega * omega * l.powi(4) / 4.0
+    };
     assert_relative_eq!(q[0], drag * (force(b) - force(a)), max_relative = 1e-6);
     assert_relative_eq!(q[4], drag * (moment(b) - moment(a)), max_relative = 1e-6);
 }
@@ -187,12 +234,19 @@ fn mirrored_heading_gives_the_mirrored_load() {
     let s = Matrix6::from_diagonal(&Vector6::new(-1.0, 1.0, 1.0, 1.0, -1.0, -1.0));
     let x = Vector6::new(3.0, -1.5, 0.4, 0.02, 0.05, -0.03);
     let v = Vector6::new(0.6, 0.2, -0.1, 0.004, -0.01, 0.002);
-    for stretching in [Stretching::Wheeler, Stretching::None, Stretching::Extrapolation] {
+    for stretching in [
+        Stretching::Wheeler,
+        Stretching::None,
+        Stretching::Extrapolation,
+    ] {
         let model = model(&spar, 40, stretching, HeaveAddedMass::KeelDisk);
         for t in [0.0, 2.0, 7.1] {
             let q = loads_at(&model, &spar.wave, t, &x, &v);
             let mirrored = loads_at(&model, &backward, t, &(s * x), &(s * v));
-            assert!((mirrored - s * q).norm() < 1e-9 * q.norm(), "{q} {mirrored}");
+            assert!(
+                (mirrored - s * q).norm() < 1e-9 * q.norm(),
+                "{q} {mirrored}"
+            );
         }
     }
     // A quarter turn: a wave along +Y pushes a fixed hull in sway and rolls it the other way.
@@ -215,8 +269,14 @@ fn stretching_heights() {
         assert_relative_eq!(wheeler(0.5 * (eta - h)), -0.5 * h, epsilon = 1e-12);
     }
     assert_eq!(Stretching::None.evaluation_height(-3.0, 2.0, h), -3.0);
-    assert_eq!(Stretching::Extrapolation.evaluation_height(-3.0, 2.0, h), -3.0);
-    assert_eq!(Stretching::Extrapolation.evaluation_height(1.5, 2.0, h), 0.0);
+    assert_eq!(
+        Stretching::Extrapolation.evaluation_height(-3.0, 2.0, h),
+        -3.0
+    );
+    assert_eq!(
+        Stretching::Extrapolation.evaluation_height(1.5, 2.0, h),
+        0.0
+    );
 }
 
 /// Independent Simpson integral of the surge inertia force on the fixed upright cylinder:
@@ -226,7 +286,9 @@ fn simpson_surge(wave: &AiryWave, t: f64, top: f64, map: impl Fn(f64) -> f64) ->
     let (a, b) = (-DRAFT, top);
     let width = (b - a) / n as f64;
     let f = |z: f64| 2.0 * DENSITY * AREA * wave.kinematics(0.0, 0.0, map(z), t).acceleration.x;
-    let inner: f64 = (1..n).map(|i| f(a + width * i as f64) * if i % 2 == 1 { 4.0 } else { 2.0 }).sum();
+    let inner: f64 = (1..n)
+        .map(|i| f(a + width * i as f64) * if i % 2 == 1 { 4.0 } else { 2.0 })
+        .sum();
     (f(a) + f(b) + inner) * width / 3.0
 }
 
@@ -234,8 +296,12 @@ fn simpson_surge(wave: &AiryWave, t: f64, top: f64, map: impl Fn(f64) -> f64) ->
 fn stretching_variants_agree_at_a_zero_crossing_and_differ_above_still_water() {
     let spar = PaperSpar::new(0.0, 2.0).unwrap();
     let period = spar.wave.period();
-    let models = [Stretching::Wheeler, Stretching::None, Stretching::Extrapolation]
-        .map(|s| model(&spar, 2000, s, HeaveAddedMass::KeelDisk));
+    let models = [
+        Stretching::Wheeler,
+        Stretching::None,
+        Stretching::Extrapolation,
+    ]
+    .map(|s| model(&spar, 2000, s, HeaveAddedMass::KeelDisk));
     // theta = -omega t = -3 pi / 2: the surface crosses z = 0 at the spar.
     let t = 0.75 * period;
     assert!(spar.wave.elevation(0.0, 0.0, t).abs() < 1e-12);
@@ -257,10 +323,14 @@ fn stretching_variants_agree_at_a_zero_crossing_and_differ_above_still_water() {
         assert_relative_eq!(loads[2], extrapolated, max_relative = 1e-6);
         // Above z = 0 extrapolation adds the z = 0 value over the crest height.
         if eta > 0.0 {
-            let added = 2.0 * DENSITY * AREA * spar.wave.kinematics(0.0, 0.0, 0.0, t).acceleration.x * eta;
+            let added =
+                2.0 * DENSITY * AREA * spar.wave.kinematics(0.0, 0.0, 0.0, t).acceleration.x * eta;
             assert_relative_eq!(loads[2] - loads[1], added, max_relative = 1e-3);
         }
-        assert!((loads[0] - loads[1]).abs() > 1e-3 * loads[1].abs(), "Wheeler must differ");
+        assert!(
+            (loads[0] - loads[1]).abs() > 1e-3 * loads[1].abs(),
+            "Wheeler must differ"
+        );
     }
 }
 
@@ -282,7 +352,10 @@ fn tilted_hull_keel_pressure_acts_along_the_axis_through_the_jacobian() {
     let axis = kinematics.R.column(2).into_owned();
     let keel = Vector3::new(0.0, 0.0, -CG_ABOVE_KEEL);
     let expected = kinematics.generalized_force(&keel, &(axis * (DENSITY * p * AREA)));
-    assert!((q - expected).norm() < 1e-9 * expected.norm(), "{q} vs {expected}");
+    assert!(
+        (q - expected).norm() < 1e-9 * expected.norm(),
+        "{q} vs {expected}"
+    );
     // The force tilts with the hull; its line of action passes through the CG.
     assert!(q[0] > 0.0 && q[2] > 0.0);
     assert!(q.fixed_rows::<3>(3).norm() < 1e-9 * q.norm());
@@ -321,7 +394,11 @@ fn tilted_hull_in_a_uniform_acceleration() {
         let rotation = kinematics.dR[i].column(2).dot(&lever_force);
         assert_relative_eq!(q[3 + i], rotation, max_relative = 1e-9);
     }
-    assert_relative_eq!(model.wetted_length(&field, 1.0, 0.0, &x, &kinematics), length, max_relative = 1e-12);
+    assert_relative_eq!(
+        model.wetted_length(&field, 1.0, 0.0, &x, &kinematics),
+        length,
+        max_relative = 1e-12
+    );
 }
 
 #[test]
@@ -331,7 +408,13 @@ fn uniform_pressure_on_steps_and_tapers_sums_to_the_waterline_section() {
     let hull = Hull::new(
         vec![
             Section::cylinder(30.0, 20.0, 1.0, 2.0),
-            Section { length: 20.0, bottom_diameter: 24.0, top_diameter: 12.0, drag_coefficient: 1.0, inertia_coefficient: 1.5 },
+            Section {
+                length: 20.0,
+                bottom_diameter: 24.0,
+                top_diameter: 12.0,
+                drag_coefficient: 1.0,
+                inertia_coefficient: 1.5,
+            },
             Section::cylinder(25.0, 9.0, 1.0, 2.0),
         ],
         40.0,
@@ -339,18 +422,39 @@ fn uniform_pressure_on_steps_and_tapers_sums_to_the_waterline_section() {
     )
     .unwrap();
     let fluid = Fluid::new(1000.0, 9.81, 200.0).unwrap();
-    let model = MorisonModel::new(&hull, &fluid, &MorisonOptions { strip_count: 17, ..MorisonOptions::default() }).unwrap();
+    let model = MorisonModel::new(
+        &hull,
+        &fluid,
+        &MorisonOptions {
+            strip_count: 17,
+            ..MorisonOptions::default()
+        },
+    )
+    .unwrap();
     let p = 10.0;
     let x = Vector6::zeros();
     let kinematics = Kinematics::new(&x);
     let field = |elevation| Uniform {
         elevation,
-        kinematics: FluidKinematics { dynamic_pressure: p, ..FluidKinematics::default() },
+        kinematics: FluidKinematics {
+            dynamic_pressure: p,
+            ..FluidKinematics::default()
+        },
     };
-    for (elevation, waterline_diameter) in [(0.0, 18.0), (-15.0, 20.0), (3.0, 16.2), (15.0, 9.0), (100.0, 0.0)] {
+    for (elevation, waterline_diameter) in [
+        (0.0, 18.0),
+        (-15.0, 20.0),
+        (3.0, 16.2),
+        (15.0, 9.0),
+        (100.0, 0.0),
+    ] {
         let q = model.loads(&field(elevation), 1.0, 0.0, &x, &x, &kinematics);
         let expected = 1000.0 * p * circle_area(waterline_diameter);
-        assert_relative_eq!(q[2], expected, epsilon = 1e-9 * 1000.0 * p * circle_area(24.0));
+        assert_relative_eq!(
+            q[2],
+            expected,
+            epsilon = 1e-9 * 1000.0 * p * circle_area(24.0)
+        );
         assert!(q[0].abs() + q[1].abs() + q.fixed_rows::<3>(3).norm() < 1e-9);
     }
 }
@@ -372,7 +476,10 @@ fn waterline_of_a_tilted_hull_lies_on_the_surface() {
         let eta = steep.elevation(p.x, p.y, t);
         assert!((p.z - eta).abs() < 1e-9, "gap {}", p.z - eta);
         assert!((line.elevation - eta).abs() < 1e-9);
-        assert_eq!(model.wetted_length(&steep, 1.0, t, &x, &kinematics), line.height_above_keel);
+        assert_eq!(
+            model.wetted_length(&steep, 1.0, t, &x, &kinematics),
+            line.height_above_keel
+        );
     }
 }
 
@@ -383,14 +490,21 @@ fn degenerate_poses_give_finite_loads() {
     let v = Vector6::new(1.0, 0.0, 0.5, 0.01, 0.02, 0.0);
     // Lifted out of the water: nothing.
     let lifted = Vector6::new(0.0, 0.0, 300.0, 0.0, 0.0, 0.0);
-    assert_eq!(loads_at(&model, &spar.wave, 1.0, &lifted, &v), Vector6::zeros());
+    assert_eq!(
+        loads_at(&model, &spar.wave, 1.0, &lifted, &v),
+        Vector6::zeros()
+    );
     // Pushed under: the top face's pressure joins in; capsized and lying flat: finite.
     for x in [
         Vector6::new(0.0, 0.0, -40.0, 0.0, 0.0, 0.0),
         Vector6::new(0.0, 0.0, 0.0, 0.0, PI, 0.0),
         Vector6::new(0.0, 0.0, 0.0, FRAC_PI_2, 0.0, 0.0),
     ] {
-        for stretching in [Stretching::Wheeler, Stretching::None, Stretching::Extrapolation] {
+        for stretching in [
+            Stretching::Wheeler,
+            Stretching::None,
+            Stretching::Extrapolation,
+        ] {
             let m = self::model(&spar, 40, stretching, HeaveAddedMass::KeelDisk);
             let q = loads_at(&m, &spar.wave, 1.0, &x, &v);
             assert!(q.iter().all(|q| q.is_finite()), "{x}: {q}");
@@ -398,7 +512,10 @@ fn degenerate_poses_give_finite_loads() {
     }
     let submerged = Vector6::new(0.0, 0.0, -40.0, 0.0, 0.0, 0.0);
     let kinematics = Kinematics::new(&submerged);
-    assert_eq!(model.wetted_length(&spar.wave, 1.0, 1.0, &submerged, &kinematics), spar.hull.height());
+    assert_eq!(
+        model.wetted_length(&spar.wave, 1.0, 1.0, &submerged, &kinematics),
+        spar.hull.height()
+    );
 }
 
 #[test]
@@ -410,7 +527,10 @@ fn ramp_scales_every_wave_term() {
     let full = model.loads(&spar.wave, 1.0, 2.0, &x, &x, &kinematics);
     let half = model.loads(&spar.wave, 0.5, 2.0, &x, &x, &kinematics);
     assert!((half - full * 0.5).norm() < 1e-12 * full.norm());
-    assert_eq!(model.loads(&spar.wave, 0.0, 2.0, &x, &x, &kinematics), Vector6::zeros());
+    assert_eq!(
+        model.loads(&spar.wave, 0.0, 2.0, &x, &x, &kinematics),
+        Vector6::zeros()
+    );
 }
 
 #[test]
@@ -418,23 +538,55 @@ fn strips_are_shared_in_proportion_to_length() {
     assert_eq!(allocate_strips(&[216.4], 40), vec![40]);
     assert_eq!(allocate_strips(&[10.0, 1.0, 30.0], 8), vec![2, 1, 5]);
     assert_eq!(allocate_strips(&[1.0, 1.0, 100.0], 3), vec![1, 1, 1]);
-    assert_eq!(allocate_strips(&[3.0, 3.0, 3.0], 10).iter().sum::<usize>(), 10);
+    assert_eq!(
+        allocate_strips(&[3.0, 3.0, 3.0], 10).iter().sum::<usize>(),
+        10
+    );
     let spar = PaperSpar::new(1.0, 2.0).unwrap();
-    let error = MorisonModel::new(&spar.hull, &spar.fluid, &MorisonOptions { strip_count: 0, ..MorisonOptions::default() });
-    assert_eq!(error, Err(HydroError::TooFewStrips { strip_count: 0, sections: 1 }));
+    let error = MorisonModel::new(
+        &spar.hull,
+        &spar.fluid,
+        &MorisonOptions {
+            strip_count: 0,
+            ..MorisonOptions::default()
+        },
+    );
+    assert_eq!(
+        error,
+        Err(HydroError::TooFewStrips {
+            strip_count: 0,
+            sections: 1
+        })
+    );
     let shallow = Fluid::new(1025.0, 9.81, 150.0).unwrap();
     let error = MorisonModel::new(&spar.hull, &shallow, &MorisonOptions::default());
-    assert_eq!(error, Err(HydroError::KeelBelowSeabed { draft: DRAFT, water_depth: 150.0 }));
+    assert_eq!(
+        error,
+        Err(HydroError::KeelBelowSeabed {
+            draft: DRAFT,
+            water_depth: 150.0
+        })
+    );
 }
 
 /// The loads summed strip by strip with spardyn-body's Jacobian, without the axis shortcuts:
 /// `Q = sum J(r)^T f(r)` at each strip centre, with the wetted length from the model.
-fn jacobian_sum(model: &MorisonModel, wave: &AiryWave, t: f64, x: &Vector6<f64>, v: &Vector6<f64>) -> Vector6<f64> {
+fn jacobian_sum(
+    model: &MorisonModel,
+    wave: &AiryWave,
+    t: f64,
+    x: &Vector6<f64>,
+    v: &Vector6<f64>,
+) -> Vector6<f64> {
     let kinematics = Kinematics::new(x);
     let e = kinematics.R.column(2).into_owned();
     let line = model.waterline(wave, 1.0, t, x, &kinematics);
     let wetted = model.wetted_length(wave, 1.0, t, x, &kinematics);
-    let eta = if model.stretching() == Stretching::None { 0.0 } else { line.elevation };
+    let eta = if model.stretching() == Stretching::None {
+        0.0
+    } else {
+        line.elevation
+    };
     let fluid_at = |r: &Vector3<f64>| {
         let p = kinematics.point(r) + Vector3::new(0.0, 0.0, Z_G);
         let z = model.stretching().evaluation_height(p.z, eta, WATER_DEPTH);
@@ -451,13 +603,17 @@ fn jacobian_sum(model: &MorisonModel, wave: &AiryWave, t: f64, x: &Vector6<f64>,
         let relative = fluid.velocity - kinematics.point_velocity(&r, v);
         let relative_n = relative - e * relative.dot(&e);
         let acceleration_n = fluid.acceleration - e * fluid.acceleration.dot(&e);
-        let f = (acceleration_n * (cm * DENSITY * AREA) + relative_n * (0.5 * DENSITY * cd * DIAMETER * relative_n.norm())) * (upper - lower);
+        let f = (acceleration_n * (cm * DENSITY * AREA)
+            + relative_n * (0.5 * DENSITY * cd * DIAMETER * relative_n.norm()))
+            * (upper - lower);
         q += kinematics.generalized_force(&r, &f);
         lower += spacing;
     }
     let keel = Vector3::new(0.0, 0.0, -CG_ABOVE_KEEL);
     let fluid = fluid_at(&keel);
-    let f = e * (DENSITY * AREA * fluid.dynamic_pressure + DENSITY * DIAMETER.powi(3) / 6.0 * fluid.acceleration.dot(&e));
+    let f = e
+        * (DENSITY * AREA * fluid.dynamic_pressure
+            + DENSITY * DIAMETER.powi(3) / 6.0 * fluid.acceleration.dot(&e));
     q + kinematics.generalized_force(&keel, &f)
 }
 
