@@ -240,6 +240,19 @@ impl MooringSystem {
         x: &Vector6<f64>,
         state: &mut MooringState,
     ) -> Result<MooringLoad, MooringError> {
+        if let Some(&bad) = x.iter().find(|v| !v.is_finite()) {
+            return Err(invalid("pose", bad, "must be finite"));
+        }
+        self.evaluate_at(&Kinematics::new(x), state)
+    }
+
+    /// [`MooringSystem::evaluate`] at a pose whose kinematics the caller already has (the
+    /// time-step loop shares one [`Kinematics`] between all loads).
+    pub fn evaluate_at(
+        &self,
+        kinematics: &Kinematics,
+        state: &mut MooringState,
+    ) -> Result<MooringLoad, MooringError> {
         if state.equilibria.len() != self.lines.len() {
             return Err(invalid(
                 "state",
@@ -247,10 +260,6 @@ impl MooringSystem {
                 "was made for a system with a different number of lines",
             ));
         }
-        if let Some(&bad) = x.iter().find(|v| !v.is_finite()) {
-            return Err(invalid("pose", bad, "must be finite"));
-        }
-        let kinematics = Kinematics::new(x);
         let mut force = Vector6::zeros();
         let mut stiffness = Matrix6::zeros();
         let ez = Vector3::z();

@@ -17,6 +17,7 @@
 //! its own displacement from the equilibrium only: `Q_s,i(x_eq + (x_i - x_eq,i) e_i)`, with the
 //! diagonal tangent.
 use nalgebra::{Matrix6, Vector3, Vector6};
+use spardyn_body::Kinematics;
 use spardyn_hydro::{
     AiryWave, Fluid, HeaveAddedMass, Hull, Hydrostatics, MorisonModel, MorisonOptions, Section,
     Stretching, added_mass, rigid_body_mass, solid_cylinder_inertia,
@@ -261,7 +262,17 @@ impl Spar {
         x: &Vector6<f64>,
         state: &mut MooringState,
     ) -> Result<(Vector6<f64>, Matrix6<f64>), SimError> {
-        let mooring = self.mooring.evaluate(x, state)?;
+        self.static_load_at(x, &Kinematics::new(x), state)
+    }
+
+    /// [`Spar::static_load`] with the pose's kinematics already computed.
+    pub fn static_load_at(
+        &self,
+        x: &Vector6<f64>,
+        kinematics: &Kinematics,
+        state: &mut MooringState,
+    ) -> Result<(Vector6<f64>, Matrix6<f64>), SimError> {
+        let mooring = self.mooring.evaluate_at(kinematics, state)?;
         let linear = self.hydrostatics.stiffness + self.additional_stiffness;
         let mut force = mooring.force - linear * x;
         force[2] += self.hydrostatics.buoyancy - self.weight;
@@ -274,10 +285,11 @@ impl Spar {
     pub fn restoring(
         &self,
         x: &Vector6<f64>,
+        kinematics: &Kinematics,
         states: &mut [MooringState],
     ) -> Result<(Vector6<f64>, Matrix6<f64>), SimError> {
         if self.coupled {
-            return self.static_load(x, &mut states[0]);
+            return self.static_load_at(x, kinematics, &mut states[0]);
         }
         let mut force = Vector6::zeros();
         let mut stiffness = Matrix6::zeros();
@@ -332,7 +344,7 @@ impl Spar {
     /// Natural periods at the pose `x` (from the design position).
     pub fn periods(&self, x: &Vector6<f64>) -> Result<Periods, SimError> {
         let mut states = self.mooring_states();
-        let (_, tangent) = self.restoring(x, &mut states)?;
+        let (_, tangent) = self.restoring(x, &Kinematics::new(x), &mut states)?;
         let K = if self.coupled {
             tangent
         } else {

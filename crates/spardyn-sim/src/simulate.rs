@@ -64,7 +64,7 @@ impl StructuralSystem<6> for SparSystem<'_> {
             .spar
             .morison
             .loads(&self.spar.wave, self.ramp.at(t), t, x, v, &kinematics);
-        let (force, stiffness) = self.spar.restoring(x, &mut self.states)?;
+        let (force, stiffness) = self.spar.restoring(x, &kinematics, &mut self.states)?;
         Ok(Load {
             force: wave + force,
             stiffness,
@@ -83,7 +83,7 @@ pub struct Sample<'a> {
     pub displacement: &'a Vector6<f64>,
     /// Velocity (m/s, rad/s).
     pub velocity: &'a Vector6<f64>,
-    /// Wave elevation at the spar's reference axis, ramp included (m).
+    /// Wave elevation at the spar's reference axis (x = y = 0), ramp included (m).
     pub wave_elevation: f64,
     /// Fairlead tension of each line (N).
     pub fairlead_tension: &'a [f64],
