@@ -1,0 +1,31 @@
+"""Type stubs of the Rust extension module (crates/spardyn-py)."""
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+def mooring_curve(case: dict[str, Any], excursions: npt.NDArray[np.float64]) -> dict[str, Any]:
+    """Force-excursion curve of one line of ``case`` (paper section 7, Fig. 7)."""
+
+def line_profile(
+    case: dict[str, Any], excursion: float = 0.0, points_per_segment: int = 50
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """Points along one line: horizontal distance from the anchor and height above the seabed (m)."""
+
+def simulate(case: dict[str, Any], progress: Callable[[float], object] | None = None) -> dict[str, Any]:
+    """Runs ``case`` in the time domain with the GIL released."""
+
+def periods(case: dict[str, Any], about: npt.NDArray[np.float64] | None = None) -> dict[str, list[float]]:
+    """Natural periods (s) about the still-water equilibrium or the pose ``about``."""
+
+def ensemble(
+    cases: list[dict[str, Any]],
+    threads: int | None = None,
+    histories: bool = False,
+    progress: Callable[[int], object] | None = None,
+) -> dict[str, Any]:
+    """Runs every case in parallel; results in input order, identical on 1 or N threads."""
