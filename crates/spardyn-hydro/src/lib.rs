@@ -30,8 +30,8 @@
 //!   as `Q = sum J^T f` (N, N m).
 //!
 //! # Modelling choices (where the paper is silent; MODEL.md's \[choice\] items)
-//! - **Draft** (paper data, [`reference`](mod@reference)): 198.14 m, twice the centre of buoyancy's height
-//!   92.4 + 6.67 m of a uniform cylinder.
+//! - **Draft** (paper data, [`reference`](mod@reference)): 198.14 m, twice the centre of
+//!   buoyancy's height 92.4 + 6.67 m of a uniform cylinder.
 //! - **Inertias**: [`solid_cylinder_inertia`] spreads the mass uniformly over the hull's solid
 //!   of revolution (the paper gives none).
 //! - **Heave added mass** ([`HeaveAddedMass`]): `KeelDisk` (default) `rho D_keel^3/6`, half the
@@ -62,8 +62,9 @@
 //! # Not modelled
 //! Diffraction beyond the Morison inertia coefficient (the paper's spar has `k a = 0.52`, where
 //! MacCamy-Fuchs gives an effective inertia coefficient of 1.99, so `Cm = 2` is consistent; the
-//! phase lag it also predicts is ignored), second-order (slow drift, mean drift) forces, the hull's hydrostatic restoring at large angles (the [`Hydrostatics`]
-//! stiffness is the linear, upright one), viscous heave damping.
+//! phase lag it also predicts is ignored), second-order (slow drift, mean drift) forces, the
+//! hull's hydrostatic restoring at large angles (the [`Hydrostatics`] stiffness is the linear,
+//! upright one), viscous heave damping.
 #![allow(non_snake_case)]
 
 pub mod error;

@@ -91,7 +91,8 @@ fn fixed_upright_cylinder_matches_the_closed_form_inertia_load() {
         // Midpoint error about 2.7 / N^2 relative (see the convergence test).
         assert_relative_eq!(q[0], force, epsilon = 1e-6 * scale.0.abs());
         assert_relative_eq!(q[4], moment, epsilon = 1e-6 * scale.1.abs());
-        // Heave: the dynamic pressure on the keel, p = rho g a cosh(k (h - d)) / cosh(k h) cos theta.
+        // Heave: the dynamic pressure on the keel,
+        // p = rho g a cosh(k (h - d)) / cosh(k h) cos theta.
         let k = spar.wave.wavenumber();
         let keel_pressure =
             DENSITY * 9.81 * spar.wave.amplitude() * (k * (WATER_DEPTH - DRAFT)).cosh()
@@ -632,8 +633,10 @@ proptest! {
         let stretching = [Stretching::Wheeler, Stretching::None, Stretching::Extrapolation][which];
         let model = model(&spar, 40, stretching, HeaveAddedMass::KeelDisk);
         // Offsets up to 10 m and 0.15 rad, velocities up to 2 m/s and 0.05 rad/s.
-        let x = Vector6::from_row_slice(&pose).component_mul(&Vector6::new(10.0, 10.0, 3.0, 0.15, 0.15, 0.15));
-        let v = Vector6::from_row_slice(&rates).component_mul(&Vector6::new(2.0, 2.0, 1.0, 0.05, 0.05, 0.05));
+        let x = Vector6::from_row_slice(&pose)
+            .component_mul(&Vector6::new(10.0, 10.0, 3.0, 0.15, 0.15, 0.15));
+        let v = Vector6::from_row_slice(&rates)
+            .component_mul(&Vector6::new(2.0, 2.0, 1.0, 0.05, 0.05, 0.05));
         let q = loads_at(&model, &wave, t, &x, &v);
         let reference = jacobian_sum(&model, &wave, t, &x, &v);
         prop_assert!((q - reference).norm() <= 1e-9 * reference.norm(), "{} vs {}", q, reference);
