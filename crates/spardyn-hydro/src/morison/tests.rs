@@ -571,14 +571,17 @@ fn strips_are_shared_in_proportion_to_length() {
 }
 
 /// The loads summed strip by strip with spardyn-body's Jacobian, without the axis shortcuts:
-/// `Q = sum J(r)^T f(r)` at each strip centre, with the wetted length from the model.
+/// `Q = sum J(r)^T f(r)` at each strip centre and at the keel, steps and top, each section cut
+/// into the model's strips, with the wetted length from the model.
 fn jacobian_sum(
+    hull: &Hull,
     model: &MorisonModel,
     wave: &AiryWave,
     t: f64,
     x: &Vector6<f64>,
     v: &Vector6<f64>,
 ) -> Vector6<f64> {
+    let (rho, depth, cg) = (DENSITY, WATER_DEPTH, hull.cg_above_keel());
     let kinematics = Kinematics::new(x);
     let e = kinematics.R.column(2).into_owned();
     let line = model.waterline(wave, 1.0, t, x, &kinematics);
@@ -588,34 +591,92 @@ fn jacobian_sum(
     } else {
         line.elevation
     };
+    let at = |height: f64| Vector3::new(0.0, 0.0, height - cg);
     let fluid_at = |r: &Vector3<f64>| {
-        let p = kinematics.point(r) + Vector3::new(0.0, 0.0, Z_G);
-        let z = model.stretching().evaluation_height(p.z, eta, WATER_DEPTH);
+        let p = kinematics.point(r) + Vector3::new(0.0, 0.0, hull.cg_elevation());
+        let z = model.stretching().evaluation_height(p.z, eta, depth);
         wave.kinematics(p.x, p.y, z, t)
     };
-    let spacing = crate::reference::HEIGHT / model.strip_count() as f64;
-    let (cm, cd) = (2.0, 1.0);
+    let axial = |height: f64, force_per_pressure: f64| {
+        let r = at(height);
+        kinematics.generalized_force(
+            &r,
+            &(e * (rho * force_per_pressure * fluid_at(&r).dynamic_pressure)),
+        )
+    };
+    let lengths: Vec<f64> = hull.sections().iter().map(|s| s.length).collect();
+    let counts = allocate_strips(&lengths, model.strip_count());
     let mut q = Vector6::zeros();
-    let mut lower = 0.0;
-    while lower < wetted {
-        let upper = (lower + spacing).min(wetted);
-        let r = Vector3::new(0.0, 0.0, 0.5 * (lower + upper) - CG_ABOVE_KEEL);
-        let fluid = fluid_at(&r);
-        let relative = fluid.velocity - kinematics.point_velocity(&r, v);
-        let relative_n = relative - e * relative.dot(&e);
-        let acceleration_n = fluid.acceleration - e * fluid.acceleration.dot(&e);
-        let f = (acceleration_n * (cm * DENSITY * AREA)
-            + relative_n * (0.5 * DENSITY * cd * DIAMETER * relative_n.norm()))
-            * (upper - lower);
-        q += kinematics.generalized_force(&r, &f);
-        lower += spacing;
+    let mut area_below = 0.0;
+    for ((section, &bottom), count) in hull
+        .sections()
+        .iter()
+        .zip(hull.section_bottoms())
+        .zip(counts)
+    {
+        if bottom >= wetted {
+            break;
+        }
+        // The step (or the keel face) at the section's lower end.
+        q += axial(bottom, circle_area(section.bottom_diameter) - area_below);
+        area_below = circle_area(section.top_diameter);
+        let spacing = section.length / count as f64;
+        for i in 0..count {
+            let lower = bottom + spacing * i as f64;
+            let upper = (lower + spacing).min(wetted);
+            if upper <= lower {
+                break;
+            }
+            let middle = 0.5 * (lower + upper);
+            let d = section.diameter_at(middle - bottom);
+            let r = at(middle);
+            let fluid = fluid_at(&r);
+            let relative = fluid.velocity - kinematics.point_velocity(&r, v);
+            let relative_n = relative - e * relative.dot(&e);
+            let acceleration_n = fluid.acceleration - e * fluid.acceleration.dot(&e);
+            let f = (acceleration_n * (section.inertia_coefficient * rho * circle_area(d))
+                + relative_n * (0.5 * rho * section.drag_coefficient * d * relative_n.norm()))
+                * (upper - lower);
+            let taper_area = circle_area(section.diameter_at(upper - bottom))
+                - circle_area(section.diameter_at(lower - bottom));
+            let taper = e * (rho * fluid.dynamic_pressure * taper_area);
+            q += kinematics.generalized_force(&r, &(f + taper));
+        }
     }
-    let keel = Vector3::new(0.0, 0.0, -CG_ABOVE_KEEL);
-    let fluid = fluid_at(&keel);
-    let f = e
-        * (DENSITY * AREA * fluid.dynamic_pressure
-            + DENSITY * DIAMETER.powi(3) / 6.0 * fluid.acceleration.dot(&e));
-    q + kinematics.generalized_force(&keel, &f)
+    if wetted >= hull.height() {
+        q += axial(hull.height(), -area_below);
+    }
+    let keel = at(0.0);
+    let inertia =
+        e * (rho * hull.keel_diameter().powi(3) / 6.0 * fluid_at(&keel).acceleration.dot(&e));
+    q + kinematics.generalized_force(&keel, &inertia)
+}
+
+/// A stepped and tapered hull of about the paper spar's size, with per-section coefficients.
+fn stepped_hull() -> Hull {
+    Hull::new(
+        vec![
+            Section::cylinder(60.0, 44.0, 1.2, 2.0),
+            Section {
+                length: 40.0,
+                bottom_diameter: 40.0,
+                top_diameter: 30.0,
+                drag_coefficient: 0.9,
+                inertia_coefficient: 1.8,
+            },
+            Section::cylinder(90.0, 30.0, 0.7, 1.5),
+            Section {
+                length: 30.0,
+                bottom_diameter: 30.0,
+                top_diameter: 36.0,
+                drag_coefficient: 1.0,
+                inertia_coefficient: 2.0,
+            },
+        ],
+        185.0,
+        85.0,
+    )
+    .unwrap()
 }
 
 proptest! {
@@ -627,18 +688,26 @@ proptest! {
         t in 0.0f64..12.5,
         heading in -PI..PI,
         which in 0usize..3,
+        stepped in proptest::bool::ANY,
     ) {
         let spar = PaperSpar::new(1.0, 2.0).unwrap();
-        let wave = AiryWave::new(7.0, 12.5, heading, WATER_DEPTH, 9.81).unwrap();
+        let hull = if stepped { stepped_hull() } else { spar.hull.clone() };
+        // A steep wave, so that the surface sweeps through the steps and tapers near the top.
+        let wave = AiryWave::new(16.0, 12.5, heading, WATER_DEPTH, 9.81).unwrap();
         let stretching = [Stretching::Wheeler, Stretching::None, Stretching::Extrapolation][which];
-        let model = model(&spar, 40, stretching, HeaveAddedMass::KeelDisk);
-        // Offsets up to 10 m and 0.15 rad, velocities up to 2 m/s and 0.05 rad/s.
+        let options = MorisonOptions {
+            strip_count: 40,
+            stretching,
+            heave_added_mass: HeaveAddedMass::KeelDisk,
+        };
+        let model = MorisonModel::new(&hull, &spar.fluid, &options).unwrap();
+        // Offsets up to 10 m (heave 12 m) and 0.15 rad, velocities up to 2 m/s and 0.05 rad/s.
         let x = Vector6::from_row_slice(&pose)
-            .component_mul(&Vector6::new(10.0, 10.0, 3.0, 0.15, 0.15, 0.15));
+            .component_mul(&Vector6::new(10.0, 10.0, 12.0, 0.15, 0.15, 0.15));
         let v = Vector6::from_row_slice(&rates)
             .component_mul(&Vector6::new(2.0, 2.0, 1.0, 0.05, 0.05, 0.05));
         let q = loads_at(&model, &wave, t, &x, &v);
-        let reference = jacobian_sum(&model, &wave, t, &x, &v);
+        let reference = jacobian_sum(&hull, &model, &wave, t, &x, &v);
         prop_assert!((q - reference).norm() <= 1e-9 * reference.norm(), "{} vs {}", q, reference);
         let generic = loads_at(&model, &Pointwise(&wave), t, &x, &v);
         prop_assert!((q - generic).norm() <= 1e-11 * generic.norm(), "{} vs {}", q, generic);
