@@ -626,9 +626,11 @@ impl MorisonModel {
         }
     }
 
-    /// Root of `z(zeta) - eta(x(zeta), y(zeta))` along the axis, `zeta` in [0, height]: a
-    /// Newton step with the slope `e_z` from the crossing of `z = 0`, then secant steps (the
-    /// gap is linear in `zeta` up to the small slope of the surface along the tilted axis).
+    /// Root of `z(zeta) - eta(x(zeta), y(zeta))` along the axis, `zeta` in [0, height], by the
+    /// secant method from the crossing of `z = 0` and a point `probe` above it. The gap is
+    /// linear in `zeta` up to the small slope of the surface along a tilted axis, so the first
+    /// secant step is nearly exact; the two starting evaluations are independent, so the
+    /// processor overlaps them.
     fn axis_crossing(
         &self,
         frame: &AxisFrame,
@@ -643,23 +645,33 @@ impl MorisonModel {
             let eta = surface(&p);
             (p.z - eta, eta)
         };
-        // A floor on the slope keeps the first step bounded for a hull lying flat.
-        let slope = frame.axis.z.max(0.1);
-        let mut previous = (cg - frame.origin.z / slope).clamp(0.0, height);
+        let secant = |a: f64, gap_a: f64, b: f64, gap_b: f64| {
+            let next = if gap_a == gap_b {
+                b
+            } else {
+                b - gap_b * (b - a) / (gap_b - gap_a)
+            };
+            next.clamp(0.0, height)
+        };
+        // A floor on the slope keeps the start inside the hull for a hull lying flat.
+        let first = (cg - frame.origin.z / frame.axis.z.max(0.1)).clamp(0.0, height);
+        let probe = (0.01 * height).min(1.0);
+        let mut previous = if first + probe <= height {
+            first + probe
+        } else {
+            first - probe
+        };
+        let (first_gap, _) = gap(first);
         let (mut previous_gap, mut elevation) = gap(previous);
-        let mut current = (previous - previous_gap / slope).clamp(0.0, height);
+        let mut current = secant(first, first_gap, previous, previous_gap);
         for _ in 0..MAXIMUM_ITERATIONS {
             if (current - previous).abs() <= TOLERANCE {
                 break;
             }
             let (current_gap, eta) = gap(current);
             elevation = eta;
-            let next = if current_gap == previous_gap {
-                current
-            } else {
-                current - current_gap * (current - previous) / (current_gap - previous_gap)
-            };
-            (previous, previous_gap, current) = (current, current_gap, next.clamp(0.0, height));
+            let next = secant(previous, previous_gap, current, current_gap);
+            (previous, previous_gap, current) = (current, current_gap, next);
         }
         // At an interior crossing the axis point lies on the surface; at a bound (keel dry, top
         // submerged) the last evaluated elevation is the one at that bound.
