@@ -48,8 +48,9 @@
 //! - **Stretching** ([`Stretching`]): Wheeler (default) maps a point at `z` to
 //!   `z' = (z - eta_c) h / (h + eta_c)` with `eta_c` the elevation where the displaced axis
 //!   crosses the surface (the column's elevation, not each point's: identical for an upright
-//!   hull, a negligible difference for a tilted one, and it keeps the stretched strips evenly
-//!   spaced); `Extrapolation` holds the `z = 0` values above `z = 0`; `None` integrates to `z = 0`.
+//!   hull, up to 0.3 % of the surge force for the paper's spar pitched 0.04 rad, and it keeps
+//!   the stretched strips evenly spaced); `Extrapolation` holds the `z = 0` values above
+//!   `z = 0`; `None` integrates to `z = 0`.
 //! - **Strips**: the total count is shared among the sections in proportion to their lengths
 //!   (at least one each) and covers the whole hull, keel to top; the strip the surface cuts is
 //!   integrated over its wetted part (midpoint rule, second order: 0.08 % in surge and 0.16 %

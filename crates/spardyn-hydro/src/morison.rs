@@ -25,7 +25,8 @@
 //!
 //! The generalized force is `Q = sum J(r)^T f` ([`spardyn_body::Kinematics`]). Every point lies
 //! on the axis, `r = lambda e_z` in body axes, so `J(r)^T f = [f; lambda (dR/d angle_k e_z) . f]`
-//! and `Q` needs only `sum f` and `sum lambda f`: no 3x6 Jacobian per strip.
+//! and `Q` needs only `sum f` and `sum lambda f`: no 3x6 Jacobian per strip. The projection
+//! normal to the axis is the same for every strip, so it is applied once to the sums.
 //!
 //! The structure's own added-mass reaction `-(Cm - 1) rho A (d2x/dt2)_n` is not here: it is the
 //! constant added-mass matrix of [`crate::added_mass`].
@@ -43,10 +44,12 @@
 //! - [`Stretching::None`]: `z' = z`, integrated only up to the still water level `z = 0`.
 //!
 //! **Choice:** the Wheeler elevation is the column's `eta_c`, not the elevation above each
-//! point. For an upright hull they are the same; a tilted hull's lower strips lie a few metres
-//! downwave, where the two differ by `k eta` times the tilt, far below the Morison model's
-//! accuracy. It makes the stretched strip positions evenly spaced again, which the regular wave
-//! exploits ([`WaveField::for_each_on_line`]).
+//! point. For an upright hull they are the same. A tilted hull's strip at depth `d` lies
+//! `d tilt` downwave, where the elevation differs by up to `a k d tilt`; for the paper's spar
+//! pitched 0.04 rad the surge force differs by up to 0.3 % (a test checks the bound), about the
+//! 40-strip discretization error and well within the Morison model's accuracy. In exchange
+//! the stretched strip positions stay evenly spaced, which the regular wave exploits
+//! ([`WaveField::for_each_on_line`]) instead of an `exp` per strip.
 //!
 //! # Heave
 //! **Choice** (the paper is silent, MODEL.md section 4): the vertical load is the dynamic

@@ -336,6 +336,47 @@ fn stretching_variants_agree_at_a_zero_crossing_and_differ_above_still_water() {
 }
 
 #[test]
+fn column_wheeler_is_close_to_pointwise_wheeler_on_a_tilted_hull() {
+    // The model stretches every strip with the elevation where the axis meets the surface;
+    // the field definition uses the elevation above each point. Compare the surge force over a
+    // wave period for the paper's spar pitched 0.04 rad (fine strips, inertia and drag).
+    let spar = PaperSpar::new(1.0, 2.0).unwrap();
+    let model = model(&spar, 2000, Stretching::Wheeler, HeaveAddedMass::KeelDisk);
+    let x = Vector6::new(0.0, 0.0, 0.0, 0.0, 0.04, 0.0);
+    let kinematics = Kinematics::new(&x);
+    let e = kinematics.R.column(2).into_owned();
+    let mut largest_difference: f64 = 0.0;
+    let mut largest_force: f64 = 0.0;
+    for step in 0..10 {
+        let t = 1.25 * step as f64;
+        let column = loads_at(&model, &spar.wave, t, &x, &Vector6::zeros())[0];
+        let wetted = model.wetted_length(&spar.wave, 1.0, t, &x, &kinematics);
+        let n = 2000;
+        let dl = wetted / n as f64;
+        let pointwise: f64 = (0..n)
+            .map(|i| {
+                let r = Vector3::new(0.0, 0.0, (i as f64 + 0.5) * dl - CG_ABOVE_KEEL);
+                let p = kinematics.point(&r) + Vector3::new(0.0, 0.0, Z_G);
+                let eta = spar.wave.elevation(p.x, p.y, t);
+                let z = Stretching::Wheeler.evaluation_height(p.z, eta, WATER_DEPTH);
+                let fluid = spar.wave.kinematics(p.x, p.y, z, t);
+                let a = fluid.acceleration - e * fluid.acceleration.dot(&e);
+                let u = fluid.velocity - e * fluid.velocity.dot(&e);
+                (a * (2.0 * DENSITY * AREA) + u * (0.5 * DENSITY * DIAMETER * u.norm())).x * dl
+            })
+            .sum();
+        largest_difference = largest_difference.max((column - pointwise).abs());
+        largest_force = largest_force.max(column.abs());
+    }
+    let relative = largest_difference / largest_force;
+    assert!(relative < 4e-3, "{relative}");
+    assert!(
+        relative > 1e-4,
+        "the two definitions should differ on a tilted hull: {relative}"
+    );
+}
+
+#[test]
 fn tilted_hull_keel_pressure_acts_along_the_axis_through_the_jacobian() {
     let spar = PaperSpar::new(1.0, 2.0).unwrap();
     let model = model(&spar, 40, Stretching::Wheeler, HeaveAddedMass::KeelDisk);
