@@ -5,7 +5,7 @@
     python benchmarks/sweep_bench.py --throughput-members 1000 --memory-members 10000   # quicker
 
 1. Parallel efficiency: the same members (default 64) of paper-A on 1 and on 2 threads;
-   efficiency = T1 / (2 T2), target >= 90 %. Measured end to end through ``spardyn.sweep`` and
+   efficiency = T1 / (2 T2), target >= 90 %, from the best of --repeat interleaved runs. Measured end to end through ``spardyn.sweep`` and
    for the core alone (``spardyn._native.ensemble`` on case dicts built beforehand).
 2. Throughput: 10,000 members of paper-A at dt = 0.1 s for 600 s simulated each, summary only,
    on all cores; target under 120 s (the ratio printed is target / measured: >= 1 meets it).
@@ -81,16 +81,23 @@ def efficiency(options: argparse.Namespace) -> dict[str, Any]:
         "core": lambda threads: _native.ensemble(natives, threads=threads)["status"],
     }
     sweep(base, members=members[:2])  # warm-up: lazy imports, first-touch allocations
-    out: dict[str, Any] = {"members": len(members)}
+    out: dict[str, Any] = {"members": len(members), "repeats": options.repeat}
     for label, run in runs.items():
-        one, status = timed(run, 1)
-        two, _ = timed(run, 2)
+        # Interleaved repeats, the fastest of each kept: other work on a shared machine only
+        # ever adds time.
+        times: dict[int, list[float]] = {1: [], 2: []}
+        for _ in range(options.repeat):
+            for threads in (1, 2):
+                seconds, status = timed(run, threads)
+                times[threads].append(seconds)
+        one, two = min(times[1]), min(times[2])
         failed = sum(1 for value in status if value != "ok")
-        out[label] = {"one_thread_s": one, "two_threads_s": two, "speedup": one / two, "efficiency": one / (2 * two)}
+        out[label] = {"one_thread_s": times[1], "two_threads_s": times[2], "efficiency": one / (2 * two)}
         print(
             f"parallel efficiency, {label:<5} ({len(members)} members, dt = {options.time_step:g} s, "
-            f"{options.duration:g} s, {failed} failed): 1 thread {one:.2f} s, 2 threads {two:.2f} s -> "
-            f"speed-up {one / two:.3f}, efficiency {100 * one / (2 * two):.1f} % (target >= 90 %)",
+            f"{options.duration:g} s, {failed} failed, best of {options.repeat}): 1 thread {one:.2f} s, "
+            f"2 threads {two:.2f} s -> speed-up {one / two:.3f}, efficiency {100 * one / (2 * two):.1f} % "
+            "(target >= 90 %)",
             flush=True,
         )
     return out
@@ -170,6 +177,10 @@ def memory(options: argparse.Namespace) -> dict[str, Any]:
     return {**facts, "peak_over_gib": peak / GIB}
 
 
+def _load() -> str:
+    return " ".join(f"{value:.2f}" for value in os.getloadavg())
+
+
 def parse(argv: list[str] | None = None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--only", default=",".join(PARTS), help=f"comma-separated subset of {', '.join(PARTS)}")
@@ -180,6 +191,7 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--duration", type=float, default=600.0, help="s simulated per member (default 600)")
     parser.add_argument("--memory-duration", type=float, default=60.0, help="s per member of the memory run")
     parser.add_argument("--threads", type=int, default=None, help="threads of the throughput and memory runs")
+    parser.add_argument("--repeat", type=int, default=3, help="repeats of each efficiency run (the best is kept)")
     parser.add_argument("--json", metavar="FILE", help="also write the figures to FILE as JSON")
     parser.add_argument("--memory-child", action="store_true", help=argparse.SUPPRESS)
     options = parser.parse_args(argv)
@@ -195,8 +207,9 @@ def main(argv: list[str] | None = None) -> int:
     if options.memory_child:
         memory_child(options)
         return 0
-    print(f"spardyn sweep benchmarks on {os.cpu_count()} cores", flush=True)
+    print(f"spardyn sweep benchmarks on {os.cpu_count()} cores, load average {_load()}", flush=True)
     figures = {part: globals()[part](options) for part in options.parts}
+    print(f"load average at the end {_load()}", flush=True)
     if options.json:
         with open(options.json, "w", encoding="utf-8") as file:
             json.dump(figures, file, indent=2)
