@@ -1,45 +1,106 @@
-//! The assembled paper case: equilibrium, stiffness, periods.
+//! The assembled paper case A: its still-water equilibrium against a hand force balance, and a
+//! full run (3600 s at dt = 0.05 s, every nonlinear term on) that stays finite and symmetric.
+use std::f64::consts::PI;
+
+use spardyn_sim::DOF_NAMES;
 use spardyn_sim::model::Spar;
 use spardyn_sim::reference::paper_a;
+use spardyn_sim::simulate::{Monitor, simulate};
 
 #[test]
-fn print_paper_a() {
-    let spar = Spar::build(&paper_a()).unwrap();
-    println!("equilibrium {}", spar.equilibrium.transpose());
-    println!(
-        "initial span {} V0 {} H0 {}",
-        spar.initial.span, spar.initial.vertical_force, spar.initial.horizontal_force
+fn paper_a_equilibrium_balances_weight_buoyancy_and_mooring_pull() {
+    let spec = paper_a();
+    let spar = Spar::build(&spec).expect("builds");
+    let x = spar.equilibrium;
+    // Upright and centred by symmetry (four lines at right angles, wave-free).
+    for dof in [0, 1, 3, 4, 5] {
+        assert!(x[dof].abs() < 1e-12, "{}: {}", DOF_NAMES[dof], x[dof]);
+    }
+    // Heave: the uniform cylinder's buoyancy at the equilibrium draft carries the weight and
+    // the lines' downward pull, rho g (pi D^2 / 4) (d - x3) = W - F_z.
+    let site = &spec.site;
+    let diameter = spec.spar.sections[0].bottom_diameter;
+    let draft = spec.spar.draft - x[2];
+    let buoyancy = site.water_density * site.gravity * PI * diameter * diameter / 4.0 * draft;
+    let mut state = spar.mooring.state();
+    let pull = spar
+        .mooring
+        .evaluate(&x, &mut state)
+        .expect("mooring")
+        .force[2];
+    // 1e-9 of the weight: the equilibrium solve stops at 1e-10 of it.
+    assert!(
+        (buoyancy + pull - spec.spar.weight).abs() < 1e-9 * spec.spar.weight,
+        "buoyancy {buoyancy} + pull {pull} vs weight {}",
+        spec.spar.weight
     );
-    println!("K0 {}", spar.initial_stiffness);
-    println!("M {}", spar.mass);
-    let p = spar.periods(&spar.equilibrium).unwrap();
-    println!(
-        "periods diag {} diag+added {} eigen {}",
-        p.diagonal.transpose(),
-        p.diagonal_added_mass.transpose(),
-        p.eigen.transpose()
+    // At the design pose each line hangs in its initial configuration (V0 = H0 tan 30 deg);
+    // sinking by x3 the lines pull less, by their vertical tangent stiffness, to first order.
+    let design = spar
+        .mooring
+        .evaluate(&nalgebra::Vector6::zeros(), &mut state)
+        .expect("mooring");
+    let initial = 4.0 * spar.initial.vertical_force;
+    assert!(
+        (-design.force[2] / initial - 1.0).abs() < 1e-9,
+        "{} vs {initial}",
+        design.force[2]
     );
-    println!(
-        "buoyancy {} weight {}",
-        spar.hydrostatics.buoyancy, spar.weight
+    let linear = design.force[2] - design.stiffness[(2, 2)] * x[2];
+    // 1 %: the lines' vertical stiffness changes little over 2.8 m (0.15 % measured).
+    assert!(
+        (pull / linear - 1.0).abs() < 0.01,
+        "pull {pull} vs linear {linear}"
     );
+    // The paper's data do not balance at the design draft: weight + pull exceed the buoyancy
+    // by 36.6 MN, so the spar sinks about 2.8 m (issue 3, "Check the paper's data").
+    assert!(x[2] < -2.7 && x[2] > -2.9, "heave {}", x[2]);
 }
 
 #[test]
-fn run_paper_a() {
-    use spardyn_sim::simulate::{Monitor, simulate};
-    let spec = paper_a();
-    let t = std::time::Instant::now();
-    let out = simulate(&spec, Monitor::default()).unwrap();
-    println!("elapsed {:?}", t.elapsed());
-    for (i, d) in out.summary.dofs.iter().enumerate() {
-        println!("{} {:?}", spardyn_sim::DOF_NAMES[i], d);
+fn paper_a_full_run_is_finite_converged_and_symmetric() {
+    let output = simulate(&paper_a(), Monitor::default()).expect("runs");
+    let summary = &output.summary;
+    assert_eq!(output.histories.time.len(), 72_001);
+    for (name, dof) in DOF_NAMES.iter().zip(&summary.dofs) {
+        for value in [
+            dof.max,
+            dof.min,
+            dof.mean,
+            dof.amplitude,
+            dof.record_max,
+            dof.record_min,
+        ] {
+            assert!(value.is_finite(), "{name}: {dof:?}");
+        }
     }
-    println!("iters {}", out.summary.mean_iterations);
-    let mut abrupt = paper_a();
-    abrupt.simulation.start = spardyn_sim::spec::StartSpec::Abrupt;
-    let out = simulate(&abrupt, Monitor::default()).unwrap();
-    for (i, d) in out.summary.dofs.iter().enumerate() {
-        println!("abrupt {} {:?}", spardyn_sim::DOF_NAMES[i], d);
+    // A head sea moves only surge, heave and pitch; sway, roll and yaw stay at round-off of
+    // the 2.6e9 N balance (1e-12 m, 1e-15 rad measured) where the wave gives centimetres and
+    // centiradians.
+    for (dof, limit) in [(1, 1e-9), (3, 1e-12), (5, 1e-12)] {
+        let d = summary.dofs[dof];
+        assert!(
+            d.record_max.abs().max(d.record_min.abs()) < limit,
+            "{}: {d:?}",
+            DOF_NAMES[dof]
+        );
     }
+    for dof in [0, 2, 4] {
+        assert!(
+            summary.dofs[dof].amplitude > 1e-3,
+            "{}: {:?}",
+            DOF_NAMES[dof],
+            summary.dofs[dof]
+        );
+    }
+    // 0.01 % per step: Newton needs one or two corrections; more would mean a wrong tangent.
+    assert!(
+        summary.mean_iterations >= 1.0 && summary.mean_iterations < 1.5,
+        "{}",
+        summary.mean_iterations
+    );
+    // Fairlead tensions: four finite, positive values per instant.
+    let tensions = &output.histories.fairlead_tension;
+    assert_eq!(tensions.len(), 4 * 72_001);
+    assert!(tensions.iter().all(|t| t.is_finite() && *t > 0.0));
 }

@@ -1,0 +1,14 @@
+//! Verification of the coupled 6-DOF simulation against properties that hold whatever the
+//! paper says (issue 3, "Verification"): free decay at the eigen periods, the linear case
+//! against the frequency-domain solution, energy conservation without damping, second-order
+//! convergence in time, still water at rest, and the symmetry of the response under the wave
+//! heading. One test binary, one module per property; every tolerance is stated beside its
+//! assertion with its reason, and each test writes its measured figures to stderr
+//! (`cargo test -p spardyn-sim --test verification -- --nocapture`).
+mod convergence;
+mod energy;
+mod free_decay;
+mod linear_response;
+mod mirror;
+mod still_water;
+mod support;
