@@ -363,9 +363,10 @@ impl<W: WaveField> Column<'_, W> {
         } else {
             // Index where the points cross z = 0 (they are in index order along the axis).
             let crossing = -start.z / step.z;
+            // Clamped to [0, count] first, truncation is the floor.
             let split = |boundary: f64| boundary.clamp(0.0, count as f64) as usize;
             if step.z > 0.0 {
-                let below = split(crossing.floor() + 1.0);
+                let below = split(crossing + 1.0);
                 let (point, level) = held(below);
                 [(0, below, start, step), (below, count, point, level)]
             } else if step.z < 0.0 {
@@ -565,7 +566,8 @@ impl MorisonModel {
             let full = if wetted >= group.top {
                 group.count
             } else {
-                (((wetted - group.bottom) / group.spacing).floor() as usize).min(group.count)
+                // Truncation is the floor of this non-negative ratio.
+                (((wetted - group.bottom) / group.spacing) as usize).min(group.count)
             };
             let tapered = group.section.bottom_diameter != group.section.top_diameter;
             let lower = group.bottom + group.spacing * full as f64;
