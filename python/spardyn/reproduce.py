@@ -848,6 +848,7 @@ def _heave_demo(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str, Any], d
     # surge maximum (lines along the surge axis see -x and +x; the two across it, second order).
     paper_surge = _variant_surge(paper, name)
     paper_heave = next(v["heave"] for t in paper["tables"] for v in t["variants"] if v["case"] == name)
+    paper_uncoupled = next(v["heave"] for t in paper["tables"] for v in t["variants"] if v["case"] == uncoupled)
     curve = _native.mooring_curve(case.native(), np.array([-abs(paper_surge), 0.0, abs(paper_surge)]))
     vertical = curve["vertical_force_N"]
     stiffness = _waterplane_stiffness(case)
@@ -895,9 +896,10 @@ def _heave_demo(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str, Any], d
         "finding": (
             f"Not explained. Our heave is small: {facts['steady_amplitude']:.4f} m amplitude about a mean of "
             f"{facts['steady_mean']:+.4f} m in the steady state (that mean is second order in the wave: half the "
-            f"wave height gives {mean_ratio:.3f} of it, the vertical part of the transverse Morison force on the "
-            f"pitching hull), {facts['abrupt_peak']:+.3f} m at most with the abrupt start, and about the same with the "
-            f"uncoupled stiffness ({facts['uncoupled_peak']:+.3f} m). No tested reading gives {paper_heave:+.3f} m: "
+            f"wave height gives {mean_ratio:.3f} of it), {facts['abrupt_peak']:+.3f} m at most with the abrupt start, "
+            f"and about the same with the uncoupled stiffness ({facts['uncoupled_peak']:+.3f} m). The paper's uncoupled "
+            f"maximum ({paper_uncoupled:+.4f} m) is {abs(paper_uncoupled) / facts['steady_amplitude']:.1f} times our "
+            f"steady heave amplitude, so it is not our keel-pressure response either. No tested reading gives {paper_heave:+.3f} m: "
             f"starting from the design position, where weight and mooring pull exceed the buoyancy and the spar sinks "
             f"{-facts['sink']:.2f} m to its equilibrium, swings to {facts['design_peak']:+.2f} m from the design "
             f"position ({facts['design_first']:+.2f} m within the first wave period); the lateral added mass in heave "
@@ -1261,10 +1263,16 @@ CHOICES: tuple[Choice, ...] = (
         "inertia",
         "Roll, pitch and yaw inertias",
         "spar.inertia",
-        "Not given; those of a uniform solid cylinder of the spar's height and diameter, about the CG. The paper's t = 0 "
-        "pitch period (Table 3) suggests a somewhat larger pitch inertia or a smaller pitch stiffness; no parameter is "
-        "fitted to it.",
-        (),
+        "Not given; those of a uniform solid cylinder of the spar's height and diameter, about the CG. The readings "
+        "below are computed here from the case's weight and hull: the solid cylinder written out (it must repeat the "
+        "shipped numbers: a check of the core), the same about the cylinder's mid-height instead of the CG, and a "
+        "thin-walled cylinder (the mass at the hull's skin). The paper's t = 0 pitch period (Table 3) suggests a "
+        "somewhat larger pitch inertia or a smaller pitch stiffness; no parameter is fitted to it.",
+        (
+            ("solid cylinder, about the CG (written out)", {"__inertia__": "solid"}),
+            ("solid cylinder, about its mid-height", {"__inertia__": "solid_mid_height"}),
+            ("thin-walled cylinder, about the CG", {"__inertia__": "shell"}),
+        ),
         ("t0_pitch", "t0_yaw", "eigen_pitch"),
     ),
     Choice(
@@ -1407,10 +1415,31 @@ CHOICES: tuple[Choice, ...] = (
 )
 
 
+def cylinder_inertia(case: Case, form: str) -> dict[str, float]:
+    """Roll, pitch and yaw inertias (kg m^2) of a uniform cylinder of the case's weight, hull length
+    and diameter: ``"solid"`` about the CG, ``"solid_mid_height"`` about the cylinder's centre (the
+    parallel-axis term left out), ``"shell"`` thin-walled about the CG."""
+    sections = case.native()["spar"]["sections"]
+    if len(sections) != 1 or sections[0]["bottom_diameter"] != sections[0]["top_diameter"]:
+        raise InputError("cylinder_inertia: the hull must be one cylindrical section")
+    mass = float(case.get("spar.weight")) / float(case.get("site.gravity"))
+    length, radius = float(sections[0]["length"]), float(sections[0]["bottom_diameter"]) / 2.0
+    offset = length / 2.0 - float(case.get("spar.cg_above_keel"))
+    if form == "shell":
+        tilt, yaw = mass * (radius**2 / 2.0 + length**2 / 12.0), mass * radius**2
+    else:
+        tilt, yaw = mass * (radius**2 / 4.0 + length**2 / 12.0), mass * radius**2 / 2.0
+    if form != "solid_mid_height":
+        tilt += mass * offset**2
+    return {"roll": tilt, "pitch": tilt, "yaw": yaw}
+
+
 def _choice_overrides(choice_overrides: Mapping[str, Any], runs: Runs) -> dict[str, Any]:
+    case = runs.case(TABLE3_CASES["A"])
     if choice_overrides.get("__half_step__"):
-        case = runs.case(TABLE3_CASES["A"])
         return {"simulation.time_step": float(case.get("simulation.time_step")) / 2.0}
+    if "__inertia__" in choice_overrides:
+        return {"spar.inertia": cylinder_inertia(case, str(choice_overrides["__inertia__"]))}
     return dict(choice_overrides)
 
 
@@ -1883,7 +1912,8 @@ def _find(rows: Sequence[Mapping[str, Any]], quantity: str, variant_index: int =
 
 def _gaps(report: Mapping[str, Any]) -> list[tuple[str, str, str]]:
     """The remaining gaps, each (title, demonstration, text), with their numbers from ``report``."""
-    heave = [_find(report[key], "heave", i) for key in TABLES[1:] for i in (0, 1)]
+    # The coupled variants (Table 5's second is the uncoupled stiffness, a gap of its own).
+    heave = [_find(report[key], "heave", i) for key in TABLES[1:] for i in (0, 1) if (key, i) != ("table5", 1)]
     pitch = [_find(report[key], "pitch", i) for key in TABLES[1:] for i in (0, 1)]
     steady_pitch = _find(report["table4"], "pitch_steady_amplitude")
     paper_heave = [abs(row["paper"]) for row in heave]
@@ -1896,6 +1926,11 @@ def _gaps(report: Mapping[str, Any]) -> list[tuple[str, str, str]]:
         + ("" if row["paper"] is None else f" (paper {row['paper']:.0f} kN)")
         for row in slack
     )
+    checks = report["demonstrations"]["fig7_slack_side"]["rows"]
+    slack_agreement = max(
+        abs(row["core_inextensible_kN"] / row["independent_inextensible_kN"] - 1.0) * 100.0 for row in checks
+    )
+    slack_elasticity = max(abs(row["core_elastic_kN"] / row["core_inextensible_kN"] - 1.0) * 100.0 for row in checks)
     table3 = report["table3"]
     steady_heave = [row for row in table3 if row["quantity"] == "heave_period" and row["variant"].startswith("steady")]
     demo = report["demonstrations"]["steady_periods"]
@@ -1948,8 +1983,10 @@ def _gaps(report: Mapping[str, Any]) -> list[tuple[str, str, str]]:
             "Fig. 7, slack side",
             "fig7_slack_side",
             (
-                f"{slack_text}; an independent inextensible catenary agrees with ours. A reading of the paper's figure, "
-                "where the data file holds one, is in the Fig. 7 rows."
+                f"{slack_text}. An independent inextensible catenary agrees with the core's inextensible limit to "
+                f"{slack_agreement:.2g} %, and elasticity raises the slack side by at most {slack_elasticity:.0f} %: "
+                "the slack branch follows from Table 1's line data. A reading of the paper's figure, where the data "
+                "file holds one, is in the Fig. 7 rows."
             ),
         ),
         (
@@ -1980,7 +2017,8 @@ def validation_markdown(report: Mapping[str, Any]) -> str:
         + f" ({settings['runs']} runs). Every number on it is computed by that command "
         "from the shipped cases (`python/spardyn/cases/`), except the paper's, which come from "
         "`python/spardyn/data/paper_results.toml`. The model is restated in `MODEL.md`; the case keys in "
-        "`docs/case-format.md`.",
+        "`docs/case-format.md`. To regenerate it, run `spardyn reproduce --out results` with spardyn installed "
+        "from this checkout (`pip install -e .`): a full run without `--set` rewrites this file.",
         "",
         "## The reproduction at a glance",
         "",
@@ -2027,6 +2065,19 @@ def write_csv(report: Mapping[str, Any], path: Path) -> None:
                 writer.writerow([key, *("" if value is None else value for value in values)])
 
 
+# Samples per wave period kept in the whole-record figures (the peaks drawn within 1 %).
+RECORD_SAMPLES_PER_PERIOD = 25
+
+
+def _thinned(dataset: Any, period: float) -> Any:
+    """Every n-th sample of a run's dataset, about ``RECORD_SAMPLES_PER_PERIOD`` per wave period: a
+    whole-record figure of 72,000 samples renders slowly and shows no more."""
+    time_values = dataset["time"].values
+    step = float(time_values[1] - time_values[0]) if time_values.size > 1 else period
+    stride = max(1, int(period / step / RECORD_SAMPLES_PER_PERIOD))
+    return dataset.isel(time=slice(None, None, stride))
+
+
 def _figure_count(paper: Mapping[str, Any]) -> int:
     return 2 + 2 * len(paper["tables"])
 
@@ -2064,11 +2115,11 @@ def _write(
             ("record", None, "whole record"),
         ):
             figure = plots.time_histories(
-                a.dataset,
+                a.dataset if window else _thinned(a.dataset, period),
                 None,
                 RESPONSE_DOFS,
                 window,
-                compare=(b.dataset, second["variant"]),
+                compare=(b.dataset if window else _thinned(b.dataset, period), second["variant"]),
                 label=first["variant"],
             )
             figure.axes[0].set_title(
@@ -2078,11 +2129,11 @@ def _write(
             saved(table["id"], f"{table['id']}_{suffix}.png", figure)
     name = TABLE3_CASES["A"]
     figure = plots.time_histories(
-        runs.get(name, ABRUPT).dataset,
+        _thinned(runs.get(name, ABRUPT).dataset, period),
         None,
         RESPONSE_DOFS,
         None,
-        compare=(runs.get(name).dataset, "ramped start (default)"),
+        compare=(_thinned(runs.get(name).dataset, period), "ramped start (default)"),
         label="abrupt start",
     )
     figure.axes[0].set_title(f"{name}: abrupt start against the ramped start")

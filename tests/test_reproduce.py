@@ -1,0 +1,323 @@
+"""``spardyn reproduce``: the short (quick) reproduction runs every study, writes every output, takes
+the paper's numbers from the data file, and shows the paper's trends where our model reproduces them.
+
+The quick mode (0.1 s steps over 600 s) is a smoke test, but the quantities checked here are settled
+within it: the abrupt-start maxima peak within the first 100 s, and the periods and the mooring curves
+do not depend on the record at all.
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import csv
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from spardyn import _native, reproduce
+from spardyn._format import jsonable
+from spardyn.cases import load_case
+from spardyn.errors import InputError
+from spardyn.simulation import periods
+
+RESPONSE = ("surge", "heave", "pitch")
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict[str, Any], Path]:
+    out = tmp_path_factory.mktemp("reproduce")
+    return reproduce.reproduce(out, quick=True, progress=False), out
+
+
+@pytest.fixture(scope="module")
+def report(written: tuple[dict[str, Any], Path]) -> dict[str, Any]:
+    return written[0]
+
+
+def _row(report: dict[str, Any], table: str, quantity: str, variant: int = 0) -> dict[str, Any]:
+    return [row for row in report[table] if row["quantity"] == quantity][variant]
+
+
+def _ours(report: dict[str, Any], table: str, quantity: str, variant: int = 0) -> float:
+    return float(_row(report, table, quantity, variant)["ours"])
+
+
+# --- the shape of the output ---------------------------------------------------------------
+
+
+def test_every_study_and_key_is_present(report: dict[str, Any]) -> None:
+    for key in (*reproduce.TABLES, "fig7", "demonstrations", "choices", "settings"):
+        assert key in report
+    for key in (*reproduce.TABLES, "fig7"):
+        assert report[key], key
+        for row in report[key]:
+            assert tuple(row) == reproduce.ROW_KEYS
+            assert isinstance(row["variant"], str) and isinstance(row["quantity"], str)
+            assert isinstance(row["note"], str) and isinstance(row["demonstrations"], list)
+    # One JSON object, no NaN (JSON has none).
+    text = json.dumps(jsonable(report), allow_nan=False)
+    assert set(json.loads(text)) >= set(reproduce.TABLES)
+
+
+def test_rows_of_each_table(report: dict[str, Any]) -> None:
+    # Table 3: 2 instants x 2 cases x 6 DOFs.
+    assert len(report["table3"]) == 24
+    for table in reproduce.TABLES[1:]:
+        quantities = [row["quantity"] for row in report[table]]
+        # Per variant: 3 maxima (the paper's way) + 3 x (steady amplitude, steady mean); then the
+        # paper's percentage changes and ours, and the change of the steady amplitudes.
+        assert len(quantities) == 2 * 9 + 3 + 3
+        for dof in RESPONSE:
+            assert quantities.count(dof) == 2
+            assert quantities.count(f"{dof}_steady_amplitude") == 2
+            assert quantities.count(f"{dof}_steady_mean") == 2
+            assert quantities.count(f"{dof}_change_percent") == 1
+        for row in report[table]:
+            if row["quantity"] in (*RESPONSE, *(f"{dof}_change_percent" for dof in RESPONSE)):
+                assert row["paper"] is not None, row
+            if "_steady_" in row["quantity"]:
+                assert row["paper"] is None, row  # the paper gives no steady-state value
+
+
+def test_every_large_difference_is_explained_by_a_demonstration(report: dict[str, Any]) -> None:
+    demonstrations = report["demonstrations"]
+    for table in (*reproduce.TABLES, "fig7"):
+        for row in report[table]:
+            for key in row["demonstrations"]:
+                assert key in demonstrations, (table, row)
+            difference = row["difference_percent"]
+            if difference is not None and abs(difference) > reproduce.TOLERANCE_PERCENT:
+                assert row["note"] and row["demonstrations"], (table, row)
+    for key, demo in demonstrations.items():
+        assert demo["finding"] and demo["rows"], key
+
+
+def test_every_run_was_planned_and_ran(report: dict[str, Any]) -> None:
+    # An unplanned run is run serially, outside the parallel batch: it would slow the command.
+    assert report["settings"]["unplanned_runs"] == 0
+    assert report["settings"]["quick"] is True
+
+
+def test_files_are_written(written: tuple[dict[str, Any], Path]) -> None:
+    report, out = written
+    markdown = (out / "report.md").read_text(encoding="utf-8")
+    figures = sorted(path.name for path in (out / "figures").glob("*.png"))
+    # Fig. 7, two per table (first wave period, whole record), the start-up comparison.
+    assert len(figures) == 2 + 2 * 5
+    for name in figures:
+        assert f"figures/{name}" in markdown
+        assert (out / "figures" / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    with (out / "reproduction.csv").open(encoding="utf-8") as file:
+        rows = list(csv.DictReader(file))
+    assert len(rows) == sum(len(report[key]) for key in (*reproduce.TABLES, "fig7"))
+    assert set(rows[0]) == {"table", *reproduce.ROW_KEYS}
+    validation = (out / "validation.md").read_text(encoding="utf-8")
+    assert "quick mode" in validation
+    for entry in report["choices"]:
+        assert entry["title"] in validation
+
+
+def test_committed_validation_notes_are_generated_and_cover_every_choice() -> None:
+    path = Path(__file__).resolve().parents[1] / "docs" / "validation.md"
+    text = path.read_text(encoding="utf-8")
+    assert "Generated by `spardyn reproduce" in text
+    assert "quick mode" not in text  # a full run wrote it
+    for choice in reproduce.CHOICES:
+        assert f"### {choice.title}" in text, f"docs/validation.md lacks {choice.id}: rerun spardyn reproduce --out DIR"
+
+
+# --- the paper's numbers are data --------------------------------------------------------------
+
+
+def _scaled(data: dict[str, Any], factor: float) -> dict[str, Any]:
+    data = copy.deepcopy(data)
+    for instant in data["table3"].values():
+        for case in instant.values():
+            for dof in ("surge", "sway", "heave", "roll", "pitch", "yaw"):
+                case[dof] *= factor
+    for table in data["tables"]:
+        for variant in table["variants"]:
+            for dof in RESPONSE:
+                variant[dof] *= factor
+        for dof in RESPONSE:
+            table["percent"][dof] *= factor
+    return data
+
+
+def test_the_papers_numbers_come_from_the_data_file(report: dict[str, Any], monkeypatch: pytest.MonkeyPatch) -> None:
+    original = reproduce.paper_results()
+    factor = 1.25
+    monkeypatch.setattr(reproduce, "paper_results", lambda: _scaled(original, factor))
+    # A still shorter record keeps this second reproduction cheap; the paper's values do not
+    # depend on it.
+    monkeypatch.setattr(
+        reproduce,
+        "QUICK",
+        {
+            "simulation.time_step": 0.2,
+            "simulation.duration": 200.0,
+            "simulation.ramp_duration": 100.0,
+            "simulation.output_window": [150.0, 200.0],
+        },
+    )
+    changed = reproduce.reproduce(quick=True, progress=False)
+    compared = 0
+    for table in reproduce.TABLES:
+        for before, after in zip(report[table], changed[table], strict=True):
+            assert (before["variant"], before["quantity"]) == (after["variant"], after["quantity"])
+            if before["paper"] is None:
+                assert after["paper"] is None
+                continue
+            assert after["paper"] == pytest.approx(factor * before["paper"], rel=1e-12)
+            compared += 1
+    assert compared == 24 + 5 * (6 + 3)
+
+
+# --- the paper's trends, where our model reproduces them ----------------------------------------
+
+
+def test_table3_initial_periods(report: dict[str, Any]) -> None:
+    for row in report["table3"]:
+        if row["variant"].startswith("t = 0"):
+            # Within 5 %: the largest gap is roll/pitch (3.7 %), whose inertias the paper does not
+            # give (our solid-cylinder estimate); surge, heave and yaw are within 3 %.
+            assert abs(row["difference_percent"]) < 5.0, row
+    # The lower H0 softens the mooring: longer surge and yaw periods at t = 0 (paper: 254.60 s
+    # against 215.43 s). Heave does not depend on the mooring (paper: equal; ours 0.2 % apart
+    # through the lines' vertical pull, hence 1 %).
+    assert _ours(report, "table3", "surge_period", 2) > 1.1 * _ours(report, "table3", "surge_period", 0)
+    assert _ours(report, "table3", "yaw_period", 2) > _ours(report, "table3", "yaw_period", 0)
+    assert _ours(report, "table3", "heave_period", 2) == pytest.approx(
+        _ours(report, "table3", "heave_period", 0), rel=0.01
+    )
+
+
+def test_table3_steady_state_periods(report: dict[str, Any]) -> None:
+    # About the start-up swing the surge period grows (paper: 392.23 s from 215.43 s) and case B's
+    # is shorter than case A's (paper: 360.41 s against 392.23 s): B stiffens past the crossover.
+    # Ours are 1.4 % apart, so the test asks for the order only.
+    a, b = _ours(report, "table3", "surge_period", 1), _ours(report, "table3", "surge_period", 3)
+    assert a > 1.5 * _ours(report, "table3", "surge_period", 0)
+    assert b < a
+    for index in (1, 3):
+        assert abs(_row(report, "table3", "surge_period", index)["difference_percent"]) < 10.0
+    # The paper's steady-state heave period is the lateral added mass's: within 1 % (ours 0.3 %).
+    demo = report["demonstrations"]["steady_periods"]
+    lateral = [row["with_added_mass_s"] for row in demo["heave_rows"] if row["heave_added_mass"] == "lateral"]
+    papers = [
+        row["paper"] for row in report["table3"] if row["quantity"] == "heave_period" and "steady" in row["variant"]
+    ]
+    for ours, paper in zip(lateral, papers, strict=True):
+        assert ours == pytest.approx(paper, rel=0.01)
+
+
+def test_surge_maxima_are_the_start_up_swing(report: dict[str, Any]) -> None:
+    demo = report["demonstrations"]["surge_startup"]
+    abrupt, ramped = demo["rows"]
+    # The abrupt start's maximum is many times the steady amplitude (ours about 20 times in the
+    # quick record, 23 in the full one); a ramp removes it.
+    assert abs(abrupt["record_peak_m"]) > 10.0 * ramped["steady_amplitude_m"]
+    assert abs(ramped["record_peak_m"]) < 2.0 * ramped["steady_amplitude_m"]
+    # The paper's sign (negative) and, for the variants whose maxima it explains, its size within
+    # 10 % (ours 3 % to 7 %; case B and Cd = 0 differ more, see their notes).
+    for table, variant in (("table4", 0), ("table5", 1), ("table6", 1), ("table7", 1)):
+        row = _row(report, table, "surge", variant)
+        assert row["ours"] < 0.0
+        assert abs(row["difference_percent"]) < 10.0, row
+
+
+def test_lower_cm_lowers_every_maximum(report: dict[str, Any]) -> None:
+    # Table 7: Cm = 1.8 lowers surge, heave and pitch (paper -15.79, -7.25, -10.39 %; ours about
+    # -7, -12, -7 %). At least 3 % each: well clear of the time step's effect (below 0.1 %).
+    for dof in RESPONSE:
+        assert _ours(report, "table7", f"{dof}_change_percent") < -3.0
+
+
+def test_less_damping_raises_heave_and_pitch(report: dict[str, Any]) -> None:
+    # Table 6: 3 % against 5 % damping raises the heave and pitch maxima (paper +3.71, +0.26 %;
+    # ours about +3.5 and +3.2 %). Positive by at least 1 %.
+    for dof in ("heave", "pitch"):
+        assert _ours(report, "table6", f"{dof}_change_percent") > 1.0
+
+
+def test_fig7_crossover(report: dict[str, Any]) -> None:
+    # The lower H0 overtakes the higher one past a positive excursion (the paper: "beyond 12 m";
+    # ours about 10.7 m). Between 5 and 20 m: the crossover exists on the stretched side.
+    crossover = _ours(report, "fig7", "crossover_excursion")
+    assert 5.0 < crossover < 20.0
+    a = _ours(report, "fig7", "horizontal_force_at_+60_m", 0)
+    b = _ours(report, "fig7", "horizontal_force_at_+60_m", 1)
+    assert b > a
+
+
+def test_independent_inextensible_catenary_matches_the_core() -> None:
+    # Two codes, one geometry: the core with a very stiff line against the module's own catenary.
+    case = load_case("paper-A")
+    stiff = case.with_overrides({"mooring.youngs_modulus": 2.0e11 * reproduce.INEXTENSIBLE_FACTOR})
+    excursions = [-60.0, -30.0, -5.0]
+    core = _native.mooring_curve(stiff.native(), np.array(excursions))
+    ours = reproduce.inextensible_curve(case, excursions)
+    # 1e-4: the core's line is 1e5 times stiffer than steel, not rigid (strain ~1e-8).
+    np.testing.assert_allclose(ours["horizontal_force_N"], core["horizontal_force_N"], rtol=1e-4)
+    np.testing.assert_allclose(ours["vertical_force_N"], core["vertical_force_N"], rtol=1e-4)
+    with pytest.raises(InputError, match="elasticity"):
+        reproduce.inextensible_curve(case, [5.0])
+
+
+# --- the command ------------------------------------------------------------------------------
+
+
+def _args(**values: Any) -> argparse.Namespace:
+    defaults = {"out": None, "json": False, "quick": True, "case": "paper-A", "set": []}
+    return argparse.Namespace(**{**defaults, **values})
+
+
+def test_main_prints_one_json_object(report: dict[str, Any], monkeypatch: pytest.MonkeyPatch, capsys: Any) -> None:
+    calls = []
+
+    def fake(out: Any, quick: bool, progress: bool, overrides: Any, docs: Any) -> dict[str, Any]:
+        calls.append((out, quick, overrides, docs))
+        return report
+
+    monkeypatch.setattr(reproduce, "reproduce", fake)
+    assert reproduce.main(_args(json=True, set=["waves.height=6"])) == 0
+    printed = json.loads(capsys.readouterr().out)
+    assert set(printed) >= {*reproduce.TABLES, "fig7", "demonstrations"}
+    # --set reaches every run; the docs are never rewritten by a quick or overridden run.
+    assert calls == [(None, True, ("waves.height=6",), None)]
+    assert reproduce.main(_args()) == 0
+    text = capsys.readouterr().out
+    assert "Table 3" in text and "Table 8" in text
+
+
+def test_main_rejects_another_case() -> None:
+    with pytest.raises(InputError, match="--case"):
+        reproduce.main(_args(case="paper-B"))
+
+
+def test_terminal_tables_number_each_note_once(report: dict[str, Any]) -> None:
+    text = reproduce.terminal_tables(report)
+    for table in reproduce.TABLES:
+        notes = {row["note"] for row in report[table] if row["note"]}
+        assert len(notes) > 1
+    assert not any(math.isnan(row["ours"]) for row in report["table3"])
+    assert "[1]" in text
+
+
+def test_solid_cylinder_inertia_written_out_repeats_the_core() -> None:
+    # The core's default inertias (solid cylinder about the CG) against the formula written out here.
+    case = load_case("paper-A")
+    explicit = case.with_overrides({"spar.inertia": reproduce.cylinder_inertia(case, "solid")})
+    for kind in ("diagonal", "eigen"):
+        shipped, written = periods(case)[kind], periods(explicit)[kind]
+        for dof in ("roll", "pitch", "yaw"):
+            assert written[dof] == pytest.approx(shipped[dof], rel=1e-9)
+    # A thin-walled cylinder carries its mass farther out: longer pitch and yaw periods.
+    shell = case.with_overrides({"spar.inertia": reproduce.cylinder_inertia(case, "shell")})
+    assert periods(shell)["diagonal"]["pitch"] > periods(case)["diagonal"]["pitch"]
+    assert periods(shell)["diagonal"]["yaw"] > periods(case)["diagonal"]["yaw"]
