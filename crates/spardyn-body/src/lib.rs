@@ -60,18 +60,28 @@ impl Kinematics {
         let rx = axis_rotation(0, x[3]);
         let ry = axis_rotation(1, x[4]);
         let rz = axis_rotation(2, x[5]);
-        // Derivative order of each factor for a derivative with respect to angles (k, l).
-        let product = |order: [usize; 3]| rz[order[2]] * ry[order[1]] * rx[order[0]];
+        // Rz^(c) Ry^(b) for derivative orders c + b <= 2, shared by the products below (the
+        // entries with c + b > 2 are never read).
+        let zy = |c: usize, b: usize| rz[c] * ry[b];
+        let zy00 = zy(0, 0);
+        let pairs = [
+            [zy00, zy(0, 1), zy(0, 2)],
+            [zy(1, 0), zy(1, 1), zy00],
+            [zy(2, 0), zy00, zy00],
+        ];
+        // Derivative orders (roll, pitch, yaw) of the product Rz Ry Rx.
+        let product = |order: [usize; 3]| pairs[order[2]][order[1]] * rx[order[0]];
         let mut dR = [Matrix3::zeros(); 3];
         let mut ddR = [[Matrix3::zeros(); 3]; 3];
         for k in 0..3 {
             let mut order = [0; 3];
             order[k] += 1;
             dR[k] = product(order);
-            for l in 0..3 {
+            for l in k..3 {
                 let mut order2 = order;
                 order2[l] += 1;
                 ddR[k][l] = product(order2);
+                ddR[l][k] = ddR[k][l];
             }
         }
         Self {
@@ -93,7 +103,8 @@ impl Kinematics {
     #[must_use]
     pub fn jacobian(&self, r: &Vector3<f64>) -> Matrix3x6<f64> {
         let mut J = Matrix3x6::zeros();
-        J.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
+        J.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&Matrix3::identity());
         for k in 0..3 {
             J.set_column(3 + k, &(self.dR[k] * r));
         }
@@ -145,7 +156,11 @@ mod tests {
         let J = k.jacobian(&r);
         for axis in 0..3 {
             let e = Vector3::ith(axis, 1.0);
-            assert_relative_eq!(J.column(3 + axis).into_owned(), e.cross(&r), epsilon = 1e-15);
+            assert_relative_eq!(
+                J.column(3 + axis).into_owned(),
+                e.cross(&r),
+                epsilon = 1e-15
+            );
         }
     }
 
