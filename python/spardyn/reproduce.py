@@ -114,6 +114,8 @@ FIG7_EXCURSIONS = np.linspace(-60.0, 60.0, 241)
 FIG7_SAMPLES = (-60.0, -20.0, 20.0, 60.0)
 # A relative difference beyond which a row's note must say why.
 TOLERANCE_PERCENT = 10.0
+# Percentage changes below which neither the paper's nor ours is a trend.
+NO_TREND_PERCENT = 1.0
 # Axial stiffness factor standing in for an inextensible line in the core.
 INEXTENSIBLE_FACTOR = 1e5
 
@@ -160,13 +162,19 @@ class Runs:
         workers = max(1, min(len(cases), os.cpu_count() or 1))
         with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
             futures = {pool.submit(simulate, case): key for key, case in cases.items()}
-            for done, future in enumerate(concurrent.futures.as_completed(futures), start=1):
-                try:
-                    self.results[futures[future]] = future.result()
-                except SpardynError as error:
-                    self.results[futures[future]] = error
-                if progress is not None:
-                    progress(done)
+            try:
+                for done, future in enumerate(concurrent.futures.as_completed(futures), start=1):
+                    try:
+                        self.results[futures[future]] = future.result()
+                    except SpardynError as error:
+                        self.results[futures[future]] = error
+                    if progress is not None:
+                        progress(done)
+            except BaseException:
+                # Ctrl-C or a bug: do not start the queued runs on the way out.
+                for future in futures:
+                    future.cancel()
+                raise
 
     def attempt(self, name: str, overrides: Mapping[str, Any] = ()) -> Result | SpardynError:
         """The run's result, or the error it failed with (run now if it was not planned)."""
@@ -428,7 +436,7 @@ def fig7(paper: Mapping[str, Any], runs: Runs) -> tuple[list[dict[str, Any]], di
             f"inextensible catenary written for this check (paper eqs. 1-7 and section 6 only) agree to "
             f"{agreement:.2f} %; elasticity changes the slack branch by at most {elasticity:.1f} %. The slack "
             "branch is set by the line's geometry and weight (Table 1): its force falls as the clump settles "
-            "on the seabed, and no reading of the elasticity raises it."
+            "on the seabed; the elasticity only modifies it."
         ),
     }
     rows = []
@@ -505,65 +513,42 @@ def table3(paper: Mapping[str, Any], runs: Runs) -> tuple[list[dict[str, Any]], 
         paper_surge = _variant_surge(paper, name)
         at_paper = _periods_about_offset(case, paper_surge) if paper_surge is not None else None
         offset = pose[0] - initial["equilibrium"]["surge"]
-        demo_rows.append(
-            {
-                "case": label,
-                "about": "still-water equilibrium (t = 0)",
-                "surge_offset_m": 0.0,
-                "diagonal_s": initial["diagonal"]["surge"],
-                "eigen_s": initial["eigen"]["surge"],
-            }
-        )
-        demo_rows.append(
-            {
-                "case": label,
-                "about": "mean of the ramped run (true steady state)",
-                "surge_offset_m": float(ramped.mean_offset[0] - initial["equilibrium"]["surge"]),
-                "diagonal_s": at_mean["diagonal"]["surge"],
-                "eigen_s": at_mean["eigen"]["surge"],
-            }
-        )
-        demo_rows.append(
-            {
-                "case": label,
-                "about": f"our abrupt-start surge peak (t = {when:.1f} s)",
-                "surge_offset_m": float(offset),
-                "diagonal_s": at_peak["diagonal"]["surge"],
-                "eigen_s": at_peak["eigen"]["surge"],
-            }
-        )
-        if at_paper is not None:
+        for where, surge, about in (
+            ("still-water equilibrium (t = 0)", 0.0, initial),
+            (
+                "mean of the ramped run (true steady state)",
+                float(ramped.mean_offset[0] - initial["equilibrium"]["surge"]),
+                at_mean,
+            ),
+            (f"our abrupt-start surge peak (t = {when:.1f} s)", float(offset), at_peak),
+            *([("the paper's own surge maximum (Table 4)", paper_surge, at_paper)] if at_paper else []),
+        ):
             demo_rows.append(
                 {
                     "case": label,
-                    "about": "the paper's own surge maximum (Table 4)",
-                    "surge_offset_m": paper_surge,
-                    "diagonal_s": at_paper["diagonal"]["surge"],
-                    "eigen_s": at_paper["eigen"]["surge"],
+                    "about": where,
+                    "surge_offset_m": surge,
+                    "diagonal_s": about["diagonal"]["surge"],
+                    "eigen_s": about["eigen"]["surge"],
                 }
             )
+        added = {}
         for option in ("keel_disk", "none", "lateral"):
             alternative = periods(case.with_overrides({"hydrodynamics.heave_added_mass": option}))
+            added[option] = alternative["diagonal_added_mass"]["heave"]
             heave_rows.append(
                 {
                     "case": label,
                     "heave_added_mass": option,
                     "dry_mass_s": alternative["diagonal"]["heave"],
-                    "with_added_mass_s": alternative["diagonal_added_mass"]["heave"],
+                    "with_added_mass_s": added[option],
                 }
             )
         steady[label] = {
             "at_paper": at_paper["diagonal"]["surge"] if at_paper else float("nan"),
             "at_mean": at_mean["diagonal"]["surge"],
-            "offset": float(offset),
-            "lateral": next(
-                r["with_added_mass_s"] for r in heave_rows if r["case"] == label and r["heave_added_mass"] == "lateral"
-            ),
-            "keel_disk": next(
-                r["with_added_mass_s"]
-                for r in heave_rows
-                if r["case"] == label and r["heave_added_mass"] == "keel_disk"
-            ),
+            "lateral": added["lateral"],
+            "keel_disk": added["keel_disk"],
         }
         variant0 = f"t = 0, case {label} ({_h0_label(case)})"
         variant1 = f"steady state, case {label} ({_h0_label(case)})"
@@ -1006,7 +991,9 @@ def _response_note(
 
 
 def _trend_note(table: str, dof: str, paper_change: float, ours: float, facts: Mapping[str, Any]) -> str:
-    same = (paper_change > 0) == (ours > 0) or abs(paper_change) < 0.5 and abs(ours) < 0.5
+    if abs(paper_change) < NO_TREND_PERCENT and abs(ours) < NO_TREND_PERCENT:
+        return f"no trend in either (both changes under {NO_TREND_PERCENT:g} %)"
+    same = (paper_change > 0) == (ours > 0)
     text = "trend reproduced (same direction)" if same else "trend not reproduced (opposite direction)"
     if same and abs(ours - paper_change) <= max(TOLERANCE_PERCENT, 0.1 * abs(paper_change)):
         return text
@@ -1606,6 +1593,8 @@ def reproduce(
     from spardyn.cli import progress_callback
 
     started = time.perf_counter()
+    if out is not None and Path(out).exists() and not Path(out).is_dir():
+        raise InputError(f"--out {out}: not a directory")
     paper = paper_results()
     runs = Runs(quick=quick, user_overrides=tuple(overrides))
     _plan(paper, runs)
@@ -2092,8 +2081,6 @@ def _write(
     from spardyn import plots
 
     paper = paper_results()
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {out}: not a directory")
     (out / "figures").mkdir(parents=True, exist_ok=True)
     figures: dict[str, list[str]] = {}
     done = 0
