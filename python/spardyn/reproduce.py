@@ -434,7 +434,7 @@ def fig7(paper: Mapping[str, Any], runs: Runs) -> tuple[list[dict[str, Any]], di
         "finding": (
             f"The core with the line made {INEXTENSIBLE_FACTOR:g} times stiffer and an independent "
             f"inextensible catenary written for this check (paper eqs. 1-7 and section 6 only) agree to "
-            f"{agreement:.2f} %; elasticity changes the slack branch by at most {elasticity:.1f} %. The slack "
+            f"{agreement:.1g} %; elasticity changes the slack branch by at most {elasticity:.1f} %. The slack "
             "branch is set by the line's geometry and weight (Table 1): its force falls as the clump settles "
             "on the seabed; the elasticity only modifies it."
         ),
