@@ -62,6 +62,16 @@ pub enum HydroError {
         /// Water depth (m).
         water_depth: f64,
     },
+    /// An irregular sea (spectrum, discretization, spreading or current) that cannot be built.
+    #[error("{field} = {value}: {reason}")]
+    InvalidSea {
+        /// The case key, e.g. `waves.frequencies[3]`.
+        field: String,
+        /// The rejected value.
+        value: String,
+        /// What is wrong with it.
+        reason: String,
+    },
     /// Newton's iteration on the dispersion relation did not reach machine precision.
     #[error(
         "the dispersion relation did not converge for period {period} s, depth {water_depth} m \

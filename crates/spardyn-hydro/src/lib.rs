@@ -23,6 +23,11 @@
 //!   `w = omega (H/2) sinh(k s)/sinh(k h) sin theta`, their time derivatives and
 //!   `p/rho = g (H/2) cosh(k s)/cosh(k h) cos theta`, with `omega^2 = g k tanh(k h)` solved by
 //!   [`wavenumber`].
+//! - [`Spectrum`] (JONSWAP, Pierson-Moskowitz, a table; `f` in Hz, `S` in m^2/Hz) and its
+//!   [`Spectrum::discretize`] into [`Component`]s (equal frequency with random offsets, or equal
+//!   energy; seeded phases; cos-2s spreading); [`IrregularSea`] sums them
+//!   (`eta = sum a_i cos theta_i` and the kinematics alike), fast along the strips' line.
+//! - [`Current`] (uniform or power law over depth), added to the velocity by [`WithCurrent`].
 //! - [`MorisonModel::loads`]: per strip of length `dl`,
 //!   `f = [Cm rho A (du/dt)_n + 0.5 rho Cd D |(u - v_s)_n| (u - v_s)_n] dl` (n: normal to the
 //!   displaced axis), from the keel up to the instantaneous free surface, plus the axial
@@ -68,21 +73,28 @@
 //! upright one), viscous heave damping.
 #![allow(non_snake_case)]
 
+pub mod current;
 pub mod error;
+mod fastmath;
 pub mod fluid;
 pub mod geometry;
 pub mod hydrostatics;
+pub mod irregular;
 pub mod mass;
 pub mod morison;
 pub mod reference;
+pub mod spectrum;
 pub mod waves;
 
+pub use current::{Current, CurrentProfile, WithCurrent};
 pub use error::HydroError;
 pub use fluid::Fluid;
 pub use geometry::{Hull, Section, circle_area};
 pub use hydrostatics::Hydrostatics;
+pub use irregular::IrregularSea;
 pub use mass::{
     HeaveAddedMass, added_mass, keel_disk_added_mass, rigid_body_mass, solid_cylinder_inertia,
 };
 pub use morison::{MorisonModel, MorisonOptions, Stretching, Waterline};
+pub use spectrum::{Component, Discretization, DiscretizationOptions, Spectrum, Spreading};
 pub use waves::{AiryWave, FluidKinematics, WaveField, wavenumber};
