@@ -311,31 +311,34 @@ impl Spar {
             .collect()
     }
 
+    /// Newton on `Q_s(x) = 0` from the design position, with backtracking. The step is the
+    /// least-squares solution of `K_s dx = Q_s` (SVD), so a DOF without restoring (a yaw with all
+    /// fairleads on the axis) stays where it is instead of making the matrix singular; the
+    /// iteration ends when the residual force is below 1e-9 of the weight.
     fn solve_equilibrium(&self) -> Result<Vector6<f64>, SimError> {
         let mut state = self.mooring.state();
         let mut x = Vector6::zeros();
         let (mut q, mut k) = self.static_load(&x, &mut state)?;
-        let scale = self.weight.max(1.0);
+        let tolerance = 1e-9 * self.weight.max(1.0);
         for _ in 0..100 {
-            let step = k.lu().solve(&q).ok_or(SimError::SingularStiffness)?;
-            // Backtrack if the full Newton step increases the residual (strongly nonlinear lines).
+            if q.norm() <= tolerance {
+                return Ok(x);
+            }
+            let step = k
+                .svd(true, true)
+                .solve(&q, 1e-12 * k.norm())
+                .map_err(|_| SimError::SingularStiffness)?;
+            // Backtrack while the full Newton step increases the residual (strongly nonlinear lines).
             let mut factor = 1.0;
             loop {
-                let trial = x + step * factor;
-                match self.static_load(&trial, &mut state) {
-                    Ok((q_trial, k_trial)) if q_trial.norm() < q.norm() || factor < 1e-3 => {
-                        x = trial;
-                        q = q_trial;
-                        k = k_trial;
-                        break;
-                    }
-                    Ok(_) | Err(_) if factor >= 1e-3 => factor *= 0.5,
-                    Ok(_) => unreachable!("accepted above"),
-                    Err(error) => return Err(error),
+                let (q_trial, k_trial) = self.static_load(&(x + step * factor), &mut state)?;
+                if q_trial.norm() < q.norm() || factor < 1e-3 {
+                    x += step * factor;
+                    q = q_trial;
+                    k = k_trial;
+                    break;
                 }
-            }
-            if q.norm() <= 1e-10 * scale && (step * factor).amax() <= 1e-10 {
-                return Ok(x);
+                factor *= 0.5;
             }
         }
         Err(SimError::NoEquilibrium { residual: q.norm() })
@@ -456,4 +459,50 @@ fn build_mooring(
         form,
     )?;
     Ok((initial, system))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference::paper_a;
+
+    #[test]
+    fn equilibrium_balances_weight_buoyancy_and_mooring() {
+        let spar = Spar::build(&paper_a()).unwrap();
+        let (q, _) = spar
+            .static_load(&spar.equilibrium, &mut spar.mooring.state())
+            .unwrap();
+        assert!(q.norm() <= 1e-9 * spar.weight, "residual {q}");
+        // Weight 2.6e9 N + 4 x 1443 kN of line pull against 2.569e9 N of buoyancy: the spar sinks
+        // by (W + 4 V0 - B) / (rho g A_wp) = 2.80 m to first order.
+        let sink = (spar.weight + 4.0 * spar.initial.vertical_force - spar.hydrostatics.buoyancy)
+            / spar.hydrostatics.stiffness[(2, 2)];
+        assert!(
+            (spar.equilibrium[2] + sink).abs() < 0.02 * sink,
+            "{} vs {sink}",
+            spar.equilibrium[2]
+        );
+    }
+
+    #[test]
+    fn a_yaw_without_restoring_still_has_an_equilibrium() {
+        // Fairleads on the axis give no yaw stiffness: the step must not need K to be invertible.
+        let mut spec = paper_a();
+        spec.mooring.fairlead_radius = 0.0;
+        let spar = Spar::build(&spec).unwrap();
+        assert!(spar.equilibrium[5].abs() < 1e-12);
+        assert!(spar.modes.periods()[5].is_infinite());
+    }
+
+    #[test]
+    fn ballast_makes_the_design_draft_the_equilibrium() {
+        let mut spec = paper_a();
+        spec.spar.imbalance = Imbalance::Ballast;
+        let spar = Spar::build(&spec).unwrap();
+        assert!(spar.equilibrium.amax() < 1e-9, "{}", spar.equilibrium);
+        assert!(
+            (spar.weight - (spar.hydrostatics.buoyancy - 4.0 * spar.initial.vertical_force)).abs()
+                < 1e-6 * spar.weight
+        );
+    }
 }
