@@ -1,0 +1,116 @@
+//! Cost of the coupled simulation of the paper's case A, and where a step's time goes.
+//!
+//! `paper_a_3600s`: `spardyn_sim::simulate::run` on the assembled case A (H0 = 2500 kN,
+//! coupled, Wheeler stretching, drag on the relative velocity, exact elastic catenaries,
+//! Newton at 0.01 %), 3600 s at dt = 0.05 s = 72,000 steps, summary only (the observer does
+//! nothing), one thread. The model is built outside the timed loop; `build` times it alone
+//! (hull, mooring initial configuration, still-water equilibrium, modes, damping).
+//!
+//! Breakdown at a pose of the steady state (surge 0.5 m, heave 4 cm, pitch 0.012 rad, moving),
+//! alternating with a pose 1.5 cm away (one step's motion) so the catenaries' warm starts are
+//! as in a run:
+//! - `load/spar`: one load evaluation of the integrator, as `run` makes it once per Newton
+//!   iteration: `Kinematics::new`, `MorisonModel::loads`, `Spar::restoring` (mooring evaluate
+//!   and the linear terms);
+//! - `load/mooring`: `MooringSystem::evaluate_at`, four lines, force and 6x6 stiffness;
+//! - `load/morison`: `MorisonModel::loads`, 40 strips;
+//! - `load/kinematics`: `Kinematics::new`.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use nalgebra::Vector6;
+use spardyn_body::Kinematics;
+use spardyn_sim::model::Spar;
+use spardyn_sim::reference::paper_a;
+use spardyn_sim::simulate::{Monitor, run};
+
+const STEPS: u64 = 72_000;
+
+fn simulation(criterion: &mut Criterion) {
+    let spec = paper_a();
+    assert_eq!(
+        (spec.simulation.duration / spec.simulation.time_step).round() as u64,
+        STEPS
+    );
+    let spar = Spar::build(&spec).expect("the paper's case builds");
+    let mut group = criterion.benchmark_group("simulation");
+    group.sample_size(10);
+    group.throughput(Throughput::Elements(STEPS));
+    group.bench_function("paper_a_3600s", |bencher| {
+        bencher.iter(|| {
+            let summary = run(&spar, &spec.simulation, Monitor::default(), |_| {})
+                .expect("the paper's case runs");
+            black_box(summary.mean_iterations)
+        });
+    });
+    group.finish();
+
+    let mut group = criterion.benchmark_group("simulation");
+    group.sample_size(20);
+    group.bench_function("build", |bencher| {
+        bencher.iter(|| Spar::build(black_box(&spec)).expect("builds"));
+    });
+    group.finish();
+}
+
+fn breakdown(criterion: &mut Criterion) {
+    let spar = Spar::build(&paper_a()).expect("the paper's case builds");
+    let offset = Vector6::new(0.5, 0.0, 0.04, 0.0, 0.012, 0.0);
+    let poses = [
+        spar.equilibrium + offset,
+        spar.equilibrium + offset + Vector6::new(0.015, 0.0, 0.0, 0.0, 0.0, 0.0),
+    ];
+    let v = Vector6::new(0.3, 0.0, 0.002, 0.0, 0.005, 0.0);
+    let t = 3000.0;
+    let mut group = criterion.benchmark_group("load");
+    group.bench_function("spar", |bencher| {
+        let mut states = spar.mooring_states();
+        let mut n = 0;
+        bencher.iter(|| {
+            n += 1;
+            let x = &poses[n % 2];
+            let kinematics = Kinematics::new(x);
+            let wave = spar
+                .morison
+                .loads(&spar.wave, 1.0, black_box(t), x, &v, &kinematics);
+            let (force, stiffness) = spar
+                .restoring(x, &kinematics, &mut states)
+                .expect("mooring");
+            black_box((wave + force, stiffness))
+        });
+    });
+    group.bench_function("mooring", |bencher| {
+        let kinematics = poses.each_ref().map(Kinematics::new);
+        let mut state = spar.mooring.state();
+        let mut n = 0;
+        bencher.iter(|| {
+            n += 1;
+            spar.mooring
+                .evaluate_at(&kinematics[n % 2], &mut state)
+                .expect("mooring")
+        });
+    });
+    group.bench_function("morison", |bencher| {
+        let kinematics = poses.each_ref().map(Kinematics::new);
+        let mut n = 0;
+        bencher.iter(|| {
+            n += 1;
+            spar.morison.loads(
+                &spar.wave,
+                1.0,
+                black_box(t),
+                &poses[n % 2],
+                &v,
+                &kinematics[n % 2],
+            )
+        });
+    });
+    group.bench_function("kinematics", |bencher| {
+        bencher.iter(|| Kinematics::new(black_box(&poses[0])));
+    });
+    group.finish();
+}
+
+criterion_group!(benches, simulation, breakdown);
+criterion_main!(benches);

@@ -1,0 +1,274 @@
+"""The Python API of one simulation: ``spardyn.simulate``, ``spardyn.periods`` and
+``spardyn._native.simulate`` on the real core (no stand-ins)."""
+
+from __future__ import annotations
+
+import copy
+import importlib.util
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import spardyn
+from spardyn import _native
+from spardyn.errors import CaseError, ConvergenceError, InputError
+
+DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+STATISTICS = {"max", "min", "mean", "amplitude", "record_max", "record_min", "record_peak"}
+
+# 60 s at dt = 0.1 s with a 20 s ramp: 601 instants, the statistics over the last 30 s.
+SHORT = {
+    "simulation.time_step": 0.1,
+    "simulation.duration": 60.0,
+    "simulation.ramp_duration": 20.0,
+    "simulation.output_window": [30.0, 60.0],
+}
+
+
+@pytest.fixture(scope="module")
+def short() -> spardyn.Result:
+    return spardyn.simulate("paper-A", SHORT)
+
+
+def test_dataset_dimensions_coordinates_and_units(short: spardyn.Result) -> None:
+    ds = short.dataset
+    assert dict(ds.sizes) == {"time": 601, "dof": 6, "line": 4}
+    np.testing.assert_allclose(ds["time"].values, np.arange(601) * 0.1, rtol=0, atol=1e-12)
+    assert tuple(ds["dof"].values) == DOFS
+    assert tuple(ds["dof_unit"].values) == ("m", "m", "m", "rad", "rad", "rad")
+    assert list(ds["line"].values) == [0, 1, 2, 3]
+    assert ds["displacement"].dims == ("time", "dof")
+    assert ds["velocity"].dims == ("time", "dof")
+    assert ds["wave_elevation"].dims == ("time",)
+    assert ds["fairlead_tension"].dims == ("time", "line")
+    assert ds["iterations"].dims == ("time",) and ds["iterations"].dtype == np.int32
+    assert ds.attrs["case"] == "paper-A"
+    for name in ("displacement", "velocity", "wave_elevation", "fairlead_tension"):
+        assert np.isfinite(ds[name].values).all(), name
+    # At rest at the equilibrium at t = 0, the wave ramped in from zero.
+    assert np.all(ds["displacement"].values[0] == 0.0) and np.all(ds["velocity"].values[0] == 0.0)
+    # (the elevation is read off the axis point where it meets the surface: round-off of 1e2 m)
+    assert abs(ds["wave_elevation"].values[0]) < 1e-12 and ds["iterations"].values[0] == 0
+    assert (ds["iterations"].values[1:] >= 1).all()
+    # A head sea: the wave elevation grows to the 3.5 m amplitude once ramped in (to the
+    # secant's 1e-6 m where the displaced axis meets the surface).
+    assert np.abs(ds["wave_elevation"].values).max() == pytest.approx(3.5, abs=1e-3)
+    # Four lines at 2.9-3.0 MN: H0 = 2500 kN at 30 deg is 2887 kN at rest, less as the spar sinks.
+    tension = ds["fairlead_tension"].values
+    assert tension.min() > 2.5e6 and tension.max() < 3.5e6
+
+
+def test_equilibrium_is_the_solved_still_water_pose(short: spardyn.Result) -> None:
+    eq = short.equilibrium
+    assert eq.shape == (6,)
+    # The paper's weight + mooring pull exceed the buoyancy at the design draft: the spar sinks
+    # 2.80 m (the Rust tests check the force balance to 1e-9).
+    assert eq[2] == pytest.approx(-2.8006, abs=1e-4)
+    assert np.abs(eq[[0, 1, 3, 4, 5]]).max() < 1e-12
+    np.testing.assert_array_equal(short.dataset.attrs["equilibrium"], eq)
+    # The mean offset is the equilibrium plus the window means.
+    means = np.array([short.summary[dof]["mean"] for dof in DOFS])
+    np.testing.assert_allclose(short.mean_offset, eq + means, rtol=0, atol=1e-15)
+
+
+def test_summary_matches_the_time_histories(short: spardyn.Result) -> None:
+    assert set(short.summary) == set(DOFS)
+    ds = short.dataset
+    in_window = (ds["time"].values >= 30.0 - 1e-9) & (ds["time"].values <= 60.0 + 1e-9)
+    for dof in DOFS:
+        stats = short.summary[dof]
+        assert set(stats) == STATISTICS, dof
+        x = ds["displacement"].sel(dof=dof).values
+        window = x[in_window]
+        # Computed independently from the returned histories: equal to round-off.
+        assert stats["max"] == window.max() and stats["min"] == window.min(), dof
+        assert stats["mean"] == pytest.approx(window.mean(), rel=1e-12, abs=1e-18), dof
+        assert stats["amplitude"] == pytest.approx((window.max() - window.min()) / 2, rel=1e-12, abs=1e-18), dof
+        assert stats["record_max"] == x.max() and stats["record_min"] == x.min(), dof
+        assert stats["record_peak"] == x[np.argmax(np.abs(x))], dof
+    # A head sea moves surge, heave and pitch only.
+    for dof in ("surge", "heave", "pitch"):
+        assert short.summary[dof]["amplitude"] > 1e-4, dof
+    for dof in ("sway", "roll", "yaw"):
+        assert abs(short.summary[dof]["record_peak"]) < 1e-9, dof
+
+
+def test_same_case_gives_the_same_numbers_twice() -> None:
+    first = spardyn.simulate("paper-A", SHORT)
+    second = spardyn.simulate("paper-A", SHORT)
+    assert first.summary == second.summary
+    for name in first.dataset.data_vars:
+        np.testing.assert_array_equal(first.dataset[name].values, second.dataset[name].values, err_msg=name)
+    np.testing.assert_array_equal(first.equilibrium, second.equilibrium)
+
+
+def test_native_simulate_returns_what_the_dataset_holds(short: spardyn.Result) -> None:
+    raw = _native.simulate(spardyn.load_case("paper-A", SHORT).native())
+    expected = {
+        "time",
+        "displacement",
+        "velocity",
+        "wave_elevation",
+        "fairlead_tension",
+        "iterations",
+        "equilibrium",
+        "summary",
+        "tension_max",
+        "tension_min",
+        "mean_iterations",
+        "steps_completed",
+    }
+    assert set(raw) == expected
+    assert raw["displacement"].shape == (601, 6) and raw["fairlead_tension"].shape == (601, 4)
+    assert raw["steps_completed"] == 600
+    np.testing.assert_array_equal(raw["displacement"], short.dataset["displacement"].values)
+    np.testing.assert_array_equal(raw["tension_max"], raw["fairlead_tension"].max(axis=0))
+    np.testing.assert_array_equal(raw["tension_min"], raw["fairlead_tension"].min(axis=0))
+    assert raw["mean_iterations"] == pytest.approx(raw["iterations"][1:].mean(), rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("override", "field"),
+    [
+        ({"waves.height": -1.0}, "waves.height"),
+        ({"simulation.time_step": 0.0}, "simulation.time_step"),
+        ({"simulation.time_step": math.nan}, "simulation.time_step"),
+        ({"damping.ratio": 1.5}, "damping.ratio"),
+        ({"waves.hieght": 1.0}, "waves.hieght"),
+    ],
+)
+def test_bad_overrides_raise_case_errors(override: dict[str, Any], field: str) -> None:
+    with pytest.raises(CaseError) as caught:
+        spardyn.simulate("paper-A", override)
+    assert caught.value.field == field
+    assert isinstance(caught.value, InputError) and isinstance(caught.value, ValueError)
+
+
+def test_unknown_case_raises_a_case_error() -> None:
+    with pytest.raises(CaseError, match="paper-Z"):
+        spardyn.simulate("paper-Z")
+
+
+@pytest.mark.parametrize(
+    ("path", "value", "message"),
+    [
+        (("simulation", "time_step"), -0.1, "simulation.time_step"),
+        (("spar", "weight"), math.nan, "spar.weight"),
+        (("waves", "height"), 5000.0, "height"),
+    ],
+)
+def test_bad_values_reaching_the_core_raise_input_errors(path: tuple[str, str], value: float, message: str) -> None:
+    # Past the case validation, straight to the core: an error naming the field, never NaN.
+    case = copy.deepcopy(spardyn.load_case("paper-A", SHORT).native())
+    case[path[0]][path[1]] = value
+    with pytest.raises(InputError, match=message):
+        _native.simulate(case)
+
+
+def test_a_missing_section_reaching_the_core_raises_an_input_error() -> None:
+    case = copy.deepcopy(spardyn.load_case("paper-A", SHORT).native())
+    del case["waves"]
+    with pytest.raises(InputError, match="waves"):
+        _native.simulate(case)
+
+
+def test_a_step_that_does_not_converge_raises_with_time_and_dof() -> None:
+    # One iteration per step cannot confirm 0.01 % once the spar moves (abrupt start).
+    case = spardyn.load_case(
+        "paper-A",
+        {**SHORT, "simulation.start": "abrupt", "simulation.ramp_duration": 0.0, "simulation.maximum_iterations": 1},
+    )
+    with pytest.raises(ConvergenceError, match=r"t = [0-9.]+ s .* in (surge|sway|heave|roll|pitch|yaw)"):
+        spardyn.simulate(case)
+
+
+def test_progress_is_called_with_fractions_in_order() -> None:
+    fractions: list[float] = []
+    spardyn.simulate("paper-A", progress=fractions.append)
+    # The full 72,000 steps take a few hundred ms here; the core polls every 100 ms.
+    assert fractions, "never called"
+    assert all(isinstance(f, float) and 0.0 <= f <= 1.0 for f in fractions), fractions
+    assert fractions == sorted(fractions), fractions
+
+
+def test_progress_errors_stop_the_run() -> None:
+    def fail(_: float) -> None:
+        raise RuntimeError("stop here")
+
+    with pytest.raises(RuntimeError, match="stop here"):
+        spardyn.simulate("paper-A", progress=fail)
+
+
+def test_periods_keys_and_values() -> None:
+    periods = spardyn.periods("paper-A")
+    assert set(periods) == {"diagonal", "diagonal_added_mass", "eigen", "equilibrium"}
+    for kind in ("diagonal", "diagonal_added_mass", "eigen"):
+        assert tuple(periods[kind]) == DOFS, kind
+        assert all(value > 0 and math.isfinite(value) for value in periods[kind].values()), kind
+    eigen, diagonal, added = periods["eigen"], periods["diagonal"], periods["diagonal_added_mass"]
+    # Added mass lengthens every period but yaw (a slender body has no yaw added mass).
+    for dof in ("surge", "heave", "pitch"):
+        assert added[dof] > diagonal[dof], dof
+    assert added["yaw"] == diagonal["yaw"]
+    # Heave and yaw are uncoupled upright: the eigenproblem gives their diagonal periods.
+    for dof in ("heave", "yaw"):
+        assert eigen[dof] == pytest.approx(added[dof], rel=1e-12), dof
+    # Symmetric mooring: sway = surge, roll = pitch.
+    assert eigen["sway"] == pytest.approx(eigen["surge"], rel=1e-12)
+    assert eigen["roll"] == pytest.approx(eigen["pitch"], rel=1e-12)
+    # The paper's way for case A (Table 3: 215.43, 28.04, 50.84, 102.97 s): ours differ by the
+    # solid-cylinder inertias and the exact catenary; 5 % bounds the gaps (0.6, 0.9, 3.7, 2.7 %).
+    for dof, paper in (("surge", 215.43), ("heave", 28.04), ("pitch", 50.84), ("yaw", 102.97)):
+        assert diagonal[dof] == pytest.approx(paper, rel=0.05), dof
+
+
+def test_periods_about_a_pose() -> None:
+    at_rest = spardyn.periods("paper-A")
+    equilibrium = [at_rest["equilibrium"][dof] for dof in DOFS]
+    assert spardyn.periods("paper-A", about=equilibrium)["eigen"] == pytest.approx(at_rest["eigen"], rel=1e-12)
+    # About an offset pose the tangent stiffness changes (the paper's Table 3 "steady state"),
+    # the same 10 m upwave as downwave (the lines are symmetric about the YZ plane).
+    downwave, upwave = list(equilibrium), list(equilibrium)
+    downwave[0] += 10.0
+    upwave[0] -= 10.0
+    down = spardyn.periods("paper-A", about=downwave)["eigen"]
+    up = spardyn.periods("paper-A", about=upwave)["eigen"]
+    assert abs(down["surge"] / at_rest["eigen"]["surge"] - 1) > 0.05
+    assert down == pytest.approx(up, rel=1e-9)
+    for bad in ([0.0, 0.0, 0.0], [0.0, 0.0, math.nan, 0.0, 0.0, 0.0]):
+        with pytest.raises(InputError, match="about"):
+            spardyn.periods("paper-A", about=bad)
+
+
+def _numpy_reference() -> Any:
+    path = Path(__file__).resolve().parents[1] / "benchmarks" / "numpy_reference.py"
+    spec = importlib.util.spec_from_file_location("numpy_reference", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_an_independent_numpy_implementation_gives_the_same_response() -> None:
+    # benchmarks/numpy_reference.py re-implements the model and the step from the equations
+    # (strips, Wheeler, Morison, elastic catenaries, added mass, modal damping, Newmark).
+    # 20 s from the abrupt start: surge reaches metres, every term works.
+    case = spardyn.load_case(
+        "paper-A",
+        {
+            "simulation.start": "abrupt",
+            "simulation.duration": 20.0,
+            "simulation.ramp_duration": 0.0,
+            "simulation.output_window": [0.0, 20.0],
+        },
+    ).native()
+    ours = _native.simulate(case)
+    reference = _numpy_reference().Reference(case)
+    np.testing.assert_allclose(reference.equilibrium, ours["equilibrium"], rtol=0, atol=1e-9)
+    _, theirs, _ = reference.run(case["simulation"]["time_step"], len(ours["time"]) - 1, 0.0, 1)
+    for dof in (0, 2, 4):
+        scale = np.abs(ours["displacement"][:, dof]).max()
+        # 1e-4: both stop iterating at 0.01 % (4e-6 measured over 50 s).
+        np.testing.assert_allclose(theirs[:, dof], ours["displacement"][:, dof], rtol=0, atol=1e-4 * scale)
