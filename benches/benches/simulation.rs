@@ -5,6 +5,9 @@
 //! Newton at 0.01 %), 3600 s at dt = 0.05 s = 72,000 steps, summary only (the observer does
 //! nothing), one thread. The model is built outside the timed loop; `build` times it alone
 //! (hull, mooring initial configuration, still-water equilibrium, modes, damping).
+//! `integrator_3600s`: the same 72,000 Newmark steps on the same loads without `run`'s
+//! per-instant output (wave elevation at the spar, fairlead tensions, running statistics), to
+//! show what the output costs; its system restates the core's private one (`simulate.rs`).
 //!
 //! Breakdown at a pose of the steady state (surge 0.5 m, heave 4 cm, pitch 0.012 rad, moving),
 //! alternating with a pose 1.5 cm away (one step's motion) so the catenaries' warm starts are
@@ -14,18 +17,56 @@
 //!   and the linear terms);
 //! - `load/mooring`: `MooringSystem::evaluate_at`, four lines, force and 6x6 stiffness;
 //! - `load/morison`: `MorisonModel::loads`, 40 strips;
-//! - `load/kinematics`: `Kinematics::new`.
+//! - `load/kinematics`: `Kinematics::new`;
+//! - `output/waterline`: `MorisonModel::waterline`, the wave elevation `run` records at every
+//!   instant (with a second `Kinematics::new` there).
 
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use nalgebra::Vector6;
+use nalgebra::{Matrix6, Vector6};
 use spardyn_body::Kinematics;
+use spardyn_mooring::MooringState;
+use spardyn_newmark::{IterationScheme, Load, Newmark, NewmarkConfig, StructuralSystem};
+use spardyn_sim::SimError;
 use spardyn_sim::model::Spar;
 use spardyn_sim::reference::paper_a;
-use spardyn_sim::simulate::{Monitor, run};
+use spardyn_sim::simulate::{Monitor, Ramp, run};
 
 const STEPS: u64 = 72_000;
+
+/// `M x'' + C x' = Q_wave + Q_s` as `spardyn_sim::simulate` builds it.
+struct SparSystem<'a> {
+    spar: &'a Spar,
+    states: Vec<MooringState>,
+    ramp: Ramp,
+}
+
+impl StructuralSystem<6> for SparSystem<'_> {
+    type Error = SimError;
+
+    fn mass(&self) -> &Matrix6<f64> {
+        &self.spar.mass
+    }
+
+    fn damping(&self) -> &Matrix6<f64> {
+        &self.spar.damping
+    }
+
+    fn load(&mut self, t: f64, x: &Vector6<f64>, v: &Vector6<f64>) -> Result<Load<6>, SimError> {
+        let kinematics = Kinematics::new(x);
+        let wave = self
+            .spar
+            .morison
+            .loads(&self.spar.wave, self.ramp.at(t), t, x, v, &kinematics);
+        let (force, stiffness) = self.spar.restoring(x, &kinematics, &mut self.states)?;
+        Ok(Load {
+            force: wave + force,
+            stiffness,
+            damping: None,
+        })
+    }
+}
 
 fn simulation(criterion: &mut Criterion) {
     let spec = paper_a();
@@ -42,6 +83,33 @@ fn simulation(criterion: &mut Criterion) {
             let summary = run(&spar, &spec.simulation, Monitor::default(), |_| {})
                 .expect("the paper's case runs");
             black_box(summary.mean_iterations)
+        });
+    });
+    group.bench_function("integrator_3600s", |bencher| {
+        let simulation = &spec.simulation;
+        let config = NewmarkConfig {
+            time_step: simulation.time_step,
+            tolerance: simulation.tolerance,
+            maximum_iterations: simulation.maximum_iterations,
+            iteration: IterationScheme::Newton,
+            displacement_scale: Vector6::new(1e-3, 1e-3, 1e-3, 1e-5, 1e-5, 1e-5),
+            ..NewmarkConfig::default()
+        };
+        bencher.iter(|| {
+            let system = SparSystem {
+                spar: &spar,
+                states: spar.mooring_states(),
+                ramp: Ramp {
+                    duration: simulation.ramp_duration,
+                },
+            };
+            let mut newmark = Newmark::new(system, config, 0.0, spar.equilibrium, Vector6::zeros())
+                .expect("starts");
+            let mut iterations = 0;
+            for _ in 0..STEPS {
+                iterations += newmark.step().expect("converges").iterations;
+            }
+            black_box((newmark.state().displacement, iterations))
         });
     });
     group.finish();
@@ -108,6 +176,15 @@ fn breakdown(criterion: &mut Criterion) {
     });
     group.bench_function("kinematics", |bencher| {
         bencher.iter(|| Kinematics::new(black_box(&poses[0])));
+    });
+    group.finish();
+    let mut group = criterion.benchmark_group("output");
+    group.bench_function("waterline", |bencher| {
+        let kinematics = Kinematics::new(&poses[0]);
+        bencher.iter(|| {
+            spar.morison
+                .waterline(&spar.wave, 1.0, black_box(t), &poses[0], &kinematics)
+        });
     });
     group.finish();
 }
