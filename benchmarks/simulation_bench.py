@@ -33,13 +33,19 @@ from numpy_reference import Reference
 STEPS = 72_000
 
 
-def best(repeat: int, function: Any, *args: Any, **kwargs: Any) -> tuple[float, Any]:
-    times, value = [], None
+def best(repeat: int, function: Any, *args: Any, **kwargs: Any) -> tuple[float, float, Any]:
+    """Best wall time and best CPU time of the process (s) over ``repeat`` calls, and the value.
+
+    The core runs on a worker thread while the caller sleeps, so the process CPU time is the
+    work's own, and less sensitive than the wall time to other jobs on a shared machine.
+    """
+    walls, cpus, value = [], [], None
     for _ in range(repeat):
-        start = time.perf_counter()
+        wall, cpu = time.perf_counter(), time.process_time()
         value = function(*args, **kwargs)
-        times.append(time.perf_counter() - start)
-    return min(times), value
+        walls.append(time.perf_counter() - wall)
+        cpus.append(time.process_time() - cpu)
+    return min(walls), min(cpus), value
 
 
 def main() -> None:
@@ -56,26 +62,35 @@ def main() -> None:
     case = spardyn.load_case("paper-A")
     native = case.native()
     assert round(native["simulation"]["duration"] / native["simulation"]["time_step"]) == STEPS
-    core, raw = best(args.repeat, _native.simulate, native)
-    full, _ = best(args.repeat, spardyn.simulate, case)
+    core, core_cpu, raw = best(args.repeat, _native.simulate, native)
+    full, full_cpu, _ = best(args.repeat, spardyn.simulate, case)
     iterations = float(raw["mean_iterations"])
-    print(f"spardyn._native.simulate  paper-A 3600 s: {core * 1e3:7.1f} ms, {core / STEPS * 1e6:.2f} us per step")
-    print(f"spardyn.simulate          paper-A 3600 s: {full * 1e3:7.1f} ms ({iterations:.3f} iterations per step)")
+    print(
+        f"spardyn._native.simulate  paper-A 3600 s: {core * 1e3:7.1f} ms wall, {core_cpu * 1e3:7.1f} ms CPU, "
+        f"{core / STEPS * 1e6:.2f} us per step (target 50 ms)"
+    )
+    print(
+        f"spardyn.simulate          paper-A 3600 s: {full * 1e3:7.1f} ms wall, {full_cpu * 1e3:7.1f} ms CPU "
+        f"({iterations:.3f} iterations per step)"
+    )
 
     dt = native["simulation"]["time_step"]
     start = time.perf_counter()
     reference = Reference(native)
     setup = time.perf_counter() - start
-    elapsed, (_, _, loads) = best(
+    elapsed, elapsed_cpu, (_, _, loads) = best(
         args.repeat, reference.run, dt, args.numpy_steps, native["simulation"]["ramp_duration"], args.iterations
     )
     per_step = elapsed / args.numpy_steps
     print(
-        f"NumPy reference           {args.numpy_steps} steps: {elapsed:.3f} s, {per_step * 1e6:.1f} us per step "
-        f"({elapsed / loads * 1e6:.1f} us per load, {args.iterations} per step; set-up {setup * 1e3:.0f} ms), "
-        f"{per_step * STEPS:.1f} s for 72,000 steps"
+        f"NumPy reference           {args.numpy_steps} steps: {elapsed:.3f} s wall, {elapsed_cpu:.3f} s CPU, "
+        f"{per_step * 1e6:.1f} us per step ({elapsed / loads * 1e6:.1f} us per load, {args.iterations} per step; "
+        f"set-up {setup * 1e3:.0f} ms), {per_step * STEPS:.1f} s for 72,000 steps"
     )
-    print(f"ratio NumPy / spardyn core per step: {per_step / (core / STEPS):.0f}")
+    print(
+        f"ratio NumPy / spardyn core per step: {per_step / (core / STEPS):.0f} (wall), "
+        f"{elapsed_cpu / args.numpy_steps / (core_cpu / STEPS):.0f} (CPU)"
+    )
 
     abrupt = spardyn.load_case(
         "paper-A",

@@ -6,6 +6,7 @@ from __future__ import annotations
 import copy
 import importlib.util
 import math
+import time
 from pathlib import Path
 from typing import Any
 
@@ -191,6 +192,26 @@ def test_progress_is_called_with_fractions_in_order() -> None:
     assert fractions, "never called"
     assert all(isinstance(f, float) and 0.0 <= f <= 1.0 for f in fractions), fractions
     assert fractions == sorted(fractions), fractions
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="crates/spardyn-py/src/detached.rs: the caller parks for 100 ms at a time and the worker "
+    "never unparks it, so every call's wall time is rounded up to the next 100 ms tick",
+)
+def test_a_short_run_returns_as_soon_as_it_is_done() -> None:
+    # 20 steps take about 1 ms of CPU; the call must not wait for the next 100 ms progress poll.
+    case = spardyn.load_case(
+        "paper-A", {"simulation.duration": 1.0, "simulation.ramp_duration": 0.5, "simulation.output_window": [0.0, 1.0]}
+    ).native()
+    _native.simulate(case)  # warm
+    walls = []
+    for _ in range(3):
+        start = time.perf_counter()
+        _native.simulate(case)
+        walls.append(time.perf_counter() - start)
+    # 50 ms: half the polling interval, fifty times the work (generous for a loaded machine).
+    assert min(walls) < 0.05, walls
 
 
 def test_progress_errors_stop_the_run() -> None:
