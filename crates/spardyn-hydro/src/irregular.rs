@@ -26,7 +26,7 @@
 //! (another `exp` and `sin_cos` per term and line, none per point). Per point and term the work
 //! is that multiplication and seven multiply-adds into the velocity, acceleration and pressure
 //! sums, on arrays laid out per quantity (structure of arrays) and accumulated in four lanes so
-//! that the compiler vectorizes across components. The per-line `exp` and `sin_cos` are the
+//! that the compiler vectorizes across components (terms in blocks of four, one array per quantity). The per-line `exp` and `sin_cos` are the
 //! branch-free polynomials of `fastmath` (a few ulp), which vectorize too.
 //!
 //! Two exact-to-rounding economies: the `F_i` terms are kept only where `e^{-k_i h}` exceeds
@@ -36,7 +36,8 @@
 //! from the remaining points.
 //!
 //! The per-line state (`Z_i` and the ratios, four numbers per term) lives in a thread-local
-//! buffer that grows once to the largest sea seen: no allocation per call.
+//! buffer that grows once to the largest sea seen: no allocation per call. Blocks of rising
+//! terms are dropped whole, once all four are negligible.
 
 use std::cell::RefCell;
 
@@ -49,60 +50,43 @@ use crate::waves::{FluidKinematics, WaveField, wavenumber};
 
 /// `F_i` terms are kept while `k_i h` is below this (`e^{-40} = 4e-18`).
 const FALLING_KH_LIMIT: f64 = 40.0;
-/// A rising term is dropped once `e^{k z}` falls below this along a line.
+/// A block of rising terms is dropped once every `|e^{k z}|^2` in it falls below this.
 const NEGLIGIBLE_SQUARED: f64 = 1e-34;
 const LANES: usize = 4;
+type Lanes = [f64; LANES];
 
-/// The exponential terms of all components, one entry per quantity (structure of arrays); the
-/// rising terms first, by decreasing wavenumber, then the falling ones.
-#[derive(Clone, Debug, Default, PartialEq)]
-struct Terms {
+/// Four exponential terms, one array per quantity (the lanes vectorize). Unused lanes of the
+/// last block have zero weights.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Block {
     /// `kappa`: `k` (rising) or `-k` (falling), 1/m.
-    depth_rate: Vec<f64>,
+    depth_rate: Lanes,
     /// `0` (rising) or `-2 k h` (falling).
-    depth_offset: Vec<f64>,
-    /// `k cos b`, `k sin b` (1/m).
-    kx: Vec<f64>,
-    ky: Vec<f64>,
-    omega: Vec<f64>,
-    phase: Vec<f64>,
+    depth_offset: Lanes,
+    /// `k cos b`, `k sin b` (1/m), `omega` (rad/s), `phi` (rad).
+    kx: Lanes,
+    ky: Lanes,
+    omega: Lanes,
+    phase: Lanes,
     /// Weights of `Re Z` and `Im Z` in each output (velocity and acceleration components,
     /// pressure per unit density).
-    ux: Vec<f64>,
-    uy: Vec<f64>,
-    uz: Vec<f64>,
-    ax: Vec<f64>,
-    ay: Vec<f64>,
-    az: Vec<f64>,
-    p: Vec<f64>,
-    rising: usize,
+    ux: Lanes,
+    uy: Lanes,
+    uz: Lanes,
+    ax: Lanes,
+    ay: Lanes,
+    az: Lanes,
+    p: Lanes,
 }
 
-impl Terms {
-    fn len(&self) -> usize {
-        self.kx.len()
-    }
-
-    fn push(&mut self, wave: &Wave, falling: bool, water_depth: f64) {
-        let sign = if falling { -1.0 } else { 1.0 };
-        self.depth_rate.push(sign * wave.k);
-        self.depth_offset.push(if falling {
-            -2.0 * wave.k * water_depth
-        } else {
-            0.0
-        });
-        self.kx.push(wave.k * wave.cos);
-        self.ky.push(wave.k * wave.sin);
-        self.omega.push(wave.omega);
-        self.phase.push(wave.phase);
-        self.ux.push(wave.velocity * wave.cos);
-        self.uy.push(wave.velocity * wave.sin);
-        self.uz.push(sign * wave.velocity);
-        self.ax.push(wave.acceleration * wave.cos);
-        self.ay.push(wave.acceleration * wave.sin);
-        self.az.push(-sign * wave.acceleration);
-        self.p.push(wave.pressure);
-    }
+/// The elevation's constants, four components per block.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct SurfaceBlock {
+    kx: Lanes,
+    ky: Lanes,
+    omega: Lanes,
+    phase: Lanes,
+    amplitude: Lanes,
 }
 
 /// One component's constants.
@@ -112,20 +96,11 @@ struct Wave {
     cos: f64,
     sin: f64,
     phase: f64,
+    amplitude: f64,
     /// `omega a / (1 - e^{-2kh})`, `omega^2 a / (1 - e^{-2kh})`, `g a / (1 + e^{-2kh})`.
     velocity: f64,
     acceleration: f64,
     pressure: f64,
-}
-
-/// The elevation's constants per component (structure of arrays).
-#[derive(Clone, Debug, Default, PartialEq)]
-struct Surface {
-    kx: Vec<f64>,
-    ky: Vec<f64>,
-    omega: Vec<f64>,
-    phase: Vec<f64>,
-    amplitude: Vec<f64>,
 }
 
 /// A sea state of linear components (module docs).
@@ -134,13 +109,89 @@ pub struct IrregularSea {
     components: Vec<Component>,
     water_depth: f64,
     gravity: f64,
-    terms: Terms,
-    surface: Surface,
+    /// The rising terms by decreasing wavenumber, then the falling ones.
+    blocks: Vec<Block>,
+    /// Number of blocks of rising terms.
+    rising_blocks: usize,
+    surface: Vec<SurfaceBlock>,
+    term_count: usize,
+    /// Whether any term has a `y` velocity (heading off the X axis).
+    spread: bool,
+}
+
+/// Per-line state of a block: `Z` and the ratio.
+#[derive(Clone, Copy, Debug, Default)]
+struct Walker {
+    re: Lanes,
+    im: Lanes,
+    ratio_re: Lanes,
+    ratio_im: Lanes,
 }
 
 thread_local! {
-    /// Per-line state of [`IrregularSea::for_each_on_line`]: `Z` and the ratio, per term.
-    static SCRATCH: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+    /// Per-line state of [`IrregularSea::for_each_on_line`].
+    static SCRATCH: RefCell<Vec<Walker>> = const { RefCell::new(Vec::new()) };
+}
+
+fn blocks_of(waves: &[&Wave], falling: bool, water_depth: f64) -> Vec<Block> {
+    let sign = if falling { -1.0 } else { 1.0 };
+    waves
+        .chunks(LANES)
+        .map(|chunk| {
+            let mut b = Block::default();
+            for (l, w) in chunk.iter().enumerate() {
+                b.depth_rate[l] = sign * w.k;
+                b.depth_offset[l] = if falling {
+                    -2.0 * w.k * water_depth
+                } else {
+                    0.0
+                };
+                b.kx[l] = w.k * w.cos;
+                b.ky[l] = w.k * w.sin;
+                b.omega[l] = w.omega;
+                b.phase[l] = w.phase;
+                b.ux[l] = w.velocity * w.cos;
+                b.uy[l] = w.velocity * w.sin;
+                b.uz[l] = sign * w.velocity;
+                b.ax[l] = w.acceleration * w.cos;
+                b.ay[l] = w.acceleration * w.sin;
+                b.az[l] = -sign * w.acceleration;
+                b.p[l] = w.pressure;
+            }
+            b
+        })
+        .collect()
+}
+
+impl Block {
+    /// `Z = e^{kappa z + offset} e^{i theta}` of each lane at `(x, y, z, t)`.
+    #[inline(always)]
+    fn values(&self, x: f64, y: f64, z: f64, t: f64) -> (Lanes, Lanes) {
+        let mut re = [0.0; LANES];
+        let mut im = [0.0; LANES];
+        for l in 0..LANES {
+            let theta = self.kx[l] * x + self.ky[l] * y - self.omega[l] * t + self.phase[l];
+            let (sin, cos) = sin_cos(theta);
+            let factor = exp(self.depth_rate[l] * z + self.depth_offset[l]);
+            re[l] = factor * cos;
+            im[l] = factor * sin;
+        }
+        (re, im)
+    }
+
+    /// The ratio `e^{kappa dz + i k d.dx}` of each lane for the step `delta`.
+    #[inline(always)]
+    fn ratios(&self, delta: &Vector3<f64>) -> (Lanes, Lanes) {
+        let mut re = [0.0; LANES];
+        let mut im = [0.0; LANES];
+        for l in 0..LANES {
+            let (sin, cos) = sin_cos(self.kx[l] * delta.x + self.ky[l] * delta.y);
+            let ratio = exp(self.depth_rate[l] * delta.z);
+            re[l] = ratio * cos;
+            im[l] = ratio * sin;
+        }
+        (re, im)
+    }
 }
 
 impl IrregularSea {
@@ -199,41 +250,45 @@ impl IrregularSea {
                 cos,
                 sin,
                 phase: c.phase,
+                amplitude: c.amplitude,
                 velocity: omega * c.amplitude / sinh_denominator,
                 acceleration: omega * omega * c.amplitude / sinh_denominator,
                 pressure: gravity * c.amplitude / (1.0 + exp_minus_2kh),
             });
         }
-        let mut surface = Surface::default();
-        for (wave, c) in waves.iter().zip(
-            components
-                .iter()
-                .filter(|c| c.amplitude > 0.0 && c.frequency > 0.0),
-        ) {
-            surface.kx.push(wave.k * wave.cos);
-            surface.ky.push(wave.k * wave.sin);
-            surface.omega.push(wave.omega);
-            surface.phase.push(wave.phase);
-            surface.amplitude.push(c.amplitude);
-        }
+        let surface = waves
+            .chunks(LANES)
+            .map(|chunk| {
+                let mut b = SurfaceBlock::default();
+                for (l, w) in chunk.iter().enumerate() {
+                    b.kx[l] = w.k * w.cos;
+                    b.ky[l] = w.k * w.sin;
+                    b.omega[l] = w.omega;
+                    b.phase[l] = w.phase;
+                    b.amplitude[l] = w.amplitude;
+                }
+                b
+            })
+            .collect();
         waves.sort_by(|a, b| b.k.total_cmp(&a.k));
-        let mut terms = Terms::default();
-        for wave in &waves {
-            terms.push(wave, false, water_depth);
-        }
-        terms.rising = terms.len();
-        for wave in waves
+        let rising: Vec<&Wave> = waves.iter().collect();
+        let spread = waves.iter().any(|w| w.sin != 0.0);
+        let falling: Vec<&Wave> = waves
             .iter()
             .filter(|w| w.k * water_depth < FALLING_KH_LIMIT)
-        {
-            terms.push(wave, true, water_depth);
-        }
+            .collect();
+        let mut blocks = blocks_of(&rising, false, water_depth);
+        let rising_blocks = blocks.len();
+        blocks.extend(blocks_of(&falling, true, water_depth));
         Ok(Self {
             components,
             water_depth,
             gravity,
-            terms,
+            blocks,
+            rising_blocks,
             surface,
+            term_count: rising.len() + falling.len(),
+            spread,
         })
     }
 
@@ -268,27 +323,15 @@ impl IrregularSea {
     /// halves where those matter).
     #[must_use]
     pub fn term_count(&self) -> usize {
-        self.terms.len()
+        self.term_count
     }
 
-    /// The kinematics at one point: every term evaluated directly.
-    fn point(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
-        let s = &self.terms;
-        let mut sums = Sums::default();
-        for i in 0..s.len() {
-            let theta = s.kx[i] * x + s.ky[i] * y - s.omega[i] * t + s.phase[i];
-            let (sin, cos) = sin_cos(theta);
-            let factor = exp(s.depth_rate[i] * z + s.depth_offset[i]);
-            sums.add(s, i, i % LANES, factor * cos, factor * sin);
-        }
-        sums.finish()
-    }
-
-    /// The line walk of [`WaveField::for_each_on_line`] with the state in `scratch`.
+    /// The line walk of [`WaveField::for_each_on_line`] with the state in `scratch`; `SPREAD`
+    /// is false when every `k sin b` weight is zero.
     #[inline]
-    fn walk<F>(
+    fn walk<const SPREAD: bool, F>(
         &self,
-        scratch: &mut Vec<f64>,
+        scratch: &mut Vec<Walker>,
         origin: &Vector3<f64>,
         delta: &Vector3<f64>,
         count: usize,
@@ -297,47 +340,33 @@ impl IrregularSea {
     ) where
         F: FnMut(usize, &FluidKinematics),
     {
-        let s = &self.terms;
-        let n = s.len();
-        scratch.resize(4 * n, 0.0);
-        let (z_re, rest) = scratch.split_at_mut(n);
-        let (z_im, rest) = rest.split_at_mut(n);
-        let (r_re, r_im) = rest.split_at_mut(n);
-        for i in 0..n {
-            let theta = s.kx[i] * origin.x + s.ky[i] * origin.y - s.omega[i] * t + s.phase[i];
-            let (sin, cos) = sin_cos(theta);
-            let factor = exp(s.depth_rate[i] * origin.z + s.depth_offset[i]);
-            z_re[i] = factor * cos;
-            z_im[i] = factor * sin;
-            let (sin, cos) = sin_cos(s.kx[i] * delta.x + s.ky[i] * delta.y);
-            let ratio = exp(s.depth_rate[i] * delta.z);
-            r_re[i] = ratio * cos;
-            r_im[i] = ratio * sin;
-        }
+        scratch.clear();
+        scratch.extend(self.blocks.iter().map(|block| {
+            let (re, im) = block.values(origin.x, origin.y, origin.z, t);
+            let (ratio_re, ratio_im) = block.ratios(delta);
+            Walker {
+                re,
+                im,
+                ratio_re,
+                ratio_im,
+            }
+        }));
         let mut first = 0;
         for point in 0..count {
-            while first < s.rising
-                && z_re[first] * z_re[first] + z_im[first] * z_im[first] < NEGLIGIBLE_SQUARED
-            {
+            while first < self.rising_blocks && {
+                let w = &scratch[first];
+                (0..LANES).all(|l| w.re[l] * w.re[l] + w.im[l] * w.im[l] < NEGLIGIBLE_SQUARED)
+            } {
                 first += 1;
             }
             let mut sums = Sums::default();
-            let chunks = (n - first) / LANES;
-            for chunk in 0..chunks {
-                let base = first + chunk * LANES;
-                for lane in 0..LANES {
-                    let i = base + lane;
-                    let (re, im) = (z_re[i], z_im[i]);
-                    sums.add(s, i, lane, re, im);
-                    z_re[i] = re * r_re[i] - im * r_im[i];
-                    z_im[i] = re * r_im[i] + im * r_re[i];
+            for (block, walker) in self.blocks[first..].iter().zip(&mut scratch[first..]) {
+                sums.add::<SPREAD>(block, &walker.re, &walker.im);
+                for l in 0..LANES {
+                    let (re, im) = (walker.re[l], walker.im[l]);
+                    walker.re[l] = re * walker.ratio_re[l] - im * walker.ratio_im[l];
+                    walker.im[l] = re * walker.ratio_im[l] + im * walker.ratio_re[l];
                 }
-            }
-            for i in first + chunks * LANES..n {
-                let (re, im) = (z_re[i], z_im[i]);
-                sums.add(s, i, 0, re, im);
-                z_re[i] = re * r_re[i] - im * r_im[i];
-                z_im[i] = re * r_im[i] + im * r_re[i];
             }
             visit(point, &sums.finish());
         }
@@ -347,31 +376,37 @@ impl IrregularSea {
 /// Running sums of the outputs in `LANES` independent lanes (so the additions vectorize).
 #[derive(Default)]
 struct Sums {
-    ux: [f64; LANES],
-    uy: [f64; LANES],
-    uz: [f64; LANES],
-    ax: [f64; LANES],
-    ay: [f64; LANES],
-    az: [f64; LANES],
-    p: [f64; LANES],
+    ux: Lanes,
+    uy: Lanes,
+    uz: Lanes,
+    ax: Lanes,
+    ay: Lanes,
+    az: Lanes,
+    p: Lanes,
 }
 
 impl Sums {
-    /// Adds term `i` of value `re + i im` into `lane`.
+    /// Adds the block's terms of values `re + i im`; the `y` components only if `SPREAD`
+    /// (a long-crested sea along +X has none, and five sums fit the registers where seven
+    /// spill).
     #[inline(always)]
-    fn add(&mut self, s: &Terms, i: usize, lane: usize, re: f64, im: f64) {
-        self.ux[lane] += s.ux[i] * re;
-        self.uy[lane] += s.uy[i] * re;
-        self.uz[lane] += s.uz[i] * im;
-        self.ax[lane] += s.ax[i] * im;
-        self.ay[lane] += s.ay[i] * im;
-        self.az[lane] += s.az[i] * re;
-        self.p[lane] += s.p[i] * re;
+    fn add<const SPREAD: bool>(&mut self, b: &Block, re: &Lanes, im: &Lanes) {
+        for l in 0..LANES {
+            self.ux[l] += b.ux[l] * re[l];
+            self.uz[l] += b.uz[l] * im[l];
+            self.ax[l] += b.ax[l] * im[l];
+            self.az[l] += b.az[l] * re[l];
+            self.p[l] += b.p[l] * re[l];
+            if SPREAD {
+                self.uy[l] += b.uy[l] * re[l];
+                self.ay[l] += b.ay[l] * im[l];
+            }
+        }
     }
 
     #[inline(always)]
     fn finish(&self) -> FluidKinematics {
-        let total = |v: &[f64; LANES]| (v[0] + v[1]) + (v[2] + v[3]);
+        let total = |v: &Lanes| (v[0] + v[1]) + (v[2] + v[3]);
         FluidKinematics {
             velocity: Vector3::new(total(&self.ux), total(&self.uy), total(&self.uz)),
             acceleration: Vector3::new(total(&self.ax), total(&self.ay), total(&self.az)),
@@ -382,17 +417,23 @@ impl Sums {
 
 impl WaveField for IrregularSea {
     fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
-        let s = &self.surface;
         let mut lanes = [0.0; LANES];
-        for i in 0..s.kx.len() {
-            let theta = s.kx[i] * x + s.ky[i] * y - s.omega[i] * t + s.phase[i];
-            lanes[i % LANES] += s.amplitude[i] * sin_cos(theta).1;
+        for b in &self.surface {
+            for (l, lane) in lanes.iter_mut().enumerate() {
+                let theta = b.kx[l] * x + b.ky[l] * y - b.omega[l] * t + b.phase[l];
+                *lane += b.amplitude[l] * sin_cos(theta).1;
+            }
         }
         (lanes[0] + lanes[1]) + (lanes[2] + lanes[3])
     }
 
     fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
-        self.point(x, y, z, t)
+        let mut sums = Sums::default();
+        for block in &self.blocks {
+            let (re, im) = block.values(x, y, z, t);
+            sums.add::<true>(block, &re, &im);
+        }
+        sums.finish()
     }
 
     /// Geometric sequences along the line (module docs), walked downward so that the rising
@@ -419,18 +460,19 @@ impl WaveField for IrregularSea {
             (*start, *step)
         };
         let index = |n: usize| if upward { last - n } else { n };
-        SCRATCH.with(|cell| match cell.try_borrow_mut() {
-            Ok(mut scratch) => {
-                self.walk(&mut scratch, &origin, &delta, count, t, |n, kin| {
-                    visit(index(n), kin);
-                });
-            }
+        SCRATCH.with(|cell| {
             // Re-entered from `visit` (not done by the Morison model): a buffer of its own.
-            Err(_) => {
-                let mut scratch = Vec::new();
-                self.walk(&mut scratch, &origin, &delta, count, t, |n, kin| {
-                    visit(index(n), kin);
-                });
+            let mut own = Vec::new();
+            let mut borrowed = cell.try_borrow_mut();
+            let scratch = match borrowed.as_deref_mut() {
+                Ok(scratch) => scratch,
+                Err(_) => &mut own,
+            };
+            let visit = |n: usize, kin: &FluidKinematics| visit(index(n), kin);
+            if self.spread {
+                self.walk::<true, _>(scratch, &origin, &delta, count, t, visit);
+            } else {
+                self.walk::<false, _>(scratch, &origin, &delta, count, t, visit);
             }
         });
     }
@@ -444,13 +486,22 @@ mod tests {
     use approx::assert_relative_eq;
 
     fn sea(depth: f64, spreading: Option<Spreading>, seed: u64) -> IrregularSea {
+        sea_along(0.2, depth, spreading, seed)
+    }
+
+    fn sea_along(
+        heading: f64,
+        depth: f64,
+        spreading: Option<Spreading>,
+        seed: u64,
+    ) -> IrregularSea {
         let spectrum = Spectrum::jonswap(7.0, 12.5, 3.3).unwrap();
         let components = spectrum
             .discretize(&DiscretizationOptions {
                 component_count: 60,
                 discretization: Discretization::EqualFrequency,
                 frequency_range: Some((0.02, 0.4)),
-                heading: 0.2,
+                heading,
                 spreading,
                 seed,
             })
@@ -516,8 +567,9 @@ mod tests {
 
     #[test]
     fn line_walk_matches_pointwise_evaluation() {
-        for depth in [914.4, 60.0] {
-            let sea = sea(depth, None, 9);
+        // Oblique (seven sums) and along +X (the long-crested five-sum path).
+        for (heading, depth) in [(0.2, 914.4), (0.2, 60.0), (0.0, 914.4), (0.0, 60.0)] {
+            let sea = sea_along(heading, depth, None, 9);
             let start = Vector3::new(1.0, -2.0, -0.5);
             for step in [
                 Vector3::new(0.05, 0.01, -1.4),

@@ -10,6 +10,7 @@ pub mod modal;
 pub mod model;
 pub mod parallel;
 pub mod reference;
+pub mod sea;
 pub mod simulate;
 pub mod spec;
 pub mod summary;

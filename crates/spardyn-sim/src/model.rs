@@ -30,9 +30,10 @@ use spardyn_mooring::{
 use crate::damping::{modal_damping, rayleigh_damping};
 use crate::error::SimError;
 use crate::modal::{Modes, diagonal_periods, modes};
+use crate::sea::{Sea, sea_of};
 use crate::spec::{
     AngleReference, CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec,
-    MooringModel, StretchSpec, StretchingSpec,
+    MooringModel, StretchSpec, StretchingSpec, WaveKind,
 };
 
 /// Natural periods (s) at one pose.
@@ -61,7 +62,11 @@ pub struct Spar {
     pub initial: InitialConfiguration,
     pub mooring: MooringSystem,
     pub morison: MorisonModel,
+    /// The regular wave of `waves.kind = "regular"`; still water (zero height) for the
+    /// irregular kinds. The run uses [`Spar::sea`].
     pub wave: AiryWave,
+    /// Waves (regular or irregular) and current: what the run sees.
+    pub sea: Sea,
     pub additional_stiffness: Matrix6<f64>,
     pub coupled: bool,
     /// Still-water equilibrium from the design position (m, rad).
@@ -132,9 +137,15 @@ impl Spar {
             },
         )?;
         let waves = &spec.waves;
+        let sea = sea_of(spec)?;
+        // Still water of an arbitrary period stands in for the regular wave of irregular kinds.
+        let (height, period) = match waves.kind {
+            WaveKind::Regular => (waves.height, waves.period),
+            _ => (0.0, 10.0),
+        };
         let wave = AiryWave::new(
-            waves.height,
-            waves.period,
+            height,
+            period,
             waves.heading.to_radians(),
             site.water_depth,
             site.gravity,
@@ -198,6 +209,7 @@ impl Spar {
             mooring,
             morison,
             wave,
+            sea,
             additional_stiffness,
             coupled: spec.stiffness.coupled,
             equilibrium: Vector6::zeros(),

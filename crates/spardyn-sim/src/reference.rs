@@ -2,10 +2,10 @@
 //! with the values of `python/spardyn/cases/paper-A.toml` (the TOML is the source of truth for
 //! users; a test in `tests/test_native.py` checks the two agree).
 use crate::spec::{
-    AngleReference, CaseSpec, DampingForm, DampingSpec, HeaveAddedMassSpec, HydrodynamicsSpec,
-    Imbalance, InertiaSpec, InitialPosition, IterationSpec, MooringModel, MooringSpec, SectionSpec,
-    SegmentSpec, SimulationSpec, SiteSpec, SparSpec, StartSpec, StiffnessSpec, StretchSpec,
-    StretchingSpec, WaveKind, WavesSpec,
+    AngleReference, CaseSpec, CurrentSpec, DampingForm, DampingSpec, DiscretizationSpec,
+    HeaveAddedMassSpec, HydrodynamicsSpec, Imbalance, InertiaSpec, InitialPosition, IterationSpec,
+    MooringModel, MooringSpec, SectionSpec, SegmentSpec, SimulationSpec, SiteSpec, SparSpec,
+    StartSpec, StiffnessSpec, StretchSpec, StretchingSpec, WaveKind, WavesSpec,
 };
 
 fn segment(
@@ -23,6 +23,31 @@ fn segment(
         effective_area: Some(area),
         axial_stiffness: 2.0e11 * area,
         maximum_tension: None,
+    }
+}
+
+/// `[waves]` with every key at its default (still water of the regular kind): the base for
+/// the waves of a test case, e.g. `WavesSpec { kind: WaveKind::Jonswap, significant_height:
+/// 7.0, peak_period: 12.5, ..waves_defaults() }`.
+#[must_use]
+pub fn waves_defaults() -> WavesSpec {
+    WavesSpec {
+        kind: WaveKind::Regular,
+        height: 0.0,
+        period: 0.0,
+        heading: 0.0,
+        significant_height: 0.0,
+        peak_period: 0.0,
+        gamma: 3.3,
+        seed: 0,
+        component_count: 200,
+        discretization: DiscretizationSpec::EqualFrequency,
+        frequency_min: None,
+        frequency_max: None,
+        spreading_exponent: None,
+        direction_count: 1,
+        frequencies: Vec::new(),
+        densities: Vec::new(),
     }
 }
 
@@ -84,7 +109,9 @@ pub fn paper_a() -> CaseSpec {
             height: 7.0,
             period: 12.5,
             heading: 0.0,
+            ..waves_defaults()
         },
+        current: CurrentSpec::default(),
         damping: DampingSpec {
             ratio: 0.05,
             form: DampingForm::Modal,
@@ -103,4 +130,24 @@ pub fn paper_a() -> CaseSpec {
             output_window: [2400.0, 3600.0],
         },
     }
+}
+
+/// Case A in a three-hour JONSWAP sea (`python/spardyn/cases/paper-jonswap.toml`): Hs = 7 m,
+/// Tp = 12.5 s (the paper's regular wave as a sea state), gamma = 3.3, 200 components, seed 1,
+/// dt = 0.1 s over 10,800 s after the 400 s ramp.
+#[must_use]
+pub fn paper_jonswap() -> CaseSpec {
+    let mut spec = paper_a();
+    spec.name = "paper-jonswap".into();
+    spec.waves = WavesSpec {
+        kind: WaveKind::Jonswap,
+        significant_height: 7.0,
+        peak_period: 12.5,
+        seed: 1,
+        ..waves_defaults()
+    };
+    spec.simulation.time_step = 0.1;
+    spec.simulation.duration = 11_200.0;
+    spec.simulation.output_window = [400.0, 11_200.0];
+    spec
 }

@@ -63,7 +63,7 @@ impl StructuralSystem<6> for SparSystem<'_> {
         let wave = self
             .spar
             .morison
-            .loads(&self.spar.wave, self.ramp.at(t), t, x, v, &kinematics);
+            .loads(&self.spar.sea, self.ramp.at(t), t, x, v, &kinematics);
         let (force, stiffness) = self.spar.restoring(x, &kinematics, &mut self.states)?;
         Ok(Load {
             force: wave + force,
@@ -220,7 +220,7 @@ pub fn run(
         let wave_elevation = spar
             .morison
             .waterline(
-                &spar.wave,
+                &spar.sea,
                 ramp.at(state.time),
                 state.time,
                 &state.displacement,

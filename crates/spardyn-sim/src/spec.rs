@@ -20,6 +20,9 @@ pub struct CaseSpec {
     pub mooring: MooringSpec,
     pub hydrodynamics: HydrodynamicsSpec,
     pub waves: WavesSpec,
+    /// Steady current (none when absent).
+    #[serde(default)]
+    pub current: CurrentSpec,
     pub damping: DampingSpec,
     pub stiffness: StiffnessSpec,
     pub simulation: SimulationSpec,
@@ -184,22 +187,125 @@ pub enum HeaveAddedMassSpec {
     Lateral,
 }
 
+/// `[waves]`: the keys of every kind in one table; those a kind does not use keep their
+/// defaults (Python validates which keys a kind accepts).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WavesSpec {
     pub kind: WaveKind,
-    /// Wave height H (m).
+    /// Regular wave height H (m).
+    #[serde(default)]
     pub height: f64,
-    /// Wave period T (s).
+    /// Regular wave period T (s).
+    #[serde(default)]
     pub period: f64,
-    /// Direction the wave travels (deg from +X).
+    /// Direction the waves travel (deg from +X); the mean direction of a spread sea.
+    #[serde(default)]
     pub heading: f64,
+    /// Significant wave height Hs = 4 sqrt(m0) (m) of a parametric spectrum.
+    #[serde(default)]
+    pub significant_height: f64,
+    /// Peak period Tp (s) of a parametric spectrum.
+    #[serde(default)]
+    pub peak_period: f64,
+    /// JONSWAP peak enhancement factor.
+    #[serde(default = "default_gamma")]
+    pub gamma: f64,
+    /// Seed of the random phases and frequency offsets.
+    #[serde(default)]
+    pub seed: u64,
+    /// Number of frequency components.
+    #[serde(default = "default_component_count")]
+    pub component_count: usize,
+    #[serde(default)]
+    pub discretization: DiscretizationSpec,
+    /// Frequency limits (Hz); `None` for the spectrum's defaults.
+    #[serde(default)]
+    pub frequency_min: Option<f64>,
+    #[serde(default)]
+    pub frequency_max: Option<f64>,
+    /// cos-2s spreading exponent s; `None` for a long-crested sea.
+    #[serde(default)]
+    pub spreading_exponent: Option<f64>,
+    /// Number of directions of a spread sea.
+    #[serde(default = "default_direction_count")]
+    pub direction_count: usize,
+    /// A tabulated spectrum: frequencies (Hz) and densities (m2/Hz).
+    #[serde(default)]
+    pub frequencies: Vec<f64>,
+    #[serde(default)]
+    pub densities: Vec<f64>,
+}
+
+fn default_gamma() -> f64 {
+    3.3
+}
+
+fn default_component_count() -> usize {
+    200
+}
+
+fn default_direction_count() -> usize {
+    1
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum WaveKind {
     Regular,
+    Jonswap,
+    PiersonMoskowitz,
+    Table,
+}
+
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum DiscretizationSpec {
+    /// Equal-width bins, a random frequency within each.
+    #[default]
+    EqualFrequency,
+    /// Equal-energy bins, each at its energy median.
+    EqualEnergy,
+}
+
+/// `[current]`: a steady current added to the wave velocity in the drag term.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CurrentSpec {
+    /// Surface speed U0 (m/s).
+    #[serde(default)]
+    pub speed: f64,
+    /// Direction the current flows toward (deg from +X).
+    #[serde(default)]
+    pub heading: f64,
+    #[serde(default)]
+    pub profile: CurrentProfileSpec,
+    /// Power-law exponent p of `U0 ((z + h)/h)^p`.
+    #[serde(default = "default_current_exponent")]
+    pub exponent: f64,
+}
+
+fn default_current_exponent() -> f64 {
+    1.0 / 7.0
+}
+
+impl Default for CurrentSpec {
+    fn default() -> Self {
+        Self {
+            speed: 0.0,
+            heading: 0.0,
+            profile: CurrentProfileSpec::Uniform,
+            exponent: default_current_exponent(),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum CurrentProfileSpec {
+    #[default]
+    Uniform,
+    PowerLaw,
 }
 
 #[derive(Clone, Debug, Deserialize)]

@@ -1,0 +1,147 @@
+//! The sea state of a case: regular or irregular waves (`[waves]`), plus a steady current
+//! (`[current]`), as one [`WaveField`] for the Morison model.
+//!
+//! `waves.kind = "regular"` is the paper's Airy wave; `"jonswap"`, `"pierson_moskowitz"` and
+//! `"table"` are [`Spectrum`]s discretized into the components of an [`IrregularSea`]
+//! (`spardyn_hydro::spectrum` documents the discretization, the seeded phases and the cos-2s
+//! spreading). The current is added to the fluid velocity, so it enters the Morison drag only.
+use nalgebra::Vector3;
+use spardyn_hydro::{
+    AiryWave, Component, Current, CurrentProfile, Discretization, DiscretizationOptions,
+    FluidKinematics, IrregularSea, Spectrum, Spreading, WaveField, WithCurrent,
+};
+
+use crate::error::SimError;
+use crate::spec::{CaseSpec, CurrentProfileSpec, DiscretizationSpec, WaveKind, WavesSpec};
+
+/// The waves of a case.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Waves {
+    Regular(AiryWave),
+    Irregular(IrregularSea),
+}
+
+/// Waves and current: what the time-domain run sees.
+pub type Sea = WithCurrent<Waves>;
+
+impl WaveField for Waves {
+    fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
+        match self {
+            Self::Regular(wave) => wave.elevation(x, y, t),
+            Self::Irregular(sea) => sea.elevation(x, y, t),
+        }
+    }
+
+    fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
+        match self {
+            Self::Regular(wave) => wave.kinematics(x, y, z, t),
+            Self::Irregular(sea) => sea.kinematics(x, y, z, t),
+        }
+    }
+
+    #[inline]
+    fn for_each_on_line<F>(
+        &self,
+        start: &Vector3<f64>,
+        step: &Vector3<f64>,
+        count: usize,
+        t: f64,
+        visit: F,
+    ) where
+        F: FnMut(usize, &FluidKinematics),
+    {
+        match self {
+            Self::Regular(wave) => wave.for_each_on_line(start, step, count, t, visit),
+            Self::Irregular(sea) => sea.for_each_on_line(start, step, count, t, visit),
+        }
+    }
+}
+
+/// The spectrum of an irregular `[waves]` table; `None` for regular waves.
+///
+/// # Errors
+/// [`SimError::Hydro`] for invalid spectrum parameters (named by their case key).
+pub fn spectrum_of(waves: &WavesSpec) -> Result<Option<Spectrum>, SimError> {
+    Ok(Some(match waves.kind {
+        WaveKind::Regular => return Ok(None),
+        WaveKind::Jonswap => {
+            Spectrum::jonswap(waves.significant_height, waves.peak_period, waves.gamma)?
+        }
+        WaveKind::PiersonMoskowitz => {
+            Spectrum::pierson_moskowitz(waves.significant_height, waves.peak_period)?
+        }
+        WaveKind::Table => Spectrum::table(waves.frequencies.clone(), waves.densities.clone())?,
+    }))
+}
+
+/// The discretized components of an irregular `[waves]` table (frequency order; with
+/// spreading, `direction_count` per frequency); `None` for regular waves.
+///
+/// # Errors
+/// [`SimError::Hydro`] for invalid spectrum or discretization parameters.
+pub fn components_of(waves: &WavesSpec) -> Result<Option<Vec<Component>>, SimError> {
+    let Some(spectrum) = spectrum_of(waves)? else {
+        return Ok(None);
+    };
+    let frequency_range = match (waves.frequency_min, waves.frequency_max) {
+        (None, None) => None,
+        (lo, hi) => {
+            let (default_lo, default_hi) = spectrum.default_range();
+            Some((lo.unwrap_or(default_lo), hi.unwrap_or(default_hi)))
+        }
+    };
+    let spreading = waves.spreading_exponent.map(|exponent| Spreading {
+        exponent,
+        direction_count: waves.direction_count,
+    });
+    let options = DiscretizationOptions {
+        component_count: waves.component_count,
+        discretization: match waves.discretization {
+            DiscretizationSpec::EqualFrequency => Discretization::EqualFrequency,
+            DiscretizationSpec::EqualEnergy => Discretization::EqualEnergy,
+        },
+        frequency_range,
+        heading: waves.heading.to_radians(),
+        spreading,
+        seed: waves.seed,
+    };
+    Ok(Some(spectrum.discretize(&options)?))
+}
+
+/// The case's sea: its waves and current.
+///
+/// # Errors
+/// [`SimError::Hydro`] for invalid waves or current.
+pub fn sea_of(spec: &CaseSpec) -> Result<Sea, SimError> {
+    let site = &spec.site;
+    let waves = match components_of(&spec.waves)? {
+        None => {
+            let w = &spec.waves;
+            Waves::Regular(AiryWave::new(
+                w.height,
+                w.period,
+                w.heading.to_radians(),
+                site.water_depth,
+                site.gravity,
+            )?)
+        }
+        Some(components) => Waves::Irregular(IrregularSea::new(
+            components,
+            site.water_depth,
+            site.gravity,
+        )?),
+    };
+    let c = &spec.current;
+    let current = Current::new(
+        c.speed,
+        c.heading.to_radians(),
+        match c.profile {
+            CurrentProfileSpec::Uniform => CurrentProfile::Uniform,
+            CurrentProfileSpec::PowerLaw => CurrentProfile::PowerLaw {
+                exponent: c.exponent,
+            },
+        },
+        site.water_depth,
+    )?;
+    Ok(WithCurrent { waves, current })
+}
