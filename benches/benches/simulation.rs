@@ -13,8 +13,8 @@
 //! alternating with a pose 1.5 cm away (one step's motion) so the catenaries' warm starts are
 //! as in a run:
 //! - `load/spar`: one load evaluation of the integrator, as `run` makes it once per Newton
-//!   iteration: `Kinematics::new`, `MorisonModel::loads`, `Spar::restoring` (mooring evaluate
-//!   and the linear terms);
+//!   iteration: `Kinematics::new`, `MorisonModel::loads` on `Spar::sea` (the regular wave, no
+//!   current), `Spar::restoring` (mooring evaluate and the linear terms);
 //! - `load/mooring`: `MooringSystem::evaluate_at`, four lines, force and 6x6 stiffness;
 //! - `load/morison`: `MorisonModel::loads`, 40 strips;
 //! - `load/kinematics`: `Kinematics::new`;
@@ -58,7 +58,7 @@ impl StructuralSystem<6> for SparSystem<'_> {
         let wave = self
             .spar
             .morison
-            .loads(&self.spar.wave, self.ramp.at(t), t, x, v, &kinematics);
+            .loads(&self.spar.sea, self.ramp.at(t), t, x, v, &kinematics);
         let (force, stiffness) = self.spar.restoring(x, &kinematics, &mut self.states)?;
         Ok(Load {
             force: wave + force,
@@ -141,7 +141,7 @@ fn breakdown(criterion: &mut Criterion) {
             let kinematics = Kinematics::new(x);
             let wave = spar
                 .morison
-                .loads(&spar.wave, 1.0, black_box(t), x, &v, &kinematics);
+                .loads(&spar.sea, 1.0, black_box(t), x, &v, &kinematics);
             let (force, stiffness) = spar
                 .restoring(x, &kinematics, &mut states)
                 .expect("mooring");
@@ -165,7 +165,7 @@ fn breakdown(criterion: &mut Criterion) {
         bencher.iter(|| {
             n += 1;
             spar.morison.loads(
-                &spar.wave,
+                &spar.sea,
                 1.0,
                 black_box(t),
                 &poses[n % 2],
@@ -183,7 +183,7 @@ fn breakdown(criterion: &mut Criterion) {
         let kinematics = Kinematics::new(&poses[0]);
         bencher.iter(|| {
             spar.morison
-                .waterline(&spar.wave, 1.0, black_box(t), &poses[0], &kinematics)
+                .waterline(&spar.sea, 1.0, black_box(t), &poses[0], &kinematics)
         });
     });
     group.finish();

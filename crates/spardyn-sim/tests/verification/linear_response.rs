@@ -158,8 +158,9 @@ fn simulate_linear(spec: &CaseSpec) -> (Histories, Summary) {
 
 #[test]
 fn closed_form_load_matches_the_strip_model() {
-    // The Morison model at the equilibrium, at rest, projected on e^{i omega t} over one
-    // period: the closed form above is what the strip model integrates.
+    // The Morison model at the equilibrium, at rest, in the sea the run sees (the regular wave,
+    // no current), projected on e^{i omega t} over one period: the closed form above is what
+    // the strip model integrates.
     let spec = linear_case();
     let spar = Spar::build(&spec).expect("builds");
     let omega = spar.wave.angular_frequency();
@@ -172,7 +173,7 @@ fn closed_form_load_matches_the_strip_model() {
             let t = n as f64 * dt;
             let q = spar
                 .morison
-                .loads(&spar.wave, 1.0, t, &x, &Vector6::zeros(), &kinematics);
+                .loads(&spar.sea, 1.0, t, &x, &Vector6::zeros(), &kinematics);
             q.map(Complex::from) * Complex::from_polar(2.0 / samples as f64, -omega * t)
         })
         .sum();
