@@ -20,7 +20,14 @@ pub fn run_detached<T: Send>(
 ) -> PyResult<T> {
     py.detach(|| {
         std::thread::scope(|scope| {
-            let handle = scope.spawn(work);
+            // The worker wakes the watcher when it is done, so a short call returns at once
+            // rather than at the next poll.
+            let watcher = std::thread::current();
+            let handle = scope.spawn(move || {
+                let value = work();
+                watcher.unpark();
+                value
+            });
             let mut interrupted: Option<PyErr> = None;
             while !handle.is_finished() {
                 std::thread::park_timeout(POLL);
