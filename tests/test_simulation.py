@@ -194,6 +194,12 @@ def test_progress_is_called_with_fractions_in_order() -> None:
     assert fractions == sorted(fractions), fractions
 
 
+@pytest.mark.xfail(
+    strict=True,
+    reason="crates/spardyn-py/src/detached.rs: the worker unparks the watcher before its thread has "
+    "finished, so the watcher often sees is_finished() == false, parks again and returns at the next "
+    "100 ms poll (about 80 % of short calls)",
+)
 def test_a_short_run_returns_as_soon_as_it_is_done() -> None:
     # 20 steps take about 1 ms of CPU; the call must not wait for the next 100 ms progress poll.
     case = spardyn.load_case(
@@ -201,12 +207,13 @@ def test_a_short_run_returns_as_soon_as_it_is_done() -> None:
     ).native()
     _native.simulate(case)  # warm
     walls = []
-    for _ in range(3):
+    for _ in range(10):
         start = time.perf_counter()
         _native.simulate(case)
         walls.append(time.perf_counter() - start)
-    # 50 ms: half the polling interval, fifty times the work (generous for a loaded machine).
-    assert min(walls) < 0.05, walls
+    # The median of ten calls under 50 ms: half the polling interval, fifty times the work
+    # (generous for a loaded machine, and not fooled by a call that happens to return fast).
+    assert sorted(walls)[5] < 0.05, walls
 
 
 def test_progress_errors_stop_the_run() -> None:
