@@ -194,12 +194,6 @@ def test_progress_is_called_with_fractions_in_order() -> None:
     assert fractions == sorted(fractions), fractions
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="crates/spardyn-py/src/detached.rs: the worker unparks the watcher before its thread has "
-    "finished, so the watcher often sees is_finished() == false, parks again and returns at the next "
-    "100 ms poll (about 80 % of short calls)",
-)
 def test_a_short_run_returns_as_soon_as_it_is_done() -> None:
     # 20 steps take about 1 ms of CPU; the call must not wait for the next 100 ms progress poll.
     case = spardyn.load_case(

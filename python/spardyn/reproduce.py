@@ -460,18 +460,64 @@ def fig7(paper: Mapping[str, Any], runs: Runs) -> tuple[list[dict[str, Any]], di
                 rows.append(row)
     crossing = _crossover(FIG7_EXCURSIONS, first["horizontal_force_N"], second["horizontal_force_N"])
     paper_crossing = paper.get("fig7", {}).get("crossover_excursion")
-    rows.append(
-        _row(
-            f"{list(curves)[1]} against {next(iter(curves))}",
-            "crossover_excursion",
-            "m",
-            paper_crossing,
-            crossing,
-            "excursion beyond which the lower H0 gives the higher horizontal force (the paper's section 11 text)"
-            + ("" if paper_crossing is not None else "; the data file holds no paper value"),
-        )
+    crossover_demo = _crossover_demonstration(cases, crossing, paper_crossing)
+    row = _row(
+        f"{list(curves)[1]} against {next(iter(curves))}",
+        "crossover_excursion",
+        "m",
+        paper_crossing,
+        crossing,
+        "excursion beyond which the lower H0 gives the higher horizontal force (the paper's section 11 text: "
+        "a value read off its own figure); the line's elasticity moves it by metres "
+        "(demonstration fig7_crossover)" + ("" if paper_crossing is not None else "; the data file holds no paper value"),
     )
-    return rows, curves, {"fig7_slack_side": demo}
+    row["demonstrations"] = ["fig7_crossover"]
+    rows.append(row)
+    return rows, curves, {"fig7_slack_side": demo, "fig7_crossover": crossover_demo}
+
+
+def _crossover_demonstration(cases: Sequence[Case], exact: float | None, paper_value: float | None) -> dict[str, Any]:
+    """Where the two H0 curves cross, with the exact elastic, the paper's approximate and an
+    inextensible line."""
+    variants = {
+        "exact elastic catenary (default)": {},
+        "the paper's approximate stretch (eqs. 8-9)": {"mooring.stretch": "paper"},
+        f"inextensible (EA x {INEXTENSIBLE_FACTOR:g})": None,
+    }
+    rows = []
+    for label, overrides in variants.items():
+        if label.startswith("exact"):
+            value = exact
+        else:
+            forces = []
+            for case in cases:
+                changed = (
+                    case.with_overrides(overrides)
+                    if overrides is not None
+                    else case.with_overrides(
+                        {"mooring.youngs_modulus": float(case.get("mooring.youngs_modulus")) * INEXTENSIBLE_FACTOR}
+                    )
+                )
+                forces.append(_native.mooring_curve(changed.native(), FIG7_EXCURSIONS.copy())["horizontal_force_N"])
+            value = _crossover(FIG7_EXCURSIONS, forces[0], forces[1])
+        rows.append({"line_model": label, "crossover_excursion_m": value})
+    exact_value, paper_stretch, rigid = (r["crossover_excursion_m"] for r in rows)
+    return {
+        "title": "Fig. 7: where the 2000 kN curve overtakes the 2500 kN curve",
+        "question": "Does the line model explain the gap between our crossover and the paper's?",
+        "rows": rows,
+        "finding": (
+            f"The crossover is set by the lines' elasticity: {rigid:.2f} m for an inextensible line, "
+            f"{exact_value:.2f} m for the exact elastic catenary and {paper_stretch:.2f} m with the paper's own "
+            "approximate stretch. The paper's stretch moves ours toward its value"
+            + (
+                f"; the remaining {paper_value - paper_stretch:.1f} m is within what a statement in words "
+                f"('beyond {paper_value:g} m'), read off a plotted curve, resolves."
+                if paper_value is not None and paper_stretch is not None
+                else "."
+            )
+        ),
+    }
 
 
 # ---------------------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 //! to a Python callable and Ctrl-C cancels the work, both polled a few times a second, never per
 //! time step.
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::Duration;
 
 use pyo3::prelude::*;
@@ -20,28 +21,27 @@ pub fn run_detached<T: Send>(
 ) -> PyResult<T> {
     py.detach(|| {
         std::thread::scope(|scope| {
-            // The worker wakes the watcher when it is done, so a short call returns at once
-            // rather than at the next poll.
-            let watcher = std::thread::current();
+            // The worker says when it is done, so a short call returns at once rather than at
+            // the next poll.
+            let (finished, done_signal) = mpsc::channel::<()>();
             let handle = scope.spawn(move || {
                 let value = work();
-                watcher.unpark();
+                let _ = finished.send(());
                 value
             });
             let mut interrupted: Option<PyErr> = None;
-            while !handle.is_finished() {
-                std::thread::park_timeout(POLL);
+            let report = |py: Python<'_>| match progress {
+                Some(callback) => callback
+                    .call1(py, (done.load(Ordering::Relaxed),))
+                    .map(drop),
+                None => Ok(()),
+            };
+            while let Err(RecvTimeoutError::Timeout) = done_signal.recv_timeout(POLL) {
                 if interrupted.is_some() {
                     continue;
                 }
                 Python::attach(|py| {
-                    let result = py.check_signals().and_then(|()| match progress {
-                        Some(callback) => callback
-                            .call1(py, (done.load(Ordering::Relaxed),))
-                            .map(drop),
-                        None => Ok(()),
-                    });
-                    if let Err(error) = result {
+                    if let Err(error) = py.check_signals().and_then(|()| report(py)) {
                         cancel.store(true, Ordering::Relaxed);
                         interrupted = Some(error);
                     }
@@ -50,10 +50,12 @@ pub fn run_detached<T: Send>(
             let value = handle.join().map_err(|_| {
                 pyo3::exceptions::PyRuntimeError::new_err("the spardyn worker thread panicked")
             })?;
-            match interrupted {
-                Some(error) => Err(error),
-                None => Ok(value),
+            if let Some(error) = interrupted {
+                return Err(error);
             }
+            // A last report, so a progress bar ends at the final count.
+            Python::attach(|py| report(py))?;
+            Ok(value)
         })
     })
 }
