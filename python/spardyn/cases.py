@@ -283,12 +283,39 @@ _ZEROS6 = [[0.0] * 6 for _ in range(6)]
 
 # Wave kinds: each is a table of its own keys besides ``kind``. Adding a kind is adding an entry
 # here (and teaching the core to read it).
+def _irregular(spectrum: Mapping[str, _Field]) -> _Table:
+    """The keys of an irregular kind: its spectrum's, then the discretization's."""
+    return _Table(
+        {
+            **spectrum,
+            "heading": _Field(_finite, 0.0),
+            "seed": _Field(_integer(ge=0, le=2**64 - 1), 0),
+            "component_count": _Field(_integer(ge=1, le=100000), 200),
+            "discretization": _Field(_choice("equal_frequency", "equal_energy"), "equal_frequency"),
+            "frequency_min": _Field(_nonnegative, _ABSENT),
+            "frequency_max": _Field(_positive, _ABSENT),
+            "spreading_exponent": _Field(_positive, _ABSENT),
+            "direction_count": _Field(_integer(ge=1, le=360), 1),
+        }
+    )
+
+
+_PARAMETRIC = {"significant_height": _Field(_positive), "peak_period": _Field(_positive)}
+
 _WAVE_KINDS = {
     "regular": _Table(
         {
             "height": _Field(_nonnegative),
             "period": _Field(_positive),
             "heading": _Field(_finite, 0.0),
+        }
+    ),
+    "jonswap": _irregular({**_PARAMETRIC, "gamma": _Field(_number(ge=1.0, le=100.0), 3.3)}),
+    "pierson_moskowitz": _irregular(_PARAMETRIC),
+    "table": _irregular(
+        {
+            "frequencies": _Field(_numbers(_nonnegative, min_length=2, what="an array of at least two frequencies")),
+            "densities": _Field(_numbers(_nonnegative, min_length=2, what="an array of at least two densities")),
         }
     ),
 }
@@ -345,6 +372,14 @@ _SCHEMA = _Table(
             }
         ),
         "waves": _Tagged("kind", "regular", _WAVE_KINDS),
+        "current": _Table(
+            {
+                "speed": _Field(_nonnegative, 0.0),
+                "heading": _Field(_finite, 0.0),
+                "profile": _Field(_choice("uniform", "power_law"), "uniform"),
+                "exponent": _Field(_positive, 1.0 / 7.0),
+            }
+        ),
         "damping": _Table(
             {
                 "ratio": _Field(_number(ge=0.0, lt=1.0), 0.05),
@@ -479,7 +514,7 @@ def _fairlead_depth(data: Mapping[str, Any]) -> float:
 
 
 def _cross_check(data: Mapping[str, Any]) -> None:
-    for check in (_check_spar, _check_mooring, _check_damping, _check_simulation):
+    for check in (_check_spar, _check_mooring, _check_waves, _check_damping, _check_simulation):
         check(data)
 
 
@@ -544,6 +579,38 @@ def _check_mooring(data: Mapping[str, Any]) -> None:
             f"puts the fairleads {where}: their depth, spar.draft - spar.cg_above_keel - mooring.fairlead_above_cg "
             f"= {spar['draft']!r} - {spar['cg_above_keel']!r} - {mooring['fairlead_above_cg']!r} = {fairlead:.6g} m, "
             f"must be between 0 and site.water_depth = {depth!r} m",
+        )
+
+
+def _check_waves(data: Mapping[str, Any]) -> None:
+    waves = data["waves"]
+    if waves["kind"] == "regular":
+        return
+    if waves["kind"] == "table":
+        frequencies, densities = waves["frequencies"], waves["densities"]
+        if len(densities) != len(frequencies):
+            raise _FieldError(
+                ("waves", "densities"),
+                f"must have as many entries as waves.frequencies ({len(frequencies)}), got {len(densities)}",
+            )
+        for index in range(1, len(frequencies)):
+            if not frequencies[index] > frequencies[index - 1]:
+                raise _FieldError(
+                    ("waves", "frequencies", index),
+                    f"frequencies must be strictly increasing, got {frequencies[index]!r} after "
+                    f"{frequencies[index - 1]!r}",
+                )
+        if not any(density > 0.0 for density in densities):
+            raise _FieldError(("waves", "densities"), "the spectrum has no energy (all densities are zero)")
+    if "frequency_min" in waves and "frequency_max" in waves and not waves["frequency_min"] < waves["frequency_max"]:
+        raise _FieldError(
+            ("waves", "frequency_max"),
+            f"must be above waves.frequency_min = {waves['frequency_min']!r} Hz, got {waves['frequency_max']!r}",
+        )
+    if "spreading_exponent" in waves and waves["direction_count"] < 2:
+        raise _FieldError(
+            ("waves", "direction_count"),
+            f"must be at least 2 with waves.spreading_exponent, got {waves['direction_count']}",
         )
 
 
@@ -750,11 +817,16 @@ def _record(provenance: dict[_KeyPath, str], path: _KeyPath, source: str) -> Non
 
 
 def _merge(parent: dict[str, Any], child: Mapping[str, Any]) -> dict[str, Any]:
-    """Tables merge key by key; any other value of the child replaces the parent's."""
+    """Tables merge key by key; any other value of the child replaces the parent's. A table that
+    changes its ``kind`` (``[waves]``) replaces the parent's: the kinds have different keys."""
     out = dict(parent)
     for key, value in child.items():
-        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
-            out[key] = _merge(out[key], value)
+        parent_value = out.get(key)
+        if isinstance(value, Mapping) and isinstance(parent_value, Mapping):
+            if "kind" in value and value["kind"] != parent_value.get("kind"):
+                out[key] = value
+            else:
+                out[key] = _merge(parent_value, value)
         else:
             out[key] = value
     return out
@@ -938,6 +1010,9 @@ class Case:
                 segment.setdefault(key, None)
             if segment.get("axial_stiffness") is None:
                 segment["axial_stiffness"] = modulus * segment["effective_area"]
+        if data["waves"]["kind"] != "regular":
+            for key in ("frequency_min", "frequency_max", "spreading_exponent"):
+                data["waves"].setdefault(key, None)
         data["damping"].setdefault("rayleigh_periods", None)
         simulation = data["simulation"]
         duration = simulation["duration"]

@@ -8,6 +8,7 @@ mod detached;
 mod ensemble;
 mod errors;
 mod mooring;
+mod sea;
 mod simulation;
 
 #[pymodule(gil_used = false)]
@@ -16,6 +17,8 @@ mod _native {
     use super::ensemble::ensemble;
     #[pymodule_export]
     use super::mooring::{line_profile, mooring_curve};
+    #[pymodule_export]
+    use super::sea::{wave_components, wave_spectrum};
     #[pymodule_export]
     use super::simulation::{periods, simulate};
 

@@ -6,8 +6,9 @@
 //! (`spardyn_hydro::spectrum` documents the discretization, the seeded phases and the cos-2s
 //! spreading). The current is added to the fluid velocity, so it enters the Morison drag only.
 use nalgebra::Vector3;
+pub use spardyn_hydro::Component;
 use spardyn_hydro::{
-    AiryWave, Component, Current, CurrentProfile, Discretization, DiscretizationOptions,
+    AiryWave, Current, CurrentProfile, Discretization, DiscretizationOptions,
     FluidKinematics, IrregularSea, Spectrum, Spreading, WaveField, WithCurrent,
 };
 

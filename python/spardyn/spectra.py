@@ -1,0 +1,114 @@
+"""Irregular seas: the target spectrum, the discretized components, and response statistics.
+
+- :func:`target_spectrum` and :func:`wave_components` ask the core for the case's spectrum
+  density S(f) (m2/Hz, f in Hz) and the components it discretizes (``spardyn_hydro::spectrum``).
+- :func:`response_statistics`: per DOF over a time window, the standard deviation sigma, the
+  significant response ``4 sigma`` (the spectral Hs definition applied to the response) and the
+  maximum ``max |x - mean|``.
+- :func:`response_spectra`: one-sided Welch estimates (scipy, Hann window, 50 % overlap) of the
+  elevation and of each DOF.
+- :func:`transfer_function`: the H1 estimate ``H(f) = S_eta,x(f) / S_eta,eta(f)`` (cross
+  spectrum over the elevation's spectrum) from a simulated run; with the elevation at the spar's
+  axis it estimates the RAO per metre of wave amplitude (m/m, rad/m).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+import numpy as np
+import xarray as xr
+from scipy import signal
+
+from spardyn import _native
+from spardyn.cases import Case, load_case
+
+__all__ = ["response_spectra", "response_statistics", "target_spectrum", "transfer_function", "wave_components"]
+
+DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+
+
+def _case(case: Case | str) -> Case:
+    return case if isinstance(case, Case) else load_case(case)
+
+
+def target_spectrum(case: Case | str, frequencies: Sequence[float] | np.ndarray) -> np.ndarray:
+    """The case's spectral density S(f) (m2/Hz) at ``frequencies`` (Hz)."""
+    return np.asarray(_native.wave_spectrum(_case(case).native(), np.asarray(frequencies, dtype=float)))
+
+
+def wave_components(case: Case | str) -> dict[str, np.ndarray]:
+    """The components of the case's sea: ``frequency`` (Hz), ``amplitude`` (m), ``heading`` and
+    ``phase`` (rad); the variance of the sea is ``sum(amplitude**2) / 2``."""
+    return dict(_native.wave_components(_case(case).native()))
+
+
+def _window(dataset: xr.Dataset, window: Sequence[float] | None) -> xr.Dataset:
+    if window is None:
+        return dataset
+    start, end = window
+    return dataset.sel(time=slice(start, end))
+
+
+def response_statistics(dataset: xr.Dataset, window: Sequence[float] | None = None) -> dict[str, dict[str, float]]:
+    """Per DOF: ``mean``, ``std``, ``significant`` (4 std) and ``maximum`` (max |x - mean|), over
+    ``window = (t0, t1)`` s (the whole record when ``None``); m or rad."""
+    data = _window(dataset, window)
+    out = {}
+    for dof in DOFS:
+        x = data["displacement"].sel(dof=dof).values
+        mean, std = float(np.mean(x)), float(np.std(x))
+        out[dof] = {"mean": mean, "std": std, "significant": 4.0 * std, "maximum": float(np.max(np.abs(x - mean)))}
+    return out
+
+
+def _sampling(data: xr.Dataset) -> float:
+    time = data["time"].values
+    step = np.diff(time)
+    if len(time) < 2 or not np.allclose(step, step[0], rtol=1e-9):
+        raise ValueError("the record must be evenly sampled")
+    return 1.0 / float(step[0])
+
+
+def response_spectra(
+    dataset: xr.Dataset, window: Sequence[float] | None = None, segment: float = 1200.0
+) -> xr.Dataset:
+    """One-sided Welch spectra of ``wave_elevation`` (m2/Hz) and of each DOF (``displacement``,
+    m2/Hz or rad2/Hz) with segments of ``segment`` s (resolution 1/segment Hz)."""
+    data = _window(dataset, window)
+    fs = _sampling(data)
+    nperseg = min(int(round(segment * fs)), data.sizes["time"])
+    frequency, eta = signal.welch(data["wave_elevation"].values, fs=fs, nperseg=nperseg)
+    _, x = signal.welch(data["displacement"].values, fs=fs, nperseg=nperseg, axis=0)
+    return xr.Dataset(
+        {
+            "wave_elevation": (("frequency",), eta, {"units": "m2/Hz"}),
+            "displacement": (("frequency", "dof"), x, {"units": "m2/Hz (translations), rad2/Hz (rotations)"}),
+        },
+        coords={"frequency": ("frequency", frequency, {"units": "Hz"}), "dof": list(DOFS)},
+    )
+
+
+def transfer_function(
+    dataset: xr.Dataset, window: Sequence[float] | None = None, segment: float = 1200.0
+) -> xr.DataArray:
+    """The H1 transfer function from the elevation to each DOF, complex (m/m, rad/m), with the
+    coherence as ``.attrs``-free companion coordinate ``coherence`` (frequency, dof)."""
+    data = _window(dataset, window)
+    fs = _sampling(data)
+    nperseg = min(int(round(segment * fs)), data.sizes["time"])
+    eta = data["wave_elevation"].values
+    x = data["displacement"].values
+    frequency, p_ee = signal.welch(eta, fs=fs, nperseg=nperseg)
+    _, p_ex = signal.csd(eta[:, None], x, fs=fs, nperseg=nperseg, axis=0)
+    _, p_xx = signal.welch(x, fs=fs, nperseg=nperseg, axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        h = p_ex / p_ee[:, None]
+        coherence = np.abs(p_ex) ** 2 / (p_ee[:, None] * p_xx)
+    return xr.DataArray(
+        h,
+        dims=("frequency", "dof"),
+        coords={"frequency": frequency, "dof": list(DOFS), "coherence": (("frequency", "dof"), coherence)},
+        name="transfer_function",
+    )
+
+

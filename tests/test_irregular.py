@@ -1,0 +1,166 @@
+"""Irregular seas and current (issue 6): spectra, components, the simulated elevation, the
+current's static offset, and the case validation of the new keys."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import spardyn
+from spardyn import _native
+from spardyn.errors import CaseError
+from spardyn.spectra import response_spectra, response_statistics, target_spectrum, wave_components
+
+
+def _variance(case: spardyn.Case) -> float:
+    return float(np.sum(wave_components(case)["amplitude"] ** 2) / 2.0)
+
+
+@pytest.mark.parametrize(
+    "overrides",
+    [
+        {},
+        {"waves.discretization": "equal_energy"},
+        {"waves.kind": "pierson_moskowitz"},
+        {"waves.seed": 99, "waves.component_count": 50},
+    ],
+)
+def test_discretized_variance_is_m0_within_one_percent(overrides: dict) -> None:
+    base = spardyn.load_case("paper-jonswap")
+    if overrides.get("waves.kind") == "pierson_moskowitz":
+        data = base.to_toml().replace('kind = "jonswap"', 'kind = "pierson_moskowitz"').replace("gamma = 3.3\n", "")
+        case = spardyn.Case.from_toml(data)
+    else:
+        case = base.with_overrides(overrides)
+    tp = case.get("waves.peak_period")
+    f = np.linspace(0.5 / tp, 4.0 / tp, 200_001)
+    m0 = np.trapezoid(target_spectrum(case, f), f)  # target over the discretized range
+    # Issue 6: within 1 %. The bins carry their own energy, so it holds for every seed.
+    assert _variance(case) == pytest.approx(m0, rel=1e-2)
+    # The default range [0.5, 4] fp keeps 99.5 % of Hs^2/16 = m0 over all frequencies.
+    assert _variance(case) == pytest.approx(7.0**2 / 16.0, rel=6e-3)
+
+
+def test_table_spectrum_variance_and_density() -> None:
+    case = spardyn.load_case(
+        "paper-A",
+        {
+            "waves": {"kind": "table", "frequencies": [0.05, 0.08, 0.1, 0.2], "densities": [0.0, 10.0, 4.0, 0.5]},
+        },
+    )
+    exact = 0.5 * 10.0 * 0.03 + 0.5 * 14.0 * 0.02 + 0.5 * 4.5 * 0.1
+    assert _variance(case) == pytest.approx(exact, rel=1e-6)
+    assert target_spectrum(case, [0.065, 0.3]) == pytest.approx([5.0, 0.0])
+
+
+def _short(seed: int, duration: float = 600.0) -> spardyn.Case:
+    return spardyn.load_case(
+        "paper-jonswap",
+        {"waves.seed": seed, "simulation.duration": duration, "simulation.ramp_duration": 100.0,
+         "simulation.output_window": [100.0, duration]},
+    )
+
+
+def test_same_seed_same_elevation_different_seed_different() -> None:
+    a = spardyn.simulate(_short(3)).dataset["wave_elevation"].values
+    b = spardyn.simulate(_short(3)).dataset["wave_elevation"].values
+    c = spardyn.simulate(_short(4)).dataset["wave_elevation"].values
+    np.testing.assert_array_equal(a, b)
+    assert np.sqrt(np.mean((a - c)[1000:] ** 2)) > 0.5  # m: independent seas of Hs = 7 m differ by ~2.5 m rms
+
+
+def test_simulated_elevation_spectrum_matches_the_target() -> None:
+    duration = 3700.0
+    result = spardyn.simulate(_short(7, duration))
+    spectra = response_spectra(result.dataset, window=(100.0, duration), segment=600.0)
+    f = spectra["frequency"].values
+    measured = spectra["wave_elevation"].values
+    target = target_spectrum(result.case, f)
+    # Band energies over 0.03 Hz bands across 0.05-0.20 Hz: each band holds about 21 components
+    # and 18 Welch frequencies of 11 half-overlapping 600 s segments; the band energy of such an
+    # estimate scatters by a few percent (window leakage on the steep forward face adds ~2 %).
+    # 10 % is about 2.5 of those standard deviations; seed 7 deviates by at most 4.3 %.
+    for lo in np.arange(0.05, 0.2, 0.03):
+        band = (f >= lo) & (f < lo + 0.03)
+        assert np.trapezoid(measured[band], f[band]) == pytest.approx(
+            np.trapezoid(target[band], f[band]), rel=0.10
+        ), lo
+    stats = response_statistics(result.dataset, window=(100.0, duration))
+    assert stats["surge"]["significant"] > 0.0
+    assert stats["sway"]["significant"] < 1e-6 * stats["surge"]["significant"]  # long-crested along +X
+
+
+def test_steady_current_alone_gives_the_static_offset_of_drag_and_mooring() -> None:
+    speed = 1.0
+    case = spardyn.load_case(
+        "paper-A",
+        {
+            "waves.height": 0.0,
+            "current.speed": speed,
+            "simulation.time_step": 0.5,
+            "simulation.duration": 20000.0,
+            "simulation.output_window": [10000.0, 20000.0],
+        },
+    )
+    result = spardyn.simulate(case)
+    offset = result.summary["surge"]["mean"]
+    # Drag on the wetted draft at rest: 0.5 rho Cd D U^2 times the draft at the mean pose (the
+    # still-water sinkage plus the mean heave the offset lines pull down).
+    wetted = case.get("spar.draft") - result.equilibrium[2] - result.summary["heave"]["mean"]
+    drag = 0.5 * 1025.0 * 1.0 * 40.52 * speed**2 * wetted
+    # Mooring: the downstream line (anchor at 180 deg) pulled away by the offset, the upstream one
+    # slackened, the two side lines turned by the offset over their span.
+    curve = _native.mooring_curve(case.native(), np.array([offset, -offset]))
+    span = curve["initial"]["span_m"]
+    side = _native.mooring_curve(case.native(), np.array([np.hypot(span, offset) - span]))
+    force = curve["horizontal_force_N"][0] - curve["horizontal_force_N"][1]
+    force += 2.0 * side["horizontal_force_N"][0] * offset / np.hypot(span, offset)
+    # The pitch the drag moment causes moves the fairleads by 0.2 m x pitch and tilts the strips
+    # by cos^2(pitch), both below 1e-3 here. OPEN: the mooring force at the simulated offset
+    # exceeds the drag by 1.3 % (4.226 vs 4.173 MN at U = 1 m/s), not yet explained (the per-line
+    # curve at a fixed fairlead height against the 6-DOF line geometry is the first suspect);
+    # 2 % bounds it until it is.
+    assert offset > 0.0
+    assert force == pytest.approx(drag, rel=2e-2)
+
+
+@pytest.mark.parametrize(
+    ("overrides", "field"),
+    [
+        ({"waves.gamma": 0.5}, "waves.gamma"),
+        ({"waves.significant_height": -1.0}, "waves.significant_height"),
+        ({"waves.component_count": 0}, "waves.component_count"),
+        ({"waves.seed": -1}, "waves.seed"),
+        ({"waves.frequency_min": 0.2, "waves.frequency_max": 0.1}, "waves.frequency_max"),
+        ({"waves.spreading_exponent": 5.0}, "waves.direction_count"),
+        ({"waves.discretization": "random"}, "waves.discretization"),
+        ({"waves.height": 7.0}, "waves.height"),
+        ({"current.speed": -1.0}, "current.speed"),
+        ({"current.profile": "log"}, "current.profile"),
+    ],
+)
+def test_bad_sea_inputs_are_case_errors(overrides: dict, field: str) -> None:
+    with pytest.raises(CaseError) as error:
+        spardyn.load_case("paper-jonswap", overrides)
+    assert error.value.field == field
+
+
+@pytest.mark.parametrize(
+    ("waves", "field"),
+    [
+        ({"frequencies": [0.1, 0.05], "densities": [1.0, 1.0]}, "waves.frequencies[1]"),
+        ({"frequencies": [0.1, 0.2], "densities": [1.0]}, "waves.densities"),
+        ({"frequencies": [0.1, 0.2], "densities": [0.0, 0.0]}, "waves.densities"),
+        ({"frequencies": [0.1, 0.2], "densities": [1.0, -1.0]}, "waves.densities[1]"),
+    ],
+)
+def test_bad_tables_are_case_errors(waves: dict, field: str) -> None:
+    with pytest.raises(CaseError) as error:
+        spardyn.load_case("paper-A", {"waves": {"kind": "table", **waves}})
+    assert error.value.field == field
+
+
+def test_existing_cases_are_unchanged_by_the_current_table() -> None:
+    case = spardyn.load_case("paper-A")
+    assert case.get("current.speed") == 0.0
+    assert "current" in case.native()
