@@ -6,6 +6,7 @@ pub mod curve;
 pub mod damping;
 pub mod ensemble;
 pub mod error;
+pub mod frequency;
 pub mod modal;
 pub mod model;
 pub mod parallel;

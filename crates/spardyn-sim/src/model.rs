@@ -62,6 +62,8 @@ pub struct Spar {
     pub initial: InitialConfiguration,
     pub mooring: MooringSystem,
     pub morison: MorisonModel,
+    /// The heave added-mass model `morison` was built with (the keel disc's inertia).
+    pub heave_added_mass: HeaveAddedMass,
     /// The regular wave of `waves.kind = "regular"`; still water (zero height) for the
     /// irregular kinds. The run uses [`Spar::sea`].
     pub wave: AiryWave,
@@ -208,6 +210,7 @@ impl Spar {
             initial,
             mooring,
             morison,
+            heave_added_mass: heave,
             wave,
             sea,
             additional_stiffness,

@@ -11,6 +11,7 @@
 use nalgebra::{Complex, Matrix6, Vector6};
 use spardyn_hydro::{circle_area, keel_disk_added_mass};
 use spardyn_sim::DOF_NAMES;
+use spardyn_sim::frequency::rao;
 use spardyn_sim::model::Spar;
 use spardyn_sim::spec::{CaseSpec, StretchingSpec};
 
@@ -120,11 +121,31 @@ fn steady_state_matches_the_frequency_domain_solution() {
     let first = (WINDOW[0] / dt).round() as usize;
     let count = ((WINDOW[1] - WINDOW[0]) / dt).round() as usize;
     let summary = run.1;
+    // The core's frequency-domain RAO (Fourier projection of the strip model's load) times the
+    // amplitude, which must give the same steady state.
+    let raos = rao(&spar, &[omega]).expect("rao")[0];
+    let a = spar.wave.amplitude();
     for dof in [0, 2, 4] {
         let measured = fourier_amplitude(&column(&run.0, dof), dt, omega, first, count);
         let want = expected[dof];
-        let error = (measured - want).norm() / want.norm();
+        let from_rao = raos[dof] * a;
+        let rao_error = (measured - from_rao).norm() / from_rao.norm();
         let amplitude = summary.dofs[dof].amplitude;
+        eprintln!(
+            "{}: a |RAO| = {:.6e}, complex error against the run {rao_error:.2e}, \
+             half peak-to-peak against a |RAO| {:.2e}",
+            DOF_NAMES[dof],
+            from_rao.norm(),
+            amplitude / from_rao.norm() - 1.0
+        );
+        // The issue's 1 %: on the complex amplitude and on the summary's steady-state amplitude.
+        assert!(rao_error < 0.01, "{}: {rao_error:e}", DOF_NAMES[dof]);
+        assert!(
+            (amplitude / from_rao.norm() - 1.0).abs() < 0.01,
+            "{}: {amplitude:e}",
+            DOF_NAMES[dof]
+        );
+        let error = (measured - want).norm() / want.norm();
         eprintln!(
             "{}: frequency domain |X| = {:.6e} (phase {:.5}), run {:.6e} (phase {:.5}), \
              complex error {error:.2e}; half peak-to-peak {amplitude:.6e} ({:.2e})",
