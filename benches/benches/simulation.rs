@@ -24,49 +24,13 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use nalgebra::{Matrix6, Vector6};
+use nalgebra::Vector6;
 use spardyn_body::Kinematics;
-use spardyn_mooring::MooringState;
-use spardyn_newmark::{IterationScheme, Load, Newmark, NewmarkConfig, StructuralSystem};
-use spardyn_sim::SimError;
 use spardyn_sim::model::Spar;
 use spardyn_sim::reference::paper_a;
-use spardyn_sim::simulate::{Monitor, Ramp, run};
+use spardyn_sim::simulate::{Monitor, integrator, run};
 
 const STEPS: u64 = 72_000;
-
-/// `M x'' + C x' = Q_wave + Q_s` as `spardyn_sim::simulate` builds it.
-struct SparSystem<'a> {
-    spar: &'a Spar,
-    states: Vec<MooringState>,
-    ramp: Ramp,
-}
-
-impl StructuralSystem<6> for SparSystem<'_> {
-    type Error = SimError;
-
-    fn mass(&self) -> &Matrix6<f64> {
-        &self.spar.mass
-    }
-
-    fn damping(&self) -> &Matrix6<f64> {
-        &self.spar.damping
-    }
-
-    fn load(&mut self, t: f64, x: &Vector6<f64>, v: &Vector6<f64>) -> Result<Load<6>, SimError> {
-        let kinematics = Kinematics::new(x);
-        let wave = self
-            .spar
-            .morison
-            .loads(&self.spar.sea, self.ramp.at(t), t, x, v, &kinematics);
-        let (force, stiffness) = self.spar.restoring(x, &kinematics, &mut self.states)?;
-        Ok(Load {
-            force: wave + force,
-            stiffness,
-            damping: None,
-        })
-    }
-}
 
 fn simulation(criterion: &mut Criterion) {
     let spec = paper_a();
@@ -86,25 +50,8 @@ fn simulation(criterion: &mut Criterion) {
         });
     });
     group.bench_function("integrator_3600s", |bencher| {
-        let simulation = &spec.simulation;
-        let config = NewmarkConfig {
-            time_step: simulation.time_step,
-            tolerance: simulation.tolerance,
-            maximum_iterations: simulation.maximum_iterations,
-            iteration: IterationScheme::Newton,
-            displacement_scale: Vector6::new(1e-3, 1e-3, 1e-3, 1e-5, 1e-5, 1e-5),
-            ..NewmarkConfig::default()
-        };
         bencher.iter(|| {
-            let system = SparSystem {
-                spar: &spar,
-                states: spar.mooring_states(),
-                ramp: Ramp {
-                    duration: simulation.ramp_duration,
-                },
-            };
-            let mut newmark = Newmark::new(system, config, 0.0, spar.equilibrium, Vector6::zeros())
-                .expect("starts");
+            let mut newmark = integrator(&spar, &spec.simulation).expect("starts");
             let mut iterations = 0;
             for _ in 0..STEPS {
                 iterations += newmark.step().expect("converges").iterations;

@@ -41,7 +41,7 @@ impl Ramp {
 }
 
 /// The spar as the integrator sees it: `M x'' + C x' = Q_wave + Q_s`.
-struct SparSystem<'a> {
+pub struct SparSystem<'a> {
     spar: &'a Spar,
     states: Vec<MooringState>,
     ramp: Ramp,
@@ -149,14 +149,12 @@ fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
     Ok(())
 }
 
-/// Runs the assembled `spar` for `simulation`, calling `observe` at every instant from t = 0,
-/// and returns the response statistics.
-pub fn run(
-    spar: &Spar,
+/// The Newmark integrator of the assembled `spar` for `simulation`, at rest at t = 0 where the
+/// case puts it: what [`run`] steps (benchmarks step it alone).
+pub fn integrator<'a>(
+    spar: &'a Spar,
     simulation: &SimulationSpec,
-    monitor: Monitor<'_>,
-    mut observe: impl FnMut(&Sample<'_>),
-) -> Result<Summary, SimError> {
+) -> Result<Newmark<SparSystem<'a>, 6>, SimError> {
     validate(simulation)?;
     let ramp = Ramp {
         duration: match simulation.start {
@@ -184,8 +182,20 @@ pub fn run(
         InitialPosition::Equilibrium => spar.equilibrium,
         InitialPosition::Design => Vector6::zeros(),
     };
-    let mut newmark = Newmark::new(system, config, 0.0, start, Vector6::zeros())
-        .map_err(|e| integration_error(e, 0.0))?;
+    Newmark::new(system, config, 0.0, start, Vector6::zeros())
+        .map_err(|e| integration_error(e, 0.0))
+}
+
+/// Runs the assembled `spar` for `simulation`, calling `observe` at every instant from t = 0,
+/// and returns the response statistics.
+pub fn run(
+    spar: &Spar,
+    simulation: &SimulationSpec,
+    monitor: Monitor<'_>,
+    mut observe: impl FnMut(&Sample<'_>),
+) -> Result<Summary, SimError> {
+    let mut newmark = integrator(spar, simulation)?;
+    let ramp = newmark.system().ramp;
     let lines = spar.mooring.lines().len();
     let mut summary = SummaryAccumulator::new(simulation.output_window, lines);
     let mut tensions = vec![0.0; lines];
