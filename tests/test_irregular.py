@@ -5,11 +5,16 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import spardyn
 from spardyn import _native
 from spardyn.errors import CaseError
-from spardyn.spectra import response_spectra, response_statistics, target_spectrum, wave_components
+from spardyn.spectra import (
+    response_spectra,
+    response_statistics,
+    target_spectrum,
+    transfer_function,
+    wave_components,
+)
 
 
 def _variance(case: spardyn.Case) -> float:
@@ -164,3 +169,39 @@ def test_existing_cases_are_unchanged_by_the_current_table() -> None:
     case = spardyn.load_case("paper-A")
     assert case.get("current.speed") == 0.0
     assert "current" in case.native()
+
+
+def test_time_domain_transfer_function_matches_the_frequency_domain_rao() -> None:
+    # Issue 6: small sea, Cd = 0, no stretching: the linear regime, where the simulated H1
+    # transfer function must be the core's frequency-domain RAO (spardyn.rao) within 2 %.
+    duration = 10_000.0
+    case = spardyn.load_case(
+        "paper-jonswap",
+        {
+            "waves.significant_height": 0.5,
+            "hydrodynamics.drag_coefficient": 0.0,
+            "hydrodynamics.stretching": "none",
+            "simulation.time_step": 0.2,
+            "simulation.duration": duration,
+            "simulation.ramp_duration": 200.0,
+            "simulation.output_window": [600.0, duration],
+        },
+    )
+    result = spardyn.simulate(case)
+    h = transfer_function(result.dataset, window=(600.0, duration), segment=400.0)
+    f = h["frequency"].values
+    # The band 0.065-0.12 Hz (0.8-1.5 fp) holds 80 % of the sea's variance.
+    band = (f >= 0.065) & (f <= 0.12)
+    S = target_spectrum(case, f)
+    assert np.trapezoid(S[band], f[band]) > 0.75 * np.trapezoid(S, f)
+    rao = spardyn.rao(case, f[band])
+    for dof in ("surge", "pitch"):
+        ratio = np.abs(h.sel(dof=dof).values[band]) / np.abs(rao.sel(dof=dof).values)
+        # 2 % (the issue's): each H1 value is a Hann-window-weighted average of the RAO over the
+        # components near its bin (0.0025 Hz wide, where surge's |RAO| ~ f^-2 changes by ~5 %),
+        # scattered by the weak second-order response (coherence > 0.998); 23 half-overlapping
+        # 400 s segments. Measured: surge 1.3 %, pitch 0.64 % at worst.
+        assert np.max(np.abs(ratio - 1.0)) < 0.02, (dof, ratio)
+    # Heave is left out: its RAO passes through zero at 0.1 Hz (the keel's pressure cancels the
+    # keel disc's inertia), where the second-order heave dominates and the coherence falls.
+    assert np.abs(rao.sel(dof="heave").values).min() < 1e-2 * np.abs(rao.sel(dof="heave").values).max()

@@ -9,6 +9,7 @@ from spardyn._native import __version__
 from spardyn.cases import Case, load_case, shipped_cases
 from spardyn.errors import CaseError, CatenaryError, ConvergenceError, InputError, SpardynError
 from spardyn.simulation import Result, periods, simulate, steady_periods
+from spardyn.spectra import rao
 
 __all__ = [
     "Case",
@@ -21,6 +22,7 @@ __all__ = [
     "__version__",
     "load_case",
     "periods",
+    "rao",
     "shipped_cases",
     "simulate",
     "steady_periods",

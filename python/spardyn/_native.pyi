@@ -29,3 +29,14 @@ def ensemble(
     progress: Callable[[int], object] | None = None,
 ) -> dict[str, Any]:
     """Runs every case in parallel; results in input order, identical on 1 or N threads."""
+
+def wave_components(case: dict[str, Any]) -> dict[str, npt.NDArray[np.float64]]:
+    """The components of the case's irregular sea, in frequency order: ``frequency`` (Hz),
+    ``amplitude`` (m), ``heading`` (rad), ``phase`` (rad), each (n,)."""
+
+def wave_spectrum(case: dict[str, Any], frequencies: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    """The case's target spectral density S(f) (m^2/Hz) at ``frequencies`` (Hz)."""
+
+def rao(case: dict[str, Any], omegas: npt.NDArray[np.float64]) -> npt.NDArray[np.complex128]:
+    """The drag-free complex RAO (len(omegas), 6) at the angular frequencies ``omegas`` (rad/s),
+    per unit wave amplitude (m/m, rad/m), about the still-water equilibrium."""

@@ -10,11 +10,16 @@
 - :func:`transfer_function`: the H1 estimate ``H(f) = S_eta,x(f) / S_eta,eta(f)`` (cross
   spectrum over the elevation's spectrum) from a simulated run; with the elevation at the spar's
   axis it estimates the RAO per metre of wave amplitude (m/m, rad/m).
+- :func:`rao`: the core's linearized frequency-domain solution of the same 6x6 system about
+  the still-water equilibrium, ``(-w^2 M + i w C + K) X = F(w)``, drag-free (``F`` is the
+  inertia, dynamic-pressure and keel-disc load of the model's Morison strips; the drag is not
+  linearized yet), to compare with :func:`transfer_function`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+
 import numpy as np
 import xarray as xr
 from scipy import signal
@@ -22,7 +27,14 @@ from scipy import signal
 from spardyn import _native
 from spardyn.cases import Case, load_case
 
-__all__ = ["response_spectra", "response_statistics", "target_spectrum", "transfer_function", "wave_components"]
+__all__ = [
+    "rao",
+    "response_spectra",
+    "response_statistics",
+    "target_spectrum",
+    "transfer_function",
+    "wave_components",
+]
 
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
@@ -112,3 +124,16 @@ def transfer_function(
     )
 
 
+def rao(case: Case | str, frequencies: Sequence[float] | np.ndarray) -> xr.DataArray:
+    """The complex drag-free RAO of ``case`` at ``frequencies`` (Hz), dims (frequency, dof): per
+    metre of wave amplitude (m/m for surge, sway, heave; rad/m for roll, pitch, yaw), about the
+    still-water equilibrium, relative to the elevation ``cos(2 pi f t)`` at the origin, for waves
+    along ``waves.heading``. Drag is left out (exact for ``Cd = 0``)."""
+    frequency = np.asarray(frequencies, dtype=float)
+    values = _native.rao(_case(case).native(), 2.0 * np.pi * frequency)
+    return xr.DataArray(
+        values,
+        dims=("frequency", "dof"),
+        coords={"frequency": ("frequency", frequency, {"units": "Hz"}), "dof": list(DOFS)},
+        name="rao",
+    )

@@ -7,6 +7,7 @@ mod case;
 mod detached;
 mod ensemble;
 mod errors;
+mod frequency;
 mod mooring;
 mod sea;
 mod simulation;
@@ -15,6 +16,8 @@ mod simulation;
 mod _native {
     #[pymodule_export]
     use super::ensemble::ensemble;
+    #[pymodule_export]
+    use super::frequency::rao;
     #[pymodule_export]
     use super::mooring::{line_profile, mooring_curve};
     #[pymodule_export]
