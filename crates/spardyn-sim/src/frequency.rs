@@ -133,8 +133,9 @@ mod tests {
     #[test]
     fn static_limit_is_the_stiffness_solution() {
         // As omega -> 0 the dynamic terms vanish and the heave load tends to the hydrostatic
-        // rho g A_keel (pressure on the keel, in deep-water limit kh -> 0: cosh -> 1): X3 -> 1,
-        // the spar rides the wave like a hydrostatic float.
+        // rho g A_keel a (the keel pressure in the long-wave limit kh -> 0, cosh ratio -> 1)
+        // against K33 = rho g A_wp plus the lines' small vertical stiffness: X3 -> 1, the
+        // uniform spar rides the wave like a float.
         let spar = Spar::build(&paper_a()).unwrap();
         let x = rao(&spar, &[1e-3]).unwrap()[0];
         assert!((x[2].norm() - 1.0).abs() < 0.02, "heave {}", x[2]);
