@@ -8,8 +8,8 @@
 use nalgebra::Vector3;
 pub use spardyn_hydro::Component;
 use spardyn_hydro::{
-    AiryWave, Current, CurrentProfile, Discretization, DiscretizationOptions,
-    FluidKinematics, IrregularSea, Spectrum, Spreading, WaveField, WithCurrent,
+    AiryWave, Current, CurrentProfile, Discretization, DiscretizationOptions, FluidKinematics,
+    IrregularSea, Spectrum, Spreading, WaveField, WithCurrent,
 };
 
 use crate::error::SimError;
