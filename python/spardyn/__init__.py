@@ -10,6 +10,7 @@ from spardyn.cases import Case, load_case, shipped_cases
 from spardyn.errors import CaseError, CatenaryError, ConvergenceError, InputError, SpardynError
 from spardyn.simulation import Result, periods, simulate, steady_periods
 from spardyn.spectra import rao
+from spardyn.sweeps import SweepSpec, load_sweep_spec, sweep
 
 __all__ = [
     "Case",
@@ -17,13 +18,16 @@ __all__ = [
     "CatenaryError",
     "ConvergenceError",
     "InputError",
-    "Result",
-    "SpardynError",
-    "__version__",
     "load_case",
+    "load_sweep_spec",
     "periods",
     "rao",
+    "Result",
     "shipped_cases",
     "simulate",
+    "SpardynError",
     "steady_periods",
+    "sweep",
+    "SweepSpec",
+    "__version__",
 ]

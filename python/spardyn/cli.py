@@ -130,7 +130,7 @@ def build_parser() -> argparse.ArgumentParser:
     sweep = commands.add_parser("sweep", help="run a parameter sweep described by a TOML file")
     _common(sweep)
     sweep.add_argument("spec", type=Path, metavar="SPEC.toml", help="the sweep description")
-    sweep.add_argument("--threads", type=_positive_int, metavar="N", help="worker threads (default: all cores)")
+    sweep.add_argument("--threads", type=_positive_int, metavar="N", help="worker threads of the local run (default: all cores); with --dask, threads per task (default 1)")
     sweep.add_argument("--dask", metavar="ADDRESS", help="run on this dask distributed scheduler")
     sweep.add_argument("--out", type=Path, metavar="FILE.nc", help="write the sweep's dataset here")
     sweep.add_argument("--json", action="store_true", help="print the sweep's summary as one JSON object")

@@ -54,7 +54,7 @@ pub fn run_detached<T: Send>(
                 return Err(error);
             }
             // A last report, so a progress bar ends at the final count.
-            Python::attach(|py| report(py))?;
+            Python::attach(report)?;
             Ok(value)
         })
     })

@@ -103,6 +103,9 @@ pub fn mooring_curve<'py>(
     Ok(out)
 }
 
+/// Horizontal distance from the anchor and height above the seabed of each profile point (m).
+type Profile<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
+
 /// Points along one line of `case` with its fairlead moved by `excursion` (m): arrays of the
 /// horizontal distance from the anchor and the height above the seabed (m).
 #[pyfunction]
@@ -112,7 +115,7 @@ pub fn line_profile<'py>(
     case: &Bound<'py, PyAny>,
     excursion: f64,
     points_per_segment: usize,
-) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+) -> PyResult<Profile<'py>> {
     let spec = extract_case(case)?;
     let points = spardyn_sim::curve::line_profile(&spec, excursion, points_per_segment)
         .map_err(PyCoreErr)?;
