@@ -27,3 +27,11 @@ def test_keyboard_interrupt_stops_a_running_ensemble_within_a_second():
     # The interpreter and the core are still usable afterwards.
     out = _native.ensemble(cases[:1], threads=1)
     assert out["status"] == ["ok"]
+
+
+def test_histories_too_large_for_memory_are_refused_before_running():
+    from spardyn.errors import InputError
+
+    case = load_case("paper-A").native()  # 72,001 samples of 7 numbers: 4 MB a member
+    with pytest.raises(InputError, match="histories"):
+        _native.ensemble([case] * 2000, threads=1, histories=True)

@@ -12,6 +12,9 @@ use crate::simulate::{Monitor, run, sample_count};
 use crate::spec::CaseSpec;
 use crate::summary::{DofSummary, Summary};
 
+/// The largest block of histories an ensemble allocates (4 GiB).
+pub const MAXIMUM_HISTORY_BYTES: usize = 4 << 30;
+
 /// How a member ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum MemberStatus {
@@ -95,6 +98,20 @@ pub fn run_ensemble(
         0
     };
     let members = specs.len();
+    let bytes = members
+        .saturating_mul(samples)
+        .saturating_mul(7 * std::mem::size_of::<f64>());
+    if bytes > MAXIMUM_HISTORY_BYTES {
+        return Err(SimError::InvalidInput {
+            field: "histories".into(),
+            value: format!("{members} members x {samples} samples"),
+            reason: format!(
+                "would need {:.1} GiB (at most {} GiB): use the summary mode or fewer, shorter members",
+                bytes as f64 / f64::from(1u32 << 30),
+                MAXIMUM_HISTORY_BYTES >> 30
+            ),
+        });
+    }
     let mut time = vec![f64::NAN; members * samples];
     let mut displacement = vec![f64::NAN; members * samples * 6];
     let mut slots: Vec<(&mut [f64], &mut [f64])> = if samples > 0 {

@@ -19,6 +19,9 @@ use crate::summary::{Summary, SummaryAccumulator};
 /// `|dx| <= tolerance * scale` rather than on a meaningless relative change.
 const DISPLACEMENT_SCALE: [f64; 6] = [1e-3, 1e-3, 1e-3, 1e-5, 1e-5, 1e-5];
 
+/// The most time steps a run may take: 1e7 steps keep a run's histories under 1.5 GB.
+pub const MAXIMUM_STEPS: usize = 10_000_000;
+
 /// Start-up of the wave: `r(t) = (1 - cos(pi t / T_r)) / 2` for `t < T_r`, then 1; or 1 from
 /// `t = 0` for the paper's abrupt start.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -132,8 +135,12 @@ fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
             "must be finite and at least one time step",
         ));
     }
-    if step_count(s) > 100_000_000 {
-        return Err(bad("duration", s.duration, "more than 1e8 time steps"));
+    if step_count(s) > MAXIMUM_STEPS {
+        return Err(bad(
+            "duration",
+            s.duration,
+            "more than 1e7 time steps (duration / time_step)",
+        ));
     }
     if !(s.ramp_duration.is_finite() && s.ramp_duration >= 0.0) {
         return Err(bad(
