@@ -453,12 +453,7 @@ impl WaveField for IrregularSea {
             return;
         }
         let last = count - 1;
-        let upward = step.z > 0.0;
-        let (origin, delta) = if upward {
-            (start + step * last as f64, -step)
-        } else {
-            (*start, *step)
-        };
+        let (origin, delta, upward) = crate::waves::downward_walk(start, step, last);
         let index = |n: usize| if upward { last - n } else { n };
         SCRATCH.with(|cell| {
             // Re-entered from `visit` (not done by the Morison model): a buffer of its own.

@@ -36,6 +36,22 @@ pub struct FluidKinematics {
     pub dynamic_pressure: f64,
 }
 
+/// The points `start + n step`, `n = 0..=last`, walked from the top down: the first point, the
+/// step (pointing down or level) and whether the walk runs against `step` (point `n` of the walk
+/// is then point `last - n` of the line). Recurrences of `e^{kz}` walked downward only shrink, so
+/// an underflow is harmless.
+pub(crate) fn downward_walk(
+    start: &Vector3<f64>,
+    step: &Vector3<f64>,
+    last: usize,
+) -> (Vector3<f64>, Vector3<f64>, bool) {
+    if step.z > 0.0 {
+        (start + step * last as f64, -step, true)
+    } else {
+        (*start, *step, false)
+    }
+}
+
 /// A sea state: the free-surface elevation and the fluid kinematics below it, in the global
 /// frame (X, Y horizontal, Z up, z = 0 the still water level).
 pub trait WaveField {
@@ -299,12 +315,7 @@ impl WaveField for AiryWave {
         // it underflows it is negligible, whereas a recurrence growing from an underflowed
         // value would stay zero.
         let last = count - 1;
-        let upward = step.z > 0.0;
-        let (origin, delta) = if upward {
-            (start + step * last as f64, -step)
-        } else {
-            (*start, *step)
-        };
+        let (origin, delta, upward) = downward_walk(start, step, last);
         let (mut sin, mut cos) = self.phase(origin.x, origin.y, t).sin_cos();
         let (sin_step, cos_step) =
             (self.k * (delta.x * self.cos_heading + delta.y * self.sin_heading)).sin_cos();
