@@ -29,12 +29,21 @@ fn ensemble(criterion: &mut Criterion) {
         let specs = members(count);
         group.throughput(Throughput::Elements(count as u64));
         for threads in [1, 2] {
-            group.bench_with_input(BenchmarkId::new(format!("{threads}_threads"), count), &specs, |bencher, specs| {
-                bencher.iter(|| {
-                    let parallelism = Parallelism::with_threads(Some(threads));
-                    black_box(run_ensemble(specs, &parallelism, false).expect("runs").members.len())
-                });
-            });
+            group.bench_with_input(
+                BenchmarkId::new(format!("{threads}_threads"), count),
+                &specs,
+                |bencher, specs| {
+                    bencher.iter(|| {
+                        let parallelism = Parallelism::with_threads(Some(threads));
+                        black_box(
+                            run_ensemble(specs, &parallelism, false)
+                                .expect("runs")
+                                .members
+                                .len(),
+                        )
+                    });
+                },
+            );
         }
     }
     group.finish();
