@@ -36,16 +36,8 @@ pub fn rayleigh_damping(
 mod tests {
     use super::*;
     use crate::modal::modes;
+    use crate::modal::tests::coupled_pair as system;
     use approx::assert_relative_eq;
-    use nalgebra::Vector6;
-
-    fn system() -> (Matrix6<f64>, Matrix6<f64>) {
-        let M = Matrix6::from_diagonal(&Vector6::new(2.0, 3.0, 1.0, 5.0, 5.0, 4.0));
-        let mut K = Matrix6::from_diagonal(&Vector6::new(8.0, 3.0, 9.0, 20.0, 45.0, 4.0));
-        K[(0, 4)] = 2.0;
-        K[(4, 0)] = 2.0;
-        (M, K)
-    }
 
     #[test]
     fn modal_damping_is_diagonal_in_modal_coordinates() {

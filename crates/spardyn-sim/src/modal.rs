@@ -103,11 +103,12 @@ pub fn diagonal_periods(M: &Matrix6<f64>, K: &Matrix6<f64>) -> Vector6<f64> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use approx::assert_relative_eq;
 
-    fn coupled_pair() -> (Matrix6<f64>, Matrix6<f64>) {
+    /// A diagonal mass and a stiffness with a surge-pitch coupling, shared with the damping tests.
+    pub(crate) fn coupled_pair() -> (Matrix6<f64>, Matrix6<f64>) {
         let M = Matrix6::from_diagonal(&Vector6::new(2.0, 3.0, 1.0, 5.0, 5.0, 4.0));
         let mut K = Matrix6::from_diagonal(&Vector6::new(8.0, 3.0, 9.0, 20.0, 45.0, 4.0));
         K[(0, 4)] = 2.0;
