@@ -108,7 +108,7 @@ fn wave_load(
     let wave = AiryWave::new(
         PROBE_HEIGHT,
         period,
-        spar.wave.heading(),
+        spar.wave_heading,
         spar.fluid.water_depth(),
         spar.fluid.gravity(),
     )?;

@@ -30,10 +30,10 @@ use spardyn_mooring::{
 use crate::damping::{modal_damping, rayleigh_damping};
 use crate::error::SimError;
 use crate::modal::{Modes, diagonal_periods, modes};
-use crate::sea::{Sea, sea_of};
+use crate::sea::{Sea, Waves, sea_of};
 use crate::spec::{
     AngleReference, CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec,
-    MooringModel, StretchSpec, StretchingSpec, WaveKind,
+    MooringModel, StretchSpec, StretchingSpec,
 };
 
 /// Natural periods (s) at one pose.
@@ -64,9 +64,8 @@ pub struct Spar {
     pub morison: MorisonModel,
     /// The heave added-mass model `morison` was built with (the keel disc's inertia).
     pub heave_added_mass: HeaveAddedMass,
-    /// The regular wave of `waves.kind = "regular"`; still water (zero height) for the
-    /// irregular kinds. The run uses [`Spar::sea`].
-    pub wave: AiryWave,
+    /// Direction the waves travel (rad from +X).
+    pub wave_heading: f64,
     /// Waves (regular or irregular) and current: what the run sees.
     pub sea: Sea,
     pub additional_stiffness: Matrix6<f64>,
@@ -140,18 +139,6 @@ impl Spar {
         )?;
         let waves = &spec.waves;
         let sea = sea_of(spec)?;
-        // Still water of an arbitrary period stands in for the regular wave of irregular kinds.
-        let (height, period) = match waves.kind {
-            WaveKind::Regular => (waves.height, waves.period),
-            _ => (0.0, 10.0),
-        };
-        let wave = AiryWave::new(
-            height,
-            period,
-            waves.heading.to_radians(),
-            site.water_depth,
-            site.gravity,
-        )?;
         let (initial, mooring) = build_mooring(spec, &hull)?;
 
         let mut weight = spec.spar.weight;
@@ -211,7 +198,7 @@ impl Spar {
             mooring,
             morison,
             heave_added_mass: heave,
-            wave,
+            wave_heading: waves.heading.to_radians(),
             sea,
             additional_stiffness,
             coupled: spec.stiffness.coupled,
@@ -316,6 +303,15 @@ impl Spar {
             stiffness[(i, i)] = k[(i, i)];
         }
         Ok((force, stiffness))
+    }
+
+    /// The regular wave of a `waves.kind = "regular"` case, `None` for the irregular kinds.
+    #[must_use]
+    pub fn regular_wave(&self) -> Option<&AiryWave> {
+        match &self.sea.waves {
+            Waves::Regular(wave) => Some(wave),
+            Waves::Irregular(_) => None,
+        }
     }
 
     /// Mooring states for [`Spar::restoring`].

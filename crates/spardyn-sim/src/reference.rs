@@ -1,6 +1,7 @@
 //! Reference cases shared by the tests and the benchmarks: the paper's case A, built in code
-//! with the values of `python/spardyn/cases/paper-A.toml` (the TOML is the source of truth for
-//! users; a test in `tests/test_native.py` checks the two agree).
+//! with the values of `python/spardyn/cases/paper-A.toml`. The TOML is the source of truth for
+//! users and the Python tests run it; this copy is kept in step by hand (the core never reads
+//! files), so change both together.
 use crate::spec::{
     AngleReference, CaseSpec, CurrentSpec, DampingForm, DampingSpec, DiscretizationSpec,
     HeaveAddedMassSpec, HydrodynamicsSpec, Imbalance, InertiaSpec, InitialPosition, IterationSpec,

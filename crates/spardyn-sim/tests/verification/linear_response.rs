@@ -60,9 +60,15 @@ fn closed_form_load(spar: &Spar, spec: &CaseSpec) -> Vector6<Complex<f64>> {
     );
     let area = circle_area(section.bottom_diameter);
     let (k, omega, a) = (
-        spar.wave.wavenumber(),
-        spar.wave.angular_frequency(),
-        spar.wave.amplitude(),
+        spar.regular_wave()
+            .expect("a regular-wave case")
+            .wavenumber(),
+        spar.regular_wave()
+            .expect("a regular-wave case")
+            .angular_frequency(),
+        spar.regular_wave()
+            .expect("a regular-wave case")
+            .amplitude(),
     );
     let draft = spec.spar.draft - spar.equilibrium[2];
     let z_g = spec.spar.cg_above_keel - draft;
@@ -94,7 +100,10 @@ fn frequency_domain(
     stiffness: &Matrix6<f64>,
     load: &Vector6<Complex<f64>>,
 ) -> Vector6<Complex<f64>> {
-    let omega = spar.wave.angular_frequency();
+    let omega = spar
+        .regular_wave()
+        .expect("a regular-wave case")
+        .angular_frequency();
     let dynamic = Matrix6::from_fn(|r, c| {
         Complex::new(
             stiffness[(r, c)] - omega * omega * spar.mass[(r, c)],
@@ -117,14 +126,20 @@ fn steady_state_matches_the_frequency_domain_solution() {
 
     let run = simulate_linear(&spec);
     let dt = spec.simulation.time_step;
-    let omega = spar.wave.angular_frequency();
+    let omega = spar
+        .regular_wave()
+        .expect("a regular-wave case")
+        .angular_frequency();
     let first = (WINDOW[0] / dt).round() as usize;
     let count = ((WINDOW[1] - WINDOW[0]) / dt).round() as usize;
     let summary = run.1;
     // The core's frequency-domain RAO (Fourier projection of the strip model's load) times the
     // amplitude, which must give the same steady state.
     let raos = rao(&spar, &[omega]).expect("rao")[0];
-    let a = spar.wave.amplitude();
+    let a = spar
+        .regular_wave()
+        .expect("a regular-wave case")
+        .amplitude();
     for dof in [0, 2, 4] {
         let measured = fourier_amplitude(&column(&run.0, dof), dt, omega, first, count);
         let want = expected[dof];
@@ -184,9 +199,12 @@ fn closed_form_load_matches_the_strip_model() {
     // the strip model integrates.
     let spec = linear_case();
     let spar = Spar::build(&spec).expect("builds");
-    let omega = spar.wave.angular_frequency();
+    let omega = spar
+        .regular_wave()
+        .expect("a regular-wave case")
+        .angular_frequency();
     let samples = 256;
-    let dt = spar.wave.period() / samples as f64;
+    let dt = spar.regular_wave().expect("a regular-wave case").period() / samples as f64;
     let x = spar.equilibrium;
     let kinematics = spardyn_body::Kinematics::new(&x);
     let projected: Vector6<Complex<f64>> = (0..samples)
