@@ -37,6 +37,9 @@ def wave_components(case: dict[str, Any]) -> dict[str, npt.NDArray[np.float64]]:
 def wave_spectrum(case: dict[str, Any], frequencies: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
     """The case's target spectral density S(f) (m^2/Hz) at ``frequencies`` (Hz)."""
 
-def rao(case: dict[str, Any], omegas: npt.NDArray[np.float64]) -> npt.NDArray[np.complex128]:
-    """The drag-free complex RAO (len(omegas), 6) at the angular frequencies ``omegas`` (rad/s),
-    per unit wave amplitude (m/m, rad/m), about the still-water equilibrium."""
+def rao(
+    case: dict[str, Any], omegas: npt.NDArray[np.float64], drag: str = "linearized"
+) -> npt.NDArray[np.complex128]:
+    """The complex RAO (len(omegas), 6) at the angular frequencies ``omegas`` (rad/s), per unit
+    wave amplitude (m/m, rad/m), about the still-water equilibrium; ``drag`` is
+    ``"linearized"`` (for the case's sea state) or ``"none"``."""

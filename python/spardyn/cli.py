@@ -33,6 +33,7 @@ from spardyn._format import jsonable
 from spardyn.cases import Case, load_case, shipped_cases
 from spardyn.errors import SpardynError
 from spardyn.results import DOFS, summary_table, write_outputs
+from spardyn.spectra import DRAG_MODELS
 
 __all__ = ["build_parser", "main", "parse_args", "parse_excursions", "progress_callback"]
 
@@ -99,6 +100,12 @@ def build_parser() -> argparse.ArgumentParser:
     _common(run)
     run.add_argument("--out", type=Path, metavar="DIR", help="write timeseries.nc, summary.json and figures here")
     run.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    run.add_argument(
+        "--rao-drag",
+        choices=DRAG_MODELS,
+        default="linearized",
+        help="drag of the frequency-domain RAO drawn with --out for an irregular sea (default: linearized)",
+    )
     run.set_defaults(handler=_run)
 
     mooring = commands.add_parser("mooring", help="force-excursion curve of one mooring line (Fig. 7)")
@@ -215,7 +222,7 @@ def _run(args: argparse.Namespace) -> int:
         print(f"case {case.name} ({case.source}): response over t = {window[0]:g} to {window[1]:g} s")
         print(summary_table(result.summary))
     if args.out is not None:
-        for path in write_outputs(result, args.out).values():
+        for path in write_outputs(result, args.out, rao_drag=args.rao_drag).values():
             print(f"wrote {path}", file=sys.stderr)
     return 0
 

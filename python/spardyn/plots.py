@@ -17,9 +17,10 @@ from matplotlib.figure import Figure
 
 from spardyn.errors import InputError
 
-__all__ = ["force_excursion", "time_histories"]
+__all__ = ["force_excursion", "response_spectra", "time_histories", "transfer_functions", "wave_elevation"]
 
 _UNITS = {"surge": "m", "sway": "m", "heave": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
+_RESPONSE_DOFS = ("surge", "heave", "pitch")
 
 
 def _figure(rows: int = 1, *, height: float = 4.0) -> tuple[Figure, list[Any]]:
@@ -70,6 +71,12 @@ def force_excursion(curves: Mapping[str, Mapping[str, Any]], path: str | Path | 
     return figure
 
 
+def _check_dofs(function: str, known: Sequence[str], dofs: Sequence[str]) -> None:
+    unknown = [dof for dof in dofs if dof not in known]
+    if unknown or not dofs:
+        raise InputError(f"{function}: unknown degrees of freedom {unknown}; known: {', '.join(known)}")
+
+
 def _comparisons(compare: Any) -> list[tuple[xr.Dataset, str]]:
     if compare is None:
         return []
@@ -99,10 +106,7 @@ def time_histories(
     (one pair, a list of them, or a ``{label: dataset}`` mapping). ``label`` names ``dataset`` in
     the legend (default: its ``case`` attribute).
     """
-    known = [str(dof) for dof in dataset["dof"].values]
-    unknown = [dof for dof in dofs if dof not in known]
-    if unknown or not dofs:
-        raise InputError(f"time_histories: unknown degrees of freedom {unknown}; known: {', '.join(known)}")
+    _check_dofs("time_histories", [str(dof) for dof in dataset["dof"].values], dofs)
     series = [(dataset, label or str(dataset.attrs.get("case", "response"))), *_comparisons(compare)]
     figure, axes = _figure(len(dofs), height=2.2 * len(dofs) + 0.8)
     for panel, dof in zip(axes, dofs, strict=True):
@@ -120,5 +124,91 @@ def time_histories(
     if window is not None:
         title = f"{title}, t = {float(window[0]):g} to {float(window[1]):g} s".lstrip(", ")
     axes[0].set_title(title)
+    _save(figure, path)
+    return figure
+
+
+def wave_elevation(dataset: xr.Dataset, path: str | Path | None = None, window: Sequence[float] | None = None) -> Figure:
+    """The wave elevation at the spar (m) against time (s), over ``window = (t0, t1)`` s when
+    given."""
+    elevation = dataset["wave_elevation"]
+    if window is not None:
+        elevation = elevation.sel(time=slice(float(window[0]), float(window[1])))
+    figure, (axes,) = _figure(height=3.0)
+    axes.plot(elevation["time"].values, elevation.values, linewidth=0.8)
+    axes.set_xlabel("time (s)")
+    axes.set_ylabel("wave elevation (m)")
+    axes.set_title(f"{dataset.attrs.get('case', '')}: wave elevation at the spar".lstrip(": "))
+    axes.grid(True, alpha=0.3)
+    _save(figure, path)
+    return figure
+
+
+def response_spectra(
+    spectra: xr.Dataset,
+    target: xr.DataArray,
+    path: str | Path | None = None,
+    predicted: xr.DataArray | None = None,
+    dofs: Sequence[str] = _RESPONSE_DOFS,
+    title: str = "",
+) -> Figure:
+    """Spectral densities against frequency (Hz): the simulated elevation's against the target
+    wave spectrum (m2/Hz) in the first panel, then one panel per DOF (m2/Hz or rad2/Hz).
+
+    ``spectra``: as made by :func:`spardyn.spectra.response_spectra`. ``target``: S(f) over a
+    ``frequency`` coordinate, which also sets the frequency axis. ``predicted``: optionally the
+    frequency-domain response spectra ``|RAO|^2 S`` (frequency, dof) to overlay.
+    """
+    _check_dofs("response_spectra", [str(dof) for dof in spectra["dof"].values], dofs)
+    band = slice(0.0, 1.2 * float(target["frequency"].max()))
+    figure, axes = _figure(len(dofs) + 1, height=2.0 * len(dofs) + 2.8)
+    elevation = spectra["wave_elevation"].sel(frequency=band)
+    axes[0].plot(elevation["frequency"].values, elevation.values, label="simulated (Welch)", linewidth=1.0)
+    axes[0].plot(target["frequency"].values, target.values, label="target", linestyle="--", linewidth=1.0)
+    axes[0].set_ylabel("wave (m2/Hz)")
+    axes[0].legend(fontsize="small")
+    for panel, dof in zip(axes[1:], dofs, strict=True):
+        response = spectra["displacement"].sel(dof=dof, frequency=band)
+        panel.plot(response["frequency"].values, response.values, label="simulated (Welch)", linewidth=1.0)
+        if predicted is not None:
+            line = predicted.sel(dof=dof)
+            panel.plot(line["frequency"].values, line.values, label="|RAO|^2 S", linestyle="--", linewidth=1.0)
+        unit = _UNITS.get(dof, "")
+        panel.set_ylabel(f"{dof} ({unit}2/Hz)")
+    for panel in axes:
+        panel.grid(True, alpha=0.3)
+    if predicted is not None:
+        axes[1].legend(fontsize="small")
+    axes[-1].set_xlabel("frequency (Hz)")
+    axes[0].set_title(f"{title}: spectra".lstrip(": "))
+    _save(figure, path)
+    return figure
+
+
+def transfer_functions(
+    measured: xr.DataArray,
+    rao: xr.DataArray,
+    path: str | Path | None = None,
+    dofs: Sequence[str] = _RESPONSE_DOFS,
+    title: str = "",
+) -> Figure:
+    """``|H(f)|`` per DOF (m/m or rad/m) against frequency (Hz): the transfer function of a
+    simulated run (:func:`spardyn.spectra.transfer_function`) as points against the
+    frequency-domain RAO (:func:`spardyn.spectra.rao`) as a line, over the RAO's frequencies."""
+    _check_dofs("transfer_functions", [str(dof) for dof in rao["dof"].values], dofs)
+    frequency = rao["frequency"].values
+    band = slice(float(frequency.min()), float(frequency.max()))
+    figure, axes = _figure(len(dofs), height=2.2 * len(dofs) + 0.8)
+    drag = rao.attrs.get("drag")
+    for panel, dof in zip(axes, dofs, strict=True):
+        simulated = measured.sel(dof=dof, frequency=band)
+        panel.plot(simulated["frequency"].values, np.abs(simulated.values), ".", markersize=3, label="time domain (H1)")
+        label = "frequency domain" + (f" (drag: {drag})" if drag else "")
+        panel.plot(frequency, np.abs(rao.sel(dof=dof).values), label=label, linewidth=1.0)
+        panel.set_ylabel(f"|{dof}| ({_UNITS.get(dof, '')}/m)")
+        panel.grid(True, alpha=0.3)
+    axes[0].legend(fontsize="small")
+    axes[-1].set_xlabel("frequency (Hz)")
+    axes[0].set_title(f"{title}: RAO".lstrip(": "))
     _save(figure, path)
     return figure

@@ -19,7 +19,7 @@ import xarray as xr
 from spardyn._format import jsonable
 from spardyn.errors import InputError
 
-__all__ = ["DOFS", "dataset_from_arrays", "summary_table", "write_outputs"]
+__all__ = ["DOFS", "dataset_from_arrays", "sea_state_figures", "summary_table", "write_outputs"]
 
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 """The six degrees of freedom, in the order of every 6-vector."""
@@ -164,14 +164,17 @@ def summary_table(summary: Mapping[str, Mapping[str, Any]]) -> str:
     return "\n".join(lines)
 
 
-def write_outputs(result: Any, out_dir: str | Path) -> dict[str, Path]:
+def write_outputs(result: Any, out_dir: str | Path, rao_drag: str = "linearized") -> dict[str, Path]:
     """Write a run's files into ``out_dir`` (created if needed) and return them by kind.
 
     - ``timeseries.nc``: ``result.dataset`` as netCDF 3 (scipy engine);
     - ``summary.json``: ``result.summary``;
     - ``case.toml``: the case, when ``result.case`` is one;
     - ``time_histories.png``: surge, heave and pitch over the whole record, and
-      ``time_histories_window.png`` over the output window (when the case gives it).
+      ``time_histories_window.png`` over the output window (when the case gives it);
+    - for an irregular sea, over the output window (:func:`sea_state_figures`):
+      ``wave_elevation.png``, ``response_spectra.png`` and ``rao.png``, the frequency-domain RAO
+      with the drag ``rao_drag`` (``"linearized"`` or ``"none"``).
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -191,4 +194,38 @@ def write_outputs(result: Any, out_dir: str | Path) -> dict[str, Path]:
     if window is not None:
         written["time_histories_window"] = out / "time_histories_window.png"
         plots.time_histories(result.dataset, written["time_histories_window"], window=window)
+        if case.get("waves.kind") != "regular":
+            written.update(sea_state_figures(result, out, window, rao_drag))
+    return written
+
+
+def sea_state_figures(result: Any, out_dir: Path, window: Any, rao_drag: str = "linearized") -> dict[str, Path]:
+    """The figures of an irregular run over ``window = (t0, t1)`` s, written into ``out_dir``:
+
+    - ``wave_elevation.png``: the elevation at the spar;
+    - ``response_spectra.png``: Welch spectra of the elevation against the target S(f), and of
+      surge, heave and pitch against the frequency-domain ``|RAO|^2 S``;
+    - ``rao.png``: the run's H1 transfer function against the frequency-domain RAO with the drag
+      ``rao_drag``.
+
+    Welch segments are a quarter of the window, at most 1200 s (at least four averages); the
+    frequencies are those the sea's components span.
+    """
+    from spardyn import plots, spectra
+
+    case = result.case
+    start, end = float(window[0]), float(window[1])
+    segment = min(1200.0, (end - start) / 4.0)
+    welch = spectra.response_spectra(result.dataset, window=(start, end), segment=segment)
+    measured = spectra.transfer_function(result.dataset, window=(start, end), segment=segment)
+    components = spectra.wave_components(case)["frequency"]
+    frequency = welch["frequency"].values
+    band = frequency[(frequency >= components.min()) & (frequency <= components.max())]
+    target = xr.DataArray(spectra.target_spectrum(case, band), coords={"frequency": band}, dims="frequency")
+    rao = spectra.rao(case, band, drag=rao_drag)
+    predicted = np.abs(rao) ** 2 * target
+    written = {name: out_dir / f"{name}.png" for name in ("wave_elevation", "response_spectra", "rao")}
+    plots.wave_elevation(result.dataset, written["wave_elevation"], window=(start, end))
+    plots.response_spectra(welch, target, written["response_spectra"], predicted=predicted, title=case.name)
+    plots.transfer_functions(measured, rao, written["rao"], title=case.name)
     return written

@@ -11,9 +11,10 @@
   spectrum over the elevation's spectrum) from a simulated run; with the elevation at the spar's
   axis it estimates the RAO per metre of wave amplitude (m/m, rad/m).
 - :func:`rao`: the core's linearized frequency-domain solution of the same 6x6 system about
-  the still-water equilibrium, ``(-w^2 M + i w C + K) X = F(w)``, drag-free (``F`` is the
-  inertia, dynamic-pressure and keel-disc load of the model's Morison strips; the drag is not
-  linearized yet), to compare with :func:`transfer_function`.
+  the still-water equilibrium, ``(-w^2 M + i w (C + B) + K) X = F(w) + F_d(w)`` (``F`` the
+  inertia, dynamic-pressure and keel-disc load of the model's Morison strips; ``B``, ``F_d`` the
+  drag linearized for the case's sea state, or zero with ``drag="none"``), to compare with
+  :func:`transfer_function`.
 """
 
 from __future__ import annotations
@@ -26,8 +27,10 @@ from scipy import signal
 
 from spardyn import _native
 from spardyn.cases import Case, load_case
+from spardyn.errors import InputError
 
 __all__ = [
+    "DRAG_MODELS",
     "rao",
     "response_spectra",
     "response_statistics",
@@ -124,16 +127,33 @@ def transfer_function(
     )
 
 
-def rao(case: Case | str, frequencies: Sequence[float] | np.ndarray) -> xr.DataArray:
-    """The complex drag-free RAO of ``case`` at ``frequencies`` (Hz), dims (frequency, dof): per
-    metre of wave amplitude (m/m for surge, sway, heave; rad/m for roll, pitch, yaw), about the
+DRAG_MODELS = ("linearized", "none")
+"""The ``drag`` options of :func:`rao`."""
+
+
+def rao(
+    case: Case | str, frequencies: Sequence[float] | np.ndarray, drag: str = "linearized"
+) -> xr.DataArray:
+    """The complex RAO of ``case`` at ``frequencies`` (Hz), dims (frequency, dof): per metre of
+    wave amplitude (m/m for surge, sway, heave; rad/m for roll, pitch, yaw), about the
     still-water equilibrium, relative to the elevation ``cos(2 pi f t)`` at the origin, for waves
-    along ``waves.heading``. Drag is left out (exact for ``Cd = 0``)."""
+    along ``waves.heading``.
+
+    ``drag``: ``"linearized"`` (default) replaces each strip's drag ``c |r| r``
+    (``c = rho Cd D ds / 2``, ``r`` the relative normal velocity) by ``b r`` with
+    ``b = sqrt(8/pi) sigma_r c`` for an irregular sea (Borgman) or ``8/(3 pi) A_r c`` for a
+    regular wave (Lorentz), ``sigma_r`` and ``A_r`` the standard deviation and amplitude of
+    ``r`` in the case's sea state, iterated to a fixed point; ``"none"`` leaves the drag out
+    (the RAO of ``Cd = 0``). See docs/case-format.md.
+    """
+    if drag not in DRAG_MODELS:
+        raise InputError(f"rao: drag must be one of {', '.join(DRAG_MODELS)}, got {drag!r}")
     frequency = np.asarray(frequencies, dtype=float)
-    values = _native.rao(_case(case).native(), 2.0 * np.pi * frequency)
+    values = _native.rao(_case(case).native(), 2.0 * np.pi * frequency, drag)
     return xr.DataArray(
         values,
         dims=("frequency", "dof"),
         coords={"frequency": ("frequency", frequency, {"units": "Hz"}), "dof": list(DOFS)},
         name="rao",
+        attrs={"drag": drag},
     )

@@ -69,6 +69,19 @@ pub fn circle_area(diameter: f64) -> f64 {
     0.25 * PI * diameter * diameter
 }
 
+/// A slice of the hull axis, for integrals over strips ([`Hull::strips`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxisStrip {
+    /// Height of the strip's centre above the keel (m).
+    pub centre: f64,
+    /// Length along the axis (m).
+    pub length: f64,
+    /// Diameter at the centre (m): the midpoint rule.
+    pub diameter: f64,
+    /// The section the strip lies in (its Morison coefficients).
+    pub section: Section,
+}
+
 /// The validated hull: sections from the keel up, the draft and the height of the CG.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Hull {
@@ -166,6 +179,39 @@ impl Hull {
             .zip(&self.sections)
             .find(|(bottom, section)| height <= *bottom + section.length)?;
         Some(section.diameter_at(height - bottom))
+    }
+
+    /// The hull from the keel up to `top` (m above the keel, clipped to the hull) cut into
+    /// strips: the hull's height divided into `count` equal cells (`count` at least 1), each
+    /// cell split at the section boundaries and at `top`. For a one-section hull these are the
+    /// Morison model's strips, the last one the wetted part of the strip `top` cuts.
+    #[must_use]
+    pub fn strips(&self, count: usize, top: f64) -> Vec<AxisStrip> {
+        let spacing = self.height / count.max(1) as f64;
+        let top = top.clamp(0.0, self.height);
+        let mut strips = Vec::with_capacity(count + self.sections.len());
+        for (&bottom, section) in self.bottoms.iter().zip(&self.sections) {
+            let end = (bottom + section.length).min(top);
+            // Truncation is the floor of this non-negative ratio: the cell holding `bottom`.
+            let mut cell = (bottom / spacing) as usize;
+            let mut lower = bottom;
+            while lower < end {
+                let upper = (spacing * (cell + 1) as f64).min(end);
+                // A rounded cell boundary may fall at or a hair above `lower`: no strip there.
+                if upper - lower > 1e-9 * spacing {
+                    let centre = 0.5 * (lower + upper);
+                    strips.push(AxisStrip {
+                        centre,
+                        length: upper - lower,
+                        diameter: section.diameter_at(centre - bottom),
+                        section: *section,
+                    });
+                }
+                lower = upper.max(lower);
+                cell += 1;
+            }
+        }
+        strips
     }
 
     /// `int_from^to f(zeta, section, D(zeta)) dzeta` over the hull between heights `from` and
@@ -307,6 +353,38 @@ mod tests {
         assert_eq!(hull.diameter_at(-0.1), None);
         assert_eq!(hull.diameter_at(45.1), None);
         assert_eq!(hull.section_bottoms(), &[0.0, 10.0, 30.0]);
+    }
+
+    #[test]
+    fn strips_cover_the_hull_up_to_the_top_and_split_at_sections() {
+        let hull = Hull::new(
+            vec![
+                Section::cylinder(10.0, 12.0, 1.0, 2.0),
+                frustum(20.0, 12.0, 6.0),
+                Section::cylinder(15.0, 6.0, 0.5, 2.0),
+            ],
+            20.0,
+            12.0,
+        )
+        .unwrap();
+        // Cells of 45 / 4 = 11.25 m: cuts at 10 (section), 11.25, 22.5, 30 (section), 33.75, 40.
+        let strips = hull.strips(4, 40.0);
+        let ends: Vec<f64> = strips.iter().map(|s| s.centre + 0.5 * s.length).collect();
+        for (end, want) in ends.iter().zip([10.0, 11.25, 22.5, 30.0, 33.75, 40.0]) {
+            assert_relative_eq!(*end, want, epsilon = 1e-12);
+        }
+        assert_eq!(ends.len(), 6);
+        let wetted: f64 = strips.iter().map(|s| s.length).sum();
+        assert_relative_eq!(wetted, 40.0, epsilon = 1e-12);
+        assert_relative_eq!(strips[2].diameter, 12.0 - 6.0 * (16.875 - 10.0) / 20.0);
+        assert_eq!(strips[5].section.drag_coefficient, 0.5);
+        // Midpoint volume of the cylinders is exact.
+        assert_relative_eq!(
+            strips[0].length * circle_area(strips[0].diameter),
+            circle_area(12.0) * 10.0
+        );
+        assert!(hull.strips(40, -1.0).is_empty());
+        assert_eq!(hull.strips(40, 100.0).len(), 42);
     }
 
     #[test]

@@ -37,6 +37,11 @@ pub enum SimError {
         residual: f64,
         iterations: usize,
     },
+    #[error(
+        "the drag linearization did not converge in {iterations} iterations \
+         (relative change of the strip coefficients {change:e})"
+    )]
+    DragNotLinearized { iterations: usize, change: f64 },
     #[error("non-finite {dof} at t = {time} s")]
     NonFinite { time: f64, dof: &'static str },
     #[error("singular effective stiffness at t = {time} s")]
@@ -96,6 +101,7 @@ impl SimError {
             | Self::SingularStiffness
             | Self::NoEquilibrium { .. }
             | Self::NotConverged { .. }
+            | Self::DragNotLinearized { .. }
             | Self::NonFinite { .. }
             | Self::SingularEffectiveStiffness { .. } => ErrorKind::Convergence,
         }

@@ -5,7 +5,8 @@
 //! and `K` the tangent stiffness the integrator starts with ([`Spar::initial_stiffness`]):
 //!
 //! ```text
-//! (-omega^2 M + i omega C + K) X(omega) = F(omega),     x(t) - x_eq = Re(a X e^{i omega t}),
+//! (-omega^2 M + i omega (C + B) + K) X(omega) = F(omega) + F_d(omega),
+//! x(t) - x_eq = Re(a X e^{i omega t}),
 //! ```
 //!
 //! for a regular wave of amplitude `a` whose elevation at the origin is `a cos(omega t)`.
@@ -16,15 +17,46 @@
 //! [`SAMPLES`] instants, and projected on `e^{-i omega t}`:
 //! `F = 2 / (N a) sum_n Q(t_n) e^{-i omega t_n}`.
 //!
-//! Drag is not linearized here: the RAO is the drag-free one (the Morison drag, quadratic in the
-//! relative velocity, is left out of both `F` and the damping). It matches the time domain for
-//! `Cd = 0`, small waves and no stretching.
-use nalgebra::{Complex, Matrix6, Vector6};
+//! # Drag ([`Drag`])
+//! [`Drag::None`] leaves the drag out (`B = 0`, `F_d = 0`): the RAO of the `Cd = 0` case.
+//! [`Drag::Linearized`] replaces the drag `c_s |r_s| r_s` of each strip `s` (`c_s = 1/2 rho
+//! Cd D ds`, kg/m; `r_s` the relative velocity normal to the axis, wave particle velocity minus
+//! strip velocity) by the linear `b_s r_s`, the equivalent for the case's sea state:
+//!
+//! ```text
+//! irregular sea (Borgman):   b_s = sqrt(8/pi) sigma_s c_s
+//! regular wave (Lorentz):    b_s = 8/(3 pi) A_s c_s = 8/(3 pi) sqrt(2) sigma_s c_s
+//! sigma_s^2 = sum_j (a_j^2 / 2) |u_s(omega_j) - i omega_j N_s X(omega_j)|^2
+//! ```
+//!
+//! `sigma_s` the standard deviation (`A_s` the amplitude) of `r_s` (m/s), the sum over the
+//! sea's components `j` of amplitude `a_j` (one for a regular wave), `u_s` the wave particle
+//! velocity normal to the axis at the strip per unit amplitude and `N_s = P J_s` the normal part
+//! of the strip's point Jacobian (`P = I - e e^T`, `e` the axis), the time domain's strips and
+//! lever arms about the CG ([`Hull::strips`], up to the still water level). In the RAO they
+//! give the damping and the drag excitation
+//!
+//! ```text
+//! B = sum_s b_s N_s^T N_s   (symmetric, positive semidefinite),   F_d = sum_s b_s N_s^T u_s.
+//! ```
+//!
+//! `sigma_s` depends on `X`, so the `b_s` are iterated to a fixed point from `b_s = 0`: until
+//! their largest change is below [`TOLERANCE`] of the largest `b_s`, at most
+//! [`MAXIMUM_ITERATIONS`] times ([`SimError::DragNotLinearized`] otherwise).
+//!
+//! **Choices:** a spread sea is linearized as long-crested along `waves.heading` (the
+//! components of one frequency pooled); the steady current is ignored (the linearization is of
+//! the wave-frequency drag about a zero mean flow). Both are exact for the shipped cases, which
+//! have neither. It matches the time domain for small waves and no stretching.
+use std::str::FromStr;
+
+use nalgebra::{Complex, Matrix3, Matrix3x6, Matrix6, SVector, Vector3, Vector6};
 use spardyn_body::Kinematics;
-use spardyn_hydro::{AiryWave, Hull, MorisonModel, MorisonOptions, Section, Stretching};
+use spardyn_hydro::{AiryWave, Hull, MorisonModel, MorisonOptions, Section, Stretching, WaveField};
 
 use crate::error::SimError;
 use crate::model::Spar;
+use crate::sea::Waves;
 
 /// Instants per period of the load's Fourier projection: exact for the fundamental of a load
 /// with harmonics below 16 (the linear load has only the fundamental).
@@ -34,44 +66,309 @@ pub const SAMPLES: usize = 32;
 /// waterline (second order, `a / draft`) is negligible (1e-6 of the load for paper-A).
 const PROBE_HEIGHT: f64 = 1e-3;
 
+/// Relative change of the strip coefficients `b_s` below which the linearization has converged.
+pub const TOLERANCE: f64 = 1e-4;
+
+/// Fixed-point iterations the linearization may take.
+pub const MAXIMUM_ITERATIONS: usize = 100;
+
+/// `sqrt(8/pi)`: `E[|r| r] ~ sqrt(8/pi) sigma r` for a Gaussian `r` of zero mean (Borgman).
+const GAUSSIAN: f64 = 1.595_769_121_605_730_7;
+
+/// `8/(3 pi) sqrt(2)`: the harmonic (Lorentz) `8/(3 pi) A` of `|r| r` for `r = A cos(omega t)`,
+/// in terms of its standard deviation `sigma = A / sqrt(2)`.
+const HARMONIC: f64 = 1.200_507_618_057_902_4;
+
+/// How the Morison drag enters the RAO (module docs).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Drag {
+    /// Left out: the RAO of the `Cd = 0` case.
+    None,
+    /// Linearized for the case's sea state: stochastic (Borgman) for an irregular sea,
+    /// harmonic (Lorentz) for a regular wave.
+    #[default]
+    Linearized,
+}
+
+impl FromStr for Drag {
+    type Err = SimError;
+
+    /// `"none"` or `"linearized"`.
+    fn from_str(name: &str) -> Result<Self, SimError> {
+        match name {
+            "none" => Ok(Self::None),
+            "linearized" => Ok(Self::Linearized),
+            other => Err(SimError::InvalidInput {
+                field: "drag".to_owned(),
+                value: other.to_owned(),
+                reason: "must be \"linearized\" or \"none\"".to_owned(),
+            }),
+        }
+    }
+}
+
+/// One drag strip at the equilibrium pose.
+#[derive(Clone, Debug)]
+struct DragStrip {
+    /// Global position of the strip's centre (m).
+    position: Vector3<f64>,
+    /// `N = P J`: the strip's velocity normal to the axis per unit generalized velocity.
+    normal_jacobian: Matrix3x6<f64>,
+    /// `P = I - e e^T`, the projection normal to the axis.
+    normal: Matrix3<f64>,
+    /// `c = 1/2 rho Cd D ds` (kg/m).
+    drag: f64,
+}
+
+/// The linearized drag of the case's sea state.
+#[derive(Clone, Debug)]
+pub struct LinearDrag {
+    strips: Vec<DragStrip>,
+    /// `b_s` of each strip (N s/m), keel up.
+    pub coefficients: Vec<f64>,
+    /// `B = sum_s b_s N_s^T N_s` (N s/m, N s, N m s).
+    pub damping: Matrix6<f64>,
+    /// Fixed-point iterations taken.
+    pub iterations: usize,
+}
+
+impl LinearDrag {
+    /// `F_d = sum_s b_s N_s^T u_s` for the strips' normal wave velocities `u_s`.
+    fn load(&self, velocities: &[Vector3<Complex<f64>>]) -> Vector6<Complex<f64>> {
+        self.strips
+            .iter()
+            .zip(&self.coefficients)
+            .zip(velocities)
+            .map(|((strip, &b), u)| (strip.normal_jacobian * b).map(Complex::from).transpose() * u)
+            .sum()
+    }
+}
+
+/// The linear wave loads and strip velocities at one frequency, per unit amplitude.
+struct Excitation {
+    /// rad/s.
+    omega: f64,
+    /// `F` (N, N m per m).
+    load: Vector6<Complex<f64>>,
+    /// `u_s` normal to the axis (m/s per m), one per drag strip.
+    velocities: Vec<Vector3<Complex<f64>>>,
+}
+
+/// Builds the [`Excitation`]s of one case: the drag-free linear Morison model and the strips.
+struct Linearization<'a> {
+    spar: &'a Spar,
+    linear: MorisonModel,
+    strips: Vec<DragStrip>,
+}
+
+impl<'a> Linearization<'a> {
+    fn new(spar: &'a Spar) -> Result<Self, SimError> {
+        Ok(Self {
+            spar,
+            linear: linear_morison(spar)?,
+            strips: drag_strips(spar),
+        })
+    }
+
+    fn excitation(&self, omega: f64) -> Result<Excitation, SimError> {
+        let wave = probe_wave(self.spar, omega)?;
+        let x = self.spar.equilibrium;
+        let kinematics = Kinematics::new(&x);
+        let rest = Vector6::zeros();
+        let load = project(&wave, |t| {
+            self.linear.loads(&wave, 1.0, t, &x, &rest, &kinematics)
+        });
+        let velocities = self
+            .strips
+            .iter()
+            .map(|s| {
+                project(&wave, |t| {
+                    let p = s.position;
+                    s.normal * wave.kinematics(p.x, p.y, p.z, t).velocity
+                })
+            })
+            .collect();
+        Ok(Excitation {
+            omega,
+            load,
+            velocities,
+        })
+    }
+
+    /// `X` with the drag `drag` (none when `None`).
+    fn response(
+        &self,
+        excitation: &Excitation,
+        drag: Option<&LinearDrag>,
+    ) -> Result<Vector6<Complex<f64>>, SimError> {
+        let (damping, load) = match drag {
+            None => (self.spar.damping, excitation.load),
+            Some(drag) => (
+                self.spar.damping + drag.damping,
+                excitation.load + drag.load(&excitation.velocities),
+            ),
+        };
+        solve(self.spar, excitation.omega, &damping, &load)
+    }
+
+    /// `LinearDrag` with the coefficients `b_s`.
+    fn assemble(&self, coefficients: Vec<f64>, iterations: usize) -> LinearDrag {
+        let damping = self
+            .strips
+            .iter()
+            .zip(&coefficients)
+            .map(|(s, &b)| s.normal_jacobian.transpose() * s.normal_jacobian * b)
+            .sum();
+        LinearDrag {
+            strips: self.strips.clone(),
+            coefficients,
+            damping,
+            iterations,
+        }
+    }
+
+    /// The linearized drag for the case's sea: its regular wave, or its irregular sea's
+    /// components pooled by frequency.
+    fn drag(&self) -> Result<LinearDrag, SimError> {
+        match &self.spar.sea.waves {
+            Waves::Regular(wave) => self.fixed_point(
+                &[(wave.angular_frequency(), 0.5 * wave.amplitude().powi(2))],
+                HARMONIC,
+            ),
+            Waves::Irregular(sea) => self.fixed_point(&pooled(sea.components()), GAUSSIAN),
+        }
+    }
+
+    /// The fixed point of `b_s = factor sigma_s(b) c_s` over the sea `components` (rad/s,
+    /// variance m^2), from `b = 0`.
+    fn fixed_point(&self, components: &[(f64, f64)], factor: f64) -> Result<LinearDrag, SimError> {
+        let excitations = components
+            .iter()
+            .map(|&(omega, _)| self.excitation(omega))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut drag = self.assemble(vec![0.0; self.strips.len()], 0);
+        let mut change = f64::INFINITY;
+        for iteration in 1..=MAXIMUM_ITERATIONS {
+            let mut variances = vec![0.0; self.strips.len()];
+            for (excitation, &(_, variance)) in excitations.iter().zip(components) {
+                let x = self.response(excitation, Some(&drag))?;
+                let body = x * Complex::new(0.0, excitation.omega);
+                for ((sum, strip), u) in variances
+                    .iter_mut()
+                    .zip(&self.strips)
+                    .zip(&excitation.velocities)
+                {
+                    let relative = u - strip.normal_jacobian.map(Complex::from) * body;
+                    *sum += variance * relative.norm_squared();
+                }
+            }
+            let next: Vec<f64> = variances
+                .iter()
+                .zip(&self.strips)
+                .map(|(v, s)| factor * v.sqrt() * s.drag)
+                .collect();
+            let largest = next.iter().fold(0.0_f64, |m, b| m.max(*b));
+            let step = next
+                .iter()
+                .zip(&drag.coefficients)
+                .fold(0.0_f64, |m, (b, old)| m.max((b - old).abs()));
+            drag = self.assemble(next, iteration);
+            change = if largest > 0.0 { step / largest } else { 0.0 };
+            if change < TOLERANCE {
+                return Ok(drag);
+            }
+        }
+        Err(SimError::DragNotLinearized {
+            iterations: MAXIMUM_ITERATIONS,
+            change,
+        })
+    }
+}
+
+/// The linearized drag for the case's sea (module docs).
+///
+/// # Errors
+/// [`SimError::DragNotLinearized`] if the fixed point is not reached; the errors of [`rao`].
+pub fn linearized_drag(spar: &Spar) -> Result<LinearDrag, SimError> {
+    Linearization::new(spar)?.drag()
+}
+
+/// `(omega, variance)` (rad/s, m^2) of each frequency of `components`, the variances `a^2 / 2`
+/// of consecutive components of one frequency (the directions of a spread sea) summed.
+fn pooled(components: &[spardyn_hydro::Component]) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(components.len());
+    for c in components {
+        let omega = std::f64::consts::TAU * c.frequency;
+        let variance = 0.5 * c.amplitude * c.amplitude;
+        match out.last_mut() {
+            Some((last, sum)) if *last == omega => *sum += variance,
+            _ => out.push((omega, variance)),
+        }
+    }
+    out
+}
+
 /// The complex RAO at each angular frequency in `omegas` (rad/s): per DOF, m/m (surge, sway,
 /// heave) and rad/m (roll, pitch, yaw), relative to the elevation `cos(omega t)` at the origin,
-/// for waves along the case's heading. Drag-free (module docs).
+/// for waves along the case's heading, with the drag as `drag` says (module docs).
 ///
 /// # Errors
 /// [`SimError::InvalidInput`] for a non-positive or non-finite frequency; [`SimError::Hydro`]
 /// if the wave cannot be built; [`SimError::SingularStiffness`] if the dynamic matrix is
 /// singular at some frequency (an undamped resonance, or a DOF without restoring at zero
-/// frequency).
-pub fn rao(spar: &Spar, omegas: &[f64]) -> Result<Vec<[Complex<f64>; 6]>, SimError> {
-    let linear = linear_morison(spar)?;
+/// frequency); [`SimError::DragNotLinearized`].
+pub fn rao(spar: &Spar, omegas: &[f64], drag: Drag) -> Result<Vec<[Complex<f64>; 6]>, SimError> {
+    for &omega in omegas {
+        check_frequency(omega)?;
+    }
+    let linearization = Linearization::new(spar)?;
+    let linearized = match drag {
+        Drag::None => None,
+        Drag::Linearized => Some(linearization.drag()?),
+    };
     omegas
         .iter()
         .map(|&omega| {
-            if !(omega.is_finite() && omega > 0.0) {
-                return Err(SimError::InvalidInput {
-                    field: "frequencies".to_owned(),
-                    value: omega.to_string(),
-                    reason: "must be positive and finite".to_owned(),
-                });
-            }
-            let load = wave_load(spar, &linear, omega)?;
-            let dynamic = Matrix6::from_fn(|r, c| {
-                Complex::new(
-                    spar.initial_stiffness[(r, c)] - omega * omega * spar.mass[(r, c)],
-                    omega * spar.damping[(r, c)],
-                )
-            });
-            let x = dynamic
-                .lu()
-                .solve(&load)
-                .ok_or(SimError::SingularStiffness)?;
-            if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
-                return Err(SimError::SingularStiffness);
-            }
+            let excitation = linearization.excitation(omega)?;
+            let x = linearization.response(&excitation, linearized.as_ref())?;
             Ok([x[0], x[1], x[2], x[3], x[4], x[5]])
         })
         .collect()
+}
+
+fn check_frequency(omega: f64) -> Result<(), SimError> {
+    if omega.is_finite() && omega > 0.0 {
+        Ok(())
+    } else {
+        Err(SimError::InvalidInput {
+            field: "frequencies".to_owned(),
+            value: omega.to_string(),
+            reason: "must be positive and finite".to_owned(),
+        })
+    }
+}
+
+/// `X = (-omega^2 M + i omega damping + K)^-1 load`.
+fn solve(
+    spar: &Spar,
+    omega: f64,
+    damping: &Matrix6<f64>,
+    load: &Vector6<Complex<f64>>,
+) -> Result<Vector6<Complex<f64>>, SimError> {
+    let dynamic = Matrix6::from_fn(|r, c| {
+        Complex::new(
+            spar.initial_stiffness[(r, c)] - omega * omega * spar.mass[(r, c)],
+            omega * damping[(r, c)],
+        )
+    });
+    let x = dynamic
+        .lu()
+        .solve(load)
+        .ok_or(SimError::SingularStiffness)?;
+    if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
+        return Err(SimError::SingularStiffness);
+    }
+    Ok(x)
 }
 
 /// The spar's Morison model with the drag removed and no stretching: linear in the wave.
@@ -97,32 +394,56 @@ fn linear_morison(spar: &Spar) -> Result<MorisonModel, SimError> {
     )?)
 }
 
-/// `F(omega)` per unit amplitude: the linear model's load at the equilibrium, at rest, in a
-/// small Airy wave, projected on `e^{-i omega t}` over one period.
-fn wave_load(
-    spar: &Spar,
-    linear: &MorisonModel,
-    omega: f64,
-) -> Result<Vector6<Complex<f64>>, SimError> {
-    let period = std::f64::consts::TAU / omega;
-    let wave = AiryWave::new(
+/// The hull's strips at the equilibrium pose, from the keel to where the axis crosses the
+/// still water level `z = 0` (the linear model's wetted length).
+fn drag_strips(spar: &Spar) -> Vec<DragStrip> {
+    let hull = &spar.hull;
+    let kinematics = Kinematics::new(&spar.equilibrium);
+    let axis = kinematics.R.column(2).into_owned();
+    let cg = Vector3::new(0.0, 0.0, hull.cg_elevation());
+    // The axis point `cg + t + lambda e` is at z = 0 for this lever `lambda`.
+    let waterline = -(cg.z + kinematics.translation.z) / axis.z;
+    let normal = Matrix3::identity() - axis * axis.transpose();
+    let density = spar.fluid.density();
+    hull.strips(spar.morison.strip_count(), hull.cg_above_keel() + waterline)
+        .iter()
+        .map(|s| {
+            let r = Vector3::new(0.0, 0.0, s.centre - hull.cg_above_keel());
+            DragStrip {
+                position: cg + kinematics.point(&r),
+                normal_jacobian: normal * kinematics.jacobian(&r),
+                normal,
+                drag: 0.5 * density * s.section.drag_coefficient * s.diameter * s.length,
+            }
+        })
+        .collect()
+}
+
+/// A small Airy wave of angular frequency `omega` along the case's heading.
+fn probe_wave(spar: &Spar, omega: f64) -> Result<AiryWave, SimError> {
+    Ok(AiryWave::new(
         PROBE_HEIGHT,
-        period,
+        std::f64::consts::TAU / omega,
         spar.wave_heading,
         spar.fluid.water_depth(),
         spar.fluid.gravity(),
-    )?;
-    let x = spar.equilibrium;
-    let kinematics = Kinematics::new(&x);
-    let rest = Vector6::zeros();
+    )?)
+}
+
+/// The complex amplitude per unit wave amplitude of a quantity `q(t)` linear in `wave`, from
+/// [`SAMPLES`] instants over one period: `2 / (N a) sum_n q(t_n) e^{-i omega t_n}`.
+fn project<const D: usize>(
+    wave: &AiryWave,
+    q: impl Fn(f64) -> SVector<f64, D>,
+) -> SVector<Complex<f64>, D> {
+    let (period, omega) = (wave.period(), wave.angular_frequency());
     let scale = 2.0 / (SAMPLES as f64 * wave.amplitude());
-    Ok((0..SAMPLES)
+    (0..SAMPLES)
         .map(|n| {
             let t = period * n as f64 / SAMPLES as f64;
-            let q = linear.loads(&wave, 1.0, t, &x, &rest, &kinematics);
-            q.map(Complex::from) * Complex::from_polar(scale, -omega * t)
+            q(t).map(Complex::from) * Complex::from_polar(scale, -omega * t)
         })
-        .sum())
+        .sum()
 }
 
 #[cfg(test)]
@@ -137,7 +458,7 @@ mod tests {
         // against K33 = rho g A_wp plus the lines' small vertical stiffness: X3 -> 1, the
         // uniform spar rides the wave like a float.
         let spar = Spar::build(&paper_a()).unwrap();
-        let x = rao(&spar, &[1e-3]).unwrap()[0];
+        let x = rao(&spar, &[1e-3], Drag::None).unwrap()[0];
         assert!((x[2].norm() - 1.0).abs() < 0.02, "heave {}", x[2]);
     }
 
@@ -145,10 +466,52 @@ mod tests {
     fn bad_frequency_is_an_error() {
         let spar = Spar::build(&paper_a()).unwrap();
         for omega in [0.0, -1.0, f64::NAN] {
-            assert!(matches!(
-                rao(&spar, &[omega]),
-                Err(SimError::InvalidInput { .. })
-            ));
+            for drag in [Drag::None, Drag::Linearized] {
+                assert!(matches!(
+                    rao(&spar, &[omega], drag),
+                    Err(SimError::InvalidInput { .. })
+                ));
+            }
         }
+        assert!(matches!(
+            "quadratic".parse::<Drag>(),
+            Err(SimError::InvalidInput { .. })
+        ));
+    }
+
+    #[test]
+    fn without_drag_coefficients_the_linearized_rao_is_the_drag_free_one() {
+        let mut spec = paper_a();
+        for section in &mut spec.spar.sections {
+            section.drag_coefficient = 0.0;
+        }
+        let spar = Spar::build(&spec).unwrap();
+        let omegas = [0.02, 0.3, 0.5, 0.8];
+        assert_eq!(
+            rao(&spar, &omegas, Drag::Linearized).unwrap(),
+            rao(&spar, &omegas, Drag::None).unwrap()
+        );
+        let drag = linearized_drag(&spar).unwrap();
+        assert_eq!(drag.damping, Matrix6::zeros());
+        assert_eq!(drag.iterations, 1);
+    }
+
+    #[test]
+    fn linearized_damping_is_symmetric_positive_semidefinite() {
+        let spar = Spar::build(&paper_a()).unwrap();
+        let drag = linearized_drag(&spar).unwrap();
+        let b = drag.damping;
+        assert!((b - b.transpose()).amax() <= 1e-12 * b.amax(), "{b}");
+        let eigenvalues = b.symmetric_eigen().eigenvalues;
+        assert!(eigenvalues.min() >= -1e-12 * b.amax(), "{eigenvalues}");
+        // Surge and pitch are damped; the coefficients are positive on every wetted strip.
+        assert!(b[(0, 0)] > 0.0 && b[(4, 4)] > 0.0);
+        assert!(drag.coefficients.iter().all(|&c| c > 0.0));
+        eprintln!(
+            "paper-A (H = 7 m): B11 = {:.4e} N s/m, B55 = {:.4e} N m s, {} iterations",
+            b[(0, 0)],
+            b[(4, 4)],
+            drag.iterations
+        );
     }
 }

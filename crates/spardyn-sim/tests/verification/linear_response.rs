@@ -11,7 +11,7 @@
 use nalgebra::{Complex, Matrix6, Vector6};
 use spardyn_hydro::{circle_area, keel_disk_added_mass};
 use spardyn_sim::DOF_NAMES;
-use spardyn_sim::frequency::rao;
+use spardyn_sim::frequency::{Drag, rao};
 use spardyn_sim::model::Spar;
 use spardyn_sim::spec::{CaseSpec, StretchingSpec};
 
@@ -135,7 +135,7 @@ fn steady_state_matches_the_frequency_domain_solution() {
     let summary = run.1;
     // The core's frequency-domain RAO (Fourier projection of the strip model's load) times the
     // amplitude, which must give the same steady state.
-    let raos = rao(&spar, &[omega]).expect("rao")[0];
+    let raos = rao(&spar, &[omega], Drag::None).expect("rao")[0];
     let a = spar
         .regular_wave()
         .expect("a regular-wave case")
