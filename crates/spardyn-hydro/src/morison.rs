@@ -62,6 +62,8 @@
 //! and the pressure's variation across the keel face (a moment of order `rho |du/dt| I_keel`,
 //! about 1e-4 of the strips' pitch moment for the paper's spar) is neglected.
 
+use std::cell::RefCell;
+
 use nalgebra::{Vector3, Vector6};
 use spardyn_body::Kinematics;
 
@@ -202,9 +204,78 @@ struct SectionStrips {
     spacing: f64,
     first: usize,
     count: usize,
+    /// Whether the diameter varies along the section (its strips carry an axial pressure).
+    tapered: bool,
     /// `rho (A_bottom - A_below)` of the step at the section's lower end (zero for the keel
     /// section, whose face is the keel).
     step_pressure_area: f64,
+}
+
+/// Points per call of the wave's line walk: a section's strips are sampled in chunks of at
+/// most this many (one chunk for the paper's 40 strips).
+const CHUNK: usize = 64;
+
+/// Strips summed side by side: the two lanes of an SSE2 register.
+const LANES: usize = 2;
+
+/// The strips' constants ([`Strip`]), one array per quantity, so that the loop over the strips
+/// ([`Resultant::add_strips`]) runs on packed registers.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct StripTable {
+    lever: Vec<f64>,
+    inertia: Vec<f64>,
+    drag: Vec<f64>,
+    pressure_area: Vec<f64>,
+}
+
+impl StripTable {
+    fn push(&mut self, strip: &Strip) {
+        self.lever.push(strip.lever);
+        self.inertia.push(strip.inertia);
+        self.drag.push(strip.drag);
+        self.pressure_area.push(strip.pressure_area);
+    }
+
+    fn len(&self) -> usize {
+        self.lever.len()
+    }
+}
+
+/// The (unramped) wave kinematics at up to [`CHUNK`] strip centres, one array per component,
+/// and the strips' loads computed from them.
+struct Samples {
+    velocity: [[f64; CHUNK]; 3],
+    acceleration: [[f64; CHUNK]; 3],
+    pressure: [f64; CHUNK],
+    /// The strip loads `f` before their projection normal to the axis and the axial pressure
+    /// loads on the tapers (N).
+    load: [[f64; CHUNK]; 4],
+}
+
+thread_local! {
+    /// The samples of [`MorisonModel::loads`], kept per thread rather than zeroed per call.
+    static SAMPLES: RefCell<Samples> = const { RefCell::new(Samples::ZERO) };
+}
+
+impl Samples {
+    const ZERO: Self = Self {
+        velocity: [[0.0; CHUNK]; 3],
+        acceleration: [[0.0; CHUNK]; 3],
+        pressure: [0.0; CHUNK],
+        load: [[0.0; CHUNK]; 4],
+    };
+
+    /// Stores `fluid` at the point `i`, its pressure only if `TAPERED`.
+    #[inline(always)]
+    fn set<const TAPERED: bool>(&mut self, i: usize, fluid: &FluidKinematics) {
+        for c in 0..3 {
+            self.velocity[c][i] = fluid.velocity[c];
+            self.acceleration[c][i] = fluid.acceleration[c];
+        }
+        if TAPERED {
+            self.pressure[i] = fluid.dynamic_pressure;
+        }
+    }
 }
 
 /// Where the displaced hull axis meets the free surface.
@@ -309,6 +380,76 @@ impl Resultant {
         }
     }
 
+    /// [`Resultant::add_strip`] for the strips `table[first..first + count]` in the fluid
+    /// states `samples[..count]` (whose pressures are read only if `TAPERED`): the loads in
+    /// one loop over the strips, which the compiler vectorizes (it holds no sum), then their
+    /// sums in [`LANES`] lanes.
+    #[inline]
+    fn add_strips<const TAPERED: bool>(
+        &mut self,
+        frame: &AxisFrame,
+        table: &StripTable,
+        first: usize,
+        count: usize,
+        samples: &mut Samples,
+    ) {
+        let strips = first..first + count;
+        let lever = &table.lever[strips.clone()];
+        let inertia = &table.inertia[strips.clone()];
+        let drag = &table.drag[strips.clone()];
+        let pressure_area = &table.pressure_area[strips];
+        let [ux, uy, uz] = samples.velocity.each_ref().map(|u| &u[..count]);
+        let [ax, ay, az] = samples.acceleration.each_ref().map(|a| &a[..count]);
+        let pressure = &samples.pressure[..count];
+        let [fx, fy, fz, axial] = samples.load.each_mut().map(|f| &mut f[..count]);
+        let ramp = self.ramp;
+        let (e, v, w) = (frame.axis, frame.velocity, frame.spin);
+        for i in 0..count {
+            let rx = ux[i] * ramp - (v.x + w.x * lever[i]);
+            let ry = uy[i] * ramp - (v.y + w.y * lever[i]);
+            let rz = uz[i] * ramp - (v.z + w.z * lever[i]);
+            let along = rx * e.x + ry * e.y + rz * e.z;
+            let speed = (rx * rx + ry * ry + rz * rz - along * along)
+                .max(0.0)
+                .sqrt();
+            let (mass, drag) = (ramp * inertia[i], drag[i] * speed);
+            fx[i] = ax[i] * mass + rx * drag;
+            fy[i] = ay[i] * mass + ry * drag;
+            fz[i] = az[i] * mass + rz * drag;
+            if TAPERED {
+                axial[i] = ramp * pressure_area[i] * pressure[i];
+            }
+        }
+        // sum f and sum lambda f of each load, lane l summing the strips i = l mod LANES.
+        let loads = if TAPERED { 4 } else { 3 };
+        let (levers, rest) = lever.as_chunks::<LANES>();
+        let chunks = samples
+            .load
+            .each_ref()
+            .map(|f| f[..count].as_chunks::<LANES>().0);
+        let mut sums = [[0.0; LANES]; 4];
+        let mut moments = [[0.0; LANES]; 4];
+        for (j, lever) in levers.iter().enumerate() {
+            for q in 0..loads {
+                for l in 0..LANES {
+                    sums[q][l] += chunks[q][j][l];
+                    moments[q][l] += chunks[q][j][l] * lever[l];
+                }
+            }
+        }
+        for (i, lever) in (count - rest.len()..count).zip(rest) {
+            for q in 0..loads {
+                sums[q][0] += samples.load[q][i];
+                moments[q][0] += samples.load[q][i] * lever;
+            }
+        }
+        let [sum, moment] = [sums, moments].map(|s| s.map(|lanes| lanes.iter().sum::<f64>()));
+        self.transverse += Vector3::new(sum[0], sum[1], sum[2]);
+        self.transverse_lever += Vector3::new(moment[0], moment[1], moment[2]);
+        self.axial += sum[3];
+        self.axial_lever += moment[3];
+    }
+
     fn generalized(&self, frame: &AxisFrame) -> Vector6<f64> {
         let axis = &frame.axis;
         let normal = |v: &Vector3<f64>| v - axis * v.dot(axis);
@@ -393,7 +534,7 @@ impl<W: WaveField> Column<'_, W> {
 /// every pose ([`MorisonModel::loads`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MorisonModel {
-    strips: Vec<Strip>,
+    strips: StripTable,
     sections: Vec<SectionStrips>,
     stretching: Stretching,
     density: f64,
@@ -459,16 +600,23 @@ impl MorisonModel {
         let cg = hull.cg_above_keel();
         let lengths: Vec<f64> = sections.iter().map(|s| s.length).collect();
         let counts = allocate_strips(&lengths, options.strip_count);
-        let mut strips = Vec::with_capacity(options.strip_count);
+        let mut strips = StripTable::default();
         let mut section_strips = Vec::with_capacity(sections.len());
         let mut area_below = 0.0;
         for ((section, &bottom), count) in sections.iter().zip(hull.section_bottoms()).zip(counts) {
             let spacing = section.length / count as f64;
             let first = strips.len();
-            strips.extend((0..count).map(|i| {
+            for i in 0..count {
                 let lower = bottom + spacing * i as f64;
-                Strip::new(section, bottom, lower, lower + spacing, density, cg)
-            }));
+                strips.push(&Strip::new(
+                    section,
+                    bottom,
+                    lower,
+                    lower + spacing,
+                    density,
+                    cg,
+                ));
+            }
             let bottom_area = circle_area(section.bottom_diameter);
             section_strips.push(SectionStrips {
                 section: *section,
@@ -477,6 +625,7 @@ impl MorisonModel {
                 spacing,
                 first,
                 count,
+                tapered: section.bottom_diameter != section.top_diameter,
                 step_pressure_area: if first == 0 {
                     0.0
                 } else {
@@ -554,41 +703,60 @@ impl MorisonModel {
             let pressure = column.at(lever).dynamic_pressure;
             total.add_axial(lever, -ramp * self.top_pressure_area * pressure);
         }
-        for group in &self.sections {
-            if group.bottom >= wetted {
-                break;
-            }
-            if group.step_pressure_area != 0.0 {
-                let lever = group.bottom - cg;
-                let pressure = column.at(lever).dynamic_pressure;
-                total.add_axial(lever, ramp * group.step_pressure_area * pressure);
-            }
-            let full = if wetted >= group.top {
-                group.count
-            } else {
-                // Truncation is the floor of this non-negative ratio.
-                (((wetted - group.bottom) / group.spacing) as usize).min(group.count)
+        SAMPLES.with(|cell| {
+            // Re-entered from a wave's line walk (no wave does): samples of its own.
+            let mut own = None;
+            let mut borrowed = cell.try_borrow_mut();
+            let samples = match borrowed.as_deref_mut() {
+                Ok(samples) => samples,
+                Err(_) => own.insert(Samples::ZERO),
             };
-            let tapered = group.section.bottom_diameter != group.section.top_diameter;
-            let lower = group.bottom + group.spacing * full as f64;
-            if full < group.count && wetted > lower {
-                let partial = Strip::new(
-                    &group.section,
-                    group.bottom,
-                    lower,
-                    wetted,
-                    self.density,
-                    cg,
-                );
-                total.add_strip(&frame, &partial, &column.at(partial.lever), tapered);
+            for group in &self.sections {
+                if group.bottom >= wetted {
+                    break;
+                }
+                if group.step_pressure_area != 0.0 {
+                    let lever = group.bottom - cg;
+                    let pressure = column.at(lever).dynamic_pressure;
+                    total.add_axial(lever, ramp * group.step_pressure_area * pressure);
+                }
+                let full = if wetted >= group.top {
+                    group.count
+                } else {
+                    // Truncation is the floor of this non-negative ratio.
+                    (((wetted - group.bottom) / group.spacing) as usize).min(group.count)
+                };
+                let lower = group.bottom + group.spacing * full as f64;
+                if full < group.count && wetted > lower {
+                    let partial = Strip::new(
+                        &group.section,
+                        group.bottom,
+                        lower,
+                        wetted,
+                        self.density,
+                        cg,
+                    );
+                    let fluid = column.at(partial.lever);
+                    total.add_strip(&frame, &partial, &fluid, group.tapered);
+                }
+                for done in (0..full).step_by(CHUNK) {
+                    let first = group.first + done;
+                    let count = (full - done).min(CHUNK);
+                    let lever = self.strips.lever[first];
+                    if group.tapered {
+                        column.along(lever, group.spacing, count, |i, fluid| {
+                            samples.set::<true>(i, fluid);
+                        });
+                        total.add_strips::<true>(&frame, &self.strips, first, count, samples);
+                    } else {
+                        column.along(lever, group.spacing, count, |i, fluid| {
+                            samples.set::<false>(i, fluid);
+                        });
+                        total.add_strips::<false>(&frame, &self.strips, first, count, samples);
+                    }
+                }
             }
-            let strips = &self.strips[group.first..group.first + full];
-            if let Some(first) = strips.first() {
-                column.along(first.lever, group.spacing, full, |i, fluid| {
-                    total.add_strip(&frame, &strips[i], fluid, tapered);
-                });
-            }
-        }
+        });
         total.generalized(&frame)
     }
 

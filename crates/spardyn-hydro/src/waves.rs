@@ -132,11 +132,15 @@ pub struct AiryWave {
     k: f64,
     cos_heading: f64,
     sin_heading: f64,
-    /// `omega a / (1 - e^{-2kh})`: velocity amplitude over the depth factor.
+    /// `omega a / (1 - e^{-2kh})`: velocity amplitude over the depth factor (m/s).
     velocity_scale: f64,
-    /// `omega^2 a / (1 - e^{-2kh})`.
+    /// `velocity_scale (cos beta, sin beta)`: its horizontal components (m/s).
+    horizontal_velocity_scale: [f64; 2],
+    /// `omega^2 a / (1 - e^{-2kh})` (m/s^2).
     acceleration_scale: f64,
-    /// `g a / (1 + e^{-2kh})`.
+    /// `acceleration_scale (cos beta, sin beta)` (m/s^2).
+    horizontal_acceleration_scale: [f64; 2],
+    /// `g a / (1 + e^{-2kh})` (m^2/s^2).
     pressure_scale: f64,
     /// `e^{-2kh}`.
     exp_minus_2kh: f64,
@@ -173,6 +177,8 @@ impl AiryWave {
         let exp_minus_2kh = (-2.0 * k * water_depth).exp();
         let cosh_denominator = 1.0 + exp_minus_2kh;
         let (sin_heading, cos_heading) = heading_rad.sin_cos();
+        let velocity_scale = omega * amplitude / sinh_denominator;
+        let acceleration_scale = omega * omega * amplitude / sinh_denominator;
         Ok(Self {
             height,
             period,
@@ -183,8 +189,13 @@ impl AiryWave {
             k,
             cos_heading,
             sin_heading,
-            velocity_scale: omega * amplitude / sinh_denominator,
-            acceleration_scale: omega * omega * amplitude / sinh_denominator,
+            velocity_scale,
+            horizontal_velocity_scale: [velocity_scale * cos_heading, velocity_scale * sin_heading],
+            acceleration_scale,
+            horizontal_acceleration_scale: [
+                acceleration_scale * cos_heading,
+                acceleration_scale * sin_heading,
+            ],
             pressure_scale: gravity * amplitude / cosh_denominator,
             exp_minus_2kh,
         })
@@ -263,23 +274,25 @@ impl AiryWave {
 
     /// The kinematics from `sin theta`, `cos theta` and the depth exponentials: the one place
     /// the formulas of the module docs are written.
+    #[inline(always)]
     fn kinematics_from(&self, sin: f64, cos: f64, rising: f64, falling: f64) -> FluidKinematics {
-        let cosh = rising + falling;
+        let cosh_cos = (rising + falling) * cos;
+        let cosh_sin = (rising + falling) * sin;
         let sinh = rising - falling;
-        let horizontal_velocity = self.velocity_scale * cosh * cos;
-        let horizontal_acceleration = self.acceleration_scale * cosh * sin;
+        let [velocity_x, velocity_y] = self.horizontal_velocity_scale;
+        let [acceleration_x, acceleration_y] = self.horizontal_acceleration_scale;
         FluidKinematics {
             velocity: Vector3::new(
-                horizontal_velocity * self.cos_heading,
-                horizontal_velocity * self.sin_heading,
-                self.velocity_scale * sinh * sin,
+                velocity_x * cosh_cos,
+                velocity_y * cosh_cos,
+                self.velocity_scale * (sinh * sin),
             ),
             acceleration: Vector3::new(
-                horizontal_acceleration * self.cos_heading,
-                horizontal_acceleration * self.sin_heading,
-                -self.acceleration_scale * sinh * cos,
+                acceleration_x * cosh_sin,
+                acceleration_y * cosh_sin,
+                -self.acceleration_scale * (sinh * cos),
             ),
-            dynamic_pressure: self.pressure_scale * cosh * cos,
+            dynamic_pressure: self.pressure_scale * cosh_cos,
         }
     }
 }
@@ -296,7 +309,10 @@ impl WaveField for AiryWave {
     }
 
     /// Two `sin_cos` and two `exp` for the whole line: the phase advances by a rotation and
-    /// the depth exponentials by constant factors.
+    /// the depth exponentials by constant factors. The walk runs as two interleaved sequences,
+    /// the even and the odd points, each advancing by two steps (the rotation by twice the
+    /// angle, the factors squared): half the dependency chain, and the two lanes of one SSE2
+    /// register.
     #[inline]
     fn for_each_on_line<F>(
         &self,
@@ -316,27 +332,57 @@ impl WaveField for AiryWave {
         // value would stay zero.
         let last = count - 1;
         let (origin, delta, upward) = downward_walk(start, step, last);
-        let (mut sin, mut cos) = self.phase(origin.x, origin.y, t).sin_cos();
+        let index = |n: usize| if upward { last - n } else { n };
+        let (sin, cos) = self.phase(origin.x, origin.y, t).sin_cos();
         let (sin_step, cos_step) =
             (self.k * (delta.x * self.cos_heading + delta.y * self.sin_heading)).sin_cos();
-        let (mut rising, mut falling) = self.depth_exponentials(origin.z);
+        let (rising, falling) = self.depth_exponentials(origin.z);
         let rising_factor = (self.k * delta.z).exp();
         // `e^{-k(z + 2h)}` grows downward by the inverse factor; it is at most `e^{-kh}` in the
-        // water column, so it cannot overflow there.
-        let falling_factor = if rising_factor > 0.0 {
-            rising_factor.recip()
-        } else {
-            0.0
+        // water column, so it cannot overflow there. Where the factor's inverse would overflow
+        // (a step of `k |dz| > 708`) both halves are below 1e-307 a step down: zero.
+        let inverse = |factor: f64| {
+            if factor >= f64::MIN_POSITIVE {
+                factor.recip()
+            } else {
+                0.0
+            }
         };
-        for n in 0..count {
-            let index = if upward { last - n } else { n };
-            visit(index, &self.kinematics_from(sin, cos, rising, falling));
-            (sin, cos) = (
-                sin * cos_step + cos * sin_step,
-                cos * cos_step - sin * sin_step,
+        // Lane 0 at the points 0, 2, 4, ..., lane 1 at 1, 3, 5, ...
+        let (mut sin, mut cos) = (
+            [sin, sin * cos_step + cos * sin_step],
+            [cos, cos * cos_step - sin * sin_step],
+        );
+        let mut rising = [rising, rising * rising_factor];
+        let mut falling = [falling, falling * inverse(rising_factor)];
+        let (sin_step, cos_step) = (
+            2.0 * sin_step * cos_step,
+            (cos_step - sin_step) * (cos_step + sin_step),
+        );
+        let rising_factor = rising_factor * rising_factor;
+        let falling_factor = inverse(rising_factor);
+        let mut n = 0;
+        while n + 1 < count {
+            let kinematics: [FluidKinematics; 2] = std::array::from_fn(|l| {
+                self.kinematics_from(sin[l], cos[l], rising[l], falling[l])
+            });
+            visit(index(n), &kinematics[0]);
+            visit(index(n + 1), &kinematics[1]);
+            for l in 0..2 {
+                (sin[l], cos[l]) = (
+                    sin[l] * cos_step + cos[l] * sin_step,
+                    cos[l] * cos_step - sin[l] * sin_step,
+                );
+                rising[l] *= rising_factor;
+                falling[l] *= falling_factor;
+            }
+            n += 2;
+        }
+        if n < count {
+            visit(
+                index(n),
+                &self.kinematics_from(sin[0], cos[0], rising[0], falling[0]),
             );
-            rising *= rising_factor;
-            falling *= falling_factor;
         }
     }
 }
