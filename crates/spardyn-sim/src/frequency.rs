@@ -121,27 +121,14 @@ struct DragStrip {
 }
 
 /// The linearized drag of the case's sea state.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct LinearDrag {
-    strips: Vec<DragStrip>,
     /// `b_s` of each strip (N s/m), keel up.
     pub coefficients: Vec<f64>,
     /// `B = sum_s b_s N_s^T N_s` (N s/m, N s, N m s).
     pub damping: Matrix6<f64>,
     /// Fixed-point iterations taken.
     pub iterations: usize,
-}
-
-impl LinearDrag {
-    /// `F_d = sum_s b_s N_s^T u_s` for the strips' normal wave velocities `u_s`.
-    fn load(&self, velocities: &[Vector3<Complex<f64>>]) -> Vector6<Complex<f64>> {
-        self.strips
-            .iter()
-            .zip(&self.coefficients)
-            .zip(velocities)
-            .map(|((strip, &b), u)| (strip.normal_jacobian * b).map(Complex::from).transpose() * u)
-            .sum()
-    }
 }
 
 /// The linear wave loads and strip velocities at one frequency, per unit amplitude.
@@ -154,7 +141,8 @@ struct Excitation {
     velocities: Vec<Vector3<Complex<f64>>>,
 }
 
-/// Builds the [`Excitation`]s of one case: the drag-free linear Morison model and the strips.
+/// The frequency-domain model of one case: the drag-free linear Morison model and the drag
+/// strips, from which the [`Excitation`]s, the linearized drag and the responses follow.
 struct Linearization<'a> {
     spar: &'a Spar,
     linear: MorisonModel,
@@ -170,6 +158,7 @@ impl<'a> Linearization<'a> {
         })
     }
 
+    /// The [`Excitation`] at `omega` (rad/s), at the equilibrium pose at rest.
     fn excitation(&self, omega: f64) -> Result<Excitation, SimError> {
         let wave = probe_wave(self.spar, omega)?;
         let x = self.spar.equilibrium;
@@ -205,10 +194,24 @@ impl<'a> Linearization<'a> {
             None => (self.spar.damping, excitation.load),
             Some(drag) => (
                 self.spar.damping + drag.damping,
-                excitation.load + drag.load(&excitation.velocities),
+                excitation.load + self.drag_load(drag, &excitation.velocities),
             ),
         };
         solve(self.spar, excitation.omega, &damping, &load)
+    }
+
+    /// `F_d = sum_s b_s N_s^T u_s` for the strips' normal wave velocities `u_s`.
+    fn drag_load(
+        &self,
+        drag: &LinearDrag,
+        velocities: &[Vector3<Complex<f64>>],
+    ) -> Vector6<Complex<f64>> {
+        self.strips
+            .iter()
+            .zip(&drag.coefficients)
+            .zip(velocities)
+            .map(|((strip, &b), u)| (strip.normal_jacobian * b).map(Complex::from).transpose() * u)
+            .sum()
     }
 
     /// `LinearDrag` with the coefficients `b_s`.
@@ -220,7 +223,6 @@ impl<'a> Linearization<'a> {
             .map(|(s, &b)| s.normal_jacobian.transpose() * s.normal_jacobian * b)
             .sum();
         LinearDrag {
-            strips: self.strips.clone(),
             coefficients,
             damping,
             iterations,
@@ -450,6 +452,7 @@ fn project<const D: usize>(
 mod tests {
     use super::*;
     use crate::reference::paper_a;
+    use crate::spec::WaveKind;
 
     #[test]
     fn static_limit_is_the_stiffness_solution() {
@@ -498,20 +501,35 @@ mod tests {
 
     #[test]
     fn linearized_damping_is_symmetric_positive_semidefinite() {
-        let spar = Spar::build(&paper_a()).unwrap();
-        let drag = linearized_drag(&spar).unwrap();
-        let b = drag.damping;
-        assert!((b - b.transpose()).amax() <= 1e-12 * b.amax(), "{b}");
-        let eigenvalues = b.symmetric_eigen().eigenvalues;
-        assert!(eigenvalues.min() >= -1e-12 * b.amax(), "{eigenvalues}");
-        // Surge and pitch are damped; the coefficients are positive on every wetted strip.
-        assert!(b[(0, 0)] > 0.0 && b[(4, 4)] > 0.0);
-        assert!(drag.coefficients.iter().all(|&c| c > 0.0));
-        eprintln!(
-            "paper-A (H = 7 m): B11 = {:.4e} N s/m, B55 = {:.4e} N m s, {} iterations",
-            b[(0, 0)],
-            b[(4, 4)],
-            drag.iterations
-        );
+        let mut jonswap = paper_a();
+        jonswap.waves.kind = WaveKind::Jonswap;
+        jonswap.waves.significant_height = 7.0;
+        jonswap.waves.peak_period = 12.5;
+        for (name, spec) in [
+            ("paper-A, H = 7 m", paper_a()),
+            ("JONSWAP Hs = 7 m", jonswap),
+        ] {
+            let spar = Spar::build(&spec).unwrap();
+            let drag = linearized_drag(&spar).unwrap();
+            let b = drag.damping;
+            assert!(
+                (b - b.transpose()).amax() <= 1e-12 * b.amax(),
+                "{name}: {b}"
+            );
+            let eigenvalues = b.symmetric_eigen().eigenvalues;
+            assert!(
+                eigenvalues.min() >= -1e-12 * b.amax(),
+                "{name}: {eigenvalues}"
+            );
+            // Surge and pitch are damped; the coefficients are positive on every wetted strip.
+            assert!(b[(0, 0)] > 0.0 && b[(4, 4)] > 0.0, "{name}");
+            assert!(drag.coefficients.iter().all(|&c| c > 0.0), "{name}");
+            eprintln!(
+                "{name}: B11 = {:.4e} N s/m, B55 = {:.4e} N m s, {} iterations",
+                b[(0, 0)],
+                b[(4, 4)],
+                drag.iterations
+            );
+        }
     }
 }
