@@ -359,6 +359,9 @@ _SCHEMA = _Table(
                 "maximum_strain": _Field(_number(gt=0.0, le=0.2), 0.02),
                 "model": _Field(_choice("exact", "paper"), "exact"),
                 "stretch": _Field(_choice("exact", "paper"), "exact"),
+                "evaluation": _Field(_choice("table", "solve"), "table"),
+                "table_spacing": _Field(_number(gt=0.0, le=100.0), 0.5),
+                "table_tolerance": _Field(_number(gt=0.0, le=1.0), 1e-6),
                 "segments": _Tables(_SEGMENT),
             }
         ),

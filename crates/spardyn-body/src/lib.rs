@@ -31,63 +31,69 @@ pub struct Kinematics {
     pub translation: Vector3<f64>,
 }
 
-fn axis_rotation(axis: usize, angle: f64) -> [Matrix3<f64>; 3] {
-    let (s, c) = angle.sin_cos();
-    // Each returns (R, dR, d2R) for a rotation about one axis.
-    match axis {
-        0 => [
-            Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
-            Matrix3::new(0.0, 0.0, 0.0, 0.0, -s, -c, 0.0, c, -s),
-            Matrix3::new(0.0, 0.0, 0.0, 0.0, -c, s, 0.0, -s, -c),
-        ],
-        1 => [
-            Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c),
-            Matrix3::new(-s, 0.0, c, 0.0, 0.0, 0.0, -c, 0.0, -s),
-            Matrix3::new(-c, 0.0, -s, 0.0, 0.0, 0.0, s, 0.0, -c),
-        ],
-        _ => [
-            Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
-            Matrix3::new(-s, -c, 0.0, c, -s, 0.0, 0.0, 0.0, 0.0),
-            Matrix3::new(-c, s, 0.0, -s, -c, 0.0, 0.0, 0.0, 0.0),
-        ],
-    }
+/// `M [e_x]x`: the columns `(0, M e_z, -M e_y)`. `Rx' = Rx [e_x]x`.
+fn times_skew_x(m: &Matrix3<f64>) -> Matrix3<f64> {
+    Matrix3::from_columns(&[Vector3::zeros(), m.column(2).into_owned(), -m.column(1)])
+}
+
+/// `[e_z]x M`: the rows `(-row_y M, row_x M, 0)`. `Rz' = [e_z]x Rz`.
+fn skew_z_times(m: &Matrix3<f64>) -> Matrix3<f64> {
+    Matrix3::from_rows(&[
+        -m.row(1),
+        m.row(0).into_owned(),
+        Vector3::zeros().transpose(),
+    ])
 }
 
 impl Kinematics {
     /// Kinematics of the pose `x = [surge, sway, heave, roll, pitch, yaw]`.
+    ///
+    /// The derivatives follow from `Rx' = Rx [e_x]x`, `Rz' = [e_z]x Rz` and
+    /// `Ry'' = -(Ry - e_y e_y^T)`, so that besides `R = (Rz Ry) Rx` and
+    /// `dR/d pitch = (Rz Ry') Rx` every entry is a column or row shuffle of those two or an
+    /// outer product:
+    /// `dR/d roll = R [e_x]x`, `dR/d yaw = [e_z]x R`,
+    /// `d2R/d roll2 = R [e_x]x^2`, `d2R/d yaw2 = [e_z]x^2 R`,
+    /// `d2R/d pitch2 = -(R - (Rz e_y)(e_y^T Rx))`, and the mixed ones
+    /// `[e_z]x R [e_x]x`, `dR/d pitch [e_x]x`, `[e_z]x dR/d pitch`.
     #[must_use]
     pub fn new(x: &Vector6<f64>) -> Self {
-        let rx = axis_rotation(0, x[3]);
-        let ry = axis_rotation(1, x[4]);
-        let rz = axis_rotation(2, x[5]);
-        // Rz^(c) Ry^(b) for derivative orders c + b <= 2, shared by the products below (the
-        // entries with c + b > 2 are never read).
-        let zy = |c: usize, b: usize| rz[c] * ry[b];
-        let zy00 = zy(0, 0);
-        let pairs = [
-            [zy00, zy(0, 1), zy(0, 2)],
-            [zy(1, 0), zy(1, 1), zy00],
-            [zy(2, 0), zy00, zy00],
-        ];
-        // Derivative orders (roll, pitch, yaw) of the product Rz Ry Rx.
-        let product = |order: [usize; 3]| pairs[order[2]][order[1]] * rx[order[0]];
-        let mut dR = [Matrix3::zeros(); 3];
-        let mut ddR = [[Matrix3::zeros(); 3]; 3];
-        for k in 0..3 {
-            let mut order = [0; 3];
-            order[k] += 1;
-            dR[k] = product(order);
-            for l in k..3 {
-                let mut order2 = order;
-                order2[l] += 1;
-                ddR[k][l] = product(order2);
-                ddR[l][k] = ddR[k][l];
-            }
-        }
+        let (sx, cx) = x[3].sin_cos();
+        let (sy, cy) = x[4].sin_cos();
+        let (sz, cz) = x[5].sin_cos();
+        let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cx, -sx, 0.0, sx, cx);
+        // Rz Ry and Rz Ry', written out.
+        let zy = Matrix3::new(cz * cy, -sz, cz * sy, sz * cy, cz, sz * sy, -sy, 0.0, cy);
+        let zy_pitch = Matrix3::new(
+            -cz * sy,
+            0.0,
+            cz * cy,
+            -sz * sy,
+            0.0,
+            sz * cy,
+            -cy,
+            0.0,
+            -sy,
+        );
+        let R = zy * rx;
+        let pitch = zy_pitch * rx;
+        let roll = times_skew_x(&R);
+        let yaw = skew_z_times(&R);
+        // (Rz e_y)(e_y^T Rx): Rz's middle column times Rx's middle row.
+        let pitch_pitch = Vector3::new(-sz, cz, 0.0) * Vector3::new(0.0, cx, -sx).transpose() - R;
+        let roll_roll = times_skew_x(&roll);
+        let roll_pitch = times_skew_x(&pitch);
+        let roll_yaw = skew_z_times(&roll);
+        let pitch_yaw = skew_z_times(&pitch);
+        let yaw_yaw = skew_z_times(&yaw);
         Self {
-            R: product([0, 0, 0]),
-            dR,
-            ddR,
+            R,
+            dR: [roll, pitch, yaw],
+            ddR: [
+                [roll_roll, roll_pitch, roll_yaw],
+                [roll_pitch, pitch_pitch, pitch_yaw],
+                [roll_yaw, pitch_yaw, yaw_yaw],
+            ],
             translation: Vector3::new(x[0], x[1], x[2]),
         }
     }
@@ -175,6 +181,15 @@ mod tests {
     }
 
     proptest! {
+        #[test]
+        fn rotation_is_yaw_pitch_roll_about_fixed_axes(a in prop::array::uniform3(-1.5f64..1.5)) {
+            use nalgebra::{Rotation3, Unit};
+            let axis = |v: Vector3<f64>, angle| Rotation3::from_axis_angle(&Unit::new_normalize(v), angle);
+            let expected = axis(Vector3::z(), a[2]) * axis(Vector3::y(), a[1]) * axis(Vector3::x(), a[0]);
+            let k = Kinematics::new(&pose([0.0, 0.0, 0.0, a[0], a[1], a[2]]));
+            prop_assert!((k.R - expected.matrix()).amax() < 1e-14);
+        }
+
         #[test]
         fn jacobian_and_second_derivatives_match_central_differences(
             a in prop::array::uniform6(-0.5f64..0.5),

@@ -142,8 +142,9 @@ fn piece(segment: &Segment, load: &SegmentLoad, H: f64, s_top: f64) -> Piece {
         Contact::Touchdown => {
             // b = 0: the hanging part starts horizontally; the grounded rest adds its length.
             let grounded = segment.length - load.suspended;
-            let asinh = a.asinh();
             let ds = a * a / (s_top + 1.0);
+            // asinh a = ln(a + s_a) = ln_1p(a + a^2 / (s_a + 1)) for a >= 0.
+            let asinh = (a + ds).ln_1p();
             let ratio = a / s_top;
             Piece {
                 x: H / w * asinh + grounded,
@@ -164,7 +165,7 @@ fn piece(segment: &Segment, load: &SegmentLoad, H: f64, s_top: f64) -> Piece {
             let delta = w * segment.length / H;
             let p = delta * (a + b);
             let pq = p / (a * s_bottom + b * s_top);
-            let asinh = pq.asinh();
+            let asinh = asinh(pq);
             let ds = p / (s_top + s_bottom);
             let ratio = pq / (s_top * s_bottom);
             Piece {
@@ -183,6 +184,19 @@ fn piece(segment: &Segment, load: &SegmentLoad, H: f64, s_top: f64) -> Piece {
             }
         }
     }
+}
+
+/// `asinh x = sign(x) ln_1p(|x| + x^2 / (1 + sqrt(1 + x^2)))`, accurate to a few ulp like
+/// the standard library's, without its `hypot` (correctly rounded, hence slow in glibc): the
+/// catenary's hot path. Beyond `|x| = 1e150`, where `x^2` would overflow, `ln 2|x|`.
+fn asinh(x: f64) -> f64 {
+    let ax = x.abs();
+    let value = if ax < 1e150 {
+        (ax + ax * ax / (1.0 + ax.mul_add(ax, 1.0).sqrt())).ln_1p()
+    } else {
+        (2.0 * ax).ln()
+    };
+    value.copysign(x)
 }
 
 /// Evaluates the closure of the whole line for the fairlead forces `H > 0`, `V`.

@@ -70,13 +70,17 @@ pub mod paper;
 mod root;
 mod segment;
 mod system;
+mod table;
 
 pub use error::MooringError;
 pub use excursion::{ExcursionPoint, force_excursion};
 pub use initial::{InitialConfiguration, initial_configuration};
 pub use line::{Equilibrium, Line, LineGuess, LineSolution, Regime, StretchModel};
 pub use segment::Segment;
-pub use system::{MooredLine, MooringLoad, MooringState, MooringSystem, SystemForm};
+pub use system::{
+    LineEvaluation, MooredLine, MooringLoad, MooringState, MooringSystem, SystemForm,
+};
+pub use table::{LineTable, TableSettings};
 
 /// Default largest strain `T / EA` a segment may take (1 %, beyond steel's elastic range).
 pub const STRAIN_LIMIT: f64 = 0.01;

@@ -73,7 +73,7 @@ impl Regime {
         }
     }
 
-    fn from_touchdown(touchdown: Option<usize>) -> Self {
+    pub(crate) fn from_touchdown(touchdown: Option<usize>) -> Self {
         touchdown.map_or(Self::FullySuspended, |segment| Self::Touchdown { segment })
     }
 }
@@ -464,7 +464,7 @@ impl Line {
         points
     }
 
-    fn check_tensions(&self, e: &Equilibrium) -> Result<(), MooringError> {
+    pub(crate) fn check_tensions(&self, e: &Equilibrium) -> Result<(), MooringError> {
         let H = e.horizontal_force;
         for (segment, load) in self
             .segments

@@ -6,6 +6,7 @@ use spardyn_body::Kinematics;
 
 use crate::error::MooringError;
 use crate::line::{Equilibrium, Line};
+use crate::table::{LineTable, TableSettings};
 
 /// One line of a mooring system.
 #[derive(Clone, Debug, PartialEq)]
@@ -34,6 +35,16 @@ pub enum SystemForm {
     PaperSprings,
 }
 
+/// How each line's forces are found at a pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LineEvaluation {
+    /// [`Line::equilibrium`] at every evaluation, warm-started from the last solution.
+    Solve,
+    /// A lazily filled table of exact solutions, interpolated where that is accurate to the
+    /// settings' tolerance and solved where it is not (see [`LineTable`]).
+    Table(TableSettings),
+}
+
 /// Generalized mooring load at a pose.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MooringLoad {
@@ -44,12 +55,20 @@ pub struct MooringLoad {
 }
 
 /// Per-line warm starts and last solutions, preallocated by [`MooringSystem::state`].
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct MooringState {
     equilibria: Vec<Option<Equilibrium>>,
+    /// One table per line for [`LineEvaluation::Table`], none for [`LineEvaluation::Solve`].
+    tables: Vec<LineTable>,
 }
 
 impl MooringState {
+    /// Each line's table for [`LineEvaluation::Table`] (empty otherwise).
+    #[must_use]
+    pub fn tables(&self) -> &[LineTable] {
+        &self.tables
+    }
+
     /// Each line's solution at the last evaluated pose (`None` before the first evaluation).
     /// After a failed evaluation the lines before the failing one hold the new pose's
     /// solutions.
@@ -76,6 +95,7 @@ pub struct MooringSystem {
     seabed_z: f64,
     water_depth: f64,
     form: SystemForm,
+    evaluation: LineEvaluation,
 }
 
 fn invalid(field: &'static str, value: f64, reason: &'static str) -> MooringError {
@@ -143,7 +163,24 @@ impl MooringSystem {
             seabed_z,
             water_depth,
             form,
+            evaluation: LineEvaluation::Solve,
         })
+    }
+
+    /// This system with its lines evaluated by `evaluation` (the default is
+    /// [`LineEvaluation::Solve`]).
+    pub fn with_evaluation(mut self, evaluation: LineEvaluation) -> Result<Self, MooringError> {
+        if let LineEvaluation::Table(settings) = &evaluation {
+            settings.validate()?;
+        }
+        self.evaluation = evaluation;
+        Ok(self)
+    }
+
+    /// How the line forces are evaluated.
+    #[must_use]
+    pub fn evaluation(&self) -> LineEvaluation {
+        self.evaluation
     }
 
     /// Copies of `line` at `headings` (rad, direction from the spar to each anchor, from +X
@@ -222,6 +259,12 @@ impl MooringSystem {
     pub fn state(&self) -> MooringState {
         MooringState {
             equilibria: vec![None; self.lines.len()],
+            tables: match self.evaluation {
+                LineEvaluation::Solve => Vec::new(),
+                LineEvaluation::Table(settings) => {
+                    vec![LineTable::new(settings); self.lines.len()]
+                }
+            },
         }
     }
 
@@ -253,11 +296,15 @@ impl MooringSystem {
         kinematics: &Kinematics,
         state: &mut MooringState,
     ) -> Result<MooringLoad, MooringError> {
-        if state.equilibria.len() != self.lines.len() {
+        let tables = match self.evaluation {
+            LineEvaluation::Solve => 0,
+            LineEvaluation::Table(_) => self.lines.len(),
+        };
+        if state.equilibria.len() != self.lines.len() || state.tables.len() != tables {
             return Err(invalid(
                 "state",
                 state.equilibria.len() as f64,
-                "was made for a system with a different number of lines",
+                "was made for a system with other lines or another line evaluation",
             ));
         }
         let mut force = Vector6::zeros();
@@ -270,6 +317,7 @@ impl MooringSystem {
             .zip(state.equilibria.iter_mut())
             .enumerate()
         {
+            let table = state.tables.get_mut(index);
             let in_line = |source| MooringError::InLine {
                 line: index,
                 source: Box::new(source),
@@ -280,7 +328,10 @@ impl MooringSystem {
                 SystemForm::Exact => {
                     let height = p.z - self.seabed_z;
                     check_height(height, self.water_depth).map_err(in_line)?;
-                    ((moored.anchor.x - p.x).hypot(moored.anchor.y - p.y), height)
+                    {
+                        let (dx, dy) = (moored.anchor.x - p.x, moored.anchor.y - p.y);
+                        (dx.mul_add(dx, dy * dy).sqrt(), height)
+                    }
                 }
                 SystemForm::PaperSprings => {
                     let excursion = -(p - r).dot(&reference.direction);
@@ -288,10 +339,11 @@ impl MooringSystem {
                 }
             };
             let guess = slot.as_ref().map(|e| e.predict(span, height));
-            let e = moored
-                .line
-                .equilibrium(span, height, guess)
-                .map_err(in_line)?;
+            let e = match table {
+                Some(table) => table.equilibrium(&moored.line, span, height, guess),
+                None => moored.line.equilibrium(span, height, guess),
+            }
+            .map_err(in_line)?;
             *slot = Some(e);
             let (H, V, K) = (e.horizontal_force, e.vertical_force, e.stiffness);
             let (direction, A) = match self.form {

@@ -100,10 +100,7 @@ pub struct Problem<S, const N: usize> {
     pub velocity: SVector<f64, N>,
 }
 
-impl<S: StructuralSystem<N>, const N: usize> Problem<S, N>
-where
-    nalgebra::Const<N>: nalgebra::DimMin<nalgebra::Const<N>, Output = nalgebra::Const<N>>,
-{
+impl<S: StructuralSystem<N>, const N: usize> Problem<S, N> {
     /// The integrator started at this problem's initial state.
     ///
     /// # Errors

@@ -23,8 +23,8 @@ use spardyn_hydro::{
     Stretching, added_mass, rigid_body_mass, solid_cylinder_inertia,
 };
 use spardyn_mooring::{
-    InitialConfiguration, MooringState, MooringSystem, Segment, StretchModel, SystemForm,
-    initial_configuration,
+    InitialConfiguration, LineEvaluation, MooringState, MooringSystem, Segment, StretchModel,
+    SystemForm, TableSettings, initial_configuration,
 };
 
 use crate::damping::{modal_damping, rayleigh_damping};
@@ -33,7 +33,7 @@ use crate::modal::{Modes, diagonal_periods, modes};
 use crate::sea::{Sea, Waves, sea_of};
 use crate::spec::{
     AngleReference, CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec,
-    MooringModel, StretchSpec, StretchingSpec,
+    LineEvaluationSpec, MooringModel, StretchSpec, StretchingSpec,
 };
 
 /// Natural periods (s) at one pose.
@@ -468,7 +468,14 @@ fn build_mooring(
         -(water_depth - cg_depth),
         water_depth,
         form,
-    )?;
+    )?
+    .with_evaluation(match m.evaluation {
+        LineEvaluationSpec::Solve => LineEvaluation::Solve,
+        LineEvaluationSpec::Table => LineEvaluation::Table(TableSettings {
+            spacing: m.table_spacing,
+            tolerance: m.table_tolerance,
+        }),
+    })?;
     Ok((initial, system))
 }
 

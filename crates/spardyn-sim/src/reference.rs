@@ -5,8 +5,8 @@
 use crate::spec::{
     AngleReference, CaseSpec, CurrentSpec, DampingForm, DampingSpec, DiscretizationSpec,
     HeaveAddedMassSpec, HydrodynamicsSpec, Imbalance, InertiaSpec, InitialPosition, IterationSpec,
-    MooringModel, MooringSpec, SectionSpec, SegmentSpec, SimulationSpec, SiteSpec, SparSpec,
-    StartSpec, StiffnessSpec, StretchSpec, StretchingSpec, WaveKind, WavesSpec,
+    LineEvaluationSpec, MooringModel, MooringSpec, SectionSpec, SegmentSpec, SimulationSpec,
+    SiteSpec, SparSpec, StartSpec, StiffnessSpec, StretchSpec, StretchingSpec, WaveKind, WavesSpec,
 };
 
 fn segment(
@@ -92,6 +92,9 @@ pub fn paper_a() -> CaseSpec {
             maximum_strain: 0.02,
             model: MooringModel::Exact,
             stretch: StretchSpec::Exact,
+            evaluation: LineEvaluationSpec::Table,
+            table_spacing: 0.5,
+            table_tolerance: 1e-6,
             segments: vec![
                 segment("mooring_line", None, 293.2, 0.0889, 0.0032),
                 segment("clump", Some(40.0), 25000.0, 1.055, 0.8742),

@@ -86,12 +86,33 @@ pub struct Sample<'a> {
     pub displacement: &'a Vector6<f64>,
     /// Velocity (m/s, rad/s).
     pub velocity: &'a Vector6<f64>,
-    /// Wave elevation at the spar's reference axis (x = y = 0), ramp included (m).
-    pub wave_elevation: f64,
     /// Fairlead tension of each line (N).
     pub fairlead_tension: &'a [f64],
     /// Newmark iterations of the step that reached this instant (0 for the initial state).
     pub iterations: usize,
+    spar: &'a Spar,
+    ramp: Ramp,
+    /// The pose from the design position (m, rad).
+    pose: &'a Vector6<f64>,
+}
+
+impl Sample<'_> {
+    /// Wave elevation where the spar's displaced axis pierces the surface, ramp included (m):
+    /// computed on demand, since a summary-only run never reads it.
+    #[must_use]
+    pub fn wave_elevation(&self) -> f64 {
+        let kinematics = Kinematics::new(self.pose);
+        self.spar
+            .morison
+            .waterline(
+                &self.spar.sea,
+                self.ramp.at(self.time),
+                self.time,
+                self.pose,
+                &kinematics,
+            )
+            .elevation
+    }
 }
 
 /// Shared flags of a run.
@@ -233,26 +254,17 @@ pub fn run(
             *tension = equilibrium.map_or(f64::NAN, |e| e.fairlead_tension());
         }
         let response = state.displacement - spar.equilibrium;
-        let kinematics = Kinematics::new(&state.displacement);
-        let wave_elevation = spar
-            .morison
-            .waterline(
-                &spar.sea,
-                ramp.at(state.time),
-                state.time,
-                &state.displacement,
-                &kinematics,
-            )
-            .elevation;
         summary.add(state.time, &response, &tensions);
         observe(&Sample {
             index,
             time: state.time,
             displacement: &response,
             velocity: &state.velocity,
-            wave_elevation,
             fairlead_tension: &tensions,
             iterations,
+            spar,
+            ramp,
+            pose: &state.displacement,
         });
         if index > 0 {
             if let Some(counter) = monitor.steps {
@@ -329,7 +341,7 @@ impl Histories {
         self.time.push(sample.time);
         self.displacement.push((*sample.displacement).into());
         self.velocity.push((*sample.velocity).into());
-        self.wave_elevation.push(sample.wave_elevation);
+        self.wave_elevation.push(sample.wave_elevation());
         self.fairlead_tension
             .extend_from_slice(sample.fairlead_tension);
         self.iterations

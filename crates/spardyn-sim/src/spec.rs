@@ -113,6 +113,15 @@ pub struct MooringSpec {
     pub maximum_strain: f64,
     pub model: MooringModel,
     pub stretch: StretchSpec,
+    /// How the line forces are found at each load evaluation.
+    #[serde(default)]
+    pub evaluation: LineEvaluationSpec,
+    /// Node spacing of the line tables (m).
+    #[serde(default = "default_table_spacing")]
+    pub table_spacing: f64,
+    /// Largest fairlead position error (m) a table cell may have at its centre.
+    #[serde(default = "default_table_tolerance")]
+    pub table_tolerance: f64,
     /// Segments from the fairlead to the anchor.
     pub segments: Vec<SegmentSpec>,
 }
@@ -131,6 +140,24 @@ pub enum MooringModel {
     Exact,
     /// The paper's nonlinear horizontal springs (eqs. 15-17).
     Paper,
+}
+
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum LineEvaluationSpec {
+    /// Lazily tabulated exact solutions, interpolated to `table_tolerance`.
+    #[default]
+    Table,
+    /// An exact catenary solve at every evaluation.
+    Solve,
+}
+
+fn default_table_spacing() -> f64 {
+    spardyn_mooring::TableSettings::default().spacing
+}
+
+fn default_table_tolerance() -> f64 {
+    spardyn_mooring::TableSettings::default().tolerance
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]

@@ -9,7 +9,10 @@ use spardyn_sim::simulate::{Monitor, simulate};
 
 #[test]
 fn paper_a_equilibrium_balances_weight_buoyancy_and_mooring_pull() {
-    let spec = paper_a();
+    // The lines solved at every evaluation: the checks below are at the solver's precision,
+    // finer than the table's 1e-8 (`tests/verification/line_table.rs` compares the two).
+    let mut spec = paper_a();
+    spec.mooring.evaluation = spardyn_sim::spec::LineEvaluationSpec::Solve;
     let spar = Spar::build(&spec).expect("builds");
     let x = spar.equilibrium;
     // Upright and centred by symmetry (four lines at right angles, wave-free).

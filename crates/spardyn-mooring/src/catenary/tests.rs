@@ -182,3 +182,18 @@ proptest! {
         prop_assert!(J[(0, 0)] > 0.0 && J.determinant() > 0.0);
     }
 }
+
+#[test]
+fn asinh_matches_the_standard_library() {
+    for &x in &[
+        0.0, 1e-300, 1e-12, 1e-5, 0.3, 1.0, 7.5, 1e4, 1e12, 1e149, 1e151, 1e300,
+    ] {
+        for x in [x, -x] {
+            let (ours, std) = (super::asinh(x), x.asinh());
+            assert!(
+                (ours - std).abs() <= 4.0 * f64::EPSILON * std.abs(),
+                "asinh({x}) = {ours}, std {std}"
+            );
+        }
+    }
+}

@@ -8,6 +8,7 @@
 mod convergence;
 mod energy;
 mod free_decay;
+mod line_table;
 mod linear_response;
 mod mirror;
 mod still_water;

@@ -1,0 +1,386 @@
+//! Tabulated line response: the exact solution of a [`Line`] on a square grid of
+//! `(span, height)` nodes, interpolated between them by bicubic Hermite patches.
+//!
+//! A time-domain run solves every line at every load evaluation, a few hundred nanoseconds
+//! each even from a warm start; the fairleads, though, sweep only a small region of the
+//! `(span, height)` plane, so the same answers to a stated accuracy come from a table filled
+//! lazily over that region. Each node holds `f`, `df/dspan`, `df/dheight` and
+//! `d2f/(dspan dheight)` of `f = H` and `f = V`: the first three from the exact solve and its
+//! analytic stiffness, the cross derivative from the stiffness at `height +/- 1 cm` (central
+//! difference, error about `1e-4 f''''` in N/m^2). On a cell of side `h`, with local
+//! coordinates `u = (span - x_i) / h`, `w = (height - z_j) / h` in `[0, 1]`,
+//!
+//! ```text
+//! f(u, w) = [1 u u^2 u^3] A G A^T [1 w w^2 w^3]^T,    A = [ 1  0  0  0 ]
+//!                                                           [ 0  0  1  0 ]
+//!                                                           [-3  3 -2 -1 ]
+//!                                                           [ 2 -2  1  1 ]
+//! G = [ f00      f01      h fz00    h fz01   ]   (first index: span node,
+//!     [ f10      f11      h fz10    h fz11   ]    second: height node)
+//!     [ h fx00   h fx01   h^2 fxz00 h^2 fxz01]
+//!     [ h fx10   h fx11   h^2 fxz10 h^2 fxz11]
+//! ```
+//!
+//! which matches the four nodes' values and derivatives, so the interpolant is C1 across cells
+//! and its stiffness is the exact derivative of its force (Newton on it converges as on the
+//! exact line). The error is `O(h^4)` where the line stays in one regime; where the touchdown
+//! crosses from one segment to the next, or the line lifts off the seabed, the exact response
+//! is only C1 and the patch error is `O(h^2)`. Each cell is therefore accepted only if its four
+//! nodes and its centre are in the same regime and, at its centre, the patch's `(H, V)` put
+//! the line's fairlead within `tolerance` (m) of the centre (one closure evaluation: the
+//! position error of the tabulated force, independent of the stiffness' magnitude) and its
+//! stiffness is within `1e-4` (relative to its largest entry) of the exact one there. A cell
+//! that fails is solved exactly at every evaluation, as is one whose nodes cannot be solved.
+//!
+//! Nodes are solved from the line's cold guess, so a table's entries depend only on the line
+//! and the node, not on the order in which the run visits them: results are reproducible.
+
+use std::collections::HashMap;
+
+use nalgebra::{Matrix2, Matrix4, Vector2, Vector4};
+
+use crate::catenary::closure;
+use crate::error::MooringError;
+use crate::line::{Equilibrium, Line, LineGuess, Regime};
+
+/// Grid and acceptance test of a [`LineTable`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TableSettings {
+    /// Node spacing in span and height (m).
+    pub spacing: f64,
+    /// Largest fairlead position error (m) of a patch's forces at its cell's centre.
+    pub tolerance: f64,
+}
+
+impl Default for TableSettings {
+    /// 0.5 m cells, accepted to 1e-6 m.
+    fn default() -> Self {
+        Self {
+            spacing: 0.5,
+            tolerance: 1e-6,
+        }
+    }
+}
+
+impl TableSettings {
+    /// The first invalid setting, as `(field, value, reason)`.
+    pub(crate) fn validate(&self) -> Result<(), MooringError> {
+        for (field, value) in [
+            ("table_spacing", self.spacing),
+            ("table_tolerance", self.tolerance),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(MooringError::InvalidInput {
+                    field,
+                    value,
+                    reason: "must be finite and positive",
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Relative stiffness error a patch may have at its cell's centre.
+const STIFFNESS_TOLERANCE: f64 = 1e-4;
+/// Height step of the cross derivative's central difference (m).
+const CROSS_STEP: f64 = 0.01;
+
+/// `f`, `df/dspan`, `df/dheight`, `d2f/(dspan dheight)` at a node, for `f = H` and `f = V`.
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    values: [[f64; 4]; 2],
+    regime: Regime,
+}
+
+/// The interpolant of one cell: `f(u, w) = p(u)^T C p(w)` for `H` and `V`.
+#[derive(Clone, Copy, Debug)]
+struct Patch {
+    coefficients: [Matrix4<f64>; 2],
+    regime: Regime,
+}
+
+/// How a cell is evaluated.
+#[derive(Clone, Copy, Debug)]
+enum Cell {
+    Patch(Patch),
+    /// Failed its check: evaluated by its four children, a level deeper.
+    Refine,
+    /// Failed its check at the deepest level, or has an unsolvable node: solve exactly.
+    Solve,
+}
+
+/// Levels of refinement: cells of side `spacing / 2^level` for `level < LEVELS`.
+const LEVELS: u32 = 5;
+
+/// `(level, span index, height index)` of a cell or a node.
+type Key = (u32, i64, i64);
+
+/// The lazily filled table of one line (see the module docs).
+#[derive(Clone, Debug)]
+pub struct LineTable {
+    settings: TableSettings,
+    /// Nodes by their coarsest key (a node of level `l` at even indices is one of `l - 1`).
+    nodes: HashMap<Key, Option<Node>>,
+    cells: HashMap<Key, Cell>,
+    /// The last leaf cell used: consecutive evaluations of a run mostly fall in it.
+    last: Option<(Key, Cell)>,
+}
+
+impl LineTable {
+    /// An empty table.
+    #[must_use]
+    pub fn new(settings: TableSettings) -> Self {
+        Self {
+            settings,
+            nodes: HashMap::new(),
+            cells: HashMap::new(),
+            last: None,
+        }
+    }
+
+    /// Leaf cells built so far: `(interpolated, solved exactly)`.
+    #[must_use]
+    pub fn cell_counts(&self) -> (usize, usize) {
+        let count = |f: fn(&Cell) -> bool| self.cells.values().filter(|c| f(c)).count();
+        (
+            count(|c| matches!(c, Cell::Patch(_))),
+            count(|c| matches!(c, Cell::Solve)),
+        )
+    }
+
+    fn side(&self, level: u32) -> f64 {
+        self.settings.spacing / f64::from(1_u32 << level)
+    }
+
+    /// [`Line::equilibrium`] of `line` from the table: interpolated where a cell passed its
+    /// check, solved (from `guess`) where none did. `line` must be the line the table was
+    /// made for. The tension limits are checked as for a solve; `iterations` is 0 and
+    /// `residual` the tolerance for an interpolated answer.
+    pub fn equilibrium(
+        &mut self,
+        line: &Line,
+        span: f64,
+        height: f64,
+        guess: Option<LineGuess>,
+    ) -> Result<Equilibrium, MooringError> {
+        let spacing = self.settings.spacing;
+        let coordinates = |level: u32| {
+            let h = spacing / f64::from(1_u32 << level);
+            (span / h, height / h)
+        };
+        let (u, w) = coordinates(LEVELS - 1);
+        if !(u.is_finite() && w.is_finite() && u.abs() < 1e15 && w.abs() < 1e15) {
+            return line.equilibrium(span, height, guess);
+        }
+        let index = |level: u32| {
+            let (u, w) = coordinates(level);
+            (level, u.floor() as i64, w.floor() as i64)
+        };
+        let (key, cell) = match self.last {
+            Some((key, cell)) if index(key.0) == key => (key, cell),
+            _ => {
+                let mut level = 0;
+                loop {
+                    let key = index(level);
+                    match self.cell(line, key) {
+                        Cell::Refine => level += 1,
+                        cell => {
+                            self.last = Some((key, cell));
+                            break (key, cell);
+                        }
+                    }
+                }
+            }
+        };
+        match cell {
+            Cell::Refine | Cell::Solve => line.equilibrium(span, height, guess),
+            Cell::Patch(patch) => {
+                let (u, w) = coordinates(key.0);
+                let e = patch.equilibrium(
+                    span,
+                    height,
+                    u - key.1 as f64,
+                    w - key.2 as f64,
+                    self.side(key.0),
+                    self.settings.tolerance,
+                );
+                line.check_tensions(&e)?;
+                Ok(e)
+            }
+        }
+    }
+
+    fn cell(&mut self, line: &Line, key: Key) -> Cell {
+        if let Some(cell) = self.cells.get(&key) {
+            return *cell;
+        }
+        let (level, i, j) = key;
+        let corners = [(i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)]
+            .map(|(a, b)| self.node(line, (level, a, b)));
+        let refine_or_solve = if level + 1 < LEVELS {
+            Cell::Refine
+        } else {
+            Cell::Solve
+        };
+        let cell = match corners {
+            [Some(n00), Some(n10), Some(n01), Some(n11)] => {
+                match Patch::new([[n00, n01], [n10, n11]]) {
+                    Some(patch)
+                        if patch.passes_check(line, key, self.side(level), &self.settings) =>
+                    {
+                        Cell::Patch(patch)
+                    }
+                    _ => refine_or_solve,
+                }
+            }
+            _ => Cell::Solve,
+        };
+        self.cells.insert(key, cell);
+        cell
+    }
+
+    /// The node `key`, its derivatives scaled to the side of the cells of `key`'s level.
+    fn node(&mut self, line: &Line, key: Key) -> Option<Node> {
+        let (mut level, mut i, mut j) = key;
+        while level > 0 && i % 2 == 0 && j % 2 == 0 {
+            (level, i, j) = (level - 1, i / 2, j / 2);
+        }
+        let h = self.side(level);
+        let node = *self
+            .nodes
+            .entry((level, i, j))
+            .or_insert_with(|| solve_node(line, i as f64 * h, j as f64 * h, h));
+        // Rescale the derivatives from the coarsest level's side to the asked one's.
+        let ratio = f64::from(1_u32 << (key.0 - level));
+        node.map(|n| n.rescaled(1.0 / ratio))
+    }
+}
+
+impl Node {
+    /// The same node with its derivatives scaled for cells `factor` times the side.
+    fn rescaled(self, factor: f64) -> Self {
+        let scale =
+            |[f, fx, fz, fxz]: [f64; 4]| [f, factor * fx, factor * fz, factor * factor * fxz];
+        Self {
+            values: self.values.map(scale),
+            regime: self.regime,
+        }
+    }
+}
+
+/// The node at `(span, height)`, its derivatives scaled to the cell side `h`
+/// (`[f, h fx, h fz, h^2 fxz]`); `None` where the line or its neighbours 1 cm above and
+/// below cannot be solved.
+fn solve_node(line: &Line, span: f64, height: f64, h: f64) -> Option<Node> {
+    let e = line.equilibrium(span, height, None).ok()?;
+    let above = line.equilibrium(span, height + CROSS_STEP, None).ok()?;
+    let below = line.equilibrium(span, height - CROSS_STEP, None).ok()?;
+    let cross = (above.stiffness - below.stiffness) / (2.0 * CROSS_STEP);
+    let k = e.stiffness;
+    let scaled =
+        |f: f64, row: usize| [f, h * k[(row, 0)], h * k[(row, 1)], h * h * cross[(row, 0)]];
+    Some(Node {
+        values: [scaled(e.horizontal_force, 0), scaled(e.vertical_force, 1)],
+        regime: e.regime,
+    })
+}
+
+/// `p(u) = [1, u, u^2, u^3]` and `p'(u)`.
+fn powers(u: f64) -> (Vector4<f64>, Vector4<f64>) {
+    (
+        Vector4::new(1.0, u, u * u, u * u * u),
+        Vector4::new(0.0, 1.0, 2.0 * u, 3.0 * u * u),
+    )
+}
+
+impl Patch {
+    /// The patch through `nodes[span node][height node]`, `None` unless all four are in the
+    /// same regime.
+    fn new(nodes: [[Node; 2]; 2]) -> Option<Self> {
+        let regime = nodes[0][0].regime;
+        if nodes.iter().flatten().any(|n| n.regime != regime) {
+            return None;
+        }
+        #[rustfmt::skip]
+        let A = Matrix4::new(
+            1.0, 0.0, 0.0, 0.0,
+            0.0, 0.0, 1.0, 0.0,
+            -3.0, 3.0, -2.0, -1.0,
+            2.0, -2.0, 1.0, 1.0,
+        );
+        let coefficients = [0, 1].map(|f| {
+            let v = |a: usize, b: usize, k: usize| nodes[a][b].values[f][k];
+            #[rustfmt::skip]
+            let G = Matrix4::new(
+                v(0, 0, 0), v(0, 1, 0), v(0, 0, 2), v(0, 1, 2),
+                v(1, 0, 0), v(1, 1, 0), v(1, 0, 2), v(1, 1, 2),
+                v(0, 0, 1), v(0, 1, 1), v(0, 0, 3), v(0, 1, 3),
+                v(1, 0, 1), v(1, 1, 1), v(1, 0, 3), v(1, 1, 3),
+            );
+            A * G * A.transpose()
+        });
+        Some(Self {
+            coefficients,
+            regime,
+        })
+    }
+
+    /// `(H, V)` and `d(H, V)/d(span, height)` at the local coordinates `(u, w)` of a cell of
+    /// side `h`.
+    fn evaluate(&self, u: f64, w: f64, h: f64) -> (Vector2<f64>, Matrix2<f64>) {
+        let (pu, dpu) = powers(u);
+        let (pw, dpw) = powers(w);
+        let mut forces = Vector2::zeros();
+        let mut stiffness = Matrix2::zeros();
+        for (f, c) in self.coefficients.iter().enumerate() {
+            let (cw, cdw) = (c * pw, c * dpw);
+            forces[f] = pu.dot(&cw);
+            stiffness[(f, 0)] = dpu.dot(&cw) / h;
+            stiffness[(f, 1)] = pu.dot(&cdw) / h;
+        }
+        (forces, stiffness)
+    }
+
+    fn equilibrium(
+        &self,
+        span: f64,
+        height: f64,
+        u: f64,
+        w: f64,
+        h: f64,
+        residual: f64,
+    ) -> Equilibrium {
+        let (forces, stiffness) = self.evaluate(u, w, h);
+        Equilibrium {
+            span,
+            height,
+            horizontal_force: forces.x,
+            vertical_force: forces.y,
+            stiffness,
+            regime: self.regime,
+            iterations: 0,
+            residual,
+        }
+    }
+
+    /// The check of the module docs at the centre of the cell `key`: same regime, fairlead
+    /// position error within the tolerance, stiffness within [`STIFFNESS_TOLERANCE`].
+    fn passes_check(&self, line: &Line, key: Key, h: f64, settings: &TableSettings) -> bool {
+        let (span, height) = ((key.1 as f64 + 0.5) * h, (key.2 as f64 + 0.5) * h);
+        let (forces, stiffness) = self.evaluate(0.5, 0.5, h);
+        if !(forces.x > 0.0) {
+            return false;
+        }
+        let c = closure(line.segments(), line.elasticity(), forces.x, forces.y);
+        let regime = Regime::from_touchdown(c.touchdown);
+        let position_error = (c.x - span).abs().max((c.z - height).abs());
+        let exact = c.jacobian.try_inverse();
+        regime == self.regime
+            && position_error <= settings.tolerance
+            && exact.is_some_and(|k| (stiffness - k).amax() <= STIFFNESS_TOLERANCE * k.amax())
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,91 @@
+use super::*;
+use crate::line::StretchModel;
+use crate::test_lines::paper_a;
+
+/// Largest errors of the table against the exact solve over a grid of points around the
+/// paper's initial configuration (excursions of -40..+25 m, heights +/- 6 m): `(H and V
+/// relative to the tension, stiffness relative to its largest entry, points, points solved
+/// exactly)`.
+fn errors(stretch: StretchModel, settings: TableSettings) -> (f64, f64, usize, usize) {
+    let (line, span0, height0) = paper_a(stretch);
+    let mut table = LineTable::new(settings);
+    let (mut force, mut stiffness) = (0.0_f64, 0.0_f64);
+    let (mut points, mut solved) = (0, 0);
+    for a in 0..=130 {
+        for b in 0..=24 {
+            // Off the grid's nodes and centres, so that the test sees interpolated values.
+            let span = span0 - 40.0 + 0.5 * f64::from(a) + 0.137;
+            let height = height0 - 6.0 + 0.5 * f64::from(b) + 0.311;
+            let exact = line.equilibrium(span, height, None).expect("exact");
+            let tabulated = table.equilibrium(&line, span, height, None).expect("table");
+            let tension = exact.fairlead_tension();
+            force = force
+                .max((tabulated.horizontal_force - exact.horizontal_force).abs() / tension)
+                .max((tabulated.vertical_force - exact.vertical_force).abs() / tension);
+            stiffness = stiffness
+                .max((tabulated.stiffness - exact.stiffness).amax() / exact.stiffness.amax());
+            assert_eq!(tabulated.regime, exact.regime, "at ({span}, {height})");
+            points += 1;
+            // A cold solve takes at least one iteration; an interpolation none.
+            solved += usize::from(tabulated.iterations > 0);
+        }
+    }
+    (force, stiffness, points, solved)
+}
+
+#[test]
+fn table_matches_the_exact_line() {
+    for stretch in [StretchModel::Exact, StretchModel::Paper] {
+        // Measured: force 5.8e-9 and 6.0e-9, stiffness 1.7e-5 and 1.4e-5, 5 and 4 of 3275
+        // points solved (next to the clump's lift-off, where the response is only C1).
+        let (force, stiffness, points, solved) = errors(stretch, TableSettings::default());
+        assert!(force < 2e-8, "{stretch:?}: force error {force}");
+        assert!(stiffness < 1e-4, "{stretch:?}: stiffness error {stiffness}");
+        assert!(
+            solved * 100 < points,
+            "{stretch:?}: {solved} of {points} solved"
+        );
+    }
+}
+
+#[test]
+fn a_coarse_table_refines_and_a_tight_one_solves() {
+    // 0.5 m cells fail the default check next to the clump's lift-off and are refined.
+    let (line, span0, height0) = paper_a(StretchModel::Exact);
+    let mut table = LineTable::new(TableSettings::default());
+    table
+        .equilibrium(&line, span0 + 6.1, height0, None)
+        .expect("table");
+    assert!(table.cells.values().any(|c| matches!(c, Cell::Refine)));
+    // A tolerance no patch can meet makes every cell an exact solve, with the solve's answer.
+    let mut tight = LineTable::new(TableSettings {
+        spacing: 0.5,
+        tolerance: 1e-300,
+    });
+    let e = tight
+        .equilibrium(&line, span0 + 1.3, height0 - 0.7, None)
+        .expect("solve");
+    let exact = line
+        .equilibrium(span0 + 1.3, height0 - 0.7, None)
+        .expect("exact");
+    assert_eq!(e.horizontal_force, exact.horizontal_force);
+    assert_eq!(tight.cell_counts(), (0, 1));
+}
+
+#[test]
+fn table_reports_the_solver_errors() {
+    let (line, span0, height0) = paper_a(StretchModel::Exact);
+    let mut table = LineTable::new(TableSettings::default());
+    // Far beyond the line's reach: overstretched, as the solve says.
+    let far = table.equilibrium(&line, span0 + 400.0, height0, None);
+    assert_eq!(
+        std::mem::discriminant(&far.expect_err("too far")),
+        std::mem::discriminant(
+            &line
+                .equilibrium(span0 + 400.0, height0, None)
+                .expect_err("too far")
+        )
+    );
+    assert!(table.equilibrium(&line, f64::NAN, height0, None).is_err());
+    assert!(table.equilibrium(&line, span0, -1.0, None).is_err());
+}
