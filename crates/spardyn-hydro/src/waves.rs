@@ -272,13 +272,13 @@ impl AiryWave {
         (rising, falling)
     }
 
-    /// The kinematics from `sin theta`, `cos theta` and the depth exponentials: the one place
+    /// The kinematics from `sin theta`, `cos theta` and the numerators `cosh = e^{kz} +
+    /// e^{-k(z + 2h)}`, `sinh = e^{kz} - e^{-k(z + 2h)}` of the depth factors: the one place
     /// the formulas of the module docs are written.
     #[inline(always)]
-    fn kinematics_from(&self, sin: f64, cos: f64, rising: f64, falling: f64) -> FluidKinematics {
-        let cosh_cos = (rising + falling) * cos;
-        let cosh_sin = (rising + falling) * sin;
-        let sinh = rising - falling;
+    fn kinematics_from(&self, sin: f64, cos: f64, cosh: f64, sinh: f64) -> FluidKinematics {
+        let cosh_cos = cosh * cos;
+        let cosh_sin = cosh * sin;
         let [velocity_x, velocity_y] = self.horizontal_velocity_scale;
         let [acceleration_x, acceleration_y] = self.horizontal_acceleration_scale;
         FluidKinematics {
@@ -305,14 +305,11 @@ impl WaveField for AiryWave {
     fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
         let (sin, cos) = self.phase(x, y, t).sin_cos();
         let (rising, falling) = self.depth_exponentials(z);
-        self.kinematics_from(sin, cos, rising, falling)
+        self.kinematics_from(sin, cos, rising + falling, rising - falling)
     }
 
     /// Two `sin_cos` and two `exp` for the whole line: the phase advances by a rotation and
-    /// the depth exponentials by constant factors. The walk runs as two interleaved sequences,
-    /// the even and the odd points, each advancing by two steps (the rotation by twice the
-    /// angle, the factors squared): half the dependency chain, and the two lanes of one SSE2
-    /// register.
+    /// the depth exponentials by constant factors ([`AiryWave::walk`]).
     #[inline]
     fn for_each_on_line<F>(
         &self,
@@ -320,7 +317,7 @@ impl WaveField for AiryWave {
         step: &Vector3<f64>,
         count: usize,
         t: f64,
-        mut visit: F,
+        visit: F,
     ) where
         F: FnMut(usize, &FluidKinematics),
     {
@@ -332,12 +329,54 @@ impl WaveField for AiryWave {
         // value would stay zero.
         let last = count - 1;
         let (origin, delta, upward) = downward_walk(start, step, last);
+        let line = Line {
+            phase: self.phase(origin.x, origin.y, t).sin_cos(),
+            step: (self.k * (delta.x * self.cos_heading + delta.y * self.sin_heading)).sin_cos(),
+            depth: self.depth_exponentials(origin.z),
+            factor: (self.k * delta.z).exp(),
+        };
         let index = |n: usize| if upward { last - n } else { n };
-        let (sin, cos) = self.phase(origin.x, origin.y, t).sin_cos();
-        let (sin_step, cos_step) =
-            (self.k * (delta.x * self.cos_heading + delta.y * self.sin_heading)).sin_cos();
-        let (rising, falling) = self.depth_exponentials(origin.z);
-        let rising_factor = (self.k * delta.z).exp();
+        let deepest = origin.z + delta.z * last as f64;
+        if self.k * (deepest + self.water_depth) >= NEGLIGIBLE_FALLING {
+            self.walk::<false, _>(&line, count, index, visit);
+        } else {
+            self.walk::<true, _>(&line, count, index, visit);
+        }
+    }
+}
+
+/// `k (z + h)` from which the falling half of the depth factors, `e^{-k(z + 2h)} = e^{kz}
+/// e^{-2k(z + h)}`, is below 1e-15 of the rising half (`e^{-34.6} = 1e-15`), less than the
+/// rounding of a line walk's recurrence: [`AiryWave::walk`] leaves it out below this depth.
+const NEGLIGIBLE_FALLING: f64 = 17.3;
+
+/// The start of a line walk: `(sin, cos)` of the first point's phase and of the step's
+/// phase increment, the depth exponentials at the first point (rising, falling) and the
+/// rising one's factor per step.
+struct Line {
+    phase: (f64, f64),
+    step: (f64, f64),
+    depth: (f64, f64),
+    factor: f64,
+}
+
+impl AiryWave {
+    /// `visit(index(n), kinematics)` at the points `n < count` of `line`, the falling half of
+    /// the depth factors only if `FALLING`. Two interleaved sequences, the even and the odd
+    /// points, each advance by two steps (the rotation by twice the angle, the factors
+    /// squared): half the dependency chain of one sequence.
+    #[inline(always)]
+    fn walk<const FALLING: bool, F>(
+        &self,
+        line: &Line,
+        count: usize,
+        index: impl Fn(usize) -> usize,
+        mut visit: F,
+    ) where
+        F: FnMut(usize, &FluidKinematics),
+    {
+        let ((sin, cos), (sin_step, cos_step)) = (line.phase, line.step);
+        let ((rising, falling), rising_factor) = (line.depth, line.factor);
         // `e^{-k(z + 2h)}` grows downward by the inverse factor; it is at most `e^{-kh}` in the
         // water column, so it cannot overflow there. Where the factor's inverse would overflow
         // (a step of `k |dz| > 708`) both halves are below 1e-307 a step down: zero.
@@ -361,11 +400,19 @@ impl WaveField for AiryWave {
         );
         let rising_factor = rising_factor * rising_factor;
         let falling_factor = inverse(rising_factor);
+        let at =
+            |l: usize, sin: &[f64; 2], cos: &[f64; 2], rising: &[f64; 2], falling: &[f64; 2]| {
+                if FALLING {
+                    let (r, f) = (rising[l], falling[l]);
+                    self.kinematics_from(sin[l], cos[l], r + f, r - f)
+                } else {
+                    self.kinematics_from(sin[l], cos[l], rising[l], rising[l])
+                }
+            };
         let mut n = 0;
         while n + 1 < count {
-            let kinematics: [FluidKinematics; 2] = std::array::from_fn(|l| {
-                self.kinematics_from(sin[l], cos[l], rising[l], falling[l])
-            });
+            let kinematics: [FluidKinematics; 2] =
+                std::array::from_fn(|l| at(l, &sin, &cos, &rising, &falling));
             visit(index(n), &kinematics[0]);
             visit(index(n + 1), &kinematics[1]);
             for l in 0..2 {
@@ -374,15 +421,14 @@ impl WaveField for AiryWave {
                     cos[l] * cos_step - sin[l] * sin_step,
                 );
                 rising[l] *= rising_factor;
-                falling[l] *= falling_factor;
+                if FALLING {
+                    falling[l] *= falling_factor;
+                }
             }
             n += 2;
         }
         if n < count {
-            visit(
-                index(n),
-                &self.kinematics_from(sin[0], cos[0], rising[0], falling[0]),
-            );
+            visit(index(n), &at(0, &sin, &cos, &rising, &falling));
         }
     }
 }
