@@ -30,6 +30,18 @@ fn round(v: f64) -> f64 {
     (v + ROUNDER) - ROUNDER
 }
 
+/// `a b + c`: one fused multiply-add where the build enables FMA (`-C target-feature=+fma`, or
+/// a `-C target-cpu` that has it), else a multiplication and an addition (`f64::mul_add`
+/// without FMA is a libm call).
+#[inline(always)]
+pub(crate) fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+    if cfg!(target_feature = "fma") {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
+}
+
 /// `e^x` (module docs).
 #[inline(always)]
 pub(crate) fn exp(x: f64) -> f64 {

@@ -18,75 +18,124 @@
 //! total elevation.
 //!
 //! # How the sum is made fast
+//! Each component is carried as two complex numbers (m/s), its rising and falling halves
+//! weighted by the velocity amplitude `v_i = omega_i a_i / (1 - e^{-2 k_i h})`:
+//!
+//! ```text
+//! W_i  = v_i R_i e^{+i theta_i}                   (rising)
+//! W'_i = v_i F_i e^{-i theta_i}                  (falling, the conjugate phase)
+//! ```
+//!
+//! so that, with `S = W + W'` and `D = W - W'`, every output is one addition or one
+//! multiply-add per component:
+//!
+//! ```text
+//! u_h = sum Re S (along b_i)     w = sum Im S
+//! du_h/dt = sum omega_i Im D     dw/dt = -sum omega_i Re D     p/rho = sum c_i Re S
+//! ```
+//!
+//! with `c_i = (g / omega_i) tanh(k_i h)` (m). The falling half needs no transcendental of its
+//! own: `W'_i = v_i e^{-2 k_i h} (cos theta_i - i sin theta_i) / R_i`.
+//!
 //! The Morison model samples the wave at evenly spaced points of a line (its strips,
-//! [`WaveField::for_each_on_line`]). Each exponential term `c_i e^{kappa_i z + i theta_i}`
-//! (`kappa_i = k_i` for `R`, `-k_i` for `F`) is then a geometric sequence along the line: its
-//! complex value `Z_i` at the first point costs one `exp` and one `sin_cos`, and it advances to
-//! the next point by one complex multiplication with the ratio `e^{kappa_i dz + i k_i d.dx}`
-//! (another `exp` and `sin_cos` per term and line, none per point). Per point and term the work
-//! is that multiplication and seven multiply-adds into the velocity, acceleration and pressure
-//! sums, on arrays laid out per quantity (structure of arrays) and accumulated in four lanes so
-//! that the compiler vectorizes across components (terms in blocks of four, one array per quantity). The per-line `exp` and `sin_cos` are the
-//! branch-free polynomials of `fastmath` (a few ulp), which vectorize too.
+//! [`WaveField::for_each_on_line`]). Along the line, `W_i` is a geometric sequence of ratio
+//! `r_i = e^{k_i dz + i k_i d.dx}` for the step `d`, and `W'_i` one of ratio `1 / r_i`: the
+//! line's set-up is one `exp` and one `sin_cos` for `W_i` at its first point and another pair
+//! for `r_i`, per component; each further point costs per component one complex
+//! multiplication per half and the five sums above (seven in a spread sea, where `u_h` and
+//! `du_h/dt` are split along X and Y per component; a long-crested sea projects the two
+//! horizontal sums once). The components are laid out in blocks of `LANES` (two with the
+//! baseline SSE2, four where the build enables AVX), one array per quantity, so that the
+//! compiler vectorizes across components; the multiply-adds fuse where the build enables FMA.
+//! The set-up's `exp` and `sin_cos` are the branch-free polynomials of `fastmath` (a few ulp),
+//! which vectorize too.
 //!
-//! Two exact-to-rounding economies: the `F_i` terms are kept only where `e^{-k_i h}` exceeds
-//! 4e-18 (`k_i h < 40`; deeper, `F_i <= e^{-k_i h}` is below the rounding of `R_i` at the
-//! surface); and the `R_i` terms are sorted by decreasing `k_i`, so that walking down the line a
-//! term whose `e^{k_i z}` has fallen below 1e-17 (and every shorter wave before it) is dropped
-//! from the remaining points.
+//! # What is left out, and the bound on it
+//! The components are sorted by increasing `k_i`. Walking down a line, a rising half whose
+//! `R_i` has fallen below `1e-17` is dropped from the remaining points (blocks of short waves
+//! are dropped whole, once every lane is negligible); a falling half is kept only on lines
+//! whose deepest point `z_min` has `k_i (2h + z_min) < 40`, so that the dropped `F_i` are below
+//! `e^{-40} = 4e-18` on the whole line (and a falling half goes with its rising one). Each
+//! output is thus short of the full sum by less than `1e-17 sum_i |w_i|` (`w_i` the output's
+//! weight of component `i`: `v_i`, `omega_i v_i` or `c_i v_i`), far below its rounding.
 //!
-//! The per-line state (`Z_i` and the ratios, four numbers per term) lives in a thread-local
-//! buffer that grows once to the largest sea seen: no allocation per call. Blocks of rising
-//! terms are dropped whole, once all four are negligible.
+//! The per-line state (`W`, `W'` and their ratios, eight numbers per component) lives in a
+//! thread-local buffer that grows once to the largest sea seen: no allocation per call.
 
 use std::cell::RefCell;
 
 use nalgebra::Vector3;
 
 use crate::error::{HydroError, positive};
-use crate::fastmath::{exp, sin_cos};
+use crate::fastmath::{exp, mul_add, sin_cos};
 use crate::spectrum::Component;
 use crate::waves::{FluidKinematics, WaveField, wavenumber};
 
-/// `F_i` terms are kept while `k_i h` is below this (`e^{-40} = 4e-18`).
-const FALLING_KH_LIMIT: f64 = 40.0;
-/// A block of rising terms is dropped once every `|e^{k z}|^2` in it falls below this.
-const NEGLIGIBLE_SQUARED: f64 = 1e-34;
-const LANES: usize = 4;
+/// A falling half is kept while `k (2h + z_min)` is below this (`e^{-40} = 4e-18`).
+const FALLING_EXPONENT_LIMIT: f64 = 40.0;
+/// A rising half is dropped once `e^{k z}` is below this.
+const NEGLIGIBLE: f64 = 1e-17;
+/// Components per block: one SSE2 register of doubles, or one AVX register.
+const LANES: usize = if cfg!(target_feature = "avx") { 4 } else { 2 };
 type Lanes = [f64; LANES];
 
-/// Four exponential terms, one array per quantity (the lanes vectorize). Unused lanes of the
-/// last block have zero weights.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct Block {
-    /// `kappa`: `k` (rising) or `-k` (falling), 1/m.
-    depth_rate: Lanes,
-    /// `0` (rising) or `-2 k h` (falling).
-    depth_offset: Lanes,
-    /// `k cos b`, `k sin b` (1/m), `omega` (rad/s), `phi` (rad).
-    kx: Lanes,
-    ky: Lanes,
-    omega: Lanes,
-    phase: Lanes,
-    /// Weights of `Re Z` and `Im Z` in each output (velocity and acceleration components,
-    /// pressure per unit density).
-    ux: Lanes,
-    uy: Lanes,
-    uz: Lanes,
-    ax: Lanes,
-    ay: Lanes,
-    az: Lanes,
-    p: Lanes,
+/// The components' constants by increasing wavenumber, one vector per quantity (structure of
+/// arrays), padded to whole blocks of `LANES` with components of zero weight.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Terms {
+    /// `k` (1/m), and `k cos b`, `k sin b`.
+    k: Vec<f64>,
+    kx: Vec<f64>,
+    ky: Vec<f64>,
+    /// `omega` (rad/s), `phi` (rad), `a` (m).
+    omega: Vec<f64>,
+    phase: Vec<f64>,
+    amplitude: Vec<f64>,
+    /// `v = omega a / (1 - e^{-2kh})` (m/s).
+    velocity: Vec<f64>,
+    /// `v e^{-2kh}` (m/s) where `k h < 40`, else 0: the falling half's weight.
+    falling: Vec<f64>,
+    /// `c = (g / omega) tanh(kh)` (m): pressure per unit density and of velocity weight.
+    pressure: Vec<f64>,
+    /// `cos b`, `sin b`, `omega cos b`, `omega sin b` (for a spread sea).
+    cos: Vec<f64>,
+    sin: Vec<f64>,
+    omega_cos: Vec<f64>,
+    omega_sin: Vec<f64>,
+    /// `(1e-17 v)^2`: `|W|^2` below this means `e^{kz} < 1e-17`. Infinite in the padding.
+    negligible: Vec<f64>,
 }
 
-/// The elevation's constants, four components per block.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct SurfaceBlock {
-    kx: Lanes,
-    ky: Lanes,
-    omega: Lanes,
-    phase: Lanes,
-    amplitude: Lanes,
+/// A sea state of linear components (module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct IrregularSea {
+    components: Vec<Component>,
+    water_depth: f64,
+    gravity: f64,
+    terms: Terms,
+    /// Number of leading blocks with a falling half (`k h < 40` in some lane).
+    falling_blocks: usize,
+    term_count: usize,
+    /// `(cos b, sin b)` of a long-crested sea (every component along `b`); `None` when spread.
+    heading: Option<(f64, f64)>,
+}
+
+/// Per-line state, laid out as [`Terms`]: `W`, `W'` and their ratios along the line.
+#[derive(Debug, Default)]
+struct State {
+    re: Vec<f64>,
+    im: Vec<f64>,
+    ratio_re: Vec<f64>,
+    ratio_im: Vec<f64>,
+    falling_re: Vec<f64>,
+    falling_im: Vec<f64>,
+    falling_ratio_re: Vec<f64>,
+    falling_ratio_im: Vec<f64>,
+}
+
+thread_local! {
+    /// Per-line state of [`IrregularSea::for_each_on_line`].
+    static SCRATCH: RefCell<State> = RefCell::new(State::default());
 }
 
 /// One component's constants.
@@ -97,100 +146,309 @@ struct Wave {
     sin: f64,
     phase: f64,
     amplitude: f64,
-    /// `omega a / (1 - e^{-2kh})`, `omega^2 a / (1 - e^{-2kh})`, `g a / (1 + e^{-2kh})`.
     velocity: f64,
-    acceleration: f64,
+    falling: f64,
     pressure: f64,
 }
 
-/// A sea state of linear components (module docs).
-#[derive(Clone, Debug, PartialEq)]
-pub struct IrregularSea {
-    components: Vec<Component>,
-    water_depth: f64,
-    gravity: f64,
-    /// The rising terms by decreasing wavenumber, then the falling ones.
-    blocks: Vec<Block>,
-    /// Number of blocks of rising terms.
-    rising_blocks: usize,
-    surface: Vec<SurfaceBlock>,
-    term_count: usize,
-    /// Whether any term has a `y` velocity (heading off the X axis).
-    spread: bool,
-}
-
-/// Per-line state of a block: `Z` and the ratio.
-#[derive(Clone, Copy, Debug, Default)]
-struct Walker {
-    re: Lanes,
-    im: Lanes,
-    ratio_re: Lanes,
-    ratio_im: Lanes,
-}
-
-thread_local! {
-    /// Per-line state of [`IrregularSea::for_each_on_line`].
-    static SCRATCH: RefCell<Vec<Walker>> = const { RefCell::new(Vec::new()) };
-}
-
-fn blocks_of(waves: &[&Wave], falling: bool, water_depth: f64) -> Vec<Block> {
-    let sign = if falling { -1.0 } else { 1.0 };
-    waves
-        .chunks(LANES)
-        .map(|chunk| {
-            let mut b = Block::default();
-            for (l, w) in chunk.iter().enumerate() {
-                b.depth_rate[l] = sign * w.k;
-                b.depth_offset[l] = if falling {
-                    -2.0 * w.k * water_depth
-                } else {
-                    0.0
-                };
-                b.kx[l] = w.k * w.cos;
-                b.ky[l] = w.k * w.sin;
-                b.omega[l] = w.omega;
-                b.phase[l] = w.phase;
-                b.ux[l] = w.velocity * w.cos;
-                b.uy[l] = w.velocity * w.sin;
-                b.uz[l] = sign * w.velocity;
-                b.ax[l] = w.acceleration * w.cos;
-                b.ay[l] = w.acceleration * w.sin;
-                b.az[l] = -sign * w.acceleration;
-                b.p[l] = w.pressure;
-            }
-            b
-        })
-        .collect()
-}
-
-impl Block {
-    /// `Z = e^{kappa z + offset} e^{i theta}` of each lane at `(x, y, z, t)`.
-    #[inline(always)]
-    fn values(&self, x: f64, y: f64, z: f64, t: f64) -> (Lanes, Lanes) {
-        let mut re = [0.0; LANES];
-        let mut im = [0.0; LANES];
-        for l in 0..LANES {
-            let theta = self.kx[l] * x + self.ky[l] * y - self.omega[l] * t + self.phase[l];
-            let (sin, cos) = sin_cos(theta);
-            let factor = exp(self.depth_rate[l] * z + self.depth_offset[l]);
-            re[l] = factor * cos;
-            im[l] = factor * sin;
+impl Terms {
+    /// `waves` sorted by increasing `k`.
+    fn new(waves: &[Wave]) -> Self {
+        let mut terms = Self::default();
+        let padding = waves.len().next_multiple_of(LANES) - waves.len();
+        let zero = Wave {
+            k: 0.0,
+            omega: 0.0,
+            cos: 0.0,
+            sin: 0.0,
+            phase: 0.0,
+            amplitude: 0.0,
+            velocity: 0.0,
+            falling: 0.0,
+            pressure: 0.0,
+        };
+        for w in waves.iter().chain(std::iter::repeat_n(&zero, padding)) {
+            terms.k.push(w.k);
+            terms.kx.push(w.k * w.cos);
+            terms.ky.push(w.k * w.sin);
+            terms.omega.push(w.omega);
+            terms.phase.push(w.phase);
+            terms.amplitude.push(w.amplitude);
+            terms.velocity.push(w.velocity);
+            terms.falling.push(w.falling);
+            terms.pressure.push(w.pressure);
+            terms.cos.push(w.cos);
+            terms.sin.push(w.sin);
+            terms.omega_cos.push(w.omega * w.cos);
+            terms.omega_sin.push(w.omega * w.sin);
+            terms.negligible.push(if w.velocity > 0.0 {
+                (NEGLIGIBLE * w.velocity).powi(2)
+            } else {
+                f64::INFINITY
+            });
         }
-        (re, im)
+        terms
     }
 
-    /// The ratio `e^{kappa dz + i k d.dx}` of each lane for the step `delta`.
-    #[inline(always)]
-    fn ratios(&self, delta: &Vector3<f64>) -> (Lanes, Lanes) {
-        let mut re = [0.0; LANES];
-        let mut im = [0.0; LANES];
-        for l in 0..LANES {
-            let (sin, cos) = sin_cos(self.kx[l] * delta.x + self.ky[l] * delta.y);
-            let ratio = exp(self.depth_rate[l] * delta.z);
-            re[l] = ratio * cos;
-            im[l] = ratio * sin;
+    fn len(&self) -> usize {
+        self.k.len()
+    }
+
+    /// `a cos theta` of each component at `(x, y)` (m), time `t` (s), into `out`.
+    fn elevations(&self, x: f64, y: f64, t: f64, out: &mut [f64]) {
+        let n = self.len();
+        let (kx, ky, omega, phase) = (
+            &self.kx[..n],
+            &self.ky[..n],
+            &self.omega[..n],
+            &self.phase[..n],
+        );
+        let (amplitude, out) = (&self.amplitude[..n], &mut out[..n]);
+        for j in 0..n {
+            let theta = kx[j] * x + ky[j] * y - omega[j] * t + phase[j];
+            out[j] = amplitude[j] * sin_cos(theta).1;
         }
-        (re, im)
+    }
+}
+
+impl State {
+    /// Sizes the vectors for `n` components (growing them once to the largest sea seen).
+    fn resize(&mut self, n: usize) {
+        for v in [
+            &mut self.re,
+            &mut self.im,
+            &mut self.ratio_re,
+            &mut self.ratio_im,
+            &mut self.falling_re,
+            &mut self.falling_im,
+            &mut self.falling_ratio_re,
+            &mut self.falling_ratio_im,
+        ] {
+            v.resize(n, 0.0);
+        }
+    }
+
+    /// `W` and `W'` at `origin` (m) at time `t` (s). The loops over components vectorize.
+    fn start(&mut self, terms: &Terms, origin: &Vector3<f64>, t: f64) {
+        let n = terms.len();
+        self.resize(n);
+        let (k, kx, ky) = (&terms.k[..n], &terms.kx[..n], &terms.ky[..n]);
+        let (omega, phase) = (&terms.omega[..n], &terms.phase[..n]);
+        let (velocity, falling) = (&terms.velocity[..n], &terms.falling[..n]);
+        let (re, im) = (&mut self.re[..n], &mut self.im[..n]);
+        let (falling_re, falling_im) = (&mut self.falling_re[..n], &mut self.falling_im[..n]);
+        for j in 0..n {
+            let theta = kx[j] * origin.x + ky[j] * origin.y - omega[j] * t + phase[j];
+            let (sin, cos) = sin_cos(theta);
+            let rising = exp(k[j] * origin.z);
+            let weight = velocity[j] * rising;
+            re[j] = weight * cos;
+            im[j] = weight * sin;
+            // v e^{-2kh} / R (R is not below e^{-40} where v e^{-2kh} is not zero; the floor
+            // only keeps an underflowed R of a short wave from giving 0/0).
+            let weight = falling[j] / rising.max(f64::MIN_POSITIVE);
+            falling_re[j] = weight * cos;
+            falling_im[j] = -weight * sin;
+        }
+    }
+
+    /// The ratios `r` and `1/r` for the step `delta` (m).
+    fn set_ratios(&mut self, terms: &Terms, delta: &Vector3<f64>) {
+        let n = terms.len();
+        let (k, kx, ky) = (&terms.k[..n], &terms.kx[..n], &terms.ky[..n]);
+        let (ratio_re, ratio_im) = (&mut self.ratio_re[..n], &mut self.ratio_im[..n]);
+        let falling_re = &mut self.falling_ratio_re[..n];
+        let falling_im = &mut self.falling_ratio_im[..n];
+        for j in 0..n {
+            let (sin, cos) = sin_cos(kx[j] * delta.x + ky[j] * delta.y);
+            let ratio = exp(k[j] * delta.z);
+            ratio_re[j] = ratio * cos;
+            ratio_im[j] = ratio * sin;
+            // As in `start`: the floor keeps 1/r finite where it multiplies a zero `W'`.
+            let inverse = 1.0 / ratio.max(f64::MIN_POSITIVE);
+            falling_re[j] = inverse * cos;
+            falling_im[j] = -inverse * sin;
+        }
+    }
+
+    /// Whether every rising half of block `j` is negligible (`e^{kz} < 1e-17`).
+    fn negligible(&self, terms: &Terms, j: usize) -> bool {
+        let lanes = j * LANES..(j + 1) * LANES;
+        lanes
+            .clone()
+            .all(|i| self.re[i] * self.re[i] + self.im[i] * self.im[i] < terms.negligible[i])
+    }
+}
+
+/// `(re, im) * (ratio_re, ratio_im)`.
+#[inline(always)]
+fn rotate(re: f64, im: f64, ratio_re: f64, ratio_im: f64) -> (f64, f64) {
+    (
+        mul_add(re, ratio_re, -(im * ratio_im)),
+        mul_add(re, ratio_im, im * ratio_re),
+    )
+}
+
+/// Running sums of the outputs in `LANES` independent lanes (so the additions vectorize): the
+/// horizontal ones along X and Y in a spread sea, along the heading in a long-crested one.
+#[derive(Clone, Copy, Default)]
+struct Sums {
+    ux: Lanes,
+    uy: Lanes,
+    uz: Lanes,
+    ax: Lanes,
+    ay: Lanes,
+    /// `sum omega Re D = -dw/dt`.
+    minus_az: Lanes,
+    p: Lanes,
+}
+
+/// `slice` as blocks of `LANES`.
+fn blocks(slice: &[f64]) -> &[Lanes] {
+    slice.as_chunks().0
+}
+
+fn blocks_mut(slice: &mut [f64]) -> &mut [Lanes] {
+    slice.as_chunks_mut().0
+}
+
+/// The constants the sums weigh the state with, per block.
+#[derive(Clone, Copy)]
+struct Weights<'a> {
+    omega: &'a [Lanes],
+    pressure: &'a [Lanes],
+    cos: &'a [Lanes],
+    sin: &'a [Lanes],
+    omega_cos: &'a [Lanes],
+    omega_sin: &'a [Lanes],
+}
+
+impl<'a> Weights<'a> {
+    fn of(terms: &'a Terms, range: std::ops::Range<usize>) -> Self {
+        let part = |v: &'a [f64]| &blocks(v)[range.clone()];
+        Self {
+            omega: part(&terms.omega),
+            pressure: part(&terms.pressure),
+            cos: part(&terms.cos),
+            sin: part(&terms.sin),
+            omega_cos: part(&terms.omega_cos),
+            omega_sin: part(&terms.omega_sin),
+        }
+    }
+}
+
+impl Sums {
+    /// Adds the components of blocks `range` at the state `s`, the falling halves if
+    /// `FALLING`, then advances the state to the next point if `ADVANCE`. `SPREAD` splits the
+    /// horizontal sums per component.
+    #[inline(always)]
+    fn add<const SPREAD: bool, const FALLING: bool, const ADVANCE: bool>(
+        &mut self,
+        terms: &Terms,
+        s: &mut State,
+        range: std::ops::Range<usize>,
+    ) {
+        let w = Weights::of(terms, range.clone());
+        fn part(v: &mut [f64], range: std::ops::Range<usize>) -> &mut [Lanes] {
+            &mut blocks_mut(v)[range]
+        }
+        let ratios = [
+            &blocks(&s.ratio_re)[range.clone()],
+            &blocks(&s.ratio_im)[range.clone()],
+            &blocks(&s.falling_ratio_re)[range.clone()],
+            &blocks(&s.falling_ratio_im)[range.clone()],
+        ];
+        let (re, im) = (
+            part(&mut s.re, range.clone()),
+            part(&mut s.im, range.clone()),
+        );
+        let falling_re = part(&mut s.falling_re, range.clone());
+        let falling_im = part(&mut s.falling_im, range);
+        self.add_blocks::<SPREAD, FALLING, ADVANCE>(w, re, im, falling_re, falling_im, ratios);
+    }
+
+    /// [`Sums::add`] on the blocks' slices: out of line, so that the compiler knows the
+    /// slices apart (they are distinct arguments) and vectorizes across the lanes.
+    #[inline(never)]
+    fn add_blocks<const SPREAD: bool, const FALLING: bool, const ADVANCE: bool>(
+        &mut self,
+        w: Weights<'_>,
+        re: &mut [Lanes],
+        im: &mut [Lanes],
+        falling_re: &mut [Lanes],
+        falling_im: &mut [Lanes],
+        [ratio_re, ratio_im, falling_ratio_re, falling_ratio_im]: [&[Lanes]; 4],
+    ) {
+        let n = re.len();
+        let (im, falling_re, falling_im) =
+            (&mut im[..n], &mut falling_re[..n], &mut falling_im[..n]);
+        let (ratio_re, ratio_im) = (&ratio_re[..n], &ratio_im[..n]);
+        let (falling_ratio_re, falling_ratio_im) = (&falling_ratio_re[..n], &falling_ratio_im[..n]);
+        let (omega, pressure) = (&w.omega[..n], &w.pressure[..n]);
+        let (cos, sin, omega_cos, omega_sin) = (
+            &w.cos[..n],
+            &w.sin[..n],
+            &w.omega_cos[..n],
+            &w.omega_sin[..n],
+        );
+        let mut sums = *self;
+        for j in 0..n {
+            for l in 0..LANES {
+                let (w_re, w_im) = (re[j][l], im[j][l]);
+                let (sum_re, sum_im, difference_re, difference_im) = if FALLING {
+                    let (f_re, f_im) = (falling_re[j][l], falling_im[j][l]);
+                    (w_re + f_re, w_im + f_im, w_re - f_re, w_im - f_im)
+                } else {
+                    (w_re, w_im, w_re, w_im)
+                };
+                if SPREAD {
+                    sums.ux[l] = mul_add(cos[j][l], sum_re, sums.ux[l]);
+                    sums.uy[l] = mul_add(sin[j][l], sum_re, sums.uy[l]);
+                    sums.ax[l] = mul_add(omega_cos[j][l], difference_im, sums.ax[l]);
+                    sums.ay[l] = mul_add(omega_sin[j][l], difference_im, sums.ay[l]);
+                } else {
+                    sums.ux[l] += sum_re;
+                    sums.ax[l] = mul_add(omega[j][l], difference_im, sums.ax[l]);
+                }
+                sums.uz[l] += sum_im;
+                sums.minus_az[l] = mul_add(omega[j][l], difference_re, sums.minus_az[l]);
+                sums.p[l] = mul_add(pressure[j][l], sum_re, sums.p[l]);
+                if ADVANCE {
+                    (re[j][l], im[j][l]) = rotate(w_re, w_im, ratio_re[j][l], ratio_im[j][l]);
+                    if FALLING {
+                        (falling_re[j][l], falling_im[j][l]) = rotate(
+                            falling_re[j][l],
+                            falling_im[j][l],
+                            falling_ratio_re[j][l],
+                            falling_ratio_im[j][l],
+                        );
+                    }
+                }
+            }
+        }
+        *self = sums;
+    }
+
+    /// The kinematics, the horizontal sums projected on `heading` in a long-crested sea.
+    fn finish(&self, heading: Option<(f64, f64)>) -> FluidKinematics {
+        let total = |v: &Lanes| v.iter().fold(0.0, |sum, x| sum + x);
+        let (ux, uy, ax, ay) = match heading {
+            Some((cos, sin)) => {
+                let (u, a) = (total(&self.ux), total(&self.ax));
+                (cos * u, sin * u, cos * a, sin * a)
+            }
+            None => (
+                total(&self.ux),
+                total(&self.uy),
+                total(&self.ax),
+                total(&self.ay),
+            ),
+        };
+        FluidKinematics {
+            velocity: Vector3::new(ux, uy, total(&self.uz)),
+            acceleration: Vector3::new(ax, ay, -total(&self.minus_az)),
+            dynamic_pressure: total(&self.p),
+        }
     }
 }
 
@@ -241,8 +499,9 @@ impl IrregularSea {
         {
             let omega = std::f64::consts::TAU * c.frequency;
             let k = wavenumber(omega, water_depth, gravity)?;
-            let exp_minus_2kh = (-2.0 * k * water_depth).exp();
-            let sinh_denominator = -(-2.0 * k * water_depth).exp_m1();
+            let kh = k * water_depth;
+            let exp_minus_2kh = (-2.0 * kh).exp();
+            let velocity = omega * c.amplitude / -(-2.0 * kh).exp_m1();
             let (sin, cos) = c.heading.sin_cos();
             waves.push(Wave {
                 k,
@@ -251,44 +510,32 @@ impl IrregularSea {
                 sin,
                 phase: c.phase,
                 amplitude: c.amplitude,
-                velocity: omega * c.amplitude / sinh_denominator,
-                acceleration: omega * omega * c.amplitude / sinh_denominator,
-                pressure: gravity * c.amplitude / (1.0 + exp_minus_2kh),
+                velocity,
+                falling: if kh < FALLING_EXPONENT_LIMIT {
+                    velocity * exp_minus_2kh
+                } else {
+                    0.0
+                },
+                pressure: gravity / omega * kh.tanh(),
             });
         }
-        let surface = waves
-            .chunks(LANES)
-            .map(|chunk| {
-                let mut b = SurfaceBlock::default();
-                for (l, w) in chunk.iter().enumerate() {
-                    b.kx[l] = w.k * w.cos;
-                    b.ky[l] = w.k * w.sin;
-                    b.omega[l] = w.omega;
-                    b.phase[l] = w.phase;
-                    b.amplitude[l] = w.amplitude;
-                }
-                b
-            })
-            .collect();
-        waves.sort_by(|a, b| b.k.total_cmp(&a.k));
-        let rising: Vec<&Wave> = waves.iter().collect();
-        let spread = waves.iter().any(|w| w.sin != 0.0);
-        let falling: Vec<&Wave> = waves
-            .iter()
-            .filter(|w| w.k * water_depth < FALLING_KH_LIMIT)
-            .collect();
-        let mut blocks = blocks_of(&rising, false, water_depth);
-        let rising_blocks = blocks.len();
-        blocks.extend(blocks_of(&falling, true, water_depth));
+        waves.sort_by(|a, b| a.k.total_cmp(&b.k));
+        let heading = match waves.first() {
+            None => Some((1.0, 0.0)),
+            Some(first) => waves
+                .iter()
+                .all(|w| (w.cos, w.sin) == (first.cos, first.sin))
+                .then_some((first.cos, first.sin)),
+        };
+        let falling = waves.iter().filter(|w| w.falling > 0.0).count();
         Ok(Self {
             components,
             water_depth,
             gravity,
-            blocks,
-            rising_blocks,
-            surface,
-            term_count: rising.len() + falling.len(),
-            spread,
+            terms: Terms::new(&waves),
+            falling_blocks: falling.div_ceil(LANES),
+            term_count: waves.len() + falling,
+            heading,
         })
     }
 
@@ -326,12 +573,13 @@ impl IrregularSea {
         self.term_count
     }
 
-    /// The line walk of [`WaveField::for_each_on_line`] with the state in `scratch`; `SPREAD`
-    /// is false when every `k sin b` weight is zero.
+    /// The walk down the `count` points `origin + n delta` (`delta.z <= 0`) of
+    /// [`WaveField::for_each_on_line`] with the state in `s`; `SPREAD` when the components do
+    /// not share one heading.
     #[inline]
     fn walk<const SPREAD: bool, F>(
         &self,
-        scratch: &mut Vec<Walker>,
+        s: &mut State,
         origin: &Vector3<f64>,
         delta: &Vector3<f64>,
         count: usize,
@@ -340,100 +588,87 @@ impl IrregularSea {
     ) where
         F: FnMut(usize, &FluidKinematics),
     {
-        scratch.clear();
-        scratch.extend(self.blocks.iter().map(|block| {
-            let (re, im) = block.values(origin.x, origin.y, origin.z, t);
-            let (ratio_re, ratio_im) = block.ratios(delta);
-            Walker {
-                re,
-                im,
-                ratio_re,
-                ratio_im,
-            }
-        }));
-        let mut first = 0;
+        let terms = &self.terms;
+        let deepest = origin.z + delta.z * (count - 1) as f64;
+        let exponent = 2.0 * self.water_depth + deepest;
+        let falling = (0..self.falling_blocks)
+            .take_while(|j| terms.k[j * LANES] * exponent < FALLING_EXPONENT_LIMIT)
+            .count();
+        s.start(terms, origin, t);
+        if count > 1 {
+            s.set_ratios(terms, delta);
+        }
+        let mut end = terms.len() / LANES;
         for point in 0..count {
-            while first < self.rising_blocks && {
-                let w = &scratch[first];
-                (0..LANES).all(|l| w.re[l] * w.re[l] + w.im[l] * w.im[l] < NEGLIGIBLE_SQUARED)
-            } {
-                first += 1;
+            while end > 0 && s.negligible(terms, end - 1) {
+                end -= 1;
             }
+            let paired = falling.min(end);
             let mut sums = Sums::default();
-            for (block, walker) in self.blocks[first..].iter().zip(&mut scratch[first..]) {
-                sums.add::<SPREAD>(block, &walker.re, &walker.im);
-                for l in 0..LANES {
-                    let (re, im) = (walker.re[l], walker.im[l]);
-                    walker.re[l] = re * walker.ratio_re[l] - im * walker.ratio_im[l];
-                    walker.im[l] = re * walker.ratio_im[l] + im * walker.ratio_re[l];
-                }
+            if point + 1 < count {
+                sums.add::<SPREAD, true, true>(terms, s, 0..paired);
+                sums.add::<SPREAD, false, true>(terms, s, paired..end);
+            } else {
+                sums.add::<SPREAD, true, false>(terms, s, 0..paired);
+                sums.add::<SPREAD, false, false>(terms, s, paired..end);
             }
-            visit(point, &sums.finish());
-        }
-    }
-}
-
-/// Running sums of the outputs in `LANES` independent lanes (so the additions vectorize).
-#[derive(Default)]
-struct Sums {
-    ux: Lanes,
-    uy: Lanes,
-    uz: Lanes,
-    ax: Lanes,
-    ay: Lanes,
-    az: Lanes,
-    p: Lanes,
-}
-
-impl Sums {
-    /// Adds the block's terms of values `re + i im`; the `y` components only if `SPREAD`
-    /// (a long-crested sea along +X has none, and five sums fit the registers where seven
-    /// spill).
-    #[inline(always)]
-    fn add<const SPREAD: bool>(&mut self, b: &Block, re: &Lanes, im: &Lanes) {
-        for l in 0..LANES {
-            self.ux[l] += b.ux[l] * re[l];
-            self.uz[l] += b.uz[l] * im[l];
-            self.ax[l] += b.ax[l] * im[l];
-            self.az[l] += b.az[l] * re[l];
-            self.p[l] += b.p[l] * re[l];
-            if SPREAD {
-                self.uy[l] += b.uy[l] * re[l];
-                self.ay[l] += b.ay[l] * im[l];
-            }
+            visit(point, &sums.finish(self.heading));
         }
     }
 
-    #[inline(always)]
-    fn finish(&self) -> FluidKinematics {
-        let total = |v: &Lanes| (v[0] + v[1]) + (v[2] + v[3]);
-        FluidKinematics {
-            velocity: Vector3::new(total(&self.ux), total(&self.uy), total(&self.uz)),
-            acceleration: Vector3::new(total(&self.ax), total(&self.ay), total(&self.az)),
-            dynamic_pressure: total(&self.p),
-        }
+    /// `f` with the thread's scratch state (or a state of its own if re-entered from a
+    /// visitor, which the Morison model does not do).
+    #[inline]
+    fn with_scratch<R>(f: impl FnOnce(&mut State) -> R) -> R {
+        SCRATCH.with(|cell| match cell.try_borrow_mut() {
+            Ok(mut scratch) => f(&mut scratch),
+            Err(_) => f(&mut State::default()),
+        })
+    }
+
+    /// [`IrregularSea::walk`] with the thread's scratch state.
+    #[inline]
+    fn walk_with_scratch<F>(
+        &self,
+        origin: &Vector3<f64>,
+        delta: &Vector3<f64>,
+        count: usize,
+        t: f64,
+        visit: F,
+    ) where
+        F: FnMut(usize, &FluidKinematics),
+    {
+        Self::with_scratch(|s| {
+            if self.heading.is_some() {
+                self.walk::<false, _>(s, origin, delta, count, t, visit);
+            } else {
+                self.walk::<true, _>(s, origin, delta, count, t, visit);
+            }
+        });
     }
 }
 
 impl WaveField for IrregularSea {
+    /// The terms into a buffer (a loop that vectorizes), then summed in `LANES` lanes.
     fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
-        let mut lanes = [0.0; LANES];
-        for b in &self.surface {
-            for (l, lane) in lanes.iter_mut().enumerate() {
-                let theta = b.kx[l] * x + b.ky[l] * y - b.omega[l] * t + b.phase[l];
-                *lane += b.amplitude[l] * sin_cos(theta).1;
+        Self::with_scratch(|s| {
+            s.resize(self.terms.len());
+            self.terms.elevations(x, y, t, &mut s.re);
+            let mut lanes = [0.0; LANES];
+            for block in blocks(&s.re) {
+                for (lane, term) in lanes.iter_mut().zip(block) {
+                    *lane += term;
+                }
             }
-        }
-        (lanes[0] + lanes[1]) + (lanes[2] + lanes[3])
+            lanes.iter().fold(0.0, |sum, x| sum + x)
+        })
     }
 
     fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
-        let mut sums = Sums::default();
-        for block in &self.blocks {
-            let (re, im) = block.values(x, y, z, t);
-            sums.add::<true>(block, &re, &im);
-        }
-        sums.finish()
+        let mut kinematics = FluidKinematics::default();
+        let point = Vector3::new(x, y, z);
+        self.walk_with_scratch(&point, &Vector3::zeros(), 1, t, |_, k| kinematics = *k);
+        kinematics
     }
 
     /// Geometric sequences along the line (module docs), walked downward so that the rising
@@ -455,21 +690,7 @@ impl WaveField for IrregularSea {
         let last = count - 1;
         let (origin, delta, upward) = crate::waves::downward_walk(start, step, last);
         let index = |n: usize| if upward { last - n } else { n };
-        SCRATCH.with(|cell| {
-            // Re-entered from `visit` (not done by the Morison model): a buffer of its own.
-            let mut own = Vec::new();
-            let mut borrowed = cell.try_borrow_mut();
-            let scratch = match borrowed.as_deref_mut() {
-                Ok(scratch) => scratch,
-                Err(_) => &mut own,
-            };
-            let visit = |n: usize, kin: &FluidKinematics| visit(index(n), kin);
-            if self.spread {
-                self.walk::<true, _>(scratch, &origin, &delta, count, t, visit);
-            } else {
-                self.walk::<false, _>(scratch, &origin, &delta, count, t, visit);
-            }
-        });
+        self.walk_with_scratch(&origin, &delta, count, t, |n, kin| visit(index(n), kin));
     }
 }
 
