@@ -129,6 +129,65 @@ impl Kinematics {
         self.jacobian(r).transpose() * F
     }
 
+    /// `Q = J^T F` and `dQ/dx = J^T A J + d(J^T)/dx F` of a force `F` (N) at the body point
+    /// `r` that depends on the point's position with `A = dF/dp` (N/m): a line pulling its
+    /// fairlead. With `J = [I | B]`, `B = [dR_k r]`, the blocks are
+    /// `[[A, A B], [B^T A, B^T A B + G]]`, `G` the [`geometric_stiffness`](Self::geometric_stiffness).
+    #[must_use]
+    pub fn point_force_and_derivative(
+        &self,
+        r: &Vector3<f64>,
+        F: &Vector3<f64>,
+        A: &Matrix3<f64>,
+    ) -> (Vector6<f64>, Matrix6<f64>) {
+        // Written out on plain arrays (`data.0[column][row]`, column-major): nalgebra's generic
+        // 3x3 products and array maps cost several times the flops here.
+        let r = [r.x, r.y, r.z];
+        let f = [F.x, F.y, F.z];
+        let a = &A.data.0;
+        let mut b = [[0.0; 3]; 3]; // b[k] = dR_k r, the columns of B
+        let mut ab = [[0.0; 3]; 3]; // ab[k] = A b[k]
+        for k in 0..3 {
+            let m = &self.dR[k].data.0;
+            for row in 0..3 {
+                b[k][row] = m[0][row] * r[0] + m[1][row] * r[1] + m[2][row] * r[2];
+            }
+            for row in 0..3 {
+                ab[k][row] = a[0][row] * b[k][0] + a[1][row] * b[k][1] + a[2][row] * b[k][2];
+            }
+        }
+        let dot = |u: &[f64; 3], v: &[f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+        let mut dQ = Matrix6::zeros();
+        for row in 0..3 {
+            for column in 0..3 {
+                dQ[(row, column)] = a[column][row];
+                dQ[(row, 3 + column)] = ab[column][row];
+                // (B^T A)_{row, column} = b_row . (A's column).
+                dQ[(3 + row, column)] = dot(&b[row], &a[column]);
+            }
+        }
+        for k in 0..3 {
+            for l in k..3 {
+                let m = &self.ddR[k][l].data.0;
+                let mut g = 0.0;
+                for row in 0..3 {
+                    g += (m[0][row] * r[0] + m[1][row] * r[1] + m[2][row] * r[2]) * f[row];
+                }
+                dQ[(3 + k, 3 + l)] = dot(&b[k], &ab[l]) + g;
+                dQ[(3 + l, 3 + k)] = dot(&b[l], &ab[k]) + g;
+            }
+        }
+        let Q = Vector6::new(
+            f[0],
+            f[1],
+            f[2],
+            dot(&b[0], &f),
+            dot(&b[1], &f),
+            dot(&b[2], &f),
+        );
+        (Q, dQ)
+    }
+
     /// The part of `dQ/dx` that comes from the point moving with the pose while the force is
     /// held fixed: `d(J^T)/dx F`, non-zero only in the rotation block
     /// (`(d2R/d angle_k d angle_l r) . F`).
@@ -188,6 +247,22 @@ mod tests {
             let expected = axis(Vector3::z(), a[2]) * axis(Vector3::y(), a[1]) * axis(Vector3::x(), a[0]);
             let k = Kinematics::new(&pose([0.0, 0.0, 0.0, a[0], a[1], a[2]]));
             prop_assert!((k.R - expected.matrix()).amax() < 1e-14);
+        }
+
+        #[test]
+        fn point_force_derivative_is_the_chain_rule(
+            a in prop::array::uniform6(-0.5f64..0.5),
+            r in prop::array::uniform3(-30.0f64..30.0),
+            f in prop::array::uniform3(-1e3f64..1e3),
+            m in prop::array::uniform9(-1e2f64..1e2),
+        ) {
+            let k = Kinematics::new(&pose(a));
+            let (r, F, A) = (Vector3::from_row_slice(&r), Vector3::from_row_slice(&f), Matrix3::from_row_slice(&m));
+            let J = k.jacobian(&r);
+            let (Q, dQ) = k.point_force_and_derivative(&r, &F, &A);
+            prop_assert!((Q - J.transpose() * F).amax() < 1e-9 * (1.0 + Q.amax()));
+            let expected = J.transpose() * A * J + k.geometric_stiffness(&r, &F);
+            prop_assert!((dQ - expected).amax() < 1e-9 * (1.0 + expected.amax()));
         }
 
         #[test]

@@ -109,10 +109,12 @@ pub struct Equilibrium {
 }
 
 impl Equilibrium {
-    /// Fairlead tension `sqrt(H^2 + V^2)` (N).
+    /// Fairlead tension `sqrt(H^2 + V^2)` (N; without `hypot`, slow in glibc, since line
+    /// forces are far from overflowing their square).
     #[must_use]
     pub fn fairlead_tension(&self) -> f64 {
-        self.horizontal_force.hypot(self.vertical_force)
+        let (H, V) = (self.horizontal_force, self.vertical_force);
+        (H * H + V * V).sqrt()
     }
 
     /// This solution as a starting guess.
@@ -472,7 +474,7 @@ impl Line {
             .zip(segment_loads(&self.segments, e.vertical_force))
         {
             // A segment's largest tension is at its top; compare squares to skip the sqrt.
-            let squared = H.mul_add(H, load.top * load.top);
+            let squared = H * H + load.top * load.top;
             let elastic = self.strain_limit * segment.axial_stiffness;
             if squared > elastic * elastic {
                 return Err(MooringError::Overstretched {

@@ -350,13 +350,19 @@ impl MooringSystem {
                 SystemForm::Exact => {
                     let to_anchor = moored.anchor - p;
                     let u = Vector3::new(to_anchor.x, to_anchor.y, 0.0) / span;
-                    // d span/dp = -u, d height/dp = e_z.
-                    let dH = -u * K[(0, 0)] + ez * K[(0, 1)];
-                    let dV = -u * K[(1, 0)] + ez * K[(1, 1)];
-                    let turn = (Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 0.0))
-                        - u * u.transpose())
-                        * (-H / span);
-                    (u, u * dH.transpose() + turn - ez * dV.transpose())
+                    // d span/dp = -u, d height/dp = e_z, so dH/dp = (-u K00 + e_z K01) and
+                    // the same for V; A = u dH^T + turn - e_z dV^T with the heading's turn
+                    // (I_h - u u^T)(-H / span), written out (u_z = 0).
+                    let (ux, uy, c) = (u.x, u.y, -H / span);
+                    let dH = [-ux * K[(0, 0)], -uy * K[(0, 0)], K[(0, 1)]];
+                    let dV = [-ux * K[(1, 0)], -uy * K[(1, 0)], K[(1, 1)]];
+                    #[rustfmt::skip]
+                    let A = Matrix3::new(
+                        ux * dH[0] + c * (1.0 - ux * ux), ux * dH[1] - c * ux * uy, ux * dH[2],
+                        uy * dH[0] - c * ux * uy, uy * dH[1] + c * (1.0 - uy * uy), uy * dH[2],
+                        -dV[0], -dV[1], -dV[2],
+                    );
+                    (u, A)
                 }
                 SystemForm::PaperSprings => {
                     let u = reference.direction;
@@ -365,9 +371,9 @@ impl MooringSystem {
                 }
             };
             let F = direction * H - ez * V;
-            let J = kinematics.jacobian(r);
-            force += J.transpose() * F;
-            stiffness -= J.transpose() * A * J + kinematics.geometric_stiffness(r, &F);
+            let (Q, dQ) = kinematics.point_force_and_derivative(r, &F, &A);
+            force += Q;
+            stiffness -= dQ;
         }
         Ok(MooringLoad { force, stiffness })
     }

@@ -165,38 +165,44 @@ impl LineTable {
         guess: Option<LineGuess>,
     ) -> Result<Equilibrium, MooringError> {
         let spacing = self.settings.spacing;
-        let coordinates = |level: u32| {
-            let h = spacing / f64::from(1_u32 << level);
-            (span / h, height / h)
+        // Coordinates in cells of `level` and the cell they fall in (non-negative below, so
+        // the truncating cast is the floor, without baseline x86-64's `floor` call).
+        let locate = |level: u32| {
+            let cells_per_metre = f64::from(1_u32 << level) / spacing;
+            let (u, w) = (span * cells_per_metre, height * cells_per_metre);
+            ((u, w), (level, u as i64, w as i64))
         };
-        let (u, w) = coordinates(LEVELS - 1);
-        if !(u.is_finite() && w.is_finite() && u.abs() < 1e15 && w.abs() < 1e15) {
+        let ((u, w), _) = locate(LEVELS - 1);
+        // Off the table (and NaN): the solver gives the answer or says what is wrong.
+        if !((0.0..1e15).contains(&u) && (0.0..1e15).contains(&w)) {
             return line.equilibrium(span, height, guess);
         }
-        let index = |level: u32| {
-            let (u, w) = coordinates(level);
-            (level, u.floor() as i64, w.floor() as i64)
-        };
-        let (key, cell) = match self.last {
-            Some((key, cell)) if index(key.0) == key => (key, cell),
-            _ => {
+        let cached = self.last.as_ref().and_then(|(key, _)| {
+            let (local, found) = locate(key.0);
+            (found == *key).then_some(local)
+        });
+        let (u, w) = match cached {
+            Some(local) => local,
+            None => {
                 let mut level = 0;
                 loop {
-                    let key = index(level);
+                    let (local, key) = locate(level);
                     match self.cell(line, key) {
                         Cell::Refine => level += 1,
                         cell => {
                             self.last = Some((key, cell));
-                            break (key, cell);
+                            break local;
                         }
                     }
                 }
             }
         };
+        let Some((key, cell)) = &self.last else {
+            unreachable!("set above")
+        };
         match cell {
             Cell::Refine | Cell::Solve => line.equilibrium(span, height, guess),
             Cell::Patch(patch) => {
-                let (u, w) = coordinates(key.0);
                 let e = patch.equilibrium(
                     span,
                     height,

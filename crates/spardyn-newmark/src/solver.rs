@@ -20,6 +20,8 @@ pub struct Newmark<S, const N: usize> {
     damping: SMatrix<f64, N, N>,
     /// `a0 M + a1 C`, the part of the effective stiffness that never changes.
     inertia_damping: SMatrix<f64, N, N>,
+    /// Its largest entry, the scale of the singularity test.
+    inertia_damping_scale: f64,
     /// `(K_0 + a0 M + a1 C)^-1` for [`IterationScheme::Paper`].
     /// An inverse rather than a factorisation is enough: the fixed point of the iteration is
     /// `r(x) = 0` whatever matrix multiplies the residual, so its rounding only affects the rate.
@@ -100,6 +102,7 @@ where
             mass,
             damping,
             inertia_damping,
+            inertia_damping_scale: largest_magnitude(inertia_damping.as_slice()),
             frozen_inverse,
             state: NewmarkState {
                 time,
@@ -160,10 +163,11 @@ where
                 Some(frozen_inverse) => frozen_inverse * residual,
                 None => {
                     let mut effective = load.stiffness + self.inertia_damping;
-                    let mut scale = load.stiffness.amax() + self.inertia_damping.amax();
+                    let mut scale =
+                        largest_magnitude(load.stiffness.as_slice()) + self.inertia_damping_scale;
                     if let Some(tangent_damping) = load.damping {
                         effective += a1 * tangent_damping;
-                        scale += a1 * tangent_damping.amax();
+                        scale += a1 * largest_magnitude(tangent_damping.as_slice());
                     }
                     solve(effective, residual, scale)
                         .ok_or(NewmarkError::SingularEffectiveStiffness { time })?
@@ -255,6 +259,14 @@ fn ensure_finite_load<E, const N: usize>(load: &Load<N>, time: f64) -> Result<()
         Some(damping) => ensure_finite::<E, N>(damping.as_slice(), time),
         None => Ok(()),
     }
+}
+
+/// `max |v|` (a plain loop: nalgebra's `amax` goes through generic SIMD traits and is several
+/// times slower on a 6x6 matrix).
+fn largest_magnitude(values: &[f64]) -> f64 {
+    values
+        .iter()
+        .fold(0.0, |largest: f64, v| largest.max(v.abs()))
 }
 
 /// `(dof, max_i |dx_i| / (|x_i| + scale_i))`.

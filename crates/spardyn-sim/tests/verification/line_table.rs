@@ -17,7 +17,10 @@ fn tabulated_lines_give_the_solved_response() {
             spec.simulation.output_window = [0.0, 300.0];
         }))
     };
-    let (table, solve) = (run(LineEvaluationSpec::Table), run(LineEvaluationSpec::Solve));
+    let (table, solve) = (
+        run(LineEvaluationSpec::Table),
+        run(LineEvaluationSpec::Solve),
+    );
     for dof in 0..6 {
         let largest = |rows: &[[f64; 6]]| rows.iter().fold(0.0_f64, |m, r| m.max(r[dof].abs()));
         let difference = table
