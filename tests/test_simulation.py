@@ -271,10 +271,14 @@ def _numpy_reference() -> Any:
 def test_an_independent_numpy_implementation_gives_the_same_response() -> None:
     # benchmarks/numpy_reference.py re-implements the model and the step from the equations
     # (strips, Wheeler, Morison, elastic catenaries, added mass, modal damping, Newmark).
-    # 20 s from the abrupt start: surge reaches metres, every term works.
+    # 20 s from the abrupt start: surge reaches metres, every term works. The lines are solved
+    # at every evaluation, as the reference does, so that the equilibria agree to 1e-9 m (the
+    # default tables are within 1e-8 of the tension: 1.5e-9 m of heave; the Rust test
+    # verification/line_table.rs compares the two).
     case = spardyn.load_case(
         "paper-A",
         {
+            "mooring.evaluation": "solve",
             "simulation.start": "abrupt",
             "simulation.duration": 20.0,
             "simulation.ramp_duration": 0.0,
