@@ -1,10 +1,12 @@
 //! Cost of the coupled simulation of the paper's case A, and where a step's time goes.
 //!
 //! `paper_a_3600s`: `spardyn_sim::simulate::run` on the assembled case A (H0 = 2500 kN,
-//! coupled, Wheeler stretching, drag on the relative velocity, exact elastic catenaries,
-//! Newton at 0.01 %), 3600 s at dt = 0.05 s = 72,000 steps, summary only (the observer does
-//! nothing), one thread. The model is built outside the timed loop; `build` times it alone
-//! (hull, mooring initial configuration, still-water equilibrium, modes, damping).
+//! coupled, Wheeler stretching, drag on the relative velocity, exact elastic catenaries
+//! through the default line tables, Newton at 0.01 %), 3600 s at dt = 0.05 s = 72,000 steps,
+//! summary only (the observer does nothing), one thread; `paper_a_3600s_lines_solved` the
+//! same with every line solved at every evaluation (`mooring.evaluation = "solve"`). The
+//! model is built outside the timed loop; `build` times it alone (hull, mooring initial
+//! configuration, still-water equilibrium, modes, damping).
 //! `integrator_3600s`: the same 72,000 Newmark steps on the same loads without `run`'s
 //! per-instant output (wave elevation at the spar, fairlead tensions, running statistics), to
 //! show what the output costs; its system restates the core's private one (`simulate.rs`).
@@ -15,7 +17,8 @@
 //! - `load/spar`: one load evaluation of the integrator, as `run` makes it once per Newton
 //!   iteration: `Kinematics::new`, `MorisonModel::loads` on `Spar::sea` (the regular wave, no
 //!   current), `Spar::restoring` (mooring evaluate and the linear terms);
-//! - `load/mooring`: `MooringSystem::evaluate_at`, four lines, force and 6x6 stiffness;
+//! - `load/mooring`: `MooringSystem::evaluate_at`, four lines, force and 6x6 stiffness, from
+//!   the line tables (filled on the first calls); `load/mooring_lines_solved` solving them;
 //! - `load/morison`: `MorisonModel::loads`, 40 strips;
 //! - `load/kinematics`: `Kinematics::new`;
 //! - `output/waterline`: `MorisonModel::waterline`, the wave elevation `run` records at every
@@ -29,6 +32,7 @@ use spardyn_body::Kinematics;
 use spardyn_sim::model::Spar;
 use spardyn_sim::reference::paper_a;
 use spardyn_sim::simulate::{Monitor, integrator, run};
+use spardyn_sim::spec::LineEvaluationSpec;
 
 const STEPS: u64 = 72_000;
 
@@ -45,6 +49,16 @@ fn simulation(criterion: &mut Criterion) {
     group.bench_function("paper_a_3600s", |bencher| {
         bencher.iter(|| {
             let summary = run(&spar, &spec.simulation, Monitor::default(), |_| {})
+                .expect("the paper's case runs");
+            black_box(summary.mean_iterations)
+        });
+    });
+    let mut solved = spec.clone();
+    solved.mooring.evaluation = LineEvaluationSpec::Solve;
+    let solved_spar = Spar::build(&solved).expect("the paper's case builds");
+    group.bench_function("paper_a_3600s_lines_solved", |bencher| {
+        bencher.iter(|| {
+            let summary = run(&solved_spar, &solved.simulation, Monitor::default(), |_| {})
                 .expect("the paper's case runs");
             black_box(summary.mean_iterations)
         });
@@ -102,6 +116,21 @@ fn breakdown(criterion: &mut Criterion) {
         bencher.iter(|| {
             n += 1;
             spar.mooring
+                .evaluate_at(&kinematics[n % 2], &mut state)
+                .expect("mooring")
+        });
+    });
+    group.bench_function("mooring_lines_solved", |bencher| {
+        let mut solved = paper_a();
+        solved.mooring.evaluation = LineEvaluationSpec::Solve;
+        let solved = Spar::build(&solved).expect("the paper's case builds");
+        let kinematics = poses.each_ref().map(Kinematics::new);
+        let mut state = solved.mooring.state();
+        let mut n = 0;
+        bencher.iter(|| {
+            n += 1;
+            solved
+                .mooring
                 .evaluate_at(&kinematics[n % 2], &mut state)
                 .expect("mooring")
         });

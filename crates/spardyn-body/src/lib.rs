@@ -166,15 +166,30 @@ impl Kinematics {
                 dQ[(3 + row, column)] = dot(&b[row], &a[column]);
             }
         }
+        // d2R/(d angle_k d angle_l) r from B where the identities of `new` allow:
+        // roll-roll = dR_roll [e_x]x r, roll-pitch = dR_pitch [e_x]x r, and [e_z]x b_k for the
+        // yaw column ([e_z]x v = (-v_y, v_x, 0)); only pitch-pitch needs its own matrix.
+        let times = |m: &Matrix3<f64>, v: &[f64; 3]| {
+            let m = &m.data.0;
+            let mut product = [0.0; 3];
+            for (row, p) in product.iter_mut().enumerate() {
+                *p = m[0][row] * v[0] + m[1][row] * v[1] + m[2][row] * v[2];
+            }
+            product
+        };
+        let skew_x_r = [0.0, -r[2], r[1]];
+        let yaw = |v: &[f64; 3]| v[0] * f[1] - v[1] * f[0];
+        let mut G = [[0.0; 3]; 3];
+        G[0][0] = dot(&times(&self.dR[0], &skew_x_r), &f);
+        G[0][1] = dot(&times(&self.dR[1], &skew_x_r), &f);
+        G[1][1] = dot(&times(&self.ddR[1][1], &r), &f);
+        G[0][2] = yaw(&b[0]);
+        G[1][2] = yaw(&b[1]);
+        G[2][2] = yaw(&b[2]);
         for k in 0..3 {
             for l in k..3 {
-                let m = &self.ddR[k][l].data.0;
-                let mut g = 0.0;
-                for row in 0..3 {
-                    g += (m[0][row] * r[0] + m[1][row] * r[1] + m[2][row] * r[2]) * f[row];
-                }
-                dQ[(3 + k, 3 + l)] = dot(&b[k], &ab[l]) + g;
-                dQ[(3 + l, 3 + k)] = dot(&b[l], &ab[k]) + g;
+                dQ[(3 + k, 3 + l)] = dot(&b[k], &ab[l]) + G[k][l];
+                dQ[(3 + l, 3 + k)] = dot(&b[l], &ab[k]) + G[k][l];
             }
         }
         let Q = Vector6::new(

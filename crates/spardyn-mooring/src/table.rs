@@ -101,6 +101,8 @@ struct Patch {
 }
 
 /// How a cell is evaluated.
+// Most cells are patches: boxing them would add an indirection to every evaluation.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug)]
 enum Cell {
     Patch(Patch),
@@ -375,7 +377,7 @@ impl Patch {
     fn passes_check(&self, line: &Line, key: Key, h: f64, settings: &TableSettings) -> bool {
         let (span, height) = ((key.1 as f64 + 0.5) * h, (key.2 as f64 + 0.5) * h);
         let (forces, stiffness) = self.evaluate(0.5, 0.5, h);
-        if !(forces.x > 0.0) {
+        if forces.x.is_nan() || forces.x <= 0.0 {
             return false;
         }
         let c = closure(line.segments(), line.elasticity(), forces.x, forces.y);

@@ -243,6 +243,11 @@ impl<S, const N: usize> Newmark<S, N> {
 
 /// `NonFinite` for the first non-finite entry of a column-major `N`-row array, reported by row.
 fn ensure_finite<E, const N: usize>(values: &[f64], time: f64) -> Result<(), NewmarkError<E>> {
+    // `0 v` is 0 for every finite `v` and NaN otherwise: one vectorizable sum for the common
+    // case, the search only when something is wrong.
+    if values.iter().map(|value| 0.0 * value).sum::<f64>() == 0.0 {
+        return Ok(());
+    }
     match values.iter().position(|value| !value.is_finite()) {
         Some(index) => Err(NewmarkError::NonFinite {
             time,
@@ -305,8 +310,8 @@ fn solve<const N: usize>(
                 pivot_row = i;
             }
         }
-        // `>` is false for NaN, so a non-finite pivot is rejected too.
-        if !(a[(pivot_row, k)].abs() > threshold) {
+        let pivot_magnitude = a[(pivot_row, k)].abs();
+        if pivot_magnitude.is_nan() || pivot_magnitude <= threshold {
             return None;
         }
         a.swap_rows(k, pivot_row);
