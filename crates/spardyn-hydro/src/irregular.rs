@@ -53,7 +53,8 @@
 //! # What is left out, and the bound on it
 //! The components are sorted by increasing `k_i`. Walking down a line, a rising half whose
 //! `R_i` has fallen below `1e-17` is dropped from the remaining points (blocks of short waves
-//! are dropped whole, once every lane is negligible); a falling half is kept only on lines
+//! are dropped whole, once every lane is negligible, and those negligible at the first point
+//! are not even set up); a falling half is kept only on lines
 //! whose deepest point `z_min` has `k_i (2h + z_min) < 40`, so that the dropped `F_i` are below
 //! `e^{-40} = 4e-18` on the whole line (and a falling half goes with its rising one). Each
 //! output is thus short of the full sum by less than `1e-17 sum_i |w_i|` (`w_i` the output's
@@ -73,8 +74,9 @@ use crate::waves::{FluidKinematics, WaveField, wavenumber};
 
 /// A falling half is kept while `k (2h + z_min)` is below this (`e^{-40} = 4e-18`).
 const FALLING_EXPONENT_LIMIT: f64 = 40.0;
-/// A rising half is dropped once `e^{k z}` is below this.
+/// A rising half is dropped once `e^{k z}` is below this, `e^{LN_NEGLIGIBLE}`.
 const NEGLIGIBLE: f64 = 1e-17;
+const LN_NEGLIGIBLE: f64 = -39.143_946_580_898_78;
 /// Components per block: one SSE2 register of doubles, or one AVX register.
 const LANES: usize = if cfg!(target_feature = "avx") { 4 } else { 2 };
 type Lanes = [f64; LANES];
@@ -228,10 +230,10 @@ impl State {
         }
     }
 
-    /// `W` and `W'` at `origin` (m) at time `t` (s). The loops over components vectorize.
-    fn start(&mut self, terms: &Terms, origin: &Vector3<f64>, t: f64) {
-        let n = terms.len();
-        self.resize(n);
+    /// `W` and `W'` of the first `n` components at `origin` (m) at time `t` (s). The loops
+    /// over components vectorize.
+    fn start(&mut self, terms: &Terms, n: usize, origin: &Vector3<f64>, t: f64) {
+        self.resize(terms.len());
         let (k, kx, ky) = (&terms.k[..n], &terms.kx[..n], &terms.ky[..n]);
         let (omega, phase) = (&terms.omega[..n], &terms.phase[..n]);
         let (velocity, falling) = (&terms.velocity[..n], &terms.falling[..n]);
@@ -252,9 +254,8 @@ impl State {
         }
     }
 
-    /// The ratios `r` and `1/r` for the step `delta` (m).
-    fn set_ratios(&mut self, terms: &Terms, delta: &Vector3<f64>) {
-        let n = terms.len();
+    /// The ratios `r` and `1/r` of the first `n` components for the step `delta` (m).
+    fn set_ratios(&mut self, terms: &Terms, n: usize, delta: &Vector3<f64>) {
         let (k, kx, ky) = (&terms.k[..n], &terms.kx[..n], &terms.ky[..n]);
         let (ratio_re, ratio_im) = (&mut self.ratio_re[..n], &mut self.ratio_im[..n]);
         let falling_re = &mut self.falling_ratio_re[..n];
@@ -594,11 +595,15 @@ impl IrregularSea {
         let falling = (0..self.falling_blocks)
             .take_while(|j| terms.k[j * LANES] * exponent < FALLING_EXPONENT_LIMIT)
             .count();
-        s.start(terms, origin, t);
+        // Blocks already negligible at the first point (`k z < ln 1e-17` in lane 0, the
+        // block's longest wave) are left out of the set-up too.
+        let mut end = (0..terms.len() / LANES)
+            .take_while(|j| terms.k[j * LANES] * origin.z >= LN_NEGLIGIBLE)
+            .count();
+        s.start(terms, end * LANES, origin, t);
         if count > 1 {
-            s.set_ratios(terms, delta);
+            s.set_ratios(terms, end * LANES, delta);
         }
-        let mut end = terms.len() / LANES;
         for point in 0..count {
             while end > 0 && s.negligible(terms, end - 1) {
                 end -= 1;
@@ -808,6 +813,11 @@ mod tests {
                 assert!(seen.iter().all(|s| *s));
             }
         }
+    }
+
+    #[test]
+    fn the_negligible_exponent_is_its_logarithm() {
+        assert_relative_eq!(LN_NEGLIGIBLE, NEGLIGIBLE.ln(), max_relative = 1e-15);
     }
 
     #[test]
