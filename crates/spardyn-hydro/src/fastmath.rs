@@ -14,6 +14,11 @@
 //!   polynomials to `r^17` and `r^18` on `|r| <= pi/4` (truncation below 1e-16), the quadrant
 //!   `q mod 4` choosing the swap and the signs.
 //!
+//! - `cos(x)` alone (the surface elevation's): `q = round(x / pi)`, `r = x - q pi` (the same
+//!   split, doubled), `cos r` by its Taylor polynomial to `r^20` on `|r| <= pi/2` (truncation
+//!   below 2e-17), the sign `(-1)^q` from the low bit of the rounded `q`: one polynomial and no
+//!   quadrant selects.
+//!
 //! Rounding to the nearest integer uses the `1.5 * 2^52` trick (exact for `|v| < 2^51`). The
 //! accuracy is a few ulp, checked against the standard library in the tests.
 
@@ -128,6 +133,33 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     (sin, cos)
 }
 
+/// `cos x` (module docs).
+#[inline(always)]
+pub(crate) fn cos(x: f64) -> f64 {
+    let shifted = x * std::f64::consts::FRAC_1_PI + ROUNDER;
+    let q = shifted - ROUNDER;
+    let r = (x - q * (2.0 * PIO2_HI)) - q * (2.0 * PIO2_LO);
+    let r2 = r * r;
+    // cos r = 1 - r^2/2! + r^4/4! - ... + r^20/20!.
+    let mut c = 1.0 / 2_432_902_008_176_640_000.0;
+    for k in [
+        -1.0 / 6_402_373_705_728_000.0,
+        1.0 / 20_922_789_888_000.0,
+        -1.0 / 87_178_291_200.0,
+        1.0 / 479_001_600.0,
+        -1.0 / 3_628_800.0,
+        1.0 / 40_320.0,
+        -1.0 / 720.0,
+        1.0 / 24.0,
+        -0.5,
+        1.0,
+    ] {
+        c = c * r2 + k;
+    }
+    // The low bit of `shifted` is that of q (two's complement): odd q flips the sign.
+    f64::from_bits(c.to_bits() ^ (shifted.to_bits() << 63))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -152,6 +184,21 @@ mod tests {
         assert_eq!(exp(0.0), 1.0);
         assert_eq!(exp(-1.0e6), 0.0);
         assert!(exp(f64::NEG_INFINITY) == 0.0);
+    }
+
+    #[test]
+    fn cos_matches_the_standard_library_over_every_half_turn_and_large_phases() {
+        let mut worst: f64 = 0.0;
+        for i in 0..400_001 {
+            let x = -1.0e5 + 2.0e5 * (f64::from(i) / 400_000.0).powi(3);
+            let tolerance = 4.0 * f64::EPSILON * (1.0 + x.abs() * f64::EPSILON * 4.0);
+            worst = worst.max((cos(x) - x.cos()).abs() / tolerance);
+        }
+        assert!(worst <= 1.0, "worst error {worst} of the tolerance");
+        for k in -8..=8 {
+            let x = f64::from(k) * std::f64::consts::FRAC_PI_2;
+            assert!((cos(x) - x.cos()).abs() < 1e-15, "{k}");
+        }
     }
 
     #[test]

@@ -47,8 +47,8 @@
 //! horizontal sums once). The components are laid out in blocks of `LANES` (two with the
 //! baseline SSE2, four where the build enables AVX), one array per quantity, so that the
 //! compiler vectorizes across components; the multiply-adds fuse where the build enables FMA.
-//! The set-up's `exp` and `sin_cos` are the branch-free polynomials of `fastmath` (a few ulp),
-//! which vectorize too.
+//! The set-up's `exp` and `sin_cos`, and the elevation's `cos`, are the branch-free polynomials
+//! of `fastmath` (a few ulp), in loops over the components that vectorize too.
 //!
 //! # What is left out, and the bound on it
 //! The components are sorted by increasing `k_i`. Walking down a line, a rising half whose
@@ -68,7 +68,7 @@ use std::cell::RefCell;
 use nalgebra::Vector3;
 
 use crate::error::{HydroError, positive};
-use crate::fastmath::{exp, mul_add, sin_cos};
+use crate::fastmath::{cos, exp, mul_add, sin_cos};
 use crate::spectrum::Component;
 use crate::waves::{FluidKinematics, WaveField, wavenumber};
 
@@ -208,7 +208,7 @@ impl Terms {
         let (amplitude, out) = (&self.amplitude[..n], &mut out[..n]);
         for j in 0..n {
             let theta = kx[j] * x + ky[j] * y - omega[j] * t + phase[j];
-            out[j] = amplitude[j] * sin_cos(theta).1;
+            out[j] = amplitude[j] * cos(theta);
         }
     }
 }
