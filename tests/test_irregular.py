@@ -97,9 +97,14 @@ def test_simulated_elevation_spectrum_matches_the_target() -> None:
 
 def test_steady_current_alone_gives_the_static_offset_of_drag_and_mooring() -> None:
     speed = 1.0
+    # Ballasted to the design draft, so that the fairleads sit at the height of the lines'
+    # initial configuration, which the force-excursion curve below assumes (sunk by the
+    # paper's 2.8 m imbalance they would be 2.8 m lower, where the lines pull 1.3 % less at
+    # this offset: the gap an earlier version of this test left open).
     case = spardyn.load_case(
         "paper-A",
         {
+            "spar.imbalance": "ballast",
             "waves.height": 0.0,
             "current.speed": speed,
             "simulation.time_step": 0.5,
@@ -109,9 +114,10 @@ def test_steady_current_alone_gives_the_static_offset_of_drag_and_mooring() -> N
     )
     result = spardyn.simulate(case)
     offset = result.summary["surge"]["mean"]
+    assert np.allclose(result.equilibrium, 0.0)
     # Drag on the wetted draft at rest: 0.5 rho Cd D U^2 times the draft at the mean pose (the
-    # still-water sinkage plus the mean heave the offset lines pull down).
-    wetted = case.get("spar.draft") - result.equilibrium[2] - result.summary["heave"]["mean"]
+    # mean heave the offset lines pull down).
+    wetted = case.get("spar.draft") - result.summary["heave"]["mean"]
     drag = 0.5 * 1025.0 * 1.0 * 40.52 * speed**2 * wetted
     # Mooring: the downstream line (anchor at 180 deg) pulled away by the offset, the upstream one
     # slackened, the two side lines turned by the offset over their span.
@@ -120,13 +126,11 @@ def test_steady_current_alone_gives_the_static_offset_of_drag_and_mooring() -> N
     side = _native.mooring_curve(case.native(), np.array([np.hypot(span, offset) - span]))
     force = curve["horizontal_force_N"][0] - curve["horizontal_force_N"][1]
     force += 2.0 * side["horizontal_force_N"][0] * offset / np.hypot(span, offset)
-    # The pitch the drag moment causes moves the fairleads by 0.2 m x pitch and tilts the strips
-    # by cos^2(pitch), both below 1e-3 here. OPEN: the mooring force at the simulated offset
-    # exceeds the drag by 1.3 % (4.226 vs 4.173 MN at U = 1 m/s), not yet explained (the per-line
-    # curve at a fixed fairlead height against the 6-DOF line geometry is the first suspect);
-    # 2 % bounds it until it is.
+    # Measured 1.4e-5 (offset 45.4 m, 4.11 MN). Left out above: the mean heave (4 mm) and pitch
+    # (2.6e-4 rad) move the fairleads off the curve's height by millimetres, and the pitch tilts
+    # the strips by cos^2(pitch) = 1 - 7e-8. 1e-4 bounds them.
     assert offset > 0.0
-    assert force == pytest.approx(drag, rel=2e-2)
+    assert force == pytest.approx(drag, rel=1e-4)
 
 
 @pytest.mark.parametrize(
