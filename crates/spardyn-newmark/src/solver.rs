@@ -303,10 +303,12 @@ fn solve<const N: usize>(
     let mut a = matrix;
     let mut x = rhs;
     let threshold = N as f64 * f64::EPSILON * scale;
+    // Every loop runs over 0..N with the triangle selected by a condition, so that the
+    // compiler unrolls them all for a fixed N and drops the dead branches.
     for k in 0..N {
         let mut pivot_row = k;
-        for i in k + 1..N {
-            if a[(i, k)].abs() > a[(pivot_row, k)].abs() {
+        for i in 0..N {
+            if i > k && a[(i, k)].abs() > a[(pivot_row, k)].abs() {
                 pivot_row = i;
             }
         }
@@ -317,18 +319,24 @@ fn solve<const N: usize>(
         a.swap_rows(k, pivot_row);
         x.swap_rows(k, pivot_row);
         let pivot = a[(k, k)];
-        for i in k + 1..N {
-            let factor = a[(i, k)] / pivot;
-            for j in k + 1..N {
-                a[(i, j)] -= factor * a[(k, j)];
+        for i in 0..N {
+            if i > k {
+                let factor = a[(i, k)] / pivot;
+                for j in 0..N {
+                    if j > k {
+                        a[(i, j)] -= factor * a[(k, j)];
+                    }
+                }
+                x[i] -= factor * x[k];
             }
-            x[i] -= factor * x[k];
         }
     }
     for k in (0..N).rev() {
         let mut sum = x[k];
-        for j in k + 1..N {
-            sum -= a[(k, j)] * x[j];
+        for j in 0..N {
+            if j > k {
+                sum -= a[(k, j)] * x[j];
+            }
         }
         x[k] = sum / a[(k, k)];
     }
