@@ -86,7 +86,7 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     let q = round(x * std::f64::consts::FRAC_2_PI);
     let r = (x - q * PIO2_HI) - q * PIO2_LO;
     let r2 = r * r;
-    // sin r = r (1 - r^2/3! + r^4/5! - ... + r^16/17!), cos r = 1 - r^2/2! + ... + r^18/18!.
+    // sin r = r (1 - r^2/3! + r^4/5! - ... + r^16/17!), cos r from `cos_series`.
     let mut s = 1.0 / 355_687_428_096_000.0;
     for c in [
         -1.0 / 1_307_674_368_000.0,
@@ -101,20 +101,7 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
         s = s * r2 + c;
     }
     let s = s * r;
-    let mut c = -1.0 / 6_402_373_705_728_000.0;
-    for k in [
-        1.0 / 20_922_789_888_000.0,
-        -1.0 / 87_178_291_200.0,
-        1.0 / 479_001_600.0,
-        -1.0 / 3_628_800.0,
-        1.0 / 40_320.0,
-        -1.0 / 720.0,
-        1.0 / 24.0,
-        -0.5,
-        1.0,
-    ] {
-        c = c * r2 + k;
-    }
+    let c = cos_series(r2);
     // q mod 4 as one of -2, -1, 0, 1, 2 (q - 4 round(q/4)); -2 and 2 are the same quadrant.
     let quadrant = q - 4.0 * round(0.25 * q);
     let odd = quadrant.abs() == 1.0;
@@ -133,14 +120,10 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     (sin, cos)
 }
 
-/// `cos x` (module docs).
+/// `cos r = 1 - r^2/2! + r^4/4! - ... + r^20/20!` from `r2 = r^2`: to rounding for
+/// `|r| <= pi/2` (the reduced argument of [`cos`]; [`sin_cos`] reduces to `pi/4`).
 #[inline(always)]
-pub(crate) fn cos(x: f64) -> f64 {
-    let shifted = x * std::f64::consts::FRAC_1_PI + ROUNDER;
-    let q = shifted - ROUNDER;
-    let r = (x - q * (2.0 * PIO2_HI)) - q * (2.0 * PIO2_LO);
-    let r2 = r * r;
-    // cos r = 1 - r^2/2! + r^4/4! - ... + r^20/20!.
+fn cos_series(r2: f64) -> f64 {
     let mut c = 1.0 / 2_432_902_008_176_640_000.0;
     for k in [
         -1.0 / 6_402_373_705_728_000.0,
@@ -156,6 +139,17 @@ pub(crate) fn cos(x: f64) -> f64 {
     ] {
         c = c * r2 + k;
     }
+    c
+}
+
+/// `cos x` (module docs).
+#[inline(always)]
+pub(crate) fn cos(x: f64) -> f64 {
+    let shifted = x * std::f64::consts::FRAC_1_PI + ROUNDER;
+    let q = shifted - ROUNDER;
+    let r = (x - q * (2.0 * PIO2_HI)) - q * (2.0 * PIO2_LO);
+    let r2 = r * r;
+    let c = cos_series(r2);
     // The low bit of `shifted` is that of q (two's complement): odd q flips the sign.
     f64::from_bits(c.to_bits() ^ (shifted.to_bits() << 63))
 }
