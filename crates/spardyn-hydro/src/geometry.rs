@@ -319,20 +319,25 @@ mod tests {
         assert_relative_eq!(hull.cg_elevation(), 92.4 - 198.14, max_relative = 1e-15);
     }
 
-    #[test]
-    fn frustum_cut_by_the_waterline_matches_the_cone_formulas() {
-        // Keel cylinder 10 m x 12 m, then a 20 m frustum from 12 m to 6 m cut at mid height,
-        // then a 15 m cylinder of 6 m.
-        let hull = Hull::new(
+    /// Keel cylinder 10 m x 12 m, a 20 m frustum from 12 m to 6 m, a 15 m cylinder of 6 m with
+    /// drag coefficient `top_cd`; draft 20 m, CG 12 m above the keel.
+    fn stepped_hull(top_cd: f64) -> Hull {
+        Hull::new(
             vec![
                 Section::cylinder(10.0, 12.0, 1.0, 2.0),
                 frustum(20.0, 12.0, 6.0),
-                Section::cylinder(15.0, 6.0, 1.0, 2.0),
+                Section::cylinder(15.0, 6.0, top_cd, 2.0),
             ],
             20.0,
             12.0,
         )
-        .unwrap();
+        .unwrap()
+    }
+
+    #[test]
+    fn frustum_cut_by_the_waterline_matches_the_cone_formulas() {
+        // The frustum is cut at mid height.
+        let hull = stepped_hull(1.0);
         // The wetted part of the frustum: 10 m from D = 12 m to D = 9 m.
         let (r1, r2, l) = (6.0_f64, 4.5_f64, 10.0);
         let cone = PI * l * (r1 * r1 + r1 * r2 + r2 * r2) / 3.0;
@@ -357,16 +362,7 @@ mod tests {
 
     #[test]
     fn strips_cover_the_hull_up_to_the_top_and_split_at_sections() {
-        let hull = Hull::new(
-            vec![
-                Section::cylinder(10.0, 12.0, 1.0, 2.0),
-                frustum(20.0, 12.0, 6.0),
-                Section::cylinder(15.0, 6.0, 0.5, 2.0),
-            ],
-            20.0,
-            12.0,
-        )
-        .unwrap();
+        let hull = stepped_hull(0.5);
         // Cells of 45 / 4 = 11.25 m: cuts at 10 (section), 11.25, 22.5, 30 (section), 33.75, 40.
         let strips = hull.strips(4, 40.0);
         let ends: Vec<f64> = strips.iter().map(|s| s.centre + 0.5 * s.length).collect();
