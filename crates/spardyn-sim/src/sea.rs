@@ -16,6 +16,9 @@ use crate::error::SimError;
 use crate::spec::{CaseSpec, CurrentProfileSpec, DiscretizationSpec, WaveKind, WavesSpec};
 
 /// The waves of a case.
+// The regular wave carries its precomputed walk constants inline: boxing it would add an
+// indirection to every evaluation of the paper's cases, to save bytes in one value per run.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq)]
 pub enum Waves {
     Regular(AiryWave),
