@@ -94,7 +94,7 @@ def _comparisons(compare: Any) -> list[tuple[xr.Dataset, str]]:
 def time_histories(
     dataset: xr.Dataset,
     path: str | Path | None = None,
-    dofs: Sequence[str] = ("surge", "heave", "pitch"),
+    dofs: Sequence[str] = _RESPONSE_DOFS,
     window: Sequence[float] | None = None,
     compare: Any = None,
     label: str | None = None,

@@ -145,18 +145,21 @@ impl Kinematics {
         let r = [r.x, r.y, r.z];
         let f = [F.x, F.y, F.z];
         let a = &A.data.0;
+        let times = |m: &Matrix3<f64>, v: &[f64; 3]| {
+            let m = &m.data.0;
+            let mut product = [0.0; 3];
+            for (row, p) in product.iter_mut().enumerate() {
+                *p = m[0][row] * v[0] + m[1][row] * v[1] + m[2][row] * v[2];
+            }
+            product
+        };
+        let dot = |u: &[f64; 3], v: &[f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
         let mut b = [[0.0; 3]; 3]; // b[k] = dR_k r, the columns of B
         let mut ab = [[0.0; 3]; 3]; // ab[k] = A b[k]
         for k in 0..3 {
-            let m = &self.dR[k].data.0;
-            for row in 0..3 {
-                b[k][row] = m[0][row] * r[0] + m[1][row] * r[1] + m[2][row] * r[2];
-            }
-            for row in 0..3 {
-                ab[k][row] = a[0][row] * b[k][0] + a[1][row] * b[k][1] + a[2][row] * b[k][2];
-            }
+            b[k] = times(&self.dR[k], &r);
+            ab[k] = times(A, &b[k]);
         }
-        let dot = |u: &[f64; 3], v: &[f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
         let mut dQ = Matrix6::zeros();
         for row in 0..3 {
             for column in 0..3 {
@@ -169,14 +172,6 @@ impl Kinematics {
         // d2R/(d angle_k d angle_l) r from B where the identities of `new` allow:
         // roll-roll = dR_roll [e_x]x r, roll-pitch = dR_pitch [e_x]x r, and [e_z]x b_k for the
         // yaw column ([e_z]x v = (-v_y, v_x, 0)); only pitch-pitch needs its own matrix.
-        let times = |m: &Matrix3<f64>, v: &[f64; 3]| {
-            let m = &m.data.0;
-            let mut product = [0.0; 3];
-            for (row, p) in product.iter_mut().enumerate() {
-                *p = m[0][row] * v[0] + m[1][row] * v[1] + m[2][row] * v[2];
-            }
-            product
-        };
         let skew_x_r = [0.0, -r[2], r[1]];
         let yaw = |v: &[f64; 3]| v[0] * f[1] - v[1] * f[0];
         let mut G = [[0.0; 3]; 3];

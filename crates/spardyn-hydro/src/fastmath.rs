@@ -1,4 +1,5 @@
-//! Branch-free `exp` and `sin_cos` for the irregular sea's per-component loops.
+//! Branch-free `exp`, `sin_cos`, `cos` and `mul_add` for the irregular sea's per-component
+//! loops.
 //!
 //! The standard library's `exp` and `sin_cos` are calls into libm, which keep a loop over a sea
 //! state's components scalar. These are the textbook reductions written with additions,
@@ -101,7 +102,7 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
         s = s * r2 + c;
     }
     let s = s * r;
-    let c = cos_series(r2);
+    let c = cos_series::<10>(r2);
     // q mod 4 as one of -2, -1, 0, 1, 2 (q - 4 round(q/4)); -2 and 2 are the same quadrant.
     let quadrant = q - 4.0 * round(0.25 * q);
     let odd = quadrant.abs() == 1.0;
@@ -120,26 +121,30 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     (sin, cos)
 }
 
-/// `cos r = 1 - r^2/2! + r^4/4! - ... + r^20/20!` from `r2 = r^2`: to rounding for
-/// `|r| <= pi/2` (the reduced argument of [`cos`]; [`sin_cos`] reduces to `pi/4`).
+/// Taylor coefficients of `cos r` in `r^2`, from `r^20/20!` down to 1.
+const COS_COEFFICIENTS: [f64; 11] = [
+    1.0 / 2_432_902_008_176_640_000.0,
+    -1.0 / 6_402_373_705_728_000.0,
+    1.0 / 20_922_789_888_000.0,
+    -1.0 / 87_178_291_200.0,
+    1.0 / 479_001_600.0,
+    -1.0 / 3_628_800.0,
+    1.0 / 40_320.0,
+    -1.0 / 720.0,
+    1.0 / 24.0,
+    -0.5,
+    1.0,
+];
+
+/// `cos r` from `r2 = r^2` by Horner on the last `TERMS` of [`COS_COEFFICIENTS`]: 11 (to
+/// `r^20`) for `|r| <= pi/2` ([`cos`]), 10 (to `r^18`) for `|r| <= pi/4` ([`sin_cos`]), each
+/// to rounding.
 #[inline(always)]
-fn cos_series(r2: f64) -> f64 {
-    let mut c = 1.0 / 2_432_902_008_176_640_000.0;
-    for k in [
-        -1.0 / 6_402_373_705_728_000.0,
-        1.0 / 20_922_789_888_000.0,
-        -1.0 / 87_178_291_200.0,
-        1.0 / 479_001_600.0,
-        -1.0 / 3_628_800.0,
-        1.0 / 40_320.0,
-        -1.0 / 720.0,
-        1.0 / 24.0,
-        -0.5,
-        1.0,
-    ] {
-        c = c * r2 + k;
-    }
-    c
+fn cos_series<const TERMS: usize>(r2: f64) -> f64 {
+    let coefficients = &COS_COEFFICIENTS[COS_COEFFICIENTS.len() - TERMS..];
+    coefficients[1..]
+        .iter()
+        .fold(coefficients[0], |c, &k| c * r2 + k)
 }
 
 /// `cos x` (module docs).
@@ -149,7 +154,7 @@ pub(crate) fn cos(x: f64) -> f64 {
     let q = shifted - ROUNDER;
     let r = (x - q * (2.0 * PIO2_HI)) - q * (2.0 * PIO2_LO);
     let r2 = r * r;
-    let c = cos_series(r2);
+    let c = cos_series::<11>(r2);
     // The low bit of `shifted` is that of q (two's complement): odd q flips the sign.
     f64::from_bits(c.to_bits() ^ (shifted.to_bits() << 63))
 }

@@ -182,33 +182,30 @@ impl Hull {
     }
 
     /// The hull from the keel up to `top` (m above the keel, clipped to the hull) cut into
-    /// strips: the hull's height divided into `count` equal cells (`count` at least 1), each
-    /// cell split at the section boundaries and at `top`. For a one-section hull these are the
-    /// Morison model's strips, the last one the wetted part of the strip `top` cuts.
+    /// the Morison model's strips: `count` strips shared among the sections by
+    /// [`allocate_strips`], evenly spaced within each, the last one the wetted part of the
+    /// strip `top` cuts.
     #[must_use]
     pub fn strips(&self, count: usize, top: f64) -> Vec<AxisStrip> {
-        let spacing = self.height / count.max(1) as f64;
+        let lengths: Vec<f64> = self.sections.iter().map(|s| s.length).collect();
+        let counts = allocate_strips(&lengths, count);
         let top = top.clamp(0.0, self.height);
-        let mut strips = Vec::with_capacity(count + self.sections.len());
-        for (&bottom, section) in self.bottoms.iter().zip(&self.sections) {
-            let end = (bottom + section.length).min(top);
-            // Truncation is the floor of this non-negative ratio: the cell holding `bottom`.
-            let mut cell = (bottom / spacing) as usize;
-            let mut lower = bottom;
-            while lower < end {
-                let upper = (spacing * (cell + 1) as f64).min(end);
-                // A rounded cell boundary may fall at or a hair above `lower`: no strip there.
-                if upper - lower > 1e-9 * spacing {
-                    let centre = 0.5 * (lower + upper);
-                    strips.push(AxisStrip {
-                        centre,
-                        length: upper - lower,
-                        diameter: section.diameter_at(centre - bottom),
-                        section: *section,
-                    });
+        let mut strips = Vec::with_capacity(count);
+        for ((&bottom, section), count) in self.bottoms.iter().zip(&self.sections).zip(counts) {
+            let spacing = section.length / count as f64;
+            for i in 0..count {
+                let lower = bottom + spacing * i as f64;
+                let upper = (lower + spacing).min(top);
+                if upper <= lower {
+                    return strips;
                 }
-                lower = upper.max(lower);
-                cell += 1;
+                let centre = 0.5 * (lower + upper);
+                strips.push(AxisStrip {
+                    centre,
+                    length: upper - lower,
+                    diameter: section.diameter_at(centre - bottom),
+                    section: *section,
+                });
             }
         }
         strips
@@ -281,6 +278,33 @@ impl Hull {
         let d = self.waterline_diameter();
         PI * d.powi(4) / 64.0
     }
+}
+
+/// Strips per section: proportional to length (largest remainder), at least one each.
+pub(crate) fn allocate_strips(lengths: &[f64], total: usize) -> Vec<usize> {
+    let height: f64 = lengths.iter().sum();
+    let ideal: Vec<f64> = lengths.iter().map(|l| total as f64 * l / height).collect();
+    let mut counts: Vec<usize> = ideal.iter().map(|x| (x.floor() as usize).max(1)).collect();
+    let shortfall = |counts: &[usize], i: usize| ideal[i] - counts[i] as f64;
+    let mut assigned: usize = counts.iter().sum();
+    while assigned < total {
+        let i = (0..counts.len())
+            .max_by(|&a, &b| shortfall(&counts, a).total_cmp(&shortfall(&counts, b)))
+            .unwrap_or(0);
+        counts[i] += 1;
+        assigned += 1;
+    }
+    while assigned > total {
+        let Some(i) = (0..counts.len())
+            .filter(|&i| counts[i] > 1)
+            .min_by(|&a, &b| shortfall(&counts, a).total_cmp(&shortfall(&counts, b)))
+        else {
+            break;
+        };
+        counts[i] -= 1;
+        assigned -= 1;
+    }
+    counts
 }
 
 #[cfg(test)]
@@ -363,24 +387,25 @@ mod tests {
     #[test]
     fn strips_cover_the_hull_up_to_the_top_and_split_at_sections() {
         let hull = stepped_hull(0.5);
-        // Cells of 45 / 4 = 11.25 m: cuts at 10 (section), 11.25, 22.5, 30 (section), 33.75, 40.
+        // 4 strips over sections of 10, 20 and 15 m: 0.89, 1.78 and 1.33 ideal, so 1, 2, 1
+        // (largest remainder); cut at 10, 20, 30, and the last one at the top, 40.
         let strips = hull.strips(4, 40.0);
         let ends: Vec<f64> = strips.iter().map(|s| s.centre + 0.5 * s.length).collect();
-        for (end, want) in ends.iter().zip([10.0, 11.25, 22.5, 30.0, 33.75, 40.0]) {
+        for (end, want) in ends.iter().zip([10.0, 20.0, 30.0, 40.0]) {
             assert_relative_eq!(*end, want, epsilon = 1e-12);
         }
-        assert_eq!(ends.len(), 6);
+        assert_eq!(ends.len(), 4);
         let wetted: f64 = strips.iter().map(|s| s.length).sum();
         assert_relative_eq!(wetted, 40.0, epsilon = 1e-12);
-        assert_relative_eq!(strips[2].diameter, 12.0 - 6.0 * (16.875 - 10.0) / 20.0);
-        assert_eq!(strips[5].section.drag_coefficient, 0.5);
+        assert_relative_eq!(strips[2].diameter, 12.0 - 6.0 * (25.0 - 10.0) / 20.0);
+        assert_eq!(strips[3].section.drag_coefficient, 0.5);
         // Midpoint volume of the cylinders is exact.
         assert_relative_eq!(
             strips[0].length * circle_area(strips[0].diameter),
             circle_area(12.0) * 10.0
         );
         assert!(hull.strips(40, -1.0).is_empty());
-        assert_eq!(hull.strips(40, 100.0).len(), 42);
+        assert_eq!(hull.strips(40, 100.0).len(), 40);
     }
 
     #[test]

@@ -34,7 +34,7 @@
 //! du_h/dt = sum omega_i Im D     dw/dt = -sum omega_i Re D     p/rho = sum c_i Re S
 //! ```
 //!
-//! with `c_i = (g / omega_i) tanh(k_i h)` (m). The falling half needs no transcendental of its
+//! with `c_i = (g / omega_i) tanh(k_i h)` (m/s). The falling half needs no transcendental of its
 //! own: `W'_i = v_i e^{-2 k_i h} (cos theta_i - i sin theta_i) / R_i`.
 //!
 //! The Morison model samples the wave at evenly spaced points of a line (its strips,
@@ -97,7 +97,7 @@ struct Terms {
     velocity: Vec<f64>,
     /// `v e^{-2kh}` (m/s) where `k h < 40`, else 0: the falling half's weight.
     falling: Vec<f64>,
-    /// `c = (g / omega) tanh(kh)` (m): pressure per unit density and of velocity weight.
+    /// `c = (g / omega) tanh(kh)` (m/s): pressure per unit density and of velocity weight.
     pressure: Vec<f64>,
     /// `cos b`, `sin b`, `omega cos b`, `omega sin b` (for a spread sea).
     cos: Vec<f64>,
@@ -788,9 +788,20 @@ mod tests {
 
     #[test]
     fn line_walk_matches_pointwise_evaluation() {
-        // Oblique (seven sums) and along +X (the long-crested five-sum path).
-        for (heading, depth) in [(0.2, 914.4), (0.2, 60.0), (0.0, 914.4), (0.0, 60.0)] {
-            let sea = sea_along(heading, depth, None, 9);
+        // Long-crested seas (the five-sum path) at two headings, and a spread sea (seven sums).
+        let spread = Some(Spreading {
+            exponent: 2.0,
+            direction_count: 5,
+        });
+        for (heading, depth, spreading) in [
+            (0.2, 914.4, None),
+            (0.2, 60.0, None),
+            (0.0, 914.4, None),
+            (0.0, 60.0, None),
+            (0.2, 914.4, spread),
+            (0.2, 60.0, spread),
+        ] {
+            let sea = sea_along(heading, depth, spreading, 9);
             let start = Vector3::new(1.0, -2.0, -0.5);
             for step in [
                 Vector3::new(0.05, 0.01, -1.4),

@@ -69,7 +69,7 @@ use spardyn_body::Kinematics;
 
 use crate::error::HydroError;
 use crate::fluid::Fluid;
-use crate::geometry::{Hull, Section, circle_area};
+use crate::geometry::{Hull, Section, allocate_strips, circle_area};
 use crate::mass::{HeaveAddedMass, keel_disk_added_mass};
 use crate::waves::{FluidKinematics, WaveField};
 
@@ -194,7 +194,8 @@ impl Strip {
     }
 }
 
-/// The strips of one hull section: evenly spaced, `count` of them from `strips[first]`.
+/// The strips of one hull section: evenly spaced, `count` of them from index `first` of the
+/// strip table.
 #[derive(Clone, Debug, PartialEq)]
 struct SectionStrips {
     section: Section,
@@ -547,33 +548,6 @@ pub struct MorisonModel {
     top_pressure_area: f64,
     /// Keel disc inertia mass `m_keel` (kg).
     keel_added_mass: f64,
-}
-
-/// Strips per section: proportional to length (largest remainder), at least one each.
-fn allocate_strips(lengths: &[f64], total: usize) -> Vec<usize> {
-    let height: f64 = lengths.iter().sum();
-    let ideal: Vec<f64> = lengths.iter().map(|l| total as f64 * l / height).collect();
-    let mut counts: Vec<usize> = ideal.iter().map(|x| (x.floor() as usize).max(1)).collect();
-    let shortfall = |counts: &[usize], i: usize| ideal[i] - counts[i] as f64;
-    let mut assigned: usize = counts.iter().sum();
-    while assigned < total {
-        let i = (0..counts.len())
-            .max_by(|&a, &b| shortfall(&counts, a).total_cmp(&shortfall(&counts, b)))
-            .unwrap_or(0);
-        counts[i] += 1;
-        assigned += 1;
-    }
-    while assigned > total {
-        let Some(i) = (0..counts.len())
-            .filter(|&i| counts[i] > 1)
-            .min_by(|&a, &b| shortfall(&counts, a).total_cmp(&shortfall(&counts, b)))
-        else {
-            break;
-        };
-        counts[i] -= 1;
-        assigned -= 1;
-    }
-    counts
 }
 
 impl MorisonModel {

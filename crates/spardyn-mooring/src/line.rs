@@ -104,7 +104,8 @@ pub struct Equilibrium {
     pub regime: Regime,
     /// Newton iterations taken.
     pub iterations: usize,
-    /// Largest closure residual at the solution (m).
+    /// Largest closure residual at the solution (m); for an answer interpolated by a
+    /// [`LineTable`](crate::LineTable), the table's tolerance, which its cell was checked to.
     pub residual: f64,
 }
 

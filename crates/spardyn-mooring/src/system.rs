@@ -63,12 +63,6 @@ pub struct MooringState {
 }
 
 impl MooringState {
-    /// Each line's table for [`LineEvaluation::Table`] (empty otherwise).
-    #[must_use]
-    pub fn tables(&self) -> &[LineTable] {
-        &self.tables
-    }
-
     /// Each line's solution at the last evaluated pose (`None` before the first evaluation).
     /// After a failed evaluation the lines before the failing one hold the new pose's
     /// solutions.
@@ -328,10 +322,9 @@ impl MooringSystem {
                 SystemForm::Exact => {
                     let height = p.z - self.seabed_z;
                     check_height(height, self.water_depth).map_err(in_line)?;
-                    {
-                        let (dx, dy) = (moored.anchor.x - p.x, moored.anchor.y - p.y);
-                        (dx.mul_add(dx, dy * dy).sqrt(), height)
-                    }
+                    let (dx, dy) = (moored.anchor.x - p.x, moored.anchor.y - p.y);
+                    // Not `hypot` (slow in glibc) nor `mul_add` (a libm call without FMA).
+                    ((dx * dx + dy * dy).sqrt(), height)
                 }
                 SystemForm::PaperSprings => {
                     let excursion = -(p - r).dot(&reference.direction);

@@ -63,7 +63,7 @@ impl Default for TableSettings {
 }
 
 impl TableSettings {
-    /// The first invalid setting, as `(field, value, reason)`.
+    /// `InvalidInput` for the first setting that is not finite and positive.
     pub(crate) fn validate(&self) -> Result<(), MooringError> {
         for (field, value) in [
             ("table_spacing", self.spacing),
@@ -139,16 +139,6 @@ impl LineTable {
             cells: HashMap::new(),
             last: None,
         }
-    }
-
-    /// Leaf cells built so far: `(interpolated, solved exactly)`.
-    #[must_use]
-    pub fn cell_counts(&self) -> (usize, usize) {
-        let count = |f: fn(&Cell) -> bool| self.cells.values().filter(|c| f(c)).count();
-        (
-            count(|c| matches!(c, Cell::Patch(_))),
-            count(|c| matches!(c, Cell::Solve)),
-        )
     }
 
     fn side(&self, level: u32) -> f64 {

@@ -73,11 +73,11 @@ pub const TOLERANCE: f64 = 1e-4;
 pub const MAXIMUM_ITERATIONS: usize = 100;
 
 /// `sqrt(8/pi)`: `E[|r| r] ~ sqrt(8/pi) sigma r` for a Gaussian `r` of zero mean (Borgman).
-const GAUSSIAN: f64 = 1.595_769_121_605_730_7;
+const GAUSSIAN: f64 = std::f64::consts::FRAC_2_SQRT_PI * std::f64::consts::SQRT_2;
 
 /// `8/(3 pi) sqrt(2)`: the harmonic (Lorentz) `8/(3 pi) A` of `|r| r` for `r = A cos(omega t)`,
 /// in terms of its standard deviation `sigma = A / sqrt(2)`.
-const HARMONIC: f64 = 1.200_507_618_057_902_4;
+const HARMONIC: f64 = 8.0 / (3.0 * std::f64::consts::PI) * std::f64::consts::SQRT_2;
 
 /// How the Morison drag enters the RAO (module docs).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

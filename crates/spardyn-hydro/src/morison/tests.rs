@@ -953,3 +953,29 @@ proptest! {
         prop_assert!((q - generic).norm() <= 1e-11 * generic.norm(), "{} vs {}", q, generic);
     }
 }
+
+#[test]
+fn the_hulls_strips_are_the_models() {
+    // `Hull::strips` (the frequency domain's drag strips) must cut the hull as the model does.
+    let hull = stepped_hull();
+    let fluid = Fluid::new(1025.0, 9.81, 320.0).unwrap();
+    for count in [4, 17, 40] {
+        let options = MorisonOptions {
+            strip_count: count,
+            ..MorisonOptions::default()
+        };
+        let model = MorisonModel::new(&hull, &fluid, &options).unwrap();
+        let strips = hull.strips(count, hull.height());
+        assert_eq!(strips.len(), model.strips.lever.len());
+        for (i, strip) in strips.iter().enumerate() {
+            let lever = strip.centre - hull.cg_above_keel();
+            assert!((lever - model.strips.lever[i]).abs() < 1e-12 * hull.height());
+            let drag =
+                0.5 * 1025.0 * strip.section.drag_coefficient * strip.diameter * strip.length;
+            assert!(
+                (drag - model.strips.drag[i]).abs() < 1e-12 * drag,
+                "strip {i} of {count}"
+            );
+        }
+    }
+}

@@ -69,7 +69,11 @@ fn a_coarse_table_refines_and_a_tight_one_solves() {
         .equilibrium(span0 + 1.3, height0 - 0.7, None)
         .expect("exact");
     assert_eq!(e.horizontal_force, exact.horizontal_force);
-    assert_eq!(tight.cell_counts(), (0, 1));
+    // Refined down to the deepest level, where the one leaf is solved.
+    let count = |f: fn(&Cell) -> bool| tight.cells.values().filter(|c| f(c)).count();
+    assert_eq!(count(|c| matches!(c, Cell::Patch(_))), 0);
+    assert_eq!(count(|c| matches!(c, Cell::Solve)), 1);
+    assert_eq!(count(|c| matches!(c, Cell::Refine)), LEVELS as usize - 1);
 }
 
 #[test]
