@@ -33,8 +33,8 @@
 //! sea's components `j` of amplitude `a_j` (one for a regular wave), `u_s` the wave particle
 //! velocity normal to the axis at the strip per unit amplitude and `N_s = P J_s` the normal part
 //! of the strip's point Jacobian (`P = I - e e^T`, `e` the axis), the time domain's strips and
-//! lever arms about the CG ([`Hull::strips`], up to the still water level). In the RAO they
-//! give the damping and the drag excitation
+//! lever arms about the CG ([`Hull::strips`], up to the still water level: the linear model's
+//! [`MorisonModel::wetted_length`]). In the RAO they give the damping and the drag excitation
 //!
 //! ```text
 //! B = sum_s b_s N_s^T N_s   (symmetric, positive semidefinite),   F_d = sum_s b_s N_s^T u_s.
@@ -114,21 +114,17 @@ struct DragStrip {
     position: Vector3<f64>,
     /// `N = P J`: the strip's velocity normal to the axis per unit generalized velocity.
     normal_jacobian: Matrix3x6<f64>,
-    /// `P = I - e e^T`, the projection normal to the axis.
-    normal: Matrix3<f64>,
     /// `c = 1/2 rho Cd D ds` (kg/m).
     drag: f64,
 }
 
 /// The linearized drag of the case's sea state.
 #[derive(Clone, Debug, PartialEq)]
-pub struct LinearDrag {
+struct LinearDrag {
     /// `b_s` of each strip (N s/m), keel up.
-    pub coefficients: Vec<f64>,
+    coefficients: Vec<f64>,
     /// `B = sum_s b_s N_s^T N_s` (N s/m, N s, N m s).
-    pub damping: Matrix6<f64>,
-    /// Fixed-point iterations taken.
-    pub iterations: usize,
+    damping: Matrix6<f64>,
 }
 
 /// The linear wave loads and strip velocities at one frequency, per unit amplitude.
@@ -146,15 +142,21 @@ struct Excitation {
 struct Linearization<'a> {
     spar: &'a Spar,
     linear: MorisonModel,
+    /// `P = I - e e^T`, the projection normal to the axis `e` at the equilibrium pose: the same
+    /// for every strip of the straight hull.
+    normal: Matrix3<f64>,
     strips: Vec<DragStrip>,
 }
 
 impl<'a> Linearization<'a> {
     fn new(spar: &'a Spar) -> Result<Self, SimError> {
+        let linear = linear_morison(spar)?;
+        let (normal, strips) = drag_strips(spar, &linear);
         Ok(Self {
             spar,
-            linear: linear_morison(spar)?,
-            strips: drag_strips(spar),
+            linear,
+            normal,
+            strips,
         })
     }
 
@@ -173,7 +175,7 @@ impl<'a> Linearization<'a> {
             .map(|s| {
                 project(&wave, |t| {
                     let p = s.position;
-                    s.normal * wave.kinematics(p.x, p.y, p.z, t).velocity
+                    self.normal * wave.kinematics(p.x, p.y, p.z, t).velocity
                 })
             })
             .collect();
@@ -215,7 +217,7 @@ impl<'a> Linearization<'a> {
     }
 
     /// `LinearDrag` with the coefficients `b_s`.
-    fn assemble(&self, coefficients: Vec<f64>, iterations: usize) -> LinearDrag {
+    fn assemble(&self, coefficients: Vec<f64>) -> LinearDrag {
         let damping = self
             .strips
             .iter()
@@ -225,7 +227,6 @@ impl<'a> Linearization<'a> {
         LinearDrag {
             coefficients,
             damping,
-            iterations,
         }
     }
 
@@ -248,9 +249,9 @@ impl<'a> Linearization<'a> {
             .iter()
             .map(|&(omega, _)| self.excitation(omega))
             .collect::<Result<Vec<_>, _>>()?;
-        let mut drag = self.assemble(vec![0.0; self.strips.len()], 0);
+        let mut drag = self.assemble(vec![0.0; self.strips.len()]);
         let mut change = f64::INFINITY;
-        for iteration in 1..=MAXIMUM_ITERATIONS {
+        for _ in 0..MAXIMUM_ITERATIONS {
             let mut variances = vec![0.0; self.strips.len()];
             for (excitation, &(_, variance)) in excitations.iter().zip(components) {
                 let x = self.response(excitation, Some(&drag))?;
@@ -274,7 +275,7 @@ impl<'a> Linearization<'a> {
                 .iter()
                 .zip(&drag.coefficients)
                 .fold(0.0_f64, |m, (b, old)| m.max((b - old).abs()));
-            drag = self.assemble(next, iteration);
+            drag = self.assemble(next);
             change = if largest > 0.0 { step / largest } else { 0.0 };
             if change < TOLERANCE {
                 return Ok(drag);
@@ -285,14 +286,6 @@ impl<'a> Linearization<'a> {
             change,
         })
     }
-}
-
-/// The linearized drag for the case's sea (module docs).
-///
-/// # Errors
-/// [`SimError::DragNotLinearized`] if the fixed point is not reached; the errors of [`rao`].
-pub fn linearized_drag(spar: &Spar) -> Result<LinearDrag, SimError> {
-    Linearization::new(spar)?.drag()
 }
 
 /// `(omega, variance)` (rad/s, m^2) of each frequency of `components`, the variances `a^2 / 2`
@@ -396,29 +389,33 @@ fn linear_morison(spar: &Spar) -> Result<MorisonModel, SimError> {
     )?)
 }
 
-/// The hull's strips at the equilibrium pose, from the keel to where the axis crosses the
-/// still water level `z = 0` (the linear model's wetted length).
-fn drag_strips(spar: &Spar) -> Vec<DragStrip> {
+/// The projection `P` normal to the axis and the hull's strips at the equilibrium pose, from
+/// the keel to where the axis crosses the still water level `z = 0`: the wetted length of the
+/// `linear` model ([`MorisonModel::wetted_length`], still water), so the drag strips end where
+/// its loads do.
+fn drag_strips(spar: &Spar, linear: &MorisonModel) -> (Matrix3<f64>, Vec<DragStrip>) {
     let hull = &spar.hull;
-    let kinematics = Kinematics::new(&spar.equilibrium);
+    let x = spar.equilibrium;
+    let kinematics = Kinematics::new(&x);
     let axis = kinematics.R.column(2).into_owned();
     let cg = Vector3::new(0.0, 0.0, hull.cg_elevation());
-    // The axis point `cg + t + lambda e` is at z = 0 for this lever `lambda`.
-    let waterline = -(cg.z + kinematics.translation.z) / axis.z;
+    // Ramped to zero the case's waves are still water (and the linear model does not stretch).
+    let wetted = linear.wetted_length(&spar.sea.waves, 0.0, 0.0, &x, &kinematics);
     let normal = Matrix3::identity() - axis * axis.transpose();
     let density = spar.fluid.density();
-    hull.strips(spar.morison.strip_count(), hull.cg_above_keel() + waterline)
+    let strips = hull
+        .strips(spar.morison.strip_count(), wetted)
         .iter()
         .map(|s| {
             let r = Vector3::new(0.0, 0.0, s.centre - hull.cg_above_keel());
             DragStrip {
                 position: cg + kinematics.point(&r),
                 normal_jacobian: normal * kinematics.jacobian(&r),
-                normal,
                 drag: 0.5 * density * s.section.drag_coefficient * s.diameter * s.length,
             }
         })
-        .collect()
+        .collect();
+    (normal, strips)
 }
 
 /// A small Airy wave of angular frequency `omega` along the case's heading.
@@ -451,6 +448,8 @@ fn project<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
+
     use crate::reference::paper_a;
     use crate::spec::WaveKind;
 
@@ -494,13 +493,64 @@ mod tests {
             rao(&spar, &omegas, Drag::Linearized).unwrap(),
             rao(&spar, &omegas, Drag::None).unwrap()
         );
-        let drag = linearized_drag(&spar).unwrap();
-        assert_eq!(drag.damping, Matrix6::zeros());
-        assert_eq!(drag.iterations, 1);
     }
 
     #[test]
-    fn linearized_damping_is_symmetric_positive_semidefinite() {
+    fn the_still_water_wetted_length_is_where_the_axis_crosses_z_0() {
+        // The drag strips end at the linear model's wetted length in still water; against the
+        // geometry: the draft for the spar upright at rest, and `cg_above_keel - (z_G + t_z) /
+        // e_z` at the equilibrium pose and tilted from it (z_G the CG's elevation at rest, t_z
+        // the heave, e_z the axis' vertical component). On a flat surface the model's secant
+        // step is exact (the gap is linear along the axis), so only rounding is left: 1e-9 m.
+        let spar = Spar::build(&paper_a()).unwrap();
+        let linear = linear_morison(&spar).unwrap();
+        let hull = &spar.hull;
+        let still = &spar.sea.waves;
+        let rest = Vector6::zeros();
+        let at_rest = linear.wetted_length(still, 0.0, 0.0, &rest, &Kinematics::new(&rest));
+        assert!((at_rest - hull.draft()).abs() < 1e-9, "{at_rest}");
+        let mut tilted = spar.equilibrium;
+        tilted[4] += 0.05;
+        for x in [spar.equilibrium, tilted] {
+            let kinematics = Kinematics::new(&x);
+            let crossing = hull.cg_above_keel()
+                - (hull.cg_elevation() + kinematics.translation.z) / kinematics.R[(2, 2)];
+            let wetted = linear.wetted_length(still, 0.0, 0.0, &x, &kinematics);
+            assert!(
+                (wetted - crossing).abs() < 1e-9,
+                "{wetted} against {crossing} at {x}"
+            );
+        }
+    }
+
+    /// Angular wavenumber (rad/m) of `omega` (rad/s) in water of depth `h` (m): the root of
+    /// `omega^2 = g k tanh(k h)` by Newton's method from the deep-water `omega^2 / g`.
+    fn wavenumber(omega: f64, g: f64, h: f64) -> f64 {
+        let mut k = omega * omega / g;
+        for _ in 0..50 {
+            let residual = g * k * (k * h).tanh() - omega * omega;
+            let slope = g * (k * h).tanh() + g * k * h / (k * h).cosh().powi(2);
+            k -= residual / slope;
+        }
+        k
+    }
+
+    /// The linearized drag of paper-A, a uniform cylinder upright at its equilibrium in head
+    /// seas, in closed form from the public RAO and Airy theory, strip by strip: with
+    /// `ds = L / n` the hull's strip spacing, the wetted length `d = draft - t_z`, strip `i`
+    /// spanning `[i ds, min((i + 1) ds, d)]` above the keel with lever `l_i` about the CG,
+    /// `c_i = 1/2 rho Cd D ds_i` and, per unit wave amplitude at `omega`,
+    ///
+    /// ```text
+    /// r_i(omega) = omega cosh(k (z_i + h)) / sinh(k h) - i omega (X_1 + l_i X_5)
+    /// b_i = 8/(3 pi) a |r_i| c_i                     (regular wave of amplitude a, Lorentz)
+    /// b_i = sqrt(8/pi) sqrt(sum_j a_j^2/2 |r_i(omega_j)|^2) c_i      (irregular, Borgman)
+    /// B11 = B22 = sum b_i,  B15 = -B24 = sum b_i l_i,  B55 = B44 = sum b_i l_i^2,
+    /// ```
+    ///
+    /// the other entries zero (heave is along the axis, yaw moves no strip).
+    #[test]
+    fn linearized_drag_of_a_uniform_cylinder_is_its_closed_form() {
         let mut jonswap = paper_a();
         jonswap.waves.kind = WaveKind::Jonswap;
         jonswap.waves.significant_height = 7.0;
@@ -510,25 +560,130 @@ mod tests {
             ("JONSWAP Hs = 7 m", jonswap),
         ] {
             let spar = Spar::build(&spec).unwrap();
-            let drag = linearized_drag(&spar).unwrap();
+            let x = spar.equilibrium;
+            assert!(
+                x[0].abs() < 1e-9 && x[1].abs() < 1e-9 && x.rows(3, 3).amax() < 1e-12,
+                "{name}: not upright at the origin: {x}"
+            );
+            let (rho, g, h) = (
+                spec.site.water_density,
+                spec.site.gravity,
+                spec.site.water_depth,
+            );
+            let section = &spec.spar.sections[0];
+            let (diameter, cd) = (section.bottom_diameter, section.drag_coefficient);
+            let spacing = section.length / spec.hydrodynamics.strip_count as f64;
+            let wetted = spec.spar.draft - x[2];
+            // (lever l_i, elevation z_i, c_i) of each wetted strip.
+            let strips: Vec<(f64, f64, f64)> = (0..)
+                .map(|i| i as f64 * spacing)
+                .take_while(|&lower| lower < wetted)
+                .map(|lower| {
+                    let upper = (lower + spacing).min(wetted);
+                    let centre = 0.5 * (lower + upper);
+                    let lever = centre - spec.spar.cg_above_keel;
+                    let drag = 0.5 * rho * cd * diameter * (upper - lower);
+                    (lever, centre - wetted, drag)
+                })
+                .collect();
+            // (omega, a^2 / 2) of the sea's components.
+            let components: Vec<(f64, f64)> = match &spar.sea.waves {
+                Waves::Regular(wave) => {
+                    vec![(wave.angular_frequency(), 0.5 * wave.amplitude().powi(2))]
+                }
+                Waves::Irregular(sea) => sea
+                    .components()
+                    .iter()
+                    .map(|c| {
+                        (
+                            std::f64::consts::TAU * c.frequency,
+                            0.5 * c.amplitude.powi(2),
+                        )
+                    })
+                    .collect(),
+            };
+            let omegas: Vec<f64> = components.iter().map(|c| c.0).collect();
+            let raos = rao(&spar, &omegas, Drag::Linearized).unwrap();
+            let expected: Vec<f64> = strips
+                .iter()
+                .map(|&(lever, z, drag)| {
+                    let variance: f64 = components
+                        .iter()
+                        .zip(&raos)
+                        .map(|(&(omega, variance), x)| {
+                            let k = wavenumber(omega, g, h);
+                            let wave = omega * (k * (z + h)).cosh() / (k * h).sinh();
+                            let body = Complex::new(0.0, omega) * (x[0] + x[4] * lever);
+                            variance * (wave - body).norm_sqr()
+                        })
+                        .sum();
+                    match spar.sea.waves {
+                        // b = 8/(3 pi) A c with the amplitude A = sqrt(2) sigma.
+                        Waves::Regular(_) => 8.0 / (3.0 * PI) * (2.0 * variance).sqrt() * drag,
+                        Waves::Irregular(_) => (8.0 / PI).sqrt() * variance.sqrt() * drag,
+                    }
+                })
+                .collect();
+            let drag = Linearization::new(&spar).unwrap().drag().unwrap();
+            assert_eq!(drag.coefficients.len(), strips.len(), "{name}");
+            // The core returns b = G(b_prev), the closed form is G(b) (G the fixed-point map, a
+            // contraction), so they differ by less than the last step, which is below
+            // TOLERANCE times the largest b. Measured: 1e-9 (regular), 7e-8 (JONSWAP) relative.
+            let step = TOLERANCE * expected.iter().fold(0.0_f64, |m, &b| m.max(b));
+            for (i, (b, want)) in drag.coefficients.iter().zip(&expected).enumerate() {
+                assert!(
+                    (b - want).abs() < step,
+                    "{name}, strip {i}: {b} against {want}"
+                );
+            }
+            // sum_i b_i l_i^p, and the bound sum_i step |l_i|^p on its error.
+            let sum = |power: i32| -> (f64, f64) {
+                strips
+                    .iter()
+                    .zip(&expected)
+                    .map(|(&(lever, ..), b)| {
+                        (b * lever.powi(power), step * lever.abs().powi(power))
+                    })
+                    .fold((0.0, 0.0), |(s, e), (b, d)| (s + b, e + d))
+            };
+            let (mut closed, mut bound) = (Matrix6::zeros(), Matrix6::zeros());
+            for (r, c, power, sign) in [
+                (0, 0, 0, 1.0),
+                (1, 1, 0, 1.0),
+                (0, 4, 1, 1.0),
+                (4, 0, 1, 1.0),
+                (1, 3, 1, -1.0),
+                (3, 1, 1, -1.0),
+                (3, 3, 2, 1.0),
+                (4, 4, 2, 1.0),
+            ] {
+                let (value, error) = sum(power);
+                closed[(r, c)] = sign * value;
+                bound[(r, c)] = error;
+            }
             let b = drag.damping;
-            assert!(
-                (b - b.transpose()).amax() <= 1e-12 * b.amax(),
-                "{name}: {b}"
-            );
-            let eigenvalues = b.symmetric_eigen().eigenvalues;
-            assert!(
-                eigenvalues.min() >= -1e-12 * b.amax(),
-                "{name}: {eigenvalues}"
-            );
-            // Surge and pitch are damped; the coefficients are positive on every wetted strip.
-            assert!(b[(0, 0)] > 0.0 && b[(4, 4)] > 0.0, "{name}");
-            assert!(drag.coefficients.iter().all(|&c| c > 0.0), "{name}");
+            for r in 0..6 {
+                for c in 0..6 {
+                    let (got, want) = (b[(r, c)], closed[(r, c)]);
+                    // The entries zero in closed form are rounding: the equilibrium's rotations
+                    // are 1e-19 rad, not exactly zero.
+                    let tolerance = if want == 0.0 {
+                        1e-12 * b.amax()
+                    } else {
+                        bound[(r, c)]
+                    };
+                    assert!(
+                        (got - want).abs() <= tolerance,
+                        "{name}: B[{r}{c}] = {got} against {want}"
+                    );
+                }
+            }
             eprintln!(
-                "{name}: B11 = {:.4e} N s/m, B55 = {:.4e} N m s, {} iterations",
+                "{name}: B11 = {:.6e} N s/m (closed form {:.6e}), B55 = {:.6e} N m s ({:.6e})",
                 b[(0, 0)],
+                closed[(0, 0)],
                 b[(4, 4)],
-                drag.iterations
+                closed[(4, 4)],
             );
         }
     }
