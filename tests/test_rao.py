@@ -23,9 +23,16 @@ def test_without_drag_the_linearized_rao_is_the_drag_free_one_exactly(name: str)
     np.testing.assert_array_equal(linearized.values, spardyn.rao(case, f, drag="none").values)
 
 
-def test_an_unknown_drag_model_is_an_input_error() -> None:
-    with pytest.raises(InputError, match="drag"):
+def test_an_unknown_drag_model_is_an_input_error_naming_the_field() -> None:
+    # The core's check (spardyn.rao passes the string on): field, reason and value.
+    with pytest.raises(InputError, match=r'^drag: must be "linearized" or "none" \(got quadratic\)$'):
         spardyn.rao("paper-A", [0.08], drag="quadratic")
+
+
+def test_every_listed_drag_model_is_accepted_by_the_core() -> None:
+    # DRAG_MODELS gives the command line its choices; the core decides what is valid.
+    for drag in spardyn.spectra.DRAG_MODELS:
+        assert spardyn.rao("paper-A", [0.08], drag=drag).attrs["drag"] == drag
 
 
 def _fourier(x: np.ndarray, time: np.ndarray, omega: float) -> complex:
@@ -59,42 +66,62 @@ def _regular(height: float, period: float, overrides: dict, duration: float = 40
     return case, measured
 
 
-def _errors(case: spardyn.Case, period: float, measured: dict, dof: str) -> tuple[float, float]:
-    """Relative complex errors of the linearized and the drag-free RAO against ``measured``."""
-    return tuple(
-        abs(measured[dof] - complex(spardyn.rao(case, [1.0 / period], drag=drag).sel(dof=dof)[0]))
-        / abs(measured[dof])
-        for drag in ("linearized", "none")
+def _errors(case: spardyn.Case, period: float, measured: dict, dof: str) -> tuple[float, float, float]:
+    """Relative complex errors of the linearized and the drag-free RAO against ``measured``, and
+    the relative difference of the two RAOs."""
+    linearized, drag_free = (
+        complex(spardyn.rao(case, [1.0 / period], drag=drag).sel(dof=dof)[0]) for drag in ("linearized", "none")
+    )
+    return (
+        abs(measured[dof] - linearized) / abs(measured[dof]),
+        abs(measured[dof] - drag_free) / abs(measured[dof]),
+        abs(linearized - drag_free) / abs(linearized),
     )
 
 
-def test_linearized_rao_matches_the_time_domain_surge_at_the_wave_period() -> None:
-    # The paper's 12.5 s period, a 2 m wave, Cd = 1. At the wave frequency the surge is
-    # inertia-controlled: the linearized drag damping is 0.3 % of omega^2 M and its excitation
-    # is in quadrature with the inertia load, so it moves |RAO| by 1e-4 only.
-    period = 12.5
-    case, measured = _regular(2.0, period, {}, duration=2000.0)
-    error, free_error = _errors(case, period, measured, "surge")
-    # Measured: 0.04 % (drag-free 0.05 %): Newmark's phase error, the wetted length's change at
-    # the waterline and the drag's third harmonic. 0.5 % leaves room for the integrator.
-    print(f"surge at 12.5 s: complex error linearized {error:.2e}, drag-free {free_error:.2e}")
-    assert error < 5e-3
+def test_linearized_rao_matches_the_time_domain_pitch_below_the_resonance() -> None:
+    # Not the paper's 12.5 s: there the surge and pitch are inertia-controlled and the
+    # linearized drag moves the RAO by 2e-5 (H = 2 m) to 8e-5 (H = 7 m) only, below the time
+    # domain's own residual (4e-4 at 2 m, 6e-3 at 7 m), so no tolerance tells the two drag models
+    # apart; the RAO at that period is checked without drag, against the run and a closed-form
+    # load, in crates/spardyn-sim/tests/verification/linear_response.rs. At 50 s, below the 65 s
+    # pitch period, with 1 % structural damping, the drag moves the pitch RAO by 0.4 %.
+    period = 50.0
+    case, measured = _regular(2.0, period, {"damping.ratio": 0.01})
+    error, free_error, models = _errors(case, period, measured, "pitch")
+    print(f"pitch at 50 s: complex error linearized {error:.2e}, drag-free {free_error:.2e}, models {models:.2e}")
+    # Measured 3.4e-4 (the drag's third harmonic, the waterline's motion and what is left of the
+    # start-up transient: 2.3e-4 over an 8000 s run); 1e-3 is that with a margin of 3.
+    tolerance = 1e-3
+    assert error < tolerance
+    # The RAOs differ by 4.2e-3 (measured), more than twice the tolerance: by the triangle
+    # inequality the drag-free RAO then misses the time domain by more than the tolerance, so
+    # this test fails with drag="none" (its error is 4.3e-3).
+    assert models > 2.0 * tolerance, models
 
 
 @pytest.mark.parametrize(("height", "tolerance"), [(1.0, 0.005), (3.0, 0.02)])
 def test_linearized_rao_matches_the_time_domain_at_the_pitch_resonance(height: float, tolerance: float) -> None:
-    # Where the drag matters: a wave at the pitch period (65 s) with 1 % structural damping, so
-    # that the drag is most of the damping. Measured complex errors (linearized / drag-free):
-    # H = 1 m, pitch 0.08 % / 79 %, surge 0.01 % / 14 %; H = 3 m, pitch 0.6 % / 162 %,
-    # surge 1.2 % / 19 %. The Lorentz equivalent is exact for a harmonic relative velocity; what
-    # is left grows with the wave as the drag's third harmonic and the waterline's motion do.
+    # Where the drag matters most: a wave at the pitch period (65 s) with 1 % structural
+    # damping, comparable to the drag's (without the drag the pitch RAO misses the run by 79 % at
+    # H = 1 m, 162 % at H = 3 m). The Lorentz equivalent is exact for a harmonic relative
+    # velocity; what is left grows with the wave as the drag's third harmonic and the
+    # waterline's motion do.
     period = spardyn.periods("paper-A")["eigen"]["pitch"]
     case, measured = _regular(height, period, {"damping.ratio": 0.01})
     for dof in ("surge", "pitch"):
-        error, free_error = _errors(case, period, measured, dof)
-        print(f"H = {height} m, {dof}: complex error linearized {error:.2e}, drag-free {free_error:.2e}")
+        error, free_error, models = _errors(case, period, measured, dof)
+        print(
+            f"H = {height} m, {dof}: complex error linearized {error:.2e}, drag-free {free_error:.2e}, "
+            f"models differ {models:.2e}"
+        )
+        # The tolerances are the measured errors with a margin: H = 1 m, pitch 8.3e-4 and surge
+        # 1.1e-4 against 0.5 % (a margin of 6); H = 3 m, surge 1.2e-2 and pitch 5.7e-3 against
+        # 2 % (a margin of 1.6).
         assert error < tolerance, (dof, error)
-        assert free_error > 0.1, (dof, free_error)  # the drag-free RAO misses by more than 10 %
+        # The RAOs differ by more than twice the tolerance (measured: H = 1 m, pitch 0.79,
+        # surge 0.135; H = 3 m, pitch 1.6, surge 0.19), so drag="none" fails the check above.
+        assert models > 2.0 * tolerance, (dof, models)
 
 
 def _resonance(case: spardyn.Case, dof: str, drag: str = "linearized") -> float:
@@ -129,11 +156,22 @@ def test_run_writes_the_sea_state_figures_of_an_irregular_case(tmp_path) -> None
     ]
     argv = ["run", "--case", "paper-jonswap", "--out", str(out), "--json"]
     assert cli.main([*argv, *(item for o in overrides for item in ("--set", o))]) == 0
-    for name in ("time_histories", "time_histories_window", "wave_elevation", "response_spectra", "rao"):
+    # Pixel sizes from plots.py: every figure 8 in wide, saved at 150 dpi (1200 px); heights
+    # 2.2 n + 0.8 in for the n = 3 response DOFs (time histories, RAO: 7.4 in, 1110 px),
+    # 2.0 n + 2.8 in with the elevation's panel (response spectra: 8.8 in, 1320 px), 3 in for the
+    # elevation alone (450 px). Measured equal.
+    expected = {
+        "time_histories": (1110, 1200),
+        "time_histories_window": (1110, 1200),
+        "wave_elevation": (450, 1200),
+        "response_spectra": (1320, 1200),
+        "rao": (1110, 1200),
+    }
+    for name, size in expected.items():
         path = out / f"{name}.png"
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", name
         height, width, _ = image.imread(path).shape  # decodes: a valid PNG
-        assert height > 300 and width > 600, (name, height, width)
+        assert (height, width) == size, (name, height, width)
 
 
 def test_run_of_a_regular_case_writes_no_sea_state_figures(tmp_path) -> None:

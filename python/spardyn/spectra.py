@@ -27,7 +27,6 @@ from scipy import signal
 
 from spardyn import _native
 from spardyn.cases import Case, load_case
-from spardyn.errors import InputError
 
 __all__ = [
     "DRAG_MODELS",
@@ -144,10 +143,9 @@ def rao(
     ``b = sqrt(8/pi) sigma_r c`` for an irregular sea (Borgman) or ``8/(3 pi) A_r c`` for a
     regular wave (Lorentz), ``sigma_r`` and ``A_r`` the standard deviation and amplitude of
     ``r`` in the case's sea state, iterated to a fixed point; ``"none"`` leaves the drag out
-    (the RAO of ``Cd = 0``). See docs/case-format.md.
+    (the RAO of ``Cd = 0``); any other value raises :class:`spardyn.errors.InputError` (the
+    core's check, naming ``drag``). See docs/case-format.md.
     """
-    if drag not in DRAG_MODELS:
-        raise InputError(f"rao: drag must be one of {', '.join(DRAG_MODELS)}, got {drag!r}")
     frequency = np.asarray(frequencies, dtype=float)
     values = _native.rao(_case(case).native(), 2.0 * np.pi * frequency, drag)
     return xr.DataArray(
