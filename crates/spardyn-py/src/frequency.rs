@@ -11,7 +11,8 @@ use crate::errors::PyCoreErr;
 /// The complex RAO of `case` at the angular frequencies `omegas` (rad/s), about the
 /// still-water equilibrium, per unit wave amplitude (m/m for surge, sway, heave; rad/m for
 /// roll, pitch, yaw), relative to the elevation ``cos(omega t)`` at the origin. `drag` is
-/// ``"linearized"`` (for the case's sea state) or ``"none"``.
+/// ``"linearized"`` (for the case's sea state) or ``"none"``; any other value raises
+/// ``InputError`` naming ``drag``.
 ///
 /// Returns
 /// -------
