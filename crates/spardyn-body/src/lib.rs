@@ -131,8 +131,7 @@ impl Kinematics {
 
     /// `Q = J^T F` and `dQ/dx = J^T A J + d(J^T)/dx F` of a force `F` (N) at the body point
     /// `r` that depends on the point's position with `A = dF/dp` (N/m): a line pulling its
-    /// fairlead. With `J = [I | B]`, `B = [dR_k r]`, the blocks are
-    /// `[[A, A B], [B^T A, B^T A B + G]]`, `G` the [`geometric_stiffness`](Self::geometric_stiffness).
+    /// fairlead. [`PointForces`] sums these over several points.
     #[must_use]
     pub fn point_force_and_derivative(
         &self,
@@ -140,62 +139,9 @@ impl Kinematics {
         F: &Vector3<f64>,
         A: &Matrix3<f64>,
     ) -> (Vector6<f64>, Matrix6<f64>) {
-        // Written out on plain arrays (`data.0[column][row]`, column-major): nalgebra's generic
-        // 3x3 products and array maps cost several times the flops here.
-        let r = [r.x, r.y, r.z];
-        let f = [F.x, F.y, F.z];
-        let a = &A.data.0;
-        let times = |m: &Matrix3<f64>, v: &[f64; 3]| {
-            let m = &m.data.0;
-            let mut product = [0.0; 3];
-            for (row, p) in product.iter_mut().enumerate() {
-                *p = m[0][row] * v[0] + m[1][row] * v[1] + m[2][row] * v[2];
-            }
-            product
-        };
-        let dot = |u: &[f64; 3], v: &[f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-        let mut b = [[0.0; 3]; 3]; // b[k] = dR_k r, the columns of B
-        let mut ab = [[0.0; 3]; 3]; // ab[k] = A b[k]
-        for k in 0..3 {
-            b[k] = times(&self.dR[k], &r);
-            ab[k] = times(A, &b[k]);
-        }
-        let mut dQ = Matrix6::zeros();
-        for row in 0..3 {
-            for column in 0..3 {
-                dQ[(row, column)] = a[column][row];
-                dQ[(row, 3 + column)] = ab[column][row];
-                // (B^T A)_{row, column} = b_row . (A's column).
-                dQ[(3 + row, column)] = dot(&b[row], &a[column]);
-            }
-        }
-        // d2R/(d angle_k d angle_l) r from B where the identities of `new` allow:
-        // roll-roll = dR_roll [e_x]x r, roll-pitch = dR_pitch [e_x]x r, and [e_z]x b_k for the
-        // yaw column ([e_z]x v = (-v_y, v_x, 0)); only pitch-pitch needs its own matrix.
-        let skew_x_r = [0.0, -r[2], r[1]];
-        let yaw = |v: &[f64; 3]| v[0] * f[1] - v[1] * f[0];
-        let mut G = [[0.0; 3]; 3];
-        G[0][0] = dot(&times(&self.dR[0], &skew_x_r), &f);
-        G[0][1] = dot(&times(&self.dR[1], &skew_x_r), &f);
-        G[1][1] = dot(&times(&self.ddR[1][1], &r), &f);
-        G[0][2] = yaw(&b[0]);
-        G[1][2] = yaw(&b[1]);
-        G[2][2] = yaw(&b[2]);
-        for k in 0..3 {
-            for l in k..3 {
-                dQ[(3 + k, 3 + l)] = dot(&b[k], &ab[l]) + G[k][l];
-                dQ[(3 + l, 3 + k)] = dot(&b[l], &ab[k]) + G[k][l];
-            }
-        }
-        let Q = Vector6::new(
-            f[0],
-            f[1],
-            f[2],
-            dot(&b[0], &f),
-            dot(&b[1], &f),
-            dot(&b[2], &f),
-        );
-        (Q, dQ)
+        let mut sum = PointForces::default();
+        sum.add(self, r, F, A);
+        sum.generalized(self)
     }
 
     /// The part of `dQ/dx` that comes from the point moving with the pose while the force is
@@ -210,6 +156,107 @@ impl Kinematics {
             }
         }
         G
+    }
+}
+
+/// Running sums over point forces `F_i` (N) at body points `r_i` that depend on the points'
+/// positions with `A_i = dF_i/dp` (N/m), for the generalized force `Q = sum J_i^T F_i` and its
+/// derivative `dQ/dx = sum (J_i^T A_i J_i + d(J_i^T)/dx F_i)`: the lines pulling their
+/// fairleads.
+///
+/// With `J_i = [I | B_i]`, `B_i = [dR_k r_i]` (columns k = roll, pitch, yaw), the derivative
+/// has the blocks `[[sum A_i, sum A_i B_i], [sum B_i^T A_i, sum B_i^T A_i B_i + G]]`, and the
+/// geometric part `G_kl = sum (d2R/(d angle_k d angle_l) r_i) . F_i` as well as the rotation
+/// rows of `Q`, `sum (dR_k r_i) . F_i`, are contractions of the one matrix `S = sum F_i r_i^T`
+/// (`(M r) . F = <M, F r^T>`, the entrywise product summed): they are made once for all the
+/// points, in [`PointForces::generalized`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PointForces {
+    // 3x3 blocks as plain column-major arrays (`[column][row]`, nalgebra's layout): nalgebra's
+    // generic 3x3 products cost several times the flops here.
+    /// `sum F_i` (N).
+    force: [f64; 3],
+    /// `S = sum F_i r_i^T` (N m).
+    force_lever: [[f64; 3]; 3],
+    /// `sum A_i` (N/m).
+    translation: [[f64; 3]; 3],
+    /// `sum A_i B_i` (N).
+    translation_rotation: [[f64; 3]; 3],
+    /// `sum B_i^T A_i` (N).
+    rotation_translation: [[f64; 3]; 3],
+    /// `sum B_i^T A_i B_i` (N m).
+    rotation: [[f64; 3]; 3],
+}
+
+fn dot(u: &[f64; 3], v: &[f64; 3]) -> f64 {
+    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+}
+
+/// `m v` for a column-major `m`.
+fn times(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|row| m[0][row] * v[0] + m[1][row] * v[1] + m[2][row] * v[2])
+}
+
+/// `<m, s>`: the entrywise product of two 3x3 matrices, summed.
+fn contraction(m: &Matrix3<f64>, s: &[[f64; 3]; 3]) -> f64 {
+    let m = &m.data.0;
+    (0..3).map(|column| dot(&m[column], &s[column])).sum()
+}
+
+impl PointForces {
+    /// Adds the force `F` (N) at the body point `r` (m) with `A = dF/dp` (N/m), at the pose of
+    /// `kinematics`.
+    pub fn add(
+        &mut self,
+        kinematics: &Kinematics,
+        r: &Vector3<f64>,
+        F: &Vector3<f64>,
+        A: &Matrix3<f64>,
+    ) {
+        let r = [r.x, r.y, r.z];
+        let f = [F.x, F.y, F.z];
+        let a = &A.data.0;
+        let b = kinematics.dR.each_ref().map(|dR| times(&dR.data.0, &r)); // the columns of B
+        let ab = b.map(|b| times(a, &b)); // the columns of A B
+        for column in 0..3 {
+            self.force[column] += f[column];
+            for row in 0..3 {
+                self.force_lever[column][row] += f[row] * r[column];
+                self.translation[column][row] += a[column][row];
+                self.translation_rotation[column][row] += ab[column][row];
+                // (B^T A)_{row, column} = b_row . (A's column), (B^T A B)_{row, column} likewise.
+                self.rotation_translation[column][row] += dot(&b[row], &a[column]);
+                self.rotation[column][row] += dot(&b[row], &ab[column]);
+            }
+        }
+    }
+
+    /// `(Q, dQ/dx)` of the forces added, at the pose of `kinematics` (the one they were added
+    /// at).
+    #[must_use]
+    pub fn generalized(&self, kinematics: &Kinematics) -> (Vector6<f64>, Matrix6<f64>) {
+        let s = &self.force_lever;
+        let mut dQ = Matrix6::zeros();
+        for column in 0..3 {
+            for row in 0..3 {
+                dQ[(row, column)] = self.translation[column][row];
+                dQ[(row, 3 + column)] = self.translation_rotation[column][row];
+                dQ[(3 + row, column)] = self.rotation_translation[column][row];
+                dQ[(3 + row, 3 + column)] = self.rotation[column][row];
+            }
+        }
+        for k in 0..3 {
+            for l in k..3 {
+                let geometric = contraction(&kinematics.ddR[k][l], s);
+                dQ[(3 + k, 3 + l)] += geometric;
+                if l != k {
+                    dQ[(3 + l, 3 + k)] += geometric;
+                }
+            }
+        }
+        let [roll, pitch, yaw] = kinematics.dR.each_ref().map(|dR| contraction(dR, s));
+        let f = self.force;
+        (Vector6::new(f[0], f[1], f[2], roll, pitch, yaw), dQ)
     }
 }
 
@@ -273,6 +320,19 @@ mod tests {
             prop_assert!((Q - J.transpose() * F).amax() < 1e-9 * (1.0 + Q.amax()));
             let expected = J.transpose() * A * J + k.geometric_stiffness(&r, &F);
             prop_assert!((dQ - expected).amax() < 1e-9 * (1.0 + expected.amax()));
+            // A sum over points is the sum of their terms.
+            let points = [(r, F, A), (Vector3::new(r.z, -r.x, 0.5 * r.y), F.yzx(), A.transpose())];
+            let mut sum = PointForces::default();
+            let (mut Q, mut expected) = (Vector6::zeros(), Matrix6::zeros());
+            for (r, F, A) in &points {
+                sum.add(&k, r, F, A);
+                let J = k.jacobian(r);
+                Q += J.transpose() * F;
+                expected += J.transpose() * A * J + k.geometric_stiffness(r, F);
+            }
+            let (sum_Q, sum_dQ) = sum.generalized(&k);
+            prop_assert!((sum_Q - Q).amax() < 1e-9 * (1.0 + Q.amax()));
+            prop_assert!((sum_dQ - expected).amax() < 1e-9 * (1.0 + expected.amax()));
         }
 
         #[test]

@@ -2,7 +2,7 @@
 //! giving the generalized restoring force on the 6 DOF and its tangent stiffness.
 
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
-use spardyn_body::Kinematics;
+use spardyn_body::{Kinematics, PointForces};
 
 use crate::error::MooringError;
 use crate::line::{Equilibrium, Line};
@@ -301,8 +301,7 @@ impl MooringSystem {
                 "was made for a system with other lines or another line evaluation",
             ));
         }
-        let mut force = Vector6::zeros();
-        let mut stiffness = Matrix6::zeros();
+        let mut forces = PointForces::default();
         let ez = Vector3::z();
         for (index, ((moored, reference), slot)) in self
             .lines
@@ -363,10 +362,12 @@ impl MooringSystem {
                     (u, (ez * K[(1, 0)] - u * K[(0, 0)]) * u.transpose())
                 }
             };
-            let F = direction * H - ez * V;
-            let (Q, dQ) = kinematics.point_force_and_derivative(r, &F, &A);
-            force += Q;
-            stiffness -= dQ;
+            forces.add(kinematics, r, &(direction * H - ez * V), &A);
+        }
+        let (force, mut stiffness) = forces.generalized(kinematics);
+        // K = -dQ/dx, negated on the slice (nalgebra's `Neg` goes through generic iterators).
+        for entry in stiffness.as_mut_slice() {
+            *entry = -*entry;
         }
         Ok(MooringLoad { force, stiffness })
     }
