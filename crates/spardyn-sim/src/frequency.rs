@@ -538,8 +538,9 @@ mod tests {
     /// The linearized drag of paper-A, a uniform cylinder upright at its equilibrium in head
     /// seas, in closed form from the public RAO and Airy theory, strip by strip: with
     /// `ds = L / n` the hull's strip spacing, the wetted length `d = draft - t_z`, strip `i`
-    /// spanning `[i ds, min((i + 1) ds, d)]` above the keel with lever `l_i` about the CG,
-    /// `c_i = 1/2 rho Cd D ds_i` and, per unit wave amplitude at `omega`,
+    /// spanning `[i ds, min((i + 1) ds, d)]` above the keel with centre `zeta_i`, lever
+    /// `l_i = zeta_i - cg_above_keel` about the CG, elevation `z_i = zeta_i - d` and
+    /// `c_i = 1/2 rho Cd D ds_i`, and, per unit wave amplitude at `omega`,
     ///
     /// ```text
     /// r_i(omega) = omega cosh(k (z_i + h)) / sinh(k h) - i omega (X_1 + l_i X_5)
