@@ -44,17 +44,20 @@
 //! for `r_i`, per component; each further point costs per component one complex
 //! multiplication per half and the five sums above (seven in a spread sea, where `u_h` and
 //! `du_h/dt` are split along X and Y per component; a long-crested sea projects the two
-//! horizontal sums once). The components are laid out in blocks of `LANES` (two with the
-//! baseline SSE2, four where the build enables AVX), one array per quantity, so that the
-//! compiler vectorizes across components; the multiply-adds fuse where the build enables FMA.
-//! The set-up's `exp` and `sin_cos`, and the elevation's `cos`, are the branch-free polynomials
-//! of `fastmath` (a few ulp), in loops over the components that vectorize too.
+//! horizontal sums once). The components are laid out in blocks of `LANES` = 8, one array per
+//! quantity, so that the compiler vectorizes across components. The loops over components
+//! (the set-up, the sums, the elevation) are each compiled for the baseline, for AVX2 with FMA
+//! and for AVX-512, and run the best the processor has ([`crate::isa`]); with AVX-512, whose 32
+//! registers hold the sums of four points, the sums take four points a pass, so that each
+//! component's state is loaded and stored once for the four. The set-up's `exp` and `sin_cos`,
+//! and the elevation's `cos`, are the branch-free polynomials of `fastmath` (a few ulp).
 //!
 //! # What is left out, and the bound on it
 //! The components are sorted by increasing `k_i`. Walking down a line, a rising half whose
 //! `R_i` has fallen below `1e-17` is dropped from the remaining points (blocks of short waves
-//! are dropped whole, once every lane is negligible, and those negligible at the first point
-//! are not even set up); a falling half is kept only on lines
+//! are dropped whole, once every lane is negligible, checked every fourth point whatever the
+//! build, and those negligible at the first point are not even set up); a falling half is
+//! kept only on lines
 //! whose deepest point `z_min` has `k_i (2h + z_min) < 40`, so that the dropped `F_i` are below
 //! `e^{-40} = 4e-18` on the whole line (and a falling half goes with its rising one). Each
 //! output is thus short of the full sum by less than `1e-17 sum_i |w_i|` (`w_i` the output's
@@ -68,7 +71,8 @@ use std::cell::RefCell;
 use nalgebra::Vector3;
 
 use crate::error::{HydroError, positive};
-use crate::fastmath::{cos, exp, mul_add, sin_cos};
+use crate::fastmath::{cos, exp, sin_cos};
+use crate::isa::{InstructionSet, MulAdd, multiversion};
 use crate::spectrum::Component;
 use crate::waves::{FluidKinematics, WaveField, wavenumber};
 
@@ -77,8 +81,9 @@ const FALLING_EXPONENT_LIMIT: f64 = 40.0;
 /// A rising half is dropped once `e^{k z}` is below this, `e^{LN_NEGLIGIBLE}`.
 const NEGLIGIBLE: f64 = 1e-17;
 const LN_NEGLIGIBLE: f64 = -39.143_946_580_898_78;
-/// Components per block: one SSE2 register of doubles, or one AVX register.
-const LANES: usize = if cfg!(target_feature = "avx") { 4 } else { 2 };
+/// Components per block: one AVX-512 register of doubles, two AVX2 or four SSE2 registers.
+/// The same in every build ([`crate::isa`]), so that all sum in the same order.
+const LANES: usize = 8;
 type Lanes = [f64; LANES];
 
 /// The components' constants by increasing wavenumber, one vector per quantity (structure of
@@ -195,20 +200,88 @@ impl Terms {
     fn len(&self) -> usize {
         self.k.len()
     }
+}
 
+/// `theta = k (x cos b + y sin b) - omega t + phi` (rad) of a component with `kx = k cos b`,
+/// `ky = k sin b` (1/m), at `(x, y)` (m) and time `t` (s).
+#[inline(always)]
+fn phase(kx: f64, ky: f64, omega: f64, phi: f64, x: f64, y: f64, t: f64) -> f64 {
+    kx * x + ky * y - omega * t + phi
+}
+
+multiversion! {
     /// `a cos theta` of each component at `(x, y)` (m), time `t` (s), into `out`.
-    fn elevations(&self, x: f64, y: f64, t: f64, out: &mut [f64]) {
-        let n = self.len();
-        let (kx, ky, omega, phase) = (
-            &self.kx[..n],
-            &self.ky[..n],
-            &self.omega[..n],
-            &self.phase[..n],
+    fn elevations<M>(terms: &Terms, x: f64, y: f64, t: f64, out: &mut [f64]) {
+        let n = terms.len();
+        let (kx, ky, omega, phi) = (
+            &terms.kx[..n],
+            &terms.ky[..n],
+            &terms.omega[..n],
+            &terms.phase[..n],
         );
-        let (amplitude, out) = (&self.amplitude[..n], &mut out[..n]);
+        let (amplitude, out) = (&terms.amplitude[..n], &mut out[..n]);
         for j in 0..n {
-            let theta = kx[j] * x + ky[j] * y - omega[j] * t + phase[j];
-            out[j] = amplitude[j] * cos(theta);
+            out[j] = amplitude[j] * cos::<M>(phase(kx[j], ky[j], omega[j], phi[j], x, y, t));
+        }
+    }
+}
+
+multiversion! {
+    /// `W` of the components `range` at `origin` (m) at time `t` (s), and `W'` if `FALLING`.
+    /// The loop over components vectorizes.
+    fn start<M, const FALLING: bool>(
+        terms: &Terms,
+        s: &mut State,
+        range: std::ops::Range<usize>,
+        origin: &Vector3<f64>,
+        t: f64,
+    ) {
+        let (k, kx, ky) = (&terms.k[range.clone()], &terms.kx[range.clone()], &terms.ky[range.clone()]);
+        let (omega, phi) = (&terms.omega[range.clone()], &terms.phase[range.clone()]);
+        let (velocity, falling) = (&terms.velocity[range.clone()], &terms.falling[range.clone()]);
+        let (re, im) = (&mut s.re[range.clone()], &mut s.im[range.clone()]);
+        let (falling_re, falling_im) = (&mut s.falling_re[range.clone()], &mut s.falling_im[range]);
+        for j in 0..k.len() {
+            let (sin, cos) = sin_cos::<M>(phase(kx[j], ky[j], omega[j], phi[j], origin.x, origin.y, t));
+            let rising = exp::<M>(k[j] * origin.z);
+            let weight = velocity[j] * rising;
+            re[j] = weight * cos;
+            im[j] = weight * sin;
+            if FALLING {
+                // v e^{-2kh} / R (R is not below e^{-40} where v e^{-2kh} is not zero; the
+                // floor only keeps an underflowed R of a short wave from giving 0/0).
+                let weight = falling[j] / rising.max(f64::MIN_POSITIVE);
+                falling_re[j] = weight * cos;
+                falling_im[j] = -weight * sin;
+            }
+        }
+    }
+}
+
+multiversion! {
+    /// The ratios `r` of the components `range` for the step `delta` (m), and `1/r` if
+    /// `FALLING`.
+    fn set_ratios<M, const FALLING: bool>(
+        terms: &Terms,
+        s: &mut State,
+        range: std::ops::Range<usize>,
+        delta: &Vector3<f64>,
+    ) {
+        let (k, kx, ky) = (&terms.k[range.clone()], &terms.kx[range.clone()], &terms.ky[range.clone()]);
+        let (ratio_re, ratio_im) = (&mut s.ratio_re[range.clone()], &mut s.ratio_im[range.clone()]);
+        let falling_re = &mut s.falling_ratio_re[range.clone()];
+        let falling_im = &mut s.falling_ratio_im[range];
+        for j in 0..k.len() {
+            let (sin, cos) = sin_cos::<M>(kx[j] * delta.x + ky[j] * delta.y);
+            let ratio = exp::<M>(k[j] * delta.z);
+            ratio_re[j] = ratio * cos;
+            ratio_im[j] = ratio * sin;
+            if FALLING {
+                // As in `start`: the floor keeps 1/r finite where it multiplies a zero `W'`.
+                let inverse = 1.0 / ratio.max(f64::MIN_POSITIVE);
+                falling_re[j] = inverse * cos;
+                falling_im[j] = -inverse * sin;
+            }
         }
     }
 }
@@ -230,48 +303,6 @@ impl State {
         }
     }
 
-    /// `W` and `W'` of the first `n` components at `origin` (m) at time `t` (s). The loops
-    /// over components vectorize.
-    fn start(&mut self, terms: &Terms, n: usize, origin: &Vector3<f64>, t: f64) {
-        self.resize(terms.len());
-        let (k, kx, ky) = (&terms.k[..n], &terms.kx[..n], &terms.ky[..n]);
-        let (omega, phase) = (&terms.omega[..n], &terms.phase[..n]);
-        let (velocity, falling) = (&terms.velocity[..n], &terms.falling[..n]);
-        let (re, im) = (&mut self.re[..n], &mut self.im[..n]);
-        let (falling_re, falling_im) = (&mut self.falling_re[..n], &mut self.falling_im[..n]);
-        for j in 0..n {
-            let theta = kx[j] * origin.x + ky[j] * origin.y - omega[j] * t + phase[j];
-            let (sin, cos) = sin_cos(theta);
-            let rising = exp(k[j] * origin.z);
-            let weight = velocity[j] * rising;
-            re[j] = weight * cos;
-            im[j] = weight * sin;
-            // v e^{-2kh} / R (R is not below e^{-40} where v e^{-2kh} is not zero; the floor
-            // only keeps an underflowed R of a short wave from giving 0/0).
-            let weight = falling[j] / rising.max(f64::MIN_POSITIVE);
-            falling_re[j] = weight * cos;
-            falling_im[j] = -weight * sin;
-        }
-    }
-
-    /// The ratios `r` and `1/r` of the first `n` components for the step `delta` (m).
-    fn set_ratios(&mut self, terms: &Terms, n: usize, delta: &Vector3<f64>) {
-        let (k, kx, ky) = (&terms.k[..n], &terms.kx[..n], &terms.ky[..n]);
-        let (ratio_re, ratio_im) = (&mut self.ratio_re[..n], &mut self.ratio_im[..n]);
-        let falling_re = &mut self.falling_ratio_re[..n];
-        let falling_im = &mut self.falling_ratio_im[..n];
-        for j in 0..n {
-            let (sin, cos) = sin_cos(kx[j] * delta.x + ky[j] * delta.y);
-            let ratio = exp(k[j] * delta.z);
-            ratio_re[j] = ratio * cos;
-            ratio_im[j] = ratio * sin;
-            // As in `start`: the floor keeps 1/r finite where it multiplies a zero `W'`.
-            let inverse = 1.0 / ratio.max(f64::MIN_POSITIVE);
-            falling_re[j] = inverse * cos;
-            falling_im[j] = -inverse * sin;
-        }
-    }
-
     /// Whether every rising half of block `j` is negligible (`e^{kz} < 1e-17`).
     fn negligible(&self, terms: &Terms, j: usize) -> bool {
         let lanes = j * LANES..(j + 1) * LANES;
@@ -283,10 +314,10 @@ impl State {
 
 /// `(re, im) * (ratio_re, ratio_im)`.
 #[inline(always)]
-fn rotate(re: f64, im: f64, ratio_re: f64, ratio_im: f64) -> (f64, f64) {
+fn rotate<M: MulAdd>(re: f64, im: f64, ratio_re: f64, ratio_im: f64) -> (f64, f64) {
     (
-        mul_add(re, ratio_re, -(im * ratio_im)),
-        mul_add(re, ratio_im, im * ratio_re),
+        M::mul_add(re, ratio_re, -(im * ratio_im)),
+        M::mul_add(re, ratio_im, im * ratio_re),
     )
 }
 
@@ -302,6 +333,15 @@ struct Sums {
     /// `sum omega Re D = -dw/dt`.
     minus_az: Lanes,
     p: Lanes,
+}
+
+/// The sum of the lanes by halves (lane `l` plus lane `l + 4`, then `l + 2`, then `l + 1`): three
+/// vector additions instead of seven dependent scalar ones.
+#[inline(always)]
+fn lane_total(lanes: &Lanes) -> f64 {
+    let quarter: [f64; 4] = std::array::from_fn(|l| lanes[l] + lanes[l + 4]);
+    let pair = [quarter[0] + quarter[2], quarter[1] + quarter[3]];
+    pair[0] + pair[1]
 }
 
 /// `slice` as blocks of `LANES`.
@@ -338,101 +378,39 @@ impl<'a> Weights<'a> {
     }
 }
 
+/// Adds to `sums[p]` the components of blocks `range` at `POINTS` successive points from the
+/// state `s`, the falling halves if `FALLING`, advancing the state between the points and, if
+/// `ADVANCE`, past the last one. `SPREAD` splits the horizontal sums per component.
+#[inline(always)]
+fn add_points<const SPREAD: bool, const FALLING: bool, const POINTS: usize, const ADVANCE: bool>(
+    sums: &mut [Sums; POINTS],
+    terms: &Terms,
+    s: &mut State,
+    range: std::ops::Range<usize>,
+) {
+    let w = Weights::of(terms, range.clone());
+    fn part(v: &mut [f64], range: std::ops::Range<usize>) -> &mut [Lanes] {
+        &mut blocks_mut(v)[range]
+    }
+    let ratios = [
+        &blocks(&s.ratio_re)[range.clone()],
+        &blocks(&s.ratio_im)[range.clone()],
+        &blocks(&s.falling_ratio_re)[range.clone()],
+        &blocks(&s.falling_ratio_im)[range.clone()],
+    ];
+    let (re, im) = (
+        part(&mut s.re, range.clone()),
+        part(&mut s.im, range.clone()),
+    );
+    let falling_re = part(&mut s.falling_re, range.clone());
+    let falling_im = part(&mut s.falling_im, range);
+    add_blocks::<SPREAD, FALLING, POINTS, ADVANCE>(sums, w, re, im, falling_re, falling_im, ratios);
+}
+
 impl Sums {
-    /// Adds the components of blocks `range` at the state `s`, the falling halves if
-    /// `FALLING`, then advances the state to the next point if `ADVANCE`. `SPREAD` splits the
-    /// horizontal sums per component.
-    #[inline(always)]
-    fn add<const SPREAD: bool, const FALLING: bool, const ADVANCE: bool>(
-        &mut self,
-        terms: &Terms,
-        s: &mut State,
-        range: std::ops::Range<usize>,
-    ) {
-        let w = Weights::of(terms, range.clone());
-        fn part(v: &mut [f64], range: std::ops::Range<usize>) -> &mut [Lanes] {
-            &mut blocks_mut(v)[range]
-        }
-        let ratios = [
-            &blocks(&s.ratio_re)[range.clone()],
-            &blocks(&s.ratio_im)[range.clone()],
-            &blocks(&s.falling_ratio_re)[range.clone()],
-            &blocks(&s.falling_ratio_im)[range.clone()],
-        ];
-        let (re, im) = (
-            part(&mut s.re, range.clone()),
-            part(&mut s.im, range.clone()),
-        );
-        let falling_re = part(&mut s.falling_re, range.clone());
-        let falling_im = part(&mut s.falling_im, range);
-        self.add_blocks::<SPREAD, FALLING, ADVANCE>(w, re, im, falling_re, falling_im, ratios);
-    }
-
-    /// [`Sums::add`] on the blocks' slices: out of line, so that the compiler knows the
-    /// slices apart (they are distinct arguments) and vectorizes across the lanes.
-    #[inline(never)]
-    fn add_blocks<const SPREAD: bool, const FALLING: bool, const ADVANCE: bool>(
-        &mut self,
-        w: Weights<'_>,
-        re: &mut [Lanes],
-        im: &mut [Lanes],
-        falling_re: &mut [Lanes],
-        falling_im: &mut [Lanes],
-        [ratio_re, ratio_im, falling_ratio_re, falling_ratio_im]: [&[Lanes]; 4],
-    ) {
-        let n = re.len();
-        let (im, falling_re, falling_im) =
-            (&mut im[..n], &mut falling_re[..n], &mut falling_im[..n]);
-        let (ratio_re, ratio_im) = (&ratio_re[..n], &ratio_im[..n]);
-        let (falling_ratio_re, falling_ratio_im) = (&falling_ratio_re[..n], &falling_ratio_im[..n]);
-        let (omega, pressure) = (&w.omega[..n], &w.pressure[..n]);
-        let (cos, sin, omega_cos, omega_sin) = (
-            &w.cos[..n],
-            &w.sin[..n],
-            &w.omega_cos[..n],
-            &w.omega_sin[..n],
-        );
-        let mut sums = *self;
-        for j in 0..n {
-            for l in 0..LANES {
-                let (w_re, w_im) = (re[j][l], im[j][l]);
-                let (sum_re, sum_im, difference_re, difference_im) = if FALLING {
-                    let (f_re, f_im) = (falling_re[j][l], falling_im[j][l]);
-                    (w_re + f_re, w_im + f_im, w_re - f_re, w_im - f_im)
-                } else {
-                    (w_re, w_im, w_re, w_im)
-                };
-                if SPREAD {
-                    sums.ux[l] = mul_add(cos[j][l], sum_re, sums.ux[l]);
-                    sums.uy[l] = mul_add(sin[j][l], sum_re, sums.uy[l]);
-                    sums.ax[l] = mul_add(omega_cos[j][l], difference_im, sums.ax[l]);
-                    sums.ay[l] = mul_add(omega_sin[j][l], difference_im, sums.ay[l]);
-                } else {
-                    sums.ux[l] += sum_re;
-                    sums.ax[l] = mul_add(omega[j][l], difference_im, sums.ax[l]);
-                }
-                sums.uz[l] += sum_im;
-                sums.minus_az[l] = mul_add(omega[j][l], difference_re, sums.minus_az[l]);
-                sums.p[l] = mul_add(pressure[j][l], sum_re, sums.p[l]);
-                if ADVANCE {
-                    (re[j][l], im[j][l]) = rotate(w_re, w_im, ratio_re[j][l], ratio_im[j][l]);
-                    if FALLING {
-                        (falling_re[j][l], falling_im[j][l]) = rotate(
-                            falling_re[j][l],
-                            falling_im[j][l],
-                            falling_ratio_re[j][l],
-                            falling_ratio_im[j][l],
-                        );
-                    }
-                }
-            }
-        }
-        *self = sums;
-    }
-
     /// The kinematics, the horizontal sums projected on `heading` in a long-crested sea.
     fn finish(&self, heading: Option<(f64, f64)>) -> FluidKinematics {
-        let total = |v: &Lanes| v.iter().fold(0.0, |sum, x| sum + x);
+        let total = lane_total;
         let (ux, uy, ax, ay) = match heading {
             Some((cos, sin)) => {
                 let (u, a) = (total(&self.ux), total(&self.ax));
@@ -450,6 +428,83 @@ impl Sums {
             acceleration: Vector3::new(ax, ay, -total(&self.minus_az)),
             dynamic_pressure: total(&self.p),
         }
+    }
+}
+
+multiversion! {
+    /// [`add_points`] on the blocks' slices: a function of its own, so that the compiler knows
+    /// the slices apart (they are distinct arguments) and vectorizes across the lanes. Each
+    /// component's state is loaded and stored once for the `POINTS` points.
+    fn add_blocks<M, const SPREAD: bool, const FALLING: bool, const POINTS: usize, const ADVANCE: bool>(
+        totals: &mut [Sums; POINTS],
+        w: Weights<'_>,
+        re: &mut [Lanes],
+        im: &mut [Lanes],
+        falling_re: &mut [Lanes],
+        falling_im: &mut [Lanes],
+        ratios: [&[Lanes]; 4],
+    ) {
+        let [ratio_re, ratio_im, falling_ratio_re, falling_ratio_im] = ratios;
+        let n = re.len();
+        let (im, falling_re, falling_im) =
+            (&mut im[..n], &mut falling_re[..n], &mut falling_im[..n]);
+        let (ratio_re, ratio_im) = (&ratio_re[..n], &ratio_im[..n]);
+        let (falling_ratio_re, falling_ratio_im) = (&falling_ratio_re[..n], &falling_ratio_im[..n]);
+        let (omega, pressure) = (&w.omega[..n], &w.pressure[..n]);
+        let (cos, sin, omega_cos, omega_sin) = (
+            &w.cos[..n],
+            &w.sin[..n],
+            &w.omega_cos[..n],
+            &w.omega_sin[..n],
+        );
+        let mut all = *totals;
+        for j in 0..n {
+            for l in 0..LANES {
+                let (mut w_re, mut w_im) = (re[j][l], im[j][l]);
+                let (mut f_re, mut f_im) = if FALLING {
+                    (falling_re[j][l], falling_im[j][l])
+                } else {
+                    (0.0, 0.0)
+                };
+                for (point, sums) in all.iter_mut().enumerate() {
+                    let (sum_re, sum_im, difference_re, difference_im) = if FALLING {
+                        (w_re + f_re, w_im + f_im, w_re - f_re, w_im - f_im)
+                    } else {
+                        (w_re, w_im, w_re, w_im)
+                    };
+                    if SPREAD {
+                        sums.ux[l] = M::mul_add(cos[j][l], sum_re, sums.ux[l]);
+                        sums.uy[l] = M::mul_add(sin[j][l], sum_re, sums.uy[l]);
+                        sums.ax[l] = M::mul_add(omega_cos[j][l], difference_im, sums.ax[l]);
+                        sums.ay[l] = M::mul_add(omega_sin[j][l], difference_im, sums.ay[l]);
+                    } else {
+                        sums.ux[l] += sum_re;
+                        sums.ax[l] = M::mul_add(omega[j][l], difference_im, sums.ax[l]);
+                    }
+                    sums.uz[l] += sum_im;
+                    sums.minus_az[l] = M::mul_add(omega[j][l], difference_re, sums.minus_az[l]);
+                    sums.p[l] = M::mul_add(pressure[j][l], sum_re, sums.p[l]);
+                    if ADVANCE || point + 1 < POINTS {
+                        (w_re, w_im) = rotate::<M>(w_re, w_im, ratio_re[j][l], ratio_im[j][l]);
+                        if FALLING {
+                            (f_re, f_im) = rotate::<M>(
+                                f_re,
+                                f_im,
+                                falling_ratio_re[j][l],
+                                falling_ratio_im[j][l],
+                            );
+                        }
+                    }
+                }
+                if ADVANCE {
+                    (re[j][l], im[j][l]) = (w_re, w_im);
+                    if FALLING {
+                        (falling_re[j][l], falling_im[j][l]) = (f_re, f_im);
+                    }
+                }
+            }
+        }
+        *totals = all;
     }
 }
 
@@ -600,25 +655,61 @@ impl IrregularSea {
         let mut end = (0..terms.len() / LANES)
             .take_while(|j| terms.k[j * LANES] * origin.z >= LN_NEGLIGIBLE)
             .count();
-        s.start(terms, end * LANES, origin, t);
+        // The falling halves are set up only where they are paired with a rising half.
+        let paired = falling.min(end) * LANES;
+        s.resize(terms.len());
+        start::<true>(terms, s, 0..paired, origin, t);
+        start::<false>(terms, s, paired..end * LANES, origin, t);
         if count > 1 {
-            s.set_ratios(terms, end * LANES, delta);
+            set_ratios::<true>(terms, s, 0..paired, delta);
+            set_ratios::<false>(terms, s, paired..end * LANES, delta);
         }
-        for point in 0..count {
-            while end > 0 && s.negligible(terms, end - 1) {
-                end -= 1;
+        // Where the registers hold the sums of four points (AVX-512's 32), four points a pass:
+        // each component's state is loaded and stored once for the four.
+        let wide = InstructionSet::current() == InstructionSet::Avx512;
+        let mut point = 0;
+        while point < count {
+            // Dropped at every fourth point whatever the pass, so that the builds sum the same
+            // terms.
+            if point % 4 == 0 {
+                while end > 0 && s.negligible(terms, end - 1) {
+                    end -= 1;
+                }
             }
             let paired = falling.min(end);
-            let mut sums = Sums::default();
-            if point + 1 < count {
-                sums.add::<SPREAD, true, true>(terms, s, 0..paired);
-                sums.add::<SPREAD, false, true>(terms, s, paired..end);
+            point += if wide && point + 4 <= count {
+                self.pass::<SPREAD, 4>(s, point, count, paired, end, &mut visit)
             } else {
-                sums.add::<SPREAD, true, false>(terms, s, 0..paired);
-                sums.add::<SPREAD, false, false>(terms, s, paired..end);
-            }
-            visit(point, &sums.finish(self.heading));
+                self.pass::<SPREAD, 1>(s, point, count, paired, end, &mut visit)
+            };
         }
+    }
+
+    /// The points `point..point + P` of [`IrregularSea::walk`], with the blocks `..paired`
+    /// summed with their falling halves and `paired..end` without; the number of points.
+    #[inline(always)]
+    fn pass<const SPREAD: bool, const P: usize>(
+        &self,
+        s: &mut State,
+        point: usize,
+        count: usize,
+        paired: usize,
+        end: usize,
+        visit: &mut impl FnMut(usize, &FluidKinematics),
+    ) -> usize {
+        let terms = &self.terms;
+        let mut sums = [Sums::default(); P];
+        if point + P < count {
+            add_points::<SPREAD, true, P, true>(&mut sums, terms, s, 0..paired);
+            add_points::<SPREAD, false, P, true>(&mut sums, terms, s, paired..end);
+        } else {
+            add_points::<SPREAD, true, P, false>(&mut sums, terms, s, 0..paired);
+            add_points::<SPREAD, false, P, false>(&mut sums, terms, s, paired..end);
+        }
+        for (i, sum) in sums.iter().enumerate() {
+            visit(point + i, &sum.finish(self.heading));
+        }
+        P
     }
 
     /// `f` with the thread's scratch state (or a state of its own if re-entered from a
@@ -658,14 +749,14 @@ impl WaveField for IrregularSea {
     fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
         Self::with_scratch(|s| {
             s.resize(self.terms.len());
-            self.terms.elevations(x, y, t, &mut s.re);
+            elevations(&self.terms, x, y, t, &mut s.re);
             let mut lanes = [0.0; LANES];
             for block in blocks(&s.re) {
                 for (lane, term) in lanes.iter_mut().zip(block) {
                     *lane += term;
                 }
             }
-            lanes.iter().fold(0.0, |sum, x| sum + x)
+            lane_total(&lanes)
         })
     }
 
@@ -702,6 +793,7 @@ impl WaveField for IrregularSea {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::InstructionSet;
     use crate::spectrum::{Discretization, DiscretizationOptions, Spectrum, Spreading};
     use crate::waves::AiryWave;
     use approx::assert_relative_eq;
@@ -760,30 +852,61 @@ mod tests {
             && (a.dynamic_pressure - b.dynamic_pressure).abs() <= tolerance * 9.81 * scale
     }
 
+    /// `check()` with every build the processor supports.
+    fn with_each_build(check: impl Fn(InstructionSet)) {
+        for isa in InstructionSet::ALL {
+            isa.run(|| check(isa));
+        }
+    }
+
     #[test]
     fn the_sum_is_the_sum_of_airy_waves() {
         let spread = Some(Spreading {
             exponent: 4.0,
             direction_count: 5,
         });
-        // Deep water (the paper's) and intermediate depth, where the F terms matter.
-        for (depth, spreading) in [(914.4, None), (60.0, None), (60.0, spread)] {
-            let sea = sea(depth, spreading, 5);
-            for (x, y, z, t) in [
-                (0.0, 0.0, 0.0, 0.0),
-                (3.0, -2.0, -10.0, 123.4),
-                (-7.0, 1.0, -55.0, 10_000.0),
-            ] {
-                let (eta, kin) = reference(&sea, x, y, z, t);
-                // The reference's time shift t - phi/omega rounds the phase at omega t eps,
-                // 4e-12 rad at t = 1e4 s: the tolerance is that, summed over 60 components.
-                assert_relative_eq!(sea.elevation(x, y, t), eta, epsilon = 1e-10);
-                assert!(
-                    close(&sea.kinematics(x, y, z, t), &kin, 1e-10),
-                    "{depth} {z}"
-                );
+        with_each_build(|isa| {
+            // Deep water (the paper's) and intermediate depth, where the F terms matter.
+            for (depth, spreading) in [(914.4, None), (60.0, None), (60.0, spread)] {
+                let sea = sea(depth, spreading, 5);
+                for (x, y, z, t) in [
+                    (0.0, 0.0, 0.0, 0.0),
+                    (3.0, -2.0, -10.0, 123.4),
+                    (-7.0, 1.0, -55.0, 10_000.0),
+                ] {
+                    let (eta, kin) = reference(&sea, x, y, z, t);
+                    // The reference's time shift t - phi/omega rounds the phase at omega t eps,
+                    // 4e-12 rad at t = 1e4 s: the tolerance is that, summed over 60 components.
+                    assert_relative_eq!(sea.elevation(x, y, t), eta, epsilon = 1e-10);
+                    assert!(
+                        close(&sea.kinematics(x, y, z, t), &kin, 1e-10),
+                        "{isa:?} {depth} {z}"
+                    );
+                }
+            }
+        });
+    }
+
+    /// `(start, step, count)` of lines down, up and level, of 1 to 40 points (the walk takes
+    /// four points a pass with AVX-512, one otherwise, and one at the end).
+    fn lines() -> Vec<(Vector3<f64>, Vector3<f64>, usize)> {
+        let top = Vector3::new(1.0, -2.0, -0.5);
+        let mut lines = Vec::new();
+        for step in [
+            Vector3::new(0.05, 0.01, -1.4),
+            Vector3::new(-0.02, 0.0, 1.2),
+            Vector3::new(0.3, 0.1, 0.0),
+        ] {
+            for count in [1, 2, 5, 39, 40] {
+                let start = if step.z > 0.0 {
+                    top - step * (count - 1) as f64
+                } else {
+                    top
+                };
+                lines.push((start, step, count));
             }
         }
+        lines
     }
 
     #[test]
@@ -793,36 +916,60 @@ mod tests {
             exponent: 2.0,
             direction_count: 5,
         });
-        for (heading, depth, spreading) in [
-            (0.2, 914.4, None),
-            (0.2, 60.0, None),
-            (0.0, 914.4, None),
-            (0.0, 60.0, None),
-            (0.2, 914.4, spread),
-            (0.2, 60.0, spread),
-        ] {
-            let sea = sea_along(heading, depth, spreading, 9);
-            let start = Vector3::new(1.0, -2.0, -0.5);
-            for step in [
-                Vector3::new(0.05, 0.01, -1.4),
-                Vector3::new(-0.02, 0.0, 1.2),
-                Vector3::new(0.3, 0.1, 0.0),
+        with_each_build(|isa| {
+            for (heading, depth, spreading) in [
+                (0.2, 914.4, None),
+                (0.2, 60.0, None),
+                (0.0, 914.4, None),
+                (0.0, 60.0, None),
+                (0.2, 914.4, spread),
+                (0.2, 60.0, spread),
             ] {
-                let count = 40;
-                let mut seen = [false; 40];
-                let t = 3456.7;
-                let start = if step.z > 0.0 {
-                    start - step * 39.0
-                } else {
-                    start
-                };
-                sea.for_each_on_line(&start, &step, count, t, |i, kin| {
-                    let p = start + step * i as f64;
-                    assert!(close(kin, &sea.kinematics(p.x, p.y, p.z, t), 1e-12), "{i}");
-                    seen[i] = true;
-                });
-                assert!(seen.iter().all(|s| *s));
+                let sea = sea_along(heading, depth, spreading, 9);
+                for (start, step, count) in lines() {
+                    let mut seen = vec![false; count];
+                    let t = 3456.7;
+                    sea.for_each_on_line(&start, &step, count, t, |i, kin| {
+                        let p = start + step * i as f64;
+                        let pointwise = sea.kinematics(p.x, p.y, p.z, t);
+                        assert!(close(kin, &pointwise, 1e-12), "{isa:?} {count} {i}");
+                        seen[i] = true;
+                    });
+                    assert!(seen.iter().all(|s| *s));
+                }
             }
+        });
+    }
+
+    #[test]
+    fn the_builds_agree_and_the_vector_ones_bit_for_bit() {
+        let sea = sea_along(0.2, 60.0, None, 9);
+        let record = |isa: InstructionSet| {
+            isa.run(|| {
+                let mut values = Vec::new();
+                for (start, step, count) in lines() {
+                    sea.for_each_on_line(&start, &step, count, 3456.7, |_, kin| {
+                        values.extend(kin.velocity.iter().chain(&kin.acceleration));
+                        values.push(kin.dynamic_pressure);
+                    });
+                }
+                values.push(sea.elevation(1.0, -2.0, 3456.7));
+                values
+            })
+        };
+        let baseline = record(InstructionSet::Baseline).expect("always supported");
+        let scale = baseline.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let vector = [InstructionSet::Avx2, InstructionSet::Avx512].map(record);
+        for values in vector.iter().flatten() {
+            // One rounding instead of two per multiply-add: a few 1e-16 of the largest output.
+            let worst = values
+                .iter()
+                .zip(&baseline)
+                .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+            assert!(worst <= 1e-14 * scale, "{worst:e} of {scale}");
+        }
+        if let [Some(avx2), Some(avx512)] = &vector {
+            assert_eq!(avx2, avx512);
         }
     }
 

@@ -1,0 +1,234 @@
+//! The instruction set of the hot loops, chosen when they run.
+//!
+//! A stock build targets baseline x86-64: SSE2, two doubles a register, no fused multiply-add.
+//! A function defined through [`multiversion!`] is compiled three times: for the build's target,
+//! for AVX2 with FMA (four doubles a register, `a b + c` in one instruction) and for AVX-512F
+//! (eight), and runs the best the processor has ([`InstructionSet::current`], chosen once per
+//! process). Its body is generic over the [`MulAdd`] it may fuse with.
+//!
+//! The builds compute the same formulas in the same order, lane for lane (the irregular sea
+//! lays its components out in blocks of eight whatever the build); the AVX2 and AVX-512 ones
+//! give the same bits, and differ from the baseline in the rounding of the fused
+//! multiply-adds only (one rounding instead of two, a relative 1e-16 per operation). A given
+//! machine always takes the same build, so its results do not depend on the thread count or
+//! the call.
+
+use std::cell::Cell;
+use std::sync::OnceLock;
+
+/// `a b + c`, with one rounding or two.
+pub(crate) trait MulAdd {
+    fn mul_add(a: f64, b: f64, c: f64) -> f64;
+}
+
+/// A multiplication and an addition, unless the whole build enables FMA (`-C
+/// target-feature=+fma` or a `-C target-cpu` that has it): `f64::mul_add` without the
+/// instruction is a libm call.
+pub(crate) struct Separate;
+
+/// The fused multiply-add instruction (only inside a function compiled with FMA enabled).
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+pub(crate) struct Fused;
+
+impl MulAdd for Separate {
+    #[inline(always)]
+    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        if cfg!(target_feature = "fma") {
+            a.mul_add(b, c)
+        } else {
+            a * b + c
+        }
+    }
+}
+
+impl MulAdd for Fused {
+    #[inline(always)]
+    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        a.mul_add(b, c)
+    }
+}
+
+/// The builds of a [`multiversion!`] function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum InstructionSet {
+    /// The build's own target (baseline x86-64: SSE2).
+    Baseline,
+    /// AVX2 and FMA: four doubles a register.
+    Avx2,
+    /// AVX-512F (with AVX2 and FMA): eight doubles a register.
+    Avx512,
+}
+
+thread_local! {
+    /// The build this thread runs, if set by [`InstructionSet::run`].
+    static CHOSEN: Cell<Option<InstructionSet>> = const { Cell::new(None) };
+}
+
+impl InstructionSet {
+    /// The builds from the slowest to the fastest.
+    pub const ALL: [Self; 3] = [Self::Baseline, Self::Avx2, Self::Avx512];
+
+    /// The build the calls on this thread run: the one [`InstructionSet::run`] set, else the
+    /// process's: the best the processor supports, or the one named by the environment
+    /// variable `SPARDYN_ISA` (`baseline` or `avx2`) if the processor supports it, a
+    /// diagnostic knob to compare the builds or reproduce a less capable machine's rounding
+    /// (any other value leaves the best).
+    #[must_use]
+    #[inline]
+    pub fn current() -> Self {
+        CHOSEN.with(Cell::get).unwrap_or_else(Self::process)
+    }
+
+    /// Whether the processor has this build's instructions.
+    #[must_use]
+    pub fn is_supported(self) -> bool {
+        self <= Self::detect()
+    }
+
+    /// `f()` with this build on this thread (restored after), or `None` if the processor
+    /// does not support it.
+    pub fn run<R>(self, f: impl FnOnce() -> R) -> Option<R> {
+        if !self.is_supported() {
+            return None;
+        }
+        let before = CHOSEN.with(|chosen| chosen.replace(Some(self)));
+        let result = f();
+        CHOSEN.with(|chosen| chosen.set(before));
+        Some(result)
+    }
+
+    fn process() -> Self {
+        static PROCESS: OnceLock<InstructionSet> = OnceLock::new();
+        *PROCESS.get_or_init(|| {
+            let best = Self::detect();
+            match std::env::var("SPARDYN_ISA").as_deref() {
+                Ok("baseline") => Self::Baseline,
+                Ok("avx2") if best >= Self::Avx2 => Self::Avx2,
+                _ => best,
+            }
+        })
+    }
+
+    fn detect() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx512f") && has!("avx2") && has!("fma") {
+                return Self::Avx512;
+            }
+            if has!("avx2") && has!("fma") {
+                return Self::Avx2;
+            }
+        }
+        Self::Baseline
+    }
+}
+
+/// `multiversion! { fn name<M, const C: bool, ...>(arguments) -> R { body } }` defines
+/// `name::<C, ...>(arguments)`, which runs `body` compiled for AVX2 and FMA with `M` =
+/// [`Fused`] where the processor has them, and for the build's target with `M` = [`Separate`]
+/// elsewhere. Each build is a function of its own (`#[inline(never)]`), so that reference
+/// arguments keep their distinctness for the vectorizer; the body's callees must be
+/// `#[inline(always)]` to be compiled into it.
+macro_rules! multiversion {
+    (
+        $(#[$attribute:meta])*
+        $visibility:vis fn $name:ident<$M:ident $(, const $C:ident: $CT:ty)*>(
+            $($argument:ident: $type:ty),* $(,)?
+        ) $(-> $result:ty)? $body:block
+    ) => {
+        $(#[$attribute])*
+        #[inline]
+        #[allow(clippy::too_many_arguments)]
+        $visibility fn $name<$(const $C: $CT),*>($($argument: $type),*) $(-> $result)? {
+            #[inline(always)]
+            #[allow(clippy::too_many_arguments)]
+            fn body<$M: $crate::isa::MulAdd $(, const $C: $CT)*>(
+                $($argument: $type),*
+            ) $(-> $result)? $body
+
+            #[inline(never)]
+            #[allow(clippy::too_many_arguments)]
+            fn baseline<$(const $C: $CT),*>($($argument: $type),*) $(-> $result)? {
+                body::<$crate::isa::Separate $(, $C)*>($($argument),*)
+            }
+
+            #[cfg(target_arch = "x86_64")]
+            #[target_feature(enable = "avx2,fma")]
+            #[inline(never)]
+            #[allow(clippy::too_many_arguments)]
+            fn avx2_fma<$(const $C: $CT),*>($($argument: $type),*) $(-> $result)? {
+                body::<$crate::isa::Fused $(, $C)*>($($argument),*)
+            }
+
+            #[cfg(target_arch = "x86_64")]
+            #[target_feature(enable = "avx512f,avx2,fma")]
+            #[inline(never)]
+            #[allow(clippy::too_many_arguments)]
+            fn avx512<$(const $C: $CT),*>($($argument: $type),*) $(-> $result)? {
+                body::<$crate::isa::Fused $(, $C)*>($($argument),*)
+            }
+
+            match $crate::isa::InstructionSet::current() {
+                // SAFETY: `current` chooses a build only if the processor has its features
+                // (`detect`).
+                #[cfg(target_arch = "x86_64")]
+                #[allow(unsafe_code)]
+                $crate::isa::InstructionSet::Avx512 => unsafe { avx512::<$($C),*>($($argument),*) },
+                // SAFETY: as above.
+                #[cfg(target_arch = "x86_64")]
+                #[allow(unsafe_code)]
+                $crate::isa::InstructionSet::Avx2 => unsafe { avx2_fma::<$($C),*>($($argument),*) },
+                _ => baseline::<$($C),*>($($argument),*),
+            }
+        }
+    };
+}
+
+pub(crate) use multiversion;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    multiversion! {
+        /// `a b + c` by the build's multiply-add.
+        fn multiply_add<M>(a: f64, b: f64, c: f64) -> f64 {
+            M::mul_add(a, b, c)
+        }
+    }
+
+    #[test]
+    fn each_supported_build_runs_with_its_own_multiply_add() {
+        // (1 + 2^-30)(1 - 2^-30) - 1 = -2^-60 exactly; two roundings give 0.
+        let (a, b) = (1.0 + 2f64.powi(-30), 1.0 - 2f64.powi(-30));
+        let fused = -(2f64.powi(-60));
+        let separate = if cfg!(target_feature = "fma") {
+            fused
+        } else {
+            0.0
+        };
+        for isa in InstructionSet::ALL {
+            let value = isa.run(|| {
+                assert_eq!(InstructionSet::current(), isa);
+                multiply_add(a, b, -1.0)
+            });
+            match (isa, value) {
+                (_, None) => assert!(!isa.is_supported()),
+                (InstructionSet::Baseline, Some(v)) => assert_eq!(v, separate),
+                (_, Some(v)) => assert_eq!(v, fused, "{isa:?}"),
+            }
+        }
+        assert!(InstructionSet::Baseline.is_supported());
+    }
+
+    #[test]
+    fn the_build_is_restored_after_a_run() {
+        let before = InstructionSet::current();
+        InstructionSet::Baseline.run(|| {
+            InstructionSet::Baseline.run(|| ());
+            assert_eq!(InstructionSet::current(), InstructionSet::Baseline);
+        });
+        assert_eq!(InstructionSet::current(), before);
+    }
+}
