@@ -259,11 +259,15 @@ impl StripTable {
     }
 }
 
-/// The (unramped) wave kinematics at up to [`CHUNK`] strip centres, one array per component.
+/// The (unramped) wave kinematics at up to [`CHUNK`] strip centres, one array per component,
+/// and the strips' loads computed from them.
 struct Samples {
     velocity: [[f64; CHUNK]; 3],
     acceleration: [[f64; CHUNK]; 3],
     pressure: [f64; CHUNK],
+    /// The strip loads `f` before their projection normal to the axis and the axial pressure
+    /// loads on the tapers (N).
+    load: [[f64; CHUNK]; 4],
 }
 
 thread_local! {
@@ -276,6 +280,7 @@ impl Samples {
         velocity: [[0.0; CHUNK]; 3],
         acceleration: [[0.0; CHUNK]; 3],
         pressure: [0.0; CHUNK],
+        load: [[0.0; CHUNK]; 4],
     };
 
     /// Stores `fluid` at the point `i`, its pressure only if `TAPERED`.
@@ -335,154 +340,112 @@ impl AxisFrame {
     }
 }
 
-/// `LANES` strips side by side, lane `l` one strip: their constants ([`Strip`]) and (unramped)
-/// fluid states; a lane without a strip is zero.
-#[derive(Clone, Copy)]
-struct StripLanes {
-    lever: [f64; LANES],
-    inertia: [f64; LANES],
-    drag: [f64; LANES],
-    pressure_area: [f64; LANES],
-    velocity: [[f64; LANES]; 3],
-    acceleration: [[f64; LANES]; 3],
-    pressure: [f64; LANES],
-}
-
-impl StripLanes {
-    /// The strips from `lane(c)`, the lanes of column `c` of `[lever, inertia, drag,
-    /// pressure_area, u_x, u_y, u_z, a_x, a_y, a_z, p / rho]` (the pressure read only if
-    /// `TAPERED`).
-    #[inline(always)]
-    fn gather<const TAPERED: bool>(lane: impl Fn(usize) -> [f64; LANES]) -> Self {
-        Self {
-            lever: lane(0),
-            inertia: lane(1),
-            drag: lane(2),
-            pressure_area: lane(3),
-            velocity: [lane(4), lane(5), lane(6)],
-            acceleration: [lane(7), lane(8), lane(9)],
-            pressure: if TAPERED { lane(10) } else { [0.0; LANES] },
-        }
-    }
-}
-
 /// Running sums of the loads on axis points, `sum f` and `sum lambda f`, kept in two parts: the
 /// transverse loads before their projection normal to the axis (the projection is the same for
 /// every point of the straight axis, so it is applied once, in [`Resultant::generalized`]) and
-/// the axial loads as scalars along it. Each sum is kept in [`LANES`] lanes, lane `l` summing
-/// every `LANES`-th strip, so that the strips' loop runs on packed registers; the lanes are
-/// added in [`Resultant::generalized`]. The wave terms are multiplied by `ramp` here.
-#[derive(Clone, Copy)]
+/// the axial loads as scalars along it. The wave terms are multiplied by `ramp` here.
 struct Resultant {
     ramp: f64,
-    /// `sum f` of the transverse loads (x, y, z) and of the axial ones (N).
-    sums: [[f64; LANES]; 4],
-    /// `sum lambda f` of the same (N m).
-    moments: [[f64; LANES]; 4],
+    transverse: Vector3<f64>,
+    transverse_lever: Vector3<f64>,
+    axial: f64,
+    axial_lever: f64,
 }
 
 impl Resultant {
     fn new(ramp: f64) -> Self {
         Self {
             ramp,
-            sums: [[0.0; LANES]; 4],
-            moments: [[0.0; LANES]; 4],
+            transverse: Vector3::zeros(),
+            transverse_lever: Vector3::zeros(),
+            axial: 0.0,
+            axial_lever: 0.0,
         }
     }
 
     /// An axial force `force` (N, along the axis) at `lever` (m above the CG).
     #[inline]
     fn add_axial(&mut self, lever: f64, force: f64) {
-        self.sums[3][0] += force;
-        self.moments[3][0] += force * lever;
+        self.axial += force;
+        self.axial_lever += force * lever;
     }
 
     /// The Morison loads of the strips `strips = [lever, inertia, drag, pressure_area]` (one
-    /// slice per [`Strip`] constant, [`StripTable::slices`]) in the fluid states
-    /// `samples[..count]`, and the axial pressures on their tapers if `TAPERED` (the pressures
-    /// are read only then), [`LANES`] strips at a time (the last lanes zero when the count is
-    /// not a multiple of it).
-    #[inline(always)]
+    /// slice per [`Strip`] constant: [`StripTable::slices`], [`Strip::slices`]) in the
+    /// (unramped) fluid states `samples[..count]`, and the axial pressures on their tapers if
+    /// `TAPERED` (the pressures are read only then): the loads in one loop over the strips,
+    /// which the compiler vectorizes (it holds no sum), then their sums in [`LANES`] lanes.
+    #[inline]
     fn add_strips<const TAPERED: bool>(
         &mut self,
         frame: &AxisFrame,
         strips: [&[f64]; 4],
-        samples: &Samples,
+        samples: &mut Samples,
     ) {
-        let count = strips[0].len();
         let [lever, inertia, drag, pressure_area] = strips;
+        let count = lever.len();
+        let (inertia, drag, pressure_area) =
+            (&inertia[..count], &drag[..count], &pressure_area[..count]);
         let [ux, uy, uz] = samples.velocity.each_ref().map(|u| &u[..count]);
         let [ax, ay, az] = samples.acceleration.each_ref().map(|a| &a[..count]);
-        let columns = [
-            lever,
-            inertia,
-            drag,
-            pressure_area,
-            ux,
-            uy,
-            uz,
-            ax,
-            ay,
-            az,
-            &samples.pressure[..count],
-        ];
-        // The sums in a local copy, which the compiler keeps in registers through the loop.
-        let mut total = *self;
-        let whole = count - count % LANES;
-        for at in (0..whole).step_by(LANES) {
-            let strips =
-                StripLanes::gather::<TAPERED>(|c| std::array::from_fn(|l| columns[c][at + l]));
-            total.add_lanes::<TAPERED>(frame, &strips);
-        }
-        if whole < count {
-            let strips = StripLanes::gather::<TAPERED>(|c| {
-                std::array::from_fn(|l| columns[c].get(whole + l).copied().unwrap_or(0.0))
-            });
-            total.add_lanes::<TAPERED>(frame, &strips);
-        }
-        *self = total;
-    }
-
-    /// The loads of the module docs on [`LANES`] strips, before the projection normal to the
-    /// axis, added to the sums lane by lane.
-    #[inline(always)]
-    fn add_lanes<const TAPERED: bool>(&mut self, frame: &AxisFrame, strips: &StripLanes) {
+        let pressure = &samples.pressure[..count];
+        let [fx, fy, fz, axial] = samples.load.each_mut().map(|f| &mut f[..count]);
         let ramp = self.ramp;
-        let [e, v, w] = [frame.axis, frame.velocity, frame.spin].map(|u| [u.x, u.y, u.z]);
-        for l in 0..LANES {
-            let lever = strips.lever[l];
-            let relative: [f64; 3] =
-                std::array::from_fn(|c| strips.velocity[c][l] * ramp - (v[c] + w[c] * lever));
+        let (e, v, w) = (frame.axis, frame.velocity, frame.spin);
+        for i in 0..count {
+            let rx = ux[i] * ramp - (v.x + w.x * lever[i]);
+            let ry = uy[i] * ramp - (v.y + w.y * lever[i]);
+            let rz = uz[i] * ramp - (v.z + w.z * lever[i]);
             // |u_n|^2 = |u|^2 - (u . e)^2. The force is summed before its projection normal
             // to the axis, which `generalized` applies once. The cancellation for a nearly
             // axial flow costs at most sqrt(eps) |u|^2 of a drag that is then negligible.
-            let along = relative[0] * e[0] + relative[1] * e[1] + relative[2] * e[2];
-            let speed =
-                (relative[0] * relative[0] + relative[1] * relative[1] + relative[2] * relative[2]
-                    - along * along)
-                    .max(0.0)
-                    .sqrt();
-            let (mass, drag) = (ramp * strips.inertia[l], strips.drag[l] * speed);
-            for (c, relative) in relative.iter().enumerate() {
-                let force = strips.acceleration[c][l] * mass + relative * drag;
-                self.sums[c][l] += force;
-                self.moments[c][l] += force * lever;
-            }
+            let along = rx * e.x + ry * e.y + rz * e.z;
+            let speed = (rx * rx + ry * ry + rz * rz - along * along)
+                .max(0.0)
+                .sqrt();
+            let (mass, drag) = (ramp * inertia[i], drag[i] * speed);
+            fx[i] = ax[i] * mass + rx * drag;
+            fy[i] = ay[i] * mass + ry * drag;
+            fz[i] = az[i] * mass + rz * drag;
             if TAPERED {
-                let force = ramp * strips.pressure_area[l] * strips.pressure[l];
-                self.sums[3][l] += force;
-                self.moments[3][l] += force * lever;
+                axial[i] = ramp * pressure_area[i] * pressure[i];
             }
         }
+        let loads = if TAPERED { 4 } else { 3 };
+        let (levers, rest) = lever.as_chunks::<LANES>();
+        let chunks = samples
+            .load
+            .each_ref()
+            .map(|f| f[..count].as_chunks::<LANES>().0);
+        // sum f and sum lambda f of each load, lane l summing the strips i = l mod LANES.
+        let mut sums = [[0.0; LANES]; 4];
+        let mut moments = [[0.0; LANES]; 4];
+        for (j, lever) in levers.iter().enumerate() {
+            for q in 0..loads {
+                for l in 0..LANES {
+                    sums[q][l] += chunks[q][j][l];
+                    moments[q][l] += chunks[q][j][l] * lever[l];
+                }
+            }
+        }
+        for (i, lever) in (count - rest.len()..count).zip(rest) {
+            for q in 0..loads {
+                sums[q][0] += samples.load[q][i];
+                moments[q][0] += samples.load[q][i] * lever;
+            }
+        }
+        let [sum, moment] = [sums, moments].map(|s| s.map(|lanes| lanes.iter().sum::<f64>()));
+        self.transverse += Vector3::new(sum[0], sum[1], sum[2]);
+        self.transverse_lever += Vector3::new(moment[0], moment[1], moment[2]);
+        self.axial += sum[3];
+        self.axial_lever += moment[3];
     }
 
     fn generalized(&self, frame: &AxisFrame) -> Vector6<f64> {
-        let [sum, moment] =
-            [self.sums, self.moments].map(|s| s.map(|lanes| lanes.iter().sum::<f64>()));
         let axis = &frame.axis;
-        let normal = |v: Vector3<f64>| v - axis * v.dot(axis);
-        let force = normal(Vector3::new(sum[0], sum[1], sum[2])) + axis * sum[3];
-        let lever_force = normal(Vector3::new(moment[0], moment[1], moment[2])) + axis * moment[3];
+        let normal = |v: &Vector3<f64>| v - axis * v.dot(axis);
+        let force = normal(&self.transverse) + axis * self.axial;
+        let lever_force = normal(&self.transverse_lever) + axis * self.axial_lever;
         let [roll, pitch, yaw] = frame.lever_directions.map(|d| d.dot(&lever_force));
         Vector6::new(force.x, force.y, force.z, roll, pitch, yaw)
     }
