@@ -613,11 +613,13 @@ fn strips_are_shared_in_proportion_to_length() {
 
 /// The loads summed strip by strip with spardyn-body's Jacobian, without the axis shortcuts:
 /// `Q = sum J(r)^T f(r)` at each strip centre and at the keel, steps and top, each section cut
-/// into the model's strips, with the wetted length from the model.
+/// into the model's strips, with the wetted length from the model and the wave pointwise,
+/// multiplied by `ramp`.
 fn jacobian_sum(
     hull: &Hull,
     model: &MorisonModel,
     wave: &AiryWave,
+    ramp: f64,
     t: f64,
     x: &Vector6<f64>,
     v: &Vector6<f64>,
@@ -625,8 +627,8 @@ fn jacobian_sum(
     let (rho, depth, cg) = (DENSITY, WATER_DEPTH, hull.cg_above_keel());
     let kinematics = Kinematics::new(x);
     let e = kinematics.R.column(2).into_owned();
-    let line = model.waterline(wave, 1.0, t, x, &kinematics);
-    let wetted = model.wetted_length(wave, 1.0, t, x, &kinematics);
+    let line = model.waterline(wave, ramp, t, x, &kinematics);
+    let wetted = model.wetted_length(wave, ramp, t, x, &kinematics);
     let eta = if model.stretching() == Stretching::None {
         0.0
     } else {
@@ -636,7 +638,12 @@ fn jacobian_sum(
     let fluid_at = |r: &Vector3<f64>| {
         let p = kinematics.point(r) + Vector3::new(0.0, 0.0, hull.cg_elevation());
         let z = model.stretching().evaluation_height(p.z, eta, depth);
-        wave.kinematics(p.x, p.y, z, t)
+        let fluid = wave.kinematics(p.x, p.y, z, t);
+        FluidKinematics {
+            velocity: fluid.velocity * ramp,
+            acceleration: fluid.acceleration * ramp,
+            dynamic_pressure: fluid.dynamic_pressure * ramp,
+        }
     };
     let axial = |height: f64, force_per_pressure: f64| {
         let r = at(height);
@@ -693,11 +700,11 @@ fn jacobian_sum(
     q + kinematics.generalized_force(&keel, &inertia)
 }
 
-/// `loads` against the values of the scalar strip loop it replaced (commit 1eb9a10), on both
-/// hulls, every stretching, a heading off the axes and three poses (ramp 0.8): the vectorized
+/// `loads` against the strip-by-strip Jacobian sum, on both hulls, every stretching, a heading
+/// off the axes and three poses, with the wave ramped (0.8): the axis shortcuts, the vectorized
 /// strips, the lane sums and the line walk change the rounding only.
 #[test]
-fn loads_match_the_scalar_implementation() {
+fn loads_match_the_strip_by_strip_jacobian_sum() {
     let poses = [
         (
             Vector6::new(5.0, 0.0, -0.5, 0.0, 0.03, 0.0),
@@ -715,155 +722,7 @@ fn loads_match_the_scalar_implementation() {
             1000.9,
         ),
     ];
-    // Hull (paper, stepped), stretching (Wheeler, None, Extrapolation), pose.
-    let expected: [[f64; 6]; 18] = [
-        [
-            5.657611590195322e7,
-            -4.279911504579107e7,
-            -1.7023470619782307e6,
-            2.9142205052332387e9,
-            3.863958227045164e9,
-            -8.741350175484061e7,
-        ],
-        [
-            -5.411602378156323e7,
-            3.867857577893484e7,
-            -7.4714793983701e5,
-            -3.82482631599753e9,
-            -2.7136134788396454e9,
-            -3.3775895084190094e8,
-        ],
-        [
-            5.161007026709122e6,
-            -2.2493255660121314e7,
-            1.0232451797340678e6,
-            3.0328826076801543e9,
-            7.829618503714699e8,
-            -3.967204021279034e8,
-        ],
-        [
-            5.660168104562867e7,
-            -4.282030375562911e7,
-            -1.7030744278275087e6,
-            2.933147282637612e9,
-            3.8889160862342963e9,
-            -8.798121991030608e7,
-        ],
-        [
-            -5.4128025574265145e7,
-            3.8654871723286e7,
-            -7.488331279912386e5,
-            -3.810084383972278e9,
-            -2.704025952411203e9,
-            -3.364919502755212e8,
-        ],
-        [
-            6.498501893177953e6,
-            -2.223086390556062e7,
-            8.208433224515672e5,
-            2.9325575114275265e9,
-            8.419218030752418e8,
-            -3.9377843986494493e8,
-        ],
-        [
-            5.5966568947479405e7,
-            -4.2341590090119466e7,
-            -1.684015346815636e6,
-            2.8824102878449955e9,
-            3.821572818921938e9,
-            -8.645933837273014e7,
-        ],
-        [
-            -5.449249641169863e7,
-            3.895713311590439e7,
-            -7.519036064691041e5,
-            -3.8486792360011506e9,
-            -2.73504966498561e9,
-            -3.4004562876969373e8,
-        ],
-        [
-            6.972834941562758e6,
-            -2.3619078414612968e7,
-            8.553335726524795e5,
-            3.06129201292115e9,
-            9.54272501268556e8,
-            -4.2010993827688074e8,
-        ],
-        [
-            5.864467588422364e7,
-            -4.419742593877453e7,
-            -1.5112748340222547e6,
-            2.3691763367049894e9,
-            3.1503135431019993e9,
-            -7.106462928738244e7,
-        ],
-        [
-            -5.882646215281548e7,
-            3.9755365788390405e7,
-            -1.252221682601856e6,
-            -3.193578707810541e9,
-            -2.3622629989266644e9,
-            -2.858705988435476e8,
-        ],
-        [
-            3.0815493263200913e7,
-            -2.3364643699667793e7,
-            -1.125909580168219e6,
-            2.1444271543844995e9,
-            2.3159369540524745e9,
-            -4.9194452497168756e8,
-        ],
-        [
-            5.8589013581656165e7,
-            -4.415834040719874e7,
-            -1.5150799286927732e6,
-            2.411201984816519e9,
-            3.2060411896715026e9,
-            -7.232520962382182e7,
-        ],
-        [
-            -5.889465771164514e7,
-            3.976982902143726e7,
-            -1.2591698542493875e6,
-            -3.160286381148859e9,
-            -2.336182028045082e9,
-            -2.8283234023473114e8,
-        ],
-        [
-            3.151828938984049e7,
-            -2.209674749935391e7,
-            -2.42116975241186e6,
-            1.94136929951505e9,
-            2.1528747858504267e9,
-            -4.5210886512048614e8,
-        ],
-        [
-            5.726358737238362e7,
-            -4.316067223758943e7,
-            -1.4753052092827673e6,
-            2.311377026990862e9,
-            3.0733616240888395e9,
-            -6.933091008114822e7,
-        ],
-        [
-            -5.97247225775357e7,
-            4.042087843753312e7,
-            -1.268075421024193e6,
-            -3.2397569843683324e9,
-            -2.4037170507662334e9,
-            -2.902956949225004e8,
-        ],
-        [
-            3.503704295679421e7,
-            -2.594325559547323e7,
-            -1.4339504410746514e6,
-            2.202622324739661e9,
-            2.6665406616366067e9,
-            -5.39818708620959e8,
-        ],
-    ];
     let spar = PaperSpar::new(1.0, 2.0).unwrap();
-    let mut rows = expected.iter();
     for (hull, height) in [(spar.hull.clone(), 7.0), (stepped_hull(), 16.0)] {
         let wave = AiryWave::new(height, 12.5, 2.5, WATER_DEPTH, 9.81).unwrap();
         for stretching in [
@@ -879,7 +738,7 @@ fn loads_match_the_scalar_implementation() {
             let model = MorisonModel::new(&hull, &spar.fluid, &options).unwrap();
             for (x, v, t) in &poses {
                 let q = model.loads(&wave, 0.8, *t, x, v, &Kinematics::new(x));
-                let reference = Vector6::from_row_slice(rows.next().unwrap());
+                let reference = jacobian_sum(&hull, &model, &wave, 0.8, *t, x, v);
                 for part in [0, 3] {
                     let (q, reference) = (q.fixed_rows::<3>(part), reference.fixed_rows::<3>(part));
                     assert!(
@@ -947,7 +806,7 @@ proptest! {
         let v = Vector6::from_row_slice(&rates)
             .component_mul(&Vector6::new(2.0, 2.0, 1.0, 0.05, 0.05, 0.05));
         let q = loads_at(&model, &wave, t, &x, &v);
-        let reference = jacobian_sum(&hull, &model, &wave, t, &x, &v);
+        let reference = jacobian_sum(&hull, &model, &wave, 1.0, t, &x, &v);
         prop_assert!((q - reference).norm() <= 1e-9 * reference.norm(), "{} vs {}", q, reference);
         let generic = loads_at(&model, &Pointwise(&wave), t, &x, &v);
         prop_assert!((q - generic).norm() <= 1e-11 * generic.norm(), "{} vs {}", q, generic);
