@@ -46,6 +46,7 @@ def test_dataset_dimensions_coordinates_and_units(short: spardyn.Result) -> None
     assert ds["fairlead_tension"].dims == ("time", "line")
     assert ds["iterations"].dims == ("time",) and ds["iterations"].dtype == np.int32
     assert ds.attrs["case"] == "paper-A"
+    assert ds.attrs["instruction_set"] == spardyn.instruction_set
     for name in ("displacement", "velocity", "wave_elevation", "fairlead_tension"):
         assert np.isfinite(ds[name].values).all(), name
     # At rest at the equilibrium at t = 0, the wave ramped in from zero.

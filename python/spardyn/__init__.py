@@ -5,7 +5,7 @@ time-domain simulation of Agarwal & Jain (2003), natural periods, mooring force-
 curves, parametric sweeps (locally on all cores, or on a Dask cluster) and plots.
 """
 
-from spardyn._native import __version__
+from spardyn._native import __version__, instruction_set
 from spardyn.cases import Case, load_case, shipped_cases
 from spardyn.errors import CaseError, CatenaryError, ConvergenceError, InputError, SpardynError
 from spardyn.simulation import Result, periods, simulate, steady_periods
@@ -30,4 +30,5 @@ __all__ = [
     "sweep",
     "SweepSpec",
     "__version__",
+    "instruction_set",
 ]

@@ -7,6 +7,8 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
+instruction_set: str
+"""The build of the wave loops this process runs: ``"baseline"``, ``"avx2"`` or ``"avx512"``."""
 
 def mooring_curve(case: dict[str, Any], excursions: npt.NDArray[np.float64]) -> dict[str, Any]:
     """Force-excursion curve of one line of ``case`` (paper section 7, Fig. 7)."""

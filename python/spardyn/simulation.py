@@ -74,6 +74,7 @@ def simulate(
         "case_toml": case.to_toml(),
         "equilibrium": np.asarray(raw["equilibrium"], dtype=float),
         "mean_iterations": float(raw["mean_iterations"]),
+        "instruction_set": _native.instruction_set,
     }
     dataset = dataset_from_arrays(
         raw["time"],

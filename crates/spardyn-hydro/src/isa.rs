@@ -79,6 +79,16 @@ impl InstructionSet {
         CHOSEN.with(Cell::get).unwrap_or_else(Self::process)
     }
 
+    /// `"baseline"`, `"avx2"` or `"avx512"`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Baseline => "baseline",
+            Self::Avx2 => "avx2",
+            Self::Avx512 => "avx512",
+        }
+    }
+
     /// Whether the processor has this build's instructions.
     #[must_use]
     pub fn is_supported(self) -> bool {
@@ -220,6 +230,8 @@ mod tests {
             }
         }
         assert!(InstructionSet::Baseline.is_supported());
+        let names = InstructionSet::ALL.map(InstructionSet::name);
+        assert_eq!(names, ["baseline", "avx2", "avx512"]);
     }
 
     #[test]
