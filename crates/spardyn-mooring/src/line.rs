@@ -208,8 +208,19 @@ pub struct Line {
     reference_tensions: Vec<f64>,
     /// Largest strain `T / EA` accepted in a solution.
     strain_limit: f64,
+    /// The smallest of the segments' tension limits (N, [`tension_bound`]).
+    tension_bound: f64,
     total_length: f64,
     total_weight: f64,
+}
+
+/// The smallest tension limit (N) of `segments`: their elastic limits `strain_limit EA` and
+/// maximum tensions.
+fn tension_bound(segments: &[Segment], strain_limit: f64) -> f64 {
+    segments
+        .iter()
+        .map(|s| (strain_limit * s.axial_stiffness).min(s.maximum_tension.unwrap_or(f64::INFINITY)))
+        .fold(f64::INFINITY, f64::min)
 }
 
 impl Line {
@@ -230,6 +241,7 @@ impl Line {
         let total_weight = segments.iter().map(Segment::weight).sum();
         let reference_tensions = vec![0.0; segments.len()];
         Ok(Self {
+            tension_bound: tension_bound(&segments, STRAIN_LIMIT),
             segments,
             stretch,
             reference_tensions,
@@ -250,6 +262,7 @@ impl Line {
             });
         }
         self.strain_limit = limit;
+        self.tension_bound = tension_bound(&self.segments, limit);
         Ok(self)
     }
 
@@ -469,6 +482,12 @@ impl Line {
 
     pub(crate) fn check_tensions(&self, e: &Equilibrium) -> Result<(), MooringError> {
         let H = e.horizontal_force;
+        // Every segment's top tension is at most the fairlead's, sqrt(H^2 + max(V, 0)^2) (the
+        // vertical force only falls down the line): within the smallest limit, all pass.
+        let top = e.vertical_force.max(0.0);
+        if H * H + top * top <= self.tension_bound * self.tension_bound {
+            return Ok(());
+        }
         for (segment, load) in self
             .segments
             .iter()
