@@ -9,11 +9,14 @@
 2. NumPy: ``benchmarks/numpy_reference.py``, the same model and step in vectorized NumPy, on
    --numpy-steps steps (default 1000, 50 s) of paper-A, extrapolated per step to 72,000; its
    --iterations load evaluations per step (default 1: spardyn averages 1.02 at 0.01 %).
-3. Agreement: both run 50 s from the abrupt start (surge transient to 12 m, all terms
+3. spardyn in an irregular sea: ``paper-jonswap`` (paper-A in a 3-hour JONSWAP sea, 200
+   components, 112,000 steps of 0.1 s) through ``spardyn._native.simulate``; target under 1 s.
+   The instruction set the wave sums run on is printed (``spardyn.instruction_set``).
+4. Agreement: both run 50 s from the abrupt start (surge transient to 12 m, all terms
    working), and the largest difference of surge, heave and pitch is printed relative to the
    response, to show the two compute the same thing.
 
-The figures are recorded in benches/README.md ("Simulation").
+The figures are recorded in benches/README.md ("Simulation", "Irregular sea").
 """
 
 from __future__ import annotations
@@ -72,6 +75,14 @@ def main() -> None:
     print(
         f"spardyn.simulate          paper-A 3600 s: {full * 1e3:7.1f} ms wall, {full_cpu * 1e3:7.1f} ms CPU "
         f"({iterations:.3f} iterations per step)"
+    )
+    jonswap = spardyn.load_case("paper-jonswap").native()
+    sea, sea_cpu, raw_sea = best(args.repeat, _native.simulate, jonswap)
+    sea_steps = round(jonswap["simulation"]["duration"] / jonswap["simulation"]["time_step"])
+    print(
+        f"spardyn._native.simulate  paper-jonswap 3 h: {sea:7.3f} s wall, {sea_cpu:7.3f} s CPU, "
+        f"{sea / sea_steps * 1e6:.2f} us per step, {float(raw_sea['mean_iterations']):.3f} iterations per step "
+        f"(target 1 s; instruction set {spardyn.instruction_set})"
     )
 
     dt = native["simulation"]["time_step"]
