@@ -330,10 +330,11 @@ impl MooringSystem {
                     (reference.span + excursion, reference.height)
                 }
             };
-            let guess = slot.as_ref().map(|e| e.predict(span, height));
+            // The warm start, made only where a line is solved.
+            let guess = || slot.as_ref().map(|e| e.predict(span, height));
             let e = match table {
                 Some(table) => table.equilibrium(&moored.line, span, height, guess),
-                None => moored.line.equilibrium(span, height, guess),
+                None => moored.line.equilibrium(span, height, guess()),
             }
             .map_err(in_line)?;
             *slot = Some(e);

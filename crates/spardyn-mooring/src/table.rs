@@ -146,15 +146,15 @@ impl LineTable {
     }
 
     /// [`Line::equilibrium`] of `line` from the table: interpolated where a cell passed its
-    /// check, solved (from `guess`) where none did. `line` must be the line the table was
-    /// made for. The tension limits are checked as for a solve; `iterations` is 0 and
-    /// `residual` the tolerance for an interpolated answer.
+    /// check, solved (from `guess()`, asked for only then) where none did. `line` must be the
+    /// line the table was made for. The tension limits are checked as for a solve;
+    /// `iterations` is 0 and `residual` the tolerance for an interpolated answer.
     pub fn equilibrium(
         &mut self,
         line: &Line,
         span: f64,
         height: f64,
-        guess: Option<LineGuess>,
+        guess: impl FnOnce() -> Option<LineGuess>,
     ) -> Result<Equilibrium, MooringError> {
         let spacing = self.settings.spacing;
         // Coordinates in cells of `level` and the cell they fall in (non-negative below, so
@@ -167,7 +167,7 @@ impl LineTable {
         let ((u, w), _) = locate(LEVELS - 1);
         // Off the table (and NaN): the solver gives the answer or says what is wrong.
         if !((0.0..1e15).contains(&u) && (0.0..1e15).contains(&w)) {
-            return line.equilibrium(span, height, guess);
+            return line.equilibrium(span, height, guess());
         }
         let cached = self.last.as_ref().and_then(|(key, _)| {
             let (local, found) = locate(key.0);
@@ -193,7 +193,7 @@ impl LineTable {
             unreachable!("set above")
         };
         match cell {
-            Cell::Refine | Cell::Solve => line.equilibrium(span, height, guess),
+            Cell::Refine | Cell::Solve => line.equilibrium(span, height, guess()),
             Cell::Patch(patch) => {
                 let e = patch.equilibrium(
                     span,

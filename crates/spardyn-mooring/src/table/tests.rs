@@ -17,7 +17,9 @@ fn errors(stretch: StretchModel, settings: TableSettings) -> (f64, f64, usize, u
             let span = span0 - 40.0 + 0.5 * f64::from(a) + 0.137;
             let height = height0 - 6.0 + 0.5 * f64::from(b) + 0.311;
             let exact = line.equilibrium(span, height, None).expect("exact");
-            let tabulated = table.equilibrium(&line, span, height, None).expect("table");
+            let tabulated = table
+                .equilibrium(&line, span, height, || None)
+                .expect("table");
             let tension = exact.fairlead_tension();
             force = force
                 .max((tabulated.horizontal_force - exact.horizontal_force).abs() / tension)
@@ -54,7 +56,7 @@ fn a_coarse_table_refines_and_a_tight_one_solves() {
     let (line, span0, height0) = paper_a(StretchModel::Exact);
     let mut table = LineTable::new(TableSettings::default());
     table
-        .equilibrium(&line, span0 + 6.1, height0, None)
+        .equilibrium(&line, span0 + 6.1, height0, || None)
         .expect("table");
     assert!(table.cells.values().any(|c| matches!(c, Cell::Refine)));
     // A tolerance no patch can meet makes every cell an exact solve, with the solve's answer.
@@ -63,7 +65,7 @@ fn a_coarse_table_refines_and_a_tight_one_solves() {
         tolerance: 1e-300,
     });
     let e = tight
-        .equilibrium(&line, span0 + 1.3, height0 - 0.7, None)
+        .equilibrium(&line, span0 + 1.3, height0 - 0.7, || None)
         .expect("solve");
     let exact = line
         .equilibrium(span0 + 1.3, height0 - 0.7, None)
@@ -81,7 +83,7 @@ fn table_reports_the_solver_errors() {
     let (line, span0, height0) = paper_a(StretchModel::Exact);
     let mut table = LineTable::new(TableSettings::default());
     // Far beyond the line's reach: overstretched, as the solve says.
-    let far = table.equilibrium(&line, span0 + 400.0, height0, None);
+    let far = table.equilibrium(&line, span0 + 400.0, height0, || None);
     assert_eq!(
         std::mem::discriminant(&far.expect_err("too far")),
         std::mem::discriminant(
@@ -90,6 +92,10 @@ fn table_reports_the_solver_errors() {
                 .expect_err("too far")
         )
     );
-    assert!(table.equilibrium(&line, f64::NAN, height0, None).is_err());
-    assert!(table.equilibrium(&line, span0, -1.0, None).is_err());
+    assert!(
+        table
+            .equilibrium(&line, f64::NAN, height0, || None)
+            .is_err()
+    );
+    assert!(table.equilibrium(&line, span0, -1.0, || None).is_err());
 }
