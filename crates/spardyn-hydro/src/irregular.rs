@@ -202,6 +202,12 @@ impl Terms {
     }
 }
 
+/// `v[range]`.
+#[inline(always)]
+fn cut<'a>(v: &'a [f64], range: &std::ops::Range<usize>) -> &'a [f64] {
+    &v[range.clone()]
+}
+
 /// `theta = k (x cos b + y sin b) - omega t + phi` (rad) of a component with `kx = k cos b`,
 /// `ky = k sin b` (1/m), at `(x, y)` (m) and time `t` (s).
 #[inline(always)]
@@ -236,13 +242,16 @@ multiversion! {
         origin: &Vector3<f64>,
         t: f64,
     ) {
-        let (k, kx, ky) = (&terms.k[range.clone()], &terms.kx[range.clone()], &terms.ky[range.clone()]);
-        let (omega, phi) = (&terms.omega[range.clone()], &terms.phase[range.clone()]);
-        let (velocity, falling) = (&terms.velocity[range.clone()], &terms.falling[range.clone()]);
+        let part = |v| cut(v, &range);
+        let (k, kx, ky) = (part(&terms.k), part(&terms.kx), part(&terms.ky));
+        let (omega, phi) = (part(&terms.omega), part(&terms.phase));
+        let (velocity, falling) = (part(&terms.velocity), part(&terms.falling));
         let (re, im) = (&mut s.re[range.clone()], &mut s.im[range.clone()]);
-        let (falling_re, falling_im) = (&mut s.falling_re[range.clone()], &mut s.falling_im[range]);
+        let falling_re = &mut s.falling_re[range.clone()];
+        let falling_im = &mut s.falling_im[range];
+        let (x, y) = (origin.x, origin.y);
         for j in 0..k.len() {
-            let (sin, cos) = sin_cos::<M>(phase(kx[j], ky[j], omega[j], phi[j], origin.x, origin.y, t));
+            let (sin, cos) = sin_cos::<M>(phase(kx[j], ky[j], omega[j], phi[j], x, y, t));
             let rising = exp::<M>(k[j] * origin.z);
             let weight = velocity[j] * rising;
             re[j] = weight * cos;
@@ -267,8 +276,10 @@ multiversion! {
         range: std::ops::Range<usize>,
         delta: &Vector3<f64>,
     ) {
-        let (k, kx, ky) = (&terms.k[range.clone()], &terms.kx[range.clone()], &terms.ky[range.clone()]);
-        let (ratio_re, ratio_im) = (&mut s.ratio_re[range.clone()], &mut s.ratio_im[range.clone()]);
+        let part = |v| cut(v, &range);
+        let (k, kx, ky) = (part(&terms.k), part(&terms.kx), part(&terms.ky));
+        let ratio_re = &mut s.ratio_re[range.clone()];
+        let ratio_im = &mut s.ratio_im[range.clone()];
         let falling_re = &mut s.falling_ratio_re[range.clone()];
         let falling_im = &mut s.falling_ratio_im[range];
         for j in 0..k.len() {
@@ -410,23 +421,22 @@ fn add_points<const SPREAD: bool, const FALLING: bool, const POINTS: usize, cons
 impl Sums {
     /// The kinematics, the horizontal sums projected on `heading` in a long-crested sea.
     fn finish(&self, heading: Option<(f64, f64)>) -> FluidKinematics {
-        let total = lane_total;
         let (ux, uy, ax, ay) = match heading {
             Some((cos, sin)) => {
-                let (u, a) = (total(&self.ux), total(&self.ax));
+                let (u, a) = (lane_total(&self.ux), lane_total(&self.ax));
                 (cos * u, sin * u, cos * a, sin * a)
             }
             None => (
-                total(&self.ux),
-                total(&self.uy),
-                total(&self.ax),
-                total(&self.ay),
+                lane_total(&self.ux),
+                lane_total(&self.uy),
+                lane_total(&self.ax),
+                lane_total(&self.ay),
             ),
         };
         FluidKinematics {
-            velocity: Vector3::new(ux, uy, total(&self.uz)),
-            acceleration: Vector3::new(ax, ay, -total(&self.minus_az)),
-            dynamic_pressure: total(&self.p),
+            velocity: Vector3::new(ux, uy, lane_total(&self.uz)),
+            acceleration: Vector3::new(ax, ay, -lane_total(&self.minus_az)),
+            dynamic_pressure: lane_total(&self.p),
         }
     }
 }
@@ -435,7 +445,13 @@ multiversion! {
     /// [`add_points`] on the blocks' slices: a function of its own, so that the compiler knows
     /// the slices apart (they are distinct arguments) and vectorizes across the lanes. Each
     /// component's state is loaded and stored once for the `POINTS` points.
-    fn add_blocks<M, const SPREAD: bool, const FALLING: bool, const POINTS: usize, const ADVANCE: bool>(
+    fn add_blocks<
+        M,
+        const SPREAD: bool,
+        const FALLING: bool,
+        const POINTS: usize,
+        const ADVANCE: bool,
+    >(
         totals: &mut [Sums; POINTS],
         w: Weights<'_>,
         re: &mut [Lanes],

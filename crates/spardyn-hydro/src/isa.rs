@@ -143,7 +143,7 @@ impl InstructionSet {
 macro_rules! multiversion {
     (
         $(#[$attribute:meta])*
-        $visibility:vis fn $name:ident<$M:ident $(, const $C:ident: $CT:ty)*>(
+        $visibility:vis fn $name:ident<$M:ident $(, const $C:ident: $CT:ty)* $(,)?>(
             $($argument:ident: $type:ty),* $(,)?
         ) $(-> $result:ty)? $body:block
     ) => {
