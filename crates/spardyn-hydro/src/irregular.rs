@@ -48,8 +48,8 @@
 //! quantity, so that the compiler vectorizes across components. The loops over components
 //! (the set-up, the sums, the elevation) are each compiled for the baseline, for AVX2 with FMA
 //! and for AVX-512, and run the best the processor has ([`crate::isa`]); with AVX-512, whose 32
-//! registers hold the sums of four points, the sums take four points a pass, so that each
-//! component's state is loaded and stored once for the four. The set-up's `exp` and `sin_cos`,
+//! registers hold the sums of four points (two in a spread sea), the sums take that many
+//! points a pass, so that each component's state is loaded and stored once for them. The set-up's `exp` and `sin_cos`,
 //! and the elevation's `cos`, are the branch-free polynomials of `fastmath` (a few ulp).
 //!
 //! # What is left out, and the bound on it
@@ -680,9 +680,15 @@ impl IrregularSea {
             set_ratios::<true>(terms, s, 0..paired, delta);
             set_ratios::<false>(terms, s, paired..end * LANES, delta);
         }
-        // Where the registers hold the sums of four points (AVX-512's 32), four points a pass:
-        // each component's state is loaded and stored once for the four.
-        let wide = InstructionSet::current() == InstructionSet::Avx512;
+        // Where the registers hold the sums of several points (AVX-512's 32: four points' five
+        // sums, two points' seven in a spread sea), that many points a pass: each component's
+        // state is loaded and stored once for them. (More spill: four points of a spread sea
+        // take 2.6 times as long as one.)
+        let per_pass = match InstructionSet::current() {
+            InstructionSet::Avx512 if SPREAD => 2,
+            InstructionSet::Avx512 => 4,
+            _ => 1,
+        };
         let mut point = 0;
         while point < count {
             // Dropped at every fourth point whatever the pass, so that the builds sum the same
@@ -693,10 +699,15 @@ impl IrregularSea {
                 }
             }
             let paired = falling.min(end);
-            point += if wide && point + 4 <= count {
-                self.pass::<SPREAD, 4>(s, point, count, paired, end, &mut visit)
-            } else {
-                self.pass::<SPREAD, 1>(s, point, count, paired, end, &mut visit)
+            let (s, visit) = (&mut *s, &mut visit);
+            point += match per_pass {
+                4 if point + 4 <= count => {
+                    self.pass::<SPREAD, 4>(s, point, count, paired, end, visit)
+                }
+                2 if point + 2 <= count => {
+                    self.pass::<SPREAD, 2>(s, point, count, paired, end, visit)
+                }
+                _ => self.pass::<SPREAD, 1>(s, point, count, paired, end, visit),
             };
         }
     }
@@ -904,25 +915,30 @@ mod tests {
     }
 
     /// `(start, step, count)` of lines down, up and level, of 1 to 40 points (the walk takes
-    /// four points a pass with AVX-512, one otherwise, and one at the end).
-    fn lines() -> Vec<(Vector3<f64>, Vector3<f64>, usize)> {
+    /// four or two points a pass with AVX-512, one otherwise, and ones at the end).
+    fn lines(depth: f64) -> impl Iterator<Item = (Vector3<f64>, Vector3<f64>, usize)> {
         let top = Vector3::new(1.0, -2.0, -0.5);
-        let mut lines = Vec::new();
-        for step in [
+        // The first goes down 195 m (in deep water only), where short waves' blocks are dropped
+        // on the way.
+        let steps = [
+            Vector3::new(0.05, 0.01, -5.0),
             Vector3::new(0.05, 0.01, -1.4),
             Vector3::new(-0.02, 0.0, 1.2),
             Vector3::new(0.3, 0.1, 0.0),
-        ] {
-            for count in [1, 2, 5, 39, 40] {
-                let start = if step.z > 0.0 {
-                    top - step * (count - 1) as f64
-                } else {
-                    top
-                };
-                lines.push((start, step, count));
-            }
-        }
-        lines
+        ];
+        steps
+            .into_iter()
+            .flat_map(move |step| {
+                [1, 2, 5, 39, 40].map(|count| {
+                    let start = if step.z > 0.0 {
+                        top - step * (count - 1) as f64
+                    } else {
+                        top
+                    };
+                    (start, step, count)
+                })
+            })
+            .filter(move |(start, step, count)| (start + step * (count - 1) as f64).z > -depth)
     }
 
     #[test]
@@ -942,7 +958,7 @@ mod tests {
                 (0.2, 60.0, spread),
             ] {
                 let sea = sea_along(heading, depth, spreading, 9);
-                for (start, step, count) in lines() {
+                for (start, step, count) in lines(depth) {
                     let mut seen = vec![false; count];
                     let t = 3456.7;
                     sea.for_each_on_line(&start, &step, count, t, |i, kin| {
@@ -959,17 +975,25 @@ mod tests {
 
     #[test]
     fn the_builds_agree_and_the_vector_ones_bit_for_bit() {
-        let sea = sea_along(0.2, 60.0, None, 9);
+        // A long-crested sea and a spread one (AVX-512 takes four and two points a pass).
+        let spread = Some(Spreading {
+            exponent: 2.0,
+            direction_count: 5,
+        });
+        let seas = [None, spread].map(|spreading| sea_along(0.2, 914.4, spreading, 9));
         let record = |isa: InstructionSet| {
             isa.run(|| {
                 let mut values = Vec::new();
-                for (start, step, count) in lines() {
+                for (sea, (start, step, count)) in seas
+                    .iter()
+                    .flat_map(|sea| lines(sea.water_depth()).map(move |l| (sea, l)))
+                {
                     sea.for_each_on_line(&start, &step, count, 3456.7, |_, kin| {
                         values.extend(kin.velocity.iter().chain(&kin.acceleration));
                         values.push(kin.dynamic_pressure);
                     });
+                    values.push(sea.elevation(start.x, start.y, 3456.7));
                 }
-                values.push(sea.elevation(1.0, -2.0, 3456.7));
                 values
             })
         };
