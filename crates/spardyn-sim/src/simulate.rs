@@ -61,6 +61,9 @@ impl StructuralSystem<6> for SparSystem<'_> {
         &self.spar.damping
     }
 
+    // Inlined into the integrator's step, the returned `Load` (about 600 bytes) is built in
+    // place instead of copied out through two `Result`s (memcpy, 3 % of the run's time).
+    #[inline]
     fn load(&mut self, t: f64, x: &Vector6<f64>, v: &Vector6<f64>) -> Result<Load<6>, SimError> {
         let kinematics = Kinematics::new(x);
         let wave = self
