@@ -285,6 +285,8 @@ impl MooringSystem {
 
     /// [`MooringSystem::evaluate`] at a pose whose kinematics the caller already has (the
     /// time-step loop shares one [`Kinematics`] between all loads).
+    // Inlined, the returned load is built in the caller's frame rather than copied out.
+    #[inline]
     pub fn evaluate_at(
         &self,
         kinematics: &Kinematics,
