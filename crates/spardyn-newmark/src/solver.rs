@@ -303,6 +303,7 @@ fn solve<const N: usize>(
     let mut a = matrix;
     let mut x = rhs;
     let threshold = N as f64 * f64::EPSILON * scale;
+    let mut reciprocals = [0.0; N];
     // Every loop runs over 0..N with the triangle selected by a condition, so that the
     // compiler unrolls them all for a fixed N and drops the dead branches.
     for k in 0..N {
@@ -318,10 +319,12 @@ fn solve<const N: usize>(
         }
         a.swap_rows(k, pivot_row);
         x.swap_rows(k, pivot_row);
-        let pivot = a[(k, k)];
+        // One division per pivot, kept for the back substitution too: multiplications by it
+        // shorten the chain of dependent divisions (rounding changes by an ulp).
+        reciprocals[k] = 1.0 / a[(k, k)];
         for i in 0..N {
             if i > k {
-                let factor = a[(i, k)] / pivot;
+                let factor = a[(i, k)] * reciprocals[k];
                 for j in 0..N {
                     if j > k {
                         a[(i, j)] -= factor * a[(k, j)];
@@ -338,7 +341,7 @@ fn solve<const N: usize>(
                 sum -= a[(k, j)] * x[j];
             }
         }
-        x[k] = sum / a[(k, k)];
+        x[k] = sum * reciprocals[k];
     }
     Some(x)
 }
