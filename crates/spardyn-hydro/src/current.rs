@@ -17,7 +17,7 @@
 use nalgebra::Vector3;
 
 use crate::error::{HydroError, finite, positive};
-use crate::waves::{FluidKinematics, WaveField};
+use crate::waves::{FluidKinematics, Pressure, WaveField};
 
 /// The current's variation over depth.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -137,19 +137,22 @@ impl<W: WaveField> WaveField for WithCurrent<W> {
         step: &Vector3<f64>,
         count: usize,
         t: f64,
+        pressure: Pressure,
         mut visit: F,
     ) where
         F: FnMut(usize, &FluidKinematics),
     {
         if self.current.speed == 0.0 {
-            return self.waves.for_each_on_line(start, step, count, t, visit);
+            return self
+                .waves
+                .for_each_on_line(start, step, count, t, pressure, visit);
         }
         let uniform = match self.current.profile {
             CurrentProfile::Uniform => Some(self.current.velocity(0.0)),
             CurrentProfile::PowerLaw { .. } => None,
         };
         self.waves
-            .for_each_on_line(start, step, count, t, |i, kinematics| {
+            .for_each_on_line(start, step, count, t, pressure, |i, kinematics| {
                 let mut with = *kinematics;
                 with.velocity +=
                     uniform.unwrap_or_else(|| self.current.velocity(start.z + step.z * i as f64));
@@ -203,7 +206,7 @@ mod tests {
             };
             let start = Vector3::new(1.0, 0.5, -70.0);
             let step = Vector3::new(0.1, 0.0, 1.7);
-            sea.for_each_on_line(&start, &step, 30, 2.5, |i, kin| {
+            sea.for_each_on_line(&start, &step, 30, 2.5, Pressure::Needed, |i, kin| {
                 let p = start + step * i as f64;
                 let bare = wave.kinematics(p.x, p.y, p.z, 2.5);
                 let expected = bare.velocity + current.velocity(p.z);

@@ -74,7 +74,7 @@ use crate::error::{HydroError, positive};
 use crate::fastmath::{cos, exp, sin_cos};
 use crate::isa::{InstructionSet, MulAdd, multiversion};
 use crate::spectrum::Component;
-use crate::waves::{FluidKinematics, WaveField, wavenumber};
+use crate::waves::{FluidKinematics, Pressure, WaveField, wavenumber};
 
 /// A falling half is kept while `k (2h + z_min)` is below this (`e^{-40} = 4e-18`).
 const FALLING_EXPONENT_LIMIT: f64 = 40.0;
@@ -391,9 +391,16 @@ impl<'a> Weights<'a> {
 
 /// Adds to `sums[p]` the components of blocks `range` at `POINTS` successive points from the
 /// state `s`, the falling halves if `FALLING`, advancing the state between the points and, if
-/// `ADVANCE`, past the last one. `SPREAD` splits the horizontal sums per component.
+/// `ADVANCE`, past the last one. `SPREAD` splits the horizontal sums per component; the
+/// pressure is summed only if `PRESSURE`.
 #[inline(always)]
-fn add_points<const SPREAD: bool, const FALLING: bool, const POINTS: usize, const ADVANCE: bool>(
+fn add_points<
+    const SPREAD: bool,
+    const PRESSURE: bool,
+    const FALLING: bool,
+    const POINTS: usize,
+    const ADVANCE: bool,
+>(
     sums: &mut [Sums; POINTS],
     terms: &Terms,
     s: &mut State,
@@ -415,7 +422,9 @@ fn add_points<const SPREAD: bool, const FALLING: bool, const POINTS: usize, cons
     );
     let falling_re = part(&mut s.falling_re, range.clone());
     let falling_im = part(&mut s.falling_im, range);
-    add_blocks::<SPREAD, FALLING, POINTS, ADVANCE>(sums, w, re, im, falling_re, falling_im, ratios);
+    add_blocks::<SPREAD, PRESSURE, FALLING, POINTS, ADVANCE>(
+        sums, w, re, im, falling_re, falling_im, ratios,
+    );
 }
 
 impl Sums {
@@ -448,6 +457,7 @@ multiversion! {
     fn add_blocks<
         M,
         const SPREAD: bool,
+        const PRESSURE: bool,
         const FALLING: bool,
         const POINTS: usize,
         const ADVANCE: bool,
@@ -499,7 +509,9 @@ multiversion! {
                     }
                     sums.uz[l] += sum_im;
                     sums.minus_az[l] = M::mul_add(omega[j][l], difference_re, sums.minus_az[l]);
-                    sums.p[l] = M::mul_add(pressure[j][l], sum_re, sums.p[l]);
+                    if PRESSURE {
+                        sums.p[l] = M::mul_add(pressure[j][l], sum_re, sums.p[l]);
+                    }
                     if ADVANCE || point + 1 < POINTS {
                         (w_re, w_im) = rotate::<M>(w_re, w_im, ratio_re[j][l], ratio_im[j][l]);
                         if FALLING {
@@ -647,9 +659,9 @@ impl IrregularSea {
 
     /// The walk down the `count` points `origin + n delta` (`delta.z <= 0`) of
     /// [`WaveField::for_each_on_line`] with the state in `s`; `SPREAD` when the components do
-    /// not share one heading.
+    /// not share one heading, and `PRESSURE` when the visitor reads the pressure (else zero).
     #[inline]
-    fn walk<const SPREAD: bool, F>(
+    fn walk<const SPREAD: bool, const PRESSURE: bool, F>(
         &self,
         s: &mut State,
         origin: &Vector3<f64>,
@@ -702,12 +714,12 @@ impl IrregularSea {
             let (s, visit) = (&mut *s, &mut visit);
             point += match per_pass {
                 4 if point + 4 <= count => {
-                    self.pass::<SPREAD, 4>(s, point, count, paired, end, visit)
+                    self.pass::<SPREAD, PRESSURE, 4>(s, point, count, paired, end, visit)
                 }
                 2 if point + 2 <= count => {
-                    self.pass::<SPREAD, 2>(s, point, count, paired, end, visit)
+                    self.pass::<SPREAD, PRESSURE, 2>(s, point, count, paired, end, visit)
                 }
-                _ => self.pass::<SPREAD, 1>(s, point, count, paired, end, visit),
+                _ => self.pass::<SPREAD, PRESSURE, 1>(s, point, count, paired, end, visit),
             };
         }
     }
@@ -715,7 +727,7 @@ impl IrregularSea {
     /// The points `point..point + P` of [`IrregularSea::walk`], with the blocks `..paired`
     /// summed with their falling halves and `paired..end` without; the number of points.
     #[inline(always)]
-    fn pass<const SPREAD: bool, const P: usize>(
+    fn pass<const SPREAD: bool, const PRESSURE: bool, const P: usize>(
         &self,
         s: &mut State,
         point: usize,
@@ -727,11 +739,11 @@ impl IrregularSea {
         let terms = &self.terms;
         let mut sums = [Sums::default(); P];
         if point + P < count {
-            add_points::<SPREAD, true, P, true>(&mut sums, terms, s, 0..paired);
-            add_points::<SPREAD, false, P, true>(&mut sums, terms, s, paired..end);
+            add_points::<SPREAD, PRESSURE, true, P, true>(&mut sums, terms, s, 0..paired);
+            add_points::<SPREAD, PRESSURE, false, P, true>(&mut sums, terms, s, paired..end);
         } else {
-            add_points::<SPREAD, true, P, false>(&mut sums, terms, s, 0..paired);
-            add_points::<SPREAD, false, P, false>(&mut sums, terms, s, paired..end);
+            add_points::<SPREAD, PRESSURE, true, P, false>(&mut sums, terms, s, 0..paired);
+            add_points::<SPREAD, PRESSURE, false, P, false>(&mut sums, terms, s, paired..end);
         }
         for (i, sum) in sums.iter().enumerate() {
             visit(point + i, &sum.finish(self.heading));
@@ -751,21 +763,33 @@ impl IrregularSea {
 
     /// [`IrregularSea::walk`] with the thread's scratch state.
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     fn walk_with_scratch<F>(
         &self,
         origin: &Vector3<f64>,
         delta: &Vector3<f64>,
         count: usize,
         t: f64,
+        pressure: Pressure,
         visit: F,
     ) where
         F: FnMut(usize, &FluidKinematics),
     {
         Self::with_scratch(|s| {
-            if self.heading.is_some() {
-                self.walk::<false, _>(s, origin, delta, count, t, visit);
-            } else {
-                self.walk::<true, _>(s, origin, delta, count, t, visit);
+            let spread = self.heading.is_none();
+            match (spread, pressure) {
+                (false, Pressure::Needed) => {
+                    self.walk::<false, true, _>(s, origin, delta, count, t, visit)
+                }
+                (false, Pressure::Unneeded) => {
+                    self.walk::<false, false, _>(s, origin, delta, count, t, visit)
+                }
+                (true, Pressure::Needed) => {
+                    self.walk::<true, true, _>(s, origin, delta, count, t, visit)
+                }
+                (true, Pressure::Unneeded) => {
+                    self.walk::<true, false, _>(s, origin, delta, count, t, visit)
+                }
             }
         });
     }
@@ -790,7 +814,10 @@ impl WaveField for IrregularSea {
     fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
         let mut kinematics = FluidKinematics::default();
         let point = Vector3::new(x, y, z);
-        self.walk_with_scratch(&point, &Vector3::zeros(), 1, t, |_, k| kinematics = *k);
+        let no_step = Vector3::zeros();
+        self.walk_with_scratch(&point, &no_step, 1, t, Pressure::Needed, |_, k| {
+            kinematics = *k;
+        });
         kinematics
     }
 
@@ -803,6 +830,7 @@ impl WaveField for IrregularSea {
         step: &Vector3<f64>,
         count: usize,
         t: f64,
+        pressure: Pressure,
         mut visit: F,
     ) where
         F: FnMut(usize, &FluidKinematics),
@@ -813,7 +841,9 @@ impl WaveField for IrregularSea {
         let last = count - 1;
         let (origin, delta, upward) = crate::waves::downward_walk(start, step, last);
         let index = |n: usize| if upward { last - n } else { n };
-        self.walk_with_scratch(&origin, &delta, count, t, |n, kin| visit(index(n), kin));
+        self.walk_with_scratch(&origin, &delta, count, t, pressure, |n, kin| {
+            visit(index(n), kin);
+        });
     }
 }
 
@@ -961,7 +991,7 @@ mod tests {
                 for (start, step, count) in lines(depth) {
                     let mut seen = vec![false; count];
                     let t = 3456.7;
-                    sea.for_each_on_line(&start, &step, count, t, |i, kin| {
+                    sea.for_each_on_line(&start, &step, count, t, Pressure::Needed, |i, kin| {
                         let p = start + step * i as f64;
                         let pointwise = sea.kinematics(p.x, p.y, p.z, t);
                         assert!(close(kin, &pointwise, 1e-12), "{isa:?} {count} {i}");
@@ -988,10 +1018,17 @@ mod tests {
                     .iter()
                     .flat_map(|sea| lines(sea.water_depth()).map(move |l| (sea, l)))
                 {
-                    sea.for_each_on_line(&start, &step, count, 3456.7, |_, kin| {
-                        values.extend(kin.velocity.iter().chain(&kin.acceleration));
-                        values.push(kin.dynamic_pressure);
-                    });
+                    sea.for_each_on_line(
+                        &start,
+                        &step,
+                        count,
+                        3456.7,
+                        Pressure::Needed,
+                        |_, kin| {
+                            values.extend(kin.velocity.iter().chain(&kin.acceleration));
+                            values.push(kin.dynamic_pressure);
+                        },
+                    );
                     values.push(sea.elevation(start.x, start.y, 3456.7));
                 }
                 values
@@ -1011,6 +1048,38 @@ mod tests {
         if let [Some(avx2), Some(avx512)] = &vector {
             assert_eq!(avx2, avx512);
         }
+    }
+
+    #[test]
+    fn a_walk_without_the_pressure_gives_the_same_motion() {
+        let spread = Some(Spreading {
+            exponent: 2.0,
+            direction_count: 5,
+        });
+        with_each_build(|isa| {
+            for spreading in [None, spread] {
+                let sea = sea_along(0.2, 914.4, spreading, 9);
+                for (start, step, count) in lines(sea.water_depth()) {
+                    let walk = |pressure| {
+                        let mut seen = Vec::new();
+                        sea.for_each_on_line(&start, &step, count, 77.7, pressure, |i, kin| {
+                            seen.push((i, *kin));
+                        });
+                        seen
+                    };
+                    let with = walk(Pressure::Needed);
+                    let without = walk(Pressure::Unneeded);
+                    assert_eq!(with.len(), count);
+                    for ((i, a), (j, b)) in with.iter().zip(&without) {
+                        assert_eq!(i, j);
+                        assert_eq!(a.velocity, b.velocity, "{isa:?} {count} {i}");
+                        assert_eq!(a.acceleration, b.acceleration, "{isa:?} {count} {i}");
+                        assert_eq!(b.dynamic_pressure, 0.0);
+                    }
+                    assert!(with.iter().any(|(_, k)| k.dynamic_pressure != 0.0));
+                }
+            }
+        });
     }
 
     #[test]

@@ -71,7 +71,7 @@ use crate::error::HydroError;
 use crate::fluid::Fluid;
 use crate::geometry::{Hull, Section, allocate_strips, circle_area};
 use crate::mass::{HeaveAddedMass, keel_disk_added_mass};
-use crate::waves::{FluidKinematics, WaveField};
+use crate::waves::{FluidKinematics, Pressure, WaveField};
 
 /// How the linear wave kinematics are carried up to the instantaneous free surface.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -477,6 +477,7 @@ impl<W: WaveField> Column<'_, W> {
         first_lever: f64,
         spacing: f64,
         count: usize,
+        pressure: Pressure,
         mut visit: impl FnMut(usize, &FluidKinematics),
     ) {
         let p = self.frame.point(first_lever);
@@ -513,8 +514,9 @@ impl<W: WaveField> Column<'_, W> {
             }
         };
         for (first, end, point, direction) in lines {
+            let count = end - first;
             self.wave
-                .for_each_on_line(&point, &direction, end - first, self.t, |i, kin| {
+                .for_each_on_line(&point, &direction, count, self.t, pressure, |i, kin| {
                     visit(first + i, kin);
                 });
         }
@@ -713,6 +715,12 @@ impl MorisonModel {
             (((wetted - group.bottom) / group.spacing) as usize).min(group.count)
         };
         let lower = group.bottom + group.spacing * full as f64;
+        // Only a taper's strips carry an axial pressure load.
+        let pressure = if TAPERED {
+            Pressure::Needed
+        } else {
+            Pressure::Unneeded
+        };
         if full < group.count && wetted > lower {
             let partial = Strip::new(
                 &group.section,
@@ -722,7 +730,9 @@ impl MorisonModel {
                 self.density,
                 self.cg_above_keel,
             );
-            samples.set::<TAPERED>(0, &column.at(partial.lever));
+            column.along(partial.lever, group.spacing, 1, pressure, |_, fluid| {
+                samples.set::<TAPERED>(0, fluid);
+            });
             total.add_strips::<TAPERED>(column.frame, partial.slices(), samples);
         }
         for done in (0..full).step_by(CHUNK) {
@@ -732,6 +742,7 @@ impl MorisonModel {
                 self.strips.lever[first],
                 group.spacing,
                 count,
+                pressure,
                 |i, fluid| {
                     samples.set::<TAPERED>(i, fluid);
                 },

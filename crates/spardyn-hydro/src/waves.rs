@@ -52,6 +52,17 @@ pub(crate) fn downward_walk(
     }
 }
 
+/// Whether the visitor of a line walk reads the dynamic pressure
+/// ([`WaveField::for_each_on_line`]): a Morison strip of a straight section needs only the
+/// velocity and acceleration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pressure {
+    /// The kinematics carry `dynamic_pressure`.
+    Needed,
+    /// A field may leave `dynamic_pressure` at zero.
+    Unneeded,
+}
+
 /// A sea state: the free-surface elevation and the fluid kinematics below it, in the global
 /// frame (X, Y horizontal, Z up, z = 0 the still water level).
 pub trait WaveField {
@@ -63,8 +74,9 @@ pub trait WaveField {
     fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics;
 
     /// Calls `visit(i, kinematics)` for the `count` evenly spaced points `start + i step`
-    /// (m), in any order. The Morison model samples its strips through this; the default
-    /// calls [`WaveField::kinematics`] per point, and a field may override it with a cheaper
+    /// (m), in any order, with the dynamic pressure if `pressure` is [`Pressure::Needed`]. The
+    /// Morison model samples its strips through this; the default calls
+    /// [`WaveField::kinematics`] per point, and a field may override it with a cheaper
     /// recurrence.
     fn for_each_on_line<F>(
         &self,
@@ -72,6 +84,7 @@ pub trait WaveField {
         step: &Vector3<f64>,
         count: usize,
         t: f64,
+        _pressure: Pressure,
         mut visit: F,
     ) where
         Self: Sized,
@@ -309,7 +322,8 @@ impl WaveField for AiryWave {
     }
 
     /// Two `sin_cos` and two `exp` for the whole line: the phase advances by a rotation and
-    /// the depth exponentials by constant factors ([`AiryWave::walk`]).
+    /// the depth exponentials by constant factors ([`AiryWave::walk`]). The pressure (one
+    /// multiplication a point) is always computed.
     #[inline]
     fn for_each_on_line<F>(
         &self,
@@ -317,6 +331,7 @@ impl WaveField for AiryWave {
         step: &Vector3<f64>,
         count: usize,
         t: f64,
+        _pressure: Pressure,
         visit: F,
     ) where
         F: FnMut(usize, &FluidKinematics),
@@ -598,7 +613,7 @@ mod tests {
             ] {
                 let count = 40;
                 let mut seen = vec![false; count];
-                wave.for_each_on_line(&start, &step, count, 4.2, |i, kin| {
+                wave.for_each_on_line(&start, &step, count, 4.2, Pressure::Needed, |i, kin| {
                     let p = start + step * i as f64;
                     let direct = wave.kinematics(p.x, p.y, p.z, 4.2);
                     let scale = direct.velocity.norm() + direct.acceleration.norm();
@@ -620,7 +635,7 @@ mod tests {
         let step = Vector3::new(0.0, 0.0, 900.0 / 39.0);
         let surface = wave.kinematics(0.0, 0.0, 0.0, 0.0).velocity.x;
         let mut top = 0.0;
-        wave.for_each_on_line(&start, &step, 40, 0.0, |i, kin| {
+        wave.for_each_on_line(&start, &step, 40, 0.0, Pressure::Needed, |i, kin| {
             let direct = wave.kinematics(0.0, 0.0, -900.0 + 900.0 / 39.0 * i as f64, 0.0);
             assert!(kin.velocity.x.is_finite());
             // Relative to the surface value: deeper values underflow in both evaluations.

@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 pub use spardyn_hydro::Component;
 use spardyn_hydro::{
     AiryWave, Current, CurrentProfile, Discretization, DiscretizationOptions, FluidKinematics,
-    IrregularSea, Spectrum, Spreading, WaveField, WithCurrent,
+    IrregularSea, Pressure, Spectrum, Spreading, WaveField, WithCurrent,
 };
 
 use crate::error::SimError;
@@ -50,13 +50,14 @@ impl WaveField for Waves {
         step: &Vector3<f64>,
         count: usize,
         t: f64,
+        pressure: Pressure,
         visit: F,
     ) where
         F: FnMut(usize, &FluidKinematics),
     {
         match self {
-            Self::Regular(wave) => wave.for_each_on_line(start, step, count, t, visit),
-            Self::Irregular(sea) => sea.for_each_on_line(start, step, count, t, visit),
+            Self::Regular(wave) => wave.for_each_on_line(start, step, count, t, pressure, visit),
+            Self::Irregular(sea) => sea.for_each_on_line(start, step, count, t, pressure, visit),
         }
     }
 }
