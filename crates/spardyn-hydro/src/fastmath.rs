@@ -16,8 +16,8 @@
 //!   polynomials of degrees 13 and 14 on `|r| <= pi/4` (below `2^-58` relative), the quadrant
 //!   `q mod 4` choosing the swap and the signs.
 //! - `cos(x)` alone (the surface elevation's): `q = round(x / pi)`, `r = x - q pi` (the same
-//!   split, doubled), `cos r` by its Taylor polynomial to `r^20` on `|r| <= pi/2` (truncation
-//!   below 2e-17), the sign `(-1)^q` from the low bit of the rounded `q`: one polynomial and no
+//!   split, doubled), `cos r` by a Chebyshev fit of degree 16 on `|r| <= pi/2` (4e-18 from
+//!   `cos r`), the sign `(-1)^q` from the low bit of the rounded `q`: one polynomial and no
 //!   quadrant selects.
 //!
 //! Rounding to the nearest integer uses the `1.5 * 2^52` trick (exact for `|v| < 2^51`). The
@@ -134,19 +134,20 @@ pub(crate) fn sin_cos<M: MulAdd>(x: f64) -> (f64, f64) {
     (sin, cos)
 }
 
-/// Taylor coefficients of `cos r` in `r^2`, from 1 up to `r^20/20!`.
-const COS_TAYLOR: [f64; 11] = [
+/// Coefficients of `cos r` in `r^2` on `|r| <= pi/2`, from the constant up: the Chebyshev fit
+/// of degree 8 in `r^2` (`mpmath.chebyfit` of `cos(sqrt(u))` on `[0, pi^2/4]`, 50 digits,
+/// rounded to doubles), 3.9e-18 from `cos r`, against 11 Taylor terms (to `r^20`) for the same
+/// accuracy.
+const COS_CHEBYSHEV: [f64; 9] = [
     1.0,
-    -0.5,
-    1.0 / 24.0,
-    -1.0 / 720.0,
-    1.0 / 40_320.0,
-    -1.0 / 3_628_800.0,
-    1.0 / 479_001_600.0,
-    -1.0 / 87_178_291_200.0,
-    1.0 / 20_922_789_888_000.0,
-    -1.0 / 6_402_373_705_728_000.0,
-    1.0 / 2_432_902_008_176_640_000.0,
+    -0.4999999999999997,
+    0.04166666666666388,
+    -0.001388888888877299,
+    2.4801587277414926e-05,
+    -2.755731639102575e-07,
+    2.0876561839933163e-09,
+    -1.1462901901757276e-11,
+    4.608977003001797e-14,
 ];
 
 /// `cos x` (module docs).
@@ -155,7 +156,7 @@ pub(crate) fn cos<M: MulAdd>(x: f64) -> f64 {
     let shifted = x * std::f64::consts::FRAC_1_PI + ROUNDER;
     let q = shifted - ROUNDER;
     let r = (x - q * (2.0 * PIO2_HI)) - q * (2.0 * PIO2_LO);
-    let c = polynomial::<M, 11>(&COS_TAYLOR, r * r);
+    let c = polynomial::<M, 9>(&COS_CHEBYSHEV, r * r);
     // The low bit of `shifted` is that of q (two's complement): odd q flips the sign.
     f64::from_bits(c.to_bits() ^ (shifted.to_bits() << 63))
 }
