@@ -95,16 +95,21 @@ impl InstructionSet {
         self <= Self::detect()
     }
 
-    /// `f()` with this build on this thread (restored after), or `None` if the processor
-    /// does not support it.
+    /// `f()` with this build on this thread (the previous one restored after, even if `f`
+    /// panics), or `None` if the processor does not support it.
     pub fn run<R>(self, f: impl FnOnce() -> R) -> Option<R> {
+        /// Puts the previous build back when dropped.
+        struct Restore(Option<InstructionSet>);
+        impl Drop for Restore {
+            fn drop(&mut self) {
+                CHOSEN.with(|chosen| chosen.set(self.0));
+            }
+        }
         if !self.is_supported() {
             return None;
         }
-        let before = CHOSEN.with(|chosen| chosen.replace(Some(self)));
-        let result = f();
-        CHOSEN.with(|chosen| chosen.set(before));
-        Some(result)
+        let _restore = Restore(CHOSEN.with(|chosen| chosen.replace(Some(self))));
+        Some(f())
     }
 
     fn process() -> Self {
@@ -241,6 +246,11 @@ mod tests {
             InstructionSet::Baseline.run(|| ());
             assert_eq!(InstructionSet::current(), InstructionSet::Baseline);
         });
+        assert_eq!(InstructionSet::current(), before);
+        let panicked = std::panic::catch_unwind(|| {
+            InstructionSet::Baseline.run(|| panic!("inside a run"));
+        });
+        assert!(panicked.is_err());
         assert_eq!(InstructionSet::current(), before);
     }
 }
