@@ -9,7 +9,6 @@ import spardyn
 from spardyn.errors import InputError
 
 
-
 def _no_drag(name: str) -> spardyn.Case:
     return spardyn.load_case(name, {"hydrodynamics.drag_coefficient": 0.0})
 

@@ -71,7 +71,8 @@ def force_excursion(curves: Mapping[str, Mapping[str, Any]], path: str | Path | 
     return figure
 
 
-def _check_dofs(function: str, known: Sequence[str], dofs: Sequence[str]) -> None:
+def _check_dofs(function: str, data: xr.Dataset | xr.DataArray, dofs: Sequence[str]) -> None:
+    known = [str(dof) for dof in data["dof"].values]
     unknown = [dof for dof in dofs if dof not in known]
     if unknown or not dofs:
         raise InputError(f"{function}: unknown degrees of freedom {unknown}; known: {', '.join(known)}")
@@ -106,7 +107,7 @@ def time_histories(
     (one pair, a list of them, or a ``{label: dataset}`` mapping). ``label`` names ``dataset`` in
     the legend (default: its ``case`` attribute).
     """
-    _check_dofs("time_histories", [str(dof) for dof in dataset["dof"].values], dofs)
+    _check_dofs("time_histories", dataset, dofs)
     series = [(dataset, label or str(dataset.attrs.get("case", "response"))), *_comparisons(compare)]
     figure, axes = _figure(len(dofs), height=2.2 * len(dofs) + 0.8)
     for panel, dof in zip(axes, dofs, strict=True):
@@ -159,7 +160,7 @@ def response_spectra(
     ``frequency`` coordinate, which also sets the frequency axis. ``predicted``: optionally the
     frequency-domain response spectra ``|RAO|^2 S`` (frequency, dof) to overlay.
     """
-    _check_dofs("response_spectra", [str(dof) for dof in spectra["dof"].values], dofs)
+    _check_dofs("response_spectra", spectra, dofs)
     band = slice(0.0, 1.2 * float(target["frequency"].max()))
     figure, axes = _figure(len(dofs) + 1, height=2.0 * len(dofs) + 2.8)
     elevation = spectra["wave_elevation"].sel(frequency=band)
@@ -195,7 +196,7 @@ def transfer_functions(
     """``|H(f)|`` per DOF (m/m or rad/m) against frequency (Hz): the transfer function of a
     simulated run (:func:`spardyn.spectra.transfer_function`) as points against the
     frequency-domain RAO (:func:`spardyn.spectra.rao`) as a line, over the RAO's frequencies."""
-    _check_dofs("transfer_functions", [str(dof) for dof in rao["dof"].values], dofs)
+    _check_dofs("transfer_functions", rao, dofs)
     frequency = rao["frequency"].values
     band = slice(float(frequency.min()), float(frequency.max()))
     figure, axes = _figure(len(dofs), height=2.2 * len(dofs) + 0.8)
