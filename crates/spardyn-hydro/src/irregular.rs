@@ -44,13 +44,14 @@
 //! for `r_i`, per component; each further point costs per component one complex
 //! multiplication per half and the five sums above (seven in a spread sea, where `u_h` and
 //! `du_h/dt` are split along X and Y per component; a long-crested sea projects the two
-//! horizontal sums once). The components are laid out in blocks of `LANES` = 8, one array per
+//! horizontal sums once; one fewer where the caller needs no pressure, [`Pressure`]). The components are laid out in blocks of `LANES` = 8, one array per
 //! quantity, so that the compiler vectorizes across components. The loops over components
 //! (the set-up, the sums, the elevation) are each compiled for the baseline, for AVX2 with FMA
 //! and for AVX-512, and run the best the processor has ([`crate::isa`]); with AVX-512, whose 32
 //! registers hold the sums of four points (two in a spread sea), the sums take that many
-//! points a pass, so that each component's state is loaded and stored once for them. The set-up's `exp` and `sin_cos`,
-//! and the elevation's `cos`, are the branch-free polynomials of `fastmath` (a few ulp).
+//! points a pass, so that each component's state is loaded and stored once for them. The
+//! set-up's `exp` and `sin_cos`, and the elevation's `cos`, are the branch-free polynomials of
+//! `fastmath` (a few ulp).
 //!
 //! # What is left out, and the bound on it
 //! The components are sorted by increasing `k_i`. Walking down a line, a rising half whose
@@ -216,19 +217,25 @@ fn phase(kx: f64, ky: f64, omega: f64, phi: f64, x: f64, y: f64, t: f64) -> f64 
 }
 
 multiversion! {
-    /// `a cos theta` of each component at `(x, y)` (m), time `t` (s), into `out`.
-    fn elevations<M>(terms: &Terms, x: f64, y: f64, t: f64, out: &mut [f64]) {
-        let n = terms.len();
+    /// `eta = sum a cos theta` at `(x, y)` (m) and time `t` (s), summed in `LANES` lanes.
+    fn elevation_lanes<M>(terms: &Terms, x: f64, y: f64, t: f64) -> Lanes {
         let (kx, ky, omega, phi) = (
-            &terms.kx[..n],
-            &terms.ky[..n],
-            &terms.omega[..n],
-            &terms.phase[..n],
+            blocks(&terms.kx),
+            blocks(&terms.ky),
+            blocks(&terms.omega),
+            blocks(&terms.phase),
         );
-        let (amplitude, out) = (&terms.amplitude[..n], &mut out[..n]);
+        let amplitude = blocks(&terms.amplitude);
+        let n = kx.len();
+        let (ky, omega, phi, amplitude) = (&ky[..n], &omega[..n], &phi[..n], &amplitude[..n]);
+        let mut lanes = [0.0; LANES];
         for j in 0..n {
-            out[j] = amplitude[j] * cos::<M>(phase(kx[j], ky[j], omega[j], phi[j], x, y, t));
+            for l in 0..LANES {
+                let theta = phase(kx[j][l], ky[j][l], omega[j][l], phi[j][l], x, y, t);
+                lanes[l] += amplitude[j][l] * cos::<M>(theta);
+            }
         }
+        lanes
     }
 }
 
@@ -796,19 +803,9 @@ impl IrregularSea {
 }
 
 impl WaveField for IrregularSea {
-    /// The terms into a buffer (a loop that vectorizes), then summed in `LANES` lanes.
+    /// Summed in `LANES` lanes by a loop over the components that vectorizes.
     fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
-        Self::with_scratch(|s| {
-            s.resize(self.terms.len());
-            elevations(&self.terms, x, y, t, &mut s.re);
-            let mut lanes = [0.0; LANES];
-            for block in blocks(&s.re) {
-                for (lane, term) in lanes.iter_mut().zip(block) {
-                    *lane += term;
-                }
-            }
-            lane_total(&lanes)
-        })
+        lane_total(&elevation_lanes(&self.terms, x, y, t))
     }
 
     fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
