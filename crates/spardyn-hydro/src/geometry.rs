@@ -183,7 +183,7 @@ impl Hull {
 
     /// The hull from the keel up to `top` (m above the keel, clipped to the hull) cut into
     /// the Morison model's strips: `count` strips shared among the sections by
-    /// [`allocate_strips`], evenly spaced within each, the last one the wetted part of the
+    /// `allocate_strips`, evenly spaced within each, the last one the wetted part of the
     /// strip `top` cuts.
     #[must_use]
     pub fn strips(&self, count: usize, top: f64) -> Vec<AxisStrip> {

@@ -48,7 +48,7 @@ impl MulAdd for Fused {
     }
 }
 
-/// The builds of a [`multiversion!`] function.
+/// The builds of a `multiversion!` function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum InstructionSet {
     /// The build's own target (baseline x86-64: SSE2).

@@ -322,7 +322,7 @@ impl WaveField for AiryWave {
     }
 
     /// Two `sin_cos` and two `exp` for the whole line: the phase advances by a rotation and
-    /// the depth exponentials by constant factors ([`AiryWave::walk`]). The pressure (one
+    /// the depth exponentials by constant factors (`AiryWave::walk`). The pressure (one
     /// multiplication a point) is always computed.
     #[inline]
     fn for_each_on_line<F>(
