@@ -171,12 +171,6 @@ impl MooringSystem {
         Ok(self)
     }
 
-    /// How the line forces are evaluated.
-    #[must_use]
-    pub fn evaluation(&self) -> LineEvaluation {
-        self.evaluation
-    }
-
     /// Copies of `line` at `headings` (rad, direction from the spar to each anchor, from +X
     /// toward +Y), fairleads at `fairlead_radius` (m) from the spar axis and
     /// `fairlead_above_cg` (m) above the CG, anchors `initial_span` (m) beyond the fairleads on
