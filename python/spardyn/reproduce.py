@@ -1438,6 +1438,17 @@ CHOICES: tuple[Choice, ...] = (
         _STEADY,
     ),
     Choice(
+        "line_evaluation",
+        "Mooring lines: tabulated or solved at every evaluation",
+        "mooring.evaluation",
+        "A numerical choice: by default each line's fairlead force and stiffness come from a lazily filled "
+        "table of exact catenary solutions (bicubic patches accepted only where they put the fairlead within "
+        "mooring.table_tolerance = 1e-6 m of an exact solution, solved where they do not); 'solve' solves every "
+        "line at every evaluation. The two give the same response to the table's tolerance.",
+        (("solved at every evaluation", {"mooring.evaluation": "solve"}),),
+        (*_STEADY, *_ABRUPT_PEAKS),
+    ),
+    Choice(
         "time_step",
         "Time step",
         "simulation.time_step",
