@@ -85,12 +85,13 @@ where
 
         let constants = Constants::new(config.beta, config.gamma, config.time_step);
         let inertia_damping = constants.a0 * mass + constants.a1 * damping;
+        let inertia_damping_scale = largest_magnitude(inertia_damping.as_slice());
         let frozen_inverse = match config.iteration {
             IterationScheme::Newton => None,
             IterationScheme::Paper => Some(
                 inverse(
                     load.stiffness + inertia_damping,
-                    load.stiffness.amax() + inertia_damping.amax(),
+                    largest_magnitude(load.stiffness.as_slice()) + inertia_damping_scale,
                 )
                 .ok_or(NewmarkError::SingularEffectiveStiffness { time })?,
             ),
@@ -102,7 +103,7 @@ where
             mass,
             damping,
             inertia_damping,
-            inertia_damping_scale: largest_magnitude(inertia_damping.as_slice()),
+            inertia_damping_scale,
             frozen_inverse,
             state: NewmarkState {
                 time,
