@@ -50,6 +50,8 @@ def test_the_baseline_build_gives_the_same_response() -> None:
     for dof in ("surge", "pitch"):
         a, b = np.asarray(best[dof]), np.asarray(baseline[dof])
         scale = np.abs(b).max()
+        # The run moves (measured 0.99 m of surge, 0.016 rad of pitch over the 600 s): a floor
+        # ten times lower, so that the comparison below is not of two near-zero records.
         assert scale > 0.1 if dof == "surge" else scale > 1e-3
         # Rounding (1e-16 per operation) amplified by 6,000 integrated steps: measured 1e-13 of
         # the largest value; bound 1e-10 (on a baseline-only machine the two are identical).
