@@ -36,6 +36,14 @@ use spardyn_sim::spec::LineEvaluationSpec;
 
 const STEPS: u64 = 72_000;
 
+/// The paper's case A with every line solved at every evaluation (`mooring.evaluation =
+/// "solve"`), the `_lines_solved` benchmarks' model.
+fn lines_solved() -> Spar {
+    let mut spec = paper_a();
+    spec.mooring.evaluation = LineEvaluationSpec::Solve;
+    Spar::build(&spec).expect("the paper's case builds")
+}
+
 fn simulation(criterion: &mut Criterion) {
     let spec = paper_a();
     assert_eq!(
@@ -46,23 +54,19 @@ fn simulation(criterion: &mut Criterion) {
     let mut group = criterion.benchmark_group("simulation");
     group.sample_size(10);
     group.throughput(Throughput::Elements(STEPS));
-    group.bench_function("paper_a_3600s", |bencher| {
-        bencher.iter(|| {
-            let summary = run(&spar, &spec.simulation, Monitor::default(), |_| {})
-                .expect("the paper's case runs");
-            black_box(summary.mean_iterations)
+    let solved = lines_solved();
+    for (name, spar) in [
+        ("paper_a_3600s", &spar),
+        ("paper_a_3600s_lines_solved", &solved),
+    ] {
+        group.bench_function(name, |bencher| {
+            bencher.iter(|| {
+                let summary = run(spar, &spec.simulation, Monitor::default(), |_| {})
+                    .expect("the paper's case runs");
+                black_box(summary.mean_iterations)
+            });
         });
-    });
-    let mut solved = spec.clone();
-    solved.mooring.evaluation = LineEvaluationSpec::Solve;
-    let solved_spar = Spar::build(&solved).expect("the paper's case builds");
-    group.bench_function("paper_a_3600s_lines_solved", |bencher| {
-        bencher.iter(|| {
-            let summary = run(&solved_spar, &solved.simulation, Monitor::default(), |_| {})
-                .expect("the paper's case runs");
-            black_box(summary.mean_iterations)
-        });
-    });
+    }
     group.bench_function("integrator_3600s", |bencher| {
         bencher.iter(|| {
             let mut newmark = integrator(&spar, &spec.simulation).expect("starts");
@@ -109,32 +113,20 @@ fn breakdown(criterion: &mut Criterion) {
             black_box((wave + force, stiffness))
         });
     });
-    group.bench_function("mooring", |bencher| {
-        let kinematics = poses.each_ref().map(Kinematics::new);
-        let mut state = spar.mooring.state();
-        let mut n = 0;
-        bencher.iter(|| {
-            n += 1;
-            spar.mooring
-                .evaluate_at(&kinematics[n % 2], &mut state)
-                .expect("mooring")
+    let solved = lines_solved();
+    for (name, spar) in [("mooring", &spar), ("mooring_lines_solved", &solved)] {
+        group.bench_function(name, |bencher| {
+            let kinematics = poses.each_ref().map(Kinematics::new);
+            let mut state = spar.mooring.state();
+            let mut n = 0;
+            bencher.iter(|| {
+                n += 1;
+                spar.mooring
+                    .evaluate_at(&kinematics[n % 2], &mut state)
+                    .expect("mooring")
+            });
         });
-    });
-    group.bench_function("mooring_lines_solved", |bencher| {
-        let mut solved = paper_a();
-        solved.mooring.evaluation = LineEvaluationSpec::Solve;
-        let solved = Spar::build(&solved).expect("the paper's case builds");
-        let kinematics = poses.each_ref().map(Kinematics::new);
-        let mut state = solved.mooring.state();
-        let mut n = 0;
-        bencher.iter(|| {
-            n += 1;
-            solved
-                .mooring
-                .evaluate_at(&kinematics[n % 2], &mut state)
-                .expect("mooring")
-        });
-    });
+    }
     group.bench_function("morison", |bencher| {
         let kinematics = poses.each_ref().map(Kinematics::new);
         let mut n = 0;
