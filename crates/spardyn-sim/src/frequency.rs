@@ -160,15 +160,26 @@ impl<'a> Linearization<'a> {
         })
     }
 
-    /// The [`Excitation`] at `omega` (rad/s), at the equilibrium pose at rest.
-    fn excitation(&self, omega: f64) -> Result<Excitation, SimError> {
-        let wave = probe_wave(self.spar, omega)?;
+    /// `F` per unit amplitude in `wave`: the linear model's load at the equilibrium pose at rest.
+    fn load(&self, wave: &AiryWave) -> Vector6<Complex<f64>> {
         let x = self.spar.equilibrium;
         let kinematics = Kinematics::new(&x);
         let rest = Vector6::zeros();
-        let load = project(&wave, |t| {
-            self.linear.loads(&wave, 1.0, t, &x, &rest, &kinematics)
-        });
+        project(wave, |t| {
+            self.linear.loads(wave, 1.0, t, &x, &rest, &kinematics)
+        })
+    }
+
+    /// The drag-free `X` at `omega` (rad/s): `F` alone, without the strips' velocities.
+    fn drag_free_response(&self, omega: f64) -> Result<Vector6<Complex<f64>>, SimError> {
+        let load = self.load(&probe_wave(self.spar, omega)?);
+        solve(self.spar, omega, &self.spar.damping, &load)
+    }
+
+    /// The [`Excitation`] at `omega` (rad/s), at the equilibrium pose at rest.
+    fn excitation(&self, omega: f64) -> Result<Excitation, SimError> {
+        let wave = probe_wave(self.spar, omega)?;
+        let load = self.load(&wave);
         let velocities = self
             .strips
             .iter()
@@ -186,19 +197,14 @@ impl<'a> Linearization<'a> {
         })
     }
 
-    /// `X` with the drag `drag` (none when `None`).
+    /// `X` with the linearized drag `drag`.
     fn response(
         &self,
         excitation: &Excitation,
-        drag: Option<&LinearDrag>,
+        drag: &LinearDrag,
     ) -> Result<Vector6<Complex<f64>>, SimError> {
-        let (damping, load) = match drag {
-            None => (self.spar.damping, excitation.load),
-            Some(drag) => (
-                self.spar.damping + drag.damping,
-                excitation.load + self.drag_load(drag, &excitation.velocities),
-            ),
-        };
+        let damping = self.spar.damping + drag.damping;
+        let load = excitation.load + self.drag_load(drag, &excitation.velocities);
         solve(self.spar, excitation.omega, &damping, &load)
     }
 
@@ -254,7 +260,7 @@ impl<'a> Linearization<'a> {
         for _ in 0..MAXIMUM_ITERATIONS {
             let mut variances = vec![0.0; self.strips.len()];
             for (excitation, &(_, variance)) in excitations.iter().zip(components) {
-                let x = self.response(excitation, Some(&drag))?;
+                let x = self.response(excitation, &drag)?;
                 let body = x * Complex::new(0.0, excitation.omega);
                 for ((sum, strip), u) in variances
                     .iter_mut()
@@ -324,8 +330,10 @@ pub fn rao(spar: &Spar, omegas: &[f64], drag: Drag) -> Result<Vec<[Complex<f64>;
     omegas
         .iter()
         .map(|&omega| {
-            let excitation = linearization.excitation(omega)?;
-            let x = linearization.response(&excitation, linearized.as_ref())?;
+            let x = match &linearized {
+                None => linearization.drag_free_response(omega)?,
+                Some(drag) => linearization.response(&linearization.excitation(omega)?, drag)?,
+            };
             Ok([x[0], x[1], x[2], x[3], x[4], x[5]])
         })
         .collect()
