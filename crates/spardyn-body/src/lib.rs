@@ -129,21 +129,6 @@ impl Kinematics {
         self.jacobian(r).transpose() * F
     }
 
-    /// `Q = J^T F` and `dQ/dx = J^T A J + d(J^T)/dx F` of a force `F` (N) at the body point
-    /// `r` that depends on the point's position with `A = dF/dp` (N/m): a line pulling its
-    /// fairlead. [`PointForces`] sums these over several points.
-    #[must_use]
-    pub fn point_force_and_derivative(
-        &self,
-        r: &Vector3<f64>,
-        F: &Vector3<f64>,
-        A: &Matrix3<f64>,
-    ) -> (Vector6<f64>, Matrix6<f64>) {
-        let mut sum = PointForces::default();
-        sum.add(self, r, F, A);
-        sum.generalized(self)
-    }
-
     /// The part of `dQ/dx` that comes from the point moving with the pose while the force is
     /// held fixed: `d(J^T)/dx F`, non-zero only in the rotation block
     /// (`(d2R/d angle_k d angle_l r) . F`).
@@ -316,7 +301,9 @@ mod tests {
             let k = Kinematics::new(&pose(a));
             let (r, F, A) = (Vector3::from_row_slice(&r), Vector3::from_row_slice(&f), Matrix3::from_row_slice(&m));
             let J = k.jacobian(&r);
-            let (Q, dQ) = k.point_force_and_derivative(&r, &F, &A);
+            let mut one = PointForces::default();
+            one.add(&k, &r, &F, &A);
+            let (Q, dQ) = one.generalized(&k);
             prop_assert!((Q - J.transpose() * F).amax() < 1e-9 * (1.0 + Q.amax()));
             let expected = J.transpose() * A * J + k.geometric_stiffness(&r, &F);
             prop_assert!((dQ - expected).amax() < 1e-9 * (1.0 + expected.amax()));
