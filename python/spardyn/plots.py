@@ -30,6 +30,11 @@ def _figure(rows: int = 1, *, height: float = 4.0) -> tuple[Figure, list[Any]]:
     return figure, list(axes)
 
 
+def _joined(prefix: str, text: str, separator: str = ": ") -> str:
+    """``prefix + separator + text``, or ``text`` alone when there is no prefix."""
+    return f"{prefix}{separator}{text}" if prefix else text
+
+
 def _save(figure: Figure, path: str | Path | None) -> None:
     if path is not None:
         figure.savefig(path, dpi=150)
@@ -123,7 +128,7 @@ def time_histories(
         axes[0].legend(fontsize="small")
     title = str(dataset.attrs.get("case", ""))
     if window is not None:
-        title = f"{title}, t = {float(window[0]):g} to {float(window[1]):g} s".lstrip(", ")
+        title = _joined(title, f"t = {float(window[0]):g} to {float(window[1]):g} s", ", ")
     axes[0].set_title(title)
     _save(figure, path)
     return figure
@@ -139,7 +144,7 @@ def wave_elevation(dataset: xr.Dataset, path: str | Path | None = None, window: 
     axes.plot(elevation["time"].values, elevation.values, linewidth=0.8)
     axes.set_xlabel("time (s)")
     axes.set_ylabel("wave elevation (m)")
-    axes.set_title(f"{dataset.attrs.get('case', '')}: wave elevation at the spar".lstrip(": "))
+    axes.set_title(_joined(str(dataset.attrs.get("case", "")), "wave elevation at the spar"))
     axes.grid(True, alpha=0.3)
     _save(figure, path)
     return figure
@@ -181,7 +186,7 @@ def response_spectra(
     if predicted is not None:
         axes[1].legend(fontsize="small")
     axes[-1].set_xlabel("frequency (Hz)")
-    axes[0].set_title(f"{title}: spectra".lstrip(": "))
+    axes[0].set_title(_joined(title, "spectra"))
     _save(figure, path)
     return figure
 
@@ -210,6 +215,6 @@ def transfer_functions(
         panel.grid(True, alpha=0.3)
     axes[0].legend(fontsize="small")
     axes[-1].set_xlabel("frequency (Hz)")
-    axes[0].set_title(f"{title}: RAO".lstrip(": "))
+    axes[0].set_title(_joined(title, "RAO"))
     _save(figure, path)
     return figure
