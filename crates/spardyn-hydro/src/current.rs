@@ -14,10 +14,12 @@
 //! with the column; and it is multiplied by the start-up ramp like the waves, so a run starts
 //! from still water.
 
+use std::ops::Range;
+
 use nalgebra::Vector3;
 
 use crate::error::{HydroError, finite, positive};
-use crate::waves::{FluidKinematics, Pressure, WaveField};
+use crate::waves::{FluidKinematics, LineKinematics, Pressure, WaveField};
 
 /// The current's variation over depth.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -131,33 +133,26 @@ impl<W: WaveField> WaveField for WithCurrent<W> {
     }
 
     #[inline]
-    fn for_each_on_line<F>(
+    fn sample_line(
         &self,
         start: &Vector3<f64>,
         step: &Vector3<f64>,
-        count: usize,
+        points: Range<usize>,
         t: f64,
         pressure: Pressure,
-        mut visit: F,
-    ) where
-        F: FnMut(usize, &FluidKinematics),
-    {
-        if self.current.speed == 0.0 {
-            return self
-                .waves
-                .for_each_on_line(start, step, count, t, pressure, visit);
-        }
-        let uniform = match self.current.profile {
-            CurrentProfile::Uniform => Some(self.current.velocity(0.0)),
-            CurrentProfile::PowerLaw { .. } => None,
-        };
+        out: &mut LineKinematics,
+    ) {
         self.waves
-            .for_each_on_line(start, step, count, t, pressure, |i, kinematics| {
-                let mut with = *kinematics;
-                with.velocity +=
-                    uniform.unwrap_or_else(|| self.current.velocity(start.z + step.z * i as f64));
-                visit(i, &with);
-            });
+            .sample_line(start, step, points.clone(), t, pressure, out);
+        if self.current.speed == 0.0 {
+            return;
+        }
+        for i in points {
+            let velocity = self.current.velocity(start.z + step.z * i as f64);
+            for (c, component) in out.velocity.iter_mut().zip(velocity.iter()) {
+                c[i] += component;
+            }
+        }
     }
 }
 
@@ -206,17 +201,20 @@ mod tests {
             };
             let start = Vector3::new(1.0, 0.5, -70.0);
             let step = Vector3::new(0.1, 0.0, 1.7);
-            sea.for_each_on_line(&start, &step, 30, 2.5, Pressure::Needed, |i, kin| {
+            let mut line = LineKinematics::ZERO;
+            sea.sample_line(&start, &step, 0..30, 2.5, Pressure::Needed, &mut line);
+            for i in 0..30 {
+                let kin = line.get(i);
                 let p = start + step * i as f64;
                 let bare = wave.kinematics(p.x, p.y, p.z, 2.5);
                 let expected = bare.velocity + current.velocity(p.z);
                 assert!((kin.velocity - expected).norm() < 1e-12);
-                // The line walk's recurrence against the direct evaluation: rounding only.
+                // The line's evaluation against the pointwise one: rounding only.
                 assert!((kin.acceleration - bare.acceleration).norm() < 1e-12);
                 assert!((kin.dynamic_pressure - bare.dynamic_pressure).abs() < 1e-11);
                 let direct = sea.kinematics(p.x, p.y, p.z, 2.5);
                 assert!((direct.velocity - kin.velocity).norm() < 1e-12);
-            });
+            }
             assert_eq!(sea.elevation(1.0, 2.0, 3.0), wave.elevation(1.0, 2.0, 3.0));
         }
     }

@@ -94,10 +94,11 @@ const COS_COEFFICIENTS: [f64; 6] = [
 /// `c[0] + c[1] z + ... + c[n-1] z^(n-1)` by Horner.
 #[inline(always)]
 fn polynomial<M: MulAdd, const N: usize>(coefficients: &[f64; N], z: f64) -> f64 {
-    coefficients[..N - 1]
-        .iter()
-        .rev()
-        .fold(coefficients[N - 1], |p, &c| M::mul_add(p, z, c))
+    let mut p = coefficients[N - 1];
+    for &c in coefficients[..N - 1].iter().rev() {
+        p = M::mul_add(p, z, c);
+    }
+    p
 }
 
 /// `(sin x, cos x)` (module docs).

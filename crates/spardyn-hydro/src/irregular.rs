@@ -38,7 +38,7 @@
 //! own: `W'_i = v_i e^{-2 k_i h} (cos theta_i - i sin theta_i) / R_i`.
 //!
 //! The Morison model samples the wave at evenly spaced points of a line (its strips,
-//! [`WaveField::for_each_on_line`]). Along the line, `W_i` is a geometric sequence of ratio
+//! [`IrregularSea::for_each_on_line`]). Along the line, `W_i` is a geometric sequence of ratio
 //! `r_i = e^{k_i dz + i k_i d.dx}` for the step `d`, and `W'_i` one of ratio `1 / r_i`: the
 //! line's set-up is one `exp` and one `sin_cos` for `W_i` at its first point and another pair
 //! for `r_i`, per component; each further point costs per component one complex
@@ -68,24 +68,21 @@
 //! thread-local buffer that grows once to the largest sea seen: no allocation per call.
 
 use std::cell::RefCell;
+use std::ops::Range;
 
 use nalgebra::Vector3;
 
 use crate::error::{HydroError, positive};
 use crate::fastmath::{cos, exp, sin_cos};
-use crate::isa::{InstructionSet, MulAdd, multiversion};
+use crate::isa::{InstructionSet, LANES, Lanes, MulAdd, lane_total, multiversion};
 use crate::spectrum::Component;
-use crate::waves::{FluidKinematics, Pressure, WaveField, wavenumber};
+use crate::waves::{FluidKinematics, LineKinematics, Pressure, WaveField, wavenumber};
 
 /// A falling half is kept while `k (2h + z_min)` is below this (`e^{-40} = 4e-18`).
 const FALLING_EXPONENT_LIMIT: f64 = 40.0;
 /// A rising half is dropped once `e^{k z}` is below this, `e^{LN_NEGLIGIBLE}`.
 const NEGLIGIBLE: f64 = 1e-17;
 const LN_NEGLIGIBLE: f64 = -39.143_946_580_898_78;
-/// Components per block: one AVX-512 register of doubles, two AVX2 or four SSE2 registers.
-/// The same in every build ([`crate::isa`]), so that all sum in the same order.
-const LANES: usize = 8;
-type Lanes = [f64; LANES];
 
 /// The components' constants by increasing wavenumber, one vector per quantity (structure of
 /// arrays), padded to whole blocks of `LANES` with components of zero weight.
@@ -351,15 +348,6 @@ struct Sums {
     /// `sum omega Re D = -dw/dt`.
     minus_az: Lanes,
     p: Lanes,
-}
-
-/// The sum of the lanes by halves (lane `l` plus lane `l + 4`, then `l + 2`, then `l + 1`): three
-/// vector additions instead of seven dependent scalar ones.
-#[inline(always)]
-fn lane_total(lanes: &Lanes) -> f64 {
-    let quarter: [f64; 4] = std::array::from_fn(|l| lanes[l] + lanes[l + 4]);
-    let pair = [quarter[0] + quarter[2], quarter[1] + quarter[3]];
-    pair[0] + pair[1]
 }
 
 /// `slice` as blocks of `LANES`.
@@ -665,7 +653,7 @@ impl IrregularSea {
     }
 
     /// The walk down the `count` points `origin + n delta` (`delta.z <= 0`) of
-    /// [`WaveField::for_each_on_line`] with the state in `s`; `SPREAD` when the components do
+    /// [`IrregularSea::for_each_on_line`] with the state in `s`; `SPREAD` when the components do
     /// not share one heading, and `PRESSURE` when the visitor reads the pressure (else zero).
     #[inline]
     fn walk<const SPREAD: bool, const PRESSURE: bool, F>(
@@ -802,6 +790,51 @@ impl IrregularSea {
     }
 }
 
+/// The points `start + n step`, `n = 0..=last`, walked from the top down: the first point, the
+/// step (pointing down or level) and whether the walk runs against `step` (point `n` of the walk
+/// is then point `last - n` of the line). Recurrences of `e^{kz}` walked downward only shrink, so
+/// an underflow is harmless.
+fn downward_walk(
+    start: &Vector3<f64>,
+    step: &Vector3<f64>,
+    last: usize,
+) -> (Vector3<f64>, Vector3<f64>, bool) {
+    if step.z > 0.0 {
+        (start + step * last as f64, -step, true)
+    } else {
+        (*start, *step, false)
+    }
+}
+
+impl IrregularSea {
+    /// Calls `visit(i, kinematics)` for the `count` evenly spaced points `start + i step` (m),
+    /// in any order, with the dynamic pressure if `pressure` is [`Pressure::Needed`]: geometric
+    /// sequences along the line (module docs), walked downward so that the rising exponentials
+    /// only shrink.
+    #[inline]
+    pub fn for_each_on_line<F>(
+        &self,
+        start: &Vector3<f64>,
+        step: &Vector3<f64>,
+        count: usize,
+        t: f64,
+        pressure: Pressure,
+        mut visit: F,
+    ) where
+        F: FnMut(usize, &FluidKinematics),
+    {
+        if count == 0 {
+            return;
+        }
+        let last = count - 1;
+        let (origin, delta, upward) = downward_walk(start, step, last);
+        let index = |n: usize| if upward { last - n } else { n };
+        self.walk_with_scratch(&origin, &delta, count, t, pressure, |n, kin| {
+            visit(index(n), kin);
+        });
+    }
+}
+
 impl WaveField for IrregularSea {
     /// Summed in `LANES` lanes by a loop over the components that vectorizes.
     fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
@@ -818,28 +851,20 @@ impl WaveField for IrregularSea {
         kinematics
     }
 
-    /// Geometric sequences along the line (module docs), walked downward so that the rising
-    /// exponentials only shrink.
-    #[inline]
-    fn for_each_on_line<F>(
+    /// The line walk of [`IrregularSea::for_each_on_line`].
+    fn sample_line(
         &self,
         start: &Vector3<f64>,
         step: &Vector3<f64>,
-        count: usize,
+        points: Range<usize>,
         t: f64,
         pressure: Pressure,
-        mut visit: F,
-    ) where
-        F: FnMut(usize, &FluidKinematics),
-    {
-        if count == 0 {
-            return;
-        }
-        let last = count - 1;
-        let (origin, delta, upward) = crate::waves::downward_walk(start, step, last);
-        let index = |n: usize| if upward { last - n } else { n };
-        self.walk_with_scratch(&origin, &delta, count, t, pressure, |n, kin| {
-            visit(index(n), kin);
+        out: &mut LineKinematics,
+    ) {
+        let first = points.start;
+        let origin = start + step * first as f64;
+        self.for_each_on_line(&origin, step, points.len(), t, pressure, |i, kinematics| {
+            out.set(first + i, kinematics, pressure);
         });
     }
 }

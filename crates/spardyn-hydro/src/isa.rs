@@ -16,6 +16,22 @@
 use std::cell::Cell;
 use std::sync::OnceLock;
 
+/// Doubles per block of a `multiversion!` loop: one AVX-512 register, two AVX2 or four SSE2
+/// registers. The same in every build, so that all sum the same terms in the same order.
+pub(crate) const LANES: usize = 8;
+
+/// One block of a `multiversion!` loop.
+pub(crate) type Lanes = [f64; LANES];
+
+/// The sum of the lanes by halves (lane `l` plus lane `l + 4`, then `l + 2`, then `l + 1`): three
+/// vector additions instead of seven dependent scalar ones, in the same order in every build.
+#[inline(always)]
+pub(crate) fn lane_total(lanes: &Lanes) -> f64 {
+    let quarter: [f64; 4] = std::array::from_fn(|l| lanes[l] + lanes[l + 4]);
+    let pair = [quarter[0] + quarter[2], quarter[1] + quarter[3]];
+    pair[0] + pair[1]
+}
+
 /// `a b + c`, with one rounding or two.
 pub(crate) trait MulAdd {
     fn mul_add(a: f64, b: f64, c: f64) -> f64;
@@ -144,7 +160,8 @@ impl InstructionSet {
 /// [`Fused`] where the processor has them, and for the build's target with `M` = [`Separate`]
 /// elsewhere. Each build is a function of its own (`#[inline(never)]`), so that reference
 /// arguments keep their distinctness for the vectorizer; the body's callees must be
-/// `#[inline(always)]` to be compiled into it.
+/// `#[inline(always)]` to be compiled into it, and its arithmetic kept out of closures: one
+/// left out of line is compiled without the build's features (`f64::mul_add` there is a call).
 macro_rules! multiversion {
     (
         $(#[$attribute:meta])*

@@ -99,4 +99,4 @@ pub use mass::{
 };
 pub use morison::{MorisonModel, MorisonOptions, Stretching, Waterline};
 pub use spectrum::{Component, Discretization, DiscretizationOptions, Spectrum, Spreading};
-pub use waves::{AiryWave, FluidKinematics, Pressure, WaveField, wavenumber};
+pub use waves::{AiryWave, FluidKinematics, LineKinematics, Pressure, WaveField, wavenumber};

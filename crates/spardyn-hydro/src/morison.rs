@@ -48,8 +48,9 @@
 //! `d tilt` downwave, where the elevation differs by up to `a k d tilt`; for the paper's spar
 //! pitched 0.04 rad the surge force differs by up to 0.3 % (a test checks the bound), about the
 //! 40-strip discretization error and well within the Morison model's accuracy. In exchange
-//! the stretched strip positions stay evenly spaced, which the regular wave exploits
-//! ([`WaveField::for_each_on_line`]) instead of an `exp` per strip.
+//! the stretched strip positions stay evenly spaced, which the irregular sea exploits
+//! ([`WaveField::sample_line`]: geometric sequences along the line instead of an `exp` and a
+//! `sin_cos` per component and strip).
 //!
 //! # Heave
 //! **Choice** (the paper is silent, MODEL.md section 4): the vertical load is the dynamic
@@ -70,8 +71,9 @@ use spardyn_body::Kinematics;
 use crate::error::HydroError;
 use crate::fluid::Fluid;
 use crate::geometry::{Hull, Section, allocate_strips, circle_area};
+use crate::isa::{LANES, Lanes, MulAdd, lane_total, multiversion};
 use crate::mass::{HeaveAddedMass, keel_disk_added_mass};
-use crate::waves::{FluidKinematics, Pressure, WaveField};
+use crate::waves::{FluidKinematics, LineKinematics, Pressure, WaveField};
 
 /// How the linear wave kinematics are carried up to the instantaneous free surface.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -223,15 +225,12 @@ impl SectionStrips {
     }
 }
 
-/// Points per call of the wave's line walk: a section's strips are sampled in chunks of at
-/// most this many (one chunk for the paper's 40 strips).
-const CHUNK: usize = 64;
-
-/// Strips summed side by side: the two lanes of an SSE2 register.
-const LANES: usize = 2;
+/// Points per sampling of the wave along a line: a section's strips are sampled in chunks of
+/// at most this many (one chunk for the paper's 40 strips).
+const CHUNK: usize = LineKinematics::POINTS;
 
 /// The strips' constants ([`Strip`]), one array per quantity, so that the loop over the strips
-/// ([`Resultant::add_strips`]) runs on packed registers.
+/// ([`strip_sums`]) runs on packed registers.
 #[derive(Clone, Debug, Default, PartialEq)]
 struct StripTable {
     lever: Vec<f64>,
@@ -259,41 +258,10 @@ impl StripTable {
     }
 }
 
-/// The (unramped) wave kinematics at up to [`CHUNK`] strip centres, one array per component,
-/// and the strips' loads computed from them.
-struct Samples {
-    velocity: [[f64; CHUNK]; 3],
-    acceleration: [[f64; CHUNK]; 3],
-    pressure: [f64; CHUNK],
-    /// The strip loads `f` before their projection normal to the axis and the axial pressure
-    /// loads on the tapers (N).
-    load: [[f64; CHUNK]; 4],
-}
-
 thread_local! {
-    /// The samples of [`MorisonModel::loads`], kept per thread rather than zeroed per call.
-    static SAMPLES: RefCell<Samples> = const { RefCell::new(Samples::ZERO) };
-}
-
-impl Samples {
-    const ZERO: Self = Self {
-        velocity: [[0.0; CHUNK]; 3],
-        acceleration: [[0.0; CHUNK]; 3],
-        pressure: [0.0; CHUNK],
-        load: [[0.0; CHUNK]; 4],
-    };
-
-    /// Stores `fluid` at the point `i`, its pressure only if `TAPERED`.
-    #[inline(always)]
-    fn set<const TAPERED: bool>(&mut self, i: usize, fluid: &FluidKinematics) {
-        for c in 0..3 {
-            self.velocity[c][i] = fluid.velocity[c];
-            self.acceleration[c][i] = fluid.acceleration[c];
-        }
-        if TAPERED {
-            self.pressure[i] = fluid.dynamic_pressure;
-        }
-    }
+    /// The (unramped) wave kinematics at up to [`CHUNK`] strip centres, kept per thread rather
+    /// than zeroed per call of [`MorisonModel::loads`].
+    static SAMPLES: RefCell<LineKinematics> = const { RefCell::new(LineKinematics::ZERO) };
 }
 
 /// Where the displaced hull axis meets the free surface.
@@ -373,68 +341,21 @@ impl Resultant {
     /// The Morison loads of the strips `strips = [lever, inertia, drag, pressure_area]` (one
     /// slice per [`Strip`] constant: [`StripTable::slices`], [`Strip::slices`]) in the
     /// (unramped) fluid states `samples[..count]`, and the axial pressures on their tapers if
-    /// `TAPERED` (the pressures are read only then): the loads in one loop over the strips,
-    /// which the compiler vectorizes (it holds no sum), then their sums in [`LANES`] lanes.
+    /// `TAPERED` (the pressures are read only then), by [`strip_sums`].
     #[inline]
     fn add_strips<const TAPERED: bool>(
         &mut self,
         frame: &AxisFrame,
         strips: [&[f64]; 4],
-        samples: &mut Samples,
+        samples: &LineKinematics,
     ) {
-        let [lever, inertia, drag, pressure_area] = strips;
-        let count = lever.len();
-        let (inertia, drag, pressure_area) =
-            (&inertia[..count], &drag[..count], &pressure_area[..count]);
-        let [ux, uy, uz] = samples.velocity.each_ref().map(|u| &u[..count]);
-        let [ax, ay, az] = samples.acceleration.each_ref().map(|a| &a[..count]);
-        let pressure = &samples.pressure[..count];
-        let [fx, fy, fz, axial] = samples.load.each_mut().map(|f| &mut f[..count]);
-        let ramp = self.ramp;
-        let (e, v, w) = (frame.axis, frame.velocity, frame.spin);
-        for i in 0..count {
-            let rx = ux[i] * ramp - (v.x + w.x * lever[i]);
-            let ry = uy[i] * ramp - (v.y + w.y * lever[i]);
-            let rz = uz[i] * ramp - (v.z + w.z * lever[i]);
-            // |u_n|^2 = |u|^2 - (u . e)^2. The force is summed before its projection normal
-            // to the axis, which `generalized` applies once. The cancellation for a nearly
-            // axial flow costs at most sqrt(eps) |u|^2 of a drag that is then negligible.
-            let along = rx * e.x + ry * e.y + rz * e.z;
-            let speed = (rx * rx + ry * ry + rz * rz - along * along)
-                .max(0.0)
-                .sqrt();
-            let (mass, drag) = (ramp * inertia[i], drag[i] * speed);
-            fx[i] = ax[i] * mass + rx * drag;
-            fy[i] = ay[i] * mass + ry * drag;
-            fz[i] = az[i] * mass + rz * drag;
-            if TAPERED {
-                axial[i] = ramp * pressure_area[i] * pressure[i];
-            }
-        }
-        let loads = if TAPERED { 4 } else { 3 };
-        let (levers, rest) = lever.as_chunks::<LANES>();
-        let chunks = samples
-            .load
-            .each_ref()
-            .map(|f| f[..count].as_chunks::<LANES>().0);
-        // sum f and sum lambda f of each load, lane l summing the strips i = l mod LANES.
-        let mut sums = [[0.0; LANES]; 4];
-        let mut moments = [[0.0; LANES]; 4];
-        for (j, lever) in levers.iter().enumerate() {
-            for q in 0..loads {
-                for l in 0..LANES {
-                    sums[q][l] += chunks[q][j][l];
-                    moments[q][l] += chunks[q][j][l] * lever[l];
-                }
-            }
-        }
-        for (i, lever) in (count - rest.len()..count).zip(rest) {
-            for q in 0..loads {
-                sums[q][0] += samples.load[q][i];
-                moments[q][0] += samples.load[q][i] * lever;
-            }
-        }
-        let [sum, moment] = [sums, moments].map(|s| s.map(|lanes| lanes.iter().sum::<f64>()));
+        let motion = StripMotion {
+            ramp: self.ramp,
+            axis: frame.axis.into(),
+            velocity: frame.velocity.into(),
+            spin: frame.spin.into(),
+        };
+        let [sum, moment] = strip_sums::<TAPERED>(&motion, strips, samples);
         self.transverse += Vector3::new(sum[0], sum[1], sum[2]);
         self.transverse_lever += Vector3::new(moment[0], moment[1], moment[2]);
         self.axial += sum[3];
@@ -448,6 +369,142 @@ impl Resultant {
         let lever_force = normal(&self.transverse_lever) + axis * self.axial_lever;
         let [roll, pitch, yaw] = frame.lever_directions.map(|d| d.dot(&lever_force));
         Vector6::new(force.x, force.y, force.z, roll, pitch, yaw)
+    }
+}
+
+/// What the strip loads need of the pose: the ramp, the axis `e`, the CG's velocity `v` and
+/// the axis's spin `w` (a strip at `lambda` moves at `v + lambda w`).
+struct StripMotion {
+    ramp: f64,
+    axis: [f64; 3],
+    velocity: [f64; 3],
+    spin: [f64; 3],
+}
+
+/// The loads `[f_x, f_y, f_z, axial]` of a strip `[lever, inertia, drag, pressure_area]` in
+/// the fluid velocity `u`, acceleration `a` and pressure `p` ([`strip_sums`]).
+#[inline(always)]
+fn strip_load<M: MulAdd, const TAPERED: bool>(
+    motion: &StripMotion,
+    u: [f64; 3],
+    a: [f64; 3],
+    p: f64,
+    [lever, inertia, drag, pressure_area]: [f64; 4],
+) -> [f64; 4] {
+    let StripMotion {
+        ramp,
+        axis: e,
+        velocity: v,
+        spin: w,
+    } = *motion;
+    // No closures (`multiversion!`).
+    let r = [
+        M::mul_add(u[0], ramp, -M::mul_add(w[0], lever, v[0])),
+        M::mul_add(u[1], ramp, -M::mul_add(w[1], lever, v[1])),
+        M::mul_add(u[2], ramp, -M::mul_add(w[2], lever, v[2])),
+    ];
+    let along = M::mul_add(r[0], e[0], M::mul_add(r[1], e[1], r[2] * e[2]));
+    let square = M::mul_add(r[0], r[0], M::mul_add(r[1], r[1], r[2] * r[2]));
+    let speed = M::mul_add(-along, along, square).max(0.0).sqrt();
+    let (mass, drag) = (ramp * inertia, drag * speed);
+    [
+        M::mul_add(a[0], mass, r[0] * drag),
+        M::mul_add(a[1], mass, r[1] * drag),
+        M::mul_add(a[2], mass, r[2] * drag),
+        if TAPERED {
+            ramp * pressure_area * p
+        } else {
+            0.0
+        },
+    ]
+}
+
+/// The block of `slice` from `first`.
+#[inline(always)]
+fn block(slice: &[f64], first: usize) -> &Lanes {
+    slice[first..first + LANES]
+        .try_into()
+        .expect("a block is LANES long")
+}
+
+/// Adds the loads `f` of a strip at `lever` to lane `l` of `sums` and `moments`.
+#[inline(always)]
+fn accumulate<M: MulAdd, const TAPERED: bool>(
+    sums: &mut [Lanes; 4],
+    moments: &mut [Lanes; 4],
+    l: usize,
+    f: [f64; 4],
+    lever: f64,
+) {
+    for q in 0..if TAPERED { 4 } else { 3 } {
+        sums[q][l] += f[q];
+        moments[q][l] = M::mul_add(f[q], lever, moments[q][l]);
+    }
+}
+
+multiversion! {
+    /// `[sum f, sum lambda f]` of the loads `f = [f_x, f_y, f_z, axial]` of the strips
+    /// `strips = [lambda, inertia, drag, pressure_area]` in the (unramped) fluid states
+    /// `samples`, the axial ones (pressure on a taper) only if `TAPERED`, zero otherwise:
+    ///
+    /// ```text
+    /// r = ramp u - (v + lambda w)                     relative velocity
+    /// |r_n| = sqrt(|r|^2 - (r . e)^2)
+    /// f = ramp inertia du/dt + drag |r_n| r           before the projection normal to e
+    /// axial = ramp pressure_area p
+    /// ```
+    ///
+    /// The projection normal to the axis is the same for every strip: the caller applies it
+    /// once to the sums (the cancellation for a nearly axial flow costs at most
+    /// `sqrt(eps) |u|^2` of a drag that is then negligible). Strip `i` adds to lane
+    /// `i mod LANES` of the sums in every build, which then add the lanes alike.
+    fn strip_sums<M, const TAPERED: bool>(
+        motion: &StripMotion,
+        strips: [&[f64]; 4],
+        samples: &LineKinematics,
+    ) -> [[f64; 4]; 2] {
+        let count = strips[0].len();
+        let mut sums = [[0.0; LANES]; 4];
+        let mut moments = [[0.0; LANES]; 4];
+        let whole = count - count % LANES;
+        let ([ux, uy, uz], [ax, ay, az], p) = (
+            &samples.velocity,
+            &samples.acceleration,
+            &samples.dynamic_pressure,
+        );
+        let [lever, inertia, drag, pressure_area] = strips;
+        // Whole blocks from arrays of LANES, so that the lanes are computed side by side.
+        for first in (0..whole).step_by(LANES) {
+            let [ux, uy, uz, ax, ay, az, p] = [ux, uy, uz, ax, ay, az, p].map(|c| block(c, first));
+            let strip = [lever, inertia, drag, pressure_area].map(|c| block(c, first));
+            for l in 0..LANES {
+                let f = strip_load::<M, TAPERED>(
+                    motion,
+                    [ux[l], uy[l], uz[l]],
+                    [ax[l], ay[l], az[l]],
+                    p[l],
+                    [strip[0][l], strip[1][l], strip[2][l], strip[3][l]],
+                );
+                accumulate::<M, TAPERED>(&mut sums, &mut moments, l, f, strip[0][l]);
+            }
+        }
+        for i in whole..count {
+            let f = strip_load::<M, TAPERED>(
+                motion,
+                [ux[i], uy[i], uz[i]],
+                [ax[i], ay[i], az[i]],
+                p[i],
+                [lever[i], inertia[i], drag[i], pressure_area[i]],
+            );
+            accumulate::<M, TAPERED>(&mut sums, &mut moments, i - whole, f, lever[i]);
+        }
+        // Without a closure either (`multiversion!`).
+        let mut total = [[0.0; 4]; 2];
+        for q in 0..4 {
+            total[0][q] = lane_total(&sums[q]);
+            total[1][q] = lane_total(&moments[q]);
+        }
+        total
     }
 }
 
@@ -466,60 +523,54 @@ impl<W: WaveField> Column<'_, W> {
         self.wave.kinematics(p.x, p.y, self.map.apply(p.z), self.t)
     }
 
-    /// `visit(i, kinematics)` at the `count` axis points `first_lever + i spacing`.
+    /// Samples the `count` axis points `first_lever + i spacing` into `out[..count]`.
     ///
     /// The stretched points lie on a line, except that [`Stretching::Extrapolation`] holds the
-    /// ones above `z = 0` at `z = 0`: a second line. Both go through one call site so that the
-    /// compiler can inline `visit` into the wave's loop.
+    /// ones above `z = 0` at `z = 0`: a second, level line, sampled after the first.
     #[inline]
-    fn along(
+    fn sample(
         &self,
         first_lever: f64,
         spacing: f64,
         count: usize,
         pressure: Pressure,
-        mut visit: impl FnMut(usize, &FluidKinematics),
+        out: &mut LineKinematics,
     ) {
         let p = self.frame.point(first_lever);
         let step = self.frame.axis * spacing;
         let map = &self.map;
         let start = Vector3::new(p.x, p.y, map.scale * p.z + map.offset);
         let step = Vector3::new(step.x, step.y, map.scale * step.z);
-        let held = |from: usize| {
-            let mut point = start + step * from as f64;
-            point.z = 0.0;
-            (point, Vector3::new(step.x, step.y, 0.0))
-        };
-        // (first index, end index, start point, step) of up to two lines.
-        let lines = if !map.cap_at_still_water {
-            [(0, count, start, step), (count, count, start, step)]
-        } else {
-            // Index where the points cross z = 0 (they are in index order along the axis).
-            let crossing = -start.z / step.z;
-            // Clamped to [0, count] first, truncation is the floor.
-            let split = |boundary: f64| boundary.clamp(0.0, count as f64) as usize;
-            if step.z > 0.0 {
-                let below = split(crossing + 1.0);
-                let (point, level) = held(below);
-                [(0, below, start, step), (below, count, point, level)]
-            } else if step.z < 0.0 {
-                let above = split(crossing.ceil());
-                let (point, level) = held(0);
-                let first_below = start + step * above as f64;
-                [(0, above, point, level), (above, count, first_below, step)]
-            } else {
-                let (point, level) = held(0);
-                let end = if start.z <= 0.0 { 0 } else { count };
-                [(0, end, point, level), (end, count, start, step)]
-            }
-        };
-        for (first, end, point, direction) in lines {
-            let count = end - first;
+        let sample = |start: &Vector3<f64>, step: &Vector3<f64>, points, out: &mut _| {
             self.wave
-                .for_each_on_line(&point, &direction, count, self.t, pressure, |i, kin| {
-                    visit(first + i, kin);
-                });
+                .sample_line(start, step, points, self.t, pressure, out);
+        };
+        if !map.cap_at_still_water {
+            return sample(&start, &step, 0..count, out);
         }
+        let held = (
+            Vector3::new(start.x, start.y, 0.0),
+            Vector3::new(step.x, step.y, 0.0),
+        );
+        // Index where the points cross z = 0 (they are in index order along the axis).
+        let crossing = -start.z / step.z;
+        // Clamped to [0, count] first, truncation is the floor.
+        let split = |boundary: f64| boundary.clamp(0.0, count as f64) as usize;
+        // (points of the first line, whether it is the held one).
+        let (split, held_first) = if step.z > 0.0 {
+            (split(crossing + 1.0), false)
+        } else if step.z < 0.0 {
+            (split(crossing.ceil()), true)
+        } else {
+            (count, start.z > 0.0)
+        };
+        let (first, second) = if held_first {
+            (held, (start, step))
+        } else {
+            ((start, step), held)
+        };
+        sample(&first.0, &first.1, 0..split, out);
+        sample(&second.0, &second.1, split..count, out);
     }
 }
 
@@ -674,7 +725,7 @@ impl MorisonModel {
             let mut borrowed = cell.try_borrow_mut();
             let samples = match borrowed.as_deref_mut() {
                 Ok(samples) => samples,
-                Err(_) => own.insert(Samples::ZERO),
+                Err(_) => own.insert(LineKinematics::ZERO),
             };
             for group in &self.sections {
                 if group.bottom >= wetted {
@@ -705,7 +756,7 @@ impl MorisonModel {
         group: &SectionStrips,
         wetted: f64,
         column: &Column<'_, W>,
-        samples: &mut Samples,
+        samples: &mut LineKinematics,
         total: &mut Resultant,
     ) {
         let full = if wetted >= group.top {
@@ -730,22 +781,18 @@ impl MorisonModel {
                 self.density,
                 self.cg_above_keel,
             );
-            column.along(partial.lever, group.spacing, 1, pressure, |_, fluid| {
-                samples.set::<TAPERED>(0, fluid);
-            });
+            column.sample(partial.lever, group.spacing, 1, pressure, samples);
             total.add_strips::<TAPERED>(column.frame, partial.slices(), samples);
         }
         for done in (0..full).step_by(CHUNK) {
             let first = group.first + done;
             let count = (full - done).min(CHUNK);
-            column.along(
+            column.sample(
                 self.strips.lever[first],
                 group.spacing,
                 count,
                 pressure,
-                |i, fluid| {
-                    samples.set::<TAPERED>(i, fluid);
-                },
+                samples,
             );
             total.add_strips::<TAPERED>(column.frame, self.strips.slices(first, count), samples);
         }

@@ -20,9 +20,13 @@
 //! `cosh(k s)/sinh(k h) = (e^{k z} + e^{-k (z + 2h)}) / (1 - e^{-2 k h})` (and alike), which
 //! cannot overflow however deep the water: `e^{k z} <= 1` for `z <= 0`.
 
+use std::ops::Range;
+
 use nalgebra::Vector3;
 
 use crate::error::{HydroError, finite, positive, strictly_between};
+use crate::fastmath;
+use crate::isa::{LANES, MulAdd, Separate, multiversion};
 
 /// Fluid velocity, acceleration and dynamic pressure at a point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -36,31 +40,65 @@ pub struct FluidKinematics {
     pub dynamic_pressure: f64,
 }
 
-/// The points `start + n step`, `n = 0..=last`, walked from the top down: the first point, the
-/// step (pointing down or level) and whether the walk runs against `step` (point `n` of the walk
-/// is then point `last - n` of the line). Recurrences of `e^{kz}` walked downward only shrink, so
-/// an underflow is harmless.
-pub(crate) fn downward_walk(
-    start: &Vector3<f64>,
-    step: &Vector3<f64>,
-    last: usize,
-) -> (Vector3<f64>, Vector3<f64>, bool) {
-    if step.z > 0.0 {
-        (start + step * last as f64, -step, true)
-    } else {
-        (*start, *step, false)
-    }
-}
-
-/// Whether the visitor of a line walk reads the dynamic pressure
-/// ([`WaveField::for_each_on_line`]): a Morison strip of a straight section needs only the
+/// Whether the caller of a line's sampling reads the dynamic pressure
+/// ([`WaveField::sample_line`]): a Morison strip of a straight section needs only the
 /// velocity and acceleration.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Pressure {
     /// The kinematics carry `dynamic_pressure`.
     Needed,
-    /// A field may leave `dynamic_pressure` at zero.
+    /// A field may leave `dynamic_pressure` unwritten.
     Unneeded,
+}
+
+/// Wave kinematics at up to [`LineKinematics::POINTS`] points, one array per component, as
+/// [`WaveField::sample_line`] writes them: the layout that the Morison model's loop over the
+/// strips reads in packed registers.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LineKinematics {
+    /// Fluid velocity, `[x, y, z]` each indexed by point (m/s).
+    pub velocity: [[f64; LineKinematics::LENGTH]; 3],
+    /// Fluid acceleration (m/s^2).
+    pub acceleration: [[f64; LineKinematics::LENGTH]; 3],
+    /// Dynamic pressure per unit density (m^2/s^2), where [`Pressure::Needed`].
+    pub dynamic_pressure: [f64; LineKinematics::LENGTH],
+}
+
+impl LineKinematics {
+    /// The most points of one line.
+    pub const POINTS: usize = 64;
+    /// Each array's length: [`LineKinematics::POINTS`] and the scratch that a field writing
+    /// whole blocks of [`LANES`] points may fill past the last one.
+    const LENGTH: usize = Self::POINTS + LANES;
+
+    /// All zero.
+    pub const ZERO: Self = Self {
+        velocity: [[0.0; Self::LENGTH]; 3],
+        acceleration: [[0.0; Self::LENGTH]; 3],
+        dynamic_pressure: [0.0; Self::LENGTH],
+    };
+
+    /// Stores `kinematics` at the point `i`, the pressure only if it is `Needed`.
+    #[inline(always)]
+    pub fn set(&mut self, i: usize, kinematics: &FluidKinematics, pressure: Pressure) {
+        for c in 0..3 {
+            self.velocity[c][i] = kinematics.velocity[c];
+            self.acceleration[c][i] = kinematics.acceleration[c];
+        }
+        if pressure == Pressure::Needed {
+            self.dynamic_pressure[i] = kinematics.dynamic_pressure;
+        }
+    }
+
+    /// The kinematics at the point `i`.
+    #[must_use]
+    pub fn get(&self, i: usize) -> FluidKinematics {
+        FluidKinematics {
+            velocity: Vector3::from(self.velocity.map(|c| c[i])),
+            acceleration: Vector3::from(self.acceleration.map(|c| c[i])),
+            dynamic_pressure: self.dynamic_pressure[i],
+        }
+    }
 }
 
 /// A sea state: the free-surface elevation and the fluid kinematics below it, in the global
@@ -73,26 +111,25 @@ pub trait WaveField {
     /// `-h <= z <= 0`; above `z = 0` the caller applies a stretching (see `morison`).
     fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics;
 
-    /// Calls `visit(i, kinematics)` for the `count` evenly spaced points `start + i step`
-    /// (m), in any order, with the dynamic pressure if `pressure` is [`Pressure::Needed`]. The
-    /// Morison model samples its strips through this; the default calls
-    /// [`WaveField::kinematics`] per point, and a field may override it with a cheaper
-    /// recurrence.
-    fn for_each_on_line<F>(
+    /// Writes the kinematics at the evenly spaced points `start + i step` (m), for `i` in
+    /// `points` (`points.end <= LineKinematics::POINTS`), into entry `i` of `out`, with the
+    /// dynamic pressure if `pressure` is [`Pressure::Needed`]. A field may also overwrite the
+    /// `LANES - 1` entries after `points.end` (scratch of its last block): a caller filling one
+    /// array from several lines fills them in increasing order. The Morison model samples its
+    /// strips through this; the default calls [`WaveField::kinematics`] per point, and a field
+    /// may override it with a cheaper bulk evaluation.
+    fn sample_line(
         &self,
         start: &Vector3<f64>,
         step: &Vector3<f64>,
-        count: usize,
+        points: Range<usize>,
         t: f64,
-        _pressure: Pressure,
-        mut visit: F,
-    ) where
-        Self: Sized,
-        F: FnMut(usize, &FluidKinematics),
-    {
-        for i in 0..count {
+        pressure: Pressure,
+        out: &mut LineKinematics,
+    ) {
+        for i in points {
             let p = start + step * i as f64;
-            visit(i, &self.kinematics(p.x, p.y, p.z, t));
+            out.set(i, &self.kinematics(p.x, p.y, p.z, t), pressure);
         }
     }
 }
@@ -273,10 +310,11 @@ impl AiryWave {
     }
 
     /// `e^{k z}` and `e^{-k (z + 2h)} = e^{-2kh} / e^{k z}`, the two halves of the depth
-    /// factors. Where `e^{k z}` underflows (k h > 745 at the seabed) so does `e^{-2kh}`, and the
+    /// factors. Where `e^{k z}` underflows (k h > 708 at the seabed) so does `e^{-2kh}`, and the
     /// second half, at most `e^{-kh}`, is zero to machine precision.
-    fn depth_exponentials(&self, z: f64) -> (f64, f64) {
-        let rising = (self.k * z).exp();
+    #[inline(always)]
+    fn depth_exponentials<M: MulAdd>(&self, z: f64) -> (f64, f64) {
+        let rising = fastmath::exp::<M>(self.k * z);
         let falling = if rising > 0.0 {
             self.exp_minus_2kh / rising
         } else {
@@ -312,138 +350,123 @@ impl AiryWave {
 
 impl WaveField for AiryWave {
     fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
-        self.amplitude() * self.phase(x, y, t).cos()
+        self.amplitude() * fastmath::cos::<Separate>(self.phase(x, y, t))
     }
 
     fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
-        let (sin, cos) = self.phase(x, y, t).sin_cos();
-        let (rising, falling) = self.depth_exponentials(z);
+        let (sin, cos) = fastmath::sin_cos::<Separate>(self.phase(x, y, t));
+        let (rising, falling) = self.depth_exponentials::<Separate>(z);
         self.kinematics_from(sin, cos, rising + falling, rising - falling)
     }
 
-    /// Two `sin_cos` and two `exp` for the whole line: the phase advances by a rotation and
-    /// the depth exponentials by constant factors (`AiryWave::walk`). The pressure (one
-    /// multiplication a point) is always computed.
+    /// In blocks of [`LANES`] points that the processor evaluates side by side, one block
+    /// directly and the others by a short recurrence ([`airy_line`]).
     #[inline]
-    fn for_each_on_line<F>(
+    fn sample_line(
         &self,
         start: &Vector3<f64>,
         step: &Vector3<f64>,
-        count: usize,
+        points: Range<usize>,
         t: f64,
-        _pressure: Pressure,
-        visit: F,
-    ) where
-        F: FnMut(usize, &FluidKinematics),
-    {
-        if count == 0 {
-            return;
-        }
-        // Walk downward from the end nearest the surface, so that `e^{kz}` only shrinks: where
-        // it underflows it is negligible, whereas a recurrence growing from an underflowed
-        // value would stay zero.
-        let last = count - 1;
-        let (origin, delta, upward) = downward_walk(start, step, last);
-        let line = Line {
-            phase: self.phase(origin.x, origin.y, t).sin_cos(),
-            step: (self.k * (delta.x * self.cos_heading + delta.y * self.sin_heading)).sin_cos(),
-            depth: self.depth_exponentials(origin.z),
-            factor: (self.k * delta.z).exp(),
-        };
-        let index = |n: usize| if upward { last - n } else { n };
-        let deepest = origin.z + delta.z * last as f64;
-        if self.k * (deepest + self.water_depth) >= NEGLIGIBLE_FALLING {
-            self.walk::<false, _>(&line, count, index, visit);
-        } else {
-            self.walk::<true, _>(&line, count, index, visit);
+        pressure: Pressure,
+        out: &mut LineKinematics,
+    ) {
+        assert!(points.end <= LineKinematics::POINTS, "too many points");
+        match pressure {
+            Pressure::Needed => airy_line::<true>(self, start, step, points, t, out),
+            Pressure::Unneeded => airy_line::<false>(self, start, step, points, t, out),
         }
     }
 }
 
-/// `k (z + h)` from which the falling half of the depth factors, `e^{-k(z + 2h)} = e^{kz}
-/// e^{-2k(z + h)}`, is below 1e-15 of the rising half (`e^{-34.6} = 1e-15`), less than the
-/// rounding of a line walk's recurrence: [`AiryWave::walk`] leaves it out below this depth.
-const NEGLIGIBLE_FALLING: f64 = 17.3;
+/// `0, 1, ..., LANES - 1`: the lanes' offsets in a block of points.
+const LANE_OFFSETS: [f64; LANES] = {
+    let mut offsets = [0.0; LANES];
+    let mut l = 0;
+    while l < LANES {
+        offsets[l] = l as f64;
+        l += 1;
+    }
+    offsets
+};
 
-/// The start of a line walk: `(sin, cos)` of the first point's phase and of the step's
-/// phase increment, the depth exponentials at the first point (rising, falling) and the
-/// rising one's factor per step.
-struct Line {
-    phase: (f64, f64),
-    step: (f64, f64),
-    depth: (f64, f64),
-    factor: f64,
-}
-
-impl AiryWave {
-    /// `visit(index(n), kinematics)` at the points `n < count` of `line`, the falling half of
-    /// the depth factors only if `FALLING`. Two interleaved sequences, the even and the odd
-    /// points, each advance by two steps (the rotation by twice the angle, the factors
-    /// squared): half the dependency chain of one sequence.
-    #[inline(always)]
-    fn walk<const FALLING: bool, F>(
-        &self,
-        line: &Line,
-        count: usize,
-        index: impl Fn(usize) -> usize,
-        mut visit: F,
-    ) where
-        F: FnMut(usize, &FluidKinematics),
-    {
-        let ((sin, cos), (sin_step, cos_step)) = (line.phase, line.step);
-        let ((rising, falling), rising_factor) = (line.depth, line.factor);
-        // `e^{-k(z + 2h)}` grows downward by the inverse factor; it is at most `e^{-kh}` in the
-        // water column, so it cannot overflow there. Where the factor's inverse would overflow
-        // (a step of `k |dz| > 708`) both halves are below 1e-307 a step down: zero.
-        let inverse = |factor: f64| {
-            if factor >= f64::MIN_POSITIVE {
-                factor.recip()
-            } else {
-                0.0
-            }
+multiversion! {
+    /// [`AiryWave::sample_line`], the pressure only if `PRESSURE`, in blocks of [`LANES`]
+    /// points evaluated side by side: lane `l` of the block at `first` holds the point
+    /// `first + l`, `first` stepping by `LANES` from `points.start` (so the last block may fill
+    /// up to `LANES - 1` entries past `points.end`). The highest block is evaluated directly
+    /// with the [`fastmath`] reductions (no libm call); walking down from it, each further
+    /// block advances its lanes by `LANES` points, the phase by a rotation and the depth
+    /// exponentials by constant factors. `e^{kz}` then only shrinks, so where it underflows it
+    /// is negligible, whereas a recurrence growing from an underflowed value would stay zero.
+    fn airy_line<M, const PRESSURE: bool>(
+        wave: &AiryWave,
+        start: &Vector3<f64>,
+        step: &Vector3<f64>,
+        points: Range<usize>,
+        t: f64,
+        out: &mut LineKinematics,
+    ) {
+        let blocks = points.len().div_ceil(LANES);
+        if blocks == 0 {
+            return;
+        }
+        let phase = wave.phase(start.x, start.y, t);
+        let phase_step = wave.k * (step.x * wave.cos_heading + step.y * wave.sin_heading);
+        // Blocks in decreasing order of height: from the last when the points rise.
+        let rising_points = step.z > 0.0;
+        let shift = if rising_points { -(LANES as f64) } else { LANES as f64 };
+        let block_first = |b: usize| {
+            points.start + LANES * if rising_points { blocks - 1 - b } else { b }
         };
-        // Lane 0 at the points 0, 2, 4, ..., lane 1 at 1, 3, 5, ...
-        let (mut sin, mut cos) = (
-            [sin, sin * cos_step + cos * sin_step],
-            [cos, cos * cos_step - sin * sin_step],
-        );
-        let mut rising = [rising, rising * rising_factor];
-        let mut falling = [falling, falling * inverse(rising_factor)];
-        let (sin_step, cos_step) = (
-            2.0 * sin_step * cos_step,
-            (cos_step - sin_step) * (cos_step + sin_step),
-        );
-        let rising_factor = rising_factor * rising_factor;
-        let falling_factor = inverse(rising_factor);
-        let at =
-            |l: usize, sin: &[f64; 2], cos: &[f64; 2], rising: &[f64; 2], falling: &[f64; 2]| {
-                if FALLING {
-                    let (r, f) = (rising[l], falling[l]);
-                    self.kinematics_from(sin[l], cos[l], r + f, r - f)
-                } else {
-                    self.kinematics_from(sin[l], cos[l], rising[l], rising[l])
-                }
-            };
-        let mut n = 0;
-        while n + 1 < count {
-            let kinematics: [FluidKinematics; 2] =
-                std::array::from_fn(|l| at(l, &sin, &cos, &rising, &falling));
-            visit(index(n), &kinematics[0]);
-            visit(index(n + 1), &kinematics[1]);
-            for l in 0..2 {
-                (sin[l], cos[l]) = (
-                    sin[l] * cos_step + cos[l] * sin_step,
-                    cos[l] * cos_step - sin[l] * sin_step,
-                );
-                rising[l] *= rising_factor;
-                if FALLING {
+        // The rotation and the factors from one block to the next (down): e^{k dz} <= 1, and
+        // its inverse zero where it would overflow (both halves are then below 1e-307 a block
+        // down).
+        let ((block_sin, block_cos), rising_factor) = if blocks > 1 {
+            (
+                fastmath::sin_cos::<M>(shift * phase_step),
+                fastmath::exp::<M>(shift * wave.k * step.z),
+            )
+        } else {
+            ((0.0, 1.0), 1.0)
+        };
+        let falling_factor = if rising_factor >= f64::MIN_POSITIVE {
+            rising_factor.recip()
+        } else {
+            0.0
+        };
+        let (mut sin, mut cos, mut rising, mut falling) = ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        let top = block_first(0) as f64;
+        for l in 0..LANES {
+            let n = top + LANE_OFFSETS[l];
+            (sin[l], cos[l]) = fastmath::sin_cos::<M>(M::mul_add(n, phase_step, phase));
+            (rising[l], falling[l]) = wave.depth_exponentials::<M>(M::mul_add(n, step.z, start.z));
+        }
+        for b in 0..blocks {
+            if b > 0 {
+                for l in 0..LANES {
+                    (sin[l], cos[l]) = (
+                        M::mul_add(sin[l], block_cos, cos[l] * block_sin),
+                        M::mul_add(cos[l], block_cos, -(sin[l] * block_sin)),
+                    );
+                    rising[l] *= rising_factor;
                     falling[l] *= falling_factor;
                 }
             }
-            n += 2;
-        }
-        if n < count {
-            visit(index(n), &at(0, &sin, &cos, &rising, &falling));
+            let first = block_first(b);
+            let block = first..first + LANES;
+            let [ux, uy, uz] = out.velocity.each_mut().map(|c| &mut c[block.clone()]);
+            let [ax, ay, az] = out.acceleration.each_mut().map(|c| &mut c[block.clone()]);
+            let pressure = &mut out.dynamic_pressure[block];
+            for l in 0..LANES {
+                let (r, f) = (rising[l], falling[l]);
+                let k = wave.kinematics_from(sin[l], cos[l], r + f, r - f);
+                (ux[l], uy[l], uz[l]) = (k.velocity.x, k.velocity.y, k.velocity.z);
+                (ax[l], ay[l], az[l]) = (k.acceleration.x, k.acceleration.y, k.acceleration.z);
+                if PRESSURE {
+                    pressure[l] = k.dynamic_pressure;
+                }
+            }
         }
     }
 }
@@ -451,6 +474,7 @@ impl AiryWave {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::InstructionSet;
     use approx::assert_relative_eq;
     use std::f64::consts::{PI, TAU};
 
@@ -600,8 +624,26 @@ mod tests {
         );
     }
 
+    /// The module docs' formulas with the standard library's `cosh`, `sinh`, `sin_cos`.
+    fn closed_form(wave: &AiryWave, p: &Vector3<f64>, t: f64) -> FluidKinematics {
+        let (k, h, omega, a) = (wave.k, wave.water_depth, wave.omega, wave.amplitude());
+        let (sin, cos) = wave.phase(p.x, p.y, t).sin_cos();
+        let s = p.z + h;
+        let (ch, sh) = (
+            (k * s).cosh() / (k * h).sinh(),
+            (k * s).sinh() / (k * h).sinh(),
+        );
+        let d = Vector3::new(wave.cos_heading, wave.sin_heading, 0.0);
+        FluidKinematics {
+            velocity: d * (omega * a * ch * cos) + Vector3::z() * (omega * a * sh * sin),
+            acceleration: d * (omega * omega * a * ch * sin)
+                - Vector3::z() * (omega * omega * a * sh * cos),
+            dynamic_pressure: wave.gravity * a * (k * s).cosh() / (k * h).cosh() * cos,
+        }
+    }
+
     #[test]
-    fn line_recurrence_matches_pointwise_evaluation() {
+    fn line_sampling_matches_the_closed_form_in_every_build() {
         for wave in [
             paper_wave(0.4),
             AiryWave::new(1.0, 6.0, -2.0, 20.0, 9.81).unwrap(),
@@ -611,40 +653,55 @@ mod tests {
                 Vector3::new(0.2, 0.1, 0.45),
                 Vector3::new(-0.3, 0.05, -0.002),
             ] {
-                let count = 40;
-                let mut seen = vec![false; count];
-                wave.for_each_on_line(&start, &step, count, 4.2, Pressure::Needed, |i, kin| {
-                    let p = start + step * i as f64;
-                    let direct = wave.kinematics(p.x, p.y, p.z, 4.2);
-                    let scale = direct.velocity.norm() + direct.acceleration.norm();
-                    assert!((kin.velocity - direct.velocity).norm() <= 1e-13 * scale);
-                    assert!((kin.acceleration - direct.acceleration).norm() <= 1e-13 * scale);
-                    assert!(
-                        (kin.dynamic_pressure - direct.dynamic_pressure).abs()
-                            <= 1e-12 * 9.81 * scale
-                    );
-                    seen[i] = true;
-                });
-                assert!(seen.iter().all(|s| *s));
+                for isa in InstructionSet::ALL {
+                    isa.run(|| {
+                        // Two lines into one array, in increasing order; a sentinel shows what
+                        // the first wrote past its end.
+                        let mut line = LineKinematics::ZERO;
+                        line.dynamic_pressure.fill(-1.0);
+                        wave.sample_line(&start, &step, 0..13, 4.2, Pressure::Needed, &mut line);
+                        assert!(
+                            line.dynamic_pressure[13 + LANES - 1..]
+                                .iter()
+                                .all(|&p| p == -1.0)
+                        );
+                        wave.sample_line(&start, &step, 13..40, 4.2, Pressure::Needed, &mut line);
+                        for i in 0..40 {
+                            let p = start + step * i as f64;
+                            let exact = closed_form(&wave, &p, 4.2);
+                            let scale = exact.velocity.norm() + exact.acceleration.norm();
+                            for kin in [line.get(i), wave.kinematics(p.x, p.y, p.z, 4.2)] {
+                                assert!((kin.velocity - exact.velocity).norm() <= 1e-14 * scale);
+                                assert!(
+                                    (kin.acceleration - exact.acceleration).norm() <= 1e-14 * scale
+                                );
+                                assert!(
+                                    (kin.dynamic_pressure - exact.dynamic_pressure).abs()
+                                        <= 1e-14 * 9.81 * scale
+                                );
+                            }
+                        }
+                    });
+                }
             }
         }
-        // Very deep water (k h = 1e4): the recurrence may not start from an underflowed value.
+        // Very deep water (k h = 1e4): the seabed's exponentials underflow to zero, not NaN.
         let k: f64 = 1.0e4 / 914.4;
         let wave = AiryWave::new(0.1, TAU / (9.81 * k).sqrt(), 0.0, 914.4, 9.81).unwrap();
-        let start = Vector3::new(0.0, 0.0, -900.0);
-        let step = Vector3::new(0.0, 0.0, 900.0 / 39.0);
+        let start = Vector3::new(0.0, 0.0, -914.4);
+        let step = Vector3::new(0.0, 0.0, 914.4 / 39.0);
         let surface = wave.kinematics(0.0, 0.0, 0.0, 0.0).velocity.x;
-        let mut top = 0.0;
-        wave.for_each_on_line(&start, &step, 40, 0.0, Pressure::Needed, |i, kin| {
-            let direct = wave.kinematics(0.0, 0.0, -900.0 + 900.0 / 39.0 * i as f64, 0.0);
-            assert!(kin.velocity.x.is_finite());
-            // Relative to the surface value: deeper values underflow in both evaluations.
-            assert!((kin.velocity.x - direct.velocity.x).abs() <= 1e-13 * surface);
-            if i == 39 {
-                top = kin.velocity.x;
-            }
-        });
-        assert_relative_eq!(top, surface, max_relative = 1e-13);
+        let mut line = LineKinematics::ZERO;
+        wave.sample_line(&start, &step, 0..40, 0.0, Pressure::Needed, &mut line);
+        assert_eq!(line.velocity[0][0], 0.0);
+        // k = 10.9 /m turns the rounding of a point's height (1e-13 m at 900 m) into 1e-12 of
+        // its value.
+        for i in 0..40 {
+            let z = -914.4 + 914.4 / 39.0 * i as f64;
+            let expected = surface * (k * z).exp();
+            assert!((line.velocity[0][i] - expected).abs() <= 1e-12 * surface);
+        }
+        assert_relative_eq!(line.velocity[0][39], surface, max_relative = 1e-12);
     }
 
     #[test]

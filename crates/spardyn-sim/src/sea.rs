@@ -5,11 +5,13 @@
 //! `"table"` are [`Spectrum`]s discretized into the components of an [`IrregularSea`]
 //! (`spardyn_hydro::spectrum` documents the discretization, the seeded phases and the cos-2s
 //! spreading). The current is added to the fluid velocity, so it enters the Morison drag only.
+use std::ops::Range;
+
 use nalgebra::Vector3;
 pub use spardyn_hydro::Component;
 use spardyn_hydro::{
     AiryWave, Current, CurrentProfile, Discretization, DiscretizationOptions, FluidKinematics,
-    IrregularSea, Pressure, Spectrum, Spreading, WaveField, WithCurrent,
+    IrregularSea, LineKinematics, Pressure, Spectrum, Spreading, WaveField, WithCurrent,
 };
 
 use crate::error::SimError;
@@ -44,20 +46,18 @@ impl WaveField for Waves {
     }
 
     #[inline]
-    fn for_each_on_line<F>(
+    fn sample_line(
         &self,
         start: &Vector3<f64>,
         step: &Vector3<f64>,
-        count: usize,
+        points: Range<usize>,
         t: f64,
         pressure: Pressure,
-        visit: F,
-    ) where
-        F: FnMut(usize, &FluidKinematics),
-    {
+        out: &mut LineKinematics,
+    ) {
         match self {
-            Self::Regular(wave) => wave.for_each_on_line(start, step, count, t, pressure, visit),
-            Self::Irregular(sea) => sea.for_each_on_line(start, step, count, t, pressure, visit),
+            Self::Regular(wave) => wave.sample_line(start, step, points, t, pressure, out),
+            Self::Irregular(sea) => sea.sample_line(start, step, points, t, pressure, out),
         }
     }
 }

@@ -1,4 +1,5 @@
 use super::*;
+use crate::InstructionSet;
 use crate::reference::{CG_ABOVE_KEEL, DENSITY, DIAMETER, DRAFT, PaperSpar, WATER_DEPTH};
 use crate::waves::AiryWave;
 use approx::assert_relative_eq;
@@ -701,8 +702,9 @@ fn jacobian_sum(
 }
 
 /// `loads` against the strip-by-strip Jacobian sum, on both hulls, every stretching, a heading
-/// off the axes and three poses, with the wave ramped (0.8): the axis shortcuts, the vectorized
-/// strips, the lane sums and the line walk change the rounding only.
+/// off the axes and three poses, with the wave ramped (0.8), in every build the processor has:
+/// the axis shortcuts, the vectorized strips, the lane sums and the line's evaluation change
+/// the rounding only, and the AVX2 and AVX-512 builds give the same bits.
 #[test]
 fn loads_match_the_strip_by_strip_jacobian_sum() {
     let poses = [
@@ -737,14 +739,22 @@ fn loads_match_the_strip_by_strip_jacobian_sum() {
             };
             let model = MorisonModel::new(&hull, &spar.fluid, &options).unwrap();
             for (x, v, t) in &poses {
-                let q = model.loads(&wave, 0.8, *t, x, v, &Kinematics::new(x));
                 let reference = jacobian_sum(&hull, &model, &wave, 0.8, *t, x, v);
-                for part in [0, 3] {
-                    let (q, reference) = (q.fixed_rows::<3>(part), reference.fixed_rows::<3>(part));
-                    assert!(
-                        (q - reference).norm() <= 1e-12 * reference.norm(),
-                        "{stretching:?} t {t}: {q} vs {reference}"
-                    );
+                let builds = InstructionSet::ALL
+                    .map(|isa| isa.run(|| model.loads(&wave, 0.8, *t, x, v, &Kinematics::new(x))));
+                for q in builds.iter().flatten() {
+                    for part in [0, 3] {
+                        let (q, reference) =
+                            (q.fixed_rows::<3>(part), reference.fixed_rows::<3>(part));
+                        assert!(
+                            (q - reference).norm() <= 1e-12 * reference.norm(),
+                            "{stretching:?} t {t}: {q} vs {reference}"
+                        );
+                    }
+                }
+                // The vector builds sum the same blocks of strips in the same order.
+                if let [_, Some(avx2), Some(avx512)] = builds {
+                    assert_eq!(avx2, avx512, "{stretching:?} t {t}");
                 }
             }
         }
