@@ -242,11 +242,25 @@ impl<S, const N: usize> Newmark<S, N> {
     }
 }
 
+/// Independent partial results of the reductions below, so that their loops vectorize and
+/// their chains of dependent operations are a quarter as long.
+const LANES: usize = 4;
+
 /// `NonFinite` for the first non-finite entry of a column-major `N`-row array, reported by row.
 fn ensure_finite<E, const N: usize>(values: &[f64], time: f64) -> Result<(), NewmarkError<E>> {
-    // `0 v` is 0 for every finite `v` and NaN otherwise: one vectorizable sum for the common
-    // case, the search only when something is wrong.
-    if values.iter().map(|value| 0.0 * value).sum::<f64>() == 0.0 {
+    // `0 v` is 0 for every finite `v` and NaN otherwise: sums in lanes for the common case, the
+    // search only when something is wrong.
+    let (blocks, rest) = values.as_chunks::<LANES>();
+    let mut lanes = [0.0; LANES];
+    for block in blocks {
+        for l in 0..LANES {
+            lanes[l] += 0.0 * block[l];
+        }
+    }
+    for (l, value) in rest.iter().enumerate() {
+        lanes[l] += 0.0 * value;
+    }
+    if lanes.iter().sum::<f64>() == 0.0 {
         return Ok(());
     }
     match values.iter().position(|value| !value.is_finite()) {
@@ -267,12 +281,25 @@ fn ensure_finite_load<E, const N: usize>(load: &Load<N>, time: f64) -> Result<()
     }
 }
 
-/// `max |v|` (a plain loop: nalgebra's `amax` goes through generic SIMD traits and is several
-/// times slower on a 6x6 matrix).
+/// `max |v|`, NaN entries skipped (a plain loop in lanes: nalgebra's `amax` goes through
+/// generic SIMD traits and is several times slower on a 6x6 matrix).
 fn largest_magnitude(values: &[f64]) -> f64 {
-    values
-        .iter()
-        .fold(0.0, |largest: f64, v| largest.max(v.abs()))
+    let (blocks, rest) = values.as_chunks::<LANES>();
+    let mut lanes = [0.0_f64; LANES];
+    let mut take = |l: usize, value: f64| {
+        if value.abs() > lanes[l] {
+            lanes[l] = value.abs();
+        }
+    };
+    for block in blocks {
+        for (l, value) in block.iter().enumerate() {
+            take(l, *value);
+        }
+    }
+    for (l, value) in rest.iter().enumerate() {
+        take(l, *value);
+    }
+    lanes.into_iter().fold(0.0, f64::max)
 }
 
 /// `(dof, max_i |dx_i| / (|x_i| + scale_i))`.
@@ -308,13 +335,12 @@ fn solve<const N: usize>(
     // Every loop runs over 0..N with the triangle selected by a condition, so that the
     // compiler unrolls them all for a fixed N and drops the dead branches.
     for k in 0..N {
-        let mut pivot_row = k;
+        let (mut pivot_row, mut pivot_magnitude) = (k, a[(k, k)].abs());
         for i in 0..N {
-            if i > k && a[(i, k)].abs() > a[(pivot_row, k)].abs() {
-                pivot_row = i;
+            if i > k && a[(i, k)].abs() > pivot_magnitude {
+                (pivot_row, pivot_magnitude) = (i, a[(i, k)].abs());
             }
         }
-        let pivot_magnitude = a[(pivot_row, k)].abs();
         if pivot_magnitude.is_nan() || pivot_magnitude <= threshold {
             return None;
         }
