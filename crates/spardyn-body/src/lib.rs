@@ -17,6 +17,7 @@
 #![allow(non_snake_case)]
 
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
+use spardyn_isa::{MulAdd, Separate, fastmath, multiversion};
 
 /// Rotation of the body and its first and second derivatives with respect to the three angles.
 #[derive(Clone, Debug)]
@@ -58,9 +59,10 @@ impl Kinematics {
     /// `[e_z]x R [e_x]x`, `dR/d pitch [e_x]x`, `[e_z]x dR/d pitch`.
     #[must_use]
     pub fn new(x: &Vector6<f64>) -> Self {
-        let (sx, cx) = x[3].sin_cos();
-        let (sy, cy) = x[4].sin_cos();
-        let (sz, cz) = x[5].sin_cos();
+        // Without libm's calls.
+        let (sx, cx) = fastmath::sin_cos::<Separate>(x[3]);
+        let (sy, cy) = fastmath::sin_cos::<Separate>(x[4]);
+        let (sz, cz) = fastmath::sin_cos::<Separate>(x[5]);
         let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cx, -sx, 0.0, sx, cx);
         // Rz Ry and Rz Ry', written out.
         let zy = Matrix3::new(cz * cy, -sz, cz * sy, sz * cy, cz, sz * sy, -sy, 0.0, cy);
@@ -155,37 +157,122 @@ impl Kinematics {
 /// rows of `Q`, `sum (dR_k r_i) . F_i`, are contractions of the one matrix `S = sum F_i r_i^T`
 /// (`(M r) . F = <M, F r^T>`, the entrywise product summed): they are made once for all the
 /// points, in [`PointForces::generalized`].
+///
+/// The points are taken [`POINT_LANES`] at a time, side by side in packed registers (one lane
+/// a point, [`accumulate`]), and the lanes are summed in [`PointForces::generalized`]: the same
+/// order in every build of [`spardyn_isa::multiversion!`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PointForces {
-    // 3x3 blocks as plain column-major arrays (`[column][row]`, nalgebra's layout): nalgebra's
-    // generic 3x3 products cost several times the flops here.
+    /// The points added since the last block was accumulated.
+    pending: PointBlock,
+    /// The sums, one lane per position in a block.
+    sums: Sums<PointLanes>,
+}
+
+/// Points per block of [`PointForces`]: four lanes, one AVX2 register (two SSE2 ones).
+pub const POINT_LANES: usize = 4;
+
+type PointLanes = [f64; POINT_LANES];
+
+/// Up to [`POINT_LANES`] points, one lane each; the unused lanes are zero and add nothing.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct PointBlock {
+    /// `r` (m).
+    r: [PointLanes; 3],
+    /// `F` (N).
+    f: [PointLanes; 3],
+    /// `A` (N/m), column-major (`[column][row]`).
+    a: [[PointLanes; 3]; 3],
+    count: usize,
+}
+
+/// The sums of [`PointForces`], 3x3 blocks as plain column-major arrays (`[column][row]`,
+/// nalgebra's layout): nalgebra's generic 3x3 products cost several times the flops here.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Sums<T> {
     /// `sum F_i` (N).
-    force: [f64; 3],
+    force: [T; 3],
     /// `S = sum F_i r_i^T` (N m).
-    force_lever: [[f64; 3]; 3],
+    force_lever: [[T; 3]; 3],
     /// `sum A_i` (N/m).
-    translation: [[f64; 3]; 3],
+    translation: [[T; 3]; 3],
     /// `sum A_i B_i` (N).
-    translation_rotation: [[f64; 3]; 3],
+    translation_rotation: [[T; 3]; 3],
     /// `sum B_i^T A_i` (N).
-    rotation_translation: [[f64; 3]; 3],
+    rotation_translation: [[T; 3]; 3],
     /// `sum B_i^T A_i B_i` (N m).
-    rotation: [[f64; 3]; 3],
+    rotation: [[T; 3]; 3],
 }
 
 fn dot(u: &[f64; 3], v: &[f64; 3]) -> f64 {
     u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
 }
 
-/// `m v` for a column-major `m`.
-fn times(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
-    std::array::from_fn(|row| m[0][row] * v[0] + m[1][row] * v[1] + m[2][row] * v[2])
-}
-
 /// `<m, s>`: the entrywise product of two 3x3 matrices, summed.
 fn contraction(m: &Matrix3<f64>, s: &[[f64; 3]; 3]) -> f64 {
     let m = &m.data.0;
     (0..3).map(|column| dot(&m[column], &s[column])).sum()
+}
+
+/// `u . v` with the build's multiply-add.
+#[inline(always)]
+fn fused_dot<M: MulAdd>(u: [f64; 3], v: [f64; 3]) -> f64 {
+    M::mul_add(u[0], v[0], M::mul_add(u[1], v[1], u[2] * v[2]))
+}
+
+/// `m v` for a column-major `m`, with the build's multiply-add.
+#[inline(always)]
+fn fused_times<M: MulAdd>(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+    // No closures (`multiversion!`).
+    [
+        fused_dot::<M>([m[0][0], m[1][0], m[2][0]], v),
+        fused_dot::<M>([m[0][1], m[1][1], m[2][1]], v),
+        fused_dot::<M>([m[0][2], m[1][2], m[2][2]], v),
+    ]
+}
+
+multiversion! {
+    /// Adds the points of `block` to `sums`, lane by lane: with `b_k = dR_k r` the columns of
+    /// `B`, `F`, `F r^T`, `A`, `A B`, `B^T A` and `B^T A B` (`dR = [dR_k]`, column-major).
+    fn accumulate<M>(dR: &[[[f64; 3]; 3]; 3], block: &PointBlock, sums: &mut Sums<PointLanes>) {
+        for l in 0..POINT_LANES {
+            let r = [block.r[0][l], block.r[1][l], block.r[2][l]];
+            let f = [block.f[0][l], block.f[1][l], block.f[2][l]];
+            let mut a = [[0.0; 3]; 3];
+            for column in 0..3 {
+                for row in 0..3 {
+                    a[column][row] = block.a[column][row][l];
+                }
+            }
+            let b = [
+                fused_times::<M>(&dR[0], r),
+                fused_times::<M>(&dR[1], r),
+                fused_times::<M>(&dR[2], r),
+            ];
+            let ab = [
+                fused_times::<M>(&a, b[0]),
+                fused_times::<M>(&a, b[1]),
+                fused_times::<M>(&a, b[2]),
+            ];
+            for column in 0..3 {
+                sums.force[column][l] += f[column];
+                for row in 0..3 {
+                    let lever = &mut sums.force_lever[column][row][l];
+                    *lever = M::mul_add(f[row], r[column], *lever);
+                    sums.translation[column][row][l] += a[column][row];
+                    sums.translation_rotation[column][row][l] += ab[column][row];
+                    // (B^T A)_{row, column} = b_row . (A's column), (B^T A B)_{row, column} likewise.
+                    sums.rotation_translation[column][row][l] += fused_dot::<M>(b[row], a[column]);
+                    sums.rotation[column][row][l] += fused_dot::<M>(b[row], ab[column]);
+                }
+            }
+        }
+    }
+}
+
+/// The lanes' total, `(l0 + l2) + (l1 + l3)`.
+fn total(lanes: &PointLanes) -> f64 {
+    (lanes[0] + lanes[2]) + (lanes[1] + lanes[3])
 }
 
 impl PointForces {
@@ -198,49 +285,85 @@ impl PointForces {
         F: &Vector3<f64>,
         A: &Matrix3<f64>,
     ) {
-        let r = [r.x, r.y, r.z];
-        let f = [F.x, F.y, F.z];
-        let a = &A.data.0;
-        let b = kinematics.dR.each_ref().map(|dR| times(&dR.data.0, &r)); // the columns of B
-        let ab = b.map(|b| times(a, &b)); // the columns of A B
-        for column in 0..3 {
-            self.force[column] += f[column];
+        let l = self.pending.count;
+        let block = &mut self.pending;
+        for c in 0..3 {
+            block.r[c][l] = r[c];
+            block.f[c][l] = F[c];
             for row in 0..3 {
-                self.force_lever[column][row] += f[row] * r[column];
-                self.translation[column][row] += a[column][row];
-                self.translation_rotation[column][row] += ab[column][row];
-                // (B^T A)_{row, column} = b_row . (A's column), (B^T A B)_{row, column} likewise.
-                self.rotation_translation[column][row] += dot(&b[row], &a[column]);
-                self.rotation[column][row] += dot(&b[row], &ab[column]);
+                block.a[c][row][l] = A[(row, c)];
             }
         }
+        block.count += 1;
+        if block.count == POINT_LANES {
+            self.flush(kinematics);
+        }
+    }
+
+    /// Accumulates the pending points (the unused lanes of a partial block zeroed first).
+    fn flush(&mut self, kinematics: &Kinematics) {
+        let block = &mut self.pending;
+        if block.count == 0 {
+            return;
+        }
+        for l in block.count..POINT_LANES {
+            for c in 0..3 {
+                (block.r[c][l], block.f[c][l]) = (0.0, 0.0);
+                for row in 0..3 {
+                    block.a[c][row][l] = 0.0;
+                }
+            }
+        }
+        let mut dR = [[[0.0; 3]; 3]; 3];
+        for (k, derivative) in kinematics.dR.iter().enumerate() {
+            dR[k] = derivative.data.0;
+        }
+        accumulate(&dR, block, &mut self.sums);
+        block.count = 0;
     }
 
     /// `(Q, dQ/dx)` of the forces added, at the pose of `kinematics` (the one they were added
     /// at).
     #[must_use]
-    pub fn generalized(&self, kinematics: &Kinematics) -> (Vector6<f64>, Matrix6<f64>) {
-        let s = &self.force_lever;
+    pub fn generalized(mut self, kinematics: &Kinematics) -> (Vector6<f64>, Matrix6<f64>) {
+        self.flush(kinematics);
+        let lanes = &self.sums;
+        let sum = |m: &[[PointLanes; 3]; 3]| {
+            let mut total3 = [[0.0; 3]; 3];
+            for column in 0..3 {
+                for row in 0..3 {
+                    total3[column][row] = total(&m[column][row]);
+                }
+            }
+            total3
+        };
+        let s = sum(&lanes.force_lever);
+        let blocks = [
+            sum(&lanes.translation),
+            sum(&lanes.translation_rotation),
+            sum(&lanes.rotation_translation),
+            sum(&lanes.rotation),
+        ];
         let mut dQ = Matrix6::zeros();
         for column in 0..3 {
             for row in 0..3 {
-                dQ[(row, column)] = self.translation[column][row];
-                dQ[(row, 3 + column)] = self.translation_rotation[column][row];
-                dQ[(3 + row, column)] = self.rotation_translation[column][row];
-                dQ[(3 + row, 3 + column)] = self.rotation[column][row];
+                dQ[(row, column)] = blocks[0][column][row];
+                dQ[(row, 3 + column)] = blocks[1][column][row];
+                dQ[(3 + row, column)] = blocks[2][column][row];
+                dQ[(3 + row, 3 + column)] = blocks[3][column][row];
             }
         }
         for k in 0..3 {
             for l in k..3 {
-                let geometric = contraction(&kinematics.ddR[k][l], s);
+                let geometric = contraction(&kinematics.ddR[k][l], &s);
                 dQ[(3 + k, 3 + l)] += geometric;
                 if l != k {
                     dQ[(3 + l, 3 + k)] += geometric;
                 }
             }
         }
-        let [roll, pitch, yaw] = kinematics.dR.each_ref().map(|dR| contraction(dR, s));
-        let f = self.force;
+        let [roll, pitch, yaw] = kinematics.dR.each_ref().map(|dR| contraction(dR, &s));
+        let f = [0, 1, 2].map(|c| total(&lanes.force[c]));
         (Vector6::new(f[0], f[1], f[2], roll, pitch, yaw), dQ)
     }
 }
@@ -248,6 +371,7 @@ impl PointForces {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use spardyn_isa::InstructionSet;
     use approx::assert_relative_eq;
     use proptest::prelude::*;
 
@@ -307,19 +431,34 @@ mod tests {
             prop_assert!((Q - J.transpose() * F).amax() < 1e-9 * (1.0 + Q.amax()));
             let expected = J.transpose() * A * J + k.geometric_stiffness(&r, &F);
             prop_assert!((dQ - expected).amax() < 1e-9 * (1.0 + expected.amax()));
-            // A sum over points is the sum of their terms.
-            let points = [(r, F, A), (Vector3::new(r.z, -r.x, 0.5 * r.y), F.yzx(), A.transpose())];
-            let mut sum = PointForces::default();
+            // A sum over points is the sum of their terms, across blocks of `POINT_LANES`.
+            let points = [
+                (r, F, A),
+                (Vector3::new(r.z, -r.x, 0.5 * r.y), F.yzx(), A.transpose()),
+                (-r, 2.0 * F, 0.3 * A),
+                (r.yzx(), -F, -A),
+                (1.5 * r.zxy(), F.zxy(), 2.0 * A.transpose()),
+                (0.5 * r, F.yzx() - F, A * A.transpose() * 1e-2),
+            ];
             let (mut Q, mut expected) = (Vector6::zeros(), Matrix6::zeros());
             for (r, F, A) in &points {
-                sum.add(&k, r, F, A);
                 let J = k.jacobian(r);
                 Q += J.transpose() * F;
                 expected += J.transpose() * A * J + k.geometric_stiffness(r, F);
             }
-            let (sum_Q, sum_dQ) = sum.generalized(&k);
-            prop_assert!((sum_Q - Q).amax() < 1e-9 * (1.0 + Q.amax()));
-            prop_assert!((sum_dQ - expected).amax() < 1e-9 * (1.0 + expected.amax()));
+            for isa in InstructionSet::ALL {
+                let Some((sum_Q, sum_dQ)) = isa.run(|| {
+                    let mut sum = PointForces::default();
+                    for (r, F, A) in &points {
+                        sum.add(&k, r, F, A);
+                    }
+                    sum.generalized(&k)
+                }) else {
+                    continue;
+                };
+                prop_assert!((sum_Q - Q).amax() < 1e-9 * (1.0 + Q.amax()));
+                prop_assert!((sum_dQ - expected).amax() < 1e-9 * (1.0 + expected.amax()));
+            }
         }
 
         #[test]

@@ -73,8 +73,8 @@ use std::ops::Range;
 use nalgebra::Vector3;
 
 use crate::error::{HydroError, positive};
-use crate::fastmath::{cos, exp, sin_cos};
-use crate::isa::{InstructionSet, LANES, Lanes, MulAdd, lane_total, multiversion};
+use spardyn_isa::fastmath::{cos, exp, sin_cos};
+use spardyn_isa::{InstructionSet, LANES, Lanes, MulAdd, lane_total, multiversion};
 use crate::spectrum::Component;
 use crate::waves::{FluidKinematics, LineKinematics, Pressure, WaveField, wavenumber};
 

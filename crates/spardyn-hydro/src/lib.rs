@@ -75,12 +75,10 @@
 
 pub mod current;
 pub mod error;
-mod fastmath;
 pub mod fluid;
 pub mod geometry;
 pub mod hydrostatics;
 pub mod irregular;
-mod isa;
 pub mod mass;
 pub mod morison;
 pub mod reference;
@@ -93,7 +91,7 @@ pub use fluid::Fluid;
 pub use geometry::{Hull, Section, circle_area};
 pub use hydrostatics::Hydrostatics;
 pub use irregular::IrregularSea;
-pub use isa::InstructionSet;
+pub use spardyn_isa::InstructionSet;
 pub use mass::{
     HeaveAddedMass, added_mass, keel_disk_added_mass, rigid_body_mass, solid_cylinder_inertia,
 };

@@ -67,11 +67,11 @@ use std::cell::RefCell;
 
 use nalgebra::{Vector3, Vector6};
 use spardyn_body::Kinematics;
+use spardyn_isa::{LANES, Lanes, MulAdd, lane_total, multiversion};
 
 use crate::error::HydroError;
 use crate::fluid::Fluid;
 use crate::geometry::{Hull, Section, allocate_strips, circle_area};
-use crate::isa::{LANES, Lanes, MulAdd, lane_total, multiversion};
 use crate::mass::{HeaveAddedMass, keel_disk_added_mass};
 use crate::waves::{FluidKinematics, LineKinematics, Pressure, WaveField};
 

@@ -23,10 +23,9 @@
 use std::ops::Range;
 
 use nalgebra::Vector3;
+use spardyn_isa::{LANES, MulAdd, Separate, fastmath, multiversion};
 
 use crate::error::{HydroError, finite, positive, strictly_between};
-use crate::fastmath;
-use crate::isa::{LANES, MulAdd, Separate, multiversion};
 
 /// Fluid velocity, acceleration and dynamic pressure at a point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -1,10 +1,10 @@
-//! Branch-free `exp`, `sin_cos` and `cos` for the irregular sea's per-component loops.
+//! Branch-free `exp`, `sin_cos` and `cos` for the loops over wave components and strips.
 //!
 //! The standard library's `exp` and `sin_cos` are calls into libm, which keep a loop over a sea
 //! state's components scalar. These are the textbook reductions written with additions,
 //! multiplications and selects only, so that the compiler can vectorize the loops calling them,
 //! generic over the [`MulAdd`] of their polynomials (fused in the AVX2 and FMA build,
-//! [`crate::isa`]):
+//! [`crate::multiversion!`]):
 //!
 //! - `exp(x) = 2^n e^r`, `n = round(x / ln 2)`, `r = x - n ln 2` (two-part `ln 2`, Cody-Waite),
 //!   `|r| <= ln(2)/2`, `e^r` by its Taylor polynomial to `r^13` (truncation below 5e-18
@@ -32,7 +32,7 @@ const LN2_LO: f64 = f64::from_bits(0x3DEA_39EF_3579_3C76);
 const PIO2_HI: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
 const PIO2_LO: f64 = f64::from_bits(0x3DD0_B461_1A62_6331);
 
-use crate::isa::MulAdd;
+use crate::MulAdd;
 
 #[inline(always)]
 fn round(v: f64) -> f64 {
@@ -59,7 +59,7 @@ const EXP_TAYLOR: [f64; 14] = [
 
 /// `e^x` (module docs).
 #[inline(always)]
-pub(crate) fn exp<M: MulAdd>(x: f64) -> f64 {
+pub fn exp<M: MulAdd>(x: f64) -> f64 {
     let clamped = x.clamp(-708.0, 709.0);
     let shifted = clamped * std::f64::consts::LOG2_E + ROUNDER;
     let n = shifted - ROUNDER;
@@ -103,7 +103,7 @@ fn polynomial<M: MulAdd, const N: usize>(coefficients: &[f64; N], z: f64) -> f64
 
 /// `(sin x, cos x)` (module docs).
 #[inline(always)]
-pub(crate) fn sin_cos<M: MulAdd>(x: f64) -> (f64, f64) {
+pub fn sin_cos<M: MulAdd>(x: f64) -> (f64, f64) {
     let q = round(x * std::f64::consts::FRAC_2_PI);
     let r = (x - q * PIO2_HI) - q * PIO2_LO;
     let z = r * r;
@@ -153,7 +153,7 @@ const COS_CHEBYSHEV: [f64; 9] = [
 
 /// `cos x` (module docs).
 #[inline(always)]
-pub(crate) fn cos<M: MulAdd>(x: f64) -> f64 {
+pub fn cos<M: MulAdd>(x: f64) -> f64 {
     let shifted = x * std::f64::consts::FRAC_1_PI + ROUNDER;
     let q = shifted - ROUNDER;
     let r = (x - q * (2.0 * PIO2_HI)) - q * (2.0 * PIO2_LO);
@@ -165,7 +165,7 @@ pub(crate) fn cos<M: MulAdd>(x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::isa::{Fused, Separate};
+    use crate::{Fused, Separate};
 
     /// Each test runs with both multiply-adds (the fused one is `f64::mul_add`, exact on any
     /// processor, a libm call where the instruction is missing).

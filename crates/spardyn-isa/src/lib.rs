@@ -7,44 +7,49 @@
 //! process). Its body is generic over the [`MulAdd`] it may fuse with.
 //!
 //! The builds compute the same formulas in the same order, lane for lane (the irregular sea
-//! lays its components out in blocks of eight whatever the build); the AVX2 and AVX-512 ones
+//! lays its components out in blocks of [`LANES`], the Morison strips and the mooring lines
+//! are taken likewise, whatever the build); the AVX2 and AVX-512 ones
 //! give the same bits, and differ from the baseline in the rounding of the fused
 //! multiply-adds only (one rounding instead of two, a relative 1e-16 per operation). A given
 //! machine always takes the same build, so its results do not depend on the thread count or
 //! the call.
+//!
+//! [`fastmath`] has the `exp`, `sin_cos` and `cos` such loops call: libm's are calls, which
+//! keep a loop scalar.
+
+pub mod fastmath;
 
 use std::cell::Cell;
 use std::sync::OnceLock;
 
 /// Doubles per block of a `multiversion!` loop: one AVX-512 register, two AVX2 or four SSE2
 /// registers. The same in every build, so that all sum the same terms in the same order.
-pub(crate) const LANES: usize = 8;
+pub const LANES: usize = 8;
 
 /// One block of a `multiversion!` loop.
-pub(crate) type Lanes = [f64; LANES];
+pub type Lanes = [f64; LANES];
 
 /// The sum of the lanes by halves (lane `l` plus lane `l + 4`, then `l + 2`, then `l + 1`): three
 /// vector additions instead of seven dependent scalar ones, in the same order in every build.
 #[inline(always)]
-pub(crate) fn lane_total(lanes: &Lanes) -> f64 {
+pub fn lane_total(lanes: &Lanes) -> f64 {
     let quarter: [f64; 4] = std::array::from_fn(|l| lanes[l] + lanes[l + 4]);
     let pair = [quarter[0] + quarter[2], quarter[1] + quarter[3]];
     pair[0] + pair[1]
 }
 
 /// `a b + c`, with one rounding or two.
-pub(crate) trait MulAdd {
+pub trait MulAdd {
     fn mul_add(a: f64, b: f64, c: f64) -> f64;
 }
 
 /// A multiplication and an addition, unless the whole build enables FMA (`-C
 /// target-feature=+fma` or a `-C target-cpu` that has it): `f64::mul_add` without the
 /// instruction is a libm call.
-pub(crate) struct Separate;
+pub struct Separate;
 
 /// The fused multiply-add instruction (only inside a function compiled with FMA enabled).
-#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
-pub(crate) struct Fused;
+pub struct Fused;
 
 impl MulAdd for Separate {
     #[inline(always)]
@@ -162,6 +167,7 @@ impl InstructionSet {
 /// arguments keep their distinctness for the vectorizer; the body's callees must be
 /// `#[inline(always)]` to be compiled into it, and its arithmetic kept out of closures: one
 /// left out of line is compiled without the build's features (`f64::mul_add` there is a call).
+#[macro_export]
 macro_rules! multiversion {
     (
         $(#[$attribute:meta])*
@@ -175,14 +181,14 @@ macro_rules! multiversion {
         $visibility fn $name<$(const $C: $CT),*>($($argument: $type),*) $(-> $result)? {
             #[inline(always)]
             #[allow(clippy::too_many_arguments)]
-            fn body<$M: $crate::isa::MulAdd $(, const $C: $CT)*>(
+            fn body<$M: $crate::MulAdd $(, const $C: $CT)*>(
                 $($argument: $type),*
             ) $(-> $result)? $body
 
             #[inline(never)]
             #[allow(clippy::too_many_arguments)]
             fn baseline<$(const $C: $CT),*>($($argument: $type),*) $(-> $result)? {
-                body::<$crate::isa::Separate $(, $C)*>($($argument),*)
+                body::<$crate::Separate $(, $C)*>($($argument),*)
             }
 
             #[cfg(target_arch = "x86_64")]
@@ -190,7 +196,7 @@ macro_rules! multiversion {
             #[inline(never)]
             #[allow(clippy::too_many_arguments)]
             fn avx2_fma<$(const $C: $CT),*>($($argument: $type),*) $(-> $result)? {
-                body::<$crate::isa::Fused $(, $C)*>($($argument),*)
+                body::<$crate::Fused $(, $C)*>($($argument),*)
             }
 
             #[cfg(target_arch = "x86_64")]
@@ -198,26 +204,24 @@ macro_rules! multiversion {
             #[inline(never)]
             #[allow(clippy::too_many_arguments)]
             fn avx512<$(const $C: $CT),*>($($argument: $type),*) $(-> $result)? {
-                body::<$crate::isa::Fused $(, $C)*>($($argument),*)
+                body::<$crate::Fused $(, $C)*>($($argument),*)
             }
 
-            match $crate::isa::InstructionSet::current() {
+            match $crate::InstructionSet::current() {
                 // SAFETY: `current` chooses a build only if the processor has its features
                 // (`detect`).
                 #[cfg(target_arch = "x86_64")]
                 #[allow(unsafe_code)]
-                $crate::isa::InstructionSet::Avx512 => unsafe { avx512::<$($C),*>($($argument),*) },
+                $crate::InstructionSet::Avx512 => unsafe { avx512::<$($C),*>($($argument),*) },
                 // SAFETY: as above.
                 #[cfg(target_arch = "x86_64")]
                 #[allow(unsafe_code)]
-                $crate::isa::InstructionSet::Avx2 => unsafe { avx2_fma::<$($C),*>($($argument),*) },
+                $crate::InstructionSet::Avx2 => unsafe { avx2_fma::<$($C),*>($($argument),*) },
                 _ => baseline::<$($C),*>($($argument),*),
             }
         }
     };
 }
-
-pub(crate) use multiversion;
 
 #[cfg(test)]
 mod tests {
