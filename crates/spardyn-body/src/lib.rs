@@ -17,7 +17,7 @@
 #![allow(non_snake_case)]
 
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
-use spardyn_isa::{MulAdd, Separate, fastmath, multiversion};
+use spardyn_isa::{MulAdd, multiversion};
 
 /// Rotation of the body and its first and second derivatives with respect to the three angles.
 #[derive(Clone, Debug)]
@@ -59,10 +59,9 @@ impl Kinematics {
     /// `[e_z]x R [e_x]x`, `dR/d pitch [e_x]x`, `[e_z]x dR/d pitch`.
     #[must_use]
     pub fn new(x: &Vector6<f64>) -> Self {
-        // Without libm's calls.
-        let (sx, cx) = fastmath::sin_cos::<Separate>(x[3]);
-        let (sy, cy) = fastmath::sin_cos::<Separate>(x[4]);
-        let (sz, cz) = fastmath::sin_cos::<Separate>(x[5]);
+        let (sx, cx) = x[3].sin_cos();
+        let (sy, cy) = x[4].sin_cos();
+        let (sz, cz) = x[5].sin_cos();
         let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cx, -sx, 0.0, sx, cx);
         // Rz Ry and Rz Ry', written out.
         let zy = Matrix3::new(cz * cy, -sz, cz * sy, sz * cy, cz, sz * sy, -sy, 0.0, cy);
@@ -323,9 +322,9 @@ impl PointForces {
     }
 
     /// `(Q, dQ/dx)` of the forces added, at the pose of `kinematics` (the one they were added
-    /// at).
+    /// at). Taken by reference, as the sums are 2 kB; the pending points are accumulated.
     #[must_use]
-    pub fn generalized(mut self, kinematics: &Kinematics) -> (Vector6<f64>, Matrix6<f64>) {
+    pub fn generalized(&mut self, kinematics: &Kinematics) -> (Vector6<f64>, Matrix6<f64>) {
         self.flush(kinematics);
         let lanes = &self.sums;
         let sum = |m: &[[PointLanes; 3]; 3]| {
@@ -371,9 +370,9 @@ impl PointForces {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use spardyn_isa::InstructionSet;
     use approx::assert_relative_eq;
     use proptest::prelude::*;
+    use spardyn_isa::InstructionSet;
 
     fn pose(a: [f64; 6]) -> Vector6<f64> {
         Vector6::from_row_slice(&a)

@@ -91,10 +91,10 @@ pub use fluid::Fluid;
 pub use geometry::{Hull, Section, circle_area};
 pub use hydrostatics::Hydrostatics;
 pub use irregular::IrregularSea;
-pub use spardyn_isa::InstructionSet;
 pub use mass::{
     HeaveAddedMass, added_mass, keel_disk_added_mass, rigid_body_mass, solid_cylinder_inertia,
 };
 pub use morison::{MorisonModel, MorisonOptions, Stretching, Waterline};
+pub use spardyn_isa::InstructionSet;
 pub use spectrum::{Component, Discretization, DiscretizationOptions, Spectrum, Spreading};
 pub use waves::{AiryWave, FluidKinematics, LineKinematics, Pressure, WaveField, wavenumber};

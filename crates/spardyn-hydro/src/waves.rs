@@ -23,7 +23,7 @@
 use std::ops::Range;
 
 use nalgebra::Vector3;
-use spardyn_isa::{LANES, MulAdd, Separate, fastmath, multiversion};
+use spardyn_isa::{LANES, fastmath, multiversion};
 
 use crate::error::{HydroError, finite, positive, strictly_between};
 
@@ -308,12 +308,11 @@ impl AiryWave {
         self.k * (x * self.cos_heading + y * self.sin_heading) - self.omega * t
     }
 
-    /// `e^{k z}` and `e^{-k (z + 2h)} = e^{-2kh} / e^{k z}`, the two halves of the depth
+    /// `e^{k z}` (given) and `e^{-k (z + 2h)} = e^{-2kh} / e^{k z}`, the two halves of the depth
     /// factors. Where `e^{k z}` underflows (k h > 708 at the seabed) so does `e^{-2kh}`, and the
     /// second half, at most `e^{-kh}`, is zero to machine precision.
     #[inline(always)]
-    fn depth_exponentials<M: MulAdd>(&self, z: f64) -> (f64, f64) {
-        let rising = fastmath::exp::<M>(self.k * z);
+    fn depth_exponentials(&self, rising: f64) -> (f64, f64) {
         let falling = if rising > 0.0 {
             self.exp_minus_2kh / rising
         } else {
@@ -349,12 +348,12 @@ impl AiryWave {
 
 impl WaveField for AiryWave {
     fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
-        self.amplitude() * fastmath::cos::<Separate>(self.phase(x, y, t))
+        self.amplitude() * self.phase(x, y, t).cos()
     }
 
     fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
-        let (sin, cos) = fastmath::sin_cos::<Separate>(self.phase(x, y, t));
-        let (rising, falling) = self.depth_exponentials::<Separate>(z);
+        let (sin, cos) = self.phase(x, y, t).sin_cos();
+        let (rising, falling) = self.depth_exponentials((self.k * z).exp());
         self.kinematics_from(sin, cos, rising + falling, rising - falling)
     }
 
@@ -439,7 +438,8 @@ multiversion! {
         for l in 0..LANES {
             let n = top + LANE_OFFSETS[l];
             (sin[l], cos[l]) = fastmath::sin_cos::<M>(M::mul_add(n, phase_step, phase));
-            (rising[l], falling[l]) = wave.depth_exponentials::<M>(M::mul_add(n, step.z, start.z));
+            let height = M::mul_add(n, step.z, start.z);
+            (rising[l], falling[l]) = wave.depth_exponentials(fastmath::exp::<M>(wave.k * height));
         }
         for b in 0..blocks {
             if b > 0 {

@@ -33,7 +33,13 @@ pub type Lanes = [f64; LANES];
 /// vector additions instead of seven dependent scalar ones, in the same order in every build.
 #[inline(always)]
 pub fn lane_total(lanes: &Lanes) -> f64 {
-    let quarter: [f64; 4] = std::array::from_fn(|l| lanes[l] + lanes[l + 4]);
+    // No closure (`multiversion!`).
+    let quarter = [
+        lanes[0] + lanes[4],
+        lanes[1] + lanes[5],
+        lanes[2] + lanes[6],
+        lanes[3] + lanes[7],
+    ];
     let pair = [quarter[0] + quarter[2], quarter[1] + quarter[3]];
     pair[0] + pair[1]
 }
