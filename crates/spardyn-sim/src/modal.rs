@@ -15,7 +15,8 @@ use crate::error::SimError;
 /// Natural frequencies and M-orthonormal mode shapes, ordered by degree of freedom.
 #[derive(Clone, Debug)]
 pub struct Modes {
-    /// omega of the mode assigned to each DOF (rad/s); zero for a DOF without restoring.
+    /// omega of the mode assigned to each DOF (rad/s); zero for a DOF without restoring (an
+    /// eigenvalue within `6 eps` of the largest).
     pub omega: Vector6<f64>,
     /// Column i is the mode assigned to DOF i, normalised to `phi^T M phi = 1`.
     pub shapes: Matrix6<f64>,
@@ -79,11 +80,21 @@ pub fn modes(M: &Matrix6<f64>, K: &Matrix6<f64>) -> Result<Modes, SimError> {
             mode_of_dof[dof] = mode;
         }
     }
+    // An eigenvalue within the rounding of the largest is a mode without restoring: a yaw with
+    // every fairlead on the axis comes out at 1e-22 of the largest (the rounding of the
+    // stiffness's cross terms), of either sign.
+    let largest = (0..6).fold(0.0_f64, |m, i| m.max(eigenvalues[i].abs()));
+    let floor = 6.0 * f64::EPSILON * largest;
     let mut omega = Vector6::zeros();
     let mut shapes = Matrix6::zeros();
     for dof in 0..6 {
         let mode = mode_of_dof[dof];
-        omega[dof] = eigenvalues[mode].max(0.0).sqrt();
+        let eigenvalue = eigenvalues[mode];
+        omega[dof] = if eigenvalue > floor {
+            eigenvalue.sqrt()
+        } else {
+            0.0
+        };
         shapes.set_column(dof, &Phi.column(mode));
     }
     Ok(Modes { omega, shapes })
