@@ -238,9 +238,9 @@ multiversion! {
             let r = [block.r[0][l], block.r[1][l], block.r[2][l]];
             let f = [block.f[0][l], block.f[1][l], block.f[2][l]];
             let mut a = [[0.0; 3]; 3];
-            for column in 0..3 {
-                for row in 0..3 {
-                    a[column][row] = block.a[column][row][l];
+            for (column, lanes) in a.iter_mut().zip(&block.a) {
+                for (entry, lane) in column.iter_mut().zip(lanes) {
+                    *entry = lane[l];
                 }
             }
             let b = [
