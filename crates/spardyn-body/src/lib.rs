@@ -260,7 +260,7 @@ multiversion! {
                     *lever = M::mul_add(f[row], r[column], *lever);
                     sums.translation[column][row][l] += a[column][row];
                     sums.translation_rotation[column][row][l] += ab[column][row];
-                    // (B^T A)_{row, column} = b_row . (A's column), (B^T A B)_{row, column} likewise.
+                    // (B^T A)_{row, column} = b_row . (A's column); (B^T A B) likewise.
                     sums.rotation_translation[column][row][l] += fused_dot::<M>(b[row], a[column]);
                     sums.rotation[column][row][l] += fused_dot::<M>(b[row], ab[column]);
                 }

@@ -747,9 +747,9 @@ impl MorisonModel {
     }
 
     /// The strips of `group` wetted up to `wetted` (m above the keel), with the axial pressures
-    /// on their tapers if `TAPERED`: the whole ones sampled by the wave's line walk, [`CHUNK`]
-    /// at a time, and the one the surface cuts over its wetted part, all through
-    /// [`Resultant::add_strips`].
+    /// on their tapers if `TAPERED`: the whole ones sampled along the axis
+    /// ([`WaveField::sample_line`]), [`CHUNK`] at a time, and the one the surface cuts over its
+    /// wetted part, all through [`Resultant::add_strips`].
     #[inline(always)]
     fn add_section<const TAPERED: bool, W: WaveField>(
         &self,

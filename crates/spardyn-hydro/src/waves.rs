@@ -433,7 +433,8 @@ multiversion! {
         } else {
             0.0
         };
-        let (mut sin, mut cos, mut rising, mut falling) = ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        let (mut sin, mut cos) = ([0.0; LANES], [0.0; LANES]);
+        let (mut rising, mut falling) = ([0.0; LANES], [0.0; LANES]);
         let top = block_first(0) as f64;
         for l in 0..LANES {
             let n = top + LANE_OFFSETS[l];
