@@ -27,7 +27,9 @@
 //! R^ = M (a0 x_n + a2 v_n + a3 a_n) + C (a1 x_n + a4 v_n + a5 a_n)   (the paper's effective load)
 //! ```
 //!
-//! starting from the constant-acceleration predictor `x = x_n + dt v_n + dt^2/2 a_n`, with
+//! starting from the predictor `x = x_n + dt v_n + dt^2/4 (3 a_n - a_{n-1})` (the acceleration
+//! at `t + dt` extrapolated linearly, `2 a_n - a_{n-1}`; the first step, with no `a_{n-1}`,
+//! takes `a_n`: `x_n + dt v_n + dt^2/2 a_n`), with
 //! `x <- x + J^-1 r(x)` where ([`IterationScheme`]):
 //! - Newton (default): `J = K_t + a0 M + a1 (C + C_t)` from the tangent `K_t = -dL/dx`,
 //!   `C_t = -dL/dv` returned with every load;

@@ -27,6 +27,9 @@ pub struct Newmark<S, const N: usize> {
     /// `r(x) = 0` whatever matrix multiplies the residual, so its rounding only affects the rate.
     frozen_inverse: Option<SMatrix<f64, N, N>>,
     state: NewmarkState<N>,
+    /// The acceleration of the step before the last (the initial one before the first step),
+    /// which the predictor extrapolates from.
+    previous_acceleration: SVector<f64, N>,
     initial_time: f64,
     /// Completed steps; the time is `initial_time + steps dt`, which does not drift as a running
     /// sum would.
@@ -111,6 +114,7 @@ where
                 velocity,
                 acceleration,
             },
+            previous_acceleration: acceleration,
             initial_time: time,
             steps: 0,
         })
@@ -119,7 +123,8 @@ where
     /// Advances the state by one time step `dt`.
     ///
     /// Solves `r(x) = L(t + dt, x, v(x)) - M a(x) - C v(x) = 0` for the displacement `x` at
-    /// `t + dt`, from the predictor `x = x_n + dt v_n + dt^2/2 a_n` (constant acceleration),
+    /// `t + dt`, from the predictor `x = x_n + dt v_n + dt^2/4 (3 a_n - a_{n-1})` (the
+    /// acceleration extrapolated linearly; `a_{n-1} = a_n` at the first step),
     /// until the relative change of `x` in one iteration is below the tolerance.
     ///
     /// # Errors
@@ -149,7 +154,10 @@ where
         // avoids the cancellation of `(a0 M + a1 C) x - R^` when dt is small.
         let acceleration_offset = -a2 * start_velocity - a3 * start_acceleration;
         let velocity_offset = start_velocity + a6 * start_acceleration + a7 * acceleration_offset;
-        let mut increment = dt * start_velocity + (0.5 * dt * dt) * start_acceleration;
+        // The acceleration at `t + dt` extrapolated linearly, `2 a_n - a_{n-1}`, in
+        // `u = dt v_n + dt^2/4 (a_n + a_{n+1})`.
+        let mut increment = dt * start_velocity
+            + (0.25 * dt * dt) * (3.0 * start_acceleration - self.previous_acceleration);
         let mut worst = (0, f64::INFINITY);
         for iteration in 1..=self.config.maximum_iterations {
             let acceleration = a0 * increment + acceleration_offset;
@@ -197,6 +205,7 @@ where
                 ] {
                     ensure_finite::<S::Error, N>(values, time)?;
                 }
+                self.previous_acceleration = start_acceleration;
                 self.state = state;
                 self.steps += 1;
                 return Ok(StepInfo {

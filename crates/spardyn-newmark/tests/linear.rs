@@ -153,3 +153,23 @@ proptest! {
         prop_assert!((end / energy - 1.0).abs() < 1e-11, "{end} vs {energy}");
     }
 }
+
+#[test]
+fn the_predictor_extrapolates_the_acceleration() {
+    // omega dt = 0.1. The step's first correction is the predictor's error: about
+    // (omega dt)^3 / 4 of the amplitude for a constant acceleration, (omega dt)^4 / 4 when the
+    // acceleration is extrapolated linearly, against the 0.01 % tolerance.
+    let (problem, reference) = free_oscillator();
+    let time_step = 0.05;
+    let mut solver = problem.integrator(config(time_step)).unwrap();
+    let mut single = 0;
+    for step in 1..=1000 {
+        let info = solver.step().unwrap();
+        single += usize::from(info.iterations == 1);
+        let expected = reference.average_acceleration_displacement(step, time_step);
+        assert!((solver.state().displacement[0] - expected).abs() <= 1e-10 * reference.amplitude);
+    }
+    // Measured: 985 of 1000 steps (the rest near the zero crossings, where the relative
+    // tolerance is strictest); 239 with the constant-acceleration predictor.
+    assert!(single > 900, "{single} of 1000 steps in one iteration");
+}
