@@ -18,7 +18,7 @@ use crate::error::SimError;
 use crate::spec::{CaseSpec, CurrentProfileSpec, DiscretizationSpec, WaveKind, WavesSpec};
 
 /// The waves of a case.
-// The regular wave carries its precomputed walk constants inline: boxing it would add an
+// The regular wave carries its precomputed constants inline: boxing it would add an
 // indirection to every evaluation of the paper's cases, to save bytes in one value per run.
 #[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq)]
