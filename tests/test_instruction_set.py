@@ -53,11 +53,13 @@ def test_the_baseline_build_gives_the_same_response(case: str) -> None:
     for dof in ("surge", "pitch"):
         a, b = np.asarray(best[dof]), np.asarray(baseline[dof])
         scale = np.abs(b).max()
-        # The runs move (measured 0.99 m of surge, 0.016 rad of pitch over paper-jonswap's
-        # 600 s): a floor ten times lower, so that the comparison is not of near-zero records.
+        # The runs move (measured over the 600 s: 0.99 m of surge and 0.016 rad of pitch in
+        # paper-jonswap, 1.16 m and 0.013 rad in paper-A): a floor ten times lower, so that the
+        # comparison is not of near-zero records.
         assert scale > 0.1 if dof == "surge" else scale > 1e-3
         # Rounding (1e-16 per operation) amplified by 6,000 integrated steps: measured 1e-13 of
-        # the largest value; bound 1e-10 (on a baseline-only machine the two are identical).
+        # the largest value in paper-jonswap, 4.6e-13 in paper-A; bound 1e-10 (on a
+        # baseline-only machine the two are identical).
         np.testing.assert_allclose(a, b, rtol=0, atol=1e-10 * scale)
 
 

@@ -1395,7 +1395,11 @@ CHOICES: tuple[Choice, ...] = (
         "Iteration within a time step",
         "simulation.iteration",
         "The paper iterates each step with a constant K, moving (K_new - K_old) x to the load side, to 0.01 %; Newton's "
-        "iteration on the nonlinear restoring force with the tangent stiffness (default) is the sound equivalent.",
+        "iteration on the nonlinear restoring force with the tangent stiffness (default) is the sound equivalent. The "
+        "paper does not say where a step's iteration starts; both start from the acceleration extrapolated linearly, "
+        "2 a_n - a_(n-1), whose error is O(dt^4): paper-A then passes the 0.01 % test after one correction a step, and "
+        "its statistics lie within 1e-6 of a run iterated to 1e-10 (1.7e-4 from the constant-acceleration start, "
+        "which took 1.047 corrections a step).",
         (("paper", {"simulation.iteration": "paper"}),),
         (*_ABRUPT_PEAKS, "iterations"),
     ),

@@ -17,7 +17,7 @@
 #![allow(non_snake_case)]
 
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
-use spardyn_isa::{MulAdd, multiversion};
+use spardyn_isa::{MulAdd, Separate, multiversion};
 
 /// Rotation of the body and its first and second derivatives with respect to the three angles.
 #[derive(Clone, Debug)]
@@ -203,14 +203,12 @@ struct Sums<T> {
     rotation: [[T; 3]; 3],
 }
 
-fn dot(u: &[f64; 3], v: &[f64; 3]) -> f64 {
-    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-}
-
 /// `<m, s>`: the entrywise product of two 3x3 matrices, summed.
 fn contraction(m: &Matrix3<f64>, s: &[[f64; 3]; 3]) -> f64 {
     let m = &m.data.0;
-    (0..3).map(|column| dot(&m[column], &s[column])).sum()
+    (0..3)
+        .map(|column| fused_dot::<Separate>(m[column], s[column]))
+        .sum()
 }
 
 /// `u . v` with the build's multiply-add.
@@ -233,7 +231,7 @@ fn fused_times<M: MulAdd>(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
 multiversion! {
     /// Adds the points of `block` to `sums`, lane by lane: with `b_k = dR_k r` the columns of
     /// `B`, `F`, `F r^T`, `A`, `A B`, `B^T A` and `B^T A B` (`dR = [dR_k]`, column-major).
-    fn accumulate<M>(dR: &[[[f64; 3]; 3]; 3], block: &PointBlock, sums: &mut Sums<PointLanes>) {
+    fn accumulate<M>(dR: &[Matrix3<f64>; 3], block: &PointBlock, sums: &mut Sums<PointLanes>) {
         for l in 0..POINT_LANES {
             let r = [block.r[0][l], block.r[1][l], block.r[2][l]];
             let f = [block.f[0][l], block.f[1][l], block.f[2][l]];
@@ -244,9 +242,9 @@ multiversion! {
                 }
             }
             let b = [
-                fused_times::<M>(&dR[0], r),
-                fused_times::<M>(&dR[1], r),
-                fused_times::<M>(&dR[2], r),
+                fused_times::<M>(&dR[0].data.0, r),
+                fused_times::<M>(&dR[1].data.0, r),
+                fused_times::<M>(&dR[2].data.0, r),
             ];
             let ab = [
                 fused_times::<M>(&a, b[0]),
@@ -313,11 +311,7 @@ impl PointForces {
                 }
             }
         }
-        let mut dR = [[[0.0; 3]; 3]; 3];
-        for (k, derivative) in kinematics.dR.iter().enumerate() {
-            dR[k] = derivative.data.0;
-        }
-        accumulate(&dR, block, &mut self.sums);
+        accumulate(&kinematics.dR, block, &mut self.sums);
         block.count = 0;
     }
 

@@ -72,11 +72,12 @@ use std::ops::Range;
 
 use nalgebra::Vector3;
 
+use spardyn_isa::fastmath::{cos, exp, sin_cos};
+use spardyn_isa::{InstructionSet, LANES, Lanes, MulAdd, lane_total, multiversion};
+
 use crate::error::{HydroError, positive};
 use crate::spectrum::Component;
 use crate::waves::{FluidKinematics, LineKinematics, Pressure, WaveField, wavenumber};
-use spardyn_isa::fastmath::{cos, exp, sin_cos};
-use spardyn_isa::{InstructionSet, LANES, Lanes, MulAdd, lane_total, multiversion};
 
 /// A falling half is kept while `k (2h + z_min)` is below this (`e^{-40} = 4e-18`).
 const FALLING_EXPONENT_LIMIT: f64 = 40.0;

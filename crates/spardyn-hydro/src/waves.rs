@@ -685,23 +685,28 @@ mod tests {
                 }
             }
         }
-        // Very deep water (k h = 1e4): the seabed's exponentials underflow to zero, not NaN.
-        let k: f64 = 1.0e4 / 914.4;
-        let wave = AiryWave::new(0.1, TAU / (9.81 * k).sqrt(), 0.0, 914.4, 9.81).unwrap();
-        let start = Vector3::new(0.0, 0.0, -914.4);
-        let step = Vector3::new(0.0, 0.0, 914.4 / 39.0);
+        // Very deep water (k h = 1e4): the deep points' exponentials underflow to zero, not NaN,
+        // and the recurrence does not grow from them. The heights are whole metres (-936 m up
+        // to 0 in steps of 24 m), exact in every build, so that the lines and the pointwise
+        // evaluations see the same points.
+        let k: f64 = 1.0e4 / 1000.0;
+        let wave = AiryWave::new(0.1, TAU / (9.81 * k).sqrt(), 0.0, 1000.0, 9.81).unwrap();
+        let start = Vector3::new(0.0, 0.0, -936.0);
+        let step = Vector3::new(0.0, 0.0, 24.0);
         let surface = wave.kinematics(0.0, 0.0, 0.0, 0.0).velocity.x;
-        let mut line = LineKinematics::ZERO;
-        wave.sample_line(&start, &step, 0..40, 0.0, Pressure::Needed, &mut line);
-        assert_eq!(line.velocity[0][0], 0.0);
-        // k = 10.9 /m turns the rounding of a point's height (1e-13 m at 900 m) into 1e-12 of
-        // its value.
-        for i in 0..40 {
-            let z = -914.4 + 914.4 / 39.0 * i as f64;
-            let expected = surface * (k * z).exp();
-            assert!((line.velocity[0][i] - expected).abs() <= 1e-12 * surface);
+        for isa in InstructionSet::ALL {
+            isa.run(|| {
+                let mut line = LineKinematics::ZERO;
+                wave.sample_line(&start, &step, 0..40, 0.0, Pressure::Needed, &mut line);
+                assert_eq!(line.velocity[0][0], 0.0);
+                for i in 0..40 {
+                    let direct = wave.kinematics(0.0, 0.0, -936.0 + 24.0 * i as f64, 0.0);
+                    // Relative to the surface value: deeper values underflow in both.
+                    assert!((line.velocity[0][i] - direct.velocity.x).abs() <= 1e-13 * surface);
+                }
+                assert_relative_eq!(line.velocity[0][39], surface, max_relative = 1e-13);
+            });
         }
-        assert_relative_eq!(line.velocity[0][39], surface, max_relative = 1e-12);
     }
 
     #[test]
