@@ -159,11 +159,15 @@ impl Kinematics {
 ///
 /// The points are taken [`POINT_LANES`] at a time, side by side in packed registers (one lane
 /// a point, [`accumulate`]), and the lanes are summed in [`PointForces::generalized`]: the same
-/// order in every build of [`spardyn_isa::multiversion!`].
+/// order in every build of [`spardyn_isa::multiversion!`]. The first block is stored rather
+/// than added, so that a `PointForces` kept from one evaluation to the next is never cleared
+/// (2 kB of zeros an evaluation otherwise).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PointForces {
     /// The points added since the last block was accumulated.
     pending: PointBlock,
+    /// Blocks in `sums`; at 0 its contents are left over and unused.
+    blocks: usize,
     /// The sums, one lane per position in a block.
     sums: Sums<PointLanes>,
 }
@@ -228,10 +232,25 @@ fn fused_times<M: MulAdd>(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     ]
 }
 
+/// `*sum = term` for the first block, `*sum += term` after.
+#[inline(always)]
+fn gather<const FIRST: bool>(sum: &mut f64, term: f64) {
+    if FIRST {
+        *sum = term;
+    } else {
+        *sum += term;
+    }
+}
+
 multiversion! {
-    /// Adds the points of `block` to `sums`, lane by lane: with `b_k = dR_k r` the columns of
-    /// `B`, `F`, `F r^T`, `A`, `A B`, `B^T A` and `B^T A B` (`dR = [dR_k]`, column-major).
-    fn accumulate<M>(dR: &[Matrix3<f64>; 3], block: &PointBlock, sums: &mut Sums<PointLanes>) {
+    /// Adds the points of `block` to `sums` (stores them if `FIRST`), lane by lane: with
+    /// `b_k = dR_k r` the columns of `B`, `F`, `F r^T`, `A`, `A B`, `B^T A` and `B^T A B`
+    /// (`dR = [dR_k]`, column-major).
+    fn accumulate<M, const FIRST: bool>(
+        dR: &[Matrix3<f64>; 3],
+        block: &PointBlock,
+        sums: &mut Sums<PointLanes>,
+    ) {
         for l in 0..POINT_LANES {
             let r = [block.r[0][l], block.r[1][l], block.r[2][l]];
             let f = [block.f[0][l], block.f[1][l], block.f[2][l]];
@@ -252,15 +271,25 @@ multiversion! {
                 fused_times::<M>(&a, b[2]),
             ];
             for column in 0..3 {
-                sums.force[column][l] += f[column];
+                gather::<FIRST>(&mut sums.force[column][l], f[column]);
                 for row in 0..3 {
                     let lever = &mut sums.force_lever[column][row][l];
-                    *lever = M::mul_add(f[row], r[column], *lever);
-                    sums.translation[column][row][l] += a[column][row];
-                    sums.translation_rotation[column][row][l] += ab[column][row];
+                    *lever = if FIRST {
+                        f[row] * r[column]
+                    } else {
+                        M::mul_add(f[row], r[column], *lever)
+                    };
+                    gather::<FIRST>(&mut sums.translation[column][row][l], a[column][row]);
+                    gather::<FIRST>(&mut sums.translation_rotation[column][row][l], ab[column][row]);
                     // (B^T A)_{row, column} = b_row . (A's column); (B^T A B) likewise.
-                    sums.rotation_translation[column][row][l] += fused_dot::<M>(b[row], a[column]);
-                    sums.rotation[column][row][l] += fused_dot::<M>(b[row], ab[column]);
+                    gather::<FIRST>(
+                        &mut sums.rotation_translation[column][row][l],
+                        fused_dot::<M>(b[row], a[column]),
+                    );
+                    gather::<FIRST>(
+                        &mut sums.rotation[column][row][l],
+                        fused_dot::<M>(b[row], ab[column]),
+                    );
                 }
             }
         }
@@ -273,6 +302,13 @@ fn total(lanes: &PointLanes) -> f64 {
 }
 
 impl PointForces {
+    /// Forgets the forces added since the last [`PointForces::generalized`] (after an
+    /// evaluation that stopped halfway), without writing over the sums.
+    pub fn clear(&mut self) {
+        self.pending.count = 0;
+        self.blocks = 0;
+    }
+
     /// Adds the force `F` (N) at the body point `r` (m) with `A = dF/dp` (N/m), at the pose of
     /// `kinematics`.
     pub fn add(
@@ -311,15 +347,25 @@ impl PointForces {
                 }
             }
         }
-        accumulate(&kinematics.dR, block, &mut self.sums);
+        if self.blocks == 0 {
+            accumulate::<true>(&kinematics.dR, block, &mut self.sums);
+        } else {
+            accumulate::<false>(&kinematics.dR, block, &mut self.sums);
+        }
+        self.blocks += 1;
         block.count = 0;
     }
 
-    /// `(Q, dQ/dx)` of the forces added, at the pose of `kinematics` (the one they were added
-    /// at). Taken by reference, as the sums are 2 kB; the pending points are accumulated.
+    /// `(Q, dQ/dx)` of the forces added since the last call, at the pose of `kinematics` (the
+    /// one they were added at); the sums then start over. Taken by reference, as the sums are
+    /// 2 kB.
     #[must_use]
     pub fn generalized(&mut self, kinematics: &Kinematics) -> (Vector6<f64>, Matrix6<f64>) {
         self.flush(kinematics);
+        if self.blocks == 0 {
+            return (Vector6::zeros(), Matrix6::zeros());
+        }
+        self.blocks = 0;
         let lanes = &self.sums;
         let sum = |m: &[[PointLanes; 3]; 3]| {
             let mut total3 = [[0.0; 3]; 3];
@@ -451,7 +497,27 @@ mod tests {
                 };
                 prop_assert!((sum_Q - Q).amax() < 1e-9 * (1.0 + Q.amax()));
                 prop_assert!((sum_dQ - expected).amax() < 1e-9 * (1.0 + expected.amax()));
+                // Kept and reused, after a finished sum and after one cleared halfway, the
+                // sums are a fresh one's, bit for bit.
+                let reused = isa.run(|| {
+                    let mut sum = PointForces::default();
+                    for (r, F, A) in points.iter().rev() {
+                        sum.add(&k, r, &(3.0 * F), A);
+                    }
+                    let _ = sum.generalized(&k);
+                    for (r, F, A) in &points[..5] {
+                        sum.add(&k, r, F, &A.transpose());
+                    }
+                    sum.clear();
+                    for (r, F, A) in &points {
+                        sum.add(&k, r, F, A);
+                    }
+                    sum.generalized(&k)
+                });
+                prop_assert_eq!(reused, Some((sum_Q, sum_dQ)));
             }
+            // Nothing added, nothing summed.
+            prop_assert_eq!(PointForces::default().generalized(&k), (Vector6::zeros(), Matrix6::zeros()));
         }
 
         #[test]

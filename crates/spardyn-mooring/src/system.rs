@@ -60,6 +60,8 @@ pub struct MooringState {
     equilibria: Vec<Option<Equilibrium>>,
     /// One table per line for [`LineEvaluation::Table`], none for [`LineEvaluation::Solve`].
     tables: Vec<LineTable>,
+    /// The sums of the lines' pulls, kept to be reused.
+    forces: PointForces,
 }
 
 impl MooringState {
@@ -253,6 +255,7 @@ impl MooringSystem {
                     vec![LineTable::new(settings); self.lines.len()]
                 }
             },
+            forces: PointForces::default(),
         }
     }
 
@@ -297,7 +300,9 @@ impl MooringSystem {
                 "was made for a system with other lines or another line evaluation",
             ));
         }
-        let mut forces = PointForces::default();
+        let forces = &mut state.forces;
+        // An evaluation that returned an error left its first lines in.
+        forces.clear();
         let ez = Vector3::z();
         for (index, ((moored, reference), slot)) in self
             .lines
@@ -337,12 +342,17 @@ impl MooringSystem {
             let (H, V, K) = (e.horizontal_force, e.vertical_force, e.stiffness);
             let (direction, A) = match self.form {
                 SystemForm::Exact => {
-                    let to_anchor = moored.anchor - p;
-                    let u = Vector3::new(to_anchor.x, to_anchor.y, 0.0) / span;
+                    // One division for the three quotients by the span.
+                    let inverse_span = 1.0 / span;
+                    let u = Vector3::new(
+                        (moored.anchor.x - p.x) * inverse_span,
+                        (moored.anchor.y - p.y) * inverse_span,
+                        0.0,
+                    );
                     // d span/dp = -u, d height/dp = e_z, so dH/dp = (-u K00 + e_z K01) and
                     // the same for V; A = u dH^T + turn - e_z dV^T with the heading's turn
                     // (I_h - u u^T)(-H / span), written out (u_z = 0).
-                    let (ux, uy, c) = (u.x, u.y, -H / span);
+                    let (ux, uy, c) = (u.x, u.y, -H * inverse_span);
                     let dH = [-ux * K[(0, 0)], -uy * K[(0, 0)], K[(0, 1)]];
                     let dV = [-ux * K[(1, 0)], -uy * K[(1, 0)], K[(1, 1)]];
                     #[rustfmt::skip]

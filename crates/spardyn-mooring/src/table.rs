@@ -37,7 +37,8 @@
 
 use std::collections::HashMap;
 
-use nalgebra::{Matrix2, Matrix4, Vector2, Vector4};
+use nalgebra::{Matrix2, Matrix4, Vector2};
+use spardyn_isa::multiversion;
 
 use crate::catenary::closure;
 use crate::error::MooringError;
@@ -93,12 +94,19 @@ struct Node {
     regime: Regime,
 }
 
-/// The interpolant of one cell: `f(u, w) = p(u)^T C p(w)` for `H` and `V`.
+/// The interpolant of one cell: `f(u, w) = p(u)^T C p(w)` for `H` and `V`, laid out for
+/// [`evaluate_patch`]: `lanes[i][j] = [C_H[i][j], C_H[i][j], C_V[i][j], C_V[i][j]]`, one lane
+/// for each product of a force with `p(u)` or `p'(u)`.
 #[derive(Clone, Copy, Debug)]
 struct Patch {
-    coefficients: [Matrix4<f64>; 2],
+    lanes: [[PatchLanes; 4]; 4],
+    /// `1 / h` (1/m), `h` the cell's side.
+    inverse_side: f64,
     regime: Regime,
 }
+
+/// The lanes of [`Patch`]: `(H, p(u))`, `(H, p'(u))`, `(V, p(u))`, `(V, p'(u))`.
+type PatchLanes = [f64; 4];
 
 /// How a cell is evaluated.
 // Most cells are patches: boxing them would add an indirection to every evaluation.
@@ -200,7 +208,6 @@ impl LineTable {
                     height,
                     u - key.1 as f64,
                     w - key.2 as f64,
-                    self.side(key.0),
                     self.settings.tolerance,
                 );
                 line.check_tensions(&e)?;
@@ -223,7 +230,7 @@ impl LineTable {
         };
         let cell = match corners {
             [Some(n00), Some(n10), Some(n01), Some(n11)] => {
-                match Patch::new([[n00, n01], [n10, n11]]) {
+                match Patch::new([[n00, n01], [n10, n11]], self.side(level)) {
                     Some(patch)
                         if patch.passes_check(line, key, self.side(level), &self.settings) =>
                     {
@@ -284,18 +291,10 @@ fn solve_node(line: &Line, span: f64, height: f64, h: f64) -> Option<Node> {
     })
 }
 
-/// `p(u) = [1, u, u^2, u^3]` and `p'(u)`.
-fn powers(u: f64) -> (Vector4<f64>, Vector4<f64>) {
-    (
-        Vector4::new(1.0, u, u * u, u * u * u),
-        Vector4::new(0.0, 1.0, 2.0 * u, 3.0 * u * u),
-    )
-}
-
 impl Patch {
-    /// The patch through `nodes[span node][height node]`, `None` unless all four are in the
-    /// same regime.
-    fn new(nodes: [[Node; 2]; 2]) -> Option<Self> {
+    /// The patch through `nodes[span node][height node]` of a cell of side `h` (m), `None`
+    /// unless all four are in the same regime.
+    fn new(nodes: [[Node; 2]; 2], h: f64) -> Option<Self> {
         let regime = nodes[0][0].regime;
         if nodes.iter().flatten().any(|n| n.regime != regime) {
             return None;
@@ -307,7 +306,7 @@ impl Patch {
             -3.0, 3.0, -2.0, -1.0,
             2.0, -2.0, 1.0, 1.0,
         );
-        let coefficients = [0, 1].map(|f| {
+        let [H, V] = [0, 1].map(|f| {
             let v = |a: usize, b: usize, k: usize| nodes[a][b].values[f][k];
             #[rustfmt::skip]
             let G = Matrix4::new(
@@ -318,38 +317,27 @@ impl Patch {
             );
             A * G * A.transpose()
         });
+        let lanes = std::array::from_fn(|i| {
+            std::array::from_fn(|j| [H[(i, j)], H[(i, j)], V[(i, j)], V[(i, j)]])
+        });
         Some(Self {
-            coefficients,
+            lanes,
+            inverse_side: 1.0 / h,
             regime,
         })
     }
 
-    /// `(H, V)` and `d(H, V)/d(span, height)` at the local coordinates `(u, w)` of a cell of
-    /// side `h`.
-    fn evaluate(&self, u: f64, w: f64, h: f64) -> (Vector2<f64>, Matrix2<f64>) {
-        let (pu, dpu) = powers(u);
-        let (pw, dpw) = powers(w);
-        let mut forces = Vector2::zeros();
-        let mut stiffness = Matrix2::zeros();
-        for (f, c) in self.coefficients.iter().enumerate() {
-            let (cw, cdw) = (c * pw, c * dpw);
-            forces[f] = pu.dot(&cw);
-            stiffness[(f, 0)] = dpu.dot(&cw) / h;
-            stiffness[(f, 1)] = pu.dot(&cdw) / h;
-        }
-        (forces, stiffness)
+    /// `(H, V)` (N) and `d(H, V)/d(span, height)` (N/m) at the local coordinates `(u, w)`.
+    fn evaluate(&self, u: f64, w: f64) -> (Vector2<f64>, Matrix2<f64>) {
+        let [value, height] = evaluate_patch(&self.lanes, u, w, self.inverse_side);
+        (
+            Vector2::new(value[0], value[2]),
+            Matrix2::new(value[1], height[0], value[3], height[2]),
+        )
     }
 
-    fn equilibrium(
-        &self,
-        span: f64,
-        height: f64,
-        u: f64,
-        w: f64,
-        h: f64,
-        residual: f64,
-    ) -> Equilibrium {
-        let (forces, stiffness) = self.evaluate(u, w, h);
+    fn equilibrium(&self, span: f64, height: f64, u: f64, w: f64, residual: f64) -> Equilibrium {
+        let (forces, stiffness) = self.evaluate(u, w);
         Equilibrium {
             span,
             height,
@@ -366,7 +354,7 @@ impl Patch {
     /// position error within the tolerance, stiffness within [`STIFFNESS_TOLERANCE`].
     fn passes_check(&self, line: &Line, key: Key, h: f64, settings: &TableSettings) -> bool {
         let (span, height) = ((key.1 as f64 + 0.5) * h, (key.2 as f64 + 0.5) * h);
-        let (forces, stiffness) = self.evaluate(0.5, 0.5, h);
+        let (forces, stiffness) = self.evaluate(0.5, 0.5);
         if forces.x.is_nan() || forces.x <= 0.0 {
             return false;
         }
@@ -377,6 +365,46 @@ impl Patch {
         regime == self.regime
             && position_error <= settings.tolerance
             && exact.is_some_and(|k| (stiffness - k).amax() <= STIFFNESS_TOLERANCE * k.amax())
+    }
+}
+
+multiversion! {
+    /// `p(u)^T C p(w)` and its derivatives for `H` and `V` from [`Patch::lanes`]: with
+    /// `P_i = [p_i(u), p_i'(u)/h, p_i(u), p_i'(u)/h]` and `r_j = sum_i P_i C_ij` (lane by lane),
+    /// `[H, dH/dspan, V, dV/dspan] = sum_j r_j p_j(w)` and `[dH/dheight, -, dV/dheight, -] =
+    /// sum_j r_j p_j'(w)/h`, both by Horner's rule in `w`.
+    fn evaluate_patch<M>(
+        lanes: &[[PatchLanes; 4]; 4],
+        u: f64,
+        w: f64,
+        inverse_side: f64,
+    ) -> [PatchLanes; 2] {
+        let d = inverse_side;
+        let (u2, du) = (u * u, u * d);
+        let p = [
+            [1.0, 0.0, 1.0, 0.0],
+            [u, d, u, d],
+            [u2, 2.0 * du, u2, 2.0 * du],
+            [u2 * u, 3.0 * u * du, u2 * u, 3.0 * u * du],
+        ];
+        let mut r = [[0.0; 4]; 4];
+        for (j, r_j) in r.iter_mut().enumerate() {
+            for l in 0..4 {
+                let mut sum = lanes[0][j][l] * p[0][l];
+                for i in 1..4 {
+                    sum = M::mul_add(lanes[i][j][l], p[i][l], sum);
+                }
+                r_j[l] = sum;
+            }
+        }
+        let mut value = [0.0; 4];
+        let mut height = [0.0; 4];
+        for l in 0..4 {
+            value[l] = M::mul_add(M::mul_add(M::mul_add(r[3][l], w, r[2][l]), w, r[1][l]), w, r[0][l]);
+            let slope = M::mul_add(M::mul_add(3.0 * r[3][l], w, 2.0 * r[2][l]), w, r[1][l]);
+            height[l] = slope * d;
+        }
+        [value, height]
     }
 }
 

@@ -99,3 +99,53 @@ fn table_reports_the_solver_errors() {
     );
     assert!(table.equilibrium(&line, span0, -1.0, || None).is_err());
 }
+
+#[test]
+fn a_patch_takes_its_nodes_values_and_slopes_at_the_corners() {
+    // Arbitrary node data on a cell of side 0.25 m: the bicubic Hermite patch has each
+    // corner's f, df/dspan and df/dheight (the C1 match of the module docs), for H and V, in
+    // every build.
+    let h = 0.25;
+    let node = |a: f64, b: f64| Node {
+        values: [
+            [
+                1e6 + 10.0 * a - 7.0 * b,
+                h * (3e3 + a),
+                h * (-2e3 + 5.0 * b),
+                h * h * (7.0 + a * b),
+            ],
+            [
+                2e5 - 3.0 * a + b,
+                h * (-1e3 * b),
+                h * (5e2 + a),
+                h * h * (-3.0 - b),
+            ],
+        ],
+        regime: Regime::FullySuspended,
+    };
+    let nodes = [
+        [node(0.0, 0.0), node(0.0, 1.0)],
+        [node(1.0, 0.0), node(1.0, 1.0)],
+    ];
+    let patch = Patch::new(nodes, h).expect("one regime");
+    for isa in spardyn_isa::InstructionSet::ALL {
+        for (a, b) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+            let Some((forces, stiffness)) = isa.run(|| patch.evaluate(a as f64, b as f64)) else {
+                continue;
+            };
+            for f in 0..2 {
+                let [value, d_span, d_height, _] = nodes[a][b].values[f];
+                let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * y.abs().max(1.0);
+                assert!(close(forces[f], value), "{isa:?} ({a}, {b}) f{f}");
+                assert!(
+                    close(stiffness[(f, 0)], d_span / h),
+                    "{isa:?} ({a}, {b}) f{f}"
+                );
+                assert!(
+                    close(stiffness[(f, 1)], d_height / h),
+                    "{isa:?} ({a}, {b}) f{f}"
+                );
+            }
+        }
+    }
+}
