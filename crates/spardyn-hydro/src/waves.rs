@@ -346,9 +346,18 @@ impl AiryWave {
     }
 }
 
+multiversion! {
+    /// `cos phase` by [`fastmath::cos`].
+    fn phase_cos<M>(phase: f64) -> f64 {
+        fastmath::cos::<M>(phase)
+    }
+}
+
 impl WaveField for AiryWave {
+    /// With [`fastmath::cos`] ([`phase_cos`]): the waterline's secant evaluates it three times
+    /// a load, where libm's `cos` is a call of about a hundred instructions.
     fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
-        self.amplitude() * self.phase(x, y, t).cos()
+        self.amplitude() * phase_cos(self.phase(x, y, t))
     }
 
     fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
@@ -606,6 +615,30 @@ mod tests {
         );
         // The seabed is impermeable.
         assert!(wave.kinematics(x, y, -40.0, t).velocity.z.abs() < 1e-14);
+    }
+
+    #[test]
+    fn the_elevation_is_the_amplitude_times_the_cosine_of_the_phase_in_every_build() {
+        // Against the standard library's cos, over three hours of a record (phases to 1.5e3
+        // rad) at points up to a kilometre away: a few ulp of the amplitude.
+        let wave = AiryWave::new(7.0, 12.5, 0.3, 914.4, 9.81).unwrap();
+        for isa in InstructionSet::ALL {
+            for i in 0..2000 {
+                let (x, y, t) = (
+                    f64::from(i) * 0.517 - 500.0,
+                    f64::from(i % 7) * 3.1,
+                    f64::from(i) * 5.4,
+                );
+                let expected = wave.amplitude() * wave.phase(x, y, t).cos();
+                let Some(eta) = isa.run(|| wave.elevation(x, y, t)) else {
+                    continue;
+                };
+                assert!(
+                    (eta - expected).abs() <= 4.0 * f64::EPSILON * wave.amplitude(),
+                    "{isa:?} at ({x}, {y}, {t}): {eta} against {expected}"
+                );
+            }
+        }
     }
 
     #[test]

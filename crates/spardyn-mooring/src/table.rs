@@ -130,6 +130,8 @@ type Key = (u32, i64, i64);
 #[derive(Clone, Debug)]
 pub struct LineTable {
     settings: TableSettings,
+    /// `2^level / spacing` (1/m) for each level.
+    cells_per_metre: [f64; LEVELS as usize],
     /// Nodes by their coarsest key (a node of level `l` at even indices is one of `l - 1`).
     nodes: HashMap<Key, Option<Node>>,
     cells: HashMap<Key, Cell>,
@@ -143,6 +145,9 @@ impl LineTable {
     pub fn new(settings: TableSettings) -> Self {
         Self {
             settings,
+            cells_per_metre: std::array::from_fn(|level| {
+                f64::from(1_u32 << level) / settings.spacing
+            }),
             nodes: HashMap::new(),
             cells: HashMap::new(),
             last: None,
@@ -164,11 +169,11 @@ impl LineTable {
         height: f64,
         guess: impl FnOnce() -> Option<LineGuess>,
     ) -> Result<Equilibrium, MooringError> {
-        let spacing = self.settings.spacing;
+        let cells_per_metre = self.cells_per_metre;
         // Coordinates in cells of `level` and the cell they fall in (non-negative below, so
         // the truncating cast is the floor, without baseline x86-64's `floor` call).
         let locate = |level: u32| {
-            let cells_per_metre = f64::from(1_u32 << level) / spacing;
+            let cells_per_metre = cells_per_metre[level as usize];
             let (u, w) = (span * cells_per_metre, height * cells_per_metre);
             ((u, w), (level, u as i64, w as i64))
         };
@@ -328,6 +333,7 @@ impl Patch {
     }
 
     /// `(H, V)` (N) and `d(H, V)/d(span, height)` (N/m) at the local coordinates `(u, w)`.
+    #[inline]
     fn evaluate(&self, u: f64, w: f64) -> (Vector2<f64>, Matrix2<f64>) {
         let [value, height] = evaluate_patch(&self.lanes, u, w, self.inverse_side);
         (
