@@ -30,6 +30,8 @@ pub struct Newmark<S, const N: usize> {
     /// The acceleration of the step before the last (the initial one before the first step),
     /// which the predictor extrapolates from.
     previous_acceleration: SVector<f64, N>,
+    /// The row order partial pivoting gave the last effective stiffness ([`solve_in_order`]).
+    pivot_order: [usize; N],
     initial_time: f64,
     /// Completed steps; the time is `initial_time + steps dt`, which does not drift as a running
     /// sum would.
@@ -115,6 +117,7 @@ where
                 acceleration,
             },
             previous_acceleration: acceleration,
+            pivot_order: std::array::from_fn(|i| i),
             initial_time: time,
             steps: 0,
         })
@@ -178,7 +181,7 @@ where
                         effective += a1 * tangent_damping;
                         scale += a1 * largest_magnitude(tangent_damping.as_slice());
                     }
-                    solve(effective, residual, scale)
+                    solve_in_order(effective, residual, scale, &mut self.pivot_order)
                         .ok_or(NewmarkError::SingularEffectiveStiffness { time })?
                 }
             };
@@ -327,48 +330,82 @@ fn largest_relative_change<const N: usize>(
     worst
 }
 
-/// `matrix^-1 rhs` by Gaussian elimination with partial pivoting, written for a fixed `N` so
-/// that the compiler unrolls it (a 6x6 system in about a third of the time of nalgebra's
-/// generic LU). `None` when a pivot is below `N eps scale`: singular to working precision.
-/// `scale` is the size of the terms the matrix was summed from, so that a cancellation such as
-/// `K_t = -a0 M` is caught even when it leaves only rounding.
+/// `matrix^-1 rhs` by Gaussian elimination with partial pivoting. `None` when a pivot is below
+/// `N eps scale`: singular to working precision. `scale` is the size of the terms the matrix
+/// was summed from, so that a cancellation such as `K_t = -a0 M` is caught even when it leaves
+/// only rounding.
 fn solve<const N: usize>(
     matrix: SMatrix<f64, N, N>,
     rhs: SVector<f64, N>,
     scale: f64,
 ) -> Option<SVector<f64, N>> {
+    solve_in_order(matrix, rhs, scale, &mut std::array::from_fn(|i| i))
+}
+
+/// [`solve`], with the rows taken in `order` first. Partial pivoting's row order hardly ever
+/// changes between the matrices of one run (they are dominated by `a0 M + a1 C`), and with the
+/// rows in that order from the start the elimination needs no swap, whose data-dependent row
+/// indices keep the matrix in memory rather than in registers. Where a pivot is not the
+/// strictly largest entry left in its column (a tie, or another order), the elimination is
+/// redone with the swaps and `order` becomes theirs. Either way the pivot rows, and so every
+/// operation, are partial pivoting's: the answer has the same bits.
+fn solve_in_order<const N: usize>(
+    matrix: SMatrix<f64, N, N>,
+    rhs: SVector<f64, N>,
+    scale: f64,
+    order: &mut [usize; N],
+) -> Option<SVector<f64, N>> {
+    let ordered = SMatrix::<f64, N, N>::from_fn(|i, j| matrix[(order[i], j)]);
+    let ordered_rhs = SVector::<f64, N>::from_fn(|i, _| rhs[order[i]]);
+    match eliminate::<N, false>(ordered, ordered_rhs, scale, &mut [0; N]) {
+        Ok(x) => Some(x),
+        Err(Stop::Singular) => None,
+        Err(Stop::NeedsSwap) => {
+            *order = std::array::from_fn(|i| i);
+            eliminate::<N, true>(matrix, rhs, scale, order).ok()
+        }
+    }
+}
+
+/// Why [`eliminate`] stopped.
+#[derive(Debug, PartialEq)]
+enum Stop {
+    Singular,
+    /// Without `SWAP`: a pivot is not the strictly largest entry left in its column.
+    NeedsSwap,
+}
+
+/// Columns of [`eliminate`] written out with constant indices: up to this many the compiler
+/// unrolls every loop and keeps the matrix in registers.
+const UNROLLED: usize = 8;
+
+/// [`solve`]'s elimination: with the row swaps of partial pivoting if `SWAP` (recorded in
+/// `order`, the original rows' indices in their final order), else stopping at the first
+/// column whose diagonal entry is not strictly the largest left in it.
+fn eliminate<const N: usize, const SWAP: bool>(
+    matrix: SMatrix<f64, N, N>,
+    rhs: SVector<f64, N>,
+    scale: f64,
+    order: &mut [usize; N],
+) -> Result<SVector<f64, N>, Stop> {
     let mut a = matrix;
     let mut x = rhs;
     let threshold = N as f64 * f64::EPSILON * scale;
     let mut reciprocals = [0.0; N];
-    // Every loop runs over 0..N with the triangle selected by a condition, so that the
-    // compiler unrolls them all for a fixed N and drops the dead branches.
-    for k in 0..N {
-        let (mut pivot_row, mut pivot_magnitude) = (k, a[(k, k)].abs());
-        for i in 0..N {
-            if i > k && a[(i, k)].abs() > pivot_magnitude {
-                (pivot_row, pivot_magnitude) = (i, a[(i, k)].abs());
-            }
-        }
-        if pivot_magnitude.is_nan() || pivot_magnitude <= threshold {
-            return None;
-        }
-        a.swap_rows(k, pivot_row);
-        x.swap_rows(k, pivot_row);
-        // One division per pivot, kept for the back substitution too: multiplications by it
-        // shorten the chain of dependent divisions (rounding changes by an ulp).
-        reciprocals[k] = 1.0 / a[(k, k)];
-        for i in 0..N {
-            if i > k {
-                let factor = a[(i, k)] * reciprocals[k];
-                for j in 0..N {
-                    if j > k {
-                        a[(i, j)] -= factor * a[(k, j)];
-                    }
-                }
-                x[i] -= factor * x[k];
-            }
-        }
+    // The first columns one call each with a literal index, so that the loops inside are
+    // unrolled; a larger system's further columns in a loop.
+    let mut column =
+        |k: usize| column::<N, SWAP>(k, &mut a, &mut x, &mut reciprocals, order, threshold);
+    macro_rules! unrolled {
+        ($($k:literal)*) => {
+            $(if $k < N {
+                column($k)?;
+            })*
+        };
+    }
+    unrolled!(0 1 2 3 4 5 6 7);
+    for k in UNROLLED..N {
+        column(k)?;
     }
     for k in (0..N).rev() {
         let mut sum = x[k];
@@ -379,7 +416,56 @@ fn solve<const N: usize>(
         }
         x[k] = sum * reciprocals[k];
     }
-    Some(x)
+    Ok(x)
+}
+
+/// Column `k` of [`eliminate`]: the pivot, then the rows below it.
+#[inline(always)]
+fn column<const N: usize, const SWAP: bool>(
+    k: usize,
+    a: &mut SMatrix<f64, N, N>,
+    x: &mut SVector<f64, N>,
+    reciprocals: &mut [f64; N],
+    order: &mut [usize; N],
+    threshold: f64,
+) -> Result<(), Stop> {
+    let (mut pivot_row, mut pivot_magnitude) = (k, a[(k, k)].abs());
+    let mut tied = false;
+    // Over 0..N with the triangle selected by a condition, which a constant `k` decides.
+    for i in 0..N {
+        if i > k {
+            let magnitude = a[(i, k)].abs();
+            if magnitude > pivot_magnitude {
+                (pivot_row, pivot_magnitude) = (i, magnitude);
+            }
+            tied |= magnitude == pivot_magnitude;
+        }
+    }
+    if pivot_magnitude.is_nan() || pivot_magnitude <= threshold {
+        return Err(Stop::Singular);
+    }
+    if SWAP {
+        a.swap_rows(k, pivot_row);
+        x.swap_rows(k, pivot_row);
+        order.swap(k, pivot_row);
+    } else if pivot_row != k || tied {
+        return Err(Stop::NeedsSwap);
+    }
+    // One division per pivot, kept for the back substitution too: multiplications by it
+    // shorten the chain of dependent divisions (rounding changes by an ulp).
+    reciprocals[k] = 1.0 / a[(k, k)];
+    for i in 0..N {
+        if i > k {
+            let factor = a[(i, k)] * reciprocals[k];
+            for j in 0..N {
+                if j > k {
+                    a[(i, j)] -= factor * a[(k, j)];
+                }
+            }
+            x[i] -= factor * x[k];
+        }
+    }
+    Ok(())
 }
 
 /// `matrix^-1`, column by column with [`solve`] (made once per run, for the paper's scheme).
@@ -423,6 +509,75 @@ mod tests {
         assert!((x - expected).amax() < 1e-15);
         let inverse = inverse(matrix, 4.0).expect("regular");
         assert!((inverse * matrix - nalgebra::Matrix3::identity()).amax() < 1e-15);
+    }
+
+    #[test]
+    fn the_remembered_row_order_gives_the_pivoted_answer_bit_for_bit() {
+        // Every column's largest entry off the diagonal (as a surge-pitch coupling larger than
+        // the surge mass), entries of both signs and very different sizes.
+        let matrix = SMatrix::<f64, 6, 6>::from_fn(|i, j| {
+            let size = 10f64.powi(((i + j) % 5) as i32);
+            let entry = size * ((i * 7 + j * 3) % 11 + 1) as f64 / 11.0;
+            let dominant = if j == (i + 2) % 6 {
+                1e6 * (i + 1) as f64
+            } else {
+                0.0
+            };
+            if (i + 2 * j) % 3 == 0 {
+                dominant - entry
+            } else {
+                dominant + entry
+            }
+        });
+        let rhs = SVector::<f64, 6>::from_fn(|i, _| (i as f64 - 2.5) * 1e3);
+        let scale = largest_magnitude(matrix.as_slice());
+        let mut swapped = std::array::from_fn(|i| i);
+        let pivoted = eliminate::<6, true>(matrix, rhs, scale, &mut swapped).expect("regular");
+        assert_ne!(swapped, [0, 1, 2, 3, 4, 5], "the test needs swaps");
+        assert!((matrix * pivoted - rhs).amax() < 1e-12 * rhs.amax());
+        // From the natural order: redone with the swaps, whose order is kept; in that order no
+        // swap is needed. Both give partial pivoting's bits.
+        let mut order = std::array::from_fn(|i| i);
+        assert_eq!(
+            solve_in_order(matrix, rhs, scale, &mut order),
+            Some(pivoted)
+        );
+        assert_eq!(order, swapped);
+        let ordered = SMatrix::<f64, 6, 6>::from_fn(|i, j| matrix[(order[i], j)]);
+        let ordered_rhs = SVector::<f64, 6>::from_fn(|i, _| rhs[order[i]]);
+        assert_eq!(
+            eliminate::<6, false>(ordered, ordered_rhs, scale, &mut [0; 6]),
+            Ok(pivoted)
+        );
+        assert_eq!(
+            solve_in_order(matrix, rhs, scale, &mut order),
+            Some(pivoted)
+        );
+        // Another matrix's order is noticed and replaced.
+        let mut stale = [5, 4, 3, 2, 1, 0];
+        assert_eq!(
+            solve_in_order(matrix, rhs, scale, &mut stale),
+            Some(pivoted)
+        );
+        assert_eq!(stale, swapped);
+        // A tie is left to the swaps.
+        let tie = nalgebra::Matrix2::new(1.0, 2.0, -1.0, 3.0);
+        assert_eq!(
+            eliminate::<2, false>(tie, Vector2::new(1.0, 1.0), 3.0, &mut [0; 2]),
+            Err(Stop::NeedsSwap)
+        );
+        // Beyond the unrolled columns, the loop's: a 10x10 system that needs swaps.
+        let large = SMatrix::<f64, 10, 10>::from_fn(|i, j| {
+            let dominant = if j == (i + 3) % 10 {
+                50.0 + i as f64
+            } else {
+                0.0
+            };
+            dominant + ((i * 5 + j * 7) % 13) as f64 / 13.0
+        });
+        let expected = SVector::<f64, 10>::from_fn(|i, _| 1.0 + i as f64);
+        let x = solve(large, large * expected, 60.0).expect("regular");
+        assert!((x - expected).amax() < 1e-13 * expected.amax());
     }
 
     #[test]
