@@ -709,11 +709,6 @@ impl MorisonModel {
         };
         let cg = self.cg_above_keel;
         let mut total = Resultant::new(ramp);
-        // The point loads first: their evaluations then overlap with the strips' loop.
-        let keel = column.at(-cg);
-        let keel_force = self.keel_pressure_area * keel.dynamic_pressure
-            + self.keel_added_mass * keel.acceleration.dot(&frame.axis);
-        total.add_axial(-cg, ramp * keel_force);
         if wetted >= self.height {
             let lever = self.height - cg;
             let pressure = column.at(lever).dynamic_pressure;
@@ -727,6 +722,34 @@ impl MorisonModel {
                 Ok(samples) => samples,
                 Err(_) => own.insert(LineKinematics::ZERO),
             };
+            // The strip the surface cuts (in the highest wetted section) and the keel, sampled
+            // as one line of two points, the strip's first (where a table of one strip reads
+            // it), rather than one sampling each.
+            let cut = self
+                .sections
+                .iter()
+                .take_while(|group| group.bottom < wetted)
+                .last()
+                .and_then(|group| Some((group, self.cut_strip(group, wetted)?)));
+            let keel = match &cut {
+                Some((group, strip)) => {
+                    let to_keel = -cg - strip.lever;
+                    column.sample(strip.lever, to_keel, 2, Pressure::Needed, samples);
+                    if group.tapered() {
+                        total.add_strips::<true>(column.frame, strip.slices(), samples);
+                    } else {
+                        total.add_strips::<false>(column.frame, strip.slices(), samples);
+                    }
+                    samples.get(1)
+                }
+                None => {
+                    column.sample(-cg, 0.0, 1, Pressure::Needed, samples);
+                    samples.get(0)
+                }
+            };
+            let keel_force = self.keel_pressure_area * keel.dynamic_pressure
+                + self.keel_added_mass * keel.acceleration.dot(&frame.axis);
+            total.add_axial(-cg, ramp * keel_force);
             for group in &self.sections {
                 if group.bottom >= wetted {
                     break;
@@ -746,10 +769,37 @@ impl MorisonModel {
         total.generalized(&frame)
     }
 
-    /// The strips of `group` wetted up to `wetted` (m above the keel), with the axial pressures
-    /// on their tapers if `TAPERED`: the whole ones sampled along the axis
-    /// ([`WaveField::sample_line`]), [`CHUNK`] at a time, and the one the surface cuts over its
-    /// wetted part, all through [`Resultant::add_strips`].
+    /// The number of strips of `group` wholly below `wetted` (m above the keel).
+    fn whole_strips(group: &SectionStrips, wetted: f64) -> usize {
+        if wetted >= group.top {
+            group.count
+        } else {
+            // Truncation is the floor of this non-negative ratio.
+            (((wetted - group.bottom) / group.spacing) as usize).min(group.count)
+        }
+    }
+
+    /// The strip of `group` that the surface cuts at `wetted` (m above the keel), over its
+    /// wetted part, if any.
+    fn cut_strip(&self, group: &SectionStrips, wetted: f64) -> Option<Strip> {
+        let full = Self::whole_strips(group, wetted);
+        let lower = group.bottom + group.spacing * full as f64;
+        (full < group.count && wetted > lower).then(|| {
+            Strip::new(
+                &group.section,
+                group.bottom,
+                lower,
+                wetted,
+                self.density,
+                self.cg_above_keel,
+            )
+        })
+    }
+
+    /// The whole strips of `group` below `wetted` (m above the keel), with the axial pressures
+    /// on their tapers if `TAPERED`, sampled along the axis ([`WaveField::sample_line`]),
+    /// [`CHUNK`] at a time, through [`Resultant::add_strips`] (the strip the surface cuts is
+    /// [`MorisonModel::loads`]'s).
     #[inline(always)]
     fn add_section<const TAPERED: bool, W: WaveField>(
         &self,
@@ -759,31 +809,13 @@ impl MorisonModel {
         samples: &mut LineKinematics,
         total: &mut Resultant,
     ) {
-        let full = if wetted >= group.top {
-            group.count
-        } else {
-            // Truncation is the floor of this non-negative ratio.
-            (((wetted - group.bottom) / group.spacing) as usize).min(group.count)
-        };
-        let lower = group.bottom + group.spacing * full as f64;
+        let full = Self::whole_strips(group, wetted);
         // Only a taper's strips carry an axial pressure load.
         let pressure = if TAPERED {
             Pressure::Needed
         } else {
             Pressure::Unneeded
         };
-        if full < group.count && wetted > lower {
-            let partial = Strip::new(
-                &group.section,
-                group.bottom,
-                lower,
-                wetted,
-                self.density,
-                self.cg_above_keel,
-            );
-            column.sample(partial.lever, group.spacing, 1, pressure, samples);
-            total.add_strips::<TAPERED>(column.frame, partial.slices(), samples);
-        }
         for done in (0..full).step_by(CHUNK) {
             let first = group.first + done;
             let count = (full - done).min(CHUNK);

@@ -723,6 +723,12 @@ fn loads_match_the_strip_by_strip_jacobian_sum() {
             Vector6::new(1.5, -1.0, 0.6, -0.03, 0.04, 0.02),
             1000.9,
         ),
+        // The top under water: no strip is cut, the keel is sampled alone.
+        (
+            Vector6::new(1.0, 0.5, -40.0, 0.01, 0.02, 0.0),
+            Vector6::new(0.2, 0.1, -0.1, 0.0, 0.003, 0.0),
+            21.7,
+        ),
     ];
     let spar = PaperSpar::new(1.0, 2.0).unwrap();
     for (hull, height) in [(spar.hull.clone(), 7.0), (stepped_hull(), 16.0)] {
