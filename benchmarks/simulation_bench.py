@@ -8,7 +8,7 @@
    (plus the labelled Dataset); target under 50 ms.
 2. NumPy: ``benchmarks/numpy_reference.py``, the same model and step in vectorized NumPy, on
    --numpy-steps steps (default 1000, 50 s) of paper-A, extrapolated per step to 72,000; its
-   --iterations load evaluations per step (default 1: spardyn averages 1.02 at 0.01 %).
+   --iterations load evaluations per step (default 1: spardyn averages 1.000 at 0.01 % on paper-A).
 3. spardyn in an irregular sea: ``paper-jonswap`` (paper-A in a 3-hour JONSWAP sea, 200
    components, 112,000 steps of 0.1 s) through ``spardyn._native.simulate``; target under 1 s.
    The instruction set the wave sums run on is printed (``spardyn.instruction_set``).

@@ -159,9 +159,9 @@ impl Kinematics {
 ///
 /// The points are taken [`POINT_LANES`] at a time, side by side in packed registers (one lane
 /// a point, [`accumulate`]), and the lanes are summed in [`PointForces::generalized`]: the same
-/// order in every build of [`spardyn_isa::multiversion!`]. The first block is stored rather
-/// than added, so that a `PointForces` kept from one evaluation to the next is never cleared
-/// (2 kB of zeros an evaluation otherwise).
+/// order in every build of [`spardyn_isa::multiversion!`]. The first block after
+/// [`PointForces::clear`] is stored rather than added, so that a `PointForces` kept from one
+/// evaluation to the next is never zeroed (2 kB an evaluation otherwise).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PointForces {
     /// The points added since the last block was accumulated.
@@ -302,8 +302,7 @@ fn total(lanes: &PointLanes) -> f64 {
 }
 
 impl PointForces {
-    /// Forgets the forces added since the last [`PointForces::generalized`] (after an
-    /// evaluation that stopped halfway), without writing over the sums.
+    /// Starts a new sum: forgets the forces added so far, without writing over the sums.
     pub fn clear(&mut self) {
         self.pending.count = 0;
         self.blocks = 0;
@@ -356,16 +355,15 @@ impl PointForces {
         block.count = 0;
     }
 
-    /// `(Q, dQ/dx)` of the forces added since the last call, at the pose of `kinematics` (the
-    /// one they were added at); the sums then start over. Taken by reference, as the sums are
-    /// 2 kB.
+    /// `(Q, dQ/dx)` of the forces added since the last [`PointForces::clear`] (or since
+    /// creation), at the pose of `kinematics` (the one they were added at). Taken by reference,
+    /// as the sums are 2 kB.
     #[must_use]
     pub fn generalized(&mut self, kinematics: &Kinematics) -> (Vector6<f64>, Matrix6<f64>) {
         self.flush(kinematics);
         if self.blocks == 0 {
             return (Vector6::zeros(), Matrix6::zeros());
         }
-        self.blocks = 0;
         let lanes = &self.sums;
         let sum = |m: &[[PointLanes; 3]; 3]| {
             let mut total3 = [[0.0; 3]; 3];
@@ -497,7 +495,7 @@ mod tests {
                 };
                 prop_assert!((sum_Q - Q).amax() < 1e-9 * (1.0 + Q.amax()));
                 prop_assert!((sum_dQ - expected).amax() < 1e-9 * (1.0 + expected.amax()));
-                // Kept and reused, after a finished sum and after one cleared halfway, the
+                // Kept and cleared, after a finished sum and after one abandoned halfway, the
                 // sums are a fresh one's, bit for bit.
                 let reused = isa.run(|| {
                     let mut sum = PointForces::default();
@@ -505,6 +503,7 @@ mod tests {
                         sum.add(&k, r, &(3.0 * F), A);
                     }
                     let _ = sum.generalized(&k);
+                    sum.clear();
                     for (r, F, A) in &points[..5] {
                         sum.add(&k, r, F, &A.transpose());
                     }

@@ -619,8 +619,8 @@ mod tests {
 
     #[test]
     fn the_elevation_is_the_amplitude_times_the_cosine_of_the_phase_in_every_build() {
-        // Against the standard library's cos, over three hours of a record (phases to 1.5e3
-        // rad) at points up to a kilometre away: a few ulp of the amplitude.
+        // Against the standard library's cos, over three hours of a record (phases to 5.4e3
+        // rad) at points up to 500 m away: a few ulp of the amplitude.
         let wave = AiryWave::new(7.0, 12.5, 0.3, 914.4, 9.81).unwrap();
         for isa in InstructionSet::ALL {
             for i in 0..2000 {

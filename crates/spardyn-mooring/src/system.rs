@@ -301,7 +301,6 @@ impl MooringSystem {
             ));
         }
         let forces = &mut state.forces;
-        // An evaluation that returned an error left its first lines in.
         forces.clear();
         let ez = Vector3::z();
         for (index, ((moored, reference), slot)) in self

@@ -339,7 +339,7 @@ fn solve<const N: usize>(
     rhs: SVector<f64, N>,
     scale: f64,
 ) -> Option<SVector<f64, N>> {
-    solve_in_order(matrix, rhs, scale, &mut std::array::from_fn(|i| i))
+    eliminate::<N, true>(matrix, rhs, scale, &mut std::array::from_fn(|i| i)).ok()
 }
 
 /// [`solve`], with the rows taken in `order` first. Partial pivoting's row order hardly ever
@@ -429,8 +429,10 @@ fn column<const N: usize, const SWAP: bool>(
     order: &mut [usize; N],
     threshold: f64,
 ) -> Result<(), Stop> {
-    let (mut pivot_row, mut pivot_magnitude) = (k, a[(k, k)].abs());
-    let mut tied = false;
+    let diagonal = a[(k, k)].abs();
+    let (mut pivot_row, mut pivot_magnitude) = (k, diagonal);
+    // Whether the diagonal entry is strictly the largest (false past a NaN, left to the swaps).
+    let mut strict = true;
     // Over 0..N with the triangle selected by a condition, which a constant `k` decides.
     for i in 0..N {
         if i > k {
@@ -438,7 +440,7 @@ fn column<const N: usize, const SWAP: bool>(
             if magnitude > pivot_magnitude {
                 (pivot_row, pivot_magnitude) = (i, magnitude);
             }
-            tied |= magnitude == pivot_magnitude;
+            strict &= magnitude < diagonal;
         }
     }
     if pivot_magnitude.is_nan() || pivot_magnitude <= threshold {
@@ -448,7 +450,7 @@ fn column<const N: usize, const SWAP: bool>(
         a.swap_rows(k, pivot_row);
         x.swap_rows(k, pivot_row);
         order.swap(k, pivot_row);
-    } else if pivot_row != k || tied {
+    } else if !strict {
         return Err(Stop::NeedsSwap);
     }
     // One division per pivot, kept for the back substitution too: multiplications by it

@@ -104,7 +104,7 @@ fn table_reports_the_solver_errors() {
 fn a_patch_takes_its_nodes_values_and_slopes_at_the_corners() {
     // Arbitrary node data on a cell of side 0.25 m: the bicubic Hermite patch has each
     // corner's f, df/dspan and df/dheight (the C1 match of the module docs), for H and V, in
-    // every build.
+    // every build, to rounding (1e-13 of each; 1e-9 would pass a wrong coefficient of 1e-3 N).
     let h = 0.25;
     let node = |a: f64, b: f64| Node {
         values: [
@@ -135,7 +135,7 @@ fn a_patch_takes_its_nodes_values_and_slopes_at_the_corners() {
             };
             for f in 0..2 {
                 let [value, d_span, d_height, _] = nodes[a][b].values[f];
-                let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * y.abs().max(1.0);
+                let close = |x: f64, y: f64| (x - y).abs() <= 1e-13 * y.abs().max(1.0);
                 assert!(close(forces[f], value), "{isa:?} ({a}, {b}) f{f}");
                 assert!(
                     close(stiffness[(f, 0)], d_span / h),
