@@ -1,11 +1,12 @@
 """A straightforward NumPy implementation of spardyn's time step, for an honest speed ratio.
 
 The same model as the Rust core for a single uniform cylinder (the paper's spar), written the
-way a careful engineer would in NumPy, vectorized over the strips and the lines but without
-heroics (no numba, no hand-fused loops):
+way a careful engineer would in NumPy, vectorized over the integration nodes and the lines but
+without heroics (no numba, no hand-fused loops):
 
-- Airy kinematics in finite depth at the displaced strips, Wheeler stretching to the surface
-  where the displaced axis meets it (a secant iteration), Morison inertia ``Cm rho A du/dt`` and
+- Airy kinematics in finite depth at the displaced nodes of Simpson's rule along the wetted
+  axis, Wheeler stretching to the surface where the displaced axis meets it (a secant
+  iteration), Morison inertia ``Cm rho A du/dt`` and
   drag ``rho Cd D |u_n - v_n| (u_n - v_n) / 2`` normal to the axis, the dynamic pressure and the
   keel disc's inertia on the keel, the ramp on the kinematics; generalized forces ``J^T F``;
 - four multi-segment elastic catenaries (mooring line, clump, anchor line, frictionless seabed,
@@ -78,10 +79,10 @@ class Reference:
         self.acceleration_scale = self.omega**2 * self.a / (1 - e2kh)
         self.pressure_scale = self.g * self.a / (1 + e2kh)
 
-        # Strips over the whole hull (keel to top), midpoint rule.
-        n = hydro["strip_count"]
-        self.spacing = self.height / n
-        self.levers = (np.arange(n) + 0.5) * self.spacing - self.cg
+        # Composite Simpson rule from the keel to the waterline on an even number of intervals.
+        n = hydro["strip_count"] + hydro["strip_count"] % 2
+        self.unit_weights = np.where(np.arange(n + 1) % 2 == 1, 4.0, 2.0) / 3
+        self.unit_weights[[0, -1]] = 1 / 3
         self.inertia_per_length = section["inertia_coefficient"] * self.rho * self.area
         self.drag_per_length = 0.5 * self.rho * section["drag_coefficient"] * self.D
         self.keel_added_mass = self.rho * self.D**3 / 6
@@ -262,14 +263,11 @@ class Reference:
         if 0 < wetted < self.height:
             eta = (origin + axis * (wetted - self.cg))[2]
 
-        # Strips below the surface: the full ones and the part of the one it cuts.
-        full = min(int(wetted // self.spacing), len(self.levers))
-        levers, lengths = self.levers[:full], np.full(full, self.spacing)
-        if wetted > full * self.spacing:
-            levers = np.append(levers, 0.5 * (full * self.spacing + wetted) - self.cg)
-            lengths = np.append(lengths, wetted - full * self.spacing)
-        points = np.append(levers, -self.cg)  # the keel last
-        p = origin + np.outer(points, axis)
+        # The nodes from the keel (the first) to the surface, each weighing its strip's length.
+        spacing = wetted / (len(self.unit_weights) - 1)
+        levers = np.arange(len(self.unit_weights)) * spacing - self.cg
+        lengths = self.unit_weights * spacing
+        p = origin + np.outer(levers, axis)
         scale = self.h / (self.h + eta)
         z = (p[:, 2] - eta) * scale  # Wheeler
         rising = np.exp(self.k * z)
@@ -295,19 +293,18 @@ class Reference:
                 -ramp * self.acceleration_scale * sinh * cos,
             ]
         )
-        pressure = ramp * self.pressure_scale * cosh[-1] * cos[-1]
+        pressure = ramp * self.pressure_scale * cosh[0] * cos[0]
 
-        strips = slice(0, len(levers))
-        relative = u[strips] - (v[:3] + np.outer(levers, spin))
+        relative = u - (v[:3] + np.outer(levers, spin))
         along = relative @ axis
         normal_speed = np.sqrt(np.maximum(np.einsum("ij,ij->i", relative, relative) - along * along, 0.0))
         f = (
-            du[strips] * (self.inertia_per_length * lengths)[:, None]
+            du * (self.inertia_per_length * lengths)[:, None]
             + relative * (self.drag_per_length * lengths * normal_speed)[:, None]
         )
         force = f.sum(axis=0)
         moment = levers @ f
-        keel = self.rho * self.area * pressure + self.keel_added_mass * (du[-1] @ axis)
+        keel = self.rho * self.area * pressure + self.keel_added_mass * (du[0] @ axis)
         force = force - axis * (force @ axis) + axis * keel
         moment = moment - axis * (moment @ axis) + axis * (keel * -self.cg)
         return np.concatenate([force, lever_directions @ moment])

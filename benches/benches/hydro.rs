@@ -3,8 +3,9 @@
 //! 914.4 m of water, at a small offset pose (surge 5 m, heave -0.5 m, pitch 0.03 rad) moving
 //! slowly.
 //!
-//! `strips/N`: the regular wave's recurrence along the strips, Wheeler stretching, N strips.
-//! `stretching/*`: 40 strips, each stretching. `upright`: the hull at rest (the waterline needs
+//! `strips/N`: the regular wave's recurrence along the nodes, Wheeler stretching, N Simpson
+//! intervals (N + 1 nodes). `stretching/*`: 22 intervals (the paper's cases), each stretching.
+//! `upright`: the hull at rest (the waterline needs
 //! one elevation). `pointwise`: the same wave through the trait's per-point default, to show what
 //! the recurrence buys.
 
@@ -46,7 +47,7 @@ fn loads(criterion: &mut Criterion) {
     let kinematics = Kinematics::new(&x);
     let t = 3.1;
     let mut group = criterion.benchmark_group("morison_loads");
-    for strip_count in [20, 40, 80] {
+    for strip_count in [22, 40, 80] {
         let model = model(&spar, strip_count, Stretching::Wheeler);
         group.bench_function(format!("strips/{strip_count}"), |b| {
             b.iter(|| {
@@ -66,7 +67,7 @@ fn loads(criterion: &mut Criterion) {
         ("none", Stretching::None),
         ("extrapolation", Stretching::Extrapolation),
     ] {
-        let model = model(&spar, 40, stretching);
+        let model = model(&spar, 22, stretching);
         group.bench_function(format!("stretching/{name}"), |b| {
             b.iter(|| {
                 model.loads(
@@ -80,7 +81,7 @@ fn loads(criterion: &mut Criterion) {
             });
         });
     }
-    let model = model(&spar, 40, Stretching::Wheeler);
+    let model = model(&spar, 22, Stretching::Wheeler);
     let rest = Vector6::zeros();
     let upright = Kinematics::new(&rest);
     group.bench_function("upright", |b| {

@@ -19,7 +19,7 @@
 //!   current), `Spar::restoring` (mooring evaluate and the linear terms);
 //! - `load/mooring`: `MooringSystem::evaluate_at`, four lines, force and 6x6 stiffness, from
 //!   the line tables (filled on the first calls); `load/mooring_lines_solved` solving them;
-//! - `load/morison`: `MorisonModel::loads`, 40 strips;
+//! - `load/morison`: `MorisonModel::loads`, 22 Simpson intervals;
 //! - `load/kinematics`: `Kinematics::new`;
 //! - `output/waterline`: `MorisonModel::waterline`, the wave elevation `run` records at every
 //!   instant (with a second `Kinematics::new` there).

@@ -371,7 +371,7 @@ _SCHEMA = _Table(
                 "inertia_coefficient": _Field(_number(ge=1.0), 2.0),
                 "stretching": _Field(_choice("wheeler", "none", "extrapolation"), "wheeler"),
                 "heave_added_mass": _Field(_choice("keel_disk", "none", "lateral"), "keel_disk"),
-                "strip_count": _Field(_integer(ge=1, le=10000), 40),
+                "strip_count": _Field(_integer(ge=1, le=10000), 22),
             }
         ),
         "waves": _Tagged("kind", "regular", _WAVE_KINDS),

@@ -1435,10 +1435,11 @@ CHOICES: tuple[Choice, ...] = (
     ),
     Choice(
         "strip_count",
-        "Strips along the draft",
+        "Integration intervals along the draft",
         "hydrodynamics.strip_count",
-        "A numerical choice: the Morison loads are integrated over 40 strips; 80 shows the integration is converged.",
-        (("80 strips", {"hydrodynamics.strip_count": 80}),),
+        "A numerical choice: the Morison loads are integrated along the wetted hull by Simpson's rule on 22 "
+        "intervals; 80 shows the integration is converged.",
+        (("80 intervals", {"hydrodynamics.strip_count": 80}),),
         _STEADY,
     ),
     Choice(

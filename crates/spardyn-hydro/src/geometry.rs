@@ -69,17 +69,58 @@ pub fn circle_area(diameter: f64) -> f64 {
     0.25 * PI * diameter * diameter
 }
 
-/// A slice of the hull axis, for integrals over strips ([`Hull::strips`]).
+/// A node of the Morison integration along the hull axis ([`Hull::nodes`]): `int f dzeta` is
+/// `sum weight f(height)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AxisStrip {
-    /// Height of the strip's centre above the keel (m).
-    pub centre: f64,
-    /// Length along the axis (m).
-    pub length: f64,
-    /// Diameter at the centre (m): the midpoint rule.
+pub struct AxisNode {
+    /// Height above the keel (m).
+    pub height: f64,
+    /// Quadrature weight (m).
+    pub weight: f64,
+    /// Diameter at the node (m).
     pub diameter: f64,
-    /// The section the strip lies in (its Morison coefficients).
+    /// The section the node lies in (its Morison coefficients).
     pub section: Section,
+}
+
+/// The composite Simpson rule on `[lower, lower + intervals spacing]`: the nodes
+/// `lower + j spacing`, `j = 0..=intervals` (`intervals` even), with the weights
+/// `spacing / 3 (1, 4, 2, 4, ..., 2, 4, 1)`; the error is `(upper - lower) spacing^4 f^(4) / 180`
+/// for a smooth `f`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Simpson {
+    pub lower: f64,
+    pub spacing: f64,
+    pub intervals: usize,
+}
+
+impl Simpson {
+    /// `intervals` (even, at least 2) intervals over `[lower, upper]`.
+    pub fn new(lower: f64, upper: f64, intervals: usize) -> Self {
+        debug_assert!(intervals >= 2 && intervals.is_multiple_of(2));
+        Self {
+            lower,
+            spacing: (upper - lower) / intervals as f64,
+            intervals,
+        }
+    }
+
+    /// Height of node `j` (m).
+    pub fn position(&self, j: usize) -> f64 {
+        self.lower + self.spacing * j as f64
+    }
+
+    /// Weight of node `j` (m).
+    pub fn weight(&self, j: usize) -> f64 {
+        let third = self.spacing / 3.0;
+        if j == 0 || j == self.intervals {
+            third
+        } else if j % 2 == 1 {
+            4.0 * third
+        } else {
+            2.0 * third
+        }
+    }
 }
 
 /// The validated hull: sections from the keel up, the draft and the height of the CG.
@@ -181,34 +222,37 @@ impl Hull {
         Some(section.diameter_at(height - bottom))
     }
 
-    /// The hull from the keel up to `top` (m above the keel, clipped to the hull) cut into
-    /// the Morison model's strips: `count` strips shared among the sections by
-    /// `allocate_strips`, evenly spaced within each, the last one the wetted part of the
-    /// strip `top` cuts.
+    /// The Morison model's integration nodes from the keel up to `top` (m above the keel,
+    /// clipped to the hull): `count` intervals shared among the sections by
+    /// [`section_intervals`], each section's wetted part integrated by the composite Simpson
+    /// rule on its own (the diameter and the coefficients may jump between sections).
     #[must_use]
-    pub fn strips(&self, count: usize, top: f64) -> Vec<AxisStrip> {
+    pub fn nodes(&self, count: usize, top: f64) -> Vec<AxisNode> {
         let lengths: Vec<f64> = self.sections.iter().map(|s| s.length).collect();
-        let counts = allocate_strips(&lengths, count);
         let top = top.clamp(0.0, self.height);
-        let mut strips = Vec::with_capacity(count);
-        for ((&bottom, section), count) in self.bottoms.iter().zip(&self.sections).zip(counts) {
-            let spacing = section.length / count as f64;
-            for i in 0..count {
-                let lower = bottom + spacing * i as f64;
-                let upper = (lower + spacing).min(top);
-                if upper <= lower {
-                    return strips;
-                }
-                let centre = 0.5 * (lower + upper);
-                strips.push(AxisStrip {
-                    centre,
-                    length: upper - lower,
-                    diameter: section.diameter_at(centre - bottom),
-                    section: *section,
-                });
+        let mut nodes = Vec::new();
+        for ((&bottom, section), intervals) in self
+            .bottoms
+            .iter()
+            .zip(&self.sections)
+            .zip(section_intervals(&lengths, count))
+        {
+            let upper = top.min(bottom + section.length);
+            if upper <= bottom {
+                break;
             }
+            let rule = Simpson::new(bottom, upper, intervals);
+            nodes.extend((0..=intervals).map(|j| {
+                let height = rule.position(j);
+                AxisNode {
+                    height,
+                    weight: rule.weight(j),
+                    diameter: section.diameter_at(height - bottom),
+                    section: *section,
+                }
+            }));
         }
-        strips
+        nodes
     }
 
     /// `int_from^to f(zeta, section, D(zeta)) dzeta` over the hull between heights `from` and
@@ -280,7 +324,16 @@ impl Hull {
     }
 }
 
-/// Strips per section: proportional to length (largest remainder), at least one each.
+/// Simpson intervals per section: `total` shared in proportion to the sections' lengths
+/// (largest remainder, at least one each), each share rounded up to an even number.
+pub(crate) fn section_intervals(lengths: &[f64], total: usize) -> Vec<usize> {
+    allocate_strips(lengths, total)
+        .into_iter()
+        .map(|count| count + count % 2)
+        .collect()
+}
+
+/// Shares of `total` in proportion to `lengths` (largest remainder), at least one each.
 pub(crate) fn allocate_strips(lengths: &[f64], total: usize) -> Vec<usize> {
     let height: f64 = lengths.iter().sum();
     let ideal: Vec<f64> = lengths.iter().map(|l| total as f64 * l / height).collect();
@@ -385,27 +438,53 @@ mod tests {
     }
 
     #[test]
-    fn strips_cover_the_hull_up_to_the_top_and_split_at_sections() {
+    fn nodes_integrate_each_wetted_section_by_simpsons_rule() {
         let hull = stepped_hull(0.5);
-        // 4 strips over sections of 10, 20 and 15 m: 0.89, 1.78 and 1.33 ideal, so 1, 2, 1
-        // (largest remainder); cut at 10, 20, 30, and the last one at the top, 40.
-        let strips = hull.strips(4, 40.0);
-        let ends: Vec<f64> = strips.iter().map(|s| s.centre + 0.5 * s.length).collect();
-        for (end, want) in ends.iter().zip([10.0, 20.0, 30.0, 40.0]) {
-            assert_relative_eq!(*end, want, epsilon = 1e-12);
+        // 4 intervals over sections of 10, 20 and 15 m: 0.89, 1.78 and 1.33 ideal, so 1, 2, 1
+        // (largest remainder), each rounded up to 2; the top section wetted up to 40 m.
+        let nodes = hull.nodes(4, 40.0);
+        let heights: Vec<f64> = nodes.iter().map(|n| n.height).collect();
+        let want = [0.0, 5.0, 10.0, 10.0, 20.0, 30.0, 30.0, 35.0, 40.0];
+        assert_eq!(heights.len(), want.len());
+        for (height, want) in heights.iter().zip(want) {
+            assert_relative_eq!(*height, want, epsilon = 1e-12);
         }
-        assert_eq!(ends.len(), 4);
-        let wetted: f64 = strips.iter().map(|s| s.length).sum();
-        assert_relative_eq!(wetted, 40.0, epsilon = 1e-12);
-        assert_relative_eq!(strips[2].diameter, 12.0 - 6.0 * (25.0 - 10.0) / 20.0);
-        assert_eq!(strips[3].section.drag_coefficient, 0.5);
-        // Midpoint volume of the cylinders is exact.
+        let weights: Vec<f64> = nodes.iter().map(|n| n.weight).collect();
+        for (weight, want) in weights
+            .iter()
+            .zip([5.0, 20.0, 5.0, 10.0, 40.0, 10.0, 5.0, 20.0, 5.0])
+        {
+            assert_relative_eq!(*weight, want / 3.0, epsilon = 1e-12);
+        }
+        assert_relative_eq!(nodes[4].diameter, 9.0);
+        assert_eq!(nodes[6].section.drag_coefficient, 0.5);
+        // Exact for the frustum's volume (a quadratic in the height) and for a cubic.
+        let volume = |nodes: &[AxisNode]| -> f64 {
+            nodes
+                .iter()
+                .map(|n| n.weight * circle_area(n.diameter))
+                .sum()
+        };
         assert_relative_eq!(
-            strips[0].length * circle_area(strips[0].diameter),
-            circle_area(12.0) * 10.0
+            volume(&nodes[3..6]),
+            PI * 20.0 * (36.0 + 18.0 + 9.0) / 3.0,
+            max_relative = 1e-14
         );
-        assert!(hull.strips(40, -1.0).is_empty());
-        assert_eq!(hull.strips(40, 100.0).len(), 40);
+        let cubic: f64 = nodes[..3].iter().map(|n| n.weight * n.height.powi(3)).sum();
+        assert_relative_eq!(cubic, 1e4 / 4.0, max_relative = 1e-14);
+        // A quartic is not exact: the error is (b - a) h^4 f^(4) / 180 = 10 * 5^4 * 24 / 180.
+        let quartic: f64 = nodes[..3].iter().map(|n| n.weight * n.height.powi(4)).sum();
+        assert_relative_eq!(
+            quartic - 1e5 / 5.0,
+            10.0 * 625.0 * 24.0 / 180.0,
+            max_relative = 1e-12
+        );
+        assert!(hull.nodes(40, -1.0).is_empty());
+        // Cut by the top at 25 m, the frustum's two intervals span its wetted 15 m.
+        let cut = hull.nodes(4, 25.0);
+        assert_eq!(cut.len(), 6);
+        assert_relative_eq!(cut[4].height, 17.5, epsilon = 1e-12);
+        assert_relative_eq!(cut[5].height, 25.0, epsilon = 1e-12);
     }
 
     #[test]

@@ -56,10 +56,11 @@
 //!   hull, up to 0.3 % of the surge force for the paper's spar pitched 0.04 rad, and it keeps
 //!   the stretched strips evenly spaced); `Extrapolation` holds the `z = 0` values above
 //!   `z = 0`; `None` integrates to `z = 0`.
-//! - **Strips**: the total count is shared among the sections in proportion to their lengths
-//!   (at least one each) and covers the whole hull, keel to top; the strip the surface cuts is
-//!   integrated over its wetted part (midpoint rule, second order: 0.08 % in surge and 0.16 %
-//!   in pitch for the paper's spar with 40 strips).
+//! - **Strips**: `strip_count` intervals shared among the sections in proportion to their
+//!   lengths (at least one each, rounded up to even), each section's wetted part, up to the
+//!   surface, integrated by the composite Simpson rule (fourth order: 2e-5 in surge and 8e-5 in
+//!   pitch for the paper's spar at rest with 20 intervals, where 40 midpoint strips gave 8e-4
+//!   and 1.6e-3).
 //! - **Dynamic pressure** in [`FluidKinematics`] is per unit density (`p/rho`, m^2/s^2): a wave
 //!   field is kinematic; the Morison model multiplies by `rho`.
 //! - **Validation**: `Cm >= 1` (a smaller value is a negative added mass), `Cd >= 0`, the draft

@@ -2,9 +2,10 @@
 //! horizontal-facing areas, integrated up to the instantaneous free surface (MODEL.md section 4,
 //! paper eqs. 29-31).
 //!
-//! The hull axis is cut into strips once ([`MorisonModel::new`]); every call of
-//! [`MorisonModel::loads`] places them at the displaced pose. For a strip of length `dl`,
-//! diameter `D`, area `A = pi D^2 / 4`, centre `r = (0, 0, zeta - zeta_G)` in body axes, with
+//! The loads per metre are integrated along the wetted axis by the composite Simpson rule:
+//! every call of [`MorisonModel::loads`] places its nodes on the displaced axis, each node the
+//! strip of its quadrature weight `dl` ([`Hull::nodes`]). For a strip of length `dl`,
+//! diameter `D`, area `A = pi D^2 / 4`, node `r = (0, 0, zeta - zeta_G)` in body axes, with
 //! `e` the displaced axis, `(.)_n = (.) - e (e . (.))` the part normal to it, `u`, `du/dt`, `p`
 //! the (ramped, stretched) fluid velocity, acceleration and dynamic pressure at the strip and
 //! `v_s = J(r) v` the strip's velocity:
@@ -33,9 +34,15 @@
 //!
 //! # Wetted length and stretching
 //! The wetted part of the axis runs from the keel to where the displaced axis crosses the
-//! ramped surface `eta(x, y, t)` (a secant iteration along the axis, converged to 1e-6 m; the
-//! strip that the surface cuts is integrated over its wetted part only, so the loads vary
-//! smoothly as the surface moves through it). With `eta_c` the elevation at that crossing
+//! ramped surface `eta(x, y, t)` (a secant iteration along the axis, converged to 1e-6 m).
+//! Each section's wetted part, from its lower end to its top or the crossing, carries its own
+//! composite Simpson rule on the section's share of `strip_count` intervals (even, at least
+//! two): the nodes are evenly spaced from the section's end to the crossing and move with it,
+//! so the loads vary smoothly as the surface rises and falls, and the last node sits on the
+//! surface. **Choice**: Simpson's rule (fourth order) rather than midpoint strips (second
+//! order); for the paper's spar at rest the surge and pitch loads of 20 intervals are within
+//! 2e-5 and 8e-5 of the closed form, against 8e-4 and 1.6e-3 for 40 midpoint strips (the
+//! paper's cases use 22: docs/validation.md). With `eta_c` the elevation at that crossing
 //! and `h` the water depth, a wetted point at height `z` takes the linear kinematics at `z'`:
 //!
 //! - [`Stretching::Wheeler`]: `z' = (z - eta_c) h / (h + eta_c)`, so `z = eta_c` maps to the
@@ -46,11 +53,10 @@
 //! **Choice:** the Wheeler elevation is the column's `eta_c`, not the elevation above each
 //! point. For an upright hull they are the same. A tilted hull's strip at depth `d` lies
 //! `d tilt` downwave, where the elevation differs by up to `a k d tilt`; for the paper's spar
-//! pitched 0.04 rad the surge force differs by up to 0.3 % (a test checks the bound), about the
-//! 40-strip discretization error and well within the Morison model's accuracy. In exchange
-//! the stretched strip positions stay evenly spaced, which the irregular sea exploits
-//! ([`WaveField::sample_line`]: geometric sequences along the line instead of an `exp` and a
-//! `sin_cos` per component and strip).
+//! pitched 0.04 rad the surge force differs by up to 0.3 % (a test checks the bound), well
+//! within the Morison model's accuracy. In exchange the stretched nodes stay evenly spaced,
+//! which the waves exploit ([`WaveField::sample_line`]: geometric sequences along the line
+//! instead of an `exp` and a `sin_cos` per component and node).
 //!
 //! # Heave
 //! **Choice** (the paper is silent, MODEL.md section 4): the vertical load is the dynamic
@@ -71,9 +77,9 @@ use spardyn_isa::{LANES, Lanes, MulAdd, lane_total, multiversion};
 
 use crate::error::HydroError;
 use crate::fluid::Fluid;
-use crate::geometry::{Hull, Section, allocate_strips, circle_area};
+use crate::geometry::{Hull, Section, Simpson, circle_area, section_intervals};
 use crate::mass::{HeaveAddedMass, keel_disk_added_mass};
-use crate::waves::{FluidKinematics, LineKinematics, Pressure, WaveField};
+use crate::waves::{LineKinematics, Pressure, WaveField};
 
 /// How the linear wave kinematics are carried up to the instantaneous free surface.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -139,8 +145,9 @@ impl StretchMap {
 /// Options of the Morison model.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct MorisonOptions {
-    /// Total number of strips over the whole hull, keel to top (at least one per section;
-    /// shared among the sections in proportion to their lengths).
+    /// Simpson intervals over the whole hull's wetted part, shared among the sections in
+    /// proportion to their lengths (at least one each, each share rounded up to an even
+    /// number); the name is the case file's key.
     pub strip_count: usize,
     /// How the kinematics reach the instantaneous surface.
     pub stretching: Stretching,
@@ -149,118 +156,101 @@ pub struct MorisonOptions {
 }
 
 impl Default for MorisonOptions {
-    /// 40 strips, Wheeler stretching, keel-disc heave added mass.
+    /// 22 intervals, Wheeler stretching, keel-disc heave added mass.
     fn default() -> Self {
         Self {
-            strip_count: 40,
+            strip_count: 22,
             stretching: Stretching::Wheeler,
             heave_added_mass: HeaveAddedMass::KeelDisk,
         }
     }
 }
 
-/// Constants of one strip (or of the wetted part of one).
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Strip {
-    /// Height of the strip's centre above the CG along the axis, `zeta - zeta_G` (m).
-    lever: f64,
-    /// `Cm rho A dl` (kg).
-    inertia: f64,
-    /// `0.5 rho Cd D dl` (kg/m).
-    drag: f64,
-    /// `rho (A_top - A_bottom)` (kg/m^3 m^2): times `p / rho`, the axial pressure on a taper.
-    pressure_area: f64,
-}
-
-impl Strip {
-    /// The strip of `section` (whose lower end is at `section_bottom`) between the heights
-    /// `lower` and `upper` above the keel (m), integrated by the midpoint rule.
-    fn new(
-        section: &Section,
-        section_bottom: f64,
-        lower: f64,
-        upper: f64,
-        density: f64,
-        cg: f64,
-    ) -> Self {
-        let middle = 0.5 * (lower + upper);
-        let length = upper - lower;
-        let diameter = section.diameter_at(middle - section_bottom);
-        let area_at = |height: f64| circle_area(section.diameter_at(height - section_bottom));
-        Self {
-            lever: middle - cg,
-            inertia: section.inertia_coefficient * density * circle_area(diameter) * length,
-            drag: 0.5 * density * section.drag_coefficient * diameter * length,
-            pressure_area: density * (area_at(upper) - area_at(lower)),
-        }
-    }
-
-    /// This strip as a table of one ([`StripTable::slices`]).
-    fn slices(&self) -> [&[f64]; 4] {
-        [&self.lever, &self.inertia, &self.drag, &self.pressure_area].map(std::slice::from_ref)
-    }
-}
-
-/// The strips of one hull section: evenly spaced, `count` of them from index `first` of the
-/// strip table.
+/// One hull section as the Morison model integrates it: its wetted part, from its lower end
+/// `bottom` to `min(top, waterline)`, by the composite Simpson rule on `intervals` intervals.
 #[derive(Clone, Debug, PartialEq)]
-struct SectionStrips {
+struct SectionNodes {
     section: Section,
     /// Heights of the section's ends above the keel (m).
     bottom: f64,
     top: f64,
-    spacing: f64,
-    first: usize,
-    count: usize,
+    /// Even, at least 2.
+    intervals: usize,
+    /// The rule's weights per unit spacing, `(1, 4, 2, ..., 2, 4, 1) / 3`, then zeros up to a
+    /// whole number of blocks of [`LANES`]: the padding nodes carry no load.
+    unit_weights: Vec<f64>,
+    /// The nodes' indices `j` as floats, as long as `unit_weights`.
+    indices: Vec<f64>,
+    /// `dD/dzeta` (zero for a cylinder).
+    taper: f64,
+    /// `Cm rho pi / 4` (kg/m^3): times `D^2`, the inertia per metre.
+    inertia_per_square_diameter: f64,
+    /// `0.5 rho Cd` (kg/m^3): times `D`, the drag constant per metre.
+    drag_per_diameter: f64,
+    /// `rho pi dD/dzeta / 2` (kg/m^4): times `D`, `rho dA/dzeta`, the axial pressure area per
+    /// metre of a taper.
+    pressure_area_per_diameter: f64,
     /// `rho (A_bottom - A_below)` of the step at the section's lower end (zero for the keel
     /// section, whose face is the keel).
     step_pressure_area: f64,
 }
 
-impl SectionStrips {
-    /// Whether the diameter varies along the section: only then do its strips carry an axial
+impl SectionNodes {
+    /// Whether the diameter varies along the section: only then do its nodes carry an axial
     /// pressure.
     fn tapered(&self) -> bool {
         self.section.bottom_diameter != self.section.top_diameter
     }
+
+    /// The rule over the section's part below `wetted` (m above the keel).
+    fn rule(&self, wetted: f64) -> Simpson {
+        Simpson::new(self.bottom, wetted.min(self.top), self.intervals)
+    }
+
+    /// The nodes of `rule` with their levers from the CG `cg` (m above the keel).
+    fn placed(&self, rule: &Simpson, cg: f64) -> SectionRule<'_> {
+        SectionRule {
+            section: self,
+            first_lever: rule.lower - cg,
+            spacing: rule.spacing,
+        }
+    }
 }
 
-/// Points per sampling of the wave along a line: a section's strips are sampled in chunks of
-/// at most this many (one chunk for the paper's 40 strips).
+/// A section's nodes at one evaluation: node `j` at `lever = first_lever + j spacing` stands
+/// for the strip of its quadrature weight `w = spacing w_j` (`w_j` the unit weights) and
+/// diameter `D = D_bottom + taper j spacing` ([`SectionRule::strip`]).
+struct SectionRule<'a> {
+    section: &'a SectionNodes,
+    first_lever: f64,
+    spacing: f64,
+}
+
+impl SectionRule<'_> {
+    /// `[lever, w Cm rho A, w 0.5 rho Cd D, w rho dA/dzeta]` of the node of index `j` and unit
+    /// weight `unit_weight` (zero for the padding: no load).
+    #[inline(always)]
+    fn strip<M: MulAdd>(&self, j: f64, unit_weight: f64) -> [f64; 4] {
+        let nodes = self.section;
+        let along = self.spacing * j;
+        let weight = self.spacing * unit_weight;
+        let diameter = M::mul_add(nodes.taper, along, nodes.section.bottom_diameter);
+        [
+            self.first_lever + along,
+            weight * nodes.inertia_per_square_diameter * diameter * diameter,
+            weight * nodes.drag_per_diameter * diameter,
+            weight * nodes.pressure_area_per_diameter * diameter,
+        ]
+    }
+}
+
+/// Points per sampling of the wave along a line: a section's nodes are sampled in chunks of
+/// at most this many (one chunk for the paper's spar).
 const CHUNK: usize = LineKinematics::POINTS;
 
-/// The strips' constants ([`Strip`]), one array per quantity, so that the loop over the strips
-/// ([`strip_sums`]) runs on packed registers.
-#[derive(Clone, Debug, Default, PartialEq)]
-struct StripTable {
-    lever: Vec<f64>,
-    inertia: Vec<f64>,
-    drag: Vec<f64>,
-    pressure_area: Vec<f64>,
-}
-
-impl StripTable {
-    fn push(&mut self, strip: &Strip) {
-        self.lever.push(strip.lever);
-        self.inertia.push(strip.inertia);
-        self.drag.push(strip.drag);
-        self.pressure_area.push(strip.pressure_area);
-    }
-
-    fn len(&self) -> usize {
-        self.lever.len()
-    }
-
-    /// The strips `first..first + count`, as `[lever, inertia, drag, pressure_area]`.
-    fn slices(&self, first: usize, count: usize) -> [&[f64]; 4] {
-        [&self.lever, &self.inertia, &self.drag, &self.pressure_area]
-            .map(|column| &column[first..first + count])
-    }
-}
-
 thread_local! {
-    /// The (unramped) wave kinematics at up to [`CHUNK`] strip centres, kept per thread rather
-    /// than zeroed per call of [`MorisonModel::loads`].
+    /// The (unramped) wave kinematics at up to [`CHUNK`] nodes, kept per thread rather than
+    /// zeroed per call of [`MorisonModel::loads`].
     static SAMPLES: RefCell<LineKinematics> = const { RefCell::new(LineKinematics::ZERO) };
 }
 
@@ -338,15 +328,16 @@ impl Resultant {
         self.axial_lever += force * lever;
     }
 
-    /// The Morison loads of the strips `strips = [lever, inertia, drag, pressure_area]` (one
-    /// slice per [`Strip`] constant: [`StripTable::slices`], [`Strip::slices`]) in the
-    /// (unramped) fluid states `samples[..count]`, and the axial pressures on their tapers if
-    /// `TAPERED` (the pressures are read only then), by [`strip_sums`].
+    /// The Morison loads of the nodes `rule` of indices `indices` and unit weights
+    /// `unit_weights` (whole blocks, padding included) in the (unramped) fluid states
+    /// `samples`, and the axial pressures on their tapers if `TAPERED` (the pressures are read
+    /// only then), by [`strip_sums`].
     #[inline]
     fn add_strips<const TAPERED: bool>(
         &mut self,
         frame: &AxisFrame,
-        strips: [&[f64]; 4],
+        rule: &SectionRule<'_>,
+        [indices, unit_weights]: [&[f64]; 2],
         samples: &LineKinematics,
     ) {
         let motion = StripMotion {
@@ -355,7 +346,7 @@ impl Resultant {
             velocity: frame.velocity.into(),
             spin: frame.spin.into(),
         };
-        let [sum, moment] = strip_sums::<TAPERED>(&motion, strips, samples);
+        let [sum, moment] = strip_sums::<TAPERED>(&motion, rule, [indices, unit_weights], samples);
         self.transverse += Vector3::new(sum[0], sum[1], sum[2]);
         self.transverse_lever += Vector3::new(moment[0], moment[1], moment[2]);
         self.axial += sum[3];
@@ -444,7 +435,8 @@ fn accumulate<M: MulAdd, const TAPERED: bool>(
 
 multiversion! {
     /// `[sum f, sum lambda f]` of the loads `f = [f_x, f_y, f_z, axial]` of the strips
-    /// `strips = [lambda, inertia, drag, pressure_area]` in the (unramped) fluid states
+    /// `[lambda, inertia, drag, pressure_area]` of the nodes of `rule` ([`SectionRule::strip`])
+    /// of indices `indices` and unit weights `unit_weights`, in the (unramped) fluid states
     /// `samples`, the axial ones (pressure on a taper) only if `TAPERED`, zero otherwise:
     ///
     /// ```text
@@ -456,47 +448,40 @@ multiversion! {
     ///
     /// The projection normal to the axis is the same for every strip: the caller applies it
     /// once to the sums (the cancellation for a nearly axial flow costs at most
-    /// `sqrt(eps) |u|^2` of a drag that is then negligible). Strip `i` adds to lane
-    /// `i mod LANES` of the sums in every build, which then add the lanes alike.
+    /// `sqrt(eps) |u|^2` of a drag that is then negligible). The nodes come in whole blocks
+    /// of [`LANES`] (padded with zero weights and finite samples, which add zero); node `i`
+    /// adds to lane `i mod LANES` of the sums in every build, which then add the lanes alike.
     fn strip_sums<M, const TAPERED: bool>(
         motion: &StripMotion,
-        strips: [&[f64]; 4],
+        rule: &SectionRule<'_>,
+        constants: [&[f64]; 2],
         samples: &LineKinematics,
     ) -> [[f64; 4]; 2] {
-        let count = strips[0].len();
+        let [indices, unit_weights] = constants;
+        let count = indices.len();
+        debug_assert!(count.is_multiple_of(LANES), "strips in whole blocks");
         let mut sums = [[0.0; LANES]; 4];
         let mut moments = [[0.0; LANES]; 4];
-        let whole = count - count % LANES;
         let ([ux, uy, uz], [ax, ay, az], p) = (
             &samples.velocity,
             &samples.acceleration,
             &samples.dynamic_pressure,
         );
-        let [lever, inertia, drag, pressure_area] = strips;
-        // Whole blocks from arrays of LANES, so that the lanes are computed side by side.
-        for first in (0..whole).step_by(LANES) {
+        // Blocks from arrays of LANES, so that the lanes are computed side by side.
+        for first in (0..count).step_by(LANES) {
             let [ux, uy, uz, ax, ay, az, p] = [ux, uy, uz, ax, ay, az, p].map(|c| block(c, first));
-            let strip = [lever, inertia, drag, pressure_area].map(|c| block(c, first));
+            let (j, w) = (block(indices, first), block(unit_weights, first));
             for l in 0..LANES {
+                let strip = rule.strip::<M>(j[l], w[l]);
                 let f = strip_load::<M, TAPERED>(
                     motion,
                     [ux[l], uy[l], uz[l]],
                     [ax[l], ay[l], az[l]],
                     p[l],
-                    [strip[0][l], strip[1][l], strip[2][l], strip[3][l]],
+                    strip,
                 );
-                accumulate::<M, TAPERED>(&mut sums, &mut moments, l, f, strip[0][l]);
+                accumulate::<M, TAPERED>(&mut sums, &mut moments, l, f, strip[0]);
             }
-        }
-        for i in whole..count {
-            let f = strip_load::<M, TAPERED>(
-                motion,
-                [ux[i], uy[i], uz[i]],
-                [ax[i], ay[i], az[i]],
-                p[i],
-                [lever[i], inertia[i], drag[i], pressure_area[i]],
-            );
-            accumulate::<M, TAPERED>(&mut sums, &mut moments, i - whole, f, lever[i]);
         }
         // Without a closure either (`multiversion!`).
         let mut total = [[0.0; 4]; 2];
@@ -517,12 +502,6 @@ struct Column<'a, W> {
 }
 
 impl<W: WaveField> Column<'_, W> {
-    /// Kinematics at the axis point `lever` (m above the CG).
-    fn at(&self, lever: f64) -> FluidKinematics {
-        let p = self.frame.point(lever);
-        self.wave.kinematics(p.x, p.y, self.map.apply(p.z), self.t)
-    }
-
     /// Samples the `count` axis points `first_lever + i spacing` into `out[..count]`.
     ///
     /// The stretched points lie on a line, except that [`Stretching::Extrapolation`] holds the
@@ -574,14 +553,13 @@ impl<W: WaveField> Column<'_, W> {
     }
 }
 
-/// The hull cut into Morison strips, with the keel and step areas: built once, evaluated at
-/// every pose ([`MorisonModel::loads`]).
+/// The hull's sections with their integration rules, the keel and step areas: built once,
+/// evaluated at every pose ([`MorisonModel::loads`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MorisonModel {
-    strips: StripTable,
-    sections: Vec<SectionStrips>,
+    sections: Vec<SectionNodes>,
+    strip_count: usize,
     stretching: Stretching,
-    density: f64,
     water_depth: f64,
     cg_above_keel: f64,
     cg_elevation: f64,
@@ -594,7 +572,8 @@ pub struct MorisonModel {
 }
 
 impl MorisonModel {
-    /// Cut `hull` into `options.strip_count` strips in `fluid`.
+    /// The Morison model of `hull` in `fluid`, `options.strip_count` intervals shared among the
+    /// sections ([`Hull::nodes`]).
     ///
     /// # Errors
     /// [`HydroError::TooFewStrips`] if there are fewer strips than sections;
@@ -614,49 +593,48 @@ impl MorisonModel {
             });
         }
         let density = fluid.density();
-        let cg = hull.cg_above_keel();
         let lengths: Vec<f64> = sections.iter().map(|s| s.length).collect();
-        let counts = allocate_strips(&lengths, options.strip_count);
-        let mut strips = StripTable::default();
-        let mut section_strips = Vec::with_capacity(sections.len());
+        let intervals = section_intervals(&lengths, options.strip_count);
+        let quarter_circle = std::f64::consts::FRAC_PI_4;
         let mut area_below = 0.0;
-        for ((section, &bottom), count) in sections.iter().zip(hull.section_bottoms()).zip(counts) {
-            let spacing = section.length / count as f64;
-            let first = strips.len();
-            for i in 0..count {
-                let lower = bottom + spacing * i as f64;
-                strips.push(&Strip::new(
-                    section,
-                    bottom,
-                    lower,
-                    lower + spacing,
-                    density,
-                    cg,
-                ));
-            }
-            let bottom_area = circle_area(section.bottom_diameter);
-            section_strips.push(SectionStrips {
+        let mut nodes = Vec::with_capacity(sections.len());
+        for (index, ((section, &bottom), intervals)) in sections
+            .iter()
+            .zip(hull.section_bottoms())
+            .zip(intervals)
+            .enumerate()
+        {
+            let taper = (section.top_diameter - section.bottom_diameter) / section.length;
+            // Spacing 1 gives the unit weights.
+            let unit = Simpson::new(0.0, intervals as f64, intervals);
+            let padded = (intervals + 1).next_multiple_of(LANES);
+            nodes.push(SectionNodes {
                 section: *section,
                 bottom,
                 top: bottom + section.length,
-                spacing,
-                first,
-                count,
-                step_pressure_area: if first == 0 {
+                intervals,
+                unit_weights: (0..padded)
+                    .map(|j| if j <= intervals { unit.weight(j) } else { 0.0 })
+                    .collect(),
+                indices: (0..padded).map(|j| j as f64).collect(),
+                taper,
+                inertia_per_square_diameter: section.inertia_coefficient * density * quarter_circle,
+                drag_per_diameter: 0.5 * density * section.drag_coefficient,
+                pressure_area_per_diameter: density * 2.0 * quarter_circle * taper,
+                step_pressure_area: if index == 0 {
                     0.0
                 } else {
-                    density * (bottom_area - area_below)
+                    density * (circle_area(section.bottom_diameter) - area_below)
                 },
             });
             area_below = circle_area(section.top_diameter);
         }
         Ok(Self {
-            strips,
-            sections: section_strips,
+            sections: nodes,
+            strip_count: options.strip_count,
             stretching: options.stretching,
-            density,
             water_depth: fluid.water_depth(),
-            cg_above_keel: cg,
+            cg_above_keel: hull.cg_above_keel(),
             cg_elevation: hull.cg_elevation(),
             height: hull.height(),
             keel_pressure_area: density * circle_area(hull.keel_diameter()),
@@ -670,10 +648,11 @@ impl MorisonModel {
         })
     }
 
-    /// Total number of strips.
+    /// The strip count the model was built with ([`MorisonOptions::strip_count`]):
+    /// [`Hull::nodes`] with it gives the model's nodes.
     #[must_use]
     pub fn strip_count(&self) -> usize {
-        self.strips.len()
+        self.strip_count
     }
 
     /// The stretching in use.
@@ -707,13 +686,7 @@ impl MorisonModel {
             frame: &frame,
             map: StretchMap::new(self.stretching, surface.elevation, self.water_depth),
         };
-        let cg = self.cg_above_keel;
         let mut total = Resultant::new(ramp);
-        if wetted >= self.height {
-            let lever = self.height - cg;
-            let pressure = column.at(lever).dynamic_pressure;
-            total.add_axial(lever, -ramp * self.top_pressure_area * pressure);
-        }
         SAMPLES.with(|cell| {
             // Re-entered from a wave's line walk (no wave does): samples of its own.
             let mut own = None;
@@ -722,111 +695,81 @@ impl MorisonModel {
                 Ok(samples) => samples,
                 Err(_) => own.insert(LineKinematics::ZERO),
             };
-            // The strip the surface cuts (in the highest wetted section) and the keel, sampled
-            // as one line of two points, the strip's first (where a table of one strip reads
-            // it), rather than one sampling each.
-            let cut = self
-                .sections
-                .iter()
-                .take_while(|group| group.bottom < wetted)
-                .last()
-                .and_then(|group| Some((group, self.cut_strip(group, wetted)?)));
-            let keel = match &cut {
-                Some((group, strip)) => {
-                    let to_keel = -cg - strip.lever;
-                    column.sample(strip.lever, to_keel, 2, Pressure::Needed, samples);
-                    if group.tapered() {
-                        total.add_strips::<true>(column.frame, strip.slices(), samples);
-                    } else {
-                        total.add_strips::<false>(column.frame, strip.slices(), samples);
-                    }
-                    samples.get(1)
-                }
-                None => {
-                    column.sample(-cg, 0.0, 1, Pressure::Needed, samples);
-                    samples.get(0)
-                }
-            };
-            let keel_force = self.keel_pressure_area * keel.dynamic_pressure
-                + self.keel_added_mass * keel.acceleration.dot(&frame.axis);
-            total.add_axial(-cg, ramp * keel_force);
-            for group in &self.sections {
+            for (index, group) in self.sections.iter().enumerate() {
                 if group.bottom >= wetted {
                     break;
                 }
-                if group.step_pressure_area != 0.0 {
-                    let lever = group.bottom - cg;
-                    let pressure = column.at(lever).dynamic_pressure;
-                    total.add_axial(lever, ramp * group.step_pressure_area * pressure);
-                }
                 if group.tapered() {
-                    self.add_section::<true, W>(group, wetted, &column, samples, &mut total);
+                    self.add_section::<true, W>(index, group, wetted, &column, samples, &mut total);
                 } else {
-                    self.add_section::<false, W>(group, wetted, &column, samples, &mut total);
+                    self.add_section::<false, W>(
+                        index, group, wetted, &column, samples, &mut total,
+                    );
                 }
             }
         });
         total.generalized(&frame)
     }
 
-    /// The number of strips of `group` wholly below `wetted` (m above the keel).
-    fn whole_strips(group: &SectionStrips, wetted: f64) -> usize {
-        if wetted >= group.top {
-            group.count
-        } else {
-            // Truncation is the floor of this non-negative ratio.
-            (((wetted - group.bottom) / group.spacing) as usize).min(group.count)
-        }
-    }
-
-    /// The strip of `group` that the surface cuts at `wetted` (m above the keel), over its
-    /// wetted part, if any.
-    fn cut_strip(&self, group: &SectionStrips, wetted: f64) -> Option<Strip> {
-        let full = Self::whole_strips(group, wetted);
-        let lower = group.bottom + group.spacing * full as f64;
-        (full < group.count && wetted > lower).then(|| {
-            Strip::new(
-                &group.section,
-                group.bottom,
-                lower,
-                wetted,
-                self.density,
-                self.cg_above_keel,
-            )
-        })
-    }
-
-    /// The whole strips of `group` below `wetted` (m above the keel), with the axial pressures
-    /// on their tapers if `TAPERED`, sampled along the axis ([`WaveField::sample_line`]),
-    /// [`CHUNK`] at a time, through [`Resultant::add_strips`] (the strip the surface cuts is
-    /// [`MorisonModel::loads`]'s).
+    /// The nodes of section `index`, `group`, below `wetted` (m above the keel), with the
+    /// axial pressures on a taper if `TAPERED`, sampled along the axis
+    /// ([`WaveField::sample_line`]), [`CHUNK`] at a time, through [`Resultant::add_strips`];
+    /// and the axial loads at the section's ends: the keel's (or the step's) at its first
+    /// node, the top's at its last when the top is under water.
     #[inline(always)]
     fn add_section<const TAPERED: bool, W: WaveField>(
         &self,
-        group: &SectionStrips,
+        index: usize,
+        group: &SectionNodes,
         wetted: f64,
         column: &Column<'_, W>,
         samples: &mut LineKinematics,
         total: &mut Resultant,
     ) {
-        let full = Self::whole_strips(group, wetted);
-        // Only a taper's strips carry an axial pressure load.
-        let pressure = if TAPERED {
-            Pressure::Needed
-        } else {
-            Pressure::Unneeded
-        };
-        for done in (0..full).step_by(CHUNK) {
-            let first = group.first + done;
-            let count = (full - done).min(CHUNK);
+        let cg = self.cg_above_keel;
+        let ramp = total.ramp;
+        let rule = group.rule(wetted);
+        let placed = group.placed(&rule, cg);
+        let count = rule.intervals + 1;
+        let top_submerged = index + 1 == self.sections.len() && wetted >= self.height;
+        for done in (0..count).step_by(CHUNK) {
+            let chunk = done..count.min(done + CHUNK);
+            let last = chunk.end == count;
+            let padded = chunk.len().next_multiple_of(LANES);
+            // The pressure for a taper's nodes and for the ends' axial loads.
+            let pressure = if TAPERED || done == 0 || (last && top_submerged) {
+                Pressure::Needed
+            } else {
+                Pressure::Unneeded
+            };
+            let points = chunk.len();
             column.sample(
-                self.strips.lever[first],
-                group.spacing,
-                count,
+                rule.position(done) - cg,
+                rule.spacing,
+                points,
                 pressure,
                 samples,
             );
-            total.add_strips::<TAPERED>(column.frame, self.strips.slices(first, count), samples);
+            // Finite kinematics for the padding's zero constants.
+            samples.clear(points..padded);
+            if done == 0 {
+                let bottom = samples.get(0);
+                let lever = group.bottom - cg;
+                let force = if index == 0 {
+                    self.keel_pressure_area * bottom.dynamic_pressure
+                        + self.keel_added_mass * bottom.acceleration.dot(&column.frame.axis)
+                } else {
+                    group.step_pressure_area * bottom.dynamic_pressure
+                };
+                total.add_axial(lever, ramp * force);
+            }
+            if last && top_submerged {
+                let pressure = samples.get(points - 1).dynamic_pressure;
+                total.add_axial(self.height - cg, -ramp * self.top_pressure_area * pressure);
+            }
+            let block = done..done + padded;
+            let constants = [&group.indices[block.clone()], &group.unit_weights[block]];
+            total.add_strips::<TAPERED>(column.frame, &placed, constants, samples);
         }
     }
 

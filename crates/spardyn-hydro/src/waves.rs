@@ -98,6 +98,19 @@ impl LineKinematics {
             dynamic_pressure: self.dynamic_pressure[i],
         }
     }
+
+    /// Zeroes the entries `points` (up to [`LineKinematics::POINTS`] `+ LANES`): the padding of
+    /// a block that a caller reads whole.
+    pub fn clear(&mut self, points: Range<usize>) {
+        for column in self
+            .velocity
+            .iter_mut()
+            .chain(&mut self.acceleration)
+            .chain([&mut self.dynamic_pressure])
+        {
+            column[points.clone()].fill(0.0);
+        }
+    }
 }
 
 /// A sea state: the free-surface elevation and the fluid kinematics below it, in the global

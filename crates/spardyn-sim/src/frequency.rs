@@ -32,8 +32,9 @@
 //! `sigma_s` the standard deviation (`A_s` the amplitude) of `r_s` (m/s), the sum over the
 //! sea's components `j` of amplitude `a_j` (one for a regular wave), `u_s` the wave particle
 //! velocity normal to the axis at the strip per unit amplitude and `N_s = P J_s` the normal part
-//! of the strip's point Jacobian (`P = I - e e^T`, `e` the axis), the time domain's strips and
-//! lever arms about the CG ([`Hull::strips`], up to the still water level: the linear model's
+//! of the strip's point Jacobian (`P = I - e e^T`, `e` the axis), the time domain's
+//! integration nodes, each the strip of its quadrature weight `ds`, and lever arms about the
+//! CG ([`Hull::nodes`], up to the still water level: the linear model's
 //! [`MorisonModel::wetted_length`]). In the RAO they give the damping and the drag excitation
 //!
 //! ```text
@@ -110,7 +111,7 @@ impl FromStr for Drag {
 /// One drag strip at the equilibrium pose.
 #[derive(Clone, Debug)]
 struct DragStrip {
-    /// Global position of the strip's centre (m).
+    /// Global position of the strip's node (m).
     position: Vector3<f64>,
     /// `N = P J`: the strip's velocity normal to the axis per unit generalized velocity.
     normal_jacobian: Matrix3x6<f64>,
@@ -412,14 +413,14 @@ fn drag_strips(spar: &Spar, linear: &MorisonModel) -> (Matrix3<f64>, Vec<DragStr
     let normal = Matrix3::identity() - axis * axis.transpose();
     let density = spar.fluid.density();
     let strips = hull
-        .strips(spar.morison.strip_count(), wetted)
+        .nodes(spar.morison.strip_count(), wetted)
         .iter()
-        .map(|s| {
-            let r = Vector3::new(0.0, 0.0, s.centre - hull.cg_above_keel());
+        .map(|node| {
+            let r = Vector3::new(0.0, 0.0, node.height - hull.cg_above_keel());
             DragStrip {
                 position: cg + kinematics.point(&r),
                 normal_jacobian: normal * kinematics.jacobian(&r),
-                drag: 0.5 * density * s.section.drag_coefficient * s.diameter * s.length,
+                drag: 0.5 * density * node.section.drag_coefficient * node.diameter * node.weight,
             }
         })
         .collect();
@@ -581,18 +582,23 @@ mod tests {
             );
             let section = &spec.spar.sections[0];
             let (diameter, cd) = (section.bottom_diameter, section.drag_coefficient);
-            let spacing = section.length / spec.hydrodynamics.strip_count as f64;
             let wetted = spec.spar.draft - x[2];
-            // (lever l_i, elevation z_i, c_i) of each wetted strip.
-            let strips: Vec<(f64, f64, f64)> = (0..)
-                .map(|i| i as f64 * spacing)
-                .take_while(|&lower| lower < wetted)
-                .map(|lower| {
-                    let upper = (lower + spacing).min(wetted);
-                    let centre = 0.5 * (lower + upper);
-                    let lever = centre - spec.spar.cg_above_keel;
-                    let drag = 0.5 * rho * cd * diameter * (upper - lower);
-                    (lever, centre - wetted, drag)
+            // (lever l_i, elevation z_i, c_i) of each wetted node: Simpson's rule on the even
+            // count, written out (weights spacing/3 (1, 4, 2, ..., 4, 1)).
+            let intervals = spec.hydrodynamics.strip_count.next_multiple_of(2);
+            let spacing = wetted / intervals as f64;
+            let strips: Vec<(f64, f64, f64)> = (0..=intervals)
+                .map(|j| {
+                    let height = j as f64 * spacing;
+                    let weight = match j {
+                        0 => 1.0,
+                        j if j == intervals => 1.0,
+                        j if j % 2 == 1 => 4.0,
+                        _ => 2.0,
+                    } * spacing
+                        / 3.0;
+                    let lever = height - spec.spar.cg_above_keel;
+                    (lever, height - wetted, 0.5 * rho * cd * diameter * weight)
                 })
                 .collect();
             // (omega, a^2 / 2) of the sea's components.

@@ -106,7 +106,7 @@ pub fn paper_a() -> CaseSpec {
             inertia_coefficient: 2.0,
             stretching: StretchingSpec::Wheeler,
             heave_added_mass: HeaveAddedMassSpec::KeelDisk,
-            strip_count: 40,
+            strip_count: 22,
         },
         waves: WavesSpec {
             kind: WaveKind::Regular,

@@ -1,7 +1,9 @@
 use super::*;
 use crate::InstructionSet;
+use crate::geometry::AxisNode;
+use crate::geometry::allocate_strips;
 use crate::reference::{CG_ABOVE_KEEL, DENSITY, DIAMETER, DRAFT, PaperSpar, WATER_DEPTH};
-use crate::waves::AiryWave;
+use crate::waves::{AiryWave, FluidKinematics};
 use approx::assert_relative_eq;
 use nalgebra::Matrix6;
 use proptest::prelude::*;
@@ -130,7 +132,7 @@ fn keel_disc_inertia_adds_its_added_mass_times_the_vertical_acceleration() {
 }
 
 #[test]
-fn strip_integration_converges_at_second_order() {
+fn node_integration_converges_at_fourth_order() {
     let spar = PaperSpar::new(0.0, 2.0).unwrap();
     let t = 1.3;
     let (force, moment) = closed_form_inertia(&spar.wave, 2.0, t);
@@ -163,10 +165,10 @@ fn strip_integration_converges_at_second_order() {
             .sum::<f64>()
             / points.iter().map(|p| (p.0 - mean_x).powi(2)).sum::<f64>()
     };
-    assert!(slope(|e| e.0) < -1.9, "surge errors {errors:?}");
-    assert!(slope(|e| e.1) < -1.9, "pitch errors {errors:?}");
-    // The paper's 40 strips: 0.08 % in surge, 0.16 % in pitch.
-    assert!(errors[2].0 < 1e-3 && errors[2].1 < 2e-3, "{errors:?}");
+    assert!(slope(|e| e.0) < -3.9, "surge errors {errors:?}");
+    assert!(slope(|e| e.1) < -3.9, "pitch errors {errors:?}");
+    // 20 intervals: 2e-5 in surge, 8e-5 in pitch (40 midpoint strips gave 8e-4 and 1.6e-3).
+    assert!(errors[1].0 < 3e-5 && errors[1].1 < 1e-4, "{errors:?}");
 }
 
 fn current(velocity: Vector3<f64>) -> Uniform {
@@ -577,7 +579,10 @@ fn ramp_scales_every_wave_term() {
 }
 
 #[test]
-fn strips_are_shared_in_proportion_to_length() {
+fn intervals_are_shared_in_proportion_to_length_and_even() {
+    assert_eq!(section_intervals(&[216.4], 40), vec![40]);
+    assert_eq!(section_intervals(&[216.4], 13), vec![14]);
+    assert_eq!(section_intervals(&[10.0, 1.0, 30.0], 8), vec![2, 2, 6]);
     assert_eq!(allocate_strips(&[216.4], 40), vec![40]);
     assert_eq!(allocate_strips(&[10.0, 1.0, 30.0], 8), vec![2, 1, 5]);
     assert_eq!(allocate_strips(&[1.0, 1.0, 100.0], 3), vec![1, 1, 1]);
@@ -612,9 +617,9 @@ fn strips_are_shared_in_proportion_to_length() {
     );
 }
 
-/// The loads summed strip by strip with spardyn-body's Jacobian, without the axis shortcuts:
-/// `Q = sum J(r)^T f(r)` at each strip centre and at the keel, steps and top, each section cut
-/// into the model's strips, with the wetted length from the model and the wave pointwise,
+/// The loads summed node by node with spardyn-body's Jacobian, without the axis shortcuts:
+/// `Q = sum J(r)^T f(r)` at each of [`Hull::nodes`] (its weight times the loads per metre) and
+/// at the keel, steps and top, with the wetted length from the model and the wave pointwise,
 /// multiplied by `ramp`.
 fn jacobian_sum(
     hull: &Hull,
@@ -653,44 +658,34 @@ fn jacobian_sum(
             &(e * (rho * force_per_pressure * fluid_at(&r).dynamic_pressure)),
         )
     };
-    let lengths: Vec<f64> = hull.sections().iter().map(|s| s.length).collect();
-    let counts = allocate_strips(&lengths, model.strip_count());
     let mut q = Vector6::zeros();
     let mut area_below = 0.0;
-    for ((section, &bottom), count) in hull
-        .sections()
-        .iter()
-        .zip(hull.section_bottoms())
-        .zip(counts)
-    {
+    for (section, &bottom) in hull.sections().iter().zip(hull.section_bottoms()) {
         if bottom >= wetted {
             break;
         }
         // The step (or the keel face) at the section's lower end.
         q += axial(bottom, circle_area(section.bottom_diameter) - area_below);
         area_below = circle_area(section.top_diameter);
-        let spacing = section.length / count as f64;
-        for i in 0..count {
-            let lower = bottom + spacing * i as f64;
-            let upper = (lower + spacing).min(wetted);
-            if upper <= lower {
-                break;
-            }
-            let middle = 0.5 * (lower + upper);
-            let d = section.diameter_at(middle - bottom);
-            let r = at(middle);
-            let fluid = fluid_at(&r);
-            let relative = fluid.velocity - kinematics.point_velocity(&r, v);
-            let relative_n = relative - e * relative.dot(&e);
-            let acceleration_n = fluid.acceleration - e * fluid.acceleration.dot(&e);
-            let f = (acceleration_n * (section.inertia_coefficient * rho * circle_area(d))
-                + relative_n * (0.5 * rho * section.drag_coefficient * d * relative_n.norm()))
-                * (upper - lower);
-            let taper_area = circle_area(section.diameter_at(upper - bottom))
-                - circle_area(section.diameter_at(lower - bottom));
-            let taper = e * (rho * fluid.dynamic_pressure * taper_area);
-            q += kinematics.generalized_force(&r, &(f + taper));
-        }
+    }
+    for AxisNode {
+        height,
+        weight,
+        diameter: d,
+        section,
+    } in hull.nodes(model.strip_count(), wetted)
+    {
+        let r = at(height);
+        let fluid = fluid_at(&r);
+        let relative = fluid.velocity - kinematics.point_velocity(&r, v);
+        let relative_n = relative - e * relative.dot(&e);
+        let acceleration_n = fluid.acceleration - e * fluid.acceleration.dot(&e);
+        let f = acceleration_n * (section.inertia_coefficient * rho * circle_area(d))
+            + relative_n * (0.5 * rho * section.drag_coefficient * d * relative_n.norm());
+        // dA/dzeta = pi D dD/dzeta / 2 on a taper.
+        let slope = (section.top_diameter - section.bottom_diameter) / section.length;
+        let taper = e * (rho * fluid.dynamic_pressure * PI * d * slope / 2.0);
+        q += kinematics.generalized_force(&r, &((f + taper) * weight));
     }
     if wetted >= hull.height() {
         q += axial(hull.height(), -area_below);
@@ -701,12 +696,12 @@ fn jacobian_sum(
     q + kinematics.generalized_force(&keel, &inertia)
 }
 
-/// `loads` against the strip-by-strip Jacobian sum, on both hulls, every stretching, a heading
+/// `loads` against the node-by-node Jacobian sum, on both hulls, every stretching, a heading
 /// off the axes and three poses, with the wave ramped (0.8), in every build the processor has:
-/// the axis shortcuts, the vectorized strips, the lane sums and the line's evaluation change
+/// the axis shortcuts, the vectorized nodes, the lane sums and the line's evaluation change
 /// the rounding only, and the AVX2 and AVX-512 builds give the same bits.
 #[test]
-fn loads_match_the_strip_by_strip_jacobian_sum() {
+fn loads_match_the_node_by_node_jacobian_sum() {
     let poses = [
         (
             Vector6::new(5.0, 0.0, -0.5, 0.0, 0.03, 0.0),
@@ -723,7 +718,7 @@ fn loads_match_the_strip_by_strip_jacobian_sum() {
             Vector6::new(1.5, -1.0, 0.6, -0.03, 0.04, 0.02),
             1000.9,
         ),
-        // The top under water: no strip is cut, the keel is sampled alone.
+        // The top under water: every section wholly wetted, the top pressed down.
         (
             Vector6::new(1.0, 0.5, -40.0, 0.01, 0.02, 0.0),
             Vector6::new(0.2, 0.1, -0.1, 0.0, 0.003, 0.0),
@@ -758,7 +753,7 @@ fn loads_match_the_strip_by_strip_jacobian_sum() {
                         );
                     }
                 }
-                // The vector builds sum the same blocks of strips in the same order.
+                // The vector builds sum the same blocks of nodes in the same order.
                 if let [_, Some(avx2), Some(avx512)] = builds {
                     assert_eq!(avx2, avx512, "{stretching:?} t {t}");
                 }
@@ -797,7 +792,7 @@ fn stepped_hull() -> Hull {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
     #[test]
-    fn loads_equal_the_strip_by_strip_jacobian_sum_and_the_generic_path(
+    fn loads_equal_the_node_by_node_jacobian_sum_and_the_generic_path(
         pose in prop::array::uniform6(-1.0f64..1.0),
         rates in prop::array::uniform6(-1.0f64..1.0),
         t in 0.0f64..12.5,
@@ -826,31 +821,5 @@ proptest! {
         prop_assert!((q - reference).norm() <= 1e-9 * reference.norm(), "{} vs {}", q, reference);
         let generic = loads_at(&model, &Pointwise(&wave), t, &x, &v);
         prop_assert!((q - generic).norm() <= 1e-11 * generic.norm(), "{} vs {}", q, generic);
-    }
-}
-
-#[test]
-fn the_hulls_strips_are_the_models() {
-    // `Hull::strips` (the frequency domain's drag strips) must cut the hull as the model does.
-    let hull = stepped_hull();
-    let fluid = Fluid::new(1025.0, 9.81, 320.0).unwrap();
-    for count in [4, 17, 40] {
-        let options = MorisonOptions {
-            strip_count: count,
-            ..MorisonOptions::default()
-        };
-        let model = MorisonModel::new(&hull, &fluid, &options).unwrap();
-        let strips = hull.strips(count, hull.height());
-        assert_eq!(strips.len(), model.strips.lever.len());
-        for (i, strip) in strips.iter().enumerate() {
-            let lever = strip.centre - hull.cg_above_keel();
-            assert!((lever - model.strips.lever[i]).abs() < 1e-12 * hull.height());
-            let drag =
-                0.5 * 1025.0 * strip.section.drag_coefficient * strip.diameter * strip.length;
-            assert!(
-                (drag - model.strips.drag[i]).abs() < 1e-12 * drag,
-                "strip {i} of {count}"
-            );
-        }
     }
 }
