@@ -217,7 +217,7 @@ def sea_state_figures(result: Any, out_dir: Path, window: Any, rao_drag: str = "
     start, end = float(window[0]), float(window[1])
     segment = min(1200.0, (end - start) / 4.0)
     welch = spectra.response_spectra(result.dataset, window=(start, end), segment=segment)
-    measured = spectra.transfer_function(result.dataset, window=(start, end), segment=segment)
+    measured = spectra.transfer_function(result.dataset, window=(start, end), segment=segment, spectra=welch)
     components = spectra.wave_components(case)["frequency"]
     frequency = welch["frequency"].values
     band = frequency[(frequency >= components.min()) & (frequency <= components.max())]

@@ -103,18 +103,26 @@ def response_spectra(
 
 
 def transfer_function(
-    dataset: xr.Dataset, window: Sequence[float] | None = None, segment: float = 1200.0
+    dataset: xr.Dataset,
+    window: Sequence[float] | None = None,
+    segment: float = 1200.0,
+    spectra: xr.Dataset | None = None,
 ) -> xr.DataArray:
     """The H1 transfer function from the elevation to each DOF, complex (m/m, rad/m), with the
-    coherence as ``.attrs``-free companion coordinate ``coherence`` (frequency, dof)."""
+    coherence as ``.attrs``-free companion coordinate ``coherence`` (frequency, dof).
+
+    ``spectra``: the :func:`response_spectra` of the same ``dataset``, ``window`` and
+    ``segment``, if the caller has them (they are computed otherwise)."""
+    if spectra is None:
+        spectra = response_spectra(dataset, window, segment)
     data = _window(dataset, window)
     fs = _sampling(data)
     nperseg = min(int(round(segment * fs)), data.sizes["time"])
     eta = data["wave_elevation"].values
     x = data["displacement"].values
-    frequency, p_ee = signal.welch(eta, fs=fs, nperseg=nperseg)
+    frequency = spectra["frequency"].values
+    p_ee, p_xx = spectra["wave_elevation"].values, spectra["displacement"].values
     _, p_ex = signal.csd(eta[:, None], x, fs=fs, nperseg=nperseg, axis=0)
-    _, p_xx = signal.welch(x, fs=fs, nperseg=nperseg, axis=0)
     with np.errstate(divide="ignore", invalid="ignore"):
         h = p_ex / p_ee[:, None]
         coherence = np.abs(p_ex) ** 2 / (p_ee[:, None] * p_xx)

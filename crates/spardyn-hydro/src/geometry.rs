@@ -223,9 +223,10 @@ impl Hull {
     }
 
     /// The Morison model's integration nodes from the keel up to `top` (m above the keel,
-    /// clipped to the hull): `count` intervals shared among the sections by
-    /// [`section_intervals`], each section's wetted part integrated by the composite Simpson
-    /// rule on its own (the diameter and the coefficients may jump between sections).
+    /// clipped to the hull): `count` intervals shared among the sections in proportion to their
+    /// lengths (at least one each, each share rounded up to an even number), each section's
+    /// wetted part integrated by the composite Simpson rule on its own (the diameter and the
+    /// coefficients may jump between sections).
     #[must_use]
     pub fn nodes(&self, count: usize, top: f64) -> Vec<AxisNode> {
         let lengths: Vec<f64> = self.sections.iter().map(|s| s.length).collect();

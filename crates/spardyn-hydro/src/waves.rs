@@ -367,7 +367,7 @@ multiversion! {
 }
 
 impl WaveField for AiryWave {
-    /// With [`fastmath::cos`] ([`phase_cos`]): the waterline's secant evaluates it three times
+    /// With [`fastmath::cos`] (`phase_cos`): the waterline's secant evaluates it three times
     /// a load, where libm's `cos` is a call of about a hundred instructions.
     fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
         self.amplitude() * phase_cos(self.phase(x, y, t))
@@ -380,7 +380,7 @@ impl WaveField for AiryWave {
     }
 
     /// In blocks of [`LANES`] points that the processor evaluates side by side, one block
-    /// directly and the others by a short recurrence ([`airy_line`]).
+    /// directly and the others by a short recurrence (`airy_line`).
     #[inline]
     fn sample_line(
         &self,

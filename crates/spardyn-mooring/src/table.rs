@@ -206,6 +206,7 @@ impl LineTable {
             unreachable!("set above")
         };
         match cell {
+            // `last` never holds a `Refine` (the search above descends through them).
             Cell::Refine | Cell::Solve => line.equilibrium(span, height, guess()),
             Cell::Patch(patch) => {
                 let e = patch.equilibrium(
