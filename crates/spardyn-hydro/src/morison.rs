@@ -187,7 +187,7 @@ struct SectionNodes {
     inertia_per_square_diameter: f64,
     /// `0.5 rho Cd` (kg/m^3): times `D`, the drag constant per metre.
     drag_per_diameter: f64,
-    /// `rho pi dD/dzeta / 2` (kg/m^4): times `D`, `rho dA/dzeta`, the axial pressure area per
+    /// `rho pi dD/dzeta / 2` (kg/m^3): times `D`, `rho dA/dzeta`, the axial pressure area per
     /// metre of a taper.
     pressure_area_per_diameter: f64,
     /// `rho (A_bottom - A_below)` of the step at the section's lower end (zero for the keel

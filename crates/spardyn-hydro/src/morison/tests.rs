@@ -823,3 +823,53 @@ proptest! {
         prop_assert!((q - generic).norm() <= 1e-11 * generic.norm(), "{} vs {}", q, generic);
     }
 }
+
+/// A wave that writes non-finite scratch past the points it samples, as the trait allows
+/// (`WaveField::sample_line`: up to `LANES - 1` entries after the last).
+struct ScratchWriting<'a>(&'a AiryWave);
+
+impl WaveField for ScratchWriting<'_> {
+    fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
+        self.0.elevation(x, y, t)
+    }
+    fn kinematics(&self, x: f64, y: f64, z: f64, t: f64) -> FluidKinematics {
+        self.0.kinematics(x, y, z, t)
+    }
+    fn sample_line(
+        &self,
+        start: &Vector3<f64>,
+        step: &Vector3<f64>,
+        points: std::ops::Range<usize>,
+        t: f64,
+        pressure: Pressure,
+        out: &mut LineKinematics,
+    ) {
+        let end = points.end;
+        self.0.sample_line(start, step, points, t, pressure, out);
+        let garbage = FluidKinematics {
+            velocity: Vector3::repeat(f64::INFINITY),
+            acceleration: Vector3::repeat(f64::NAN),
+            dynamic_pressure: f64::NAN,
+        };
+        for i in end..end + LANES - 1 {
+            out.set(i, &garbage, Pressure::Needed);
+        }
+    }
+}
+
+#[test]
+fn the_padding_of_the_last_block_adds_nothing_whatever_the_wave_left_there() {
+    // 22 intervals: 23 nodes in three blocks of eight, the last one padded with one node of
+    // weight zero; on the stepped hull every section has a padded block.
+    let spar = PaperSpar::new(1.0, 2.0).unwrap();
+    let x = Vector6::new(5.0, 0.0, -0.5, 0.0, 0.03, 0.0);
+    let v = Vector6::new(0.3, 0.0, 0.05, 0.0, 0.002, 0.0);
+    for hull in [spar.hull.clone(), stepped_hull()] {
+        let model = MorisonModel::new(&hull, &spar.fluid, &MorisonOptions::default()).unwrap();
+        let kinematics = Kinematics::new(&x);
+        let clean = model.loads(&spar.wave, 1.0, 3.1, &x, &v, &kinematics);
+        let padded = model.loads(&ScratchWriting(&spar.wave), 1.0, 3.1, &x, &v, &kinematics);
+        assert!(clean.iter().all(|q| q.is_finite()));
+        assert_eq!(clean, padded);
+    }
+}
