@@ -751,7 +751,7 @@ impl MorisonModel {
                 samples,
             );
             // Finite kinematics for the padding's zero constants.
-            samples.clear(points..padded);
+            samples.clear_padding(points);
             if done == 0 {
                 let bottom = samples.get(0);
                 let lever = group.bottom - cg;

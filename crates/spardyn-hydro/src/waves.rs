@@ -99,16 +99,28 @@ impl LineKinematics {
         }
     }
 
-    /// Zeroes the entries `points` (up to [`LineKinematics::POINTS`] `+ LANES`): the padding of
-    /// a block that a caller reads whole.
-    pub fn clear(&mut self, points: Range<usize>) {
+    /// Zeroes the entries from `count` to the end of its block of [`LANES`] (`count` at most
+    /// [`LineKinematics::POINTS`]): the padding of a block that a caller reads whole.
+    pub fn clear_padding(&mut self, count: usize) {
+        let first = count - count % LANES;
+        if first == count {
+            return;
+        }
         for column in self
             .velocity
             .iter_mut()
             .chain(&mut self.acceleration)
             .chain([&mut self.dynamic_pressure])
         {
-            column[points.clone()].fill(0.0);
+            // A select over one whole block: a `fill` of the few entries is a `memset` call.
+            let block: &mut [f64; LANES] = (&mut column[first..first + LANES])
+                .try_into()
+                .expect("a block is LANES long");
+            for (l, entry) in block.iter_mut().enumerate() {
+                if first + l >= count {
+                    *entry = 0.0;
+                }
+            }
         }
     }
 }

@@ -38,7 +38,7 @@
 use std::collections::HashMap;
 
 use nalgebra::{Matrix2, Matrix4, Vector2};
-use spardyn_isa::multiversion;
+use spardyn_isa::{MulAdd, multiversion};
 
 use crate::catenary::closure;
 use crate::error::MooringError;
@@ -375,6 +375,19 @@ impl Patch {
     }
 }
 
+/// `r_j = sum_i P_i C_ij`, lane by lane ([`evaluate_patch`]).
+#[inline(always)]
+fn patch_row<M: MulAdd>(lanes: &[[PatchLanes; 4]; 4], p: &[PatchLanes; 4], j: usize) -> PatchLanes {
+    let mut row = lanes[0][j];
+    for l in 0..4 {
+        row[l] *= p[0][l];
+        for i in 1..4 {
+            row[l] = M::mul_add(lanes[i][j][l], p[i][l], row[l]);
+        }
+    }
+    row
+}
+
 multiversion! {
     /// `p(u)^T C p(w)` and its derivatives for `H` and `V` from [`Patch::lanes`]: with
     /// `P_i = [p_i(u), p_i'(u)/h, p_i(u), p_i'(u)/h]` and `r_j = sum_i P_i C_ij` (lane by lane),
@@ -394,16 +407,14 @@ multiversion! {
             [u2, 2.0 * du, u2, 2.0 * du],
             [u2 * u, 3.0 * u * du, u2 * u, 3.0 * u * du],
         ];
-        let mut r = [[0.0; 4]; 4];
-        for (j, r_j) in r.iter_mut().enumerate() {
-            for l in 0..4 {
-                let mut sum = lanes[0][j][l] * p[0][l];
-                for i in 1..4 {
-                    sum = M::mul_add(lanes[i][j][l], p[i][l], sum);
-                }
-                r_j[l] = sum;
-            }
-        }
+        // Each row made whole (an array zeroed and then filled was a `memset` call), without
+        // a closure (`multiversion!`).
+        let r = [
+            patch_row::<M>(lanes, &p, 0),
+            patch_row::<M>(lanes, &p, 1),
+            patch_row::<M>(lanes, &p, 2),
+            patch_row::<M>(lanes, &p, 3),
+        ];
         let mut value = [0.0; 4];
         let mut height = [0.0; 4];
         for l in 0..4 {
