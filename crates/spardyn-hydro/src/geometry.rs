@@ -85,8 +85,8 @@ pub struct AxisNode {
 
 /// The composite Simpson rule on `[lower, lower + intervals spacing]`: the nodes
 /// `lower + j spacing`, `j = 0..=intervals` (`intervals` even), with the weights
-/// `spacing / 3 (1, 4, 2, 4, ..., 2, 4, 1)`; the error is `(upper - lower) spacing^4 f^(4) / 180`
-/// for a smooth `f`.
+/// `spacing / 3 (1, 4, 2, 4, ..., 2, 4, 1)`; for a smooth `f` the sum exceeds the integral by
+/// `(upper - lower) spacing^4 f^(4)(xi) / 180` at some `xi` of the interval.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Simpson {
     pub lower: f64,

@@ -42,8 +42,9 @@
 //! surface. **Choice**: Simpson's rule (fourth order) rather than midpoint strips (second
 //! order); for the paper's spar at rest the surge and pitch loads of 20 intervals are within
 //! 2e-5 and 8e-5 of the closed form, against 8e-4 and 1.6e-3 for 40 midpoint strips (the
-//! paper's cases use 22: docs/validation.md). With `eta_c` the elevation at that crossing
-//! and `h` the water depth, a wetted point at height `z` takes the linear kinematics at `z'`:
+//! paper's cases use 22: benches/README.md, "Fifth pass"). With `eta_c` the elevation at
+//! that crossing and `h` the water depth, a wetted point at height `z` takes the linear
+//! kinematics at `z'`:
 //!
 //! - [`Stretching::Wheeler`]: `z' = (z - eta_c) h / (h + eta_c)`, so `z = eta_c` maps to the
 //!   still water level and the seabed to itself;
@@ -145,9 +146,9 @@ impl StretchMap {
 /// Options of the Morison model.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct MorisonOptions {
-    /// Simpson intervals over the whole hull's wetted part, shared among the sections in
-    /// proportion to their lengths (at least one each, each share rounded up to an even
-    /// number); the name is the case file's key.
+    /// Simpson intervals, shared among the sections in proportion to their lengths (at least
+    /// one each, each share rounded up to an even number); each section spends its share on
+    /// its wetted part. The name is the case file's key.
     pub strip_count: usize,
     /// How the kinematics reach the instantaneous surface.
     pub stretching: Stretching,
@@ -328,10 +329,10 @@ impl Resultant {
         self.axial_lever += force * lever;
     }
 
-    /// The Morison loads of the nodes `rule` of indices `indices` and unit weights
-    /// `unit_weights` (whole blocks, padding included) in the (unramped) fluid states
-    /// `samples`, and the axial pressures on their tapers if `TAPERED` (the pressures are read
-    /// only then), by [`strip_sums`].
+    /// The Morison loads of the nodes of `rule` (their `indices` and `unit_weights`, whole
+    /// blocks with the padding) in the (unramped) fluid states `samples`, and the axial
+    /// pressures on their tapers if `TAPERED` (the pressures are read only then), by
+    /// [`strip_sums`].
     #[inline]
     fn add_strips<const TAPERED: bool>(
         &mut self,
