@@ -193,6 +193,11 @@ def test_time_domain_transfer_function_matches_the_frequency_domain_rao() -> Non
     )
     result = spardyn.simulate(case)
     h = transfer_function(result.dataset, window=(600.0, duration), segment=400.0)
+    # The caller's own Welch spectra (as sea_state_figures passes them) give the same function.
+    welch = response_spectra(result.dataset, window=(600.0, duration), segment=400.0)
+    reused = transfer_function(result.dataset, window=(600.0, duration), segment=400.0, spectra=welch)
+    np.testing.assert_array_equal(reused.values, h.values)
+    np.testing.assert_array_equal(reused["coherence"].values, h["coherence"].values)
     f = h["frequency"].values
     # The band 0.065-0.12 Hz (0.8-1.5 fp) holds 80 % of the sea's variance.
     band = (f >= 0.065) & (f <= 0.12)

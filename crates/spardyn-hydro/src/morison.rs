@@ -74,7 +74,7 @@ use std::cell::RefCell;
 
 use nalgebra::{Vector3, Vector6};
 use spardyn_body::Kinematics;
-use spardyn_isa::{LANES, Lanes, MulAdd, lane_total, multiversion};
+use spardyn_isa::{LANE_OFFSETS, LANES, Lanes, MulAdd, lane_total, multiversion};
 
 use crate::error::HydroError;
 use crate::fluid::Fluid;
@@ -180,8 +180,6 @@ struct SectionNodes {
     /// The rule's weights per unit spacing, `(1, 4, 2, ..., 2, 4, 1) / 3`, then zeros up to a
     /// whole number of blocks of [`LANES`]: the padding nodes carry no load.
     unit_weights: Vec<f64>,
-    /// The nodes' indices `j` as floats, as long as `unit_weights`.
-    indices: Vec<f64>,
     /// `dD/dzeta` (zero for a cylinder).
     taper: f64,
     /// `Cm rho pi / 4` (kg/m^3): times `D^2`, the inertia per metre.
@@ -329,8 +327,8 @@ impl Resultant {
         self.axial_lever += force * lever;
     }
 
-    /// The Morison loads of the nodes of `rule` (their `indices` and `unit_weights`, whole
-    /// blocks with the padding) in the (unramped) fluid states `samples`, and the axial
+    /// The Morison loads of the nodes of `rule` from index `first` (their `unit_weights`,
+    /// whole blocks with the padding) in the (unramped) fluid states `samples`, and the axial
     /// pressures on their tapers if `TAPERED` (the pressures are read only then), by
     /// [`strip_sums`].
     #[inline]
@@ -338,7 +336,8 @@ impl Resultant {
         &mut self,
         frame: &AxisFrame,
         rule: &SectionRule<'_>,
-        [indices, unit_weights]: [&[f64]; 2],
+        first: usize,
+        unit_weights: &[f64],
         samples: &LineKinematics,
     ) {
         let motion = StripMotion {
@@ -347,7 +346,7 @@ impl Resultant {
             velocity: frame.velocity.into(),
             spin: frame.spin.into(),
         };
-        let [sum, moment] = strip_sums::<TAPERED>(&motion, rule, [indices, unit_weights], samples);
+        let [sum, moment] = strip_sums::<TAPERED>(&motion, rule, first, unit_weights, samples);
         self.transverse += Vector3::new(sum[0], sum[1], sum[2]);
         self.transverse_lever += Vector3::new(moment[0], moment[1], moment[2]);
         self.axial += sum[3];
@@ -437,7 +436,7 @@ fn accumulate<M: MulAdd, const TAPERED: bool>(
 multiversion! {
     /// `[sum f, sum lambda f]` of the loads `f = [f_x, f_y, f_z, axial]` of the strips
     /// `[lambda, inertia, drag, pressure_area]` of the nodes of `rule` ([`SectionRule::strip`])
-    /// of indices `indices` and unit weights `unit_weights`, in the (unramped) fluid states
+    /// from index `first_node`, of unit weights `unit_weights`, in the (unramped) fluid states
     /// `samples`, the axial ones (pressure on a taper) only if `TAPERED`, zero otherwise:
     ///
     /// ```text
@@ -455,11 +454,11 @@ multiversion! {
     fn strip_sums<M, const TAPERED: bool>(
         motion: &StripMotion,
         rule: &SectionRule<'_>,
-        constants: [&[f64]; 2],
+        first_node: usize,
+        unit_weights: &[f64],
         samples: &LineKinematics,
     ) -> [[f64; 4]; 2] {
-        let [indices, unit_weights] = constants;
-        let count = indices.len();
+        let count = unit_weights.len();
         debug_assert!(count.is_multiple_of(LANES), "strips in whole blocks");
         let mut sums = [[0.0; LANES]; 4];
         let mut moments = [[0.0; LANES]; 4];
@@ -471,9 +470,9 @@ multiversion! {
         // Blocks from arrays of LANES, so that the lanes are computed side by side.
         for first in (0..count).step_by(LANES) {
             let [ux, uy, uz, ax, ay, az, p] = [ux, uy, uz, ax, ay, az, p].map(|c| block(c, first));
-            let (j, w) = (block(indices, first), block(unit_weights, first));
+            let (block_node, w) = ((first_node + first) as f64, block(unit_weights, first));
             for l in 0..LANES {
-                let strip = rule.strip::<M>(j[l], w[l]);
+                let strip = rule.strip::<M>(block_node + LANE_OFFSETS[l], w[l]);
                 let f = strip_load::<M, TAPERED>(
                     motion,
                     [ux[l], uy[l], uz[l]],
@@ -617,7 +616,6 @@ impl MorisonModel {
                 unit_weights: (0..padded)
                     .map(|j| if j <= intervals { unit.weight(j) } else { 0.0 })
                     .collect(),
-                indices: (0..padded).map(|j| j as f64).collect(),
                 taper,
                 inertia_per_square_diameter: section.inertia_coefficient * density * quarter_circle,
                 drag_per_diameter: 0.5 * density * section.drag_coefficient,
@@ -768,9 +766,8 @@ impl MorisonModel {
                 let pressure = samples.get(points - 1).dynamic_pressure;
                 total.add_axial(self.height - cg, -ramp * self.top_pressure_area * pressure);
             }
-            let block = done..done + padded;
-            let constants = [&group.indices[block.clone()], &group.unit_weights[block]];
-            total.add_strips::<TAPERED>(column.frame, &placed, constants, samples);
+            let weights = &group.unit_weights[done..done + padded];
+            total.add_strips::<TAPERED>(column.frame, &placed, done, weights, samples);
         }
     }
 

@@ -23,7 +23,7 @@
 use std::ops::Range;
 
 use nalgebra::Vector3;
-use spardyn_isa::{LANES, fastmath, multiversion};
+use spardyn_isa::{LANE_OFFSETS, LANES, fastmath, multiversion};
 
 use crate::error::{HydroError, finite, positive, strictly_between};
 
@@ -410,17 +410,6 @@ impl WaveField for AiryWave {
         }
     }
 }
-
-/// `0, 1, ..., LANES - 1`: the lanes' offsets in a block of points.
-const LANE_OFFSETS: [f64; LANES] = {
-    let mut offsets = [0.0; LANES];
-    let mut l = 0;
-    while l < LANES {
-        offsets[l] = l as f64;
-        l += 1;
-    }
-    offsets
-};
 
 multiversion! {
     /// [`AiryWave::sample_line`], the pressure only if `PRESSURE`, in blocks of [`LANES`]

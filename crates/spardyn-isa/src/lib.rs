@@ -29,6 +29,17 @@ pub const LANES: usize = 8;
 /// One block of a `multiversion!` loop.
 pub type Lanes = [f64; LANES];
 
+/// `0, 1, ..., LANES - 1`: the lanes' offsets in a block of points.
+pub const LANE_OFFSETS: Lanes = {
+    let mut offsets = [0.0; LANES];
+    let mut l = 0;
+    while l < LANES {
+        offsets[l] = l as f64;
+        l += 1;
+    }
+    offsets
+};
+
 /// The sum of the lanes by halves (lane `l` plus lane `l + 4`, then `l + 2`, then `l + 1`): three
 /// vector additions instead of seven dependent scalar ones, in the same order in every build.
 #[inline(always)]

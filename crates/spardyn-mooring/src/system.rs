@@ -317,11 +317,12 @@ impl MooringSystem {
             };
             let r = &moored.fairlead;
             let p = kinematics.point(r);
+            // The horizontal way to the anchor (the exact form's span and direction).
+            let (dx, dy) = (moored.anchor.x - p.x, moored.anchor.y - p.y);
             let (span, height) = match self.form {
                 SystemForm::Exact => {
                     let height = p.z - self.seabed_z;
                     check_height(height, self.water_depth).map_err(in_line)?;
-                    let (dx, dy) = (moored.anchor.x - p.x, moored.anchor.y - p.y);
                     // Not `hypot` (slow in glibc) nor `mul_add` (a libm call without FMA).
                     ((dx * dx + dy * dy).sqrt(), height)
                 }
@@ -343,11 +344,7 @@ impl MooringSystem {
                 SystemForm::Exact => {
                     // One division for the three quotients by the span.
                     let inverse_span = 1.0 / span;
-                    let u = Vector3::new(
-                        (moored.anchor.x - p.x) * inverse_span,
-                        (moored.anchor.y - p.y) * inverse_span,
-                        0.0,
-                    );
+                    let u = Vector3::new(dx * inverse_span, dy * inverse_span, 0.0);
                     // d span/dp = -u, d height/dp = e_z, so dH/dp = (-u K00 + e_z K01) and
                     // the same for V; A = u dH^T + turn - e_z dV^T with the heading's turn
                     // (I_h - u u^T)(-H / span), written out (u_z = 0).
