@@ -93,8 +93,9 @@ impl LineKinematics {
     #[must_use]
     pub fn get(&self, i: usize) -> FluidKinematics {
         FluidKinematics {
-            velocity: Vector3::from(self.velocity.map(|c| c[i])),
-            acceleration: Vector3::from(self.acceleration.map(|c| c[i])),
+            // By reference: `self.velocity.map` would copy the whole arrays first.
+            velocity: Vector3::from_fn(|c, _| self.velocity[c][i]),
+            acceleration: Vector3::from_fn(|c, _| self.acceleration[c][i]),
             dynamic_pressure: self.dynamic_pressure[i],
         }
     }
