@@ -103,25 +103,16 @@ impl LineKinematics {
     /// Zeroes the entries from `count` to the end of its block of [`LANES`] (`count` at most
     /// [`LineKinematics::POINTS`]): the padding of a block that a caller reads whole.
     pub fn clear_padding(&mut self, count: usize) {
-        let first = count - count % LANES;
-        if first == count {
-            return;
-        }
-        for column in self
-            .velocity
-            .iter_mut()
-            .chain(&mut self.acceleration)
-            .chain([&mut self.dynamic_pressure])
-        {
-            // A select over one whole block: a `fill` of the few entries is a `memset` call.
-            let block: &mut [f64; LANES] = (&mut column[first..first + LANES])
-                .try_into()
-                .expect("a block is LANES long");
-            for (l, entry) in block.iter_mut().enumerate() {
-                if first + l >= count {
-                    *entry = 0.0;
-                }
+        let end = count.next_multiple_of(LANES);
+        assert!(end <= Self::LENGTH, "at most POINTS points");
+        // Point by point across the seven arrays: a loop along one array (or a `fill`) is a
+        // `memset` call for the few entries.
+        for i in count..end {
+            for c in 0..3 {
+                self.velocity[c][i] = 0.0;
+                self.acceleration[c][i] = 0.0;
             }
+            self.dynamic_pressure[i] = 0.0;
         }
     }
 }
