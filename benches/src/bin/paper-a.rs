@@ -1,0 +1,62 @@
+//! The driver of benches/README.md's instruction counts and alternations: `simulate::run` on
+//! the paper's case A (3600 s at dt = 0.05 s, summary only, one thread), `RUNS` times (10 by
+//! default) after one build of the model, printing the fastest and the median wall time.
+//!
+//! ```text
+//! cargo build --release -p spardyn-benches --bin paper-a
+//! target/release/paper-a 10                  # min, median (ms)
+//! target/release/paper-a 1 --summary         # and the summary, to compare two builds' bits
+//! perf stat -e instructions:u,cycles:u target/release/paper-a 6
+//! SPARDYN_ISA=avx2 valgrind --tool=callgrind target/release/paper-a 1
+//! cargo build --profile profiling -p spardyn-benches --bin paper-a   # with symbols, for
+//!                                             # callgrind_annotate and perf: target/profiling/
+//! ```
+//!
+//! Unlike criterion's `simulation/paper_a_3600s` it is one short process, so that builds of
+//! two commits can be run alternately and counted under callgrind or `perf stat`.
+
+// A command-line tool: its printed figures are what it is for.
+#![allow(clippy::print_stdout)]
+
+use std::process::ExitCode;
+use std::time::Instant;
+
+use spardyn_sim::model::Spar;
+use spardyn_sim::reference::paper_a;
+use spardyn_sim::simulate::{Monitor, run};
+
+fn main() -> ExitCode {
+    let mut runs = 10;
+    let mut summary = false;
+    for argument in std::env::args().skip(1) {
+        match argument.as_str() {
+            "--summary" => summary = true,
+            count => match count.parse::<usize>() {
+                Ok(count) if count > 0 => runs = count,
+                _ => {
+                    eprintln!(
+                        "usage: paper-a [RUNS] [--summary]: RUNS a positive integer, not {count:?}"
+                    );
+                    return ExitCode::FAILURE;
+                }
+            },
+        }
+    }
+    let spec = paper_a();
+    let spar = Spar::build(&spec).expect("the paper's case builds");
+    let mut times = Vec::with_capacity(runs);
+    let mut last = None;
+    for _ in 0..runs {
+        let start = Instant::now();
+        let result = run(&spar, &spec.simulation, Monitor::default(), |_| {})
+            .expect("the paper's case runs");
+        times.push(start.elapsed().as_secs_f64() * 1e3);
+        last = Some(result);
+    }
+    times.sort_by(f64::total_cmp);
+    println!("min {:.1} med {:.1} ms {runs}", times[0], times[runs / 2]);
+    if summary {
+        println!("{:?}", last.expect("at least one run"));
+    }
+    ExitCode::SUCCESS
+}
