@@ -763,7 +763,7 @@ impl MorisonModel {
                 total.add_axial(lever, ramp * force);
             }
             if last && top_submerged {
-                let pressure = samples.get(points - 1).dynamic_pressure;
+                let pressure = samples.dynamic_pressure[points - 1];
                 total.add_axial(self.height - cg, -ramp * self.top_pressure_area * pressure);
             }
             let weights = &group.unit_weights[done..done + padded];

@@ -1,7 +1,6 @@
 use super::*;
 use crate::InstructionSet;
-use crate::geometry::AxisNode;
-use crate::geometry::allocate_strips;
+use crate::geometry::{AxisNode, allocate_strips};
 use crate::reference::{CG_ABOVE_KEEL, DENSITY, DIAMETER, DRAFT, PaperSpar, WATER_DEPTH};
 use crate::waves::{AiryWave, FluidKinematics};
 use approx::assert_relative_eq;
