@@ -480,6 +480,10 @@ impl Line {
         points
     }
 
+    /// `Overstretched` or `TensionLimit` for the first segment whose top tension exceeds its
+    /// strain limit or its maximum tension at the equilibrium `e`.
+    // Inlined for the common case, where every tension is within the smallest limit.
+    #[inline]
     pub(crate) fn check_tensions(&self, e: &Equilibrium) -> Result<(), MooringError> {
         let H = e.horizontal_force;
         // Every segment's top tension is at most the fairlead's, sqrt(H^2 + max(V, 0)^2) (the
@@ -488,6 +492,14 @@ impl Line {
         if H * H + top * top <= self.tension_bound * self.tension_bound {
             return Ok(());
         }
+        self.check_segment_tensions(e)
+    }
+
+    /// [`Line::check_tensions`] segment by segment.
+    #[cold]
+    #[inline(never)]
+    fn check_segment_tensions(&self, e: &Equilibrium) -> Result<(), MooringError> {
+        let H = e.horizontal_force;
         for (segment, load) in self
             .segments
             .iter()

@@ -343,6 +343,9 @@ impl Patch {
         )
     }
 
+    /// The interpolated [`Equilibrium`] at `(span, height)`, local coordinates `(u, w)`.
+    // Inlined, the answer is built where the caller keeps it rather than copied out.
+    #[inline]
     fn equilibrium(&self, span: f64, height: f64, u: f64, w: f64, residual: f64) -> Equilibrium {
         let (forces, stiffness) = self.evaluate(u, w);
         Equilibrium {

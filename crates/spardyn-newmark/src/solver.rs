@@ -430,28 +430,39 @@ fn column<const N: usize, const SWAP: bool>(
     threshold: f64,
 ) -> Result<(), Stop> {
     let diagonal = a[(k, k)].abs();
-    let (mut pivot_row, mut pivot_magnitude) = (k, diagonal);
-    // Whether the diagonal entry is strictly the largest (false past a NaN, left to the swaps).
-    let mut strict = true;
-    // Over 0..N with the triangle selected by a condition, which a constant `k` decides.
-    for i in 0..N {
-        if i > k {
-            let magnitude = a[(i, k)].abs();
-            if magnitude > pivot_magnitude {
-                (pivot_row, pivot_magnitude) = (i, magnitude);
-            }
-            strict &= magnitude < diagonal;
-        }
-    }
-    if pivot_magnitude.is_nan() || pivot_magnitude <= threshold {
-        return Err(Stop::Singular);
-    }
+    // The loops run over 0..N with the triangle selected by a condition, which a constant `k`
+    // decides.
     if SWAP {
+        let (mut pivot_row, mut pivot_magnitude) = (k, diagonal);
+        for i in 0..N {
+            if i > k {
+                let magnitude = a[(i, k)].abs();
+                if magnitude > pivot_magnitude {
+                    (pivot_row, pivot_magnitude) = (i, magnitude);
+                }
+            }
+        }
+        if pivot_magnitude.is_nan() || pivot_magnitude <= threshold {
+            return Err(Stop::Singular);
+        }
         a.swap_rows(k, pivot_row);
         x.swap_rows(k, pivot_row);
         order.swap(k, pivot_row);
-    } else if !strict {
-        return Err(Stop::NeedsSwap);
+    } else {
+        // The diagonal entry strictly the largest left (false past a NaN) is partial
+        // pivoting's pivot; otherwise the swaps decide, singular or not.
+        let mut strict = true;
+        for i in 0..N {
+            if i > k {
+                strict &= a[(i, k)].abs() < diagonal;
+            }
+        }
+        if !strict {
+            return Err(Stop::NeedsSwap);
+        }
+        if diagonal.is_nan() || diagonal <= threshold {
+            return Err(Stop::Singular);
+        }
     }
     // One division per pivot, kept for the back substitution too: multiplications by it
     // shorten the chain of dependent divisions (rounding changes by an ulp).
