@@ -1,6 +1,7 @@
 //! The driver of benches/README.md's instruction counts and alternations: `simulate::run` on
 //! the paper's case A (3600 s at dt = 0.05 s, summary only, one thread), `RUNS` times (10 by
-//! default) after one build of the model, printing the fastest and the median wall time.
+//! default) after one build of the model, printing the fastest and the median wall time (the
+//! upper of the middle two for an even `RUNS`).
 //!
 //! ```text
 //! cargo build --release -p spardyn-benches --bin paper-a
