@@ -89,7 +89,9 @@ pub struct Sample<'a> {
     pub displacement: &'a Vector6<f64>,
     /// Velocity (m/s, rad/s).
     pub velocity: &'a Vector6<f64>,
-    /// Fairlead tension of each line (N).
+    /// Fairlead tension of each line (N). A coupled run reads it off the step's last mooring
+    /// evaluation, at the pose before the last correction (within the iteration tolerance of
+    /// this one: 3.5e-9 of the tension in paper-A, `tests/paper_model.rs`).
     pub fairlead_tension: &'a [f64],
     /// Newmark iterations of the step that reached this instant (0 for the initial state).
     pub iterations: usize,

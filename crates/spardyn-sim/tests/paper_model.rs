@@ -1,5 +1,6 @@
 //! The assembled paper case A: its still-water equilibrium against a hand force balance, and a
-//! full run (3600 s at dt = 0.05 s, every nonlinear term on) that stays finite and symmetric.
+//! full run (3600 s at dt = 0.05 s, every nonlinear term on) that stays finite and symmetric
+//! and records the fairlead tensions of its poses.
 use std::f64::consts::PI;
 
 use spardyn_sim::DOF_NAMES;
@@ -102,8 +103,27 @@ fn paper_a_full_run_is_finite_converged_and_symmetric() {
         "{}",
         summary.mean_iterations
     );
-    // Fairlead tensions: four finite, positive values per instant.
-    let tensions = &output.histories.fairlead_tension;
-    assert_eq!(tensions.len(), 4 * 72_001);
-    assert!(tensions.iter().all(|t| t.is_finite() && *t > 0.0));
+    // Fairlead tensions: four per instant, those of the recorded pose. The run reads them off
+    // the step's last mooring evaluation, at the pose before its last correction (at most
+    // 0.01 % of the displacement); evaluated afresh at the pose they are within 3.5e-9 of them
+    // (measured), where the tension of the step before is up to 8.8e-4 away.
+    let histories = &output.histories;
+    assert_eq!(histories.fairlead_tension.len(), 4 * 72_001);
+    let spar = Spar::build(&paper_a()).expect("builds");
+    let mut state = spar.mooring.state();
+    for (response, recorded) in histories
+        .displacement
+        .iter()
+        .zip(histories.fairlead_tension.chunks(4))
+    {
+        let pose = nalgebra::Vector6::from_row_slice(response) + spar.equilibrium;
+        spar.mooring.evaluate(&pose, &mut state).expect("mooring");
+        for (equilibrium, recorded) in state.equilibria().iter().zip(recorded) {
+            let tension = equilibrium.expect("evaluated").fairlead_tension();
+            assert!(
+                (recorded / tension - 1.0).abs() < 1e-7,
+                "recorded {recorded} N against {tension} N at the recorded pose"
+            );
+        }
+    }
 }
