@@ -378,3 +378,14 @@ def test_time_histories_overlays_variants(fake_core: Any, tmp_path: Path) -> Non
         plots.time_histories(a, dofs=("bob",))
     with pytest.raises(InputError):
         plots.force_excursion({})
+
+
+# --- start-up ------------------------------------------------------------------------------
+
+
+def test_import_leaves_scipy_signal_to_the_spectra() -> None:
+    # scipy.signal was 1.6 s of `import spardyn`'s 2.4 s, which every `spardyn` command pays;
+    # only the Welch spectra need it, and they import it themselves.
+    code = "import sys, spardyn, spardyn.cli; print('scipy.signal' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"

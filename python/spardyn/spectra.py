@@ -23,7 +23,6 @@ from collections.abc import Sequence
 
 import numpy as np
 import xarray as xr
-from scipy import signal
 
 from spardyn import _native
 from spardyn.cases import Case, load_case
@@ -88,6 +87,10 @@ def response_spectra(
 ) -> xr.Dataset:
     """One-sided Welch spectra of ``wave_elevation`` (m2/Hz) and of each DOF (``displacement``,
     m2/Hz or rad2/Hz) with segments of ``segment`` s (resolution 1/segment Hz)."""
+    # Imported here: scipy.signal takes most of `import spardyn`'s time (1.6 s of 2.4 s
+    # measured), and only the spectra need it.
+    from scipy import signal
+
     data = _window(dataset, window)
     fs = _sampling(data)
     nperseg = min(int(round(segment * fs)), data.sizes["time"])
@@ -113,6 +116,8 @@ def transfer_function(
 
     ``spectra``: the :func:`response_spectra` of the same ``dataset``, ``window`` and
     ``segment``, if the caller has them (they are computed otherwise)."""
+    from scipy import signal  # as in response_spectra
+
     if spectra is None:
         spectra = response_spectra(dataset, window, segment)
     data = _window(dataset, window)
