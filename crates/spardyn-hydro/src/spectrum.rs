@@ -600,6 +600,23 @@ mod tests {
     }
 
     #[test]
+    fn jonswap_matches_its_formula_point_by_point() {
+        // S_J(f) = alpha S_PM(f) gamma^r, r = exp(-(f/fp - 1)^2 / (2 sigma^2)), sigma = 0.07
+        // below the peak and 0.09 above. Against the whole density: alpha = 0.6557598 and
+        // S(0.9 fp, fp, 1.1 fp) = 48.63723, 118.67159, 63.18901 m^2/Hz for Hs = 7 m,
+        // Tp = 12.5 s, gamma = 3.3 (scipy's quad over [0, inf), outside this code); with
+        // the two sigmas swapped the flanks would be 60.45 and 51.23.
+        let j = Spectrum::jonswap(7.0, 12.5, 3.3).unwrap();
+        let Spectrum::Jonswap { alpha, .. } = j else {
+            unreachable!()
+        };
+        assert_relative_eq!(alpha, 0.655_759_8, max_relative = 1e-6);
+        for (x, density) in [(0.9, 48.637_23), (1.0, 118.671_59), (1.1, 63.189_01)] {
+            assert_relative_eq!(j.density(x / 12.5), density, max_relative = 1e-6);
+        }
+    }
+
+    #[test]
     fn discretized_variance_is_the_target_within_one_percent() {
         // Target: the variance over the limits [0.5 fp, 4 fp]; for PM in closed form,
         // (Hs^2/16) [exp(-5/4 (fp/f_hi)^4) - exp(-5/4 (fp/f_lo)^4)].
