@@ -513,6 +513,42 @@ mod tests {
     }
 
     #[test]
+    fn uncoupled_restoring_moves_each_dof_by_its_own_displacement() {
+        // The paper's uncoupled form (Table 5): DOF i is restored by Q_s(x_eq + (x_i - x_eq,i) e_i)_i
+        // with the tangent's diagonal alone, however the others move.
+        let mut spec = paper_a();
+        spec.stiffness.coupled = false;
+        let spar = Spar::build(&spec).unwrap();
+        let offset = Vector6::new(10.0, -4.0, 0.5, 0.01, -0.02, 0.03);
+        let x = spar.equilibrium + offset;
+        let (force, stiffness) = spar
+            .restoring(&x, &Kinematics::new(&x), &mut spar.mooring_states())
+            .unwrap();
+        let mut state = spar.mooring.state();
+        for i in 0..6 {
+            let mut alone = spar.equilibrium;
+            alone[i] = x[i];
+            let (q, k) = spar.static_load(&alone, &mut state).unwrap();
+            assert_eq!(force[i], q[i], "{}", crate::DOF_NAMES[i]);
+            assert_eq!(stiffness[(i, i)], k[(i, i)], "{}", crate::DOF_NAMES[i]);
+            for j in (0..6).filter(|&j| j != i) {
+                assert_eq!(stiffness[(i, j)], 0.0);
+            }
+        }
+        // A surge alone changes the lines' vertical pull on the coupled spar (the lines ahead
+        // and behind do not cancel, V(s - d) + V(s + d) != 2 V(s): 70 kN up at 10 m,
+        // measured); the uncoupled heave does not see it.
+        let surge = spar.equilibrium + Vector6::new(10.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        let (uncoupled, _) = spar
+            .restoring(&surge, &Kinematics::new(&surge), &mut spar.mooring_states())
+            .unwrap();
+        let (coupled, _) = spar.static_load(&surge, &mut state).unwrap();
+        assert!(uncoupled[2].abs() < 1e-9 * spar.weight, "{}", uncoupled[2]);
+        assert!(coupled[2] > 1e4, "{}", coupled[2]);
+        assert_eq!(uncoupled[0], coupled[0]);
+    }
+
+    #[test]
     fn ballast_makes_the_design_draft_the_equilibrium() {
         let mut spec = paper_a();
         spec.spar.imbalance = Imbalance::Ballast;
