@@ -91,6 +91,20 @@ def test_simulated_elevation_spectrum_matches_the_target() -> None:
             np.trapezoid(target[band], f[band]), rel=0.10
         ), lo
     stats = response_statistics(result.dataset, window=(100.0, duration))
+    # The documented definitions on the same 36,001 samples (100 s to the end, both included):
+    # the mean, the population sigma, significant = 4 sigma, maximum = max |x - mean| (m, rad).
+    # Summation order alone: equal to round-off (measured equal).
+    time = result.dataset["time"].values
+    in_window = (time >= 100.0 - 1e-9) & (time <= duration + 1e-9)
+    assert in_window.sum() == 36_001
+    for dof in ("surge", "heave", "pitch"):
+        x = result.dataset["displacement"].sel(dof=dof).values[in_window]
+        mean = x.sum() / x.size
+        sigma = np.sqrt(((x - mean) ** 2).sum() / x.size)
+        assert stats[dof]["mean"] == pytest.approx(mean, rel=1e-12), dof
+        assert stats[dof]["std"] == pytest.approx(sigma, rel=1e-12), dof
+        assert stats[dof]["significant"] == pytest.approx(4.0 * sigma, rel=1e-12), dof
+        assert stats[dof]["maximum"] == pytest.approx(np.abs(x - mean).max(), rel=1e-12), dof
     assert stats["surge"]["significant"] > 0.0
     assert stats["sway"]["significant"] < 1e-6 * stats["surge"]["significant"]  # long-crested along +X
 

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from spardyn import _native, load_case
-from spardyn.errors import CatenaryError, InputError, SpardynError
+from spardyn.errors import CatenaryError, InputError
 
 W_LINE = 293.2  # N/m, Table 1
 W_CLUMP = 25000.0  # N/m, Table 1
@@ -89,21 +89,32 @@ def test_overstretched_line_is_a_catenary_error_with_numbers():
 
 
 def test_bad_numbers_reaching_the_core_are_input_errors():
+    # Past the case validation, straight to the core: an error naming the field and the value.
     case = load_case("paper-A").native()
-    with pytest.raises(InputError):
+    with pytest.raises(InputError, match=r"excursions = NaN: must be finite"):
         _native.mooring_curve(case, np.array([np.nan]))
     case["mooring"]["segments"][1]["weight_per_length"] = -1.0
-    with pytest.raises(SpardynError):
+    with pytest.raises(InputError, match=r"segment `clump`: weight_per_length = -1: must be positive"):
         _native.mooring_curve(case, np.array([0.0]))
-    with pytest.raises(InputError):
+    with pytest.raises(InputError, match=r"unknown field `not`"):
         _native.mooring_curve({"not": "a case"}, np.array([0.0]))
 
 
 def test_profile_spans_from_anchor_to_fairlead():
     case = load_case("paper-A").native()
-    x, z = _native.line_profile(case, 0.0, 20)
     initial = curve()["initial"]
-    ends = sorted([(x[0], z[0]), (x[-1], z[-1])])
-    assert ends[0] == pytest.approx((0.0, 0.0), abs=1e-6)
-    assert ends[1][1] == pytest.approx(initial["fairlead_height_m"], rel=1e-9)
-    assert np.all(z >= -1e-9)
+    span, height = initial["span_m"], initial["fairlead_height_m"]
+    for excursion in (0.0, 10.0, -20.0):
+        x, z = _native.line_profile(case, excursion, 20)
+        # From the anchor (the origin, exactly) to the fairlead at (span + excursion, height): the
+        # line solver closes to 1e-12 of span + height + length (6e-9 m); measured 2e-11 m.
+        assert (x[0], z[0]) == (0.0, 0.0), excursion
+        assert x[-1] == pytest.approx(span + excursion, abs=1e-8), excursion
+        assert z[-1] == pytest.approx(height, abs=1e-8), excursion
+        # Rising all the way: grounded (z = 0) up to the touchdown, then slope V(s)/H > 0.
+        assert np.all(np.diff(x) > 0.0) and np.all(np.diff(z) >= 0.0), excursion
+    # At rest the 800 m anchor line (the first 20 points) lies on the seabed, stretched by the
+    # constant tension H0: 800 (1 + H0 / EA) m with EA = 2e11 Pa x 0.0032 m^2.
+    x, z = _native.line_profile(case, 0.0, 20)
+    assert np.all(z[:20] == 0.0)
+    assert x[19] == pytest.approx(800.0 * (1.0 + 2.5e6 / (2.0e11 * 0.0032)), rel=1e-12)

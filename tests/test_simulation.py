@@ -57,9 +57,29 @@ def test_dataset_dimensions_coordinates_and_units(short: spardyn.Result) -> None
     # A head sea: the wave elevation grows to the 3.5 m amplitude once ramped in (to the
     # secant's 1e-6 m where the displaced axis meets the surface).
     assert np.abs(ds["wave_elevation"].values).max() == pytest.approx(3.5, abs=1e-3)
-    # Four lines at 2.9-3.0 MN: H0 = 2500 kN at 30 deg is 2887 kN at rest, less as the spar sinks.
+    # The closed form at the recorded point: eta = r(t) H/2 cos(k x - omega t), r = (1 - cos(pi
+    # t / T_r)) / 2 up to T_r = 20 s, then 1, deep water (tanh(k h) = 1 - 7e-21) k = omega^2 / g.
+    # x is where the displaced axis meets the surface: z_G + heave + l cos(pitch) = eta at
+    # x = surge + l sin(pitch), z_G = -(198.14 - 92.4) m (the axis moves 2.9 m by 20 s).
+    t = ds["time"].values
+    pose = ds["displacement"].values + short.equilibrium
+    omega = 2.0 * math.pi / 12.5
+    ramp = np.where(t < 20.0, 0.5 * (1.0 - np.cos(math.pi * t / 20.0)), 1.0)
+    eta = np.zeros_like(t)
+    for _ in range(10):  # fixed point in l, contracting by k H/2 tan(pitch) < 2e-3 per pass
+        lever = (eta + (198.14 - 92.4) - pose[:, 2]) / np.cos(pose[:, 4])
+        eta = ramp * 3.5 * np.cos(omega**2 / 9.81 * (pose[:, 0] + lever * np.sin(pose[:, 4])) - omega * t)
+    # Measured within 4.5e-13 m: the secant converges far past its 1e-6 m step.
+    np.testing.assert_allclose(ds["wave_elevation"].values, eta, rtol=0, atol=1e-9)
+    # At rest the four lines pull alike, 2.72 MN (H0 = 2500 kN at 30 deg is 2887 kN at the design
+    # height; the spar has sunk 2.8 m); in the head sea the side lines (90 and 270 deg) mirror
+    # each other at every instant. Measured within 4e-14 of the tension (round-off); the run
+    # spans 2.57-2.90 MN.
     tension = ds["fairlead_tension"].values
-    assert tension.min() > 2.5e6 and tension.max() < 3.5e6
+    np.testing.assert_allclose(tension[0], tension[0, 0], rtol=1e-12, atol=0)
+    assert tension[0, 0] < 2.5e6 / math.cos(math.radians(30.0))
+    np.testing.assert_allclose(tension[:, 1], tension[:, 3], rtol=1e-12, atol=0)
+    assert tension.min() > 2.5e6 and tension.max() < 3.0e6
 
 
 def test_equilibrium_is_the_solved_still_water_pose(short: spardyn.Result) -> None:
@@ -236,6 +256,28 @@ def test_periods_keys_and_values() -> None:
     # Symmetric mooring: sway = surge, roll = pitch.
     assert eigen["sway"] == pytest.approx(eigen["surge"], rel=1e-12)
     assert eigen["roll"] == pytest.approx(eigen["pitch"], rel=1e-12)
+    # The two diagonal kinds share K_ii: (T_added / T_dry)^2 = 1 + A_ii / M_ii. Added mass
+    # (Cm - 1) rho pi D^2/4 = a per metre of draft d, z_G the CG above the keel: A11 = a d,
+    # A55 = a [(d - z_G)^3 + z_G^3] / 3, the keel disc A33 = rho D^3 / 6 (kg, kg m^2); dry mass
+    # m = W/g, the solid cylinder I55 = m (R^2/4 + L^2/12) + m (z_G - L/2)^2.
+    case = spardyn.load_case("paper-A")
+    rho, g = case.get("site.water_density"), case.get("site.gravity")
+    D, L = case.get("spar.sections")[0]["diameter"], case.get("spar.sections")[0]["length"]
+    d, z_g = case.get("spar.draft"), case.get("spar.cg_above_keel")
+    a = (case.get("hydrodynamics.inertia_coefficient") - 1.0) * rho * math.pi * D**2 / 4.0
+    m = case.get("spar.weight") / g
+    pitch_inertia = m * (D**2 / 16.0 + L**2 / 12.0) + m * (z_g - L / 2.0) ** 2
+    ratios = {
+        "surge": a * d / m,
+        "sway": a * d / m,
+        "heave": rho * D**3 / 6.0 / m,
+        "roll": a * ((d - z_g) ** 3 + z_g**3) / 3.0 / pitch_inertia,
+        "pitch": a * ((d - z_g) ** 3 + z_g**3) / 3.0 / pitch_inertia,
+        "yaw": 0.0,
+    }
+    # Measured within 7e-16 (the hull's Simpson integrals are exact on a cylinder).
+    for dof, ratio in ratios.items():
+        assert (added[dof] / diagonal[dof]) ** 2 == pytest.approx(1.0 + ratio, rel=1e-12), dof
     # The paper's way for case A (Table 3: 215.43, 28.04, 50.84, 102.97 s): ours differ by the
     # solid-cylinder inertias and the exact catenary; 5 % bounds the gaps (0.6, 0.9, 3.7, 2.7 %).
     for dof, paper in (("surge", 215.43), ("heave", 28.04), ("pitch", 50.84), ("yaw", 102.97)):
@@ -253,8 +295,23 @@ def test_periods_about_a_pose() -> None:
     upwave[0] -= 10.0
     down = spardyn.periods("paper-A", about=downwave)["eigen"]
     up = spardyn.periods("paper-A", about=upwave)["eigen"]
-    assert abs(down["surge"] / at_rest["eigen"]["surge"] - 1) > 0.05
     assert down == pytest.approx(up, rel=1e-9)
+    # At the design height (heave 0) each line is the force-excursion curve's (H, k = dH/de at
+    # the excursion e). Surge dx: the lines along X move by -dx and +dx; the side lines (span
+    # L) turn to s = hypot(L, dx), e = s - L, so K11 = k(-dx) + k(dx) + 2 [k(e) dx^2/s^2 +
+    # H(e) L^2/s^3] (N/m), and the dry diagonal period is 2 pi sqrt(m / K11). Lines solved at
+    # every evaluation as the curve's are (the default tables shift the period by 5e-8).
+    case = spardyn.load_case("paper-A", {"mooring.evaluation": "solve"})
+    span = _native.mooring_curve(case.native(), np.array([0.0]))["initial"]["span_m"]
+    m = case.get("spar.weight") / case.get("site.gravity")
+    for dx in (0.0, 10.0, -10.0, 30.0):
+        s = math.hypot(span, dx)
+        curve = _native.mooring_curve(case.native(), np.array([-dx, dx, s - span]))
+        k, H = curve["horizontal_stiffness_N_per_m"], curve["horizontal_force_N"]
+        K11 = k[0] + k[1] + 2.0 * (k[2] * (dx / s) ** 2 + H[2] * span**2 / s**3)
+        period = spardyn.periods(case, about=[dx, 0.0, 0.0, 0.0, 0.0, 0.0])["diagonal"]["surge"]
+        # Both solve the line to 1e-12 of its length: measured within 4e-13 (30 m), 4e-15 (10 m).
+        assert period == pytest.approx(2.0 * math.pi * math.sqrt(m / K11), rel=1e-11), dx
     for bad in ([0.0, 0.0, 0.0], [0.0, 0.0, math.nan, 0.0, 0.0, 0.0]):
         with pytest.raises(InputError, match="about"):
             spardyn.periods("paper-A", about=bad)

@@ -93,8 +93,9 @@ def periods(case: Case | str = "paper-A", about: Sequence[float] | None = None) 
     """Natural periods (s) about the still-water equilibrium, or about the pose ``about``.
 
     ``diagonal`` is the paper's method (each DOF alone, dry mass and the diagonal of the tangent
-    stiffness); ``eigen`` the generalized eigenproblem with the full mass (added mass included)
-    and the full tangent stiffness, the physical answer.
+    stiffness); ``diagonal_added_mass`` the same with the added mass on the diagonal; ``eigen``
+    the generalized eigenproblem with the full mass (added mass included) and the full tangent
+    stiffness, the physical answer.
     """
     case = _as_case(case, ())
     pose = None if about is None else np.asarray(about, dtype=float)
