@@ -58,15 +58,24 @@ fn symmetric_system_at_rest_pulls_straight_down() {
         // Surge: the two lines along X stiffen by dH/dspan; the two across it turn their pull
         // (H / span each) -- the exact form only.
         let (dH, dV) = (e.stiffness[(0, 0)], e.stiffness[(1, 1)]);
+        // Yaw: each pull H at the fairlead radius r turns with the body, H r per line; the
+        // exact lines also turn toward their anchors, by (r / span) of that again.
+        let (H, r) = (e.horizontal_force, FAIRLEAD_RADIUS);
         match form {
             SystemForm::Exact => {
                 let turn = e.horizontal_force / span;
                 assert_relative_eq!(K[(0, 0)], 2.0 * dH + 2.0 * turn, max_relative = 1e-10);
                 assert_relative_eq!(K[(2, 2)], 4.0 * dV, max_relative = 1e-10);
+                assert_relative_eq!(
+                    K[(5, 5)],
+                    4.0 * H * r * (1.0 + r / span),
+                    max_relative = 1e-10
+                );
                 assert!((K - K.transpose()).norm() < 1e-9 * K.norm(), "{K}");
             }
             SystemForm::PaperSprings => {
                 assert_relative_eq!(K[(0, 0)], 2.0 * dH, max_relative = 1e-10);
+                assert_relative_eq!(K[(5, 5)], 4.0 * H * r, max_relative = 1e-10);
                 assert_eq!(K[(2, 2)], 0.0);
                 // The springs' vertical forces vary with surge but their horizontal ones do
                 // not vary with heave: surge-heave and heave-surge differ (eq. 17).
@@ -102,6 +111,31 @@ fn one_line_gives_its_catenary_forces_at_the_fairlead() {
     for k in 0..3 {
         assert_relative_eq!(load.force[3 + k], expected_moment[k], epsilon = 1e-6 * H);
     }
+}
+
+#[test]
+fn paper_springs_at_a_surge_stretch_the_lines_along_it() {
+    // Eqs. 15-16: at a surge d the lines ahead and behind (headings 0 and 180 deg) have spans
+    // s - d and s + d at the reference height, the side lines keep s, and every pull keeps its
+    // heading: Q_x = H(s - d) - H(s + d), Q_y = 0, Q_z = -(V(s - d) + V(s + d) + 2 V(s)).
+    let (system, line, span) = paper_system(SystemForm::PaperSprings, StretchModel::Paper);
+    let d = 8.0;
+    let load = evaluate(&system, &pose([d, 0.0, 0.0, 0.0, 0.0, 0.0]));
+    let [ahead, behind, side] = [span - d, span + d, span].map(|s| {
+        line.equilibrium(s, paper::FAIRLEAD_HEIGHT, None)
+            .expect("solves")
+    });
+    let (H, V) = (
+        |e: &Equilibrium| e.horizontal_force,
+        |e: &Equilibrium| e.vertical_force,
+    );
+    assert_relative_eq!(load.force[0], H(&ahead) - H(&behind), max_relative = 1e-9);
+    assert!(load.force[1].abs() < 1e-9 * H(&side), "{}", load.force[1]);
+    assert_relative_eq!(
+        load.force[2],
+        -(V(&ahead) + V(&behind) + 2.0 * V(&side)),
+        max_relative = 1e-12
+    );
 }
 
 #[test]
