@@ -141,7 +141,10 @@ mod tests {
                 value: 0.0
             }
         );
-        assert!(rigid_body_mass(f64::NAN, [1.0; 3]).is_err());
+        assert!(matches!(
+            rigid_body_mass(f64::NAN, [1.0; 3]),
+            Err(HydroError::NotPositive { field, .. }) if field == "mass"
+        ));
     }
 
     #[test]
@@ -154,7 +157,10 @@ mod tests {
         assert_relative_eq!(ixx, tilt, max_relative = 1e-13);
         assert_relative_eq!(iyy, tilt, max_relative = 1e-13);
         assert_relative_eq!(izz, m * r * r / 2.0, max_relative = 1e-13);
-        assert!(solid_cylinder_inertia(-1.0, &hull).is_err());
+        assert!(matches!(
+            solid_cylinder_inertia(-1.0, &hull),
+            Err(HydroError::NotPositive { field, .. }) if field == "mass"
+        ));
     }
 
     #[test]

@@ -92,12 +92,14 @@ fn table_reports_the_solver_errors() {
                 .expect_err("too far")
         )
     );
-    assert!(
-        table
-            .equilibrium(&line, f64::NAN, height0, || None)
-            .is_err()
-    );
-    assert!(table.equilibrium(&line, span0, -1.0, || None).is_err());
+    assert!(matches!(
+        table.equilibrium(&line, f64::NAN, height0, || None),
+        Err(MooringError::InvalidInput { field: "span", .. })
+    ));
+    assert!(matches!(
+        table.equilibrium(&line, span0, -1.0, || None),
+        Err(MooringError::FairleadBelowSeabed { height: -1.0 })
+    ));
 }
 
 #[test]
