@@ -12,6 +12,71 @@ fn fig7_line(H0: f64) -> (Line, f64, f64) {
     (line, initial.span, initial.height)
 }
 
+/// The elastic multi-segment catenary written out by hand: fairlead-to-anchor projections
+/// `(x, z)` (m) for fairlead forces `H`, `V` (N) on a frictionless seabed, each segment
+/// `(L, w, EA)` (m, N/m, N) fairlead first. A hanging piece of length `s` between vertical
+/// forces `Vt` (top) and `Vb` adds `x = (H/w)[asinh(Vt/H) - asinh(Vb/H)] + H s/EA`,
+/// `z = (H/w)[sqrt(1 + (Vt/H)^2) - sqrt(1 + (Vb/H)^2)] + (Vt^2 - Vb^2)/(2 w EA)`; a length on
+/// the seabed adds `x = L (1 + H/EA)`. `V` above the line's weight lifts the anchor.
+fn hand_closure(segments: &[(f64, f64, f64)], H: f64, V: f64) -> (f64, f64) {
+    let root = |v: f64| (1.0 + (v / H).powi(2)).sqrt();
+    let (mut x, mut z, mut vt) = (0.0, 0.0, V);
+    for &(L, w, EA) in segments {
+        let (hanging, vb) = if vt <= 0.0 {
+            (0.0, 0.0)
+        } else if vt < w * L {
+            (vt / w, 0.0)
+        } else {
+            (L, vt - w * L)
+        };
+        x += H / w * ((vt / H).asinh() - (vb / H).asinh())
+            + H * hanging / EA
+            + (L - hanging) * (1.0 + H / EA);
+        z += H / w * (root(vt) - root(vb)) + (vt * vt - vb * vb) / (2.0 * w * EA);
+        vt = vb;
+    }
+    (x, z)
+}
+
+/// The root of the increasing `f` above `lo` (where `f < 0`), to adjacent floats: doubles `hi`
+/// until `f(hi) > 0`, then bisects.
+fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    assert!(f(lo) < 0.0, "not bracketed");
+    while f(hi) <= 0.0 {
+        (lo, hi) = (hi, 2.0 * hi);
+    }
+    loop {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            return mid;
+        }
+        if f(mid) > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+}
+
+/// `(H, V)` (N) with the fairlead `span` (m) from the anchor and `height` (m) above the seabed:
+/// `z(H, V) = height` for V at each H (z rises with V), then `x = span` for H (x at fixed height
+/// rises with H), both by bisection.
+fn hand_forces(line: &Line, span: f64, height: f64) -> (f64, f64) {
+    let segments: Vec<_> = line
+        .segments()
+        .iter()
+        .map(|s| (s.length, s.weight_per_length, s.axial_stiffness))
+        .collect();
+    let weight: f64 = segments.iter().map(|(L, w, _)| L * w).sum();
+    let vertical = |H: f64| bisect(|V| hand_closure(&segments, H, V).1 - height, 0.0, weight);
+    let H = bisect(
+        |H| hand_closure(&segments, H, vertical(H)).0 - span,
+        1e-3 * weight,
+        weight,
+    );
+    (H, vertical(H))
+}
+
 fn fig7_excursions() -> Vec<f64> {
     (-60..=60).map(f64::from).collect()
 }
@@ -38,8 +103,25 @@ fn reproduces_the_shape_of_fig7() {
                 .iter()
                 .all(|p| p.horizontal_stiffness > 0.0 && p.vertical_stiffness > 0.0)
         );
+        // Every point against the hand-written catenary solved by bisection: measured within
+        // 2.9e-11 (Newton stops at 1e-12 of span + height + length, 6 nm, ~1e-10 in H).
+        for (point, &excursion) in curve.iter().zip(&excursions) {
+            let (H, V) = hand_forces(&line, span + excursion, height);
+            assert_relative_eq!(point.horizontal_force, H, max_relative = 1e-9);
+            assert_relative_eq!(point.vertical_force, V, max_relative = 1e-9);
+        }
+        // dH/dx, dV/dx (N/m) against central differences (+-1 mm) of the hand solve every 5 m:
+        // measured within 1.1e-8 (the differences' h^2 error).
+        for point in curve.iter().step_by(5) {
+            let h = 1e-3;
+            let (Hp, Vp) = hand_forces(&line, point.span + h, height);
+            let (Hm, Vm) = hand_forces(&line, point.span - h, height);
+            let (dH, dV) = ((Hp - Hm) / (2.0 * h), (Vp - Vm) / (2.0 * h));
+            assert_relative_eq!(point.horizontal_stiffness, dH, max_relative = 1e-6);
+            assert_relative_eq!(point.vertical_stiffness, dV, max_relative = 1e-6);
+        }
         // Fig. 7 reaches about 6000 kN at +60 m. At -60 m the figure shows about 1500 kN; the
-        // catenary gives 570-620 kN (the inextensible closed form confirms it: H = 1500 kN
+        // catenary gives 571-623 kN (the inextensible closed form confirms it: H = 1500 kN
         // is reached at -6.4 m for case A), so the paper's negative branch is not reproduced.
         let (low, high) = (curve[0].horizontal_force, curve[120].horizontal_force);
         assert!(low > 5.0e5 && low < 7.0e5, "{low}");

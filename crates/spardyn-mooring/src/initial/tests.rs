@@ -3,18 +3,28 @@ use approx::assert_relative_eq;
 use super::*;
 use crate::paper;
 
-/// The paper's inextensible initial configuration written out by hand (Table 1 data):
-/// clump hanging length `Sh` from `Yc + Yh = h_f` with
-/// `Yc = (H/w_c)[sqrt(1 + (V0/H)^2) - sqrt(1 + (Vj/H)^2)]`, `Yh = (H/w_cl)[sqrt(1 + (Vj/H)^2) - 1]`,
-/// `Vj = Sh w_cl`, then `Sc = (V0 - Vj)/w_c` and the span `Xc + Xh + (40 - Sh) + 800`.
-/// Returns `(Sh, Sc, span)`.
-fn closed_form(H: f64) -> (f64, f64, f64) {
+/// Axial stiffness of the mooring and anchor lines, `E A` = 2e11 Pa x 0.0032 m^2 (N).
+const EA_LINE: f64 = 6.4e8;
+/// Axial stiffness of the clump, 2e11 Pa x 0.8742 m^2 (N).
+const EA_CLUMP: f64 = 1.7484e11;
+
+/// The paper's initial configuration written out by hand (Table 1 data) as an elastic
+/// catenary, EA (N) `ea_line` for the mooring and anchor lines and `ea_clump` for the clump
+/// (`f64::INFINITY`: the paper's inextensible one). A hanging piece with vertical forces `Vt`
+/// on top and `Vb` below rises `z = (H/w)[sqrt(1 + (Vt/H)^2) - sqrt(1 + (Vb/H)^2)]
+/// + (Vt^2 - Vb^2)/(2 w EA)` and reaches `x = (H/w)[asinh(Vt/H) - asinh(Vb/H)] + H L/EA`;
+/// on the seabed `x = L (1 + H/EA)`. The clump hangs `Sh` from `z_line + z_clump = h_f` with
+/// `Vj = Sh w_clump` and `Vb = 0` at the touchdown; the unstretched line length is
+/// `Sc = (V0 - Vj)/w_line`. Returns `(Sh, Sc, span)` (m).
+fn closed_form(H: f64, ea_line: f64, ea_clump: f64) -> (f64, f64, f64) {
     let (w_line, w_clump, h_f) = (293.2, 25000.0, 808.8);
     let V0 = H * 30f64.to_radians().tan();
+    let root = |v: f64| (1.0 + (v / H).powi(2)).sqrt();
     let height = |sh: f64| {
         let vj = w_clump * sh;
-        let yc = H / w_line * ((1.0 + (V0 / H).powi(2)).sqrt() - (1.0 + (vj / H).powi(2)).sqrt());
-        let yh = H / w_clump * ((1.0 + (vj / H).powi(2)).sqrt() - 1.0);
+        let yc =
+            H / w_line * (root(V0) - root(vj)) + (V0 * V0 - vj * vj) / (2.0 * w_line * ea_line);
+        let yh = H / w_clump * (root(vj) - 1.0) + vj * vj / (2.0 * w_clump * ea_clump);
         yc + yh
     };
     // More clump hanging, less mooring line: the height falls as Sh grows.
@@ -30,26 +40,10 @@ fn closed_form(H: f64) -> (f64, f64, f64) {
     let sh = 0.5 * (lo + hi);
     let vj = w_clump * sh;
     let sc = (V0 - vj) / w_line;
-    let xc = H / w_line * ((V0 / H).asinh() - (vj / H).asinh());
-    let xh = H / w_clump * (vj / H).asinh();
-    (sh, sc, xc + xh + (40.0 - sh) + 800.0)
-}
-
-#[test]
-fn paper_numbers_follow_from_the_closed_form() {
-    // The brief's reading of the paper: ~35 m of clump and ~1930 m of line for 2500 kN,
-    // ~22 m and ~2090 m for 2000 kN. The closed form gives 35.32 m / 1910.9 m and
-    // 21.83 m / 2077.0 m; those "about" figures are 1 % and 0.6 % away.
-    let (sh, sc, _) = closed_form(2.5e6);
-    assert!(
-        (sh - 35.0).abs() < 1.0 && (sc - 1930.0).abs() < 25.0,
-        "{sh} {sc}"
-    );
-    let (sh, sc, _) = closed_form(2.0e6);
-    assert!(
-        (sh - 22.0).abs() < 1.0 && (sc - 2090.0).abs() < 15.0,
-        "{sh} {sc}"
-    );
+    let xc = H / w_line * ((V0 / H).asinh() - (vj / H).asinh()) + H * sc / ea_line;
+    let xh = H / w_clump * (vj / H).asinh() + H * sh / ea_clump;
+    let grounded = (40.0 - sh) * (1.0 + H / ea_clump) + 800.0 * (1.0 + H / ea_line);
+    (sh, sc, xc + xh + grounded)
 }
 
 #[test]
@@ -58,7 +52,7 @@ fn paper_stretch_initial_state_is_the_inextensible_closed_form() {
         paper::CASE_A_HORIZONTAL_FORCE,
         paper::CASE_B_HORIZONTAL_FORCE,
     ] {
-        let (sh, sc, span) = closed_form(H0);
+        let (sh, sc, span) = closed_form(H0, f64::INFINITY, f64::INFINITY);
         let initial = paper::initial(H0, StretchModel::Paper).expect("solvable");
         assert_relative_eq!(initial.vertical_force, H0 * 30f64.to_radians().tan());
         assert_relative_eq!(initial.line.segments()[0].length, sc, max_relative = 1e-9);
@@ -70,23 +64,48 @@ fn paper_stretch_initial_state_is_the_inextensible_closed_form() {
         assert_eq!(initial.touchdown_segment, 1);
         assert_eq!(initial.solution.regime_name, "touchdown in clump");
         assert_relative_eq!(initial.solution.horizontal_force, H0, max_relative = 1e-9);
+        // The brief's reading of the paper: ~35 m of clump and ~1930 m of line for 2500 kN,
+        // ~22 m and ~2090 m for 2000 kN. The crate gives 35.32 m / 1910.9 m and
+        // 21.83 m / 2077.0 m; those "about" figures are 1 % and 0.6 % away.
+        let (paper_sh, paper_sc, slack) = if H0 == paper::CASE_A_HORIZONTAL_FORCE {
+            (35.0, 1930.0, 25.0)
+        } else {
+            (22.0, 2090.0, 15.0)
+        };
+        let (sh, sc) = (initial.suspended_lengths[1], initial.suspended_lengths[0]);
+        assert!(
+            (sh - paper_sh).abs() < 1.0 && (sc - paper_sc).abs() < slack,
+            "{sh} {sc}"
+        );
     }
 }
 
 #[test]
-fn exact_elastic_initial_state_is_close_to_the_inextensible_one() {
-    // The mooring line stretches by about T/EA = 0.4 %: the unstretched line is shorter by
-    // about that much and the hanging clump length barely changes.
-    for H0 in [
-        paper::CASE_A_HORIZONTAL_FORCE,
-        paper::CASE_B_HORIZONTAL_FORCE,
+fn exact_elastic_initial_state_is_the_elastic_closed_form() {
+    // The elastic terms move Sc by -0.5 %, Sh by +0.35 % (A) and +0.57 % (B), the span by
+    // +2.5e-4 (A) and -4.4e-4 (B) from the inextensible state. Measured agreement with the closed
+    // form: 1.8e-15 (A), 5.2e-13 (B); the crate's root stops at 1e-11 of h_f in height:
+    // tolerance 1e-10. `expected` records the closed form's values (m).
+    for (H0, expected) in [
+        (
+            paper::CASE_A_HORIZONTAL_FORCE,
+            [1900.43554, 35.446719, 2571.12100],
+        ),
+        (
+            paper::CASE_B_HORIZONTAL_FORCE,
+            [2066.43982, 21.952815, 2746.56410],
+        ),
     ] {
-        let (sh, sc, span) = closed_form(H0);
+        let (sh, sc, span) = closed_form(H0, EA_LINE, EA_CLUMP);
+        assert_relative_eq!(&[sc, sh, span][..], &expected[..], max_relative = 1e-7);
         let initial = paper::initial(H0, StretchModel::Exact).expect("solvable");
-        let length = initial.line.segments()[0].length;
-        assert!(length < sc && length > 0.99 * sc, "{length} vs {sc}");
-        assert_relative_eq!(initial.suspended_lengths[1], sh, max_relative = 0.01);
-        assert_relative_eq!(initial.span, span, max_relative = 1e-3);
+        assert_relative_eq!(initial.line.segments()[0].length, sc, max_relative = 1e-10);
+        assert_relative_eq!(initial.suspended_lengths[0], sc, max_relative = 1e-10);
+        assert_relative_eq!(initial.suspended_lengths[1], sh, max_relative = 1e-10);
+        assert_eq!(initial.suspended_lengths[2], 0.0);
+        assert_relative_eq!(initial.grounded_length, 840.0 - sh, max_relative = 1e-10);
+        assert_relative_eq!(initial.span, span, max_relative = 1e-10);
+        assert_relative_eq!(initial.solution.horizontal_force, H0, max_relative = 1e-9);
         assert_relative_eq!(
             initial.solution.vertical_force,
             initial.vertical_force,
