@@ -1293,6 +1293,17 @@ CHOICES: tuple[Choice, ...] = (
         ("equilibrium", "t0_heave", "t0_pitch", *_ABRUPT_PEAKS),
     ),
     Choice(
+        "fairlead_height",
+        "Fairlead height: Table 1 against the spar's geometry",
+        "mooring.fairlead_above_cg",
+        "Table 1 puts the fairleads 808.8 m above the seabed; Table 2's geometry, with the draft above, puts them at "
+        "914.4 - (198.14 - 92.4 - 0.2) = 808.86 m. The two tables disagree by 6 cm. The case takes the geometry (the "
+        "fairlead height is not an input of its own); 0.14 m instead of Table 2's 0.2 m above the CG puts them at "
+        "Table 1's height and shows that the 6 cm matter little.",
+        (("fairleads at Table 1's 808.8 m: 0.14 m above the CG", {"mooring.fairlead_above_cg": 0.14}),),
+        ("equilibrium", "t0_surge", "h_plus60", "surge_mean", "surge_amplitude"),
+    ),
+    Choice(
         "inertia",
         "Roll, pitch and yaw inertias",
         "spar.inertia",
