@@ -54,6 +54,14 @@ pub enum HydroError {
         /// The number of hull sections.
         sections: usize,
     },
+    /// More Morison strips than [`MAXIMUM_STRIPS`](crate::morison::MAXIMUM_STRIPS).
+    #[error("strip_count = {strip_count} is above the maximum {maximum}")]
+    TooManyStrips {
+        /// The requested total number of strips.
+        strip_count: usize,
+        /// The largest accepted number.
+        maximum: usize,
+    },
     /// The keel would sit at or below the seabed.
     #[error("the draft {draft} m must be less than the water depth {water_depth} m")]
     KeelBelowSeabed {

@@ -143,6 +143,11 @@ impl StretchMap {
     }
 }
 
+/// The largest `strip_count` a [`MorisonModel`] takes (the case files' bound): 2e-3 of the
+/// paper's draft per interval is far past convergence, and a runaway count would exhaust
+/// memory rather than fail.
+pub const MAXIMUM_STRIPS: usize = 10_000;
+
 /// Options of the Morison model.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct MorisonOptions {
@@ -576,10 +581,17 @@ impl MorisonModel {
     /// sections ([`Hull::nodes`]).
     ///
     /// # Errors
-    /// [`HydroError::TooFewStrips`] if there are fewer strips than sections;
+    /// [`HydroError::TooFewStrips`] if there are fewer strips than sections,
+    /// [`HydroError::TooManyStrips`] above [`MAXIMUM_STRIPS`];
     /// [`HydroError::KeelBelowSeabed`] if the draft is not less than the water depth.
     pub fn new(hull: &Hull, fluid: &Fluid, options: &MorisonOptions) -> Result<Self, HydroError> {
         let sections = hull.sections();
+        if options.strip_count > MAXIMUM_STRIPS {
+            return Err(HydroError::TooManyStrips {
+                strip_count: options.strip_count,
+                maximum: MAXIMUM_STRIPS,
+            });
+        }
         if options.strip_count < sections.len() {
             return Err(HydroError::TooFewStrips {
                 strip_count: options.strip_count,

@@ -28,13 +28,27 @@ pub fn mooring_curve(spec: &CaseSpec, excursions: &[f64]) -> Result<MooringCurve
     })
 }
 
+/// The most points per segment [`line_profile`] draws (a plot needs a few hundred).
+pub const MAXIMUM_PROFILE_POINTS: usize = 100_000;
+
 /// Points (horizontal distance from the anchor, height above the seabed) along one line of
 /// the case with its fairlead moved by `excursion` (m).
+///
+/// # Errors
+/// [`SimError::InvalidInput`] for more than [`MAXIMUM_PROFILE_POINTS`] points per segment;
+/// the mooring's own for a line that cannot be built or solved.
 pub fn line_profile(
     spec: &CaseSpec,
     excursion: f64,
     points_per_segment: usize,
 ) -> Result<Vec<(f64, f64)>, SimError> {
+    if points_per_segment > MAXIMUM_PROFILE_POINTS {
+        return Err(SimError::InvalidInput {
+            field: "points_per_segment".into(),
+            value: points_per_segment.to_string(),
+            reason: format!("must be at most {MAXIMUM_PROFILE_POINTS}"),
+        });
+    }
     let (initial, _) = build_mooring_of(spec)?;
     let solution = initial.line.solve(
         initial.span + excursion,
@@ -42,4 +56,21 @@ pub fn line_profile(
         Some(initial.solution.guess()),
     )?;
     Ok(initial.line.profile(&solution, points_per_segment))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference::paper_a;
+
+    #[test]
+    fn a_runaway_point_count_is_an_error() {
+        assert!(matches!(
+            line_profile(&paper_a(), 0.0, 1 << 62),
+            Err(SimError::InvalidInput { field, .. }) if field == "points_per_segment"
+        ));
+        // The bound itself is drawn: the segments' points, the touchdown and the anchor.
+        let points = line_profile(&paper_a(), 0.0, MAXIMUM_PROFILE_POINTS).unwrap();
+        assert!(points.len() >= 3 * (MAXIMUM_PROFILE_POINTS - 1));
+    }
 }

@@ -409,18 +409,23 @@ fn build_mooring(
         .enumerate()
         .map(|(index, s)| Segment {
             name: s.name.clone(),
-            // The first segment's length is the unknown of the initial configuration.
-            length: if index == 0 {
-                s.length.unwrap_or(1.0)
-            } else {
-                s.length.unwrap_or(f64::NAN)
-            },
+            // The first segment's length is the unknown of the initial configuration (a
+            // placeholder here, checked absent below).
+            length: s.length.unwrap_or(if index == 0 { 1.0 } else { f64::NAN }),
             weight_per_length: s.weight_per_length,
             axial_stiffness: s.axial_stiffness,
             diameter: s.diameter,
             maximum_tension: s.maximum_tension,
         })
         .collect();
+    if let Some(length) = m.segments.first().and_then(|s| s.length) {
+        return Err(invalid(
+            "mooring.segments[0].length",
+            length,
+            "is derived from the initial configuration (initial_horizontal_force and \
+             fairlead_angle, paper section 6): leave it out",
+        ));
+    }
     if let Some(index) = m.segments.iter().skip(1).position(|s| s.length.is_none()) {
         return Err(invalid(
             &format!("mooring.segments[{}].length", index + 1),
@@ -546,6 +551,17 @@ mod tests {
         assert!(uncoupled[2].abs() < 1e-9 * spar.weight, "{}", uncoupled[2]);
         assert!(coupled[2] > 1e4, "{}", coupled[2]);
         assert_eq!(uncoupled[0], coupled[0]);
+    }
+
+    #[test]
+    fn a_given_first_segment_length_is_an_error_not_ignored() {
+        // The initial configuration derives it; a given value would silently change nothing.
+        let mut spec = paper_a();
+        spec.mooring.segments[0].length = Some(1500.0);
+        assert!(matches!(
+            Spar::build(&spec),
+            Err(SimError::InvalidInput { field, .. }) if field == "mooring.segments[0].length"
+        ));
     }
 
     #[test]

@@ -179,6 +179,18 @@ fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
     if !(t0.is_finite() && t1.is_finite() && t0 < t1) {
         return Err(bad("output_window", t0, "must be [t0, t1] with t0 < t1"));
     }
+    // As the case files check it: a window past the record, or shorter than a step, could
+    // leave its statistics without a sample.
+    if t1 > s.duration {
+        return Err(bad("output_window", t1, "must end by simulation.duration"));
+    }
+    if t1 - t0 < s.time_step {
+        return Err(bad(
+            "output_window",
+            t1 - t0,
+            "must span at least one time step",
+        ));
+    }
     Ok(())
 }
 
@@ -365,6 +377,8 @@ pub struct RunOutput {
 
 /// Builds and runs a case, keeping its time histories.
 pub fn simulate(spec: &CaseSpec, monitor: Monitor<'_>) -> Result<RunOutput, SimError> {
+    // Before the histories are allocated: a runaway step count is an error, not an abort.
+    validate(&spec.simulation)?;
     let spar = Spar::build(spec)?;
     let mut histories =
         Histories::with_capacity(sample_count(&spec.simulation), spar.mooring.lines().len());
@@ -376,4 +390,43 @@ pub fn simulate(spec: &CaseSpec, monitor: Monitor<'_>) -> Result<RunOutput, SimE
         histories,
         equilibrium: spar.equilibrium,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference::paper_a;
+
+    fn rejected_field(spec: &CaseSpec) -> String {
+        match simulate(spec, Monitor::default()) {
+            Err(SimError::InvalidInput { field, .. }) => field,
+            other => panic!("expected an input error, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn runaway_records_are_errors_not_aborts() {
+        // 2e10 and 3.6e12 samples: the histories would need terabytes; the step count is
+        // checked before anything is allocated.
+        let mut spec = paper_a();
+        spec.simulation.duration = 1e9;
+        assert_eq!(rejected_field(&spec), "simulation.duration");
+        let mut spec = paper_a();
+        spec.simulation.time_step = 1e-9;
+        assert_eq!(rejected_field(&spec), "simulation.duration");
+    }
+
+    #[test]
+    fn an_output_window_without_samples_is_an_error() {
+        // Statistics over no sample would be NaN.
+        for window in [[5000.0, 6000.0], [3000.0, 3000.01]] {
+            let mut spec = paper_a();
+            spec.simulation.output_window = window;
+            assert_eq!(
+                rejected_field(&spec),
+                "simulation.output_window",
+                "{window:?}"
+            );
+        }
+    }
 }

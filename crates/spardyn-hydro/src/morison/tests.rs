@@ -605,6 +605,22 @@ fn intervals_are_shared_in_proportion_to_length_and_even() {
             sections: 1
         })
     );
+    // A runaway count is an error, not an allocation that aborts the process.
+    let error = MorisonModel::new(
+        &spar.hull,
+        &spar.fluid,
+        &MorisonOptions {
+            strip_count: 1_000_000_000,
+            ..MorisonOptions::default()
+        },
+    );
+    assert_eq!(
+        error,
+        Err(HydroError::TooManyStrips {
+            strip_count: 1_000_000_000,
+            maximum: MAXIMUM_STRIPS
+        })
+    );
     let shallow = Fluid::new(1025.0, 9.81, 150.0).unwrap();
     let error = MorisonModel::new(&spar.hull, &shallow, &MorisonOptions::default());
     assert_eq!(
