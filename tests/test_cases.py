@@ -393,6 +393,16 @@ BAD_FILES = {
     "missing name": (_delete("name"), None, None),  # defaults to the file's stem: valid
     "empty name": (_set("name", " "), "name", "must not be empty"),
     "no segments": (_set("mooring.segments", []), "mooring.segments", "at least 1"),
+    "one segment": (
+        lambda t: t["mooring"].update(segments=t["mooring"]["segments"][:1]),
+        "mooring.segments",
+        "needs at least 2 segments, got 1",
+    ),
+    "first length given": (
+        _set("mooring.segments[0].length", 1500.0),
+        "mooring.segments[0].length",
+        "is derived from the initial configuration",
+    ),
     # cross-field
     "duplicate segment names": (
         _set("mooring.segments[2].name", "clump"),

@@ -389,3 +389,13 @@ def test_import_leaves_scipy_signal_to_the_spectra() -> None:
     code = "import sys, spardyn, spardyn.cli; print('scipy.signal' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_ctrl_c_is_one_line_and_exit_130(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    # The core stops at its next cancel check and raises KeyboardInterrupt: no traceback.
+    def interrupted(args: argparse.Namespace) -> int:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cli, "parse_args", lambda argv: argparse.Namespace(handler=interrupted))
+    assert cli.main([]) == 130
+    assert capsys.readouterr().err == "spardyn: interrupted\n"

@@ -110,3 +110,11 @@ def test_a_local_cluster_for_the_run(base):
     remote = sweep(base, members=members, dask="local")
     assert_same(sweep(base, members=members), remote)
     assert remote.attrs["dask_workers"] >= 1
+
+
+def test_a_malformed_scheduler_address_is_an_input_error(base):
+    # distributed's ValueError became a traceback on the command line.
+    from spardyn.errors import InputError
+
+    with pytest.raises(InputError, match="no Dask scheduler at 'garbage'"):
+        sweep(base, members=[{}], dask="garbage")

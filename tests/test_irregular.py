@@ -228,3 +228,22 @@ def test_time_domain_transfer_function_matches_the_frequency_domain_rao() -> Non
     # Heave is left out: its RAO passes through zero at 0.1 Hz (the keel's pressure cancels the
     # keel disc's inertia), where the second-order heave dominates and the coherence falls.
     assert np.abs(rao.sel(dof="heave").values).min() < 1e-2 * np.abs(rao.sel(dof="heave").values).max()
+
+
+def test_an_empty_window_or_segment_is_named() -> None:
+    # numpy's "zero-size array" and scipy's nperseg errors said neither what nor why.
+    result = spardyn.simulate(
+        "paper-A",
+        {
+            "simulation.duration": 60.0,
+            "simulation.time_step": 0.1,
+            "simulation.ramp_duration": 20.0,
+            "simulation.output_window": [0.0, 60.0],
+        },
+    )
+    with pytest.raises(ValueError, match=r"window \(5000.0, 6000.0\) s holds 0 samples of the record \[0.0, 60.0\] s"):
+        response_statistics(result.dataset, (5000.0, 6000.0))
+    with pytest.raises(ValueError, match="holds 0 samples"):
+        response_spectra(result.dataset, window=(5000.0, 6000.0))
+    with pytest.raises(ValueError, match=r"segment = 0.0 s: must span at least 2 samples \(0.2 s\)"):
+        response_spectra(result.dataset, segment=0.0)

@@ -181,3 +181,18 @@ def test_run_of_a_regular_case_writes_no_sea_state_figures(tmp_path) -> None:
     assert cli.main(argv) == 0
     assert (out / "time_histories.png").exists()
     assert not (out / "rao.png").exists()
+
+
+def test_frequencies_take_any_array_like_and_name_a_bad_shape() -> None:
+    # A strided slice, a scalar and a list give the same numbers; the core needs contiguous 1-D.
+    case = spardyn.load_case("paper-jonswap")
+    f = np.linspace(0.05, 0.2, 8)
+    dense = spardyn.spectra.target_spectrum(case, f[::2].copy())
+    np.testing.assert_array_equal(spardyn.spectra.target_spectrum(case, f[::2]), dense)
+    np.testing.assert_array_equal(spardyn.spectra.target_spectrum(case, list(f[::2])), dense)
+    assert spardyn.spectra.target_spectrum(case, f[2])[0] == dense[1]
+    rao = spardyn.rao(_no_drag("paper-A"), f[::2])
+    assert rao.shape == (4, 6)
+    assert spardyn.rao(_no_drag("paper-A"), 0.08).shape == (1, 6)
+    with pytest.raises(InputError, match=r"frequencies: must be a 1-D array, got shape \(2, 4\)"):
+        spardyn.spectra.target_spectrum(case, f.reshape(2, 4))

@@ -351,3 +351,23 @@ def test_an_independent_numpy_implementation_gives_the_same_response() -> None:
         scale = np.abs(ours["displacement"][:, dof]).max()
         # 1e-4: both stop iterating at 0.01 % (4e-6 measured over 50 s).
         np.testing.assert_allclose(theirs[:, dof], ours["displacement"][:, dof], rtol=0, atol=1e-4 * scale)
+
+
+def test_runaway_records_are_input_errors_not_aborts() -> None:
+    # 2e10 samples: the histories were allocated (and the process aborted) before the core
+    # counted the steps.
+    with pytest.raises(InputError, match=r"simulation\.duration: more than 1e7 time steps .* \(got 1000000000\)"):
+        spardyn.simulate("paper-A", {"simulation.duration": 1e9})
+
+
+def test_the_core_checks_what_the_case_files_check() -> None:
+    # Case dicts straight to the core (as ensembles of hand-made dicts do): a window past the
+    # record gave NaN statistics with status "ok", a runaway strip count aborted the process.
+    short = spardyn.load_case("paper-A", {"simulation.duration": 600.0, "simulation.output_window": [0.0, 600.0]}).native()
+    short["simulation"]["output_window"] = [5000.0, 6000.0]
+    with pytest.raises(InputError, match=r"simulation\.output_window: must end by simulation\.duration \(got 6000\)"):
+        _native.simulate(short)
+    short["simulation"]["output_window"] = [0.0, 600.0]
+    short["hydrodynamics"]["strip_count"] = 10**9
+    with pytest.raises(InputError, match="strip_count = 1000000000 is above the maximum 10000"):
+        _native.simulate(short)

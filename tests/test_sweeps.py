@@ -229,6 +229,17 @@ def test_progress_reaches_one(base):
         ({"members": []}, "members", "non-empty"),
         ({"random": {"count": 0, "seed": 1, "parameters": {"waves.height": [1, 2]}}}, "random.count", ">= 1"),
         ({"random": {"count": 2, "parameters": {"waves.height": [1, 2]}}}, "random.seed", "required"),
+        # A runaway count is refused before the samples are drawn (1e9 members: 11 GB at once).
+        (
+            {"random": {"count": 10**9, "seed": 1, "parameters": {"waves.height": [1, 2]}}},
+            "random.count",
+            "at most 1000000 in one sweep",
+        ),
+        (
+            {"grid": {"waves.height": list(range(1, 1001)), "waves.period": list(range(1, 1002))}},
+            "grid",
+            "1001000 members",
+        ),
         (
             {"random": {"count": 2, "seed": 1, "parameters": {"waves.height": [2, 1]}}},
             'random.parameters."waves.height"',
@@ -246,6 +257,10 @@ def test_a_bad_sweep_description_is_a_case_error(base, arguments, field, reason)
 def test_bad_thread_counts_are_input_errors(base):
     with pytest.raises(InputError, match="threads"):
         sweep(base, members=[{}], threads=0)
+    # 1e5 threads took minutes to start for two members; 2**64 overflowed in the binding.
+    for threads in (100_000, 2**64):
+        with pytest.raises(InputError, match=r"threads must be a whole number in \[1, 1024\]"):
+            sweep(base, members=[{}], threads=threads)
     with pytest.raises(InputError, match="chunk_size"):
         sweep(base, members=[{}], chunk_size=2.5)
 
@@ -352,7 +367,16 @@ def test_random_and_members_specs(tmp_path, short_case):
             ">= 0",
         ),
         ('base = "paper-A"\n[random]\ncount = 2\nseed = 1\nparameters = {}\n', "random.parameters", "non-empty"),
-        ('base = "paper-A"\n[grid]\n"waves.height" = [1.0]\n[options]\nthreads = 0\n', "options.threads", ">= 1"),
+        (
+            'base = "paper-A"\n[grid]\n"waves.height" = [1.0]\n[options]\nthreads = 0\n',
+            "options.threads",
+            "an integer in [1, 1024]",
+        ),
+        (
+            'base = "paper-A"\n[grid]\n"waves.height" = [1.0]\n[options]\nthreads = 100000\n',
+            "options.threads",
+            "an integer in [1, 1024]",
+        ),
         (
             'base = "paper-A"\n[grid]\n"waves.height" = [1.0]\n[options]\nhistories = 1\n',
             "options.histories",

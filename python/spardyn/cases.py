@@ -558,6 +558,12 @@ def _check_spar(data: Mapping[str, Any]) -> None:
 
 def _check_mooring(data: Mapping[str, Any]) -> None:
     spar, mooring, depth = data["spar"], data["mooring"], data["site"]["water_depth"]
+    if len(mooring["segments"]) < 2:
+        raise _FieldError(
+            ("mooring", "segments"),
+            f"needs at least 2 segments, got {len(mooring['segments'])} (the initial configuration "
+            "touches down in a segment after the first)",
+        )
     seen: dict[str, int] = {}
     for index, segment in enumerate(mooring["segments"]):
         here = ("mooring", "segments", index)
@@ -568,8 +574,14 @@ def _check_mooring(data: Mapping[str, Any]) -> None:
         if index > 0 and "length" not in segment:
             raise _FieldError(
                 (*here, "length"),
-                "required key missing (only the first segment's length may be left out: "
-                "it is then derived from the initial configuration)",
+                "required key missing (only the first segment's length is left out: "
+                "it is derived from the initial configuration)",
+            )
+        if index == 0 and "length" in segment:
+            raise _FieldError(
+                (*here, "length"),
+                f"is derived from the initial configuration (mooring.initial_horizontal_force and "
+                f"mooring.fairlead_angle, paper section 6), not given: leave it out, got {segment['length']!r}",
             )
         if "effective_area" not in segment and "axial_stiffness" not in segment:
             raise _FieldError((*here, "effective_area"), "required key missing (or give axial_stiffness)")

@@ -363,6 +363,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SpardynError as error:
         print(f"spardyn: error: {error}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        # Ctrl-C: the core has stopped at its next check; no traceback for the user.
+        print("spardyn: interrupted", file=sys.stderr)
+        return 130
     except BrokenPipeError:
         # The reader (``| head``) went away: stop quietly.
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())

@@ -98,7 +98,7 @@ def periods(case: Case | str = "paper-A", about: Sequence[float] | None = None) 
     stiffness, the physical answer.
     """
     case = _as_case(case, ())
-    pose = None if about is None else np.asarray(about, dtype=float)
+    pose = None if about is None else np.ascontiguousarray(about, dtype=float)
     raw = _native.periods(case.native(), about=pose)
     return {kind: dict(zip(DOFS, map(float, values), strict=True)) for kind, values in raw.items()}
 

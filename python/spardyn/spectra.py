@@ -19,6 +19,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -26,6 +27,7 @@ import xarray as xr
 
 from spardyn import _native
 from spardyn.cases import Case, load_case
+from spardyn.errors import InputError
 
 __all__ = [
     "DRAG_MODELS",
@@ -44,9 +46,17 @@ def _case(case: Case | str) -> Case:
     return case if isinstance(case, Case) else load_case(case)
 
 
+def _frequencies(frequencies: Sequence[float] | np.ndarray | float) -> np.ndarray:
+    """``frequencies`` as the core takes them: a contiguous 1-D float array (a scalar is one)."""
+    values = np.ascontiguousarray(np.atleast_1d(np.asarray(frequencies, dtype=float)))
+    if values.ndim != 1:
+        raise InputError(f"frequencies: must be a 1-D array, got shape {values.shape}")
+    return values
+
+
 def target_spectrum(case: Case | str, frequencies: Sequence[float] | np.ndarray) -> np.ndarray:
     """The case's spectral density S(f) (m2/Hz) at ``frequencies`` (Hz)."""
-    return np.asarray(_native.wave_spectrum(_case(case).native(), np.asarray(frequencies, dtype=float)))
+    return np.asarray(_native.wave_spectrum(_case(case).native(), _frequencies(frequencies)))
 
 
 def wave_components(case: Case | str) -> dict[str, np.ndarray]:
@@ -59,7 +69,14 @@ def _window(dataset: xr.Dataset, window: Sequence[float] | None) -> xr.Dataset:
     if window is None:
         return dataset
     start, end = window
-    return dataset.sel(time=slice(start, end))
+    data = dataset.sel(time=slice(start, end))
+    if data.sizes["time"] < 2:
+        time = dataset["time"].values
+        raise ValueError(
+            f"window ({start}, {end}) s holds {data.sizes['time']} samples of the record "
+            f"[{time[0]}, {time[-1]}] s: at least 2 are needed"
+        )
+    return data
 
 
 def response_statistics(dataset: xr.Dataset, window: Sequence[float] | None = None) -> dict[str, dict[str, float]]:
@@ -72,6 +89,13 @@ def response_statistics(dataset: xr.Dataset, window: Sequence[float] | None = No
         mean, std = float(np.mean(x)), float(np.std(x))
         out[dof] = {"mean": mean, "std": std, "significant": 4.0 * std, "maximum": float(np.max(np.abs(x - mean)))}
     return out
+
+
+def _samples_per_segment(segment: float, fs: float, samples: int) -> int:
+    """Welch's ``nperseg`` for segments of ``segment`` s, at most the record."""
+    if not (math.isfinite(segment) and segment * fs >= 2.0):
+        raise ValueError(f"segment = {segment} s: must span at least 2 samples ({2.0 / fs} s)")
+    return min(int(round(segment * fs)), samples)
 
 
 def _sampling(data: xr.Dataset) -> float:
@@ -93,7 +117,7 @@ def response_spectra(
 
     data = _window(dataset, window)
     fs = _sampling(data)
-    nperseg = min(int(round(segment * fs)), data.sizes["time"])
+    nperseg = _samples_per_segment(segment, fs, data.sizes["time"])
     frequency, eta = signal.welch(data["wave_elevation"].values, fs=fs, nperseg=nperseg)
     _, x = signal.welch(data["displacement"].values, fs=fs, nperseg=nperseg, axis=0)
     return xr.Dataset(
@@ -122,7 +146,7 @@ def transfer_function(
         spectra = response_spectra(dataset, window, segment)
     data = _window(dataset, window)
     fs = _sampling(data)
-    nperseg = min(int(round(segment * fs)), data.sizes["time"])
+    nperseg = _samples_per_segment(segment, fs, data.sizes["time"])
     eta = data["wave_elevation"].values
     x = data["displacement"].values
     frequency = spectra["frequency"].values
@@ -159,7 +183,7 @@ def rao(
     (the RAO of ``Cd = 0``); any other value raises :class:`spardyn.errors.InputError` (the
     core's check, naming ``drag``). See docs/case-format.md.
     """
-    frequency = np.asarray(frequencies, dtype=float)
+    frequency = _frequencies(frequencies)
     values = _native.rao(_case(case).native(), 2.0 * np.pi * frequency, drag)
     return xr.DataArray(
         values,

@@ -89,6 +89,8 @@ _STAT_NAMES = {
     "record_peak": "signed value of largest magnitude over the record",
 }
 _LOCAL_CHUNK = 1024  # members per local ensemble call: a few MB of case dicts
+_MAXIMUM_MEMBERS = 1_000_000  # a larger study is several sweeps: its result would not fit in memory
+_MAXIMUM_THREADS = 1024  # far past any machine's cores; more only slows the run down
 _TASKS_PER_THREAD = 4  # Dask chunks per worker thread, so a slow worker does not hold the end
 _WORKER_WAIT_SECONDS = 60.0
 _KINDS = ("grid", "members", "random")
@@ -202,6 +204,11 @@ def _column(values: Sequence[Any]) -> np.ndarray:
     return np.array([json.dumps(jsonable(value)) for value in values], dtype=object)
 
 
+def _check_member_count(field_name: str, count: int) -> None:
+    if count > _MAXIMUM_MEMBERS:
+        raise _SpecError(field_name, f"{count} members: at most {_MAXIMUM_MEMBERS} in one sweep (split the study)")
+
+
 def _grid_plan(base: Case, grid: Any) -> _Plan:
     if not isinstance(grid, Mapping) or not grid:
         raise _SpecError("grid", f"must be a non-empty table of parameter = [values], got {_kind(grid)}")
@@ -213,6 +220,7 @@ def _grid_plan(base: Case, grid: Any) -> _Plan:
         axes[path] = _values(raw, field_name)
         _check_parameter(base, path, field_name)
     paths = list(axes)
+    _check_member_count("grid", math.prod(len(values) for values in axes.values()))
     overrides = [dict(zip(paths, combination, strict=True)) for combination in itertools.product(*axes.values())]
     coords = {path: ((path,), _column(values)) for path, values in axes.items()}
     shape = tuple(len(values) for values in axes.values())
@@ -243,6 +251,7 @@ def _member_overrides(raw: Any, index: int) -> dict[str, Any]:
 def _members_plan(base: Case, members: Any) -> _Plan:
     if isinstance(members, (str, bytes, Mapping)) or not isinstance(members, Sequence) or not members:
         raise _SpecError("members", f"must be a non-empty array of override tables, got {_kind(members)}")
+    _check_member_count("members", len(members))
     overrides = [_member_overrides(raw, index) for index, raw in enumerate(members)]
     paths = list(dict.fromkeys(path for member in overrides for path in member))
     coords: dict[str, tuple[tuple[str, ...], np.ndarray]] = {
@@ -269,6 +278,7 @@ def _random_plan(base: Case, random: Any) -> _Plan:
     count, seed, parameters = random["count"], random["seed"], random["parameters"]
     if not _is_integer(count) or count < 1:
         raise _SpecError("random.count", f"must be an integer >= 1, got {_kind(count)}")
+    _check_member_count("random.count", count)
     if not _is_integer(seed) or seed < 0:
         raise _SpecError("random.seed", f"must be an integer >= 0, got {_kind(seed)}")
     if not isinstance(parameters, Mapping) or not parameters:
@@ -537,7 +547,20 @@ def _dask_client(dask: Any) -> Iterator[Client]:
         with LocalCluster(**options) as cluster, Client(cluster) as client:
             yield client
     elif isinstance(dask, str) and dask.strip():
-        with Client(dask.strip()) as client:
+        from distributed.comm import get_address_host_port, parse_address
+
+        address = dask.strip()
+        try:
+            # A malformed address fails here: a Client half-built on it hangs the interpreter's
+            # exit for a minute in its destructor.
+            if parse_address(address)[0] != "inproc":
+                get_address_host_port(address)
+            # Not the default client: the sweep submits to it directly, and a default one that
+            # fails to start would leave dask's global scheduler set to a client that is not there.
+            client = Client(address, set_as_default=False)
+        except (ValueError, OSError) as error:  # a malformed address, no scheduler there
+            raise InputError(f"sweep: no Dask scheduler at {address!r}: {error}") from None
+        with client:
             yield client
     else:
         raise InputError(f'sweep: dask must be a scheduler address, "local" or a distributed.Client, got {_kind(dask)}')
@@ -614,11 +637,11 @@ def _as_case(base_case: Case | str | os.PathLike[str]) -> Case:
     raise InputError(f"sweep: base_case must be a Case, a shipped case name or a path, got {_kind(base_case)}")
 
 
-def _positive(name: str, value: Any) -> int | None:
+def _positive(name: str, value: Any, maximum: int) -> int | None:
     if value is None:
         return None
-    if not _is_integer(value) or value < 1:
-        raise InputError(f"sweep: {name} must be a whole number >= 1 or None, got {_kind(value)}")
+    if not _is_integer(value) or not 1 <= value <= maximum:
+        raise InputError(f"sweep: {name} must be a whole number in [1, {maximum}] or None, got {_kind(value)}")
     return int(value)
 
 
@@ -676,13 +699,13 @@ def sweep(
         A bad sweep description (no or several member kinds, an empty grid axis, a parameter
         the base case does not have, a bad random range) or a base case that does not load.
     InputError
-        ``threads`` or ``chunk_size`` not a whole number >= 1; a bad ``dask`` value, or a
+        ``threads`` (1 to 1024) or ``chunk_size`` (1 to 1e6) not a whole number in range; a bad ``dask`` value, or a
         cluster without workers.
     """
     start = time.perf_counter()
     base = _as_case(base_case)
-    threads = _positive("threads", threads)
-    chunk_size = _positive("chunk_size", chunk_size)
+    threads = _positive("threads", threads, _MAXIMUM_THREADS)
+    chunk_size = _positive("chunk_size", chunk_size, _MAXIMUM_MEMBERS)
     try:
         plan = _plan(base, grid, members, random)
     except _SpecError as error:
@@ -780,8 +803,10 @@ class SweepSpec:
     ) -> xr.Dataset:
         """:func:`sweep` of this spec; arguments given here win over the ``[options]``."""
         start = time.perf_counter()
-        threads = _positive("threads", threads if threads is not None else self.threads)
-        chunk_size = _positive("chunk_size", chunk_size if chunk_size is not None else self.chunk_size)
+        threads = _positive("threads", threads if threads is not None else self.threads, _MAXIMUM_THREADS)
+        chunk_size = _positive(
+            "chunk_size", chunk_size if chunk_size is not None else self.chunk_size, _MAXIMUM_MEMBERS
+        )
         try:
             plan = _plan(self.base, self.grid, self.members, self.random)
         except _SpecError as error:
@@ -804,7 +829,12 @@ def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
 
 
 _SPEC_KEYS = ("base", *_KINDS, "options")
-_OPTIONS = {"threads": "an integer >= 1", "histories": "true or false", "chunk_size": "an integer >= 1"}
+_OPTIONS = {
+    "threads": f"an integer in [1, {_MAXIMUM_THREADS}]",
+    "histories": "true or false",
+    "chunk_size": f"an integer in [1, {_MAXIMUM_MEMBERS}]",
+}
+_OPTION_MAXIMA = {"threads": _MAXIMUM_THREADS, "chunk_size": _MAXIMUM_MEMBERS}
 
 
 def _spec_options(raw: Any) -> dict[str, Any]:
@@ -814,7 +844,7 @@ def _spec_options(raw: Any) -> dict[str, Any]:
     for key, value in raw.items():
         if key not in _OPTIONS:
             raise _SpecError(f"options.{key}", f"unknown key; valid keys of [options]: {', '.join(_OPTIONS)}")
-        good = isinstance(value, bool) if key == "histories" else _is_integer(value) and value >= 1
+        good = isinstance(value, bool) if key == "histories" else _is_integer(value) and 1 <= value <= _OPTION_MAXIMA[key]
         if not good:
             raise _SpecError(f"options.{key}", f"must be {_OPTIONS[key]}, got {_kind(value)}")
         options[key] = value
