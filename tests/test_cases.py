@@ -398,6 +398,14 @@ BAD_FILES = {
         "mooring.segments",
         "needs at least 2 segments, got 1",
     ),
+    "fewer strips than sections": (
+        lambda t: (
+            _set("spar.sections", [{"length": 200.0, "diameter": 40.52}, {"length": 16.4, "diameter": 40.52}])(t),
+            _set("hydrodynamics.strip_count", 1)(t),
+        ),
+        "hydrodynamics.strip_count",
+        "must be at least the number of hull sections (2: one interval each), got 1",
+    ),
     "first length given": (
         _set("mooring.segments[0].length", 1500.0),
         "mooring.segments[0].length",

@@ -536,6 +536,12 @@ def _check_spar(data: Mapping[str, Any]) -> None:
             (missing,) = {"bottom_diameter", "top_diameter"} - given
             raise _FieldError((*here, missing), f"required key missing (it goes with {given.pop()})")
 
+    strips, sections = data["hydrodynamics"]["strip_count"], len(spar["sections"])
+    if strips < sections:
+        raise _FieldError(
+            ("hydrodynamics", "strip_count"),
+            f"must be at least the number of hull sections ({sections}: one interval each), got {strips}",
+        )
     total = sum(section["length"] for section in spar["sections"])
     if not spar["draft"] < total:
         raise _FieldError(

@@ -169,6 +169,19 @@ impl Spar {
                 ));
             }
         }
+        // The equilibrium solve would sink such a spar until its fairleads leave the water
+        // (a mooring error that names the wrong cause).
+        let whole_hull = site.water_density * site.gravity * hull.volume();
+        if weight >= whole_hull {
+            return Err(invalid(
+                "spar.weight",
+                weight,
+                &format!(
+                    "is at least the buoyancy of the whole hull ({whole_hull:.6e} N): the spar \
+                     cannot float"
+                ),
+            ));
+        }
         let mass = weight / site.gravity;
         let inertia = match &spec.spar.inertia {
             InertiaSpec::Named(name) if name == "solid_cylinder" => {
@@ -551,6 +564,18 @@ mod tests {
         assert!(uncoupled[2].abs() < 1e-9 * spar.weight, "{}", uncoupled[2]);
         assert!(coupled[2] > 1e4, "{}", coupled[2]);
         assert_eq!(uncoupled[0], coupled[0]);
+    }
+
+    #[test]
+    fn a_spar_heavier_than_its_whole_hull_afloat_is_named() {
+        // It was reported as a fairlead 24 km above the seabed, from the sinking equilibrium.
+        let mut spec = paper_a();
+        spec.site.water_density = 1e-6;
+        assert!(matches!(
+            Spar::build(&spec),
+            Err(SimError::InvalidInput { field, reason, .. })
+                if field == "spar.weight" && reason.contains("cannot float")
+        ));
     }
 
     #[test]
