@@ -209,6 +209,14 @@ def test_toml_writer_escapes_strings() -> None:
     text = 'quote " backslash \\ newline \n tab \t bell \x07 del \x7f é 😀'
     table = {"a": text, "weird key": 1, "m": [[1.0, 2.0], [3.0, 4.0]], "t": {"x": [True, False]}}
     assert tomllib.loads(toml_dumps(table)) == table
+    # The header is comments, which TOML allows no control character in (but tab).
+    assert tomllib.loads(toml_dumps(table, header=f"case {text}\nsecond line")) == table
+
+
+def test_a_name_with_control_characters_saves_and_loads(tmp_path: Path) -> None:
+    # The saved file's header comment held the raw NUL, and the file did not load again.
+    case = load_case("paper-A", {"name": "\x00nul\x1b"})
+    assert load_case(case.save(tmp_path / "odd.toml")).name == "\x00nul\x1b"
 
 
 # --- overrides -------------------------------------------------------------------------------

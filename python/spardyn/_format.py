@@ -23,7 +23,7 @@ def toml_dumps(table: Mapping[str, Any], header: str = "") -> str:
 
     ``header`` (possibly several lines) is written first as ``#`` comments.
     """
-    lines = [f"# {line}".rstrip() for line in header.splitlines()]
+    lines = [f"# {_comment(line)}".rstrip() for line in header.splitlines()]
     _write_table(lines, [], table)
     return "\n".join(lines).lstrip("\n") + "\n"
 
@@ -65,12 +65,21 @@ def _key(key: str) -> str:
     return key if _BARE_KEY.fullmatch(key) else _string(key)
 
 
+def _comment(text: str) -> str:
+    """``text`` as a comment may hold it: control characters (but tab) as ``\\uXXXX``."""
+    return "".join(f"\\u{ord(char):04x}" if _control(char) and char != "\t" else char for char in text)
+
+
+def _control(char: str) -> bool:
+    return ord(char) < 0x20 or ord(char) == 0x7F
+
+
 def _string(text: str) -> str:
     out = []
     for char in text:
         if char in _ESCAPES:
             out.append(_ESCAPES[char])
-        elif ord(char) < 0x20 or ord(char) == 0x7F:
+        elif _control(char):
             out.append(f"\\u{ord(char):04x}")
         else:
             out.append(char)
