@@ -46,21 +46,43 @@ fn closed_form(H: f64, ea_line: f64, ea_clump: f64) -> (f64, f64, f64) {
     (sh, sc, xc + xh + grounded)
 }
 
+/// The initial state's unstretched line length and hanging lengths, grounded length and span
+/// against the closed form's `(Sh, Sc, span)` (m), to `tolerance` (relative).
+fn assert_geometry(
+    initial: &InitialConfiguration,
+    (sh, sc, span): (f64, f64, f64),
+    tolerance: f64,
+) {
+    assert_relative_eq!(
+        initial.line.segments()[0].length,
+        sc,
+        max_relative = tolerance
+    );
+    assert_relative_eq!(initial.suspended_lengths[0], sc, max_relative = tolerance);
+    assert_relative_eq!(initial.suspended_lengths[1], sh, max_relative = tolerance);
+    assert_eq!(initial.suspended_lengths[2], 0.0);
+    assert_relative_eq!(
+        initial.grounded_length,
+        840.0 - sh,
+        max_relative = tolerance
+    );
+    assert_relative_eq!(initial.span, span, max_relative = tolerance);
+}
+
 #[test]
 fn paper_stretch_initial_state_is_the_inextensible_closed_form() {
     for H0 in [
         paper::CASE_A_HORIZONTAL_FORCE,
         paper::CASE_B_HORIZONTAL_FORCE,
     ] {
-        let (sh, sc, span) = closed_form(H0, f64::INFINITY, f64::INFINITY);
         let initial = paper::initial(H0, StretchModel::Paper).expect("solvable");
         assert_relative_eq!(initial.vertical_force, H0 * 30f64.to_radians().tan());
-        assert_relative_eq!(initial.line.segments()[0].length, sc, max_relative = 1e-9);
-        assert_relative_eq!(initial.suspended_lengths[0], sc, max_relative = 1e-9);
-        assert_relative_eq!(initial.suspended_lengths[1], sh, max_relative = 1e-8);
-        assert_eq!(initial.suspended_lengths[2], 0.0);
-        assert_relative_eq!(initial.grounded_length, 840.0 - sh, max_relative = 1e-9);
-        assert_relative_eq!(initial.span, span, max_relative = 1e-10);
+        // Measured within 5e-13.
+        assert_geometry(
+            &initial,
+            closed_form(H0, f64::INFINITY, f64::INFINITY),
+            1e-9,
+        );
         assert_eq!(initial.touchdown_segment, 1);
         assert_eq!(initial.solution.regime_name, "touchdown in clump");
         assert_relative_eq!(initial.solution.horizontal_force, H0, max_relative = 1e-9);
@@ -99,12 +121,7 @@ fn exact_elastic_initial_state_is_the_elastic_closed_form() {
         let (sh, sc, span) = closed_form(H0, EA_LINE, EA_CLUMP);
         assert_relative_eq!(&[sc, sh, span][..], &expected[..], max_relative = 1e-7);
         let initial = paper::initial(H0, StretchModel::Exact).expect("solvable");
-        assert_relative_eq!(initial.line.segments()[0].length, sc, max_relative = 1e-10);
-        assert_relative_eq!(initial.suspended_lengths[0], sc, max_relative = 1e-10);
-        assert_relative_eq!(initial.suspended_lengths[1], sh, max_relative = 1e-10);
-        assert_eq!(initial.suspended_lengths[2], 0.0);
-        assert_relative_eq!(initial.grounded_length, 840.0 - sh, max_relative = 1e-10);
-        assert_relative_eq!(initial.span, span, max_relative = 1e-10);
+        assert_geometry(&initial, (sh, sc, span), 1e-10);
         assert_relative_eq!(initial.solution.horizontal_force, H0, max_relative = 1e-9);
         assert_relative_eq!(
             initial.solution.vertical_force,
