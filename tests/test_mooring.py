@@ -113,8 +113,12 @@ def test_profile_spans_from_anchor_to_fairlead():
         assert z[-1] == pytest.approx(height, abs=1e-8), excursion
         # Rising all the way: grounded (z = 0) up to the touchdown, then slope V(s)/H > 0.
         assert np.all(np.diff(x) > 0.0) and np.all(np.diff(z) >= 0.0), excursion
-    # At rest the 800 m anchor line (the first 20 points) lies on the seabed, stretched by the
-    # constant tension H0: 800 (1 + H0 / EA) m with EA = 2e11 Pa x 0.0032 m^2.
+    # At rest the anchor line (the first 20 points) lies on the seabed, stretched by the
+    # constant tension H0: L (1 + H0 / EA), EA = youngs_modulus x effective_area.
+    mooring = case["mooring"]
+    anchor_line = mooring["segments"][2]
+    stiffness = mooring["youngs_modulus"] * anchor_line["effective_area"]
     x, z = _native.line_profile(case, 0.0, 20)
     assert np.all(z[:20] == 0.0)
-    assert x[19] == pytest.approx(800.0 * (1.0 + 2.5e6 / (2.0e11 * 0.0032)), rel=1e-12)
+    stretched = anchor_line["length"] * (1.0 + mooring["initial_horizontal_force"] / stiffness)
+    assert x[19] == pytest.approx(stretched, rel=1e-12)

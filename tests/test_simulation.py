@@ -58,17 +58,23 @@ def test_dataset_dimensions_coordinates_and_units(short: spardyn.Result) -> None
     # secant's 1e-6 m where the displaced axis meets the surface).
     assert np.abs(ds["wave_elevation"].values).max() == pytest.approx(3.5, abs=1e-3)
     # The closed form at the recorded point: eta = r(t) H/2 cos(k x - omega t), r = (1 - cos(pi
-    # t / T_r)) / 2 up to T_r = 20 s, then 1, deep water (tanh(k h) = 1 - 7e-21) k = omega^2 / g.
-    # x is where the displaced axis meets the surface: z_G + heave + l cos(pitch) = eta at
-    # x = surge + l sin(pitch), z_G = -(198.14 - 92.4) m (the axis moves 2.9 m by 20 s).
+    # t / T_r)) / 2 up to T_r (20 s here), then 1, deep water (tanh(k h) = 1 - 7e-21)
+    # k = omega^2 / g. x is where the displaced axis meets the surface: z_G + heave +
+    # l cos(pitch) = eta at x = surge + l sin(pitch), z_G = -(draft - CG above keel) (the axis
+    # moves 2.9 m by 20 s).
+    case = short.case
     t = ds["time"].values
     pose = ds["displacement"].values + short.equilibrium
-    omega = 2.0 * math.pi / 12.5
-    ramp = np.where(t < 20.0, 0.5 * (1.0 - np.cos(math.pi * t / 20.0)), 1.0)
+    omega = 2.0 * math.pi / case.get("waves.period")
+    ramp_duration = case.get("simulation.ramp_duration")
+    ramp = np.where(t < ramp_duration, 0.5 * (1.0 - np.cos(math.pi * t / ramp_duration)), 1.0)
+    cg_depth = case.get("spar.draft") - case.get("spar.cg_above_keel")
+    k = omega**2 / case.get("site.gravity")
+    amplitude = case.get("waves.height") / 2.0
     eta = np.zeros_like(t)
     for _ in range(10):  # fixed point in l, contracting by k H/2 tan(pitch) < 2e-3 per pass
-        lever = (eta + (198.14 - 92.4) - pose[:, 2]) / np.cos(pose[:, 4])
-        eta = ramp * 3.5 * np.cos(omega**2 / 9.81 * (pose[:, 0] + lever * np.sin(pose[:, 4])) - omega * t)
+        lever = (eta + cg_depth - pose[:, 2]) / np.cos(pose[:, 4])
+        eta = ramp * amplitude * np.cos(k * (pose[:, 0] + lever * np.sin(pose[:, 4])) - omega * t)
     # Measured within 4.5e-13 m: the secant converges far past its 1e-6 m step.
     np.testing.assert_allclose(ds["wave_elevation"].values, eta, rtol=0, atol=1e-9)
     # At rest the four lines pull alike, 2.72 MN (H0 = 2500 kN at 30 deg is 2887 kN at the design
@@ -77,7 +83,8 @@ def test_dataset_dimensions_coordinates_and_units(short: spardyn.Result) -> None
     # spans 2.57-2.90 MN.
     tension = ds["fairlead_tension"].values
     np.testing.assert_allclose(tension[0], tension[0, 0], rtol=1e-12, atol=0)
-    assert tension[0, 0] < 2.5e6 / math.cos(math.radians(30.0))
+    h0, angle = case.get("mooring.initial_horizontal_force"), case.get("mooring.fairlead_angle")
+    assert tension[0, 0] < h0 / math.cos(math.radians(angle))
     np.testing.assert_allclose(tension[:, 1], tension[:, 3], rtol=1e-12, atol=0)
     assert tension.min() > 2.5e6 and tension.max() < 3.0e6
 

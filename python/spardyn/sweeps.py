@@ -37,9 +37,11 @@ A sweep spec is a TOML file (:func:`load_sweep_spec`)::
     "waves.period" = [10.0, 12.5]
 
     [options]                   # all optional
-    threads = 2                 # rayon threads (default: all cores)
+    threads = 2                 # rayon threads, 1 to 1024 (default: all cores)
     histories = false           # keep the displacement time histories
-    chunk_size = 256            # members per ensemble call / Dask task
+    chunk_size = 256            # members per ensemble call / Dask task, 1 to 1e6
+
+A sweep has at most 1e6 members (a larger study is several sweeps).
 
 with ``[random]`` as ``count = 1000``, ``seed = 7`` and ``[random.parameters]``
 ``"waves.height" = [3.0, 7.0]`` (low, high); or ``[[members]]`` tables of overrides.
@@ -91,6 +93,8 @@ _STAT_NAMES = {
 _LOCAL_CHUNK = 1024  # members per local ensemble call: a few MB of case dicts
 _MAXIMUM_MEMBERS = 1_000_000  # a larger study is several sweeps: its result would not fit in memory
 _MAXIMUM_THREADS = 1024  # far past any machine's cores; more only slows the run down
+# The largest value of each whole-number option (``sweep`` arguments and ``[options]`` keys).
+_MAXIMA = {"threads": _MAXIMUM_THREADS, "chunk_size": _MAXIMUM_MEMBERS}
 _TASKS_PER_THREAD = 4  # Dask chunks per worker thread, so a slow worker does not hold the end
 _WORKER_WAIT_SECONDS = 60.0
 _KINDS = ("grid", "members", "random")
@@ -637,11 +641,11 @@ def _as_case(base_case: Case | str | os.PathLike[str]) -> Case:
     raise InputError(f"sweep: base_case must be a Case, a shipped case name or a path, got {_kind(base_case)}")
 
 
-def _positive(name: str, value: Any, maximum: int) -> int | None:
+def _positive(name: str, value: Any) -> int | None:
     if value is None:
         return None
-    if not _is_integer(value) or not 1 <= value <= maximum:
-        raise InputError(f"sweep: {name} must be a whole number in [1, {maximum}] or None, got {_kind(value)}")
+    if not _is_integer(value) or not 1 <= value <= _MAXIMA[name]:
+        raise InputError(f"sweep: {name} must be a whole number in [1, {_MAXIMA[name]}] or None, got {_kind(value)}")
     return int(value)
 
 
@@ -699,13 +703,13 @@ def sweep(
         A bad sweep description (no or several member kinds, an empty grid axis, a parameter
         the base case does not have, a bad random range) or a base case that does not load.
     InputError
-        ``threads`` (1 to 1024) or ``chunk_size`` (1 to 1e6) not a whole number in range; a bad ``dask`` value, or a
-        cluster without workers.
+        ``threads`` (1 to 1024) or ``chunk_size`` (1 to 1e6) not a whole number in range; a bad
+        ``dask`` value, or a cluster without workers.
     """
     start = time.perf_counter()
     base = _as_case(base_case)
-    threads = _positive("threads", threads, _MAXIMUM_THREADS)
-    chunk_size = _positive("chunk_size", chunk_size, _MAXIMUM_MEMBERS)
+    threads = _positive("threads", threads)
+    chunk_size = _positive("chunk_size", chunk_size)
     try:
         plan = _plan(base, grid, members, random)
     except _SpecError as error:
@@ -803,10 +807,8 @@ class SweepSpec:
     ) -> xr.Dataset:
         """:func:`sweep` of this spec; arguments given here win over the ``[options]``."""
         start = time.perf_counter()
-        threads = _positive("threads", threads if threads is not None else self.threads, _MAXIMUM_THREADS)
-        chunk_size = _positive(
-            "chunk_size", chunk_size if chunk_size is not None else self.chunk_size, _MAXIMUM_MEMBERS
-        )
+        threads = _positive("threads", threads if threads is not None else self.threads)
+        chunk_size = _positive("chunk_size", chunk_size if chunk_size is not None else self.chunk_size)
         try:
             plan = _plan(self.base, self.grid, self.members, self.random)
         except _SpecError as error:
@@ -830,11 +832,10 @@ def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
 
 _SPEC_KEYS = ("base", *_KINDS, "options")
 _OPTIONS = {
-    "threads": f"an integer in [1, {_MAXIMUM_THREADS}]",
+    "threads": f"an integer in [1, {_MAXIMA['threads']}]",
     "histories": "true or false",
-    "chunk_size": f"an integer in [1, {_MAXIMUM_MEMBERS}]",
+    "chunk_size": f"an integer in [1, {_MAXIMA['chunk_size']}]",
 }
-_OPTION_MAXIMA = {"threads": _MAXIMUM_THREADS, "chunk_size": _MAXIMUM_MEMBERS}
 
 
 def _spec_options(raw: Any) -> dict[str, Any]:
@@ -844,7 +845,7 @@ def _spec_options(raw: Any) -> dict[str, Any]:
     for key, value in raw.items():
         if key not in _OPTIONS:
             raise _SpecError(f"options.{key}", f"unknown key; valid keys of [options]: {', '.join(_OPTIONS)}")
-        good = isinstance(value, bool) if key == "histories" else _is_integer(value) and 1 <= value <= _OPTION_MAXIMA[key]
+        good = isinstance(value, bool) if key == "histories" else _is_integer(value) and 1 <= value <= _MAXIMA[key]
         if not good:
             raise _SpecError(f"options.{key}", f"must be {_OPTIONS[key]}, got {_kind(value)}")
         options[key] = value

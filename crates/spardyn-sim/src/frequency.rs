@@ -471,20 +471,23 @@ mod tests {
         // crest by the heave mode's damping, Im X3 / Re X3 = -2 xi omega / omega_3 (xi = 5 %,
         // omega_3^2 = K33 / M33). At omega = 1e-3 rad/s the inertia (omega / omega_3)^2 and the
         // depth ratio (kh = 0.01) leave 2e-5 (measured 2.0e-6 and 2.1e-5 for the lag).
-        let spar = Spar::build(&paper_a()).unwrap();
-        let x = rao(&spar, &[1e-3], Drag::None).unwrap()[0];
+        let spec = paper_a();
+        let spar = Spar::build(&spec).unwrap();
+        let omega = 1e-3;
+        let x = rao(&spar, &[omega], Drag::None).unwrap()[0];
         let (_, k) = spar
             .static_load(&spar.equilibrium, &mut spar.mooring.state())
             .unwrap();
-        let diameter = paper_a().spar.sections[0].bottom_diameter;
-        let buoyancy_per_metre = 1025.0 * 9.81 * PI * diameter * diameter / 4.0;
+        let diameter = spec.spar.sections[0].bottom_diameter;
+        let buoyancy_per_metre =
+            spec.site.water_density * spec.site.gravity * PI * diameter * diameter / 4.0;
         let expected = buoyancy_per_metre / k[(2, 2)];
         assert!(
             (x[2].re / expected - 1.0).abs() < 1e-4,
             "heave {} vs {expected}",
             x[2]
         );
-        let lag = -2.0 * 0.05 * 1e-3 / (k[(2, 2)] / spar.mass[(2, 2)]).sqrt();
+        let lag = -2.0 * spec.damping.ratio * omega / (k[(2, 2)] / spar.mass[(2, 2)]).sqrt();
         assert!(
             (x[2].im / x[2].re / lag - 1.0).abs() < 1e-3,
             "heave {} vs {lag}",

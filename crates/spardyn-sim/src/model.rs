@@ -416,21 +416,6 @@ fn build_mooring(
     hull: &Hull,
 ) -> Result<(InitialConfiguration, MooringSystem), SimError> {
     let m = &spec.mooring;
-    let segments: Vec<Segment> = m
-        .segments
-        .iter()
-        .enumerate()
-        .map(|(index, s)| Segment {
-            name: s.name.clone(),
-            // The first segment's length is the unknown of the initial configuration (a
-            // placeholder here, checked absent below).
-            length: s.length.unwrap_or(if index == 0 { 1.0 } else { f64::NAN }),
-            weight_per_length: s.weight_per_length,
-            axial_stiffness: s.axial_stiffness,
-            diameter: s.diameter,
-            maximum_tension: s.maximum_tension,
-        })
-        .collect();
     if let Some(length) = m.segments.first().and_then(|s| s.length) {
         return Err(invalid(
             "mooring.segments[0].length",
@@ -439,6 +424,21 @@ fn build_mooring(
              fairlead_angle, paper section 6): leave it out",
         ));
     }
+    let segments: Vec<Segment> = m
+        .segments
+        .iter()
+        .enumerate()
+        .map(|(index, s)| Segment {
+            name: s.name.clone(),
+            // The first segment's length is the unknown of the initial configuration (a
+            // placeholder here, checked absent above).
+            length: s.length.unwrap_or(if index == 0 { 1.0 } else { f64::NAN }),
+            weight_per_length: s.weight_per_length,
+            axial_stiffness: s.axial_stiffness,
+            diameter: s.diameter,
+            maximum_tension: s.maximum_tension,
+        })
+        .collect();
     if let Some(index) = m.segments.iter().skip(1).position(|s| s.length.is_none()) {
         return Err(invalid(
             &format!("mooring.segments[{}].length", index + 1),

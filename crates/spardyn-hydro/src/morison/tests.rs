@@ -590,37 +590,31 @@ fn intervals_are_shared_in_proportion_to_length_and_even() {
         10
     );
     let spar = PaperSpar::new(1.0, 2.0).unwrap();
-    let error = MorisonModel::new(
-        &spar.hull,
-        &spar.fluid,
-        &MorisonOptions {
-            strip_count: 0,
+    // Too few for the sections, and a runaway count: an error, not an allocation that aborts
+    // the process.
+    for (strip_count, expected) in [
+        (
+            0,
+            HydroError::TooFewStrips {
+                strip_count: 0,
+                sections: 1,
+            },
+        ),
+        (
+            1_000_000_000,
+            HydroError::TooManyStrips {
+                strip_count: 1_000_000_000,
+                maximum: MAXIMUM_STRIPS,
+            },
+        ),
+    ] {
+        let options = MorisonOptions {
+            strip_count,
             ..MorisonOptions::default()
-        },
-    );
-    assert_eq!(
-        error,
-        Err(HydroError::TooFewStrips {
-            strip_count: 0,
-            sections: 1
-        })
-    );
-    // A runaway count is an error, not an allocation that aborts the process.
-    let error = MorisonModel::new(
-        &spar.hull,
-        &spar.fluid,
-        &MorisonOptions {
-            strip_count: 1_000_000_000,
-            ..MorisonOptions::default()
-        },
-    );
-    assert_eq!(
-        error,
-        Err(HydroError::TooManyStrips {
-            strip_count: 1_000_000_000,
-            maximum: MAXIMUM_STRIPS
-        })
-    );
+        };
+        let error = MorisonModel::new(&spar.hull, &spar.fluid, &options);
+        assert_eq!(error, Err(expected));
+    }
     let shallow = Fluid::new(1025.0, 9.81, 150.0).unwrap();
     let error = MorisonModel::new(&spar.hull, &shallow, &MorisonOptions::default());
     assert_eq!(
