@@ -583,6 +583,36 @@ def test_extends_errors_blame_the_right_file(tmp_path: Path) -> None:
     assert (error.file, error.field) == (str(tmp_path / "other.toml"), "spar.weight")
 
 
+def test_checks_across_fields_blame_the_last_setter_and_say_where_each_came_from(tmp_path: Path) -> None:
+    # The window comes from paper-A, the duration that breaks it from the child: the child is
+    # blamed (a grandchild that touches neither leaves the blame with the child).
+    (tmp_path / "child.toml").write_text('extends = "paper-A"\n[simulation]\nduration = 100.0\nramp_duration = 10.0\n')
+    (tmp_path / "grandchild.toml").write_text('extends = "child.toml"\n[waves]\nheight = 3.0\n')
+    child = str(tmp_path / "child.toml")
+    for name in ("child.toml", "grandchild.toml"):
+        error = case_error(lambda: load_case(tmp_path / name))
+        assert (error.file, error.field) == (child, "simulation.output_window")
+        assert error.reason.endswith(
+            f"(simulation.output_window set in shipped:paper-A; simulation.duration set in {child})"
+        )
+    # An override against the file: the loaded file is named, and which value the override set.
+    error = case_error(lambda: load_case("paper-A", ["simulation.time_step=4000"]))
+    assert (error.file, error.field) == ("shipped:paper-A", "simulation.time_step")
+    assert error.reason.endswith("(simulation.time_step set by an override; simulation.duration set in shipped:paper-A)")
+    # A default against a value given, and both given in one file (no notes).
+    text = PAPER_A.to_toml().replace("duration = 3600.0", "duration = 100.0")
+    text = text.replace("output_window = [2400.0, 3600.0]", "output_window = [0.0, 100.0]")
+    (tmp_path / "own.toml").write_text(text.replace("ramp_duration = 400.0\n", ""))
+    (tmp_path / "both.toml").write_text(text)
+    own = str(tmp_path / "own.toml")
+    error = case_error(lambda: load_case(own))
+    assert (error.file, error.field) == (own, "simulation.ramp_duration")
+    assert error.reason.endswith(f"(simulation.ramp_duration is the default; simulation.duration set in {own})")
+    error = case_error(lambda: load_case(tmp_path / "both.toml"))
+    assert (error.file, error.field) == (str(tmp_path / "both.toml"), "simulation.ramp_duration")
+    assert error.reason == "must be at most simulation.duration = 100.0 s, got 400.0"
+
+
 def test_extends_errors(tmp_path: Path) -> None:
     (tmp_path / "a.toml").write_text('extends = "b.toml"\n')
     (tmp_path / "b.toml").write_text('extends = "a.toml"\n')

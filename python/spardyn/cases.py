@@ -57,12 +57,17 @@ class _Invalid(Exception):
 
 
 class _FieldError(Exception):
-    """A failed check with the full path of the field, before the file is attached."""
+    """A failed check with the full path of the field, before the file is attached.
 
-    def __init__(self, path: _KeyPath, reason: str) -> None:
+    ``involves``: the other fields a check across fields compared it with (the error is then
+    blamed on whichever file or override set the last of them, :func:`_case_error`).
+    """
+
+    def __init__(self, path: _KeyPath, reason: str, involves: Sequence[_KeyPath] = ()) -> None:
         super().__init__(reason)
         self.path = path
         self.reason = reason
+        self.involves = tuple(involves)
 
 
 def _show(value: Any) -> str:
@@ -541,6 +546,7 @@ def _check_spar(data: Mapping[str, Any]) -> None:
         raise _FieldError(
             ("hydrodynamics", "strip_count"),
             f"must be at least the number of hull sections ({sections}: one interval each), got {strips}",
+            involves=[("spar", "sections")],
         )
     total = sum(section["length"] for section in spar["sections"])
     if not spar["draft"] < total:
@@ -548,17 +554,20 @@ def _check_spar(data: Mapping[str, Any]) -> None:
             ("spar", "draft"),
             f"must be less than the spar's length {total:.6g} m (the sum of the section lengths), "
             f"got {spar['draft']!r}",
+            involves=[("spar", "sections")],
         )
     depth = data["site"]["water_depth"]
     if not spar["draft"] < depth:
         raise _FieldError(
             ("spar", "draft"),
             f"must be less than site.water_depth = {depth!r} m (keel above the seabed), got {spar['draft']!r}",
+            involves=[("site", "water_depth")],
         )
     if not spar["cg_above_keel"] < total:
         raise _FieldError(
             ("spar", "cg_above_keel"),
             f"must be less than the spar's length {total:.6g} m, got {spar['cg_above_keel']!r}",
+            involves=[("spar", "sections")],
         )
 
 
@@ -600,6 +609,7 @@ def _check_mooring(data: Mapping[str, Any]) -> None:
             f"puts the fairleads {where}: their depth, spar.draft - spar.cg_above_keel - mooring.fairlead_above_cg "
             f"= {spar['draft']!r} - {spar['cg_above_keel']!r} - {mooring['fairlead_above_cg']!r} = {fairlead:.6g} m, "
             f"must be between 0 and site.water_depth = {depth!r} m",
+            involves=[("spar", "draft"), ("spar", "cg_above_keel"), ("site", "water_depth")],
         )
 
 
@@ -613,6 +623,7 @@ def _check_waves(data: Mapping[str, Any]) -> None:
             raise _FieldError(
                 ("waves", "densities"),
                 f"must have as many entries as waves.frequencies ({len(frequencies)}), got {len(densities)}",
+                involves=[("waves", "frequencies")],
             )
         for index in range(1, len(frequencies)):
             if not frequencies[index] > frequencies[index - 1]:
@@ -627,11 +638,13 @@ def _check_waves(data: Mapping[str, Any]) -> None:
         raise _FieldError(
             ("waves", "frequency_max"),
             f"must be above waves.frequency_min = {waves['frequency_min']!r} Hz, got {waves['frequency_max']!r}",
+            involves=[("waves", "frequency_min")],
         )
     if "spreading_exponent" in waves and waves["direction_count"] < 2:
         raise _FieldError(
             ("waves", "direction_count"),
             f"must be at least 2 with waves.spreading_exponent, got {waves['direction_count']}",
+            involves=[("waves", "spreading_exponent")],
         )
 
 
@@ -650,12 +663,15 @@ def _check_simulation(data: Mapping[str, Any]) -> None:
     step, duration = simulation["time_step"], simulation["duration"]
     if not step < duration:
         raise _FieldError(
-            ("simulation", "time_step"), f"must be less than simulation.duration = {duration!r} s, got {step!r}"
+            ("simulation", "time_step"),
+            f"must be less than simulation.duration = {duration!r} s, got {step!r}",
+            involves=[("simulation", "duration")],
         )
     if not simulation["ramp_duration"] <= duration:
         raise _FieldError(
             ("simulation", "ramp_duration"),
             f"must be at most simulation.duration = {duration!r} s, got {simulation['ramp_duration']!r}",
+            involves=[("simulation", "duration")],
         )
     if "output_window" in simulation:
         start, end = simulation["output_window"]
@@ -667,11 +683,13 @@ def _check_simulation(data: Mapping[str, Any]) -> None:
             raise _FieldError(
                 ("simulation", "output_window"),
                 f"must end by simulation.duration = {duration!r} s, got [{start!r}, {end!r}]",
+                involves=[("simulation", "duration")],
             )
         if end - start < step:
             raise _FieldError(
                 ("simulation", "output_window"),
-                f"must span at least one time step ({step!r} s), got [{start!r}, {end!r}]",
+                f"must span at least one time step (simulation.time_step = {step!r} s), got [{start!r}, {end!r}]",
+                involves=[("simulation", "time_step")],
             )
 
 
@@ -1049,17 +1067,37 @@ class Case:
         return f"Case({self.name!r}, source={self.source!r})"
 
 
+def _origin(provenance: Mapping[_KeyPath, str], path: _KeyPath) -> tuple[int, str] | None:
+    """Which file (or override) set ``path`` or the table or array holding it, and the position
+    of that record in ``provenance``: records are made in the order the values were applied
+    (the furthest parent first, the overrides last, :func:`_record`), so a later position is a
+    more derived source."""
+    for length in range(len(path), 0, -1):
+        if path[:length] in provenance:
+            return list(provenance).index(path[:length]), provenance[path[:length]]
+    return None
+
+
 def _case_error(error: _FieldError, provenance: Mapping[_KeyPath, str], source: str) -> CaseError:
-    """The CaseError for a failed check, blamed on the file that set the value."""
-    blamed = source
-    for length in range(len(error.path), 0, -1):
-        if error.path[:length] in provenance:
-            blamed = provenance[error.path[:length]]
-            break
+    """The CaseError for a failed check, blamed on the file that set the value; for a check
+    across fields, on the one that set the last of them (a child case, an override), with where
+    each came from when that was not one place."""
+    origins = {path: _origin(provenance, path) for path in (error.path, *error.involves)}
+    known = [origin for origin in origins.values() if origin is not None]
+    latest = max(known)[1] if known else source
     reason = error.reason
-    if blamed == _OVERRIDE:
-        blamed, reason = source, f"{reason} (set by an override)"
-    return CaseError(blamed, _format_path(error.path), reason)
+    if len({origin[1] if origin else None for origin in origins.values()}) > 1:
+        notes = [f"{_format_path(path)} {_set_by(origin[1] if origin else None)}" for path, origin in origins.items()]
+        reason = f"{reason} ({'; '.join(notes)})"
+    elif latest == _OVERRIDE:
+        reason = f"{reason} (set by an override)"
+    return CaseError(source if latest == _OVERRIDE else latest, _format_path(error.path), reason)
+
+
+def _set_by(origin: str | None) -> str:
+    if origin is None:
+        return "is the default"
+    return "set by an override" if origin == _OVERRIDE else f"set in {origin}"
 
 
 def load_case(name_or_path: str | Path, overrides: Sequence[str] | Mapping[str, Any] = ()) -> Case:
