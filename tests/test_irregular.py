@@ -238,7 +238,7 @@ def test_an_empty_window_or_segment_is_named() -> None:
             "simulation.duration": 60.0,
             "simulation.time_step": 0.1,
             "simulation.ramp_duration": 20.0,
-            "simulation.output_window": [0.0, 60.0],
+            "simulation.output_window": [20.0, 60.0],
         },
     )
     with pytest.raises(ValueError, match=r"window \(5000.0, 6000.0\) s holds 0 samples of the record \[0.0, 60.0\] s"):

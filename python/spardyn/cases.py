@@ -34,7 +34,7 @@ from pathlib import Path
 from typing import Any
 
 from spardyn._format import toml_dumps
-from spardyn.errors import CaseError
+from spardyn.errors import CaseError, CaseWarning
 
 __all__ = ["DOFS", "Case", "load_case", "parse_override", "schema_keys", "shipped_cases"]
 
@@ -1057,6 +1057,20 @@ class Case:
         duration = simulation["duration"]
         simulation.setdefault("output_window", [duration * 2.0 / 3.0, duration])
         return data
+
+    @property
+    def warnings(self) -> list[CaseWarning]:
+        """The case's physically doubtful inputs (:class:`~spardyn.errors.CaseWarning`), each
+        against the file or override that set its field; empty for a plausible case.
+        :func:`spardyn.simulate` issues them with :func:`warnings.warn`."""
+        from spardyn import _native
+
+        found = []
+        for name, reason in _native.case_warnings(self.native()):
+            path = _parse_path(name) or (name,)  # the core names dotted case keys
+            error = _case_error(_FieldError(path, reason), self._provenance, self.source)
+            found.append(CaseWarning(error.file, error.field, error.reason))
+        return found
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Case):

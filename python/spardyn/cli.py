@@ -23,6 +23,7 @@ import json
 import math
 import os
 import sys
+import warnings
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any, TextIO
@@ -31,7 +32,7 @@ import numpy as np
 
 from spardyn._format import jsonable
 from spardyn.cases import Case, load_case, shipped_cases
-from spardyn.errors import SpardynError
+from spardyn.errors import CaseWarning, SpardynError
 from spardyn.results import DOFS, summary_table, write_outputs
 from spardyn.spectra import DRAG_MODELS
 
@@ -355,11 +356,34 @@ def _dispatch(module: str) -> Callable[[argparse.Namespace], int]:
     return handler
 
 
+def _showing_case_warnings(default: Callable[..., None]) -> Callable[..., None]:
+    """A ``warnings.showwarning`` that prints a :class:`CaseWarning` as one ``spardyn: warning:``
+    line on stderr and leaves the others to ``default``."""
+
+    def show(
+        message: Warning | str,
+        category: type[Warning],
+        filename: str,
+        lineno: int,
+        file: TextIO | None = None,
+        line: str | None = None,
+    ) -> None:
+        if issubclass(category, CaseWarning):
+            print(f"spardyn: warning: {message}", file=sys.stderr)
+        else:
+            default(message, category, filename, lineno, file, line)
+
+    return show
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``spardyn`` command; returns the exit status."""
     args = parse_args(argv)
     try:
-        return args.handler(args)
+        with warnings.catch_warnings():
+            warnings.simplefilter("always", CaseWarning)
+            warnings.showwarning = _showing_case_warnings(warnings.showwarning)
+            return args.handler(args)
     except SpardynError as error:
         print(f"spardyn: error: {error}", file=sys.stderr)
         return 2

@@ -8,6 +8,9 @@ Every error spardyn raises on purpose is a :class:`SpardynError`::
     ├── CatenaryError                    a mooring line that cannot be solved
     └── ConvergenceError                 a solver that did not converge
 
+and :class:`CaseWarning` (a ``UserWarning``) is what a case that runs but whose input is
+physically doubtful (a breaking wave, a time step too long for the wave) is warned with.
+
 The native module raises these same classes (it imports them from here), so this module must
 not import ``spardyn._native``.
 """
@@ -16,6 +19,7 @@ from __future__ import annotations
 
 __all__ = [
     "CaseError",
+    "CaseWarning",
     "CatenaryError",
     "ConvergenceError",
     "InputError",
@@ -64,3 +68,19 @@ class CatenaryError(SpardynError):
 
 class ConvergenceError(SpardynError):
     """A solver that did not converge; the message gives the iterations and the residual."""
+
+
+class CaseWarning(UserWarning):
+    """A case that validates and runs but whose input is physically doubtful: a regular wave
+    above its breaking height, a sea steeper than DNV-RP-C205 allows, a time step that
+    lengthens the shortest wave period by more than 1 %, an output window inside the start-up
+    ramp (``spardyn_sim::plausibility`` in the core). Attributes as :class:`CaseError`'s."""
+
+    def __init__(self, file: str, field: str, reason: str) -> None:
+        self.file = str(file)
+        self.field = field
+        self.reason = reason
+        super().__init__(f"{self.file}: {field}: {reason}")
+
+    def __reduce__(self) -> tuple[type[CaseWarning], tuple[str, str, str]]:
+        return (type(self), (self.file, self.field, self.reason))

@@ -6,6 +6,7 @@ The physics is in the Rust core (`spardyn._native`); this module converts a vali
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -65,8 +66,13 @@ def simulate(
     case : a :class:`Case`, a shipped case name or a TOML path.
     overrides : ``"dotted.path=value"`` strings or a ``{path: value}`` mapping applied first.
     progress : called now and then with the fraction done (0 to 1), from the calling thread.
+
+    Physically doubtful input (:attr:`Case.warnings`) is warned of first, with
+    :class:`~spardyn.errors.CaseWarning`; the case runs all the same.
     """
     case = _as_case(case, overrides)
+    for warning in case.warnings:
+        warnings.warn(warning, stacklevel=2)
     raw = _native.simulate(case.native(), progress=progress)
     attrs = {
         "case": case.name,

@@ -345,6 +345,7 @@ class _Results:
         self.status = np.full(count, "", dtype=object)
         self.error_kind = np.full(count, "", dtype=object)
         self.message = np.full(count, "", dtype=object)
+        self.warning = np.full(count, "", dtype=object)
         self.tension: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # (members, max, min)
         self.history: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # (members, time, x)
         self.threads: set[int] = set()
@@ -420,6 +421,11 @@ class _Results:
         data["status"] = (dims, shaped(self.status), {"long_name": 'member status: "ok", "failed" or "cancelled"'})
         data["error_kind"] = (dims, shaped(self.error_kind), {"long_name": "error class of a failed member"})
         data["message"] = (dims, shaped(self.message), {"long_name": "error message of a failed member"})
+        data["warning"] = (
+            dims,
+            shaped(self.warning),
+            {"long_name": "physically doubtful input of a member (spardyn.errors.CaseWarning), empty when none"},
+        )
 
         coords: dict[str, Any] = dict(plan.coords)
         coords["line"] = ("line", np.arange(maximum.shape[1], dtype=np.int64), {"long_name": "mooring line index"})
@@ -493,6 +499,7 @@ def _validated(base: Case, plan: _Plan, members: range, results: _Results) -> tu
             continue
         natives.append(case.native())
         indices.append(member)
+        results.warning[member] = "; ".join(f"{w.field}: {w.reason}" for w in case.warnings)
     return natives, np.array(indices, dtype=np.intp)
 
 
@@ -751,6 +758,7 @@ def _execute(
         **plan.attrs,
         "members": count,
         "failed": failed,
+        "warned": int(np.count_nonzero(results.warning != "")),
         "histories": int(histories),
         "spardyn_version": str(getattr(_native, "__version__", "")),
         **extra_attrs,
@@ -964,9 +972,13 @@ def _parameters_of(dataset: xr.Dataset, flat_members: Sequence[int]) -> list[dic
 def sweep_summary(dataset: xr.Dataset) -> dict[str, Any]:
     """What ``spardyn sweep --json`` prints of a sweep's dataset: ``members``, ``ok``,
     ``failed`` (counts), ``wall_seconds``, ``threads``, the member ``dimensions``, and
-    ``failures``: each failed member's flat index (C order), parameters, error kind and message."""
+    ``failures``: each failed member's flat index (C order), parameters, error kind and message;
+    ``warned`` and ``warnings``: the same of the members with physically doubtful input
+    (their ``warning``)."""
     status = _flat(dataset, "status")
     failed = np.flatnonzero(status != "ok")
+    warning = _flat(dataset, "warning") if "warning" in dataset else np.full(status.size, "")
+    warned = np.flatnonzero(warning != "")
     kinds, messages = _flat(dataset, "error_kind"), _flat(dataset, "message")
     return {
         "base": dataset.attrs.get("base_case"),
@@ -988,6 +1000,11 @@ def sweep_summary(dataset: xr.Dataset) -> dict[str, Any]:
                 "message": str(messages[member]),
             }
             for member, parameters in zip(failed, _parameters_of(dataset, failed), strict=True)
+        ],
+        "warned": len(warned),
+        "warnings": [
+            {"index": int(member), "parameters": parameters, "warning": str(warning[member])}
+            for member, parameters in zip(warned, _parameters_of(dataset, warned), strict=True)
         ],
     }
 
@@ -1053,6 +1070,19 @@ def sweep_table(dataset: xr.Dataset) -> str:
     return "\n".join(lines)
 
 
+def _report_warnings(dataset: xr.Dataset) -> None:
+    """One line on stderr for the members with physically doubtful input, naming the first."""
+    warning = _flat(dataset, "warning")
+    warned = np.flatnonzero(warning != "")
+    if len(warned):
+        first = int(warned[0])
+        print(
+            f"spardyn: warning: {len(warned)} of {warning.size} members have physically doubtful input "
+            f"(the dataset's warning variable); member {first}: {warning[first]}",
+            file=sys.stderr,
+        )
+
+
 def main(args: argparse.Namespace) -> int:
     """``spardyn sweep SPEC.toml [--threads N] [--dask ADDRESS] [--out FILE.nc] [--json]``.
 
@@ -1078,6 +1108,7 @@ def main(args: argparse.Namespace) -> int:
         return 130
     if out is not None:
         write_netcdf(dataset, out)
+    _report_warnings(dataset)
     if args.json:
         print(json.dumps(jsonable({**sweep_summary(dataset), "spec": str(spec.path), "out": out}), allow_nan=False))
     else:

@@ -8,3 +8,14 @@ use crate::errors::case_shape_error;
 pub fn extract_case(case: &Bound<'_, PyAny>) -> PyResult<CaseSpec> {
     pythonize::depythonize(case).map_err(|e| case_shape_error(&e))
 }
+
+/// The physically doubtful inputs of `case` (``Case.native()``): ``(field, message)`` pairs,
+/// in the order of `spardyn_sim::plausibility` (microseconds of work: the GIL is kept).
+#[pyfunction]
+pub fn case_warnings(case: &Bound<'_, PyAny>) -> PyResult<Vec<(&'static str, String)>> {
+    let spec = extract_case(case)?;
+    Ok(spardyn_sim::plausibility::warnings(&spec)
+        .into_iter()
+        .map(|warning| (warning.field, warning.message))
+        .collect())
+}

@@ -15,6 +15,8 @@ mod simulation;
 #[pymodule(gil_used = false)]
 mod _native {
     #[pymodule_export]
+    use super::case::case_warnings;
+    #[pymodule_export]
     use super::ensemble::ensemble;
     #[pymodule_export]
     use super::frequency::rao;

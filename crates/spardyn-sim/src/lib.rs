@@ -10,6 +10,7 @@ pub mod frequency;
 pub mod modal;
 pub mod model;
 pub mod parallel;
+pub mod plausibility;
 pub mod reference;
 pub mod sea;
 pub mod simulate;

@@ -88,6 +88,31 @@ fn invalid(field: &str, value: impl std::fmt::Display, reason: &str) -> SimError
     }
 }
 
+/// The smallest rotational entry `M_ii` (structural inertia plus added mass) the mass matrix
+/// may have, relative to its largest entry: below it the matrix is singular to working
+/// precision and the integrator cannot start (a yaw inertia given in the wrong unit).
+const SMALLEST_RELATIVE_INERTIA: f64 = 1e-9;
+
+fn check_inertias(full_mass: &Matrix6<f64>, inertia: [f64; 3]) -> Result<(), SimError> {
+    let largest = full_mass.amax();
+    for (k, name) in ["roll", "pitch", "yaw"].into_iter().enumerate() {
+        let entry = full_mass[(3 + k, 3 + k)];
+        if entry <= SMALLEST_RELATIVE_INERTIA * largest {
+            return Err(invalid(
+                &format!("spar.inertia.{name}"),
+                inertia[k],
+                &format!(
+                    "with the added mass {:.6e} kg m2, below {SMALLEST_RELATIVE_INERTIA:e} of \
+                     the mass matrix's largest entry ({largest:.6e}): the mass matrix is \
+                     singular to working precision",
+                    entry - inertia[k]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn matrix6(field: &str, rows: Option<&Vec<Vec<f64>>>) -> Result<Matrix6<f64>, SimError> {
     let Some(rows) = rows else {
         return Ok(Matrix6::zeros());
@@ -198,6 +223,7 @@ impl Spar {
         };
         let structural_mass = rigid_body_mass(mass, inertia)?;
         let full_mass = structural_mass + added;
+        check_inertias(&full_mass, inertia)?;
 
         let mut spar = Self {
             fluid,
@@ -576,6 +602,43 @@ mod tests {
             Err(SimError::InvalidInput { field, reason, .. })
                 if field == "spar.weight" && reason.contains("cannot float")
         ));
+    }
+
+    #[test]
+    fn an_inertia_that_makes_the_mass_matrix_singular_is_named() {
+        // A yaw inertia of 1e-6 kg m2 (no yaw added mass) was reported as a singular effective
+        // stiffness at t = 0; 1e-3 of the solid cylinder's still runs.
+        let spec = paper_a();
+        let solid = Spar::build(&spec).unwrap().structural_mass;
+        for (k, name) in ["roll", "pitch", "yaw"].into_iter().enumerate() {
+            let mut inertia = [3, 4, 5].map(|i| solid[(i, i)]);
+            inertia[k] = 1e-6;
+            let mut tiny = spec.clone();
+            tiny.spar.inertia = InertiaSpec::Given {
+                roll: inertia[0],
+                pitch: inertia[1],
+                yaw: inertia[2],
+            };
+            let result = Spar::build(&tiny);
+            if name == "yaw" {
+                let field = format!("spar.inertia.{name}");
+                assert!(matches!(
+                    &result,
+                    Err(SimError::InvalidInput { field: f, reason, .. })
+                        if *f == field && reason.contains("singular to working precision")
+                ));
+            } else {
+                // Roll and pitch have the added mass of the hull about the CG.
+                assert!(result.is_ok(), "{name}: {result:?}");
+            }
+            inertia[k] = 1e-3 * solid[(3 + k, 3 + k)];
+            tiny.spar.inertia = InertiaSpec::Given {
+                roll: inertia[0],
+                pitch: inertia[1],
+                yaw: inertia[2],
+            };
+            assert!(Spar::build(&tiny).is_ok(), "{name}");
+        }
     }
 
     #[test]

@@ -1,0 +1,90 @@
+"""Physically doubtful input: warned of (CaseWarning), not refused, and named like an error."""
+
+from __future__ import annotations
+
+import math
+import pickle
+import warnings
+from pathlib import Path
+
+import pytest
+
+import spardyn
+from spardyn import cli
+from spardyn.cases import load_case, shipped_cases
+from spardyn.errors import CaseWarning
+from spardyn.sweeps import sweep, sweep_summary
+
+SHORT = {
+    "simulation.duration": 60.0,
+    "simulation.time_step": 0.2,
+    "simulation.output_window": [30.0, 60.0],
+    "simulation.ramp_duration": 20.0,
+}
+
+
+def _breaking_height(case: spardyn.Case) -> float:
+    """Miche's 0.142 L tanh(kh) of the case's wave, with its own dispersion solve (bisection)."""
+    g, depth, period = case.get("site.gravity"), case.get("site.water_depth"), case.get("waves.period")
+    omega = 2.0 * math.pi / period
+    low, high = 1e-9, 10.0
+    for _ in range(200):
+        k = 0.5 * (low + high)
+        low, high = (k, high) if g * k * math.tanh(k * depth) < omega**2 else (low, k)
+    return 0.142 * 2.0 * math.pi / k * math.tanh(k * depth)
+
+
+@pytest.mark.parametrize("name", shipped_cases())
+def test_the_shipped_cases_have_none(name: str) -> None:
+    assert load_case(name).warnings == []
+
+
+def test_a_breaking_wave_is_named_against_the_override() -> None:
+    base = load_case("paper-A", SHORT)
+    limit = _breaking_height(base)
+    assert base.with_overrides({"waves.height": 0.999 * limit}).warnings == []
+    (warning,) = base.with_overrides({"waves.height": 1.001 * limit}).warnings
+    assert (warning.file, warning.field) == ("shipped:paper-A", "waves.height")
+    assert f"above the breaking height {limit:.2f} m" in warning.reason
+    assert warning.reason.endswith("(set by an override)")
+    assert pickle.loads(pickle.dumps(warning)).reason == warning.reason
+
+
+def test_a_coarse_step_and_a_window_in_the_ramp(tmp_path: Path) -> None:
+    path = tmp_path / "coarse.toml"
+    path.write_text('extends = "paper-A"\n[simulation]\ntime_step = 1.25\noutput_window = [100.0, 3600.0]\n')
+    found = {w.field: w for w in load_case(path).warnings}
+    assert set(found) == {"simulation.time_step", "simulation.output_window"}
+    # (pi / 10) / atan(pi / 10) - 1 = 3.21 % at ten steps a period.
+    assert "by 3.21 %" in found["simulation.time_step"].reason
+    # The window is this file's (the ramp paper-A's): blamed on this file.
+    assert found["simulation.output_window"].file == str(path)
+    assert "starts at 100 s, inside the 400 s start-up ramp" in found["simulation.output_window"].reason
+
+
+def test_simulate_warns_and_runs() -> None:
+    with pytest.warns(CaseWarning, match="waves.height: 40 m is above the breaking height"):
+        result = spardyn.simulate("paper-A", {**SHORT, "waves.height": 40.0})
+    assert math.isfinite(result.summary["surge"]["amplitude"])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        spardyn.simulate("paper-A", SHORT)  # no warning
+
+
+def test_the_cli_prints_one_line_and_runs(capsys: pytest.CaptureFixture[str]) -> None:
+    argv = ["run", "--json", *(f"--set={key}={value}" for key, value in SHORT.items()), "--set=waves.height=40"]
+    assert cli.main(argv) == 0
+    (line,) = [line for line in capsys.readouterr().err.splitlines() if line.startswith("spardyn: warning:")]
+    assert line.startswith("spardyn: warning: shipped:paper-A: waves.height: 40 m is above the breaking height")
+
+
+def test_a_sweep_records_each_members_warnings_and_runs_them() -> None:
+    base = load_case("paper-A", SHORT)
+    ds = sweep(base, members=[{"waves.height": 3.0}, {"waves.height": 40.0}])
+    assert ds["status"].values.tolist() == ["ok", "ok"]
+    assert ds["warning"].values[0] == ""
+    assert ds["warning"].values[1].startswith("waves.height: 40 m is above the breaking height")
+    assert ds.attrs["warned"] == 1
+    summary = sweep_summary(ds)
+    assert summary["warned"] == 1
+    assert [w["index"] for w in summary["warnings"]] == [1]
