@@ -203,6 +203,36 @@ def test_a_missing_section_reaching_the_core_raises_an_input_error() -> None:
         _native.simulate(case)
 
 
+def test_core_input_errors_about_a_key_name_the_file_that_set_it(tmp_path: Path) -> None:
+    # Checks only the built model can make (they need the hull's buoyancy, the added mass, the
+    # discretized sea): raised by the core with `field`, named against the file by Case.
+    path = tmp_path / "light-yaw.toml"
+    path.write_text('extends = "paper-A"\n[spar.inertia]\nroll = 1.0e12\npitch = 1.0e12\nyaw = 1.0e-6\n')
+    with pytest.raises(CaseError) as caught:
+        spardyn.periods(spardyn.load_case(path))
+    error = caught.value
+    assert (error.file, error.field) == (str(path), "spar.inertia.yaw")
+    assert "singular to working precision (got 0.000001)" in error.reason
+    assert isinstance(error.__cause__, InputError) and error.__cause__.field == "spar.inertia.yaw"
+
+    with pytest.raises(CaseError) as caught:
+        spardyn.simulate("paper-A", {**SHORT, "spar.weight": 1.0e10})
+    error = caught.value
+    assert (error.file, error.field) == ("shipped:paper-A", "spar.weight")
+    assert "cannot float" in error.reason and error.reason.endswith("(set by an override)")
+
+    # A spread sea whose amplitudes add up past the depth: the whole [waves] table is named.
+    with pytest.raises(CaseError) as caught:
+        spardyn.periods(spardyn.load_case("paper-jonswap", {"waves.component_count": 100000, "waves.significant_height": 14.0}))
+    assert (caught.value.file, caught.value.field) == ("shipped:paper-jonswap", "waves")
+    assert "m of summed amplitudes: must be below the water depth 914.4 m" in caught.value.reason
+
+    # An input error about an argument, not a key of the case, stays an InputError.
+    with pytest.raises(InputError) as caught:
+        spardyn.rao("paper-A", [0.08], drag="quadratic")
+    assert type(caught.value) is InputError
+
+
 def test_a_step_that_does_not_converge_raises_with_time_and_dof() -> None:
     # One iteration per step cannot confirm 0.01 % once the spar moves (abrupt start).
     case = spardyn.load_case(

@@ -20,13 +20,14 @@ explicit (section diameters and coefficients, segment axial stiffness, the outpu
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import math
 import numbers
 import os
 import re
 import tomllib
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from importlib.resources.abc import Traversable
@@ -34,7 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from spardyn._format import toml_dumps
-from spardyn.errors import CaseError, CaseWarning
+from spardyn.errors import CaseError, CaseWarning, InputError
 
 __all__ = ["DOFS", "Case", "load_case", "parse_override", "schema_keys", "shipped_cases"]
 
@@ -1057,6 +1058,32 @@ class Case:
         duration = simulation["duration"]
         simulation.setdefault("output_window", [duration * 2.0 / 3.0, duration])
         return data
+
+    @contextlib.contextmanager
+    def naming_the_file(self) -> Iterator[None]:
+        """Around a core call on :meth:`native`: an :class:`~spardyn.errors.InputError` the core
+        raised about one of this case's keys (its ``field`` attribute: a spar heavier than its
+        hull afloat, an inertia that makes the mass matrix singular, a spread sea whose
+        amplitudes add up past the depth) is raised again as a
+        :class:`~spardyn.errors.CaseError` against the file or override that set the key."""
+        try:
+            yield
+        except CaseError:
+            raise
+        except InputError as error:
+            field, reason = getattr(error, "field", None), getattr(error, "reason", None)
+            path = _parse_path(field) if isinstance(field, str) else None
+            if path is None or not isinstance(reason, str) or not self._has(path):
+                raise
+            raise _case_error(_FieldError(path, reason), self._provenance, self.source) from error
+
+    def _has(self, path: _KeyPath) -> bool:
+        """Whether ``path`` is a key of the case, given or derived (:meth:`get`)."""
+        try:
+            self.get(_format_path(path))
+        except KeyError:
+            return False
+        return True
 
     @property
     def warnings(self) -> list[CaseWarning]:

@@ -288,7 +288,8 @@ def _mooring(args: argparse.Namespace) -> int:
     case = _load(args)
     from spardyn import _native
 
-    curve = _native.mooring_curve(case.native(), np.ascontiguousarray(args.excursions, dtype=np.float64))
+    with case.naming_the_file():
+        curve = _native.mooring_curve(case.native(), np.ascontiguousarray(args.excursions, dtype=np.float64))
     if args.json:
         _print_json({"case": case.name, **curve})
     else:
@@ -337,7 +338,8 @@ def _periods(args: argparse.Namespace) -> int:
     from spardyn import _native
     from spardyn.simulation import simulate, steady_periods
 
-    initial = _periods_by_dof(_native.periods(case.native(), about=None))
+    with case.naming_the_file():
+        initial = _periods_by_dof(_native.periods(case.native(), about=None))
     with progress_callback(f"simulating {case.name} to its steady state") as progress:
         result = simulate(case, progress=progress)
     periods = {"t0": initial, "steady": _periods_by_dof(steady_periods(case, result=result))}

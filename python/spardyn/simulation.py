@@ -73,7 +73,8 @@ def simulate(
     case = _as_case(case, overrides)
     for warning in case.warnings:
         warnings.warn(warning, stacklevel=2)
-    raw = _native.simulate(case.native(), progress=progress)
+    with case.naming_the_file():
+        raw = _native.simulate(case.native(), progress=progress)
     attrs = {
         "case": case.name,
         "source": str(case.source),
@@ -105,7 +106,8 @@ def periods(case: Case | str = "paper-A", about: Sequence[float] | None = None) 
     """
     case = _as_case(case, ())
     pose = None if about is None else np.ascontiguousarray(about, dtype=float)
-    raw = _native.periods(case.native(), about=pose)
+    with case.naming_the_file():
+        raw = _native.periods(case.native(), about=pose)
     return {kind: dict(zip(DOFS, map(float, values), strict=True)) for kind, values in raw.items()}
 
 

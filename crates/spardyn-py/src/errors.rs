@@ -1,6 +1,6 @@
 //! One mapping from core errors to the Python exception hierarchy of `spardyn.errors`.
-use pyo3::PyErr;
 use pyo3::exceptions::PyKeyboardInterrupt;
+use pyo3::prelude::*;
 use spardyn_sim::{ErrorKind, SimError};
 
 pyo3::import_exception!(spardyn.errors, InputError);
@@ -23,14 +23,26 @@ impl From<spardyn_mooring::MooringError> for PyCoreErr {
 }
 
 impl From<PyCoreErr> for PyErr {
+    /// The exception of the error's kind; an input error naming a key also carries it as the
+    /// attributes `field` and `reason`, for `Case` to say which file set the key.
     fn from(PyCoreErr(error): PyCoreErr) -> Self {
         let message = error.to_string();
-        match error.kind() {
+        let exception = match error.kind() {
             ErrorKind::Input => InputError::new_err(message),
             ErrorKind::Catenary => CatenaryError::new_err(message),
             ErrorKind::Convergence => ConvergenceError::new_err(message),
             ErrorKind::Cancelled => PyKeyboardInterrupt::new_err(message),
+        };
+        if let Some((field, reason)) = error.field_and_reason() {
+            Python::attach(|py| {
+                let value = exception.value(py);
+                // Setting an attribute on a fresh exception instance cannot fail; if it did,
+                // the exception would still carry the whole message.
+                let _ = value.setattr("field", field);
+                let _ = value.setattr("reason", reason);
+            });
         }
+        exception
     }
 }
 

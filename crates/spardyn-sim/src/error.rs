@@ -88,6 +88,25 @@ fn mooring_kind(error: &spardyn_mooring::MooringError) -> ErrorKind {
 }
 
 impl SimError {
+    /// The input key an input error names and what is wrong with its value, for a front end
+    /// that can say which file set the key; `None` for the other errors.
+    #[must_use]
+    pub fn field_and_reason(&self) -> Option<(&str, String)> {
+        match self {
+            Self::InvalidInput {
+                field,
+                value,
+                reason,
+            } => Some((field, format!("{reason} (got {value})"))),
+            Self::Hydro(spardyn_hydro::HydroError::InvalidSea {
+                field,
+                value,
+                reason,
+            }) => Some((field, format!("{value}: {reason}"))),
+            _ => None,
+        }
+    }
+
     #[must_use]
     pub fn kind(&self) -> ErrorKind {
         match self {
