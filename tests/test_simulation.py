@@ -203,6 +203,14 @@ def test_a_missing_section_reaching_the_core_raises_an_input_error() -> None:
         _native.simulate(case)
 
 
+def test_a_sea_error_reaching_the_core_is_worded_by_its_key() -> None:
+    # It read "hydrodynamics: waves.significant_height = ...", as if [hydrodynamics] held it.
+    case = copy.deepcopy(spardyn.load_case("paper-jonswap", SHORT).native())
+    case["waves"]["significant_height"] = -1.0
+    with pytest.raises(InputError, match=r"^waves.significant_height = -1 must be positive and finite$"):
+        _native.simulate(case)
+
+
 def test_core_input_errors_about_a_key_name_the_file_that_set_it(tmp_path: Path) -> None:
     # Checks only the built model can make (they need the hull's buoyancy, the added mass, the
     # discretized sea): raised by the core with `field`, named against the file by Case.

@@ -23,7 +23,10 @@ pub enum SimError {
     NoEquilibrium { residual: f64 },
     #[error("mooring: {0}")]
     Mooring(#[from] spardyn_mooring::MooringError),
-    #[error("hydrodynamics: {0}")]
+    /// Shown as the hydrodynamics crate words it: its fields are named as the case names them
+    /// (`waves.significant_height`) or are the crate's own inputs (`water_depth`), and a
+    /// `hydrodynamics:` prefix read as the case's `[hydrodynamics]` table.
+    #[error(transparent)]
     Hydro(#[from] spardyn_hydro::HydroError),
     #[error("at t = {time} s: {source}")]
     Load { time: f64, source: Box<SimError> },
