@@ -8,11 +8,12 @@
 //!   steepness `S_p = 2 pi Hs / (g Tp^2)` above 1/15 for `Tp <= 8 s`, 1/25 for `Tp >= 15 s`,
 //!   linear in between.
 //! - A time step too long for the wave period `T` (a regular wave's, a parametric sea's peak
-//!   period; not checked for a tabulated spectrum): the average-acceleration scheme, undamped,
-//!   runs a harmonic of period `T` at the period `T_num = T (omega dt / 2) / atan(omega dt / 2)`
-//!   (`omega = 2 pi / T`), and a lengthening `T_num / T - 1` above 1 % is reported. The
-//!   discretized range reaches 4 / Tp by default, but its highest components carry little
-//!   energy: the peak is what the response's accuracy rests on.
+//!   period; not checked for still water or a tabulated spectrum): the average-acceleration
+//!   scheme, undamped, runs a harmonic of period `T` at the period
+//!   `T_num = T (omega dt / 2) / atan(omega dt / 2)` (`omega = 2 pi / T`), and a lengthening
+//!   `T_num / T - 1` above 1 % is reported. A spectrum's discretized range reaches 4 / Tp by
+//!   default, but its highest components carry little energy: the peak is what the
+//!   response's accuracy rests on.
 //! - An output window that starts inside the start-up ramp: its statistics include the growing
 //!   wave.
 
@@ -114,6 +115,8 @@ fn steep_sea(spec: &CaseSpec) -> Option<CaseWarning> {
 fn coarse_time_step(spec: &CaseSpec) -> Option<CaseWarning> {
     let waves = &spec.waves;
     let (period, what) = match waves.kind {
+        // Still water: no wave period to resolve.
+        WaveKind::Regular if waves.height == 0.0 => return None,
         WaveKind::Regular => (waves.period, "the wave period"),
         WaveKind::Jonswap | WaveKind::PiersonMoskowitz => (waves.peak_period, "the peak period"),
         WaveKind::Table => return None,

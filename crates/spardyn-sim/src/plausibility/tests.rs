@@ -83,6 +83,10 @@ fn a_coarse_time_step_is_named() {
     spec.simulation.time_step = spec.waves.period / 10.0;
     assert_eq!(fields(&spec), ["simulation.time_step"]);
     assert!(warnings(&spec)[0].message.contains("by 3.21 %"));
+    // Still water has no wave period to resolve.
+    spec.waves.height = 0.0;
+    assert!(fields(&spec).is_empty());
+    spec.waves.height = 7.0;
     // A parametric sea's peak period; a tabulated spectrum is not checked.
     spec.waves.kind = WaveKind::Jonswap;
     spec.waves.significant_height = 3.0;
