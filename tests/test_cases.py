@@ -599,6 +599,20 @@ def test_checks_across_fields_blame_the_last_setter_and_say_where_each_came_from
     error = case_error(lambda: load_case("paper-A", ["simulation.time_step=4000"]))
     assert (error.file, error.field) == ("shipped:paper-A", "simulation.time_step")
     assert error.reason.endswith("(simulation.time_step set by an override; simulation.duration set in shipped:paper-A)")
+    # One entry of an array set by an override: the array's other entries keep their file,
+    # and the override is named among the values the check compared.
+    error = case_error(lambda: load_case("paper-A", ["spar.sections[0].length=150"]))
+    assert (error.file, error.field) == ("shipped:paper-A", "spar.draft")
+    assert error.reason.endswith("(spar.draft set in shipped:paper-A; spar.sections set by an override)")
+    # A key reset to its default by an override (None) is the default, not "set by an override".
+    error = case_error(
+        lambda: load_case(
+            "paper-A",
+            {"simulation.duration": 300.0, "simulation.output_window": [200.0, 300.0], "simulation.ramp_duration": None},
+        )
+    )
+    assert error.field == "simulation.ramp_duration"
+    assert error.reason.endswith("(simulation.ramp_duration is the default; simulation.duration set by an override)")
     # A default against a value given, and both given in one file (no notes).
     text = PAPER_A.to_toml().replace("duration = 3600.0", "duration = 100.0")
     text = text.replace("output_window = [2400.0, 3600.0]", "output_window = [0.0, 100.0]")
@@ -611,6 +625,16 @@ def test_checks_across_fields_blame_the_last_setter_and_say_where_each_came_from
     error = case_error(lambda: load_case(tmp_path / "both.toml"))
     assert (error.file, error.field) == (str(tmp_path / "both.toml"), "simulation.ramp_duration")
     assert error.reason == "must be at most simulation.duration = 100.0 s, got 400.0"
+
+
+def test_an_array_entry_override_leaves_the_other_entries_blamed_on_their_file(tmp_path: Path) -> None:
+    (tmp_path / "parent.toml").write_text(
+        PAPER_A.to_toml().replace("weight_per_length = 25000.0", "weight_per_length = -25000.0")
+    )
+    (tmp_path / "child.toml").write_text('extends = "parent.toml"\n[damping]\nratio = 0.02\n')
+    for overrides in ([], ["mooring.segments[2].length=700"]):
+        error = case_error(lambda overrides=overrides: load_case(tmp_path / "child.toml", overrides))
+        assert (error.file, error.field) == (str(tmp_path / "parent.toml"), "mooring.segments[1].weight_per_length")
 
 
 def test_extends_errors(tmp_path: Path) -> None:

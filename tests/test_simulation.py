@@ -15,6 +15,7 @@ import pytest
 import spardyn
 from spardyn import _native
 from spardyn.errors import CaseError, ConvergenceError, InputError
+from spardyn.spectra import target_spectrum, wave_components
 
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 STATISTICS = {"max", "min", "mean", "amplitude", "record_max", "record_min", "record_peak"}
@@ -227,18 +228,48 @@ def test_core_input_errors_about_a_key_name_the_file_that_set_it(tmp_path: Path)
         spardyn.simulate("paper-A", {**SHORT, "spar.weight": 1.0e10})
     error = caught.value
     assert (error.file, error.field) == ("shipped:paper-A", "spar.weight")
-    assert "cannot float" in error.reason and error.reason.endswith("(set by an override)")
+    assert "cannot float" in error.reason and "(spar.weight set by an override; spar.sections set in" in error.reason
 
-    # A spread sea whose amplitudes add up past the depth: the whole [waves] table is named.
+    # Judged with other keys, set elsewhere: each one's origin is said.
+    light = tmp_path / "light-water.toml"
+    light.write_text('extends = "paper-A"\n[site]\nwater_density = 900.0\n')
     with pytest.raises(CaseError) as caught:
-        spardyn.periods(spardyn.load_case("paper-jonswap", {"waves.component_count": 100000, "waves.significant_height": 14.0}))
-    assert (caught.value.file, caught.value.field) == ("shipped:paper-jonswap", "waves")
-    assert "m of summed amplitudes: must be below the water depth 914.4 m" in caught.value.reason
+        spardyn.periods(spardyn.load_case(light))
+    error = caught.value
+    assert (error.file, error.field) == (str(light), "spar.weight")
+    assert error.reason.endswith(
+        f"(spar.weight set in shipped:paper-A; spar.sections set in shipped:paper-A; "
+        f"site.water_density set in {light}; site.gravity set in shipped:paper-A)"
+    )
+
+    # One frequency limit against the other's default: the one given is named.
+    with pytest.raises(CaseError) as caught:
+        spardyn.periods(spardyn.load_case("paper-jonswap", {"waves.frequency_min": 1.0}))
+    assert (caught.value.file, caught.value.field) == ("shipped:paper-jonswap", "waves.frequency_min")
+    assert "default 0.32 Hz of the other limit" in caught.value.reason
+    assert caught.value.reason.endswith("(set by an override)")
+
+    # The spectra of a regular case.
+    with pytest.raises(CaseError) as caught:
+        target_spectrum(spardyn.load_case("paper-A"), [0.08])
+    assert (caught.value.field, caught.value.file) == ("waves.kind", "shipped:paper-A")
 
     # An input error about an argument, not a key of the case, stays an InputError.
     with pytest.raises(InputError) as caught:
         spardyn.rao("paper-A", [0.08], drag="quadratic")
     assert type(caught.value) is InputError
+
+
+def test_a_finely_discretized_spread_sea_is_accepted() -> None:
+    # The paper's sea as 100,000 components in 16 directions: its amplitudes add up to 1.5 km,
+    # past the 914.4 m depth, which the core once refused although the sea is the same.
+    case = spardyn.load_case(
+        "paper-jonswap",
+        {"waves.component_count": 100000, "waves.spreading_exponent": 4.0, "waves.direction_count": 16},
+    )
+    assert wave_components(case)["amplitude"].sum() > case.get("site.water_depth")
+    periods = spardyn.periods(case)
+    assert all(math.isfinite(value) for value in periods["eigen"].values())
 
 
 def test_a_step_that_does_not_converge_raises_with_time_and_dof() -> None:

@@ -45,8 +45,10 @@ def test_a_breaking_wave_is_named_against_the_override() -> None:
     assert base.with_overrides({"waves.height": 0.999 * limit}).warnings == []
     (warning,) = base.with_overrides({"waves.height": 1.001 * limit}).warnings
     assert (warning.file, warning.field) == ("shipped:paper-A", "waves.height")
-    assert f"above the breaking height {limit:.2f} m" in warning.reason
-    assert warning.reason.endswith("(set by an override)")
+    assert f"above the breaking height {limit:.6g} m" in warning.reason
+    assert warning.reason.endswith(
+        "(waves.height set by an override; waves.period set in shipped:paper-A; site.water_depth set in shipped:paper-A)"
+    )
     assert pickle.loads(pickle.dumps(warning)).reason == warning.reason
 
 
@@ -62,13 +64,38 @@ def test_a_coarse_step_and_a_window_in_the_ramp(tmp_path: Path) -> None:
     assert "starts at 100 s, inside the 400 s start-up ramp" in found["simulation.output_window"].reason
 
 
+def test_a_warning_is_blamed_on_whoever_made_the_input_doubtful(tmp_path: Path) -> None:
+    # paper-A's 7 m height breaks at a 3 s period set by a grandchild: the grandchild is named.
+    (tmp_path / "child.toml").write_text('extends = "paper-A"\n[damping]\nratio = 0.02\n')
+    (tmp_path / "short.toml").write_text('extends = "child.toml"\n[waves]\nperiod = 3.0\n')
+    (warning,) = load_case(tmp_path / "short.toml").warnings
+    assert (warning.file, warning.field) == (str(tmp_path / "short.toml"), "waves.height")
+    assert warning.reason.endswith(
+        f"(waves.height set in shipped:paper-A; waves.period set in {tmp_path / 'short.toml'}; "
+        "site.water_depth set in shipped:paper-A)"
+    )
+    # The same by an override.
+    (warning,) = load_case(tmp_path / "child.toml", {"waves.period": 3.0}).warnings
+    assert warning.file == str(tmp_path / "child.toml")
+    assert "waves.period set by an override" in warning.reason
+
+
+def test_tabulated_seas_are_judged_by_their_hs_and_tp() -> None:
+    table = {"kind": "table", "frequencies": [0.05, 0.08, 0.12], "densities": [0.0, 5e5, 0.0]}
+    (warning,) = load_case("paper-A", {**SHORT, "waves": table}).warnings
+    assert warning.field == "waves.densities"
+    # Hs = 4 sqrt(m0), m0 = 5e5 x 0.07 / 2 = 17500 m2; Tp = 1 / 0.08 s.
+    assert f"Hs = {4.0 * math.sqrt(17500.0):.6g} m at a 12.5 s peak period" in warning.reason
+
+
 def test_simulate_warns_and_runs() -> None:
     with pytest.warns(CaseWarning, match="waves.height: 40 m is above the breaking height"):
         result = spardyn.simulate("paper-A", {**SHORT, "waves.height": 40.0})
     assert math.isfinite(result.summary["surge"]["amplitude"])
+    assert result.dataset.attrs["warnings"].startswith("shipped:paper-A: waves.height: 40 m is above")
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        spardyn.simulate("paper-A", SHORT)  # no warning
+        assert spardyn.simulate("paper-A", SHORT).dataset.attrs["warnings"] == ""
 
 
 def test_the_cli_prints_one_line_and_runs(capsys: pytest.CaptureFixture[str]) -> None:

@@ -848,12 +848,15 @@ def _leaves(table: Mapping[str, Any], path: _KeyPath = ()) -> list[_KeyPath]:
     return out
 
 
-def _record(provenance: dict[_KeyPath, str], path: _KeyPath, source: str) -> None:
-    """Note that ``source`` set ``path``, forgetting whatever it replaced."""
+def _record(provenance: dict[_KeyPath, str], path: _KeyPath, source: str | None) -> None:
+    """Note that ``source`` set ``path`` (``None``: reset it to its default), forgetting the
+    records of whatever it replaced. The record of an array it sets one entry of stays: the
+    other entries are still that source's."""
     for known in list(provenance):
-        if known[: len(path)] == path or path[: len(known)] == known:
+        if known[: len(path)] == path:
             del provenance[known]
-    provenance[path] = source
+    if source is not None:
+        provenance[path] = source
 
 
 def _merge(parent: dict[str, Any], child: Mapping[str, Any]) -> dict[str, Any]:
@@ -966,7 +969,7 @@ class Case:
                 _apply(raw, path, value, source)
             except CaseError as error:
                 raise CaseError(source, error.field, f"cannot override: {error.reason}") from None
-            _record(provenance, path, _OVERRIDE)
+            _record(provenance, path, None if value is None else _OVERRIDE)
         try:
             data = _validate_node(_SCHEMA, raw, ())
             _cross_check(data)
@@ -1075,7 +1078,9 @@ class Case:
             path = _parse_path(field) if isinstance(field, str) else None
             if path is None or not isinstance(reason, str) or not self._has(path):
                 raise
-            raise _case_error(_FieldError(path, reason), self._provenance, self.source) from error
+            involves = [_key_path(key) for key in getattr(error, "involves", ())]
+            judged = _FieldError(path, reason, [key for key in involves if self._has(key)])
+            raise _case_error(judged, self._provenance, self.source) from error
 
     def _has(self, path: _KeyPath) -> bool:
         """Whether ``path`` is a key of the case, given or derived (:meth:`get`)."""
@@ -1093,9 +1098,9 @@ class Case:
         from spardyn import _native
 
         found = []
-        for name, reason in _native.case_warnings(self.native()):
-            path = _parse_path(name) or (name,)  # the core names dotted case keys
-            error = _case_error(_FieldError(path, reason), self._provenance, self.source)
+        for name, reason, involves in _native.case_warnings(self.native()):
+            judged = _FieldError(_key_path(name), reason, [_key_path(key) for key in involves])
+            error = _case_error(judged, self._provenance, self.source)
             found.append(CaseWarning(error.file, error.field, error.reason))
         return found
 
@@ -1108,15 +1113,22 @@ class Case:
         return f"Case({self.name!r}, source={self.source!r})"
 
 
+def _key_path(dotted: str) -> _KeyPath:
+    """The path of a dotted key the core names (a key of its own, e.g. ``drag``, is one part)."""
+    return _parse_path(dotted) or (dotted,)
+
+
 def _origin(provenance: Mapping[_KeyPath, str], path: _KeyPath) -> tuple[int, str] | None:
-    """Which file (or override) set ``path`` or the table or array holding it, and the position
-    of that record in ``provenance``: records are made in the order the values were applied
-    (the furthest parent first, the overrides last, :func:`_record`), so a later position is a
-    more derived source."""
-    for length in range(len(path), 0, -1):
-        if path[:length] in provenance:
-            return list(provenance).index(path[:length]), provenance[path[:length]]
-    return None
+    """Which file (or override) set ``path`` last: the record of ``path`` or of the table or
+    array holding it, or of a part of it (one entry of an array), whichever is latest, with its
+    position in ``provenance``. Records are made in the order the values were applied (the
+    furthest parent first, the overrides last, :func:`_record`), so a later position is a more
+    derived source."""
+    found = None
+    for position, (known, source) in enumerate(provenance.items()):
+        if known == path[: len(known)] or known[: len(path)] == path:
+            found = (position, source)
+    return found
 
 
 def _case_error(error: _FieldError, provenance: Mapping[_KeyPath, str], source: str) -> CaseError:

@@ -71,7 +71,8 @@ def simulate(
     :class:`~spardyn.errors.CaseWarning`; the case runs all the same.
     """
     case = _as_case(case, overrides)
-    for warning in case.warnings:
+    doubtful = case.warnings
+    for warning in doubtful:
         warnings.warn(warning, stacklevel=2)
     with case.naming_the_file():
         raw = _native.simulate(case.native(), progress=progress)
@@ -82,6 +83,7 @@ def simulate(
         "equilibrium": np.asarray(raw["equilibrium"], dtype=float),
         "mean_iterations": float(raw["mean_iterations"]),
         "instruction_set": _native.instruction_set,
+        "warnings": "\n".join(str(warning) for warning in doubtful),
     }
     dataset = dataset_from_arrays(
         raw["time"],

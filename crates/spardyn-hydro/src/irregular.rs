@@ -538,8 +538,13 @@ impl IrregularSea {
     ///
     /// # Errors
     /// [`HydroError::NotPositive`] for the depth or gravity; [`HydroError::InvalidSea`] for a
-    /// component with a negative or non-finite amplitude, frequency, heading or phase, or when
-    /// the amplitudes add up to the water depth (a trough could reach the seabed).
+    /// component with a negative or non-finite amplitude, frequency, heading or phase.
+    ///
+    /// The amplitudes may add up past the depth: their sum is the elevation only when every
+    /// phase lines up, and it grows as the square root of the component count for a given
+    /// sea (the paper's sea as 100,000 components in 16 directions sums to 1.5 km), whereas
+    /// the elevation's spread is `Hs / 4` however fine the discretization. The Wheeler map
+    /// stays finite for any trough (`StretchMap`), and a trough below the keel wets no strip.
     pub fn new(
         components: Vec<Component>,
         water_depth: f64,
@@ -563,14 +568,6 @@ impl IrregularSea {
                     return Err(bad(i, what, value));
                 }
             }
-        }
-        let total: f64 = components.iter().map(|c| c.amplitude).sum();
-        if total >= water_depth {
-            return Err(HydroError::InvalidSea {
-                field: "waves".into(),
-                value: format!("{total} m of summed amplitudes"),
-                reason: format!("must be below the water depth {water_depth} m"),
-            });
         }
         let mut waves = Vec::with_capacity(components.len());
         for c in components
@@ -1141,14 +1138,21 @@ mod tests {
             IrregularSea::new(vec![component, bad], 100.0, 9.81),
             Err(HydroError::InvalidSea { field, .. }) if field == "waves component 1 amplitude"
         ));
+        // Amplitudes that add up past the depth are a sea like any other (module docs of
+        // `new`): finite kinematics below the trough of their phases' alignment.
         let tall = Component {
             amplitude: 60.0,
             ..component
         };
-        assert!(matches!(
-            IrregularSea::new(vec![tall, tall], 100.0, 9.81),
-            Err(HydroError::InvalidSea { .. })
-        ));
+        let sea = IrregularSea::new(vec![tall, tall], 100.0, 9.81).unwrap();
+        assert_eq!(sea.elevation(0.0, 0.0, 0.0), 120.0);
+        let deep = sea.kinematics(0.0, 0.0, -99.0, 0.0);
+        assert!(
+            deep.velocity
+                .iter()
+                .chain(deep.acceleration.iter())
+                .all(|v| v.is_finite())
+        );
         // Still water: no components is a calm sea.
         let calm = IrregularSea::new(Vec::new(), 100.0, 9.81).unwrap();
         assert_eq!(calm.elevation(1.0, 2.0, 3.0), 0.0);

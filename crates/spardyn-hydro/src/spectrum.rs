@@ -339,6 +339,29 @@ impl Spectrum {
         }
     }
 
+    /// The peak period `Tp = 1 / fp` (s): the parametric spectra's own, a table's at its
+    /// largest density (the lowest such frequency; infinite if that is 0 Hz).
+    #[must_use]
+    pub fn peak_period(&self) -> f64 {
+        match self {
+            Self::PiersonMoskowitz { peak_period, .. } | Self::Jonswap { peak_period, .. } => {
+                *peak_period
+            }
+            Self::Table {
+                frequencies,
+                densities,
+            } => {
+                let mut peak = 0;
+                for (i, density) in densities.iter().enumerate() {
+                    if *density > densities[peak] {
+                        peak = i;
+                    }
+                }
+                1.0 / frequencies[peak]
+            }
+        }
+    }
+
     /// Default frequency limits (Hz): `[0.5 fp, 4 fp]`, or the table's range.
     #[must_use]
     pub fn default_range(&self) -> (f64, f64) {
@@ -557,6 +580,22 @@ mod tests {
             .iter()
             .map(|c| 0.5 * c.amplitude * c.amplitude)
             .sum()
+    }
+
+    #[test]
+    fn peak_periods() {
+        assert_eq!(
+            Spectrum::jonswap(7.0, 12.5, 3.3).unwrap().peak_period(),
+            12.5
+        );
+        // A table's largest density, the first of equal ones.
+        let table = Spectrum::table(
+            vec![0.0, 0.05, 0.08, 0.1, 0.2],
+            vec![0.0, 3.0, 5.0, 5.0, 1.0],
+        );
+        assert_eq!(table.unwrap().peak_period(), 1.0 / 0.08);
+        let at_zero = Spectrum::table(vec![0.0, 0.1], vec![2.0, 1.0]).unwrap();
+        assert_eq!(at_zero.peak_period(), f64::INFINITY);
     }
 
     #[test]

@@ -9,13 +9,16 @@ pub fn extract_case(case: &Bound<'_, PyAny>) -> PyResult<CaseSpec> {
     pythonize::depythonize(case).map_err(|e| case_shape_error(&e))
 }
 
-/// The physically doubtful inputs of `case` (``Case.native()``): ``(field, message)`` pairs,
-/// in the order of `spardyn_sim::plausibility` (microseconds of work: the GIL is kept).
+/// The physically doubtful inputs of `case` (``Case.native()``): ``(field, message,
+/// involves)`` triples, ``involves`` the other keys each was judged with, in the order of
+/// `spardyn_sim::plausibility` (microseconds of work: the GIL is kept).
 #[pyfunction]
-pub fn case_warnings(case: &Bound<'_, PyAny>) -> PyResult<Vec<(&'static str, String)>> {
+pub fn case_warnings(
+    case: &Bound<'_, PyAny>,
+) -> PyResult<Vec<(&'static str, String, Vec<&'static str>)>> {
     let spec = extract_case(case)?;
     Ok(spardyn_sim::plausibility::warnings(&spec)
         .into_iter()
-        .map(|warning| (warning.field, warning.message))
+        .map(|warning| (warning.field, warning.message, warning.involves))
         .collect())
 }

@@ -24,7 +24,8 @@ impl From<spardyn_mooring::MooringError> for PyCoreErr {
 
 impl From<PyCoreErr> for PyErr {
     /// The exception of the error's kind; an input error naming a key also carries it as the
-    /// attributes `field` and `reason`, for `Case` to say which file set the key.
+    /// attributes `field`, `reason` and `involves` (the other keys it was judged with), for
+    /// `Case` to say which file set each key.
     fn from(PyCoreErr(error): PyCoreErr) -> Self {
         let message = error.to_string();
         let exception = match error.kind() {
@@ -33,13 +34,14 @@ impl From<PyCoreErr> for PyErr {
             ErrorKind::Convergence => ConvergenceError::new_err(message),
             ErrorKind::Cancelled => PyKeyboardInterrupt::new_err(message),
         };
-        if let Some((field, reason)) = error.field_and_reason() {
+        if let Some((field, reason, involves)) = error.field_and_reason() {
             Python::attach(|py| {
                 let value = exception.value(py);
                 // Setting an attribute on a fresh exception instance cannot fail; if it did,
                 // the exception would still carry the whole message.
                 let _ = value.setattr("field", field);
                 let _ = value.setattr("reason", reason);
+                let _ = value.setattr("involves", involves.to_vec());
             });
         }
         exception

@@ -5,10 +5,15 @@ use pyo3::types::PyDict;
 use spardyn_sim::sea::{components_of, spectrum_of};
 
 use crate::case::extract_case;
-use crate::errors::{InputError, PyCoreErr};
+use crate::errors::PyCoreErr;
 
 fn irregular_only() -> PyErr {
-    InputError::new_err("waves.kind: the case has regular waves, not a spectrum")
+    PyCoreErr(spardyn_sim::SimError::InvalidInput {
+        field: "waves.kind".into(),
+        value: "regular".into(),
+        reason: "the case has regular waves, not a spectrum".into(),
+    })
+    .into()
 }
 
 /// The components of the case's irregular sea, in frequency order.

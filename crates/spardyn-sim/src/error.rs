@@ -11,6 +11,14 @@ pub enum SimError {
         value: String,
         reason: String,
     },
+    /// A case field whose value does not fit the others it is judged with (`involves`).
+    #[error("{field}: {reason} (got {value})")]
+    Inconsistent {
+        field: String,
+        value: String,
+        reason: String,
+        involves: Vec<&'static str>,
+    },
     #[error("the mass matrix is not positive definite")]
     MassNotPositiveDefinite,
     #[error("the eigenvalue solver did not converge")]
@@ -91,21 +99,28 @@ fn mooring_kind(error: &spardyn_mooring::MooringError) -> ErrorKind {
 }
 
 impl SimError {
-    /// The input key an input error names and what is wrong with its value, for a front end
-    /// that can say which file set the key; `None` for the other errors.
+    /// The input key an input error names, what is wrong with its value, and the other keys
+    /// it was judged with, for a front end that can say which file set each key; `None` for
+    /// the other errors.
     #[must_use]
-    pub fn field_and_reason(&self) -> Option<(&str, String)> {
+    pub fn field_and_reason(&self) -> Option<(&str, String, &[&'static str])> {
         match self {
             Self::InvalidInput {
                 field,
                 value,
                 reason,
-            } => Some((field, format!("{reason} (got {value})"))),
+            } => Some((field, format!("{reason} (got {value})"), &[])),
+            Self::Inconsistent {
+                field,
+                value,
+                reason,
+                involves,
+            } => Some((field, format!("{reason} (got {value})"), involves)),
             Self::Hydro(spardyn_hydro::HydroError::InvalidSea {
                 field,
                 value,
                 reason,
-            }) => Some((field, format!("{value}: {reason}"))),
+            }) => Some((field, format!("{reason} (got {value})"), &[])),
             _ => None,
         }
     }
@@ -113,9 +128,10 @@ impl SimError {
     #[must_use]
     pub fn kind(&self) -> ErrorKind {
         match self {
-            Self::InvalidInput { .. } | Self::MassNotPositiveDefinite | Self::Hydro(_) => {
-                ErrorKind::Input
-            }
+            Self::InvalidInput { .. }
+            | Self::Inconsistent { .. }
+            | Self::MassNotPositiveDefinite
+            | Self::Hydro(_) => ErrorKind::Input,
             Self::Mooring(error) => mooring_kind(error),
             Self::Load { source, .. } => source.kind(),
             Self::Cancelled => ErrorKind::Cancelled,

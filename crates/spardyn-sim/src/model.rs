@@ -94,17 +94,17 @@ fn invalid(field: &str, value: impl std::fmt::Display, reason: &str) -> SimError
 const SMALLEST_RELATIVE_INERTIA: f64 = 1e-9;
 
 fn check_inertias(full_mass: &Matrix6<f64>, inertia: [f64; 3]) -> Result<(), SimError> {
-    let largest = full_mass.amax();
+    let threshold = SMALLEST_RELATIVE_INERTIA * full_mass.amax();
     for (k, name) in ["roll", "pitch", "yaw"].into_iter().enumerate() {
         let entry = full_mass[(3 + k, 3 + k)];
-        if entry <= SMALLEST_RELATIVE_INERTIA * largest {
+        if entry <= threshold {
             return Err(invalid(
                 &format!("spar.inertia.{name}"),
                 inertia[k],
                 &format!(
-                    "with the added mass {:.6e} kg m2, below {SMALLEST_RELATIVE_INERTIA:e} of \
-                     the mass matrix's largest entry ({largest:.6e}): the mass matrix is \
-                     singular to working precision",
+                    "gives, with the added mass {:.6e} kg m2, a mass matrix entry of \
+                     {entry:.6e} kg m2, at most {threshold:.6e} ({SMALLEST_RELATIVE_INERTIA:e} \
+                     of its largest entry): the mass matrix is singular to working precision",
                     entry - inertia[k]
                 ),
             ));
@@ -187,25 +187,31 @@ impl Spar {
             let pull = mooring.evaluate(&Vector6::zeros(), &mut state)?.force[2];
             weight = hydrostatics.buoyancy + pull;
             if weight <= 0.0 {
-                return Err(invalid(
-                    "spar.imbalance",
-                    "ballast",
-                    "the mooring pull exceeds the buoyancy",
-                ));
+                return Err(SimError::Inconsistent {
+                    field: "spar.imbalance".into(),
+                    value: "ballast".into(),
+                    reason: "the mooring pull exceeds the buoyancy".into(),
+                    involves: vec![
+                        "mooring.initial_horizontal_force",
+                        "spar.draft",
+                        "site.water_density",
+                    ],
+                });
             }
         }
         // The equilibrium solve would sink such a spar until its fairleads leave the water
         // (a mooring error that names the wrong cause).
         let whole_hull = site.water_density * site.gravity * hull.volume();
         if weight >= whole_hull {
-            return Err(invalid(
-                "spar.weight",
-                weight,
-                &format!(
+            return Err(SimError::Inconsistent {
+                field: "spar.weight".into(),
+                value: weight.to_string(),
+                reason: format!(
                     "is at least the buoyancy of the whole hull ({whole_hull:.6e} N): the spar \
                      cannot float"
                 ),
-            ));
+                involves: vec!["spar.sections", "site.water_density", "site.gravity"],
+            });
         }
         let mass = weight / site.gravity;
         let inertia = match &spec.spar.inertia {
@@ -599,8 +605,9 @@ mod tests {
         spec.site.water_density = 1e-6;
         assert!(matches!(
             Spar::build(&spec),
-            Err(SimError::InvalidInput { field, reason, .. })
+            Err(SimError::Inconsistent { field, reason, involves, .. })
                 if field == "spar.weight" && reason.contains("cannot float")
+                    && involves.contains(&"site.water_density")
         ));
     }
 

@@ -1,19 +1,18 @@
 //! Input that runs but is physically doubtful: warnings, not errors (a user may study such a
-//! case on purpose), each naming the case key it concerns.
+//! case on purpose), each naming the case key it concerns and the keys it was judged with.
 //!
 //! - A regular wave above the breaking height of Miche (1944),
 //!   `H_b = 0.142 L tanh(k h)` (m), `L = 2 pi / k` from the dispersion relation: linear (Airy)
 //!   kinematics do not describe it.
-//! - A parametric sea steeper than DNV-RP-C205 (2010, 3.5.5.4) allows: the significant
+//! - An irregular sea steeper than DNV-RP-C205 (2010, 3.5.5.4) allows: the significant
 //!   steepness `S_p = 2 pi Hs / (g Tp^2)` above 1/15 for `Tp <= 8 s`, 1/25 for `Tp >= 15 s`,
-//!   linear in between.
-//! - A time step too long for the wave period `T` (a regular wave's, a parametric sea's peak
-//!   period; not checked for still water or a tabulated spectrum): the average-acceleration
-//!   scheme, undamped, runs a harmonic of period `T` at the period
-//!   `T_num = T (omega dt / 2) / atan(omega dt / 2)` (`omega = 2 pi / T`), and a lengthening
-//!   `T_num / T - 1` above 1 % is reported. A spectrum's discretized range reaches 4 / Tp by
-//!   default, but its highest components carry little energy: the peak is what the
-//!   response's accuracy rests on.
+//!   linear in between (`Hs = 4 sqrt(m0)` and `Tp` at the largest density for a table).
+//! - A time step too long for the wave period `T` (a regular wave's, an irregular sea's peak
+//!   period; not checked for still water): the average-acceleration scheme, undamped, runs a
+//!   harmonic of period `T` at the period `T_num = T (omega dt / 2) / atan(omega dt / 2)`
+//!   (`omega = 2 pi / T`), and a lengthening `T_num / T - 1` above 1 % is reported. A
+//!   spectrum's discretized range reaches 4 / Tp by default, but its highest components carry
+//!   little energy: the peak is what the response's accuracy rests on.
 //! - An output window that starts inside the start-up ramp: its statistics include the growing
 //!   wave.
 
@@ -21,13 +20,16 @@ use std::f64::consts::{PI, TAU};
 
 use spardyn_hydro::wavenumber;
 
+use crate::sea::spectrum_of;
 use crate::spec::{CaseSpec, StartSpec, WaveKind};
 
-/// One doubtful input: the case key and why.
+/// One doubtful input: the case key, the other keys it was judged with, and why.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CaseWarning {
     /// The dotted case key, e.g. `waves.height`.
     pub field: &'static str,
+    /// The keys whose values made `field`'s doubtful (`waves.period` for a breaking height).
+    pub involves: Vec<&'static str>,
     pub message: String,
 }
 
@@ -41,10 +43,11 @@ pub const LARGEST_PERIOD_ERROR: f64 = 0.01;
 /// cannot use at all (a negative period) gives no warning here: building the model reports it.
 #[must_use]
 pub fn warnings(spec: &CaseSpec) -> Vec<CaseWarning> {
+    let sea = sea_state(spec);
     [
         breaking_wave(spec),
-        steep_sea(spec),
-        coarse_time_step(spec),
+        sea.as_ref().and_then(|sea| steep_sea(spec, sea)),
+        sea.as_ref().and_then(|sea| coarse_time_step(spec, sea)),
         window_in_ramp(spec),
     ]
     .into_iter()
@@ -77,6 +80,53 @@ pub fn period_lengthening(period: f64, time_step: f64) -> f64 {
     half / half.atan() - 1.0
 }
 
+/// The height and period the checks judge a sea by, and the keys they come from.
+struct SeaState {
+    /// Wave height (regular) or significant height (m); zero for still water.
+    height: f64,
+    /// Wave period (regular) or peak period (s).
+    period: f64,
+    /// `"the wave period"` or `"the peak period"`.
+    period_name: &'static str,
+    height_key: &'static str,
+    period_key: &'static str,
+}
+
+fn sea_state(spec: &CaseSpec) -> Option<SeaState> {
+    let waves = &spec.waves;
+    if waves.kind == WaveKind::Regular {
+        return Some(SeaState {
+            height: waves.height,
+            period: waves.period,
+            period_name: "the wave period",
+            height_key: "waves.height",
+            period_key: "waves.period",
+        });
+    }
+    let spectrum = spectrum_of(waves).ok()??;
+    let (height_key, period_key) = match waves.kind {
+        WaveKind::Table => ("waves.densities", "waves.frequencies"),
+        _ => ("waves.significant_height", "waves.peak_period"),
+    };
+    Some(SeaState {
+        height: 4.0 * spectrum.variance().sqrt(),
+        period: spectrum.peak_period(),
+        period_name: "the peak period",
+        height_key,
+        period_key,
+    })
+}
+
+/// `x` to six significant digits, in exponent form outside `[1e-4, 1e6)`.
+fn shown(x: f64) -> String {
+    let rounded: f64 = format!("{x:.5e}").parse().unwrap_or(x);
+    if rounded == 0.0 || (1e-4..1e6).contains(&rounded.abs()) {
+        format!("{rounded}")
+    } else {
+        format!("{rounded:e}")
+    }
+}
+
 fn breaking_wave(spec: &CaseSpec) -> Option<CaseWarning> {
     let waves = &spec.waves;
     if waves.kind != WaveKind::Regular {
@@ -86,53 +136,59 @@ fn breaking_wave(spec: &CaseSpec) -> Option<CaseWarning> {
     let limit = breaking_height(waves.period, site.water_depth, site.gravity)?;
     (waves.height > limit).then(|| CaseWarning {
         field: "waves.height",
+        involves: vec!["waves.period", "site.water_depth"],
         message: format!(
-            "{} m is above the breaking height {limit:.2} m of a {} s wave in {} m of water \
+            "{} m is above the breaking height {} m of a {} s wave in {} m of water \
              (Miche: H = 0.142 L tanh(kh)): linear (Airy) kinematics do not describe it",
-            waves.height, waves.period, site.water_depth
+            shown(waves.height),
+            shown(limit),
+            shown(waves.period),
+            shown(site.water_depth)
         ),
     })
 }
 
-fn steep_sea(spec: &CaseSpec) -> Option<CaseWarning> {
-    let waves = &spec.waves;
-    if !matches!(waves.kind, WaveKind::Jonswap | WaveKind::PiersonMoskowitz) {
+fn steep_sea(spec: &CaseSpec, sea: &SeaState) -> Option<CaseWarning> {
+    if spec.waves.kind == WaveKind::Regular {
         return None;
     }
-    let (height, period) = (waves.significant_height, waves.peak_period);
-    let steepness = TAU * height / (spec.site.gravity * period * period);
-    let limit = steepness_limit(period);
+    let steepness = TAU * sea.height / (spec.site.gravity * sea.period * sea.period);
+    let limit = steepness_limit(sea.period);
     (steepness > limit).then(|| CaseWarning {
-        field: "waves.significant_height",
+        field: sea.height_key,
+        involves: vec![sea.period_key],
         message: format!(
-            "{height} m at a {period} s peak period is a significant steepness \
-             2 pi Hs / (g Tp^2) = {steepness:.4}, above the {limit:.4} of DNV-RP-C205 \
-             (1/15 at Tp <= 8 s to 1/25 at Tp >= 15 s): such a sea breaks"
+            "Hs = {} m at a {} s peak period is a significant steepness \
+             2 pi Hs / (g Tp^2) = {}, above the {} of DNV-RP-C205 \
+             (1/15 at Tp <= 8 s to 1/25 at Tp >= 15 s): such a sea breaks",
+            shown(sea.height),
+            shown(sea.period),
+            shown(steepness),
+            shown(limit)
         ),
     })
 }
 
-fn coarse_time_step(spec: &CaseSpec) -> Option<CaseWarning> {
-    let waves = &spec.waves;
-    let (period, what) = match waves.kind {
+fn coarse_time_step(spec: &CaseSpec, sea: &SeaState) -> Option<CaseWarning> {
+    if sea.height == 0.0 {
         // Still water: no wave period to resolve.
-        WaveKind::Regular if waves.height == 0.0 => return None,
-        WaveKind::Regular => (waves.period, "the wave period"),
-        WaveKind::Jonswap | WaveKind::PiersonMoskowitz => (waves.peak_period, "the peak period"),
-        WaveKind::Table => return None,
-    };
+        return None;
+    }
     let step = spec.simulation.time_step;
-    let lengthening = period_lengthening(period, step);
+    let lengthening = period_lengthening(sea.period, step);
     (lengthening > LARGEST_PERIOD_ERROR).then(|| CaseWarning {
         field: "simulation.time_step",
+        involves: vec![sea.period_key],
         message: format!(
-            "{step} s is {:.1} steps a period of {period} s ({what}): the Newmark \
-             average-acceleration scheme lengthens that period by {:.2} % \
-             ((omega dt / 2) / atan(omega dt / 2) - 1); a step of {:.3} s (T / 20) keeps it \
-             below 1 %",
-            period / step,
-            100.0 * lengthening,
-            period / 20.0
+            "{} s leaves {} steps a period of {} s ({}): the Newmark average-acceleration \
+             scheme lengthens that period by {} % ((omega dt / 2) / atan(omega dt / 2) - 1); \
+             a step of {} s (T / 20) keeps it below 1 %",
+            shown(step),
+            shown((sea.period / step * 10.0).round() / 10.0),
+            shown(sea.period),
+            sea.period_name,
+            shown((1e4 * lengthening).round() / 100.0),
+            shown(sea.period / 20.0)
         ),
     })
 }
@@ -142,10 +198,12 @@ fn window_in_ramp(spec: &CaseSpec) -> Option<CaseWarning> {
     let start = simulation.output_window[0];
     (simulation.start == StartSpec::Ramp && start < simulation.ramp_duration).then(|| CaseWarning {
         field: "simulation.output_window",
+        involves: vec!["simulation.ramp_duration"],
         message: format!(
-            "starts at {start} s, inside the {} s start-up ramp (simulation.ramp_duration): \
-             its statistics include the growing wave",
-            simulation.ramp_duration
+            "starts at {} s, inside the {} s start-up ramp (simulation.ramp_duration): its \
+             statistics include the growing wave",
+            shown(start),
+            shown(simulation.ramp_duration)
         ),
     })
 }

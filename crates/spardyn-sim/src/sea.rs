@@ -88,12 +88,37 @@ pub fn components_of(waves: &WavesSpec) -> Result<Option<Vec<Component>>, SimErr
     let Some(spectrum) = spectrum_of(waves)? else {
         return Ok(None);
     };
+    let (default_lo, default_hi) = spectrum.default_range();
+    // One limit given against the other's default: the given one is what to change.
+    let beyond_default = |field: &str, value: f64, side: &str, default: f64| {
+        SimError::Hydro(spardyn_hydro::HydroError::InvalidSea {
+            field: field.into(),
+            value: value.to_string(),
+            reason: format!(
+                "must be {side} the spectrum's default {default} Hz of the other limit: give \
+                 both waves.frequency_min and waves.frequency_max"
+            ),
+        })
+    };
     let frequency_range = match (waves.frequency_min, waves.frequency_max) {
         (None, None) => None,
-        (lo, hi) => {
-            let (default_lo, default_hi) = spectrum.default_range();
-            Some((lo.unwrap_or(default_lo), hi.unwrap_or(default_hi)))
+        (Some(lo), None) if !(lo < default_hi) => {
+            return Err(beyond_default(
+                "waves.frequency_min",
+                lo,
+                "below",
+                default_hi,
+            ));
         }
+        (None, Some(hi)) if !(hi > default_lo) => {
+            return Err(beyond_default(
+                "waves.frequency_max",
+                hi,
+                "above",
+                default_lo,
+            ));
+        }
+        (lo, hi) => Some((lo.unwrap_or(default_lo), hi.unwrap_or(default_hi))),
     };
     let spreading = waves.spreading_exponent.map(|exponent| Spreading {
         exponent,

@@ -95,8 +95,41 @@ fn a_coarse_time_step_is_named() {
     assert!(fields(&spec).is_empty());
     spec.simulation.time_step = 8.0 / 10.0;
     assert_eq!(fields(&spec), ["simulation.time_step"]);
+    assert_eq!(warnings(&spec)[0].involves, ["waves.peak_period"]);
+    // A table's peak period is at its largest density (1/8 Hz here).
     spec.waves.kind = WaveKind::Table;
+    spec.waves.frequencies = vec![0.05, 0.125, 0.3];
+    spec.waves.densities = vec![0.0, 1.0, 0.0];
+    assert_eq!(fields(&spec), ["simulation.time_step"]);
+    assert_eq!(warnings(&spec)[0].involves, ["waves.frequencies"]);
+    spec.simulation.time_step = 8.0 / 20.0;
     assert!(fields(&spec).is_empty());
+}
+
+#[test]
+fn a_tabulated_sea_is_judged_by_its_hs_and_tp() {
+    // Hs = 4 sqrt(m0), m0 the table's trapezoidal integral: a triangle of height S over
+    // [0.05, 0.12] Hz has m0 = 0.035 S; Tp = 10 s, where DNV allows 2 pi Hs / (g Tp^2)
+    // = 1/15 - (2/7)(1/15 - 1/25), so Hs = 9.22 m, m0 = 5.31 m2, S = 151.8 m2/Hz.
+    let mut spec = paper_a();
+    spec.waves.kind = WaveKind::Table;
+    spec.waves.frequencies = vec![0.05, 0.1, 0.12];
+    let hs_limit = steepness_limit(10.0) * 9.81 * 100.0 / TAU;
+    let density_limit = (hs_limit / 4.0).powi(2) / 0.035;
+    spec.waves.densities = vec![0.0, 0.999 * density_limit, 0.0];
+    assert!(fields(&spec).is_empty(), "{:?}", warnings(&spec));
+    spec.waves.densities = vec![0.0, 1.001 * density_limit, 0.0];
+    assert_eq!(fields(&spec), ["waves.densities"]);
+    assert_eq!(warnings(&spec)[0].involves, ["waves.frequencies"]);
+}
+
+#[test]
+fn numbers_are_shown_to_six_digits() {
+    assert_eq!(shown(66.666_666_666_666_67), "66.6667");
+    assert_eq!(shown(400.0), "400");
+    assert_eq!(shown(1e300), "1e300");
+    assert_eq!(shown(1.234_567_89e-300), "1.23457e-300");
+    assert_eq!(shown(0.0), "0");
 }
 
 #[test]
