@@ -89,7 +89,8 @@ pub fn components_of(waves: &WavesSpec) -> Result<Option<Vec<Component>>, SimErr
         return Ok(None);
     };
     let (default_lo, default_hi) = spectrum.default_range();
-    // One limit given against the other's default: the given one is what to change.
+    // One limit given against the other's default: the given one is what to change (a NaN
+    // goes on to the discretization's own check).
     let beyond_default = |field: &str, value: f64, side: &str, default: f64| {
         SimError::Hydro(spardyn_hydro::HydroError::InvalidSea {
             field: field.into(),
@@ -102,7 +103,7 @@ pub fn components_of(waves: &WavesSpec) -> Result<Option<Vec<Component>>, SimErr
     };
     let frequency_range = match (waves.frequency_min, waves.frequency_max) {
         (None, None) => None,
-        (Some(lo), None) if !(lo < default_hi) => {
+        (Some(lo), None) if lo >= default_hi => {
             return Err(beyond_default(
                 "waves.frequency_min",
                 lo,
@@ -110,7 +111,7 @@ pub fn components_of(waves: &WavesSpec) -> Result<Option<Vec<Component>>, SimErr
                 default_hi,
             ));
         }
-        (None, Some(hi)) if !(hi > default_lo) => {
+        (None, Some(hi)) if hi <= default_lo => {
             return Err(beyond_default(
                 "waves.frequency_max",
                 hi,
