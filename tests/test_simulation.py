@@ -7,6 +7,7 @@ import copy
 import importlib.util
 import math
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -212,30 +213,31 @@ def test_a_sea_error_reaching_the_core_is_worded_by_its_key() -> None:
         _native.simulate(case)
 
 
+def _case_error(call: Callable[[], object]) -> CaseError:
+    with pytest.raises(CaseError) as caught:
+        call()
+    return caught.value
+
+
 def test_core_input_errors_about_a_key_name_the_file_that_set_it(tmp_path: Path) -> None:
     # Checks only the built model can make (they need the hull's buoyancy, the added mass, the
-    # discretized sea): raised by the core with `field`, named against the file by Case.
+    # spectrum's default frequency limits): raised by the core with `field` (and `involves`),
+    # named against the file by Case.
     path = tmp_path / "light-yaw.toml"
     path.write_text('extends = "paper-A"\n[spar.inertia]\nroll = 1.0e12\npitch = 1.0e12\nyaw = 1.0e-6\n')
-    with pytest.raises(CaseError) as caught:
-        spardyn.periods(spardyn.load_case(path))
-    error = caught.value
+    error = _case_error(lambda: spardyn.periods(spardyn.load_case(path)))
     assert (error.file, error.field) == (str(path), "spar.inertia.yaw")
     assert "singular to working precision (got 0.000001)" in error.reason
     assert isinstance(error.__cause__, InputError) and error.__cause__.field == "spar.inertia.yaw"
 
-    with pytest.raises(CaseError) as caught:
-        spardyn.simulate("paper-A", {**SHORT, "spar.weight": 1.0e10})
-    error = caught.value
+    error = _case_error(lambda: spardyn.simulate("paper-A", {**SHORT, "spar.weight": 1.0e10}))
     assert (error.file, error.field) == ("shipped:paper-A", "spar.weight")
     assert "cannot float" in error.reason and "(spar.weight set by an override; spar.sections set in" in error.reason
 
     # Judged with other keys, set elsewhere: each one's origin is said.
     light = tmp_path / "light-water.toml"
     light.write_text('extends = "paper-A"\n[site]\nwater_density = 900.0\n')
-    with pytest.raises(CaseError) as caught:
-        spardyn.periods(spardyn.load_case(light))
-    error = caught.value
+    error = _case_error(lambda: spardyn.periods(spardyn.load_case(light)))
     assert (error.file, error.field) == (str(light), "spar.weight")
     assert error.reason.endswith(
         f"(spar.weight set in shipped:paper-A; spar.sections set in shipped:paper-A; "
@@ -243,16 +245,13 @@ def test_core_input_errors_about_a_key_name_the_file_that_set_it(tmp_path: Path)
     )
 
     # One frequency limit against the other's default: the one given is named.
-    with pytest.raises(CaseError) as caught:
-        spardyn.periods(spardyn.load_case("paper-jonswap", {"waves.frequency_min": 1.0}))
-    assert (caught.value.file, caught.value.field) == ("shipped:paper-jonswap", "waves.frequency_min")
-    assert "default 0.32 Hz of the other limit" in caught.value.reason
-    assert caught.value.reason.endswith("(set by an override)")
+    error = _case_error(lambda: spardyn.periods(spardyn.load_case("paper-jonswap", {"waves.frequency_min": 1.0})))
+    assert (error.file, error.field) == ("shipped:paper-jonswap", "waves.frequency_min")
+    assert "default 0.32 Hz of the other limit" in error.reason and error.reason.endswith("(set by an override)")
 
     # The spectra of a regular case.
-    with pytest.raises(CaseError) as caught:
-        target_spectrum(spardyn.load_case("paper-A"), [0.08])
-    assert (caught.value.field, caught.value.file) == ("waves.kind", "shipped:paper-A")
+    error = _case_error(lambda: target_spectrum(spardyn.load_case("paper-A"), [0.08]))
+    assert (error.field, error.file) == ("waves.kind", "shipped:paper-A")
 
     # An input error about an argument, not a key of the case, stays an InputError.
     with pytest.raises(InputError) as caught:
