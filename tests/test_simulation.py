@@ -227,7 +227,7 @@ def test_core_input_errors_about_a_key_name_the_file_that_set_it(tmp_path: Path)
     path.write_text('extends = "paper-A"\n[spar.inertia]\nroll = 1.0e12\npitch = 1.0e12\nyaw = 1.0e-6\n')
     error = _case_error(lambda: spardyn.periods(spardyn.load_case(path)))
     assert (error.file, error.field) == (str(path), "spar.inertia.yaw")
-    assert "singular to working precision (got 0.000001)" in error.reason
+    assert "nearly singular (got 0.000001)" in error.reason
     assert isinstance(error.__cause__, InputError) and error.__cause__.field == "spar.inertia.yaw"
 
     error = _case_error(lambda: spardyn.simulate("paper-A", {**SHORT, "spar.weight": 1.0e10}))
@@ -247,7 +247,8 @@ def test_core_input_errors_about_a_key_name_the_file_that_set_it(tmp_path: Path)
     # One frequency limit against the other's default: the one given is named.
     error = _case_error(lambda: spardyn.periods(spardyn.load_case("paper-jonswap", {"waves.frequency_min": 1.0})))
     assert (error.file, error.field) == ("shipped:paper-jonswap", "waves.frequency_min")
-    assert "default 0.32 Hz of the other limit" in error.reason and error.reason.endswith("(set by an override)")
+    assert "default 0.32 Hz of the other limit" in error.reason
+    assert error.reason.endswith("(waves.frequency_min set by an override; waves.peak_period set in shipped:paper-jonswap)")
 
     # The spectra of a regular case.
     error = _case_error(lambda: target_spectrum(spardyn.load_case("paper-A"), [0.08]))
@@ -444,5 +445,5 @@ def test_the_core_checks_what_the_case_files_check() -> None:
         _native.simulate(short)
     short["simulation"]["output_window"] = [0.0, 600.0]
     short["hydrodynamics"]["strip_count"] = 10**9
-    with pytest.raises(InputError, match="strip_count = 1000000000 is above the maximum 10000"):
+    with pytest.raises(InputError, match="^hydrodynamics.strip_count = 1000000000 is above the maximum 10000$"):
         _native.simulate(short)

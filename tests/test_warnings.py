@@ -47,7 +47,8 @@ def test_a_breaking_wave_is_named_against_the_override() -> None:
     assert (warning.file, warning.field) == ("shipped:paper-A", "waves.height")
     assert f"above the breaking height {limit:.6g} m" in warning.reason
     assert warning.reason.endswith(
-        "(waves.height set by an override; waves.period set in shipped:paper-A; site.water_depth set in shipped:paper-A)"
+        "(waves.height set by an override; waves.period set in shipped:paper-A; "
+        "site.water_depth set in shipped:paper-A; site.gravity set in shipped:paper-A)"
     )
     assert pickle.loads(pickle.dumps(warning)).reason == warning.reason
 
@@ -72,12 +73,27 @@ def test_a_warning_is_blamed_on_whoever_made_the_input_doubtful(tmp_path: Path) 
     assert (warning.file, warning.field) == (str(tmp_path / "short.toml"), "waves.height")
     assert warning.reason.endswith(
         f"(waves.height set in shipped:paper-A; waves.period set in {tmp_path / 'short.toml'}; "
-        "site.water_depth set in shipped:paper-A)"
+        "site.water_depth set in shipped:paper-A; site.gravity set in shipped:paper-A)"
     )
     # The same by an override.
     (warning,) = load_case(tmp_path / "child.toml", {"waves.period": 3.0}).warnings
     assert warning.file == str(tmp_path / "child.toml")
     assert "waves.period set by an override" in warning.reason
+
+
+def test_a_derived_window_comes_from_where_the_duration_does(tmp_path: Path) -> None:
+    # No output_window anywhere: the last third of a 500 s run starts inside the 400 s ramp,
+    # and the file that shortened the run is the one named.
+    text = load_case("paper-A", {"simulation.output_window": None}).to_toml()
+    assert "output_window" not in text
+    (tmp_path / "parent.toml").write_text(text)
+    (tmp_path / "short.toml").write_text('extends = "parent.toml"\n[simulation]\nduration = 500.0\n')
+    (warning,) = load_case(tmp_path / "short.toml").warnings
+    assert (warning.file, warning.field) == (str(tmp_path / "short.toml"), "simulation.output_window")
+    assert warning.reason.endswith(
+        f"(simulation.output_window derived from simulation.duration set in {tmp_path / 'short.toml'}; "
+        f"simulation.ramp_duration set in {tmp_path / 'parent.toml'})"
+    )
 
 
 def test_tabulated_seas_are_judged_by_their_hs_and_tp() -> None:

@@ -45,3 +45,7 @@ def rao(
     """The complex RAO (len(omegas), 6) at the angular frequencies ``omegas`` (rad/s), per unit
     wave amplitude (m/m, rad/m), about the still-water equilibrium; ``drag`` is
     ``"linearized"`` (for the case's sea state) or ``"none"``."""
+
+def case_warnings(case: dict[str, Any]) -> list[tuple[str, str, list[str]]]:
+    """The physically doubtful inputs of ``case``: ``(field, reason, involves)`` triples,
+    ``involves`` the other keys each was judged with."""

@@ -20,24 +20,25 @@ explicit (section diameters and coefficients, segment axial stiffness, the outpu
 
 from __future__ import annotations
 
-import contextlib
 import copy
 import math
 import numbers
 import os
 import re
 import tomllib
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from importlib.resources.abc import Traversable
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from spardyn._format import toml_dumps
 from spardyn.errors import CaseError, CaseWarning, InputError
 
 __all__ = ["DOFS", "Case", "load_case", "parse_override", "schema_keys", "shipped_cases"]
+
+_T = TypeVar("_T")
 
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
@@ -1062,24 +1063,23 @@ class Case:
         simulation.setdefault("output_window", [duration * 2.0 / 3.0, duration])
         return data
 
-    @contextlib.contextmanager
-    def naming_the_file(self) -> Iterator[None]:
-        """Around a core call on :meth:`native`: an :class:`~spardyn.errors.InputError` the core
-        raised about one of this case's keys (its ``field`` attribute: a spar heavier than its
-        hull afloat, an inertia that makes the mass matrix singular, a spread sea whose
-        amplitudes add up past the depth) is raised again as a
-        :class:`~spardyn.errors.CaseError` against the file or override that set the key."""
+    def core(self, function: Callable[..., _T], *args: Any, **kwargs: Any) -> _T:
+        """``function(self.native(), *args, **kwargs)``, a function of ``spardyn._native``,
+        with an :class:`~spardyn.errors.InputError` it raises about one of this case's keys (its
+        ``field``, judged with its ``involves``: a spar heavier than its hull afloat, an inertia
+        too small for the mass matrix, one frequency limit against the other's default) raised
+        again as a :class:`~spardyn.errors.CaseError` against the file or override that set the
+        last of those keys. Errors about the call's other arguments stay as they are."""
         try:
-            yield
+            return function(self.native(), *args, **kwargs)
         except CaseError:
             raise
         except InputError as error:
-            field, reason = getattr(error, "field", None), getattr(error, "reason", None)
-            path = _parse_path(field) if isinstance(field, str) else None
-            if path is None or not isinstance(reason, str) or not self._has(path):
+            path = _parse_path(error.field) if error.field is not None else None
+            if path is None or error.reason is None or not self._has(path):
                 raise
-            involves = [_key_path(key) for key in getattr(error, "involves", ())]
-            judged = _FieldError(path, reason, [key for key in involves if self._has(key)])
+            involves = [_key_path(key) for key in error.involves]
+            judged = _FieldError(path, error.reason, [key for key in involves if self._has(key)])
             raise _case_error(judged, self._provenance, self.source) from error
 
     def _has(self, path: _KeyPath) -> bool:
@@ -1098,7 +1098,7 @@ class Case:
         from spardyn import _native
 
         found = []
-        for name, reason, involves in _native.case_warnings(self.native()):
+        for name, reason, involves in self.core(_native.case_warnings):
             judged = _FieldError(_key_path(name), reason, [_key_path(key) for key in involves])
             error = _case_error(judged, self._provenance, self.source)
             found.append(CaseWarning(error.file, error.field, error.reason))
@@ -1131,26 +1131,39 @@ def _origin(provenance: Mapping[_KeyPath, str], path: _KeyPath) -> tuple[int, st
     return found
 
 
+# Defaults derived from another key (Case.native): such a value comes from where that key does.
+_DERIVED: dict[_KeyPath, _KeyPath] = {("simulation", "output_window"): ("simulation", "duration")}
+
+
 def _case_error(error: _FieldError, provenance: Mapping[_KeyPath, str], source: str) -> CaseError:
     """The CaseError for a failed check, blamed on the file that set the value; for a check
     across fields, on the one that set the last of them (a child case, an override), with where
-    each came from when that was not one place."""
-    origins = {path: _origin(provenance, path) for path in (error.path, *error.involves)}
+    each came from when that was not one place (or a value was derived from another key)."""
+    origins: dict[_KeyPath, tuple[int, str] | None] = {}
+    notes: dict[_KeyPath, str] = {}
+    for path in (error.path, *error.involves):
+        origin = _origin(provenance, path)
+        if origin is None and path in _DERIVED:
+            origin = _origin(provenance, _DERIVED[path])
+            notes[path] = f"{_format_path(path)} derived from {_format_path(_DERIVED[path])} {_set_by(origin)}"
+        origins[path] = origin
     known = [origin for origin in origins.values() if origin is not None]
     latest = max(known)[1] if known else source
     reason = error.reason
-    if len({origin[1] if origin else None for origin in origins.values()}) > 1:
-        notes = [f"{_format_path(path)} {_set_by(origin[1] if origin else None)}" for path, origin in origins.items()]
-        reason = f"{reason} ({'; '.join(notes)})"
+    if notes or len({origin[1] if origin else None for origin in origins.values()}) > 1:
+        described = [
+            notes.get(path, f"{_format_path(path)} {_set_by(origin)}") for path, origin in origins.items()
+        ]
+        reason = f"{reason} ({'; '.join(described)})"
     elif latest == _OVERRIDE:
         reason = f"{reason} (set by an override)"
     return CaseError(source if latest == _OVERRIDE else latest, _format_path(error.path), reason)
 
 
-def _set_by(origin: str | None) -> str:
+def _set_by(origin: tuple[int, str] | None) -> str:
     if origin is None:
         return "is the default"
-    return "set by an override" if origin == _OVERRIDE else f"set in {origin}"
+    return "set by an override" if origin[1] == _OVERRIDE else f"set in {origin[1]}"
 
 
 def load_case(name_or_path: str | Path, overrides: Sequence[str] | Mapping[str, Any] = ()) -> Case:

@@ -288,8 +288,7 @@ def _mooring(args: argparse.Namespace) -> int:
     case = _load(args)
     from spardyn import _native
 
-    with case.naming_the_file():
-        curve = _native.mooring_curve(case.native(), np.ascontiguousarray(args.excursions, dtype=np.float64))
+    curve = case.core(_native.mooring_curve, np.ascontiguousarray(args.excursions, dtype=np.float64))
     if args.json:
         _print_json({"case": case.name, **curve})
     else:
@@ -338,8 +337,7 @@ def _periods(args: argparse.Namespace) -> int:
     from spardyn import _native
     from spardyn.simulation import simulate, steady_periods
 
-    with case.naming_the_file():
-        initial = _periods_by_dof(_native.periods(case.native(), about=None))
+    initial = _periods_by_dof(case.core(_native.periods, about=None))
     with progress_callback(f"simulating {case.name} to its steady state") as progress:
         result = simulate(case, progress=progress)
     periods = {"t0": initial, "steady": _periods_by_dof(steady_periods(case, result=result))}

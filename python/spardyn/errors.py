@@ -32,10 +32,43 @@ class SpardynError(Exception):
 
 
 class InputError(SpardynError, ValueError):
-    """Bad input reaching the core: a non-positive length, a NaN, an inconsistent shape."""
+    """Bad input reaching the core: a non-positive length, a NaN, an inconsistent shape.
+
+    Attributes
+    ----------
+    field:
+        The dotted input key the core named (``"spar.weight"``), or ``None``.
+    reason:
+        What is wrong with its value, or ``None``.
+    involves:
+        The other keys it was judged with (the hull and the water for a spar too heavy to
+        float). :meth:`spardyn.Case.core` turns such an error about a case's key into a
+        :class:`CaseError` against the file that set it.
+    """
+
+    field: str | None = None
+    reason: str | None = None
+    involves: tuple[str, ...] | list[str] = ()
 
 
-class CaseError(InputError):
+class _Named:
+    """The ``FILE: FIELD: REASON`` of :class:`CaseError` and :class:`CaseWarning`. Exceptions
+    pickle through ``args`` (the message alone) by default; a dask worker sending one back
+    needs the three parts."""
+
+    file: str
+    field: str
+    reason: str
+
+    def _message(self, file: str, field: str, reason: str) -> str:
+        self.file, self.field, self.reason = str(file), field, reason
+        return f"{self.file}: {field}: {reason}" if field else f"{self.file}: {reason}"
+
+    def __reduce__(self) -> tuple[type, tuple[str, str, str]]:
+        return (type(self), (self.file, self.field, self.reason))
+
+
+class CaseError(_Named, InputError):
     """A case file, or an override of one, that does not validate.
 
     Attributes
@@ -49,17 +82,11 @@ class CaseError(InputError):
         What is wrong with the value given.
     """
 
-    def __init__(self, file: str, field: str, reason: str) -> None:
-        self.file = str(file)
-        self.field = field
-        self.reason = reason
-        where = f"{self.file}: {field}" if field else self.file
-        super().__init__(f"{where}: {reason}")
+    field: str
+    reason: str
 
-    def __reduce__(self) -> tuple[type[CaseError], tuple[str, str, str]]:
-        # Exceptions pickle through ``args`` (the message alone) by default; a dask worker
-        # sending this error back needs the three parts.
-        return (type(self), (self.file, self.field, self.reason))
+    def __init__(self, file: str, field: str, reason: str) -> None:
+        super().__init__(self._message(file, field, reason))
 
 
 class CatenaryError(SpardynError):
@@ -70,17 +97,11 @@ class ConvergenceError(SpardynError):
     """A solver that did not converge; the message gives the iterations and the residual."""
 
 
-class CaseWarning(UserWarning):
+class CaseWarning(_Named, UserWarning):
     """A case that validates and runs but whose input is physically doubtful: a regular wave
     above its breaking height, a sea steeper than DNV-RP-C205 allows, a time step that
-    lengthens the shortest wave period by more than 1 %, an output window inside the start-up
+    lengthens the wave (or peak) period by more than 1 %, an output window inside the start-up
     ramp (``spardyn_sim::plausibility`` in the core). Attributes as :class:`CaseError`'s."""
 
     def __init__(self, file: str, field: str, reason: str) -> None:
-        self.file = str(file)
-        self.field = field
-        self.reason = reason
-        super().__init__(f"{self.file}: {field}: {reason}")
-
-    def __reduce__(self) -> tuple[type[CaseWarning], tuple[str, str, str]]:
-        return (type(self), (self.file, self.field, self.reason))
+        super().__init__(self._message(file, field, reason))

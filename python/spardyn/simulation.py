@@ -74,8 +74,7 @@ def simulate(
     doubtful = case.warnings
     for warning in doubtful:
         warnings.warn(warning, stacklevel=2)
-    with case.naming_the_file():
-        raw = _native.simulate(case.native(), progress=progress)
+    raw = case.core(_native.simulate, progress=progress)
     attrs = {
         "case": case.name,
         "source": str(case.source),
@@ -108,8 +107,7 @@ def periods(case: Case | str = "paper-A", about: Sequence[float] | None = None) 
     """
     case = _as_case(case, ())
     pose = None if about is None else np.ascontiguousarray(about, dtype=float)
-    with case.naming_the_file():
-        raw = _native.periods(case.native(), about=pose)
+    raw = case.core(_native.periods, about=pose)
     return {kind: dict(zip(DOFS, map(float, values), strict=True)) for kind, values in raw.items()}
 
 

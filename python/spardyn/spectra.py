@@ -56,17 +56,13 @@ def _frequencies(frequencies: Sequence[float] | np.ndarray | float) -> np.ndarra
 
 def target_spectrum(case: Case | str, frequencies: Sequence[float] | np.ndarray) -> np.ndarray:
     """The case's spectral density S(f) (m2/Hz) at ``frequencies`` (Hz)."""
-    loaded = _case(case)
-    with loaded.naming_the_file():
-        return np.asarray(_native.wave_spectrum(loaded.native(), _frequencies(frequencies)))
+    return np.asarray(_case(case).core(_native.wave_spectrum, _frequencies(frequencies)))
 
 
 def wave_components(case: Case | str) -> dict[str, np.ndarray]:
     """The components of the case's sea: ``frequency`` (Hz), ``amplitude`` (m), ``heading`` and
     ``phase`` (rad); the variance of the sea is ``sum(amplitude**2) / 2``."""
-    loaded = _case(case)
-    with loaded.naming_the_file():
-        return dict(_native.wave_components(loaded.native()))
+    return dict(_case(case).core(_native.wave_components))
 
 
 def _window(dataset: xr.Dataset, window: Sequence[float] | None) -> xr.Dataset:
@@ -188,9 +184,7 @@ def rao(
     core's check, naming ``drag``). See docs/case-format.md.
     """
     frequency = _frequencies(frequencies)
-    loaded = _case(case)
-    with loaded.naming_the_file():
-        values = _native.rao(loaded.native(), 2.0 * np.pi * frequency, drag)
+    values = _case(case).core(_native.rao, 2.0 * np.pi * frequency, drag)
     return xr.DataArray(
         values,
         dims=("frequency", "dof"),

@@ -47,7 +47,9 @@ pub enum HydroError {
     #[error("the hull needs at least one section")]
     NoSections,
     /// Fewer Morison strips than hull sections: every section needs one strip at least.
-    #[error("strip_count = {strip_count} is below the number of hull sections ({sections})")]
+    #[error(
+        "hydrodynamics.strip_count = {strip_count} is below the number of hull sections ({sections})"
+    )]
     TooFewStrips {
         /// The requested total number of strips.
         strip_count: usize,
@@ -55,7 +57,7 @@ pub enum HydroError {
         sections: usize,
     },
     /// More Morison strips than [`MAXIMUM_STRIPS`](crate::morison::MAXIMUM_STRIPS).
-    #[error("strip_count = {strip_count} is above the maximum {maximum}")]
+    #[error("hydrodynamics.strip_count = {strip_count} is above the maximum {maximum}")]
     TooManyStrips {
         /// The requested total number of strips.
         strip_count: usize,

@@ -1138,21 +1138,15 @@ mod tests {
             IrregularSea::new(vec![component, bad], 100.0, 9.81),
             Err(HydroError::InvalidSea { field, .. }) if field == "waves component 1 amplitude"
         ));
-        // Amplitudes that add up past the depth are a sea like any other (module docs of
-        // `new`): finite kinematics below the trough of their phases' alignment.
+        // Amplitudes that add up past the depth are accepted (the doc comment of `new`): at
+        // half a period their trough is 120 m down in 100 m of water (the Morison loads of
+        // such a trough: `morison::tests::a_trough_below_the_seabed_wets_nothing`).
         let tall = Component {
             amplitude: 60.0,
             ..component
         };
         let sea = IrregularSea::new(vec![tall, tall], 100.0, 9.81).unwrap();
-        assert_eq!(sea.elevation(0.0, 0.0, 0.0), 120.0);
-        let deep = sea.kinematics(0.0, 0.0, -99.0, 0.0);
-        assert!(
-            deep.velocity
-                .iter()
-                .chain(deep.acceleration.iter())
-                .all(|v| v.is_finite())
-        );
+        assert!((sea.elevation(0.0, 0.0, 5.0) + 120.0).abs() < 1e-9);
         // Still water: no components is a calm sea.
         let calm = IrregularSea::new(Vec::new(), 100.0, 9.81).unwrap();
         assert_eq!(calm.elevation(1.0, 2.0, 3.0), 0.0);

@@ -9,7 +9,7 @@ pub fn extract_case(case: &Bound<'_, PyAny>) -> PyResult<CaseSpec> {
     pythonize::depythonize(case).map_err(|e| case_shape_error(&e))
 }
 
-/// The physically doubtful inputs of `case` (``Case.native()``): ``(field, message,
+/// The physically doubtful inputs of `case` (``Case.native()``): ``(field, reason,
 /// involves)`` triples, ``involves`` the other keys each was judged with, in the order of
 /// `spardyn_sim::plausibility` (microseconds of work: the GIL is kept).
 #[pyfunction]
@@ -19,6 +19,6 @@ pub fn case_warnings(
     let spec = extract_case(case)?;
     Ok(spardyn_sim::plausibility::warnings(&spec)
         .into_iter()
-        .map(|warning| (warning.field, warning.message, warning.involves))
+        .map(|warning| (warning.field, warning.reason, warning.involves))
         .collect())
 }

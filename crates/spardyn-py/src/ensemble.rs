@@ -42,6 +42,7 @@ pub fn ensemble<'py>(
         .iter()
         .map(|case| {
             extract_case(&case).map_err(|error| spardyn_sim::SimError::InvalidInput {
+                involves: Vec::new(),
                 field: "case".into(),
                 value: String::new(),
                 reason: error.to_string(),

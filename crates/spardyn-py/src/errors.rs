@@ -34,14 +34,14 @@ impl From<PyCoreErr> for PyErr {
             ErrorKind::Convergence => ConvergenceError::new_err(message),
             ErrorKind::Cancelled => PyKeyboardInterrupt::new_err(message),
         };
-        if let Some((field, reason, involves)) = error.field_and_reason() {
+        if let Some(named) = error.field_error() {
             Python::attach(|py| {
                 let value = exception.value(py);
                 // Setting an attribute on a fresh exception instance cannot fail; if it did,
                 // the exception would still carry the whole message.
-                let _ = value.setattr("field", field);
-                let _ = value.setattr("reason", reason);
-                let _ = value.setattr("involves", involves.to_vec());
+                let _ = value.setattr("field", named.field);
+                let _ = value.setattr("reason", named.reason);
+                let _ = value.setattr("involves", named.involves.to_vec());
             });
         }
         exception

@@ -9,6 +9,7 @@ use crate::errors::PyCoreErr;
 
 fn irregular_only() -> PyErr {
     PyCoreErr(spardyn_sim::SimError::InvalidInput {
+        involves: Vec::new(),
         field: "waves.kind".into(),
         value: "regular".into(),
         reason: "the case has regular waves, not a spectrum".into(),

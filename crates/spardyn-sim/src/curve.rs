@@ -44,6 +44,7 @@ pub fn line_profile(
 ) -> Result<Vec<(f64, f64)>, SimError> {
     if points_per_segment > MAXIMUM_PROFILE_POINTS {
         return Err(SimError::InvalidInput {
+            involves: Vec::new(),
             field: "points_per_segment".into(),
             value: points_per_segment.to_string(),
             reason: format!("must be at most {MAXIMUM_PROFILE_POINTS}"),

@@ -103,6 +103,7 @@ pub fn run_ensemble(
         .saturating_mul(7 * std::mem::size_of::<f64>());
     if bytes > MAXIMUM_HISTORY_BYTES {
         return Err(SimError::InvalidInput {
+            involves: Vec::new(),
             field: "histories".into(),
             value: format!("{members} members x {samples} samples"),
             reason: format!(
@@ -123,6 +124,7 @@ pub fn run_ensemble(
     };
     let results = parallelism.map(specs, &mut slots, |spec, (time, displacement)| {
         let spec = spec.as_ref().map_err(|error| SimError::InvalidInput {
+            involves: Vec::new(),
             field: "case".into(),
             value: String::new(),
             reason: error.to_string(),

@@ -4,16 +4,10 @@ use thiserror::Error;
 /// Anything that can go wrong building or running a case.
 #[derive(Debug, Error)]
 pub enum SimError {
-    /// A case field with a value the core cannot use.
+    /// A case field with a value the core cannot use, alone or with the other fields it was
+    /// judged with (`involves`: the hull and the water for a spar too heavy to float).
     #[error("{field}: {reason} (got {value})")]
     InvalidInput {
-        field: String,
-        value: String,
-        reason: String,
-    },
-    /// A case field whose value does not fit the others it is judged with (`involves`).
-    #[error("{field}: {reason} (got {value})")]
-    Inconsistent {
         field: String,
         value: String,
         reason: String,
@@ -59,6 +53,17 @@ pub enum SimError {
     SingularEffectiveStiffness { time: f64 },
 }
 
+/// An input error's key ([`SimError::field_error`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FieldError<'a> {
+    /// The dotted input key, e.g. `spar.weight`.
+    pub field: &'a str,
+    /// What is wrong with its value, the value included.
+    pub reason: String,
+    /// The other keys it was judged with.
+    pub involves: &'a [&'static str],
+}
+
 /// What kind of failure an error is, for front ends: bad input, a mooring line that cannot be
 /// solved, a solver that did not converge, or a cancelled run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -99,28 +104,30 @@ fn mooring_kind(error: &spardyn_mooring::MooringError) -> ErrorKind {
 }
 
 impl SimError {
-    /// The input key an input error names, what is wrong with its value, and the other keys
-    /// it was judged with, for a front end that can say which file set each key; `None` for
-    /// the other errors.
+    /// What an input error says about one input key, for a front end that can say which file
+    /// set each key; `None` for the other errors.
     #[must_use]
-    pub fn field_and_reason(&self) -> Option<(&str, String, &[&'static str])> {
+    pub fn field_error(&self) -> Option<FieldError<'_>> {
         match self {
             Self::InvalidInput {
                 field,
                 value,
                 reason,
-            } => Some((field, format!("{reason} (got {value})"), &[])),
-            Self::Inconsistent {
-                field,
-                value,
-                reason,
                 involves,
-            } => Some((field, format!("{reason} (got {value})"), involves)),
+            } => Some(FieldError {
+                field,
+                reason: format!("{reason} (got {value})"),
+                involves,
+            }),
             Self::Hydro(spardyn_hydro::HydroError::InvalidSea {
                 field,
                 value,
                 reason,
-            }) => Some((field, format!("{reason} (got {value})"), &[])),
+            }) => Some(FieldError {
+                field,
+                reason: format!("{reason} (got {value})"),
+                involves: &[],
+            }),
             _ => None,
         }
     }
@@ -128,10 +135,9 @@ impl SimError {
     #[must_use]
     pub fn kind(&self) -> ErrorKind {
         match self {
-            Self::InvalidInput { .. }
-            | Self::Inconsistent { .. }
-            | Self::MassNotPositiveDefinite
-            | Self::Hydro(_) => ErrorKind::Input,
+            Self::InvalidInput { .. } | Self::MassNotPositiveDefinite | Self::Hydro(_) => {
+                ErrorKind::Input
+            }
             Self::Mooring(error) => mooring_kind(error),
             Self::Load { source, .. } => source.kind(),
             Self::Cancelled => ErrorKind::Cancelled,
@@ -143,5 +149,31 @@ impl SimError {
             | Self::NonFinite { .. }
             | Self::SingularEffectiveStiffness { .. } => ErrorKind::Convergence,
         }
+    }
+}
+
+/// `x` to six significant digits for a message, in exponent form outside `[1e-4, 1e6)` (Rust
+/// writes `1e300` out in full and `1/3` to seventeen digits).
+#[must_use]
+pub fn shown(x: f64) -> String {
+    let rounded: f64 = format!("{x:.5e}").parse().unwrap_or(x);
+    if rounded == 0.0 || (1e-4..1e6).contains(&rounded.abs()) {
+        format!("{rounded}")
+    } else {
+        format!("{rounded:e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_shown_to_six_digits() {
+        assert_eq!(shown(66.666_666_666_666_67), "66.6667");
+        assert_eq!(shown(400.0), "400");
+        assert_eq!(shown(1e300), "1e300");
+        assert_eq!(shown(1.234_567_89e-300), "1.23457e-300");
+        assert_eq!(shown(0.0), "0");
     }
 }

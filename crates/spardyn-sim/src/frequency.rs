@@ -100,6 +100,7 @@ impl FromStr for Drag {
             "none" => Ok(Self::None),
             "linearized" => Ok(Self::Linearized),
             other => Err(SimError::InvalidInput {
+                involves: Vec::new(),
                 field: "drag".to_owned(),
                 value: other.to_owned(),
                 reason: "must be \"linearized\" or \"none\"".to_owned(),
@@ -345,6 +346,7 @@ fn check_frequency(omega: f64) -> Result<(), SimError> {
         Ok(())
     } else {
         Err(SimError::InvalidInput {
+            involves: Vec::new(),
             field: "frequencies".to_owned(),
             value: omega.to_string(),
             reason: "must be positive and finite".to_owned(),

@@ -81,16 +81,30 @@ pub struct Spar {
 }
 
 fn invalid(field: &str, value: impl std::fmt::Display, reason: &str) -> SimError {
+    judged_with(field, value, reason, &[])
+}
+
+/// [`invalid`] for a value judged with the other fields `involves`.
+fn judged_with(
+    field: &str,
+    value: impl std::fmt::Display,
+    reason: &str,
+    involves: &[&'static str],
+) -> SimError {
     SimError::InvalidInput {
         field: field.to_owned(),
         value: value.to_string(),
         reason: reason.to_owned(),
+        involves: involves.to_vec(),
     }
 }
 
 /// The smallest rotational entry `M_ii` (structural inertia plus added mass) the mass matrix
-/// may have, relative to its largest entry: below it the matrix is singular to working
-/// precision and the integrator cannot start (a yaw inertia given in the wrong unit).
+/// may have, relative to its largest entry (the scale the integrator's pivot test takes,
+/// whatever the entries' units): below it the matrix's condition number passes 1e9 and soon
+/// working precision (`6 eps`, where the integrator cannot start), so that DOF's acceleration
+/// is the others' rounding magnified. It catches a nearly zero inertia (the hull has no yaw
+/// added mass to hide it); a real spar's rotational entries are 1e-3 of its largest or more.
 const SMALLEST_RELATIVE_INERTIA: f64 = 1e-9;
 
 fn check_inertias(full_mass: &Matrix6<f64>, inertia: [f64; 3]) -> Result<(), SimError> {
@@ -104,7 +118,7 @@ fn check_inertias(full_mass: &Matrix6<f64>, inertia: [f64; 3]) -> Result<(), Sim
                 &format!(
                     "gives, with the added mass {:.6e} kg m2, a mass matrix entry of \
                      {entry:.6e} kg m2, at most {threshold:.6e} ({SMALLEST_RELATIVE_INERTIA:e} \
-                     of its largest entry): the mass matrix is singular to working precision",
+                     of its largest entry): the mass matrix is nearly singular",
                     entry - inertia[k]
                 ),
             ));
@@ -187,30 +201,40 @@ impl Spar {
             let pull = mooring.evaluate(&Vector6::zeros(), &mut state)?.force[2];
             weight = hydrostatics.buoyancy + pull;
             if weight <= 0.0 {
-                return Err(SimError::Inconsistent {
-                    field: "spar.imbalance".into(),
-                    value: "ballast".into(),
-                    reason: "the mooring pull exceeds the buoyancy".into(),
-                    involves: vec![
+                return Err(judged_with(
+                    "spar.imbalance",
+                    "ballast",
+                    "the mooring pull exceeds the buoyancy",
+                    &[
                         "mooring.initial_horizontal_force",
+                        "mooring.fairlead_angle",
+                        "mooring.segments",
                         "spar.draft",
+                        "spar.sections",
                         "site.water_density",
+                        "site.gravity",
                     ],
-                });
+                ));
             }
         }
         // The equilibrium solve would sink such a spar until its fairleads leave the water
         // (a mooring error that names the wrong cause).
         let whole_hull = site.water_density * site.gravity * hull.volume();
         if weight >= whole_hull {
-            return Err(SimError::Inconsistent {
-                field: "spar.weight".into(),
-                value: weight.to_string(),
-                reason: format!(
-                    "is at least the buoyancy of the whole hull ({whole_hull:.6e} N): the spar \
-                     cannot float"
+            let reason = format!(
+                "is at least the buoyancy of the whole hull ({whole_hull:.6e} N): the spar cannot \
+                 float"
+            );
+            let hull_and_water = ["spar.sections", "site.water_density", "site.gravity"];
+            return Err(match spec.spar.imbalance {
+                Imbalance::Sink => judged_with("spar.weight", weight, &reason, &hull_and_water),
+                // The weight is the one ballast gives (buoyancy plus mooring pull).
+                Imbalance::Ballast => judged_with(
+                    "spar.imbalance",
+                    "ballast",
+                    &format!("gives a weight of {weight:.6e} N, which {reason}"),
+                    &hull_and_water,
                 ),
-                involves: vec!["spar.sections", "site.water_density", "site.gravity"],
             });
         }
         let mass = weight / site.gravity;
@@ -605,9 +629,24 @@ mod tests {
         spec.site.water_density = 1e-6;
         assert!(matches!(
             Spar::build(&spec),
-            Err(SimError::Inconsistent { field, reason, involves, .. })
+            Err(SimError::InvalidInput { field, reason, involves, .. })
                 if field == "spar.weight" && reason.contains("cannot float")
                     && involves.contains(&"site.water_density")
+        ));
+    }
+
+    #[test]
+    fn a_mooring_pull_beyond_the_buoyancy_is_named_by_the_ballast() {
+        // Ballast makes the weight buoyancy + pull: a pull that exceeds the buoyancy leaves none.
+        let mut spec = paper_a();
+        spec.spar.imbalance = Imbalance::Ballast;
+        assert!(Spar::build(&spec).is_ok());
+        spec.site.water_density = 1e-3;
+        assert!(matches!(
+            Spar::build(&spec),
+            Err(SimError::InvalidInput { field, reason, involves, .. })
+                if field == "spar.imbalance" && reason.contains("exceeds the buoyancy")
+                    && involves.contains(&"mooring.initial_horizontal_force")
         ));
     }
 
@@ -632,7 +671,7 @@ mod tests {
                 assert!(matches!(
                     &result,
                     Err(SimError::InvalidInput { field: f, reason, .. })
-                        if *f == field && reason.contains("singular to working precision")
+                        if *f == field && reason.contains("nearly singular")
                 ));
             } else {
                 // Roll and pitch have the added mass of the hull about the CG.
@@ -645,6 +684,18 @@ mod tests {
                 yaw: inertia[2],
             };
             assert!(Spar::build(&tiny).is_ok(), "{name}");
+        }
+        // The threshold itself: the yaw entry (no added mass) on either side of 1e-9 of the
+        // largest entry.
+        let threshold = SMALLEST_RELATIVE_INERTIA * Spar::build(&spec).unwrap().mass.amax();
+        for (factor, builds) in [(0.99, false), (1.01, true)] {
+            let mut near = spec.clone();
+            near.spar.inertia = InertiaSpec::Given {
+                roll: solid[(3, 3)],
+                pitch: solid[(4, 4)],
+                yaw: factor * threshold,
+            };
+            assert_eq!(Spar::build(&near).is_ok(), builds, "{factor}");
         }
     }
 

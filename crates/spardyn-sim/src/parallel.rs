@@ -51,6 +51,7 @@ impl Parallelism {
     {
         if inputs.len() != outputs.len() {
             return Err(SimError::InvalidInput {
+                involves: Vec::new(),
                 field: "outputs".into(),
                 value: outputs.len().to_string(),
                 reason: format!("must hold one slot per member ({})", inputs.len()),
@@ -60,6 +61,7 @@ impl Parallelism {
         if let Some(threads) = self.threads {
             if threads == 0 {
                 return Err(SimError::InvalidInput {
+                    involves: Vec::new(),
                     field: "threads".into(),
                     value: "0".into(),
                     reason: "must be at least 1".into(),
@@ -68,6 +70,7 @@ impl Parallelism {
             builder = builder.num_threads(threads);
         }
         let pool = builder.build().map_err(|error| SimError::InvalidInput {
+            involves: Vec::new(),
             field: "threads".into(),
             value: format!("{:?}", self.threads),
             reason: error.to_string(),
@@ -106,6 +109,7 @@ mod tests {
         let run = |&i: &u64, out: &mut f64| {
             if i == 17 {
                 return Err(SimError::InvalidInput {
+                    involves: Vec::new(),
                     field: "i".into(),
                     value: i.to_string(),
                     reason: "odd one".into(),

@@ -20,6 +20,7 @@ use std::f64::consts::{PI, TAU};
 
 use spardyn_hydro::wavenumber;
 
+use crate::error::shown;
 use crate::sea::spectrum_of;
 use crate::spec::{CaseSpec, StartSpec, WaveKind};
 
@@ -30,7 +31,7 @@ pub struct CaseWarning {
     pub field: &'static str,
     /// The keys whose values made `field`'s doubtful (`waves.period` for a breaking height).
     pub involves: Vec<&'static str>,
-    pub message: String,
+    pub reason: String,
 }
 
 /// Miche's breaking steepness in deep water, `H_b / L` as `k h -> infinity`.
@@ -89,7 +90,8 @@ struct SeaState {
     /// `"the wave period"` or `"the peak period"`.
     period_name: &'static str,
     height_key: &'static str,
-    period_key: &'static str,
+    /// The keys the period comes from (a table's peak: its frequencies and its densities).
+    period_keys: &'static [&'static str],
 }
 
 fn sea_state(spec: &CaseSpec) -> Option<SeaState> {
@@ -100,31 +102,21 @@ fn sea_state(spec: &CaseSpec) -> Option<SeaState> {
             period: waves.period,
             period_name: "the wave period",
             height_key: "waves.height",
-            period_key: "waves.period",
+            period_keys: &["waves.period"],
         });
     }
     let spectrum = spectrum_of(waves).ok()??;
-    let (height_key, period_key) = match waves.kind {
-        WaveKind::Table => ("waves.densities", "waves.frequencies"),
-        _ => ("waves.significant_height", "waves.peak_period"),
+    let (height_key, period_keys): (_, &[_]) = match waves.kind {
+        WaveKind::Table => ("waves.densities", &["waves.frequencies", "waves.densities"]),
+        _ => ("waves.significant_height", &["waves.peak_period"]),
     };
     Some(SeaState {
         height: 4.0 * spectrum.variance().sqrt(),
         period: spectrum.peak_period(),
         period_name: "the peak period",
         height_key,
-        period_key,
+        period_keys,
     })
-}
-
-/// `x` to six significant digits, in exponent form outside `[1e-4, 1e6)`.
-fn shown(x: f64) -> String {
-    let rounded: f64 = format!("{x:.5e}").parse().unwrap_or(x);
-    if rounded == 0.0 || (1e-4..1e6).contains(&rounded.abs()) {
-        format!("{rounded}")
-    } else {
-        format!("{rounded:e}")
-    }
 }
 
 fn breaking_wave(spec: &CaseSpec) -> Option<CaseWarning> {
@@ -136,8 +128,8 @@ fn breaking_wave(spec: &CaseSpec) -> Option<CaseWarning> {
     let limit = breaking_height(waves.period, site.water_depth, site.gravity)?;
     (waves.height > limit).then(|| CaseWarning {
         field: "waves.height",
-        involves: vec!["waves.period", "site.water_depth"],
-        message: format!(
+        involves: vec!["waves.period", "site.water_depth", "site.gravity"],
+        reason: format!(
             "{} m is above the breaking height {} m of a {} s wave in {} m of water \
              (Miche: H = 0.142 L tanh(kh)): linear (Airy) kinematics do not describe it",
             shown(waves.height),
@@ -156,8 +148,8 @@ fn steep_sea(spec: &CaseSpec, sea: &SeaState) -> Option<CaseWarning> {
     let limit = steepness_limit(sea.period);
     (steepness > limit).then(|| CaseWarning {
         field: sea.height_key,
-        involves: vec![sea.period_key],
-        message: format!(
+        involves: [sea.period_keys, &["site.gravity"]].concat(),
+        reason: format!(
             "Hs = {} m at a {} s peak period is a significant steepness \
              2 pi Hs / (g Tp^2) = {}, above the {} of DNV-RP-C205 \
              (1/15 at Tp <= 8 s to 1/25 at Tp >= 15 s): such a sea breaks",
@@ -178,8 +170,8 @@ fn coarse_time_step(spec: &CaseSpec, sea: &SeaState) -> Option<CaseWarning> {
     let lengthening = period_lengthening(sea.period, step);
     (lengthening > LARGEST_PERIOD_ERROR).then(|| CaseWarning {
         field: "simulation.time_step",
-        involves: vec![sea.period_key],
-        message: format!(
+        involves: sea.period_keys.to_vec(),
+        reason: format!(
             "{} s leaves {} steps a period of {} s ({}): the Newmark average-acceleration \
              scheme lengthens that period by {} % ((omega dt / 2) / atan(omega dt / 2) - 1); \
              a step of {} s (T / 20) keeps it below 1 %",
@@ -199,7 +191,7 @@ fn window_in_ramp(spec: &CaseSpec) -> Option<CaseWarning> {
     (simulation.start == StartSpec::Ramp && start < simulation.ramp_duration).then(|| CaseWarning {
         field: "simulation.output_window",
         involves: vec!["simulation.ramp_duration"],
-        message: format!(
+        reason: format!(
             "starts at {} s, inside the {} s start-up ramp (simulation.ramp_duration): its \
              statistics include the growing wave",
             shown(start),

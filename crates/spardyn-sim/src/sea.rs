@@ -14,7 +14,7 @@ use spardyn_hydro::{
     IrregularSea, LineKinematics, Pressure, Spectrum, Spreading, WaveField, WithCurrent,
 };
 
-use crate::error::SimError;
+use crate::error::{SimError, shown};
 use crate::spec::{CaseSpec, CurrentProfileSpec, DiscretizationSpec, WaveKind, WavesSpec};
 
 /// The waves of a case.
@@ -89,18 +89,22 @@ pub fn components_of(waves: &WavesSpec) -> Result<Option<Vec<Component>>, SimErr
         return Ok(None);
     };
     let (default_lo, default_hi) = spectrum.default_range();
-    // One limit given against the other's default: the given one is what to change (a NaN
-    // goes on to the discretization's own check).
-    let beyond_default = |field: &str, value: f64, side: &str, default: f64| {
-        SimError::Hydro(spardyn_hydro::HydroError::InvalidSea {
+    // One limit given against the other's default: the given one is what to change, judged
+    // with what the default comes from (a NaN goes on to the discretization's own check).
+    let beyond_default =
+        |field: &str, value: f64, side: &str, default: f64| SimError::InvalidInput {
             field: field.into(),
-            value: value.to_string(),
+            value: shown(value),
             reason: format!(
-                "must be {side} the spectrum's default {default} Hz of the other limit: give \
-                 both waves.frequency_min and waves.frequency_max"
+                "must be {side} the spectrum's default {} Hz of the other limit: give both \
+                 waves.frequency_min and waves.frequency_max",
+                shown(default)
             ),
-        })
-    };
+            involves: match waves.kind {
+                WaveKind::Table => vec!["waves.frequencies"],
+                _ => vec!["waves.peak_period"],
+            },
+        };
     let frequency_range = match (waves.frequency_min, waves.frequency_max) {
         (None, None) => None,
         (Some(lo), None) if lo >= default_hi => {
@@ -175,4 +179,38 @@ pub fn sea_of(spec: &CaseSpec) -> Result<Sea, SimError> {
         site.water_depth,
     )?;
     Ok(WithCurrent { waves, current })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference::paper_a;
+
+    fn named(waves: &WavesSpec) -> Option<(String, Vec<&'static str>)> {
+        match components_of(waves) {
+            Err(SimError::InvalidInput {
+                field, involves, ..
+            }) => Some((field, involves)),
+            _ => None,
+        }
+    }
+
+    #[test]
+    fn one_frequency_limit_against_the_others_default_names_the_one_given() {
+        // JONSWAP at Tp = 12.5 s: the default range is [0.5, 4] / Tp = [0.04, 0.32] Hz.
+        let mut waves = paper_a().waves;
+        waves.kind = WaveKind::Jonswap;
+        (waves.significant_height, waves.peak_period) = (3.0, 12.5);
+        waves.frequency_min = Some(0.31);
+        assert!(components_of(&waves).is_ok());
+        waves.frequency_min = Some(0.32);
+        let expected = Some(("waves.frequency_min".into(), vec!["waves.peak_period"]));
+        assert_eq!(named(&waves), expected);
+        waves.frequency_min = None;
+        waves.frequency_max = Some(0.041);
+        assert!(components_of(&waves).is_ok());
+        waves.frequency_max = Some(0.04);
+        let expected = Some(("waves.frequency_max".into(), vec!["waves.peak_period"]));
+        assert_eq!(named(&waves), expected);
+    }
 }

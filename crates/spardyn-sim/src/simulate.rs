@@ -146,6 +146,7 @@ fn step_count(simulation: &SimulationSpec) -> usize {
 
 fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
     let bad = |field: &str, value: f64, reason: &str| SimError::InvalidInput {
+        involves: Vec::new(),
         field: format!("simulation.{field}"),
         value: value.to_string(),
         reason: reason.to_owned(),
@@ -320,6 +321,7 @@ fn integration_error(error: NewmarkError<SimError>, time: f64) -> SimError {
             SimError::SingularEffectiveStiffness { time }
         }
         NewmarkError::InvalidConfig { field, value } => SimError::InvalidInput {
+            involves: Vec::new(),
             field: format!("simulation.{field}"),
             value: value.to_string(),
             reason: "must be positive and finite".into(),

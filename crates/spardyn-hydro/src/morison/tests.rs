@@ -528,6 +528,42 @@ fn waterline_of_a_tilted_hull_lies_on_the_surface() {
 }
 
 #[test]
+fn a_trough_below_the_seabed_wets_nothing() {
+    // A sea whose trough goes below the seabed (an irregular sea's amplitudes may add up past
+    // the depth): nothing is wetted below the trough (no stretching integrates to z = 0
+    // whatever the surface), and the Wheeler map stays finite for a trough just above the keel.
+    let spar = PaperSpar::new(1.0, 2.0).unwrap();
+    let x = Vector6::zeros();
+    let flow = FluidKinematics {
+        velocity: Vector3::new(1.0, 0.0, 0.5),
+        acceleration: Vector3::new(0.3, 0.0, 0.1),
+        dynamic_pressure: 5.0,
+    };
+    let trough = |elevation| Uniform {
+        elevation,
+        kinematics: flow,
+    };
+    for stretching in [
+        Stretching::Wheeler,
+        Stretching::None,
+        Stretching::Extrapolation,
+    ] {
+        let m = model(&spar, 40, stretching, HeaveAddedMass::KeelDisk);
+        let below = loads_at(&m, &trough(-1.5 * WATER_DEPTH), 1.0, &x, &x);
+        if stretching == Stretching::None {
+            assert!(below.iter().all(|q| q.is_finite()), "{below}");
+        } else {
+            assert_eq!(below, Vector6::zeros(), "{stretching:?}");
+        }
+        let low = loads_at(&m, &trough(0.99 * -DRAFT), 1.0, &x, &x);
+        assert!(
+            low.iter().all(|q| q.is_finite()) && low[0] != 0.0,
+            "{stretching:?}: {low}"
+        );
+    }
+}
+
+#[test]
 fn degenerate_poses_give_finite_loads() {
     let spar = PaperSpar::new(1.0, 2.0).unwrap();
     let model = model(&spar, 40, Stretching::Wheeler, HeaveAddedMass::KeelDisk);

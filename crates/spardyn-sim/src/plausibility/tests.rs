@@ -37,7 +37,7 @@ fn a_wave_above_the_breaking_height_is_named() {
     assert_eq!(fields(&spec), ["waves.height"]);
     assert!(
         warnings(&spec)[0]
-            .message
+            .reason
             .contains("above the breaking height 34.6")
     );
 }
@@ -82,12 +82,12 @@ fn a_coarse_time_step_is_named() {
     assert!(fields(&spec).is_empty());
     spec.simulation.time_step = spec.waves.period / 10.0;
     assert_eq!(fields(&spec), ["simulation.time_step"]);
-    assert!(warnings(&spec)[0].message.contains("by 3.21 %"));
+    assert!(warnings(&spec)[0].reason.contains("by 3.21 %"));
     // Still water has no wave period to resolve.
     spec.waves.height = 0.0;
     assert!(fields(&spec).is_empty());
     spec.waves.height = 7.0;
-    // A parametric sea's peak period; a tabulated spectrum is not checked.
+    // A parametric sea's peak period.
     spec.waves.kind = WaveKind::Jonswap;
     spec.waves.significant_height = 3.0;
     spec.waves.peak_period = 8.0;
@@ -101,7 +101,10 @@ fn a_coarse_time_step_is_named() {
     spec.waves.frequencies = vec![0.05, 0.125, 0.3];
     spec.waves.densities = vec![0.0, 1.0, 0.0];
     assert_eq!(fields(&spec), ["simulation.time_step"]);
-    assert_eq!(warnings(&spec)[0].involves, ["waves.frequencies"]);
+    assert_eq!(
+        warnings(&spec)[0].involves,
+        ["waves.frequencies", "waves.densities"]
+    );
     spec.simulation.time_step = 8.0 / 20.0;
     assert!(fields(&spec).is_empty());
 }
@@ -120,16 +123,10 @@ fn a_tabulated_sea_is_judged_by_its_hs_and_tp() {
     assert!(fields(&spec).is_empty(), "{:?}", warnings(&spec));
     spec.waves.densities = vec![0.0, 1.001 * density_limit, 0.0];
     assert_eq!(fields(&spec), ["waves.densities"]);
-    assert_eq!(warnings(&spec)[0].involves, ["waves.frequencies"]);
-}
-
-#[test]
-fn numbers_are_shown_to_six_digits() {
-    assert_eq!(shown(66.666_666_666_666_67), "66.6667");
-    assert_eq!(shown(400.0), "400");
-    assert_eq!(shown(1e300), "1e300");
-    assert_eq!(shown(1.234_567_89e-300), "1.23457e-300");
-    assert_eq!(shown(0.0), "0");
+    assert_eq!(
+        warnings(&spec)[0].involves,
+        ["waves.frequencies", "waves.densities", "site.gravity"]
+    );
 }
 
 #[test]
