@@ -622,16 +622,31 @@ mod tests {
         assert_eq!(uncoupled[0], coupled[0]);
     }
 
+    /// Whether `spec` fails to build with an input error naming `field`, saying `says`, judged
+    /// with (at least) the keys `involving`.
+    fn fails_naming(spec: &CaseSpec, field: &str, says: &str, involving: &[&str]) -> bool {
+        matches!(
+            Spar::build(spec),
+            Err(SimError::InvalidInput { field: f, reason, involves, .. })
+                if f == field && reason.contains(says)
+                    && involving.iter().all(|key| involves.contains(key))
+        )
+    }
+
+    fn given([roll, pitch, yaw]: [f64; 3]) -> InertiaSpec {
+        InertiaSpec::Given { roll, pitch, yaw }
+    }
+
     #[test]
     fn a_spar_heavier_than_its_whole_hull_afloat_is_named() {
         // It was reported as a fairlead 24 km above the seabed, from the sinking equilibrium.
         let mut spec = paper_a();
         spec.site.water_density = 1e-6;
-        assert!(matches!(
-            Spar::build(&spec),
-            Err(SimError::InvalidInput { field, reason, involves, .. })
-                if field == "spar.weight" && reason.contains("cannot float")
-                    && involves.contains(&"site.water_density")
+        assert!(fails_naming(
+            &spec,
+            "spar.weight",
+            "cannot float",
+            &["site.water_density"]
         ));
     }
 
@@ -642,11 +657,12 @@ mod tests {
         spec.spar.imbalance = Imbalance::Ballast;
         assert!(Spar::build(&spec).is_ok());
         spec.site.water_density = 1e-3;
-        assert!(matches!(
-            Spar::build(&spec),
-            Err(SimError::InvalidInput { field, reason, involves, .. })
-                if field == "spar.imbalance" && reason.contains("exceeds the buoyancy")
-                    && involves.contains(&"mooring.initial_horizontal_force")
+        let pull = ["mooring.initial_horizontal_force"];
+        assert!(fails_naming(
+            &spec,
+            "spar.imbalance",
+            "exceeds the buoyancy",
+            &pull
         ));
     }
 
@@ -656,33 +672,21 @@ mod tests {
         // stiffness at t = 0; 1e-3 of the solid cylinder's still runs.
         let spec = paper_a();
         let solid = Spar::build(&spec).unwrap().structural_mass;
+        let solid = [3, 4, 5].map(|i| solid[(i, i)]);
         for (k, name) in ["roll", "pitch", "yaw"].into_iter().enumerate() {
-            let mut inertia = [3, 4, 5].map(|i| solid[(i, i)]);
-            inertia[k] = 1e-6;
             let mut tiny = spec.clone();
-            tiny.spar.inertia = InertiaSpec::Given {
-                roll: inertia[0],
-                pitch: inertia[1],
-                yaw: inertia[2],
-            };
-            let result = Spar::build(&tiny);
+            let mut inertia = solid;
+            inertia[k] = 1e-6;
+            tiny.spar.inertia = given(inertia);
             if name == "yaw" {
                 let field = format!("spar.inertia.{name}");
-                assert!(matches!(
-                    &result,
-                    Err(SimError::InvalidInput { field: f, reason, .. })
-                        if *f == field && reason.contains("nearly singular")
-                ));
+                assert!(fails_naming(&tiny, &field, "nearly singular", &[]));
             } else {
                 // Roll and pitch have the added mass of the hull about the CG.
-                assert!(result.is_ok(), "{name}: {result:?}");
+                assert!(Spar::build(&tiny).is_ok(), "{name}");
             }
-            inertia[k] = 1e-3 * solid[(3 + k, 3 + k)];
-            tiny.spar.inertia = InertiaSpec::Given {
-                roll: inertia[0],
-                pitch: inertia[1],
-                yaw: inertia[2],
-            };
+            inertia[k] = 1e-3 * solid[k];
+            tiny.spar.inertia = given(inertia);
             assert!(Spar::build(&tiny).is_ok(), "{name}");
         }
         // The threshold itself: the yaw entry (no added mass) on either side of 1e-9 of the
@@ -690,11 +694,7 @@ mod tests {
         let threshold = SMALLEST_RELATIVE_INERTIA * Spar::build(&spec).unwrap().mass.amax();
         for (factor, builds) in [(0.99, false), (1.01, true)] {
             let mut near = spec.clone();
-            near.spar.inertia = InertiaSpec::Given {
-                roll: solid[(3, 3)],
-                pitch: solid[(4, 4)],
-                yaw: factor * threshold,
-            };
+            near.spar.inertia = given([solid[0], solid[1], factor * threshold]);
             assert_eq!(Spar::build(&near).is_ok(), builds, "{factor}");
         }
     }
