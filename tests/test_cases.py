@@ -604,7 +604,7 @@ def test_checks_across_fields_blame_the_last_setter_and_say_where_each_came_from
     error = case_error(lambda: load_case("paper-A", ["spar.sections[0].length=150"]))
     assert (error.file, error.field) == ("shipped:paper-A", "spar.draft")
     assert error.reason.endswith("(spar.draft set in shipped:paper-A; spar.sections set by an override)")
-    # A key reset to its default by an override (None) is the default, not "set by an override".
+    # A key an override unset (None, back to its default) is said to be so, not "set".
     error = case_error(
         lambda: load_case(
             "paper-A",
@@ -612,7 +612,12 @@ def test_checks_across_fields_blame_the_last_setter_and_say_where_each_came_from
         )
     )
     assert error.field == "simulation.ramp_duration"
-    assert error.reason.endswith("(simulation.ramp_duration is the default; simulation.duration set by an override)")
+    assert error.reason.endswith("(simulation.ramp_duration unset by an override; simulation.duration set by an override)")
+    # A required key of an array entry unset by an override: the override, not the file.
+    (tmp_path / "plain.toml").write_text('extends = "paper-A"\n')
+    error = case_error(lambda: load_case(tmp_path / "plain.toml", {"mooring.segments[1].length": None}))
+    assert (error.file, error.field) == (str(tmp_path / "plain.toml"), "mooring.segments[1].length")
+    assert error.reason.endswith("(unset by an override)")
     # A default against a value given, and both given in one file (no notes).
     text = PAPER_A.to_toml().replace("duration = 3600.0", "duration = 100.0")
     text = text.replace("output_window = [2400.0, 3600.0]", "output_window = [0.0, 100.0]")

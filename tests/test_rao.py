@@ -196,3 +196,8 @@ def test_frequencies_take_any_array_like_and_name_a_bad_shape() -> None:
     assert spardyn.rao(_no_drag("paper-A"), 0.08).shape == (1, 6)
     with pytest.raises(InputError, match=r"frequencies: must be a 1-D array, got shape \(2, 4\)"):
         spardyn.spectra.target_spectrum(case, f.reshape(2, 4))
+    # Named in Hz, as given (the core, handed 2 pi f, said "got -0.5026548245743669").
+    with pytest.raises(InputError, match=r"^frequencies\[1\]: must be positive and finite \(Hz\), got -0.08$"):
+        spardyn.rao("paper-A", [0.05, -0.08])
+    with pytest.raises(InputError, match=r"^frequencies\[0\]: must be finite \(Hz\), got nan$"):
+        spardyn.spectra.target_spectrum(case, [np.nan])

@@ -227,7 +227,7 @@ def test_core_input_errors_about_a_key_name_the_file_that_set_it(tmp_path: Path)
     path.write_text('extends = "paper-A"\n[spar.inertia]\nroll = 1.0e12\npitch = 1.0e12\nyaw = 1.0e-6\n')
     error = _case_error(lambda: spardyn.periods(spardyn.load_case(path)))
     assert (error.file, error.field) == (str(path), "spar.inertia.yaw")
-    assert "nearly singular (got 0.000001)" in error.reason
+    assert "nearly singular (got 1e-6)" in error.reason
     assert isinstance(error.__cause__, InputError) and error.__cause__.field == "spar.inertia.yaw"
 
     error = _case_error(lambda: spardyn.simulate("paper-A", {**SHORT, "spar.weight": 1.0e10}))
@@ -432,8 +432,14 @@ def test_an_independent_numpy_implementation_gives_the_same_response() -> None:
 def test_runaway_records_are_input_errors_not_aborts() -> None:
     # 2e10 samples: the histories were allocated (and the process aborted) before the core
     # counted the steps.
-    with pytest.raises(InputError, match=r"simulation\.duration: more than 1e7 time steps .* \(got 1000000000\)"):
+    with pytest.raises(InputError, match=r"simulation\.duration: more than 1e7 time steps .* \(got 1e9\)"):
         spardyn.simulate("paper-A", {"simulation.duration": 1e9})
+    # 3.6e19 steps overflowed the sample count (a PanicException); the override is named.
+    with pytest.raises(CaseError, match=r"more than 1e7 time steps") as caught:
+        spardyn.simulate("paper-A", {"simulation.time_step": 1e-16})
+    assert caught.value.reason.endswith(
+        "(simulation.duration set in shipped:paper-A; simulation.time_step set by an override)"
+    )
 
 
 def test_the_core_checks_what_the_case_files_check() -> None:

@@ -701,6 +701,7 @@ def _check_simulation(data: Mapping[str, Any]) -> None:
 _KEY = r"[A-Za-z0-9_-]+"
 _PATH = re.compile(rf"{_KEY}(?:\[\d+\])*(?:\.{_KEY}(?:\[\d+\])*)*")
 _OVERRIDE = "override"  # provenance of a value set by an override
+_UNSET = "unset"  # provenance of a key an override removed (``None``: back to its default)
 
 
 def _parse_path(text: str) -> _KeyPath | None:
@@ -849,15 +850,13 @@ def _leaves(table: Mapping[str, Any], path: _KeyPath = ()) -> list[_KeyPath]:
     return out
 
 
-def _record(provenance: dict[_KeyPath, str], path: _KeyPath, source: str | None) -> None:
-    """Note that ``source`` set ``path`` (``None``: reset it to its default), forgetting the
-    records of whatever it replaced. The record of an array it sets one entry of stays: the
-    other entries are still that source's."""
+def _record(provenance: dict[_KeyPath, str], path: _KeyPath, source: str) -> None:
+    """Note that ``source`` set ``path``, forgetting the records of whatever it replaced. The
+    record of an array it sets one entry of stays: the other entries are still that source's."""
     for known in list(provenance):
         if known[: len(path)] == path:
             del provenance[known]
-    if source is not None:
-        provenance[path] = source
+    provenance[path] = source
 
 
 def _merge(parent: dict[str, Any], child: Mapping[str, Any]) -> dict[str, Any]:
@@ -970,7 +969,7 @@ class Case:
                 _apply(raw, path, value, source)
             except CaseError as error:
                 raise CaseError(source, error.field, f"cannot override: {error.reason}") from None
-            _record(provenance, path, None if value is None else _OVERRIDE)
+            _record(provenance, path, _UNSET if value is None else _OVERRIDE)
         try:
             data = _validate_node(_SCHEMA, raw, ())
             _cross_check(data)
@@ -1155,15 +1154,15 @@ def _case_error(error: _FieldError, provenance: Mapping[_KeyPath, str], source: 
             notes.get(path, f"{_format_path(path)} {_set_by(origin)}") for path, origin in origins.items()
         ]
         reason = f"{reason} ({'; '.join(described)})"
-    elif latest == _OVERRIDE:
-        reason = f"{reason} (set by an override)"
-    return CaseError(source if latest == _OVERRIDE else latest, _format_path(error.path), reason)
+    elif latest in (_OVERRIDE, _UNSET):
+        reason = f"{reason} ({_set_by(max(known))})"
+    return CaseError(source if latest in (_OVERRIDE, _UNSET) else latest, _format_path(error.path), reason)
 
 
 def _set_by(origin: tuple[int, str] | None) -> str:
     if origin is None:
         return "is the default"
-    return "set by an override" if origin[1] == _OVERRIDE else f"set in {origin[1]}"
+    return {_OVERRIDE: "set by an override", _UNSET: "unset by an override"}.get(origin[1], f"set in {origin[1]}")
 
 
 def load_case(name_or_path: str | Path, overrides: Sequence[str] | Mapping[str, Any] = ()) -> Case:

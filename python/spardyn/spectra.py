@@ -46,11 +46,18 @@ def _case(case: Case | str) -> Case:
     return case if isinstance(case, Case) else load_case(case)
 
 
-def _frequencies(frequencies: Sequence[float] | np.ndarray | float) -> np.ndarray:
-    """``frequencies`` as the core takes them: a contiguous 1-D float array (a scalar is one)."""
+def _frequencies(frequencies: Sequence[float] | np.ndarray | float, *, positive: bool = False) -> np.ndarray:
+    """``frequencies`` (Hz) as the core takes them: a contiguous 1-D array of finite floats (a
+    scalar is one), each above zero if ``positive``; else an InputError naming the first bad one
+    in Hz (the core, given angular frequencies, would name it in rad/s)."""
     values = np.ascontiguousarray(np.atleast_1d(np.asarray(frequencies, dtype=float)))
     if values.ndim != 1:
         raise InputError(f"frequencies: must be a 1-D array, got shape {values.shape}")
+    bad = ~np.isfinite(values) | ((values <= 0.0) if positive else False)
+    if bad.any():
+        index = int(np.flatnonzero(bad)[0])
+        kind = "positive and finite" if positive else "finite"
+        raise InputError(f"frequencies[{index}]: must be {kind} (Hz), got {float(values[index])!r}")
     return values
 
 
@@ -183,7 +190,7 @@ def rao(
     (the RAO of ``Cd = 0``); any other value raises :class:`spardyn.errors.InputError` (the
     core's check, naming ``drag``). See docs/case-format.md.
     """
-    frequency = _frequencies(frequencies)
+    frequency = _frequencies(frequencies, positive=True)
     values = _case(case).core(_native.rao, 2.0 * np.pi * frequency, drag)
     return xr.DataArray(
         values,

@@ -97,6 +97,45 @@ pub enum HydroError {
     },
 }
 
+impl HydroError {
+    /// The input an error about one input names, and what is wrong with its value (the value
+    /// included); `None` for the others.
+    #[must_use]
+    pub fn field_and_reason(&self) -> Option<(&str, String)> {
+        match self {
+            Self::NotPositive { field, value } => {
+                Some((field, format!("must be positive and finite (got {value})")))
+            }
+            Self::BelowMinimum {
+                field,
+                value,
+                minimum,
+            } => Some((
+                field,
+                format!("must be finite and at least {minimum} (got {value})"),
+            )),
+            Self::OutOfRange {
+                field,
+                value,
+                lower,
+                upper,
+            } => Some((
+                field,
+                format!("must lie strictly between {lower} and {upper} (got {value})"),
+            )),
+            Self::NotFinite { field, value } => {
+                Some((field, format!("must be finite (got {value})")))
+            }
+            Self::InvalidSea {
+                field,
+                value,
+                reason,
+            } => Some((field, format!("{reason} (got {value})"))),
+            _ => None,
+        }
+    }
+}
+
 /// `Ok(value)` if `value` is positive and finite, else [`HydroError::NotPositive`].
 pub(crate) fn positive(field: impl Into<String>, value: f64) -> Result<f64, HydroError> {
     if value.is_finite() && value > 0.0 {

@@ -228,12 +228,12 @@ impl AiryWave {
         water_depth: f64,
         gravity: f64,
     ) -> Result<Self, HydroError> {
-        positive("period", period)?;
+        positive("waves.period", period)?;
         positive("water_depth", water_depth)?;
         positive("gravity", gravity)?;
         finite("heading", heading_rad)?;
         if height != 0.0 {
-            strictly_between("height", height, 0.0, 2.0 * water_depth)?;
+            strictly_between("waves.height", height, 0.0, 2.0 * water_depth)?;
         }
         let omega = std::f64::consts::TAU / period;
         let k = wavenumber(omega, water_depth, gravity)?;
@@ -758,9 +758,18 @@ mod tests {
             ) => field,
             other => panic!("unexpected {other:?}"),
         };
-        assert_eq!(name(AiryWave::new(7.0, 0.0, 0.0, 914.4, 9.81)), "period");
-        assert_eq!(name(AiryWave::new(-7.0, 12.5, 0.0, 914.4, 9.81)), "height");
-        assert_eq!(name(AiryWave::new(30.0, 12.5, 0.0, 10.0, 9.81)), "height");
+        assert_eq!(
+            name(AiryWave::new(7.0, 0.0, 0.0, 914.4, 9.81)),
+            "waves.period"
+        );
+        assert_eq!(
+            name(AiryWave::new(-7.0, 12.5, 0.0, 914.4, 9.81)),
+            "waves.height"
+        );
+        assert_eq!(
+            name(AiryWave::new(30.0, 12.5, 0.0, 10.0, 9.81)),
+            "waves.height"
+        );
         assert_eq!(
             name(AiryWave::new(7.0, 12.5, f64::NAN, 914.4, 9.81)),
             "heading"

@@ -119,13 +119,9 @@ impl SimError {
                 reason: format!("{reason} (got {value})"),
                 involves,
             }),
-            Self::Hydro(spardyn_hydro::HydroError::InvalidSea {
+            Self::Hydro(error) => error.field_and_reason().map(|(field, reason)| FieldError {
                 field,
-                value,
                 reason,
-            }) => Some(FieldError {
-                field,
-                reason: format!("{reason} (got {value})"),
                 involves: &[],
             }),
             _ => None,
@@ -149,6 +145,42 @@ impl SimError {
             | Self::NonFinite { .. }
             | Self::SingularEffectiveStiffness { .. } => ErrorKind::Convergence,
         }
+    }
+}
+
+/// A value as an error message shows it: a number to six significant digits ([`shown`]),
+/// anything else as it displays.
+pub trait Shown {
+    fn shown(&self) -> String;
+}
+
+impl Shown for f64 {
+    fn shown(&self) -> String {
+        shown(*self)
+    }
+}
+
+impl Shown for usize {
+    fn shown(&self) -> String {
+        self.to_string()
+    }
+}
+
+impl Shown for &str {
+    fn shown(&self) -> String {
+        (*self).to_owned()
+    }
+}
+
+impl Shown for String {
+    fn shown(&self) -> String {
+        self.clone()
+    }
+}
+
+impl Shown for &String {
+    fn shown(&self) -> String {
+        (*self).clone()
     }
 }
 

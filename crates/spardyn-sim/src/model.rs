@@ -28,7 +28,7 @@ use spardyn_mooring::{
 };
 
 use crate::damping::{modal_damping, rayleigh_damping};
-use crate::error::SimError;
+use crate::error::{Shown, SimError, shown};
 use crate::modal::{Modes, diagonal_periods, modes};
 use crate::sea::{Sea, Waves, sea_of};
 use crate::spec::{
@@ -80,20 +80,20 @@ pub struct Spar {
     pub modes: Modes,
 }
 
-fn invalid(field: &str, value: impl std::fmt::Display, reason: &str) -> SimError {
+fn invalid(field: &str, value: impl Shown, reason: &str) -> SimError {
     judged_with(field, value, reason, &[])
 }
 
 /// [`invalid`] for a value judged with the other fields `involves`.
 fn judged_with(
     field: &str,
-    value: impl std::fmt::Display,
+    value: impl Shown,
     reason: &str,
     involves: &[&'static str],
 ) -> SimError {
     SimError::InvalidInput {
         field: field.to_owned(),
-        value: value.to_string(),
+        value: value.shown(),
         reason: reason.to_owned(),
         involves: involves.to_vec(),
     }
@@ -116,10 +116,12 @@ fn check_inertias(full_mass: &Matrix6<f64>, inertia: [f64; 3]) -> Result<(), Sim
                 &format!("spar.inertia.{name}"),
                 inertia[k],
                 &format!(
-                    "gives, with the added mass {:.6e} kg m2, a mass matrix entry of \
-                     {entry:.6e} kg m2, at most {threshold:.6e} ({SMALLEST_RELATIVE_INERTIA:e} \
-                     of its largest entry): the mass matrix is nearly singular",
-                    entry - inertia[k]
+                    "gives, with the added mass {} kg m2, a mass matrix entry of {} kg m2, at \
+                     most {} ({SMALLEST_RELATIVE_INERTIA:e} of its largest entry): the mass \
+                     matrix is nearly singular",
+                    shown(entry - inertia[k]),
+                    shown(entry),
+                    shown(threshold)
                 ),
             ));
         }
@@ -222,8 +224,8 @@ impl Spar {
         let whole_hull = site.water_density * site.gravity * hull.volume();
         if weight >= whole_hull {
             let reason = format!(
-                "is at least the buoyancy of the whole hull ({whole_hull:.6e} N): the spar cannot \
-                 float"
+                "is at least the buoyancy of the whole hull ({} N): the spar cannot float",
+                shown(whole_hull)
             );
             let hull_and_water = ["spar.sections", "site.water_density", "site.gravity"];
             return Err(match spec.spar.imbalance {
@@ -232,7 +234,7 @@ impl Spar {
                 Imbalance::Ballast => judged_with(
                     "spar.imbalance",
                     "ballast",
-                    &format!("gives a weight of {weight:.6e} N, which {reason}"),
+                    &format!("gives a weight of {} N, which {reason}", shown(weight)),
                     &hull_and_water,
                 ),
             });

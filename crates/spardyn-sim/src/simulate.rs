@@ -9,7 +9,7 @@ use spardyn_newmark::{
     IterationScheme, Load, Newmark, NewmarkConfig, NewmarkError, StructuralSystem,
 };
 
-use crate::error::SimError;
+use crate::error::{SimError, shown};
 use crate::model::Spar;
 use crate::spec::{CaseSpec, InitialPosition, IterationSpec, SimulationSpec, StartSpec};
 use crate::summary::{Summary, SummaryAccumulator};
@@ -129,10 +129,11 @@ pub struct Monitor<'a> {
     pub cancel: Option<&'a AtomicBool>,
 }
 
-/// Number of samples (steps + 1) of a run.
+/// Number of samples (steps + 1) of a run; `usize::MAX` past it (a step of 1e-16 s: the run
+/// itself refuses more than [`MAXIMUM_STEPS`]).
 #[must_use]
 pub fn sample_count(simulation: &SimulationSpec) -> usize {
-    step_count(simulation) + 1
+    step_count(simulation).saturating_add(1)
 }
 
 fn step_count(simulation: &SimulationSpec) -> usize {
@@ -145,12 +146,14 @@ fn step_count(simulation: &SimulationSpec) -> usize {
 }
 
 fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
-    let bad = |field: &str, value: f64, reason: &str| SimError::InvalidInput {
-        involves: Vec::new(),
-        field: format!("simulation.{field}"),
-        value: value.to_string(),
-        reason: reason.to_owned(),
-    };
+    let judged =
+        |field: &str, value: f64, reason: &str, involves: &[&'static str]| SimError::InvalidInput {
+            involves: involves.to_vec(),
+            field: format!("simulation.{field}"),
+            value: shown(value),
+            reason: reason.to_owned(),
+        };
+    let bad = |field: &str, value: f64, reason: &str| judged(field, value, reason, &[]);
     let s = simulation;
     if !(s.time_step.is_finite() && s.time_step > 0.0) {
         return Err(bad("time_step", s.time_step, "must be positive and finite"));
@@ -163,10 +166,11 @@ fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
         ));
     }
     if step_count(s) > MAXIMUM_STEPS {
-        return Err(bad(
+        return Err(judged(
             "duration",
             s.duration,
             "more than 1e7 time steps (duration / time_step)",
+            &["simulation.time_step"],
         ));
     }
     if !(s.ramp_duration.is_finite() && s.ramp_duration >= 0.0) {
