@@ -172,18 +172,6 @@ impl Shown for &str {
     }
 }
 
-impl Shown for String {
-    fn shown(&self) -> String {
-        self.clone()
-    }
-}
-
-impl Shown for &String {
-    fn shown(&self) -> String {
-        (*self).clone()
-    }
-}
-
 /// `x` to six significant digits for a message, in exponent form outside `[1e-4, 1e6)` (Rust
 /// writes `1e300` out in full and `1/3` to seventeen digits).
 #[must_use]

@@ -136,7 +136,7 @@ fn matrix6(field: &str, rows: Option<&Vec<Vec<f64>>>) -> Result<Matrix6<f64>, Si
     if rows.len() != 6 || rows.iter().any(|r| r.len() != 6) {
         return Err(invalid(
             field,
-            format!("{} rows", rows.len()),
+            format!("{} rows", rows.len()).as_str(),
             "must be a 6x6 matrix",
         ));
     }
@@ -247,7 +247,7 @@ impl Spar {
             InertiaSpec::Named(name) => {
                 return Err(invalid(
                     "spar.inertia",
-                    name,
+                    name.as_str(),
                     "must be \"solid_cylinder\" or a {roll, pitch, yaw} table",
                 ));
             }
@@ -302,7 +302,7 @@ impl Spar {
                         if !(t1 > 0.0 && t2 > t1 && t2.is_finite()) {
                             return Err(invalid(
                                 "damping.rayleigh_periods",
-                                format!("[{t1}, {t2}]"),
+                                format!("[{}, {}]", shown(t1), shown(t2)).as_str(),
                                 "need 0 < T1 < T2",
                             ));
                         }
