@@ -131,3 +131,6 @@ def test_a_sweep_records_each_members_warnings_and_runs_them() -> None:
     summary = sweep_summary(ds)
     assert summary["warned"] == 1
     assert [w["index"] for w in summary["warnings"]] == [1]
+    # A dataset written before sweeps kept warnings has none to report.
+    older = sweep_summary(ds.drop_vars("warning"))
+    assert (older["warned"], older["warnings"]) == (0, [])

@@ -1146,17 +1146,18 @@ def _case_error(error: _FieldError, provenance: Mapping[_KeyPath, str], source: 
             origin = _origin(provenance, _DERIVED[path])
             notes[path] = f"{_format_path(path)} derived from {_format_path(_DERIVED[path])} {_set_by(origin)}"
         origins[path] = origin
-    known = [origin for origin in origins.values() if origin is not None]
-    latest = max(known)[1] if known else source
+    latest = max((origin for origin in origins.values() if origin is not None), default=None)
+    by_override = latest is not None and latest[1] in (_OVERRIDE, _UNSET)
     reason = error.reason
     if notes or len({origin[1] if origin else None for origin in origins.values()}) > 1:
         described = [
             notes.get(path, f"{_format_path(path)} {_set_by(origin)}") for path, origin in origins.items()
         ]
         reason = f"{reason} ({'; '.join(described)})"
-    elif latest in (_OVERRIDE, _UNSET):
-        reason = f"{reason} ({_set_by(max(known))})"
-    return CaseError(source if latest in (_OVERRIDE, _UNSET) else latest, _format_path(error.path), reason)
+    elif by_override:
+        reason = f"{reason} ({_set_by(latest)})"
+    blamed = source if latest is None or by_override else latest[1]
+    return CaseError(blamed, _format_path(error.path), reason)
 
 
 def _set_by(origin: tuple[int, str] | None) -> str:

@@ -969,6 +969,14 @@ def _parameters_of(dataset: xr.Dataset, flat_members: Sequence[int]) -> list[dic
     return out
 
 
+def _warned(dataset: xr.Dataset) -> tuple[np.ndarray, np.ndarray]:
+    """Each member's ``warning`` (flat, C order; empty for a dataset written before sweeps kept
+    them) and the flat indices of the members that have one."""
+    status = _flat(dataset, "status")
+    warning = _flat(dataset, "warning") if "warning" in dataset else np.full(status.size, "", dtype=object)
+    return warning, np.flatnonzero(warning != "")
+
+
 def sweep_summary(dataset: xr.Dataset) -> dict[str, Any]:
     """What ``spardyn sweep --json`` prints of a sweep's dataset: ``members``, ``ok``,
     ``failed`` (counts), ``wall_seconds``, ``threads``, the member ``dimensions``, and
@@ -977,8 +985,7 @@ def sweep_summary(dataset: xr.Dataset) -> dict[str, Any]:
     (their ``warning``)."""
     status = _flat(dataset, "status")
     failed = np.flatnonzero(status != "ok")
-    warning = _flat(dataset, "warning") if "warning" in dataset else np.full(status.size, "")
-    warned = np.flatnonzero(warning != "")
+    warning, warned = _warned(dataset)
     kinds, messages = _flat(dataset, "error_kind"), _flat(dataset, "message")
     return {
         "base": dataset.attrs.get("base_case"),
@@ -1072,8 +1079,7 @@ def sweep_table(dataset: xr.Dataset) -> str:
 
 def _report_warnings(dataset: xr.Dataset) -> None:
     """One line on stderr for the members with physically doubtful input, naming the first."""
-    warning = _flat(dataset, "warning")
-    warned = np.flatnonzero(warning != "")
+    warning, warned = _warned(dataset)
     if len(warned):
         first = int(warned[0])
         print(

@@ -99,40 +99,22 @@ pub enum HydroError {
 
 impl HydroError {
     /// The input an error about one input names, and what is wrong with its value (the value
-    /// included); `None` for the others.
+    /// included, as `must be positive and finite (got -1)`); `None` for the others. Read off
+    /// the message, `{field} = {value} {requirement}`, so that each requirement is worded once.
     #[must_use]
     pub fn field_and_reason(&self) -> Option<(&str, String)> {
-        match self {
-            Self::NotPositive { field, value } => {
-                Some((field, format!("must be positive and finite (got {value})")))
-            }
-            Self::BelowMinimum {
-                field,
-                value,
-                minimum,
-            } => Some((
-                field,
-                format!("must be finite and at least {minimum} (got {value})"),
-            )),
-            Self::OutOfRange {
-                field,
-                value,
-                lower,
-                upper,
-            } => Some((
-                field,
-                format!("must lie strictly between {lower} and {upper} (got {value})"),
-            )),
-            Self::NotFinite { field, value } => {
-                Some((field, format!("must be finite (got {value})")))
-            }
-            Self::InvalidSea {
-                field,
-                value,
-                reason,
-            } => Some((field, format!("{reason} (got {value})"))),
-            _ => None,
-        }
+        let (field, value) = match self {
+            Self::NotPositive { field, value }
+            | Self::BelowMinimum { field, value, .. }
+            | Self::OutOfRange { field, value, .. }
+            | Self::NotFinite { field, value } => (field, value.to_string()),
+            Self::InvalidSea { field, value, .. } => (field, value.clone()),
+            _ => return None,
+        };
+        let message = self.to_string();
+        let requirement = message.strip_prefix(&format!("{field} = {value}"))?;
+        let requirement = requirement.trim_start_matches([':', ' ']);
+        Some((field, format!("{requirement} (got {value})")))
     }
 }
 
@@ -193,5 +175,53 @@ pub(crate) fn finite(field: impl Into<String>, value: f64) -> Result<f64, HydroE
             field: field.into(),
             value,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_field_and_reason_of_each_input_error() {
+        let cases = [
+            (
+                positive("waves.period", -1.0),
+                "waves.period",
+                "must be positive and finite (got -1)",
+            ),
+            (
+                at_least("waves.gamma", 0.5, 1.0),
+                "waves.gamma",
+                "must be finite and at least 1 (got 0.5)",
+            ),
+            (
+                strictly_between("waves.height", 2000.0, 0.0, 1828.8),
+                "waves.height",
+                "must lie strictly between 0 and 1828.8 (got 2000)",
+            ),
+            (
+                finite("heading", f64::NAN),
+                "heading",
+                "must be finite (got NaN)",
+            ),
+        ];
+        for (error, field, reason) in cases {
+            let error = error.unwrap_err();
+            assert_eq!(error.field_and_reason(), Some((field, reason.to_owned())));
+        }
+        let sea = HydroError::InvalidSea {
+            field: "waves.frequency_min".into(),
+            value: "0.5".into(),
+            reason: "the spectrum has no energy".into(),
+        };
+        assert_eq!(
+            sea.field_and_reason(),
+            Some((
+                "waves.frequency_min",
+                "the spectrum has no energy (got 0.5)".into()
+            ))
+        );
+        assert_eq!(HydroError::NoSections.field_and_reason(), None);
     }
 }

@@ -41,11 +41,8 @@ pub fn ensemble<'py>(
     let specs: Vec<_> = cases
         .iter()
         .map(|case| {
-            extract_case(&case).map_err(|error| spardyn_sim::SimError::InvalidInput {
-                involves: Vec::new(),
-                field: "case".into(),
-                value: String::new(),
-                reason: error.to_string(),
+            extract_case(&case).map_err(|error| {
+                spardyn_sim::SimError::invalid_input("case", "", error.to_string(), &[])
             })
         })
         .collect();

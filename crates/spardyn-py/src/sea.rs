@@ -8,12 +8,12 @@ use crate::case::extract_case;
 use crate::errors::PyCoreErr;
 
 fn irregular_only() -> PyErr {
-    PyCoreErr(spardyn_sim::SimError::InvalidInput {
-        involves: Vec::new(),
-        field: "waves.kind".into(),
-        value: "regular".into(),
-        reason: "the case has regular waves, not a spectrum".into(),
-    })
+    PyCoreErr(spardyn_sim::SimError::invalid_input(
+        "waves.kind",
+        "regular",
+        "the case has regular waves, not a spectrum",
+        &[],
+    ))
     .into()
 }
 

@@ -43,12 +43,12 @@ pub fn line_profile(
     points_per_segment: usize,
 ) -> Result<Vec<(f64, f64)>, SimError> {
     if points_per_segment > MAXIMUM_PROFILE_POINTS {
-        return Err(SimError::InvalidInput {
-            involves: Vec::new(),
-            field: "points_per_segment".into(),
-            value: points_per_segment.to_string(),
-            reason: format!("must be at most {MAXIMUM_PROFILE_POINTS}"),
-        });
+        return Err(SimError::invalid_input(
+            "points_per_segment",
+            points_per_segment,
+            format!("must be at most {MAXIMUM_PROFILE_POINTS}"),
+            &[],
+        ));
     }
     let (initial, _) = build_mooring_of(spec)?;
     let solution = initial.line.solve(

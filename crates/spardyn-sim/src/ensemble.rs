@@ -102,16 +102,16 @@ pub fn run_ensemble(
         .saturating_mul(samples)
         .saturating_mul(7 * std::mem::size_of::<f64>());
     if bytes > MAXIMUM_HISTORY_BYTES {
-        return Err(SimError::InvalidInput {
-            involves: Vec::new(),
-            field: "histories".into(),
-            value: format!("{members} members x {samples} samples"),
-            reason: format!(
+        return Err(SimError::invalid_input(
+            "histories",
+            format!("{members} members x {samples} samples").as_str(),
+            format!(
                 "would need {:.1} GiB (at most {} GiB): use the summary mode or fewer, shorter members",
                 bytes as f64 / f64::from(1u32 << 30),
                 MAXIMUM_HISTORY_BYTES >> 30
             ),
-        });
+            &[],
+        ));
     }
     let mut time = vec![f64::NAN; members * samples];
     let mut displacement = vec![f64::NAN; members * samples * 6];
@@ -123,12 +123,9 @@ pub fn run_ensemble(
         (0..members).map(|_| (&mut [][..], &mut [][..])).collect()
     };
     let results = parallelism.map(specs, &mut slots, |spec, (time, displacement)| {
-        let spec = spec.as_ref().map_err(|error| SimError::InvalidInput {
-            involves: Vec::new(),
-            field: "case".into(),
-            value: String::new(),
-            reason: error.to_string(),
-        })?;
+        let spec = spec
+            .as_ref()
+            .map_err(|error| SimError::invalid_input("case", "", error.to_string(), &[]))?;
         let spar = Spar::build(spec)?;
         let monitor = Monitor {
             steps: None,

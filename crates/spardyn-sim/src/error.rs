@@ -104,6 +104,22 @@ fn mooring_kind(error: &spardyn_mooring::MooringError) -> ErrorKind {
 }
 
 impl SimError {
+    /// [`SimError::InvalidInput`]: `field`'s `value` (a number shown to six digits) is wrong for
+    /// `reason`, judged with the other fields `involves` (none for a value wrong on its own).
+    pub fn invalid_input(
+        field: impl Into<String>,
+        value: impl Shown,
+        reason: impl Into<String>,
+        involves: &[&'static str],
+    ) -> Self {
+        Self::InvalidInput {
+            field: field.into(),
+            value: value.shown(),
+            reason: reason.into(),
+            involves: involves.to_vec(),
+        }
+    }
+
     /// What an input error says about one input key, for a front end that can say which file
     /// set each key; `None` for the other errors.
     #[must_use]

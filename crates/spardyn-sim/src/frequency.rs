@@ -99,12 +99,12 @@ impl FromStr for Drag {
         match name {
             "none" => Ok(Self::None),
             "linearized" => Ok(Self::Linearized),
-            other => Err(SimError::InvalidInput {
-                involves: Vec::new(),
-                field: "drag".to_owned(),
-                value: other.to_owned(),
-                reason: "must be \"linearized\" or \"none\"".to_owned(),
-            }),
+            other => Err(SimError::invalid_input(
+                "drag",
+                other,
+                "must be \"linearized\" or \"none\"",
+                &[],
+            )),
         }
     }
 }
@@ -345,12 +345,12 @@ fn check_frequency(omega: f64) -> Result<(), SimError> {
     if omega.is_finite() && omega > 0.0 {
         Ok(())
     } else {
-        Err(SimError::InvalidInput {
-            involves: Vec::new(),
-            field: "frequencies".to_owned(),
-            value: omega.to_string(),
-            reason: "must be positive and finite".to_owned(),
-        })
+        Err(SimError::invalid_input(
+            "frequencies",
+            omega,
+            "must be positive and finite",
+            &[],
+        ))
     }
 }
 

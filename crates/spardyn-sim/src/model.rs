@@ -80,23 +80,9 @@ pub struct Spar {
     pub modes: Modes,
 }
 
+/// A value wrong on its own ([`SimError::invalid_input`]).
 fn invalid(field: &str, value: impl Shown, reason: &str) -> SimError {
-    judged_with(field, value, reason, &[])
-}
-
-/// [`invalid`] for a value judged with the other fields `involves`.
-fn judged_with(
-    field: &str,
-    value: impl Shown,
-    reason: &str,
-    involves: &[&'static str],
-) -> SimError {
-    SimError::InvalidInput {
-        field: field.to_owned(),
-        value: value.shown(),
-        reason: reason.to_owned(),
-        involves: involves.to_vec(),
-    }
+    SimError::invalid_input(field, value, reason, &[])
 }
 
 /// The smallest rotational entry `M_ii` (structural inertia plus added mass) the mass matrix
@@ -203,7 +189,7 @@ impl Spar {
             let pull = mooring.evaluate(&Vector6::zeros(), &mut state)?.force[2];
             weight = hydrostatics.buoyancy + pull;
             if weight <= 0.0 {
-                return Err(judged_with(
+                return Err(SimError::invalid_input(
                     "spar.imbalance",
                     "ballast",
                     "the mooring pull exceeds the buoyancy",
@@ -229,12 +215,14 @@ impl Spar {
             );
             let hull_and_water = ["spar.sections", "site.water_density", "site.gravity"];
             return Err(match spec.spar.imbalance {
-                Imbalance::Sink => judged_with("spar.weight", weight, &reason, &hull_and_water),
+                Imbalance::Sink => {
+                    SimError::invalid_input("spar.weight", weight, reason, &hull_and_water)
+                }
                 // The weight is the one ballast gives (buoyancy plus mooring pull).
-                Imbalance::Ballast => judged_with(
+                Imbalance::Ballast => SimError::invalid_input(
                     "spar.imbalance",
                     "ballast",
-                    &format!("gives a weight of {} N, which {reason}", shown(weight)),
+                    format!("gives a weight of {} N, which {reason}", shown(weight)),
                     &hull_and_water,
                 ),
             });

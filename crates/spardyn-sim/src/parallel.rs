@@ -50,30 +50,32 @@ impl Parallelism {
         F: Fn(&I, &mut O) -> Result<R, SimError> + Sync,
     {
         if inputs.len() != outputs.len() {
-            return Err(SimError::InvalidInput {
-                involves: Vec::new(),
-                field: "outputs".into(),
-                value: outputs.len().to_string(),
-                reason: format!("must hold one slot per member ({})", inputs.len()),
-            });
+            return Err(SimError::invalid_input(
+                "outputs",
+                outputs.len(),
+                format!("must hold one slot per member ({})", inputs.len()),
+                &[],
+            ));
         }
         let mut builder = rayon::ThreadPoolBuilder::new();
         if let Some(threads) = self.threads {
             if threads == 0 {
-                return Err(SimError::InvalidInput {
-                    involves: Vec::new(),
-                    field: "threads".into(),
-                    value: "0".into(),
-                    reason: "must be at least 1".into(),
-                });
+                return Err(SimError::invalid_input(
+                    "threads",
+                    0_usize,
+                    "must be at least 1",
+                    &[],
+                ));
             }
             builder = builder.num_threads(threads);
         }
-        let pool = builder.build().map_err(|error| SimError::InvalidInput {
-            involves: Vec::new(),
-            field: "threads".into(),
-            value: format!("{:?}", self.threads),
-            reason: error.to_string(),
+        let pool = builder.build().map_err(|error| {
+            SimError::invalid_input(
+                "threads",
+                format!("{:?}", self.threads).as_str(),
+                error.to_string(),
+                &[],
+            )
         })?;
         Ok(pool.install(|| {
             inputs
@@ -108,12 +110,12 @@ mod tests {
         let inputs: Vec<u64> = (0..200).collect();
         let run = |&i: &u64, out: &mut f64| {
             if i == 17 {
-                return Err(SimError::InvalidInput {
-                    involves: Vec::new(),
-                    field: "i".into(),
-                    value: i.to_string(),
-                    reason: "odd one".into(),
-                });
+                return Err(SimError::invalid_input(
+                    "i",
+                    i.to_string().as_str(),
+                    "odd one",
+                    &[],
+                ));
             }
             *out = (i as f64).sqrt();
             Ok(i * i)

@@ -91,20 +91,21 @@ pub fn components_of(waves: &WavesSpec) -> Result<Option<Vec<Component>>, SimErr
     let (default_lo, default_hi) = spectrum.default_range();
     // One limit given against the other's default: the given one is what to change, judged
     // with what the default comes from (a NaN goes on to the discretization's own check).
-    let beyond_default =
-        |field: &str, value: f64, side: &str, default: f64| SimError::InvalidInput {
-            field: field.into(),
-            value: shown(value),
-            reason: format!(
+    let beyond_default = |field: &str, value: f64, side: &str, default: f64| {
+        SimError::invalid_input(
+            field,
+            value,
+            format!(
                 "must be {side} the spectrum's default {} Hz of the other limit: give both \
                  waves.frequency_min and waves.frequency_max",
                 shown(default)
             ),
-            involves: match waves.kind {
-                WaveKind::Table => vec!["waves.frequencies"],
-                _ => vec!["waves.peak_period"],
+            match waves.kind {
+                WaveKind::Table => &["waves.frequencies"],
+                _ => &["waves.peak_period"],
             },
-        };
+        )
+    };
     let frequency_range = match (waves.frequency_min, waves.frequency_max) {
         (None, None) => None,
         (Some(lo), None) if lo >= default_hi => {

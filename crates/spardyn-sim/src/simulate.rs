@@ -9,7 +9,7 @@ use spardyn_newmark::{
     IterationScheme, Load, Newmark, NewmarkConfig, NewmarkError, StructuralSystem,
 };
 
-use crate::error::{SimError, shown};
+use crate::error::SimError;
 use crate::model::Spar;
 use crate::spec::{CaseSpec, InitialPosition, IterationSpec, SimulationSpec, StartSpec};
 use crate::summary::{Summary, SummaryAccumulator};
@@ -146,13 +146,9 @@ fn step_count(simulation: &SimulationSpec) -> usize {
 }
 
 fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
-    let judged =
-        |field: &str, value: f64, reason: &str, involves: &[&'static str]| SimError::InvalidInput {
-            involves: involves.to_vec(),
-            field: format!("simulation.{field}"),
-            value: shown(value),
-            reason: reason.to_owned(),
-        };
+    let judged = |field: &str, value: f64, reason: &str, involves: &[&'static str]| {
+        SimError::invalid_input(format!("simulation.{field}"), value, reason, involves)
+    };
     let bad = |field: &str, value: f64, reason: &str| judged(field, value, reason, &[]);
     let s = simulation;
     if !(s.time_step.is_finite() && s.time_step > 0.0) {
@@ -324,12 +320,12 @@ fn integration_error(error: NewmarkError<SimError>, time: f64) -> SimError {
         NewmarkError::SingularMass { time } | NewmarkError::SingularEffectiveStiffness { time } => {
             SimError::SingularEffectiveStiffness { time }
         }
-        NewmarkError::InvalidConfig { field, value } => SimError::InvalidInput {
-            involves: Vec::new(),
-            field: format!("simulation.{field}"),
-            value: value.to_string(),
-            reason: "must be positive and finite".into(),
-        },
+        NewmarkError::InvalidConfig { field, value } => SimError::invalid_input(
+            format!("simulation.{field}"),
+            value,
+            "must be positive and finite",
+            &[],
+        ),
     }
 }
 
