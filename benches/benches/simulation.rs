@@ -28,7 +28,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use nalgebra::Vector6;
-use spardyn_body::Kinematics;
+use spardyn_body::{Kinematics, axis_direction};
 use spardyn_sim::model::Spar;
 use spardyn_sim::reference::paper_a;
 use spardyn_sim::simulate::{Monitor, integrator, run};
@@ -147,11 +147,16 @@ fn breakdown(criterion: &mut Criterion) {
     });
     group.finish();
     let mut group = criterion.benchmark_group("output");
+    // What a recorded sample's wave elevation costs: the axis and the crossing.
     group.bench_function("waterline", |bencher| {
-        let kinematics = Kinematics::new(&poses[0]);
         bencher.iter(|| {
-            spar.morison
-                .waterline(&spar.sea, 1.0, black_box(t), &poses[0], &kinematics)
+            spar.morison.waterline(
+                &spar.sea,
+                1.0,
+                black_box(t),
+                &poses[0],
+                &axis_direction(&poses[0]),
+            )
         });
     });
     group.finish();

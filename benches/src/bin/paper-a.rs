@@ -1,12 +1,15 @@
 //! The driver of benches/README.md's instruction counts and alternations: `simulate::run` on
 //! the paper's case A (3600 s at dt = 0.05 s, summary only, one thread), `RUNS` times (10 by
 //! default) after one build of the model, printing the fastest and the median wall time (the
-//! upper of the middle two for an even `RUNS`).
+//! upper of the middle two for an even `RUNS`). With `--histories` each run is
+//! `simulate::simulate` instead, which builds the model and records every instant's histories
+//! as `spardyn._native.simulate` does.
 //!
 //! ```text
 //! cargo build --release -p spardyn-benches --bin paper-a
 //! target/release/paper-a 10                  # min, median (ms)
 //! target/release/paper-a 1 --summary         # and the summary, to compare two builds' bits
+//! target/release/paper-a 10 --histories      # recording the histories, as from Python
 //! perf stat -e instructions:u,cycles:u target/release/paper-a 6
 //! SPARDYN_ISA=avx2 valgrind --tool=callgrind target/release/paper-a 1
 //! cargo build --profile profiling -p spardyn-benches --bin paper-a   # with symbols, for
@@ -24,19 +27,21 @@ use std::time::Instant;
 
 use spardyn_sim::model::Spar;
 use spardyn_sim::reference::paper_a;
-use spardyn_sim::simulate::{Monitor, run};
+use spardyn_sim::simulate::{Monitor, run, simulate};
 
 fn main() -> ExitCode {
     let mut runs = 10;
     let mut summary = false;
+    let mut histories = false;
     for argument in std::env::args().skip(1) {
         match argument.as_str() {
             "--summary" => summary = true,
+            "--histories" => histories = true,
             count => match count.parse::<usize>() {
                 Ok(count) if count > 0 => runs = count,
                 _ => {
                     eprintln!(
-                        "usage: paper-a [RUNS] [--summary]: RUNS a positive integer, not {count:?}"
+                        "usage: paper-a [RUNS] [--summary] [--histories]: RUNS a positive integer, not {count:?}"
                     );
                     return ExitCode::FAILURE;
                 }
@@ -49,8 +54,13 @@ fn main() -> ExitCode {
     let mut last = None;
     for _ in 0..runs {
         let start = Instant::now();
-        let result = run(&spar, &spec.simulation, Monitor::default(), |_| {})
-            .expect("the paper's case runs");
+        let result = if histories {
+            simulate(&spec, Monitor::default())
+                .expect("the paper's case runs")
+                .summary
+        } else {
+            run(&spar, &spec.simulation, Monitor::default(), |_| {}).expect("the paper's case runs")
+        };
         times.push(start.elapsed().as_secs_f64() * 1e3);
         last = Some(result);
     }

@@ -32,6 +32,21 @@ pub struct Kinematics {
     pub translation: Vector3<f64>,
 }
 
+/// `R e_z` of the pose `x`, the body's z axis (the hull axis) in the global frame: the third
+/// column of [`Kinematics::R`], the same bits, for a caller that needs nothing else of the
+/// pose (three `sin_cos` and eight products instead of the whole of [`Kinematics::new`]).
+///
+/// `R e_z = (Rz Ry) Rx e_z = (Rz Ry) (0, -sin roll, cos roll)`.
+#[must_use]
+pub fn axis_direction(x: &Vector6<f64>) -> Vector3<f64> {
+    let (sx, cx) = x[3].sin_cos();
+    let (sy, cy) = x[4].sin_cos();
+    let (sz, cz) = x[5].sin_cos();
+    // The columns of `Rz Ry` (as in `Kinematics::new`) times `Rx e_z`, summed in the order of
+    // nalgebra's product there.
+    Vector3::new(-sz * -sx + cz * sy * cx, cz * -sx + sz * sy * cx, cy * cx)
+}
+
 /// `M [e_x]x`: the columns `(0, M e_z, -M e_y)`. `Rx' = Rx [e_x]x`.
 fn times_skew_x(m: &Matrix3<f64>) -> Matrix3<f64> {
     Matrix3::from_columns(&[Vector3::zeros(), m.column(2).into_owned(), -m.column(1)])
@@ -443,6 +458,14 @@ mod tests {
     }
 
     proptest! {
+        #[test]
+        fn axis_direction_is_the_rotations_third_column(a in prop::array::uniform6(-3.2f64..3.2)) {
+            let x = pose(a);
+            let column = Kinematics::new(&x).R.column(2).into_owned();
+            // The same bits: a recorded wave elevation does not depend on which one is used.
+            prop_assert_eq!(axis_direction(&x), column);
+        }
+
         #[test]
         fn rotation_is_yaw_pitch_roll_about_fixed_axes(a in prop::array::uniform3(-1.5f64..1.5)) {
             use nalgebra::{Rotation3, Unit};

@@ -298,7 +298,30 @@ impl AxisFrame {
     }
 
     fn point(&self, lever: f64) -> Vector3<f64> {
-        self.origin + self.axis * lever
+        self.line().point(lever)
+    }
+
+    fn line(&self) -> Axis {
+        Axis {
+            origin: self.origin,
+            direction: self.axis,
+        }
+    }
+}
+
+/// The displaced hull axis as a line: the CG's position and the direction `R e_z`.
+#[derive(Clone, Copy)]
+struct Axis {
+    /// Displaced position of the CG (m).
+    origin: Vector3<f64>,
+    /// `R e_z`.
+    direction: Vector3<f64>,
+}
+
+impl Axis {
+    /// The point `lever` (m) above the CG along the axis.
+    fn point(&self, lever: f64) -> Vector3<f64> {
+        self.origin + self.direction * lever
     }
 }
 
@@ -784,7 +807,9 @@ impl MorisonModel {
     }
 
     /// Where the displaced axis crosses the ramped free surface, whatever the stretching: the
-    /// wave elevation at the spar for output.
+    /// wave elevation at the spar for output. `axis` is the displaced axis direction `R e_z`
+    /// of the pose `x` ([`spardyn_body::axis_direction`], or the third column of
+    /// [`Kinematics::R`]): the rest of the kinematics is not needed here.
     #[must_use]
     pub fn waterline<W: WaveField>(
         &self,
@@ -792,10 +817,13 @@ impl MorisonModel {
         ramp: f64,
         t: f64,
         x: &Vector6<f64>,
-        kinematics: &Kinematics,
+        axis: &Vector3<f64>,
     ) -> Waterline {
-        let frame = AxisFrame::new(self.cg_elevation, x, &Vector6::zeros(), kinematics);
-        self.axis_crossing(&frame, |p| ramp * wave.elevation(p.x, p.y, t))
+        let line = Axis {
+            origin: Vector3::new(x[0], x[1], self.cg_elevation + x[2]),
+            direction: *axis,
+        };
+        self.axis_crossing(&line, |p| ramp * wave.elevation(p.x, p.y, t))
     }
 
     /// Length of the axis (m, from the keel) over which [`MorisonModel::loads`] integrates:
@@ -815,9 +843,9 @@ impl MorisonModel {
 
     fn wetted<W: WaveField>(&self, wave: &W, ramp: f64, t: f64, frame: &AxisFrame) -> Waterline {
         match self.stretching {
-            Stretching::None => self.axis_crossing(frame, |_| 0.0),
+            Stretching::None => self.axis_crossing(&frame.line(), |_| 0.0),
             Stretching::Wheeler | Stretching::Extrapolation => {
-                self.axis_crossing(frame, |p| ramp * wave.elevation(p.x, p.y, t))
+                self.axis_crossing(&frame.line(), |p| ramp * wave.elevation(p.x, p.y, t))
             }
         }
     }
@@ -827,17 +855,13 @@ impl MorisonModel {
     /// linear in `zeta` up to the small slope of the surface along a tilted axis, so the first
     /// secant step is nearly exact; the two starting evaluations are independent, so the
     /// processor overlaps them.
-    fn axis_crossing(
-        &self,
-        frame: &AxisFrame,
-        surface: impl Fn(&Vector3<f64>) -> f64,
-    ) -> Waterline {
+    fn axis_crossing(&self, line: &Axis, surface: impl Fn(&Vector3<f64>) -> f64) -> Waterline {
         const TOLERANCE: f64 = 1e-6; // m
         const MAXIMUM_ITERATIONS: usize = 50;
         let cg = self.cg_above_keel;
         let height = self.height;
         let gap = |zeta: f64| {
-            let p = frame.point(zeta - cg);
+            let p = line.point(zeta - cg);
             let eta = surface(&p);
             (p.z - eta, eta)
         };
@@ -850,7 +874,7 @@ impl MorisonModel {
             next.clamp(0.0, height)
         };
         // A floor on the slope keeps the start inside the hull for a hull lying flat.
-        let first = (cg - frame.origin.z / frame.axis.z.max(0.1)).clamp(0.0, height);
+        let first = (cg - line.origin.z / line.direction.z.max(0.1)).clamp(0.0, height);
         let probe = (0.01 * height).min(1.0);
         let mut previous = if first + probe <= height {
             first + probe
@@ -872,7 +896,7 @@ impl MorisonModel {
         // At an interior crossing the axis point lies on the surface; at a bound (keel dry, top
         // submerged) the last evaluated elevation is the one at that bound.
         if current > 0.0 && current < height {
-            elevation = frame.point(current - cg).z;
+            elevation = line.point(current - cg).z;
         }
         Waterline {
             height_above_keel: current,

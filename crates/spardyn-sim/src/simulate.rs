@@ -3,7 +3,7 @@
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use nalgebra::{Matrix6, Vector6};
-use spardyn_body::Kinematics;
+use spardyn_body::{Kinematics, axis_direction};
 use spardyn_mooring::MooringState;
 use spardyn_newmark::{
     IterationScheme, Load, Newmark, NewmarkConfig, NewmarkError, StructuralSystem,
@@ -63,7 +63,8 @@ impl StructuralSystem<6> for SparSystem<'_> {
 
     // Inlined into the integrator's step, the returned `Load` (about 600 bytes) is built in
     // place instead of copied out through two `Result`s (memcpy, 3 % of the run's time).
-    #[inline]
+    // Always: a run that records its histories was left with the call and the copy.
+    #[inline(always)]
     fn load(&mut self, t: f64, x: &Vector6<f64>, v: &Vector6<f64>) -> Result<Load<6>, SimError> {
         let kinematics = Kinematics::new(x);
         let wave = self
@@ -106,7 +107,6 @@ impl Sample<'_> {
     /// computed on demand, since a summary-only run never reads it.
     #[must_use]
     pub fn wave_elevation(&self) -> f64 {
-        let kinematics = Kinematics::new(self.pose);
         self.spar
             .morison
             .waterline(
@@ -114,7 +114,7 @@ impl Sample<'_> {
                 self.ramp.at(self.time),
                 self.time,
                 self.pose,
-                &kinematics,
+                &axis_direction(self.pose),
             )
             .elevation
     }

@@ -514,7 +514,7 @@ fn waterline_of_a_tilted_hull_lies_on_the_surface() {
         (Vector6::zeros(), 5.0),
     ] {
         let kinematics = Kinematics::new(&x);
-        let line = model.waterline(&steep, 1.0, t, &x, &kinematics);
+        let line = model.waterline(&steep, 1.0, t, &x, &kinematics.R.column(2).into_owned());
         let r = Vector3::new(0.0, 0.0, line.height_above_keel - CG_ABOVE_KEEL);
         let p = kinematics.point(&r) + Vector3::new(0.0, 0.0, Z_G);
         let eta = steep.elevation(p.x, p.y, t);
@@ -678,7 +678,7 @@ fn jacobian_sum(
     let (rho, depth, cg) = (DENSITY, WATER_DEPTH, hull.cg_above_keel());
     let kinematics = Kinematics::new(x);
     let e = kinematics.R.column(2).into_owned();
-    let line = model.waterline(wave, ramp, t, x, &kinematics);
+    let line = model.waterline(wave, ramp, t, x, &kinematics.R.column(2).into_owned());
     let wetted = model.wetted_length(wave, ramp, t, x, &kinematics);
     let eta = if model.stretching() == Stretching::None {
         0.0
