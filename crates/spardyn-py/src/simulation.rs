@@ -85,15 +85,14 @@ pub fn simulate<'py>(
     let n = h.time.len();
     let out = PyDict::new(py);
     out.set_item("time", h.time.into_pyarray(py))?;
-    let flat =
-        |rows: Vec<[f64; 6]>| Array2::from_shape_vec((n, 6), rows.into_iter().flatten().collect());
+    let rows = |flat: Vec<f64>| Array2::from_shape_vec((n, 6), flat);
     out.set_item(
         "displacement",
-        flat(h.displacement).map_err(shape_error)?.into_pyarray(py),
+        rows(h.displacement).map_err(shape_error)?.into_pyarray(py),
     )?;
     out.set_item(
         "velocity",
-        flat(h.velocity).map_err(shape_error)?.into_pyarray(py),
+        rows(h.velocity).map_err(shape_error)?.into_pyarray(py),
     )?;
     out.set_item("wave_elevation", h.wave_elevation.into_pyarray(py))?;
     out.set_item(

@@ -333,9 +333,11 @@ fn integration_error(error: NewmarkError<SimError>, time: f64) -> SimError {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Histories {
     pub time: Vec<f64>,
-    /// Response from the equilibrium, `[surge, sway, heave, roll, pitch, yaw]` per instant.
-    pub displacement: Vec<[f64; 6]>,
-    pub velocity: Vec<[f64; 6]>,
+    /// Response from the equilibrium, `[surge, sway, heave, roll, pitch, yaw]` per instant, the
+    /// instants one after the other (flat, so that it becomes an `(n, 6)` array uncopied).
+    pub displacement: Vec<f64>,
+    /// Velocity, laid out as `displacement`.
+    pub velocity: Vec<f64>,
     pub wave_elevation: Vec<f64>,
     /// Fairlead tensions, `lines` values per instant (N).
     pub fairlead_tension: Vec<f64>,
@@ -347,8 +349,8 @@ impl Histories {
     fn with_capacity(samples: usize, lines: usize) -> Self {
         Self {
             time: Vec::with_capacity(samples),
-            displacement: Vec::with_capacity(samples),
-            velocity: Vec::with_capacity(samples),
+            displacement: Vec::with_capacity(samples * 6),
+            velocity: Vec::with_capacity(samples * 6),
             wave_elevation: Vec::with_capacity(samples),
             fairlead_tension: Vec::with_capacity(samples * lines),
             iterations: Vec::with_capacity(samples),
@@ -356,10 +358,23 @@ impl Histories {
         }
     }
 
+    /// The displacement of each instant, as rows.
+    #[must_use]
+    pub fn displacements(&self) -> &[[f64; 6]] {
+        self.displacement.as_chunks().0
+    }
+
+    /// The velocity of each instant, as rows.
+    #[must_use]
+    pub fn velocities(&self) -> &[[f64; 6]] {
+        self.velocity.as_chunks().0
+    }
+
     fn push(&mut self, sample: &Sample<'_>) {
         self.time.push(sample.time);
-        self.displacement.push((*sample.displacement).into());
-        self.velocity.push((*sample.velocity).into());
+        self.displacement
+            .extend_from_slice(sample.displacement.as_slice());
+        self.velocity.extend_from_slice(sample.velocity.as_slice());
         self.wave_elevation.push(sample.wave_elevation());
         self.fairlead_tension
             .extend_from_slice(sample.fairlead_tension);

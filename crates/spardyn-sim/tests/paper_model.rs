@@ -112,7 +112,7 @@ fn paper_a_full_run_is_finite_converged_and_symmetric() {
     let spar = Spar::build(&paper_a()).expect("builds");
     let mut state = spar.mooring.state();
     for (response, recorded) in histories
-        .displacement
+        .displacements()
         .iter()
         .zip(histories.fairlead_tension.chunks(4))
     {

@@ -30,10 +30,10 @@ fn run(dt: f64) -> Histories {
 /// `ratio` times finer) at the coarse run's instants.
 fn largest_difference(coarse: &Histories, fine: &Histories, ratio: usize, dof: usize) -> f64 {
     coarse
-        .displacement
+        .displacements()
         .iter()
         .enumerate()
-        .map(|(n, row)| (row[dof] - fine.displacement[n * ratio][dof]).abs())
+        .map(|(n, row)| (row[dof] - fine.displacements()[n * ratio][dof]).abs())
         .fold(0.0, f64::max)
 }
 
@@ -45,7 +45,7 @@ fn halving_the_time_step_converges_at_second_order() {
         let second = largest_difference(&runs[1], &runs[2], 2, dof);
         let order = (first / second).log2();
         let scale = runs[2]
-            .displacement
+            .displacements()
             .iter()
             .map(|r| r[dof].abs())
             .fold(0.0, f64::max);
@@ -75,7 +75,7 @@ fn the_papers_iteration_tolerance_is_converged() {
     for dof in [0, 2, 4] {
         let difference = largest_difference(&loose, &tight, 1, dof);
         let scale = tight
-            .displacement
+            .displacements()
             .iter()
             .map(|r| r[dof].abs())
             .fold(0.0, f64::max);

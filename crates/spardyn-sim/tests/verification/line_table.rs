@@ -24,11 +24,11 @@ fn tabulated_lines_give_the_solved_response() {
     for dof in 0..6 {
         let largest = |rows: &[[f64; 6]]| rows.iter().fold(0.0_f64, |m, r| m.max(r[dof].abs()));
         let difference = table
-            .displacement
+            .displacements()
             .iter()
-            .zip(&solve.displacement)
+            .zip(solve.displacements())
             .fold(0.0_f64, |m, (a, b)| m.max((a[dof] - b[dof]).abs()));
-        let response = largest(&solve.displacement);
+        let response = largest(solve.displacements());
         eprintln!(
             "{}: largest response {response:.3e}, table - solve {difference:.1e}",
             DOF_NAMES[dof]

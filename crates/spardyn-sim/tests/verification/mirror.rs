@@ -24,21 +24,21 @@ fn run(heading: f64) -> Histories {
 /// Largest `|mapped(a) - b|` over the record, relative to the largest `|b|`.
 fn mismatch(a: &Histories, b: &Histories, from: usize, to: usize, sign: f64) -> f64 {
     let scale = b
-        .displacement
+        .displacements()
         .iter()
         .map(|r| r[to].abs())
         .fold(0.0, f64::max);
     let worst = a
-        .displacement
+        .displacements()
         .iter()
-        .zip(&b.displacement)
+        .zip(b.displacements())
         .map(|(ra, rb)| (sign * ra[from] - rb[to]).abs())
         .fold(0.0, f64::max);
     worst / scale
 }
 
 fn largest(run: &Histories, dof: usize) -> f64 {
-    run.displacement
+    run.displacements()
         .iter()
         .map(|r| r[dof].abs())
         .fold(0.0, f64::max)

@@ -29,7 +29,7 @@ fn a_still_water_run_stays_at_rest() {
     let run = histories(&spec);
     for dof in 0..6 {
         let largest = |rows: &[[f64; 6]]| rows.iter().fold(0.0_f64, |m, r| m.max(r[dof].abs()));
-        let (displacement, velocity) = (largest(&run.displacement), largest(&run.velocity));
+        let (displacement, velocity) = (largest(run.displacements()), largest(run.velocities()));
         eprintln!(
             "{}: largest |x - x_eq| {displacement:.1e}, |v| {velocity:.1e}",
             DOF_NAMES[dof]

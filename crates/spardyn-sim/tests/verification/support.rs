@@ -32,7 +32,11 @@ pub fn histories(spec: &CaseSpec) -> Histories {
 
 /// One DOF of a run's response (from the equilibrium).
 pub fn column(histories: &Histories, dof: usize) -> Vec<f64> {
-    histories.displacement.iter().map(|row| row[dof]).collect()
+    histories
+        .displacements()
+        .iter()
+        .map(|row| row[dof])
+        .collect()
 }
 
 /// The spar in still water as the integrator sees it, `M x'' + C x' = Q_s(x)`, with the
