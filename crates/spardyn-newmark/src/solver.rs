@@ -83,7 +83,7 @@ where
         let load = system
             .load(time, &displacement, &velocity)
             .map_err(NewmarkError::System)?;
-        ensure_finite_load(&load, time)?;
+        ensure_finite_load(&load, true, time)?;
         let acceleration = solve(mass, load.force - damping * velocity, mass.amax())
             .ok_or(NewmarkError::SingularMass { time })?;
         ensure_finite::<S::Error, N>(acceleration.as_slice(), time)?;
@@ -132,7 +132,8 @@ where
     ///
     /// # Errors
     /// [`NewmarkError::NotConverged`], [`NewmarkError::SingularEffectiveStiffness`],
-    /// [`NewmarkError::NonFinite`] (load, tangent or correction), [`NewmarkError::System`].
+    /// [`NewmarkError::NonFinite`] (load, tangent or correction; the tangent only for Newton:
+    /// the paper's scheme never reads it after the start), [`NewmarkError::System`].
     /// The state is unchanged after an error.
     pub fn step(&mut self) -> Result<StepInfo, NewmarkError<S::Error>> {
         let dt = self.config.time_step;
@@ -169,10 +170,9 @@ where
                 .system
                 .load(time, &(start + increment), &velocity)
                 .map_err(NewmarkError::System)?;
-            ensure_finite_load(&load, time)?;
             let residual = load.force - self.mass * acceleration - self.damping * velocity;
             let correction = match &self.frozen_inverse {
-                Some(frozen_inverse) => frozen_inverse * residual,
+                Some(frozen_inverse) => Some(frozen_inverse * residual),
                 None => {
                     let mut effective = load.stiffness + self.inertia_damping;
                     let mut scale =
@@ -182,10 +182,21 @@ where
                         scale += a1 * largest_magnitude(tangent_damping.as_slice());
                     }
                     solve_in_order(effective, residual, scale, &mut self.pivot_order)
-                        .ok_or(NewmarkError::SingularEffectiveStiffness { time })?
                 }
             };
-            ensure_finite::<S::Error, N>(correction.as_slice(), time)?;
+            // A non-finite entry of the load the correction was made from leaves it singular or
+            // non-finite (every entry takes part in the elimination, and NaN and infinity
+            // propagate), so the load is searched only then, for the error to name it.
+            let correction = match correction {
+                Some(correction) if all_finite(correction.as_slice()) => correction,
+                _ => {
+                    ensure_finite_load(&load, self.frozen_inverse.is_none(), time)?;
+                    let correction =
+                        correction.ok_or(NewmarkError::SingularEffectiveStiffness { time })?;
+                    ensure_finite::<S::Error, N>(correction.as_slice(), time)?;
+                    correction
+                }
+            };
             increment += correction;
             let displacement = start + increment;
             worst = largest_relative_change(
@@ -258,10 +269,9 @@ impl<S, const N: usize> Newmark<S, N> {
 /// their chains of dependent operations are a quarter as long.
 const LANES: usize = 4;
 
-/// `NonFinite` for the first non-finite entry of a column-major `N`-row array, reported by row.
-fn ensure_finite<E, const N: usize>(values: &[f64], time: f64) -> Result<(), NewmarkError<E>> {
-    // `0 v` is 0 for every finite `v` and NaN otherwise: sums in lanes for the common case, the
-    // search only when something is wrong.
+/// Whether every entry is finite: `0 v` is 0 for every finite `v` and NaN otherwise, summed in
+/// lanes.
+fn all_finite(values: &[f64]) -> bool {
     let (blocks, rest) = values.as_chunks::<LANES>();
     let mut lanes = [0.0; LANES];
     for block in blocks {
@@ -272,7 +282,13 @@ fn ensure_finite<E, const N: usize>(values: &[f64], time: f64) -> Result<(), New
     for (l, value) in rest.iter().enumerate() {
         lanes[l] += 0.0 * value;
     }
-    if lanes.iter().sum::<f64>() == 0.0 {
+    lanes.iter().sum::<f64>() == 0.0
+}
+
+/// `NonFinite` for the first non-finite entry of a column-major `N`-row array, reported by row.
+fn ensure_finite<E, const N: usize>(values: &[f64], time: f64) -> Result<(), NewmarkError<E>> {
+    // The sums for the common case, the search only when something is wrong.
+    if all_finite(values) {
         return Ok(());
     }
     match values.iter().position(|value| !value.is_finite()) {
@@ -284,8 +300,16 @@ fn ensure_finite<E, const N: usize>(values: &[f64], time: f64) -> Result<(), New
     }
 }
 
-fn ensure_finite_load<E, const N: usize>(load: &Load<N>, time: f64) -> Result<(), NewmarkError<E>> {
+/// `NonFinite` for the load's force, and its tangent if `tangent` (the scheme uses it).
+fn ensure_finite_load<E, const N: usize>(
+    load: &Load<N>,
+    tangent: bool,
+    time: f64,
+) -> Result<(), NewmarkError<E>> {
     ensure_finite::<E, N>(load.force.as_slice(), time)?;
+    if !tangent {
+        return Ok(());
+    }
     ensure_finite::<E, N>(load.stiffness.as_slice(), time)?;
     match &load.damping {
         Some(damping) => ensure_finite::<E, N>(damping.as_slice(), time),

@@ -254,12 +254,31 @@ fn not_converged_reports_the_failing_step_and_dof() {
     assert!((solver.state().time - 0.5).abs() < 1e-12);
 }
 
-/// A 2-DOF system whose load turns NaN in DOF 1 (force or stiffness) from `onset` on.
+/// A 2-DOF system whose load turns non-finite from `onset` on.
 #[derive(Debug)]
 struct Poisoned {
     mass: Matrix2<f64>,
     onset: f64,
-    in_stiffness: bool,
+    poison: Poison,
+}
+
+/// Where [`Poisoned`]'s load turns non-finite, and to what.
+#[derive(Clone, Copy, Debug)]
+enum Poison {
+    /// The force of DOF 1.
+    Force(f64),
+    /// The tangent stiffness's entry `(row, column)`.
+    Stiffness(usize, usize, f64),
+}
+
+impl Poison {
+    /// The DOF an error should name: the force's, or the entry's row.
+    fn dof(self) -> usize {
+        match self {
+            Self::Force(_) => 1,
+            Self::Stiffness(row, _, _) => row,
+        }
+    }
 }
 
 impl StructuralSystem<2> for Poisoned {
@@ -285,10 +304,9 @@ impl StructuralSystem<2> for Poisoned {
             damping: None,
         };
         if time >= self.onset {
-            if self.in_stiffness {
-                load.stiffness[(1, 0)] = f64::NAN;
-            } else {
-                load.force[1] = f64::NAN;
+            match self.poison {
+                Poison::Force(value) => load.force[1] = value,
+                Poison::Stiffness(row, column, value) => load.stiffness[(row, column)] = value,
             }
         }
         Ok(load)
@@ -297,11 +315,19 @@ impl StructuralSystem<2> for Poisoned {
 
 #[test]
 fn non_finite_loads_are_reported_with_time_and_dof() {
-    for in_stiffness in [false, true] {
+    // Every entry of the tangent, NaN and either infinity: the load is searched only once the
+    // solve has gone wrong, so each must spoil the solve.
+    let mut poisons = vec![Poison::Force(f64::NAN), Poison::Force(f64::INFINITY)];
+    for (row, column) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+        for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            poisons.push(Poison::Stiffness(row, column, value));
+        }
+    }
+    for poison in poisons {
         let system = Poisoned {
             mass: Matrix2::identity(),
             onset: 0.25,
-            in_stiffness,
+            poison,
         };
         let mut solver = start(system, config(0.1)).unwrap();
         solver.step().unwrap();
@@ -309,10 +335,10 @@ fn non_finite_loads_are_reported_with_time_and_dof() {
         let clean = *solver.state();
         match solver.step() {
             Err(NewmarkError::NonFinite { time, dof }) => {
-                assert!((time - 0.3).abs() < 1e-12, "{time}");
-                assert_eq!(dof, 1);
+                assert!((time - 0.3).abs() < 1e-12, "{poison:?}: {time}");
+                assert_eq!(dof, poison.dof(), "{poison:?}");
             }
-            other => panic!("{other:?}"),
+            other => panic!("{poison:?}: {other:?}"),
         }
         assert_eq!(*solver.state(), clean);
         assert!(
@@ -324,11 +350,34 @@ fn non_finite_loads_are_reported_with_time_and_dof() {
                 .all(|v| v.is_finite())
         );
     }
+    // The paper's scheme solves with the matrix frozen at the start: a later tangent, which it
+    // never reads, cannot spoil a step, and a force still can.
+    let paper = NewmarkConfig {
+        iteration: IterationScheme::Paper,
+        ..config(0.1)
+    };
+    for poison in [Poison::Stiffness(1, 0, f64::NAN), Poison::Force(f64::NAN)] {
+        let system = Poisoned {
+            mass: Matrix2::identity(),
+            onset: 0.25,
+            poison,
+        };
+        let mut solver = start(system, paper).unwrap();
+        let steps: Result<Vec<_>, _> = (0..5).map(|_| solver.step()).collect();
+        match (poison, steps) {
+            (Poison::Stiffness(..), Ok(_)) => {
+                let state = solver.state();
+                assert!(state.displacement.iter().all(|v| v.is_finite()));
+            }
+            (Poison::Force(_), Err(NewmarkError::NonFinite { dof: 1, .. })) => {}
+            (poison, other) => panic!("{poison:?}: {other:?}"),
+        }
+    }
     // At the initial state, and in the initial state itself.
     let system = Poisoned {
         mass: Matrix2::identity(),
         onset: 0.0,
-        in_stiffness: false,
+        poison: Poison::Force(f64::NAN),
     };
     assert!(matches!(
         start(system, config(0.1)),
@@ -337,7 +386,7 @@ fn non_finite_loads_are_reported_with_time_and_dof() {
     let system = Poisoned {
         mass: Matrix2::identity(),
         onset: 1.0,
-        in_stiffness: false,
+        poison: Poison::Force(f64::NAN),
     };
     let error = Newmark::new(
         system,
@@ -358,7 +407,7 @@ fn singular_matrices_are_reported() {
     let system = Poisoned {
         mass: Matrix2::new(1.0, 1.0, 1.0, 1.0),
         onset: 1.0,
-        in_stiffness: false,
+        poison: Poison::Force(f64::NAN),
     };
     assert!(matches!(
         start(system, config(0.1)),
