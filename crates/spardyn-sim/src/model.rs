@@ -69,6 +69,9 @@ pub struct Spar {
     /// Waves (regular or irregular) and current: what the run sees.
     pub sea: Sea,
     pub additional_stiffness: Matrix6<f64>,
+    /// The hydrostatic plus the additional stiffness, summed once here rather than at every
+    /// load evaluation.
+    pub linear_stiffness: Matrix6<f64>,
     pub coupled: bool,
     /// Still-water equilibrium from the design position (m, rad).
     pub equilibrium: Vector6<f64>,
@@ -245,6 +248,7 @@ impl Spar {
         let full_mass = structural_mass + added;
         check_inertias(&full_mass, inertia)?;
 
+        let linear_stiffness = hydrostatics.stiffness + additional_stiffness;
         let mut spar = Self {
             fluid,
             hull,
@@ -260,6 +264,7 @@ impl Spar {
             wave_heading: waves.heading.to_radians(),
             sea,
             additional_stiffness,
+            linear_stiffness,
             coupled: spec.stiffness.coupled,
             equilibrium: Vector6::zeros(),
             initial_stiffness: Matrix6::zeros(),
@@ -334,7 +339,7 @@ impl Spar {
         state: &mut MooringState,
     ) -> Result<(Vector6<f64>, Matrix6<f64>), SimError> {
         let mooring = self.mooring.evaluate_at(kinematics, state)?;
-        let linear = self.hydrostatics.stiffness + self.additional_stiffness;
+        let linear = &self.linear_stiffness;
         let mut force = mooring.force - linear * x;
         force[2] += self.hydrostatics.buoyancy - self.weight;
         Ok((force, mooring.stiffness + linear))
