@@ -169,21 +169,21 @@ impl LineTable {
         height: f64,
         guess: impl FnOnce() -> Option<LineGuess>,
     ) -> Result<Equilibrium, MooringError> {
-        let cells_per_metre = self.cells_per_metre;
         // Coordinates in cells of `level` and the cell they fall in (non-negative below, so
-        // the truncating cast is the floor, without baseline x86-64's `floor` call).
-        let locate = |level: u32| {
+        // the truncating cast is the floor, without baseline x86-64's `floor` call). The scales
+        // are read in place: a copy of them per call was ten moves.
+        let locate = |cells_per_metre: &[f64; LEVELS as usize], level: u32| {
             let cells_per_metre = cells_per_metre[level as usize];
             let (u, w) = (span * cells_per_metre, height * cells_per_metre);
             ((u, w), (level, u as i64, w as i64))
         };
-        let ((u, w), _) = locate(LEVELS - 1);
+        let ((u, w), _) = locate(&self.cells_per_metre, LEVELS - 1);
         // Off the table (and NaN): the solver gives the answer or says what is wrong.
         if !((0.0..1e15).contains(&u) && (0.0..1e15).contains(&w)) {
             return line.equilibrium(span, height, guess());
         }
         let cached = self.last.as_ref().and_then(|(key, _)| {
-            let (local, found) = locate(key.0);
+            let (local, found) = locate(&self.cells_per_metre, key.0);
             (found == *key).then_some(local)
         });
         let (u, w) = match cached {
@@ -191,7 +191,7 @@ impl LineTable {
             None => {
                 let mut level = 0;
                 loop {
-                    let (local, key) = locate(level);
+                    let (local, key) = locate(&self.cells_per_metre, level);
                     match self.cell(line, key) {
                         Cell::Refine => level += 1,
                         cell => {
