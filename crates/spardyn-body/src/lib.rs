@@ -47,6 +47,14 @@ pub fn axis_direction(x: &Vector6<f64>) -> Vector3<f64> {
     Vector3::new(-sz * -sx + cz * sy * cx, cz * -sx + sz * sy * cx, cy * cx)
 }
 
+/// `M Rx(roll)` from the roll's sine and cosine, the columns `(M e_x, c M e_y + s M e_z,
+/// -s M e_y + c M e_z)`: the product without its terms in `Rx`'s zeros (the same bits as the
+/// full product, whose zero terms add nothing).
+fn times_rx(m: &Matrix3<f64>, s: f64, c: f64) -> Matrix3<f64> {
+    let (y, z) = (m.column(1), m.column(2));
+    Matrix3::from_columns(&[m.column(0).into_owned(), y * c + z * s, y * -s + z * c])
+}
+
 /// `M [e_x]x`: the columns `(0, M e_z, -M e_y)`. `Rx' = Rx [e_x]x`.
 fn times_skew_x(m: &Matrix3<f64>) -> Matrix3<f64> {
     Matrix3::from_columns(&[Vector3::zeros(), m.column(2).into_owned(), -m.column(1)])
@@ -77,7 +85,6 @@ impl Kinematics {
         let (sx, cx) = x[3].sin_cos();
         let (sy, cy) = x[4].sin_cos();
         let (sz, cz) = x[5].sin_cos();
-        let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cx, -sx, 0.0, sx, cx);
         // Rz Ry and Rz Ry', written out.
         let zy = Matrix3::new(cz * cy, -sz, cz * sy, sz * cy, cz, sz * sy, -sy, 0.0, cy);
         let zy_pitch = Matrix3::new(
@@ -91,8 +98,8 @@ impl Kinematics {
             0.0,
             -sy,
         );
-        let R = zy * rx;
-        let pitch = zy_pitch * rx;
+        let R = times_rx(&zy, sx, cx);
+        let pitch = times_rx(&zy_pitch, sx, cx);
         let roll = times_skew_x(&R);
         let yaw = skew_z_times(&R);
         // (Rz e_y)(e_y^T Rx): Rz's middle column times Rx's middle row.
