@@ -26,11 +26,16 @@ pub struct Kinematics {
     pub R: Matrix3<f64>,
     /// `dR/d angle_k`, k = roll, pitch, yaw.
     pub dR: [Matrix3<f64>; 3],
-    /// `d2R/(d angle_k d angle_l)`.
-    pub ddR: [[Matrix3<f64>; 3]; 3],
+    /// `d2R/(d angle_k d angle_l)` for `k <= l`, in the order of [`ANGLE_PAIRS`]; any pair
+    /// through [`Kinematics::second_derivative`].
+    pub ddR: [Matrix3<f64>; 6],
     /// The translation `t` (m).
     pub translation: Vector3<f64>,
 }
+
+/// The pairs `(k, l)`, `k <= l`, of the angles (0 roll, 1 pitch, 2 yaw) in the order of
+/// [`Kinematics::ddR`].
+pub const ANGLE_PAIRS: [(usize, usize); 6] = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
 
 /// `R e_z` of the pose `x`, the body's z axis (the hull axis) in the global frame: the third
 /// column of [`Kinematics::R`], the same bits, for a caller that needs nothing else of the
@@ -113,12 +118,22 @@ impl Kinematics {
             R,
             dR: [roll, pitch, yaw],
             ddR: [
-                [roll_roll, roll_pitch, roll_yaw],
-                [roll_pitch, pitch_pitch, pitch_yaw],
-                [roll_yaw, pitch_yaw, yaw_yaw],
+                roll_roll,
+                roll_pitch,
+                roll_yaw,
+                pitch_pitch,
+                pitch_yaw,
+                yaw_yaw,
             ],
             translation: Vector3::new(x[0], x[1], x[2]),
         }
+    }
+
+    /// `d2R/(d angle_k d angle_l)` (the same for `(l, k)`).
+    #[must_use]
+    pub fn second_derivative(&self, k: usize, l: usize) -> &Matrix3<f64> {
+        const INDEX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
+        &self.ddR[INDEX[k][l]]
     }
 
     /// Displacement of the body point `r` (body frame, m, relative to the CG) from the CG's
@@ -160,7 +175,7 @@ impl Kinematics {
         let mut G = Matrix6::zeros();
         for k in 0..3 {
             for l in 0..3 {
-                G[(3 + k, 3 + l)] = (self.ddR[k][l] * r).dot(F);
+                G[(3 + k, 3 + l)] = (self.second_derivative(k, l) * r).dot(F);
             }
         }
         G
@@ -412,13 +427,11 @@ impl PointForces {
                 dQ[(3 + row, 3 + column)] = blocks[3][column][row];
             }
         }
-        for k in 0..3 {
-            for l in k..3 {
-                let geometric = contraction(&kinematics.ddR[k][l], &s);
-                dQ[(3 + k, 3 + l)] += geometric;
-                if l != k {
-                    dQ[(3 + l, 3 + k)] += geometric;
-                }
+        for ((k, l), ddR) in ANGLE_PAIRS.into_iter().zip(&kinematics.ddR) {
+            let geometric = contraction(ddR, &s);
+            dQ[(3 + k, 3 + l)] += geometric;
+            if l != k {
+                dQ[(3 + l, 3 + k)] += geometric;
             }
         }
         let [roll, pitch, yaw] = kinematics.dR.each_ref().map(|dR| contraction(dR, &s));
