@@ -60,7 +60,7 @@ impl Current {
         if !(speed.is_finite() && speed >= 0.0) {
             return Err(HydroError::InvalidSea {
                 field: "current.speed".into(),
-                value: speed.to_string(),
+                value: spardyn_report::shown(speed),
                 reason: "must be finite and >= 0".into(),
             });
         }

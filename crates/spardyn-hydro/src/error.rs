@@ -1,12 +1,13 @@
 //! Errors of the hydrodynamic models: every variant names the offending input and its value.
 
+use spardyn_report::shown;
 use thiserror::Error;
 
 /// Invalid input to a hydrodynamic model, or a solve that did not converge.
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum HydroError {
     /// A quantity that must be positive and finite is not.
-    #[error("{field} = {value} must be positive and finite")]
+    #[error("{field} = {} must be positive and finite", shown(*.value))]
     NotPositive {
         /// The input's name, e.g. `sections[2].top_diameter`.
         field: String,
@@ -14,7 +15,7 @@ pub enum HydroError {
         value: f64,
     },
     /// A quantity that must be finite and at least `minimum` is not.
-    #[error("{field} = {value} must be finite and at least {minimum}")]
+    #[error("{field} = {} must be finite and at least {}", shown(*.value), shown(*.minimum))]
     BelowMinimum {
         /// The input's name.
         field: String,
@@ -24,7 +25,12 @@ pub enum HydroError {
         minimum: f64,
     },
     /// A quantity that must lie strictly between two bounds does not.
-    #[error("{field} = {value} must lie strictly between {lower} and {upper}")]
+    #[error(
+        "{field} = {} must lie strictly between {} and {}",
+        shown(*.value),
+        shown(*.lower),
+        shown(*.upper)
+    )]
     OutOfRange {
         /// The input's name.
         field: String,
@@ -36,7 +42,7 @@ pub enum HydroError {
         upper: f64,
     },
     /// A quantity that must be finite is not.
-    #[error("{field} = {value} must be finite")]
+    #[error("{field} = {} must be finite", shown(*.value))]
     NotFinite {
         /// The input's name.
         field: String,
@@ -65,7 +71,11 @@ pub enum HydroError {
         maximum: usize,
     },
     /// The keel would sit at or below the seabed.
-    #[error("the draft {draft} m must be less than the water depth {water_depth} m")]
+    #[error(
+        "the draft {} m must be less than the water depth {} m",
+        shown(*.draft),
+        shown(*.water_depth)
+    )]
     KeelBelowSeabed {
         /// Hull draft (m).
         draft: f64,
@@ -84,8 +94,11 @@ pub enum HydroError {
     },
     /// Newton's iteration on the dispersion relation did not reach machine precision.
     #[error(
-        "the dispersion relation did not converge for period {period} s, depth {water_depth} m \
-         (relative residual {residual})"
+        "the dispersion relation did not converge for period {} s, depth {} m \
+         (relative residual {})",
+        shown(*.period),
+        shown(*.water_depth),
+        shown(*.residual)
     )]
     DispersionNotConverged {
         /// Wave period (s).
@@ -107,7 +120,7 @@ impl HydroError {
             Self::NotPositive { field, value }
             | Self::BelowMinimum { field, value, .. }
             | Self::OutOfRange { field, value, .. }
-            | Self::NotFinite { field, value } => (field, value.to_string()),
+            | Self::NotFinite { field, value } => (field, shown(*value)),
             Self::InvalidSea { field, value, .. } => (field, value.clone()),
             _ => return None,
         };

@@ -554,7 +554,7 @@ impl IrregularSea {
         positive("gravity", gravity)?;
         let bad = |i: usize, what: &str, value: f64| HydroError::InvalidSea {
             field: format!("waves component {i} {what}"),
-            value: value.to_string(),
+            value: spardyn_report::shown(value),
             reason: "must be finite and non-negative".into(),
         };
         for (i, c) in components.iter().enumerate() {

@@ -39,6 +39,8 @@
 
 use std::f64::consts::{PI, TAU};
 
+use spardyn_report::{Shown, shown};
+
 use crate::error::{HydroError, at_least, finite, positive};
 
 /// A deterministic 64-bit generator: SplitMix64 (Steele, Lea & Flood 2014, the seeding generator
@@ -140,11 +142,28 @@ pub struct Component {
     pub phase: f64,
 }
 
-fn invalid(field: &str, value: impl std::fmt::Display, reason: &str) -> HydroError {
+fn invalid(field: &str, value: impl Shown, reason: &str) -> HydroError {
     HydroError::InvalidSea {
         field: field.to_owned(),
-        value: value.to_string(),
+        value: value.shown(),
         reason: reason.to_owned(),
+    }
+}
+
+/// `Hs` (m) whose spectrum a double holds: positive, with a variance `Hs^2 / 16` (m^2) that is a
+/// normal number (about 6e-154 < Hs < 5e153 m), so that the densities neither underflow to a
+/// sea without energy nor overflow into infinite amplitudes.
+fn representable_height(value: f64) -> Result<f64, HydroError> {
+    positive("waves.significant_height", value)?;
+    let variance = value * value / 16.0;
+    if variance.is_finite() && variance >= f64::MIN_POSITIVE {
+        Ok(value)
+    } else {
+        Err(invalid(
+            "waves.significant_height",
+            value,
+            "is beyond a double's range: its variance Hs^2 / 16 underflows or overflows",
+        ))
     }
 }
 
@@ -189,7 +208,7 @@ impl Spectrum {
         significant_height: f64,
         peak_period: f64,
     ) -> Result<Self, HydroError> {
-        positive("waves.significant_height", significant_height)?;
+        representable_height(significant_height)?;
         positive("waves.peak_period", peak_period)?;
         Ok(Self::PiersonMoskowitz {
             significant_height,
@@ -208,7 +227,7 @@ impl Spectrum {
         peak_period: f64,
         gamma: f64,
     ) -> Result<Self, HydroError> {
-        positive("waves.significant_height", significant_height)?;
+        representable_height(significant_height)?;
         positive("waves.peak_period", peak_period)?;
         at_least("waves.gamma", gamma, 1.0)?;
         if gamma > 100.0 {
@@ -272,7 +291,11 @@ impl Spectrum {
             }
         }
         if densities.iter().all(|s| *s == 0.0) {
-            return Err(invalid("waves.densities", 0, "the spectrum has no energy"));
+            return Err(invalid(
+                "waves.densities",
+                0_usize,
+                "the spectrum has no energy",
+            ));
         }
         Ok(Self::Table {
             frequencies,
@@ -405,7 +428,10 @@ impl Spectrum {
             return Err(invalid(
                 "waves.frequency_max",
                 hi,
-                &format!("must be finite and above waves.frequency_min = {lo}"),
+                &format!(
+                    "must be finite and above waves.frequency_min = {}",
+                    shown(lo)
+                ),
             ));
         }
         let directions = directional_weights(options.heading, options.spreading)?;
@@ -415,7 +441,27 @@ impl Spectrum {
             return Err(invalid(
                 "waves.frequency_min",
                 lo,
-                &format!("the spectrum has no energy between {lo} and {hi} Hz"),
+                &format!(
+                    "the spectrum has no energy between {} and {} Hz",
+                    shown(lo),
+                    shown(hi)
+                ),
+            ));
+        }
+        // The amplitudes are `sqrt(2 E)`, `E` at most the total.
+        if !(2.0 * total).is_finite() {
+            let field = match self {
+                Self::Table { .. } => "waves.densities",
+                _ => "waves.significant_height",
+            };
+            return Err(invalid(
+                field,
+                total,
+                &format!(
+                    "the spectrum's energy between {} and {} Hz overflows a double",
+                    shown(lo),
+                    shown(hi)
+                ),
             ));
         }
         let mut rng = SplitMix64::new(options.seed);
@@ -841,5 +887,47 @@ mod tests {
             direction_count: 5,
         });
         assert_eq!(discretize(o), "waves.spreading_exponent");
+    }
+
+    #[test]
+    fn a_significant_height_beyond_a_doubles_range_is_named() {
+        // Hs^2 / 16 is normal for 4 sqrt(2.2e-308) = 6e-154 < Hs < 4 sqrt(1.8e308) = 5.4e153:
+        // outside, the sea had no energy (blamed on the frequency band) or infinite amplitudes
+        // (blamed on a component).
+        let smallest = 4.0 * f64::MIN_POSITIVE.sqrt();
+        let largest = 4.0 * f64::MAX.sqrt();
+        for hs in [1e-300, 0.99 * smallest, 1.01 * largest, 1e200] {
+            for spectrum in [
+                Spectrum::pierson_moskowitz(hs, 12.5),
+                Spectrum::jonswap(hs, 12.5, 3.3),
+            ] {
+                match spectrum {
+                    Err(HydroError::InvalidSea { field, .. }) => {
+                        assert_eq!(field, "waves.significant_height", "{hs}");
+                    }
+                    other => panic!("{hs}: {other:?}"),
+                }
+            }
+        }
+        // Just inside, the components are finite.
+        let o = options(200, Discretization::EqualEnergy, 0);
+        for hs in [1.01 * smallest, 1e100] {
+            let components = Spectrum::jonswap(hs, 12.5, 3.3)
+                .unwrap()
+                .discretize(&o)
+                .unwrap();
+            assert!(
+                components
+                    .iter()
+                    .all(|c| c.amplitude.is_finite() && c.amplitude > 0.0),
+                "{hs}"
+            );
+        }
+        // A table whose energy overflows is blamed on its densities.
+        let table = Spectrum::table(vec![0.0, 1e10], vec![1e300, 1e300]).unwrap();
+        assert!(matches!(
+            table.discretize(&o),
+            Err(HydroError::InvalidSea { field, .. }) if field == "waves.densities"
+        ));
     }
 }

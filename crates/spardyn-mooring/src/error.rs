@@ -1,12 +1,13 @@
 //! Errors of the mooring model. Every variant carries the numbers that caused it.
 
+use spardyn_report::shown;
 use thiserror::Error;
 
 /// Why a mooring line or system could not be built or solved.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum MooringError {
     /// A segment property is non-finite or out of its physical range.
-    #[error("segment `{segment}`: {field} = {value}: {reason}")]
+    #[error("segment `{segment}`: {field} = {}: {reason}", shown(*.value))]
     InvalidSegment {
         /// The segment's name.
         segment: String,
@@ -18,7 +19,7 @@ pub enum MooringError {
         reason: &'static str,
     },
     /// Any other input is non-finite or out of range.
-    #[error("{field} = {value}: {reason}")]
+    #[error("{field} = {}: {reason}", shown(*.value))]
     InvalidInput {
         /// The offending input.
         field: &'static str,
@@ -28,13 +29,17 @@ pub enum MooringError {
         reason: &'static str,
     },
     /// The fairlead is at or below the seabed.
-    #[error("the fairlead is {height} m above the seabed: it must be above it")]
+    #[error("the fairlead is {} m above the seabed: it must be above it", shown(*.height))]
     FairleadBelowSeabed {
         /// Fairlead height above the seabed (m).
         height: f64,
     },
     /// The fairlead is above the still water level.
-    #[error("the fairlead is {height} m above the seabed, above the water depth {water_depth} m")]
+    #[error(
+        "the fairlead is {} m above the seabed, above the water depth {} m",
+        shown(*.height),
+        shown(*.water_depth)
+    )]
     FairleadAboveWater {
         /// Fairlead height above the seabed (m).
         height: f64,
@@ -44,7 +49,10 @@ pub enum MooringError {
     /// The span is so short that the line would go slack (H -> 0): the frictionless seabed
     /// model has no equilibrium with a horizontal force.
     #[error(
-        "slack line: span {span} m at height {height} m needs a horizontal force below {horizontal_force} N"
+        "slack line: span {} m at height {} m needs a horizontal force below {} N",
+        shown(*.span),
+        shown(*.height),
+        shown(*.horizontal_force)
     )]
     Slack {
         /// Horizontal fairlead-anchor distance (m).
@@ -56,7 +64,11 @@ pub enum MooringError {
     },
     /// A segment's strain exceeds the line's strain limit (default [`crate::STRAIN_LIMIT`]).
     #[error(
-        "segment `{segment}` overstretched: tension {tension} N exceeds the elastic limit {limit} N (span {span} m, height {height} m)"
+        "segment `{segment}` overstretched: tension {} N exceeds the elastic limit {} N (span {} m, height {} m)",
+        shown(*.tension),
+        shown(*.limit),
+        shown(*.span),
+        shown(*.height)
     )]
     Overstretched {
         /// The segment's name.
@@ -72,7 +84,11 @@ pub enum MooringError {
     },
     /// A segment's tension exceeds its `maximum_tension`.
     #[error(
-        "segment `{segment}`: tension {tension} N exceeds its maximum tension {limit} N (span {span} m, height {height} m)"
+        "segment `{segment}`: tension {} N exceeds its maximum tension {} N (span {} m, height {} m)",
+        shown(*.tension),
+        shown(*.limit),
+        shown(*.span),
+        shown(*.height)
     )]
     TensionLimit {
         /// The segment's name.
@@ -88,7 +104,10 @@ pub enum MooringError {
     },
     /// The Newton iteration on the closure equations did not converge.
     #[error(
-        "catenary not converged after {iterations} iterations: residual {residual} m (span {span} m, height {height} m)"
+        "catenary not converged after {iterations} iterations: residual {} m (span {} m, height {} m)",
+        shown(*.residual),
+        shown(*.span),
+        shown(*.height)
     )]
     NotConverged {
         /// Newton iterations taken.
@@ -102,7 +121,11 @@ pub enum MooringError {
     },
     /// The initial configuration (paper section 6) has no solution.
     #[error(
-        "no initial configuration: {reason} (V0 = {vertical_force} N; reachable fairlead heights {minimum_height}..{maximum_height} m, wanted {fairlead_height} m)"
+        "no initial configuration: {reason} (V0 = {} N; reachable fairlead heights {}..{} m, wanted {} m)",
+        shown(*.vertical_force),
+        shown(*.minimum_height),
+        shown(*.maximum_height),
+        shown(*.fairlead_height)
     )]
     NoInitialConfiguration {
         /// Why.
