@@ -129,10 +129,14 @@ pub fn initial_configuration(
     }
     let Some((lo, hi)) = bracket else {
         return Err(MooringError::NoInitialConfiguration {
+            // V0 = H0 tan(angle) sets the suspended weight: too much of it lifts the line above
+            // the fairlead, too little leaves it short, whichever of the two is to blame.
             reason: if lowest > 0.0 {
-                "the fairlead angle is too steep: the line would hang higher than the fairlead"
+                "the fairlead's vertical force H0 tan(angle) is too large for the line (the angle \
+                 too steep or H0 too high): it would hang higher than the fairlead"
             } else {
-                "the fairlead angle is too flat: the line cannot reach the fairlead height"
+                "the fairlead's vertical force H0 tan(angle) is too small for the line (the angle \
+                 too flat or H0 too low): it cannot reach the fairlead height"
             },
             vertical_force: V0,
             fairlead_height,
