@@ -46,6 +46,17 @@ pub fn shown(x: f64) -> String {
     }
 }
 
+/// A time `t` (s) for a message, to the nanosecond: the steps of any run told apart, without the
+/// binary tail of `n dt` (`0.15`, not `0.15000000000000002`); [`shown`] beyond a billion seconds.
+#[must_use]
+pub fn shown_time(t: f64) -> String {
+    if t.abs() < 1e9 {
+        format!("{}", (t * 1e9).round() / 1e9)
+    } else {
+        shown(t)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -62,5 +73,17 @@ mod tests {
         // Not numbers: as they display.
         assert_eq!(shown(f64::NAN), "NaN");
         assert_eq!(shown(f64::NEG_INFINITY), "-inf");
+    }
+
+    #[test]
+    fn times_are_shown_to_the_nanosecond() {
+        assert_eq!(shown_time(3.0 * 0.05), "0.15");
+        assert_eq!(shown_time(71_999.0 * 0.05), "3599.95");
+        assert_eq!(shown_time(10_800.000_000_000_2), "10800");
+        assert_eq!(shown_time(0.0), "0");
+        assert_eq!(shown_time(2.5e-10), "0");
+        assert_eq!(shown_time(1.5e-9), "0.000000002");
+        assert_eq!(shown_time(3e12), "3e12");
+        assert_eq!(shown_time(f64::NAN), "NaN");
     }
 }

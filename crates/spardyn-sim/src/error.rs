@@ -1,5 +1,5 @@
 //! Errors of the simulation layer; each wraps the error of the crate it came from.
-pub use spardyn_report::{Shown, shown};
+pub use spardyn_report::{Shown, shown, shown_time};
 use thiserror::Error;
 
 /// Anything that can go wrong building or running a case.
@@ -31,11 +31,13 @@ pub enum SimError {
     /// `hydrodynamics:` prefix read as the case's `[hydrodynamics]` table.
     #[error(transparent)]
     Hydro(#[from] spardyn_hydro::HydroError),
-    #[error("at t = {time} s: {source}")]
+    #[error("at t = {} s: {source}", shown_time(*.time))]
     Load { time: f64, source: Box<SimError> },
     #[error(
-        "Newmark step to t = {time} s not converged after {iterations} iterations: \
-         relative displacement change {residual:e} in {dof}"
+        "Newmark step to t = {} s not converged after {iterations} iterations: \
+         relative displacement change {} in {dof}",
+        shown_time(*.time),
+        shown(*.residual)
     )]
     NotConverged {
         time: f64,
@@ -48,9 +50,9 @@ pub enum SimError {
          (relative change of the strip coefficients {change:e})"
     )]
     DragNotLinearized { iterations: usize, change: f64 },
-    #[error("non-finite {dof} at t = {time} s")]
+    #[error("non-finite {dof} at t = {} s", shown_time(*.time))]
     NonFinite { time: f64, dof: &'static str },
-    #[error("singular effective stiffness at t = {time} s")]
+    #[error("singular effective stiffness at t = {} s", shown_time(*.time))]
     SingularEffectiveStiffness { time: f64 },
 }
 
