@@ -114,6 +114,20 @@ def test_grid_over_strings_and_booleans(base):
 # Member lists and random samples.
 
 
+def test_a_member_the_core_refuses_over_a_key_is_blamed_like_a_single_run(base):
+    # A spar heavier than its whole hull afloat: only the core knows the hull's volume. The
+    # member's message is the single run's CaseError, against the override that set the weight.
+    heavy = {"spar.weight": 1e12}
+    with pytest.raises(CaseError) as alone:
+        simulate(base, heavy)
+    ds = sweep(base, members=[{"waves.height": 4.0}, heavy])
+    assert ds["status"].values.tolist() == ["ok", "failed"]
+    assert ds["error_kind"].values.tolist() == ["", "CaseError"]
+    message = ds["message"].values[1]
+    assert message == str(alone.value)
+    assert message.startswith("shipped:paper-A: spar.weight: ") and "set by an override" in message
+
+
 # A member the core cannot run: no initial mooring configuration with a 1 N pretension.
 NO_MOORING = {"mooring.initial_horizontal_force": 1.0}
 

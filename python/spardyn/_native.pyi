@@ -30,7 +30,12 @@ def ensemble(
     histories: bool = False,
     progress: Callable[[int], object] | None = None,
 ) -> dict[str, Any]:
-    """Runs every case in parallel; results in input order, identical on 1 or N threads."""
+    """Runs every case in parallel; results in input order, identical on 1 or N threads.
+
+    Per member: ``status``, ``error_kind``, ``message``; for a failure about one case key,
+    ``field``, ``reason`` and ``involves`` (the other keys it was judged with), else ``None``,
+    ``None`` and ``[]``; the summary statistics, ``mean_iterations``, the tensions and, with
+    ``histories``, the time and displacement histories."""
 
 def wave_components(case: dict[str, Any]) -> dict[str, npt.NDArray[np.float64]]:
     """The components of the case's irregular sea, in frequency order: ``frequency`` (Hz),

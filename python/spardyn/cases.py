@@ -1074,12 +1074,22 @@ class Case:
         except CaseError:
             raise
         except InputError as error:
-            path = _parse_path(error.field) if error.field is not None else None
-            if path is None or error.reason is None or not self._has(path):
+            blamed = self.blamed(error.field, error.reason, error.involves)
+            if blamed is None:
                 raise
-            involves = [_key_path(key) for key in error.involves]
-            judged = _FieldError(path, error.reason, [key for key in involves if self._has(key)])
-            raise _case_error(judged, self._provenance, self.source) from error
+            raise blamed from error
+
+    def blamed(self, field: str | None, reason: str | None, involves: Sequence[str] = ()) -> CaseError | None:
+        """The core's complaint ``reason`` about this case's key ``field`` (dotted), judged with
+        the keys ``involves``, as a :class:`~spardyn.errors.CaseError` against the file or
+        override that set the last of them (its notes say where each came from); ``None`` when
+        ``field`` is not a key of the case (an argument of the call, say)."""
+        path = _parse_path(field) if field is not None else None
+        if path is None or reason is None or not self._has(path):
+            return None
+        keys = [_key_path(key) for key in involves]
+        judged = _FieldError(path, reason, [key for key in keys if self._has(key)])
+        return _case_error(judged, self._provenance, self.source)
 
     def _has(self, path: _KeyPath) -> bool:
         """Whether ``path`` is a key of the case, given or derived (:meth:`get`)."""

@@ -503,6 +503,19 @@ def _validated(base: Case, plan: _Plan, members: range, results: _Results) -> tu
     return natives, np.array(indices, dtype=np.intp)
 
 
+def _blame_failures(base: Case, plan: _Plan, results: _Results, indices: np.ndarray, result: Mapping[str, Any]) -> None:
+    """The members the core refused over one of their keys (a spar heavier than its hull
+    afloat), reported as a single run reports them: a ``CaseError`` against the file or
+    override that set the key (:meth:`Case.blamed`). The member's case is rebuilt for it, only
+    for those."""
+    for member, field, reason, involves in zip(indices, result["field"], result["reason"], result["involves"]):
+        if field is None:
+            continue
+        blamed = base.with_overrides(plan.overrides[member]).blamed(field, reason, involves)
+        if blamed is not None:
+            results.fail(int(member), type(blamed).__name__, str(blamed))
+
+
 def _chunks(count: int, size: int) -> Iterator[range]:
     for start in range(0, count, size):
         yield range(start, min(start + size, count))
@@ -535,6 +548,7 @@ def _run_local(
             report = (lambda n, d=done: progress.set(d + n)) if progress.wanted else None
             result = _native.ensemble(natives, threads=threads, histories=results.histories, progress=report)
             results.add(indices, result)
+            _blame_failures(base, plan, results, indices, result)
         progress.set(members.stop)
     used = max(results.threads) if results.threads else (threads or _available_cores())
     return {"threads": used}
@@ -611,7 +625,9 @@ def _run_dask(
         def collect(future: Any) -> None:
             nonlocal done
             indices, sent = pending.pop(future)
-            results.add(indices, future.result())
+            result = future.result()
+            results.add(indices, result)
+            _blame_failures(base, plan, results, indices, result)
             done += sent
             progress.set(done)
 

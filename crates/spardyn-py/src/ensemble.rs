@@ -81,6 +81,27 @@ pub fn ensemble<'py>(
             .map(|m| m.message.clone())
             .collect::<Vec<_>>(),
     )?;
+    // A failure about one case key: the key, the reason and the keys it was judged with, for
+    // the caller to blame the file or override that set them (None for the others).
+    let field_errors = || output.members.iter().map(|m| m.field_error.as_ref());
+    out.set_item(
+        "field",
+        field_errors()
+            .map(|e| e.map(|e| e.field.clone()))
+            .collect::<Vec<_>>(),
+    )?;
+    out.set_item(
+        "reason",
+        field_errors()
+            .map(|e| e.map(|e| e.reason.clone()))
+            .collect::<Vec<_>>(),
+    )?;
+    out.set_item(
+        "involves",
+        field_errors()
+            .map(|e| e.map_or_else(Vec::new, |e| e.involves.clone()))
+            .collect::<Vec<_>>(),
+    )?;
     let summary = PyDict::new(py);
     for (index, name) in DOF_NAMES.iter().enumerate() {
         let dof = PyDict::new(py);

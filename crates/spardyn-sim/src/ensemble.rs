@@ -41,7 +41,19 @@ pub struct MemberOutcome {
     /// The error's kind name (`InputError`, `CatenaryError`, `ConvergenceError`), if it failed.
     pub error_kind: Option<&'static str>,
     pub message: String,
+    /// The case key a failure is about ([`SimError::field_error`]), for the front end to name
+    /// the file or override that set it.
+    pub field_error: Option<MemberFieldError>,
     pub summary: Summary,
+}
+
+/// [`crate::error::FieldError`], owned: the key, what is wrong with its value, and the other
+/// keys it was judged with.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MemberFieldError {
+    pub field: String,
+    pub reason: String,
+    pub involves: Vec<&'static str>,
 }
 
 /// Displacement histories of every member: `time[m * samples + k]`,
@@ -71,6 +83,11 @@ fn failed(error: &SimError) -> MemberOutcome {
         },
         error_kind: Some(kind.name()),
         message: error.to_string(),
+        field_error: error.field_error().map(|e| MemberFieldError {
+            field: e.field.to_owned(),
+            reason: e.reason,
+            involves: e.involves.to_vec(),
+        }),
         summary: Summary {
             dofs: [DofSummary::NAN; 6],
             tension_max: Vec::new(),
@@ -148,6 +165,7 @@ pub fn run_ensemble(
                 status: MemberStatus::Ok,
                 error_kind: None,
                 message: String::new(),
+                field_error: None,
                 summary,
             },
             (Err(_), Err(original)) => failed(original),
