@@ -39,7 +39,7 @@ pub const ANGLE_PAIRS: [(usize, usize); 6] = [(0, 0), (0, 1), (0, 2), (1, 1), (1
 
 /// `R e_z` of the pose `x`, the body's z axis (the hull axis) in the global frame: the third
 /// column of [`Kinematics::R`], the same bits, for a caller that needs nothing else of the
-/// pose (three `sin_cos` and eight products instead of the whole of [`Kinematics::new`]).
+/// pose (three `sin_cos` and seven products instead of the whole of [`Kinematics::new`]).
 ///
 /// `R e_z = (Rz Ry) Rx e_z = (Rz Ry) (0, -sin roll, cos roll)`.
 #[must_use]
