@@ -83,25 +83,15 @@ pub fn ensemble<'py>(
     )?;
     // A failure about one case key: the key, the reason and the keys it was judged with, for
     // the caller to blame the file or override that set them (None for the others).
-    let field_errors = || output.members.iter().map(|m| m.field_error.as_ref());
-    out.set_item(
-        "field",
-        field_errors()
-            .map(|e| e.map(|e| e.field.clone()))
-            .collect::<Vec<_>>(),
-    )?;
-    out.set_item(
-        "reason",
-        field_errors()
-            .map(|e| e.map(|e| e.reason.clone()))
-            .collect::<Vec<_>>(),
-    )?;
-    out.set_item(
-        "involves",
-        field_errors()
-            .map(|e| e.map_or_else(Vec::new, |e| e.involves.clone()))
-            .collect::<Vec<_>>(),
-    )?;
+    let (mut fields, mut reasons, mut involves) = (Vec::new(), Vec::new(), Vec::new());
+    for error in output.members.iter().map(|m| m.field_error.as_ref()) {
+        fields.push(error.map(|e| e.field.as_str()));
+        reasons.push(error.map(|e| e.reason.as_str()));
+        involves.push(error.map_or(&[][..], |e| &e.involves[..]));
+    }
+    out.set_item("field", fields)?;
+    out.set_item("reason", reasons)?;
+    out.set_item("involves", involves)?;
     let summary = PyDict::new(py);
     for (index, name) in DOF_NAMES.iter().enumerate() {
         let dof = PyDict::new(py);
