@@ -396,6 +396,35 @@ impl Spectrum {
         }
     }
 
+    /// `InvalidSea` unless `(2 pi f)^2`, which the dispersion relation takes, is a normal double
+    /// over the frequency range `[lo, hi]` (Hz), named by the key that set the range: the
+    /// given limits, the table's frequencies, or the peak period.
+    fn check_representable(&self, lo: f64, hi: f64, given: bool) -> Result<(), HydroError> {
+        let representable = |f: f64| {
+            let omega_squared = (TAU * f) * (TAU * f);
+            omega_squared.is_finite() && omega_squared >= f64::MIN_POSITIVE
+        };
+        let (bad, side) = if !representable(hi) {
+            (hi, "waves.frequency_max")
+        } else if lo > 0.0 && !representable(lo) {
+            (lo, "waves.frequency_min")
+        } else {
+            return Ok(());
+        };
+        let reason = format!(
+            "puts the sea's frequencies at {} Hz, where the dispersion relation's (2 pi f)^2 is \
+             beyond a double's range",
+            shown(bad)
+        );
+        Err(match self {
+            _ if given => invalid(side, bad, &reason),
+            Self::Table { .. } => invalid("waves.frequencies", bad, &reason),
+            Self::PiersonMoskowitz { peak_period, .. } | Self::Jonswap { peak_period, .. } => {
+                invalid("waves.peak_period", *peak_period, &reason)
+            }
+        })
+    }
+
     /// The components of the sea state (module docs), in order of increasing frequency.
     ///
     /// # Errors
@@ -434,6 +463,7 @@ impl Spectrum {
                 ),
             ));
         }
+        self.check_representable(lo, hi, options.frequency_range.is_some())?;
         let directions = directional_weights(options.heading, options.spreading)?;
         let table = Cumulative::new(self, lo, hi, n);
         let total = table.total();
@@ -923,6 +953,29 @@ mod tests {
                 "{hs}"
             );
         }
+        // A peak period, or a frequency limit, whose (2 pi f)^2 a double cannot hold is named
+        // (it was a dispersion relation "not converged" for a component's period).
+        for tp in [1e-300, 1e300] {
+            let spectrum = Spectrum::jonswap(7.0, tp, 3.3).unwrap();
+            assert!(
+                matches!(
+                    spectrum.discretize(&o),
+                    Err(HydroError::InvalidSea { field, .. }) if field == "waves.peak_period"
+                ),
+                "{tp}"
+            );
+        }
+        let mut given = o;
+        given.frequency_range = Some((0.01, 1e300));
+        assert!(matches!(
+            Spectrum::jonswap(7.0, 12.5, 3.3).unwrap().discretize(&given),
+            Err(HydroError::InvalidSea { field, .. }) if field == "waves.frequency_max"
+        ));
+        given.frequency_range = Some((1e-300, 0.2));
+        assert!(matches!(
+            Spectrum::jonswap(7.0, 12.5, 3.3).unwrap().discretize(&given),
+            Err(HydroError::InvalidSea { field, .. }) if field == "waves.frequency_min"
+        ));
         // A table whose energy overflows is blamed on its densities.
         let table = Spectrum::table(vec![0.0, 1e10], vec![1e300, 1e300]).unwrap();
         assert!(matches!(
