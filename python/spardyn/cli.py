@@ -62,7 +62,8 @@ def parse_excursions(spec: str) -> np.ndarray:
     intervals = (stop - start) / step
     count = math.floor(intervals + 1e-9 * max(1.0, intervals)) + 1
     if count > _MAXIMUM_POINTS:
-        raise argparse.ArgumentTypeError(f"{spec!r} gives {count} excursions, more than {_MAXIMUM_POINTS}")
+        shown = count if count < 10**12 else f"{count:.6g}"  # not a 300-digit integer
+        raise argparse.ArgumentTypeError(f"{spec!r} gives {shown} excursions, more than {_MAXIMUM_POINTS}")
     excursions = start + step * np.arange(count, dtype=np.float64)
     excursions[-1] = min(excursions[-1], stop)  # a rounded grid must not overshoot STOP
     return excursions

@@ -82,7 +82,8 @@ pub enum HydroError {
         /// Water depth (m).
         water_depth: f64,
     },
-    /// An irregular sea (spectrum, discretization, spreading or current) that cannot be built.
+    /// A sea (a regular wave, a spectrum, its discretization, spreading or current) that cannot
+    /// be built.
     #[error("{field} = {value}: {reason}")]
     InvalidSea {
         /// The case key, e.g. `waves.frequencies[3]`.

@@ -236,6 +236,21 @@ impl AiryWave {
             strictly_between("waves.height", height, 0.0, 2.0 * water_depth)?;
         }
         let omega = std::f64::consts::TAU / period;
+        // The dispersion relation in `omega^2 h / g`: beyond a double's range there is no wave
+        // number to solve for (it was a dispersion relation "not converged").
+        let depth_ratio = omega * omega * water_depth / gravity;
+        if !(depth_ratio.is_finite() && depth_ratio >= f64::MIN_POSITIVE) {
+            return Err(HydroError::InvalidSea {
+                field: "waves.period".into(),
+                value: spardyn_report::shown(period),
+                reason: format!(
+                    "is beyond a double's range for the dispersion relation: omega^2 h / g = {} \
+                     with h = {} m",
+                    spardyn_report::shown(depth_ratio),
+                    spardyn_report::shown(water_depth)
+                ),
+            });
+        }
         let k = wavenumber(omega, water_depth, gravity)?;
         let amplitude = 0.5 * height;
         // 1 - e^{-2kh} without cancellation in shallow water.
@@ -754,10 +769,26 @@ mod tests {
             Err(
                 HydroError::NotPositive { field, .. }
                 | HydroError::OutOfRange { field, .. }
-                | HydroError::NotFinite { field, .. },
+                | HydroError::NotFinite { field, .. }
+                | HydroError::InvalidSea { field, .. },
             ) => field,
             other => panic!("unexpected {other:?}"),
         };
+        // Periods whose omega^2 h / g a double cannot hold (a dispersion relation "not
+        // converged" before); just inside, the wave is built.
+        for period in [1e-300, 1e-160, 1e160, 1e300] {
+            assert_eq!(
+                name(AiryWave::new(7.0, period, 0.0, 914.4, 9.81)),
+                "waves.period",
+                "{period}"
+            );
+        }
+        for period in [1e-100, 1e100] {
+            assert!(
+                AiryWave::new(7.0, period, 0.0, 914.4, 9.81).is_ok(),
+                "{period}"
+            );
+        }
         assert_eq!(
             name(AiryWave::new(7.0, 0.0, 0.0, 914.4, 9.81)),
             "waves.period"

@@ -22,7 +22,7 @@ pub enum SimError {
     Cancelled,
     #[error("the stiffness matrix is singular: no static equilibrium step")]
     SingularStiffness,
-    #[error("no still-water equilibrium found (residual {residual:e} N)")]
+    #[error("no still-water equilibrium found (residual {} N)", shown(*.residual))]
     NoEquilibrium { residual: f64 },
     #[error("mooring: {0}")]
     Mooring(#[from] spardyn_mooring::MooringError),

@@ -96,22 +96,64 @@ fn invalid(field: &str, value: impl Shown, reason: &str) -> SimError {
 /// added mass to hide it); a real spar's rotational entries are 1e-3 of its largest or more.
 const SMALLEST_RELATIVE_INERTIA: f64 = 1e-9;
 
-fn check_inertias(full_mass: &Matrix6<f64>, inertia: [f64; 3]) -> Result<(), SimError> {
+/// The keys the mass matrix is made from besides the inertias: the mass, the hull (the added
+/// mass, and the estimated inertias' shape), the water and the inertia coefficient.
+const INERTIA_INPUTS: &[&str] = &[
+    "spar.weight",
+    "site.gravity",
+    "spar.sections",
+    "site.water_density",
+    "hydrodynamics.inertia_coefficient",
+];
+
+/// The case key of rotational inertia `k` (roll, pitch, yaw): its own when `given`, else
+/// `spar.inertia` (the estimate's name).
+fn inertia_key(given: bool, k: usize) -> &'static str {
+    if given {
+        [
+            "spar.inertia.roll",
+            "spar.inertia.pitch",
+            "spar.inertia.yaw",
+        ][k]
+    } else {
+        "spar.inertia"
+    }
+}
+
+fn check_inertias(
+    full_mass: &Matrix6<f64>,
+    inertia: [f64; 3],
+    given: bool,
+) -> Result<(), SimError> {
+    const DOFS: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
+    // The largest entry (the scale) is on the diagonal of a positive definite matrix.
+    let largest = (0..6)
+        .max_by(|&a, &b| full_mass[(a, a)].total_cmp(&full_mass[(b, b)]))
+        .unwrap_or(0);
     let threshold = SMALLEST_RELATIVE_INERTIA * full_mass.amax();
-    for (k, name) in ["roll", "pitch", "yaw"].into_iter().enumerate() {
+    for k in 0..3 {
         let entry = full_mass[(3 + k, 3 + k)];
         if entry <= threshold {
-            return Err(invalid(
-                &format!("spar.inertia.{name}"),
+            // Too small, or the largest entry too large: both are judged.
+            let mut involves = INERTIA_INPUTS.to_vec();
+            if largest >= 3 {
+                involves.push(inertia_key(given, largest - 3));
+            }
+            return Err(SimError::invalid_input(
+                inertia_key(given, k),
                 inertia[k],
-                &format!(
-                    "gives, with the added mass {} kg m2, a mass matrix entry of {} kg m2, at \
-                     most {} ({SMALLEST_RELATIVE_INERTIA:e} of its largest entry): the mass \
-                     matrix is nearly singular",
+                format!(
+                    "gives, with the added mass {} kg m2, a {} mass matrix entry of {} kg m2, at \
+                     most {} ({SMALLEST_RELATIVE_INERTIA:e} of its largest entry, {}'s {}): the \
+                     mass matrix is nearly singular",
                     shown(entry - inertia[k]),
+                    DOFS[3 + k],
                     shown(entry),
-                    shown(threshold)
+                    shown(threshold),
+                    DOFS[largest],
+                    shown(full_mass[(largest, largest)])
                 ),
+                &involves,
             ));
         }
     }
@@ -244,9 +286,20 @@ impl Spar {
             }
             InertiaSpec::Given { roll, pitch, yaw } => [*roll, *pitch, *yaw],
         };
+        let given = matches!(spec.spar.inertia, InertiaSpec::Given { .. });
+        for (k, value) in inertia.iter().enumerate() {
+            if !(value.is_finite() && *value > 0.0) {
+                return Err(SimError::invalid_input(
+                    inertia_key(given, k),
+                    *value,
+                    "must be positive and finite",
+                    INERTIA_INPUTS,
+                ));
+            }
+        }
         let structural_mass = rigid_body_mass(mass, inertia)?;
         let full_mass = structural_mass + added;
-        check_inertias(&full_mass, inertia)?;
+        check_inertias(&full_mass, inertia, given)?;
 
         let linear_stiffness = hydrostatics.stiffness + additional_stiffness;
         let mut spar = Self {
@@ -675,7 +728,12 @@ mod tests {
             tiny.spar.inertia = given(inertia);
             if name == "yaw" {
                 let field = format!("spar.inertia.{name}");
-                assert!(fails_naming(&tiny, &field, "nearly singular", &[]));
+                assert!(fails_naming(
+                    &tiny,
+                    &field,
+                    "nearly singular",
+                    INERTIA_INPUTS
+                ));
             } else {
                 // Roll and pitch have the added mass of the hull about the CG.
                 assert!(Spar::build(&tiny).is_ok(), "{name}");
@@ -684,6 +742,35 @@ mod tests {
             tiny.spar.inertia = given(inertia);
             assert!(Spar::build(&tiny).is_ok(), "{name}");
         }
+        // The shipped estimate (`solid_cylinder`) made from a weight of 1e-300 N: the key is the
+        // estimate's, judged with the weight. Either side of the comparison may be at fault:
+        // the largest entry's inertia is judged too (the roll's, 1e160 against a pitch of 1e12).
+        let mut light = spec.clone();
+        light.spar.weight = 1e-300;
+        assert!(fails_naming(
+            &light,
+            "spar.inertia",
+            "the mass matrix is nearly singular",
+            &["spar.weight"]
+        ));
+        let mut heavy_roll = spec.clone();
+        heavy_roll.spar.inertia = given([1e160, 1e12, 3e11]);
+        assert!(fails_naming(
+            &heavy_roll,
+            "spar.inertia.pitch",
+            "of its largest entry, roll's 1e160",
+            &["spar.inertia.roll"]
+        ));
+        // An estimate that overflows names the estimate, not the hydrodynamics crate's
+        // `inertia[0]`.
+        let mut long = spec.clone();
+        long.spar.sections[0].length = 1e160;
+        assert!(fails_naming(
+            &long,
+            "spar.inertia",
+            "must be positive and finite",
+            &["spar.sections"]
+        ));
         // The threshold itself: the yaw entry (no added mass) on either side of 1e-9 of the
         // largest entry.
         let threshold = SMALLEST_RELATIVE_INERTIA * Spar::build(&spec).unwrap().mass.amax();
