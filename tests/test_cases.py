@@ -355,6 +355,12 @@ BAD_FILES = {
         ">= 0",
     ),
     "zero iterations": (_set("simulation.maximum_iterations", 0), "simulation.maximum_iterations", "must be >= 1"),
+    # Past 64 bits it was the native conversion's "OverflowError: int too big to convert".
+    "huge iterations": (
+        _set("simulation.maximum_iterations", 10**20),
+        "simulation.maximum_iterations",
+        "must be <= 10000",
+    ),
     # NaN and infinities
     "nan period": (_set("waves.period", math.nan), "waves.period", "must be a finite number, got nan"),
     "infinite heading": (

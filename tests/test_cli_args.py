@@ -61,6 +61,8 @@ def test_excursion_grids(spec: str, expected: list[float]) -> None:
         ("0:inf:1", "finite"),
         ("nan:1:1", "finite"),
         ("0:1e9:1e-3", "more than"),
+        # The count shown to six digits, not written out in 300.
+        ("0:1e300:1", r"gives 1e\+300 excursions, more than"),
     ],
 )
 def test_bad_excursion_specs(spec: str, message: str) -> None:

@@ -103,6 +103,16 @@ def test_larger_waves_give_larger_surge_and_tension(grid_result):
     assert (tension.sel({"waves.height": 5.0}) > tension.sel({"waves.height": 3.0})).all()
 
 
+def test_grid_over_integers_past_64_bits():
+    # A seed may be any 64-bit unsigned integer; as a grid coordinate, 2**64 - 1 did not fit
+    # numpy's int64 and the sweep died in an OverflowError. Past int64, the values are text.
+    jonswap = load_case("paper-jonswap", SHORT)
+    ds = sweep(jonswap, grid={"waves.seed": [0, 2**64 - 1]})
+    assert (ds["status"].values == "ok").all()
+    assert ds["waves.seed"].values.tolist() == ["0", str(2**64 - 1)]
+    assert ds["surge_max"].values[0] != ds["surge_max"].values[1]  # two seas, two responses
+
+
 def test_grid_over_strings_and_booleans(base):
     ds = sweep(base, grid={"stiffness.coupled": [True, False], "mooring.model": ["exact", "paper"]})
     assert ds["stiffness.coupled"].dtype == bool

@@ -193,7 +193,8 @@ def _values(raw: Any, field_name: str) -> list[Any]:
     return values
 
 
-# The range of an integer coordinate; larger integers (a seed up to 2**64 - 1) are kept as text.
+# The range of an integer coordinate; larger integers (a seed up to 2**64 - 1) are kept as text,
+# exactly (as floats they would round).
 _INT64 = (-(2**63), 2**63 - 1)
 
 
@@ -203,8 +204,10 @@ def _column(values: Sequence[Any]) -> np.ndarray:
     present = [value for value in values if value is not None]
     if present and all(isinstance(value, (bool, np.bool_)) for value in values):
         return np.array(values, dtype=bool)
-    if present and all(_is_integer(value) and _INT64[0] <= int(value) <= _INT64[1] for value in values):
-        return np.array(values, dtype=np.int64)
+    if present and all(_is_integer(value) for value in values):
+        if all(_INT64[0] <= int(value) <= _INT64[1] for value in values):
+            return np.array(values, dtype=np.int64)
+        return np.array([str(int(value)) for value in values], dtype=object)  # exact, as text
     if present and all(_is_real(value) for value in present):
         return np.array([math.nan if value is None else float(value) for value in values], dtype=np.float64)
     if present and all(isinstance(value, str) for value in present):
