@@ -745,32 +745,37 @@ mod tests {
         // The shipped estimate (`solid_cylinder`) made from a weight of 1e-300 N: the key is the
         // estimate's, judged with the weight. Either side of the comparison may be at fault:
         // the largest entry's inertia is judged too (the roll's, 1e160 against a pitch of 1e12).
-        let mut light = spec.clone();
-        light.spar.weight = 1e-300;
-        assert!(fails_naming(
-            &light,
-            "spar.inertia",
-            "the mass matrix is nearly singular",
-            &["spar.weight"]
-        ));
-        let mut heavy_roll = spec.clone();
-        heavy_roll.spar.inertia = given([1e160, 1e12, 3e11]);
-        assert!(fails_naming(
-            &heavy_roll,
-            "spar.inertia.pitch",
-            "of its largest entry, roll's 1e160",
-            &["spar.inertia.roll"]
-        ));
         // An estimate that overflows names the estimate, not the hydrodynamics crate's
         // `inertia[0]`.
-        let mut long = spec.clone();
+        let (mut light, mut heavy_roll, mut long) = (spec.clone(), spec.clone(), spec.clone());
+        light.spar.weight = 1e-300;
+        heavy_roll.spar.inertia = given([1e160, 1e12, 3e11]);
         long.spar.sections[0].length = 1e160;
-        assert!(fails_naming(
-            &long,
-            "spar.inertia",
-            "must be positive and finite",
-            &["spar.sections"]
-        ));
+        for (case, field, says, involving) in [
+            (
+                &light,
+                "spar.inertia",
+                "the mass matrix is nearly singular",
+                "spar.weight",
+            ),
+            (
+                &heavy_roll,
+                "spar.inertia.pitch",
+                "largest entry, roll's 1e160",
+                "spar.inertia.roll",
+            ),
+            (
+                &long,
+                "spar.inertia",
+                "must be positive and finite",
+                "spar.sections",
+            ),
+        ] {
+            assert!(
+                fails_naming(case, field, says, &[involving]),
+                "{field}: {says}"
+            );
+        }
         // The threshold itself: the yaw entry (no added mass) on either side of 1e-9 of the
         // largest entry.
         let threshold = SMALLEST_RELATIVE_INERTIA * Spar::build(&spec).unwrap().mass.amax();
