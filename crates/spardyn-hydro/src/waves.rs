@@ -25,7 +25,7 @@ use std::ops::Range;
 use nalgebra::Vector3;
 use spardyn_isa::{LANE_OFFSETS, LANES, fastmath, multiversion};
 
-use crate::error::{HydroError, finite, positive, strictly_between};
+use crate::error::{HydroError, finite, positive};
 
 /// Fluid velocity, acceleration and dynamic pressure at a point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -219,8 +219,9 @@ impl AiryWave {
     ///
     /// # Errors
     /// [`HydroError::NotPositive`] for a non-positive period, depth or gravity;
-    /// [`HydroError::OutOfRange`] for a height outside `[0, 2 h)` (the trough must stay above
-    /// the seabed; `height = 0` is still water); [`HydroError::NotFinite`] for the heading.
+    /// [`HydroError::InvalidSea`] for a height outside `[0, 2 h)` (the trough must stay above
+    /// the seabed; `height = 0` is still water) or a period beyond a double's range for the
+    /// dispersion relation; [`HydroError::NotFinite`] for the heading.
     pub fn new(
         height: f64,
         period: f64,
@@ -232,8 +233,16 @@ impl AiryWave {
         positive("water_depth", water_depth)?;
         positive("gravity", gravity)?;
         finite("heading", heading_rad)?;
-        if height != 0.0 {
-            strictly_between("waves.height", height, 0.0, 2.0 * water_depth)?;
+        // 0 is still water; a wave is below twice the depth (its trough above the seabed).
+        if !(height == 0.0 || height > 0.0 && height < 2.0 * water_depth) {
+            return Err(HydroError::InvalidSea {
+                field: "waves.height".into(),
+                value: spardyn_report::shown(height),
+                reason: format!(
+                    "must be 0 (still water) or positive and below twice the water depth, {} m",
+                    spardyn_report::shown(2.0 * water_depth)
+                ),
+            });
         }
         let omega = std::f64::consts::TAU / period;
         // The dispersion relation in `omega^2 h / g`: beyond a double's range there is no wave
