@@ -278,8 +278,12 @@ def test_a_step_that_does_not_converge_raises_with_time_and_dof() -> None:
         "paper-A",
         {**SHORT, "simulation.start": "abrupt", "simulation.ramp_duration": 0.0, "simulation.maximum_iterations": 1},
     )
-    with pytest.raises(ConvergenceError, match=r"t = [0-9.]+ s .* in (surge|sway|heave|roll|pitch|yaw)"):
+    with pytest.raises(ConvergenceError, match=r"t = [0-9.]+ s .* in (surge|sway|heave|roll|pitch|yaw)") as caught:
         spardyn.simulate(case)
+    # The keys that set the test, with their values.
+    message = str(caught.value)
+    assert "after 1 iterations (simulation.maximum_iterations)" in message
+    assert message.endswith("above simulation.tolerance = 0.0001"), message
 
 
 def test_progress_is_called_with_fractions_in_order() -> None:

@@ -34,16 +34,20 @@ pub enum SimError {
     #[error("at t = {} s: {source}", shown_time(*.time))]
     Load { time: f64, source: Box<SimError> },
     #[error(
-        "Newmark step to t = {} s not converged after {iterations} iterations: \
-         relative displacement change {} in {dof}",
+        "Newmark step to t = {} s not converged after {iterations} iterations \
+         (simulation.maximum_iterations): relative displacement change {} in {dof}, above \
+         simulation.tolerance = {}",
         shown_time(*.time),
-        shown(*.residual)
+        shown(*.residual),
+        shown(*.tolerance)
     )]
     NotConverged {
         time: f64,
         dof: &'static str,
         residual: f64,
         iterations: usize,
+        /// The run's `simulation.tolerance`.
+        tolerance: f64,
     },
     #[error(
         "the drag linearization did not converge in {iterations} iterations \

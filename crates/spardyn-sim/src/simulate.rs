@@ -229,7 +229,7 @@ pub fn integrator<'a>(
         InitialPosition::Design => Vector6::zeros(),
     };
     Newmark::new(system, config, 0.0, start, Vector6::zeros())
-        .map_err(|e| integration_error(e, 0.0))
+        .map_err(|e| integration_error(e, 0.0, simulation.tolerance))
 }
 
 /// Runs the assembled `spar` for `simulation`, calling `observe` at every instant from t = 0,
@@ -255,7 +255,9 @@ pub fn run(
             0
         } else {
             let time = newmark.state().time + simulation.time_step;
-            let info = newmark.step().map_err(|e| integration_error(e, time))?;
+            let info = newmark
+                .step()
+                .map_err(|e| integration_error(e, time, simulation.tolerance))?;
             summary.add_iterations(info.iterations);
             info.iterations
         };
@@ -296,7 +298,9 @@ pub fn run(
     Ok(summary.finish())
 }
 
-fn integration_error(error: NewmarkError<SimError>, time: f64) -> SimError {
+/// The integrator's `error` at `time` (s) as the simulation reports it; `tolerance` is the run's
+/// `simulation.tolerance`, for a step that did not converge.
+fn integration_error(error: NewmarkError<SimError>, time: f64, tolerance: f64) -> SimError {
     match error {
         NewmarkError::System(source) => SimError::Load {
             time,
@@ -312,6 +316,7 @@ fn integration_error(error: NewmarkError<SimError>, time: f64) -> SimError {
             dof: crate::DOF_NAMES[dof],
             residual,
             iterations,
+            tolerance,
         },
         NewmarkError::NonFinite { time, dof } => SimError::NonFinite {
             time,
