@@ -280,10 +280,11 @@ def test_a_step_that_does_not_converge_raises_with_time_and_dof() -> None:
     )
     with pytest.raises(ConvergenceError, match=r"t = [0-9.]+ s .* in (surge|sway|heave|roll|pitch|yaw)") as caught:
         spardyn.simulate(case)
-    # The keys that set the test, with their values.
+    # The keys that set the test, with their values (the tolerance paper-A's, 1e-4).
     message = str(caught.value)
     assert "after 1 iterations (simulation.maximum_iterations)" in message
-    assert message.endswith("above simulation.tolerance = 0.0001"), message
+    tolerance = case.get("simulation.tolerance")
+    assert message.endswith(f"above simulation.tolerance = {tolerance:g}"), message
 
 
 def test_progress_is_called_with_fractions_in_order() -> None:

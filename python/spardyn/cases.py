@@ -1108,9 +1108,11 @@ class Case:
 
         found = []
         for name, reason, involves in self.core(_native.case_warnings):
-            judged = _FieldError(_key_path(name), reason, [_key_path(key) for key in involves])
-            error = _case_error(judged, self._provenance, self.source)
-            found.append(CaseWarning(error.file, error.field, error.reason))
+            blamed = self.blamed(name, reason, involves)
+            if blamed is None:  # no key of the case: the case's own file
+                found.append(CaseWarning(self.source, name, reason))
+            else:
+                found.append(CaseWarning(blamed.file, blamed.field, blamed.reason))
         return found
 
     def __eq__(self, other: object) -> bool:

@@ -129,11 +129,16 @@ impl Kinematics {
         }
     }
 
-    /// `d2R/(d angle_k d angle_l)` (the same for `(l, k)`).
+    /// `d2R/(d angle_k d angle_l)` (the same for `(l, k)`), found through [`ANGLE_PAIRS`] (not
+    /// on the time step: the sums take the pairs in order).
+    ///
+    /// # Panics
+    /// For an angle index above 2.
     #[must_use]
     pub fn second_derivative(&self, k: usize, l: usize) -> &Matrix3<f64> {
-        const INDEX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
-        &self.ddR[INDEX[k][l]]
+        let pair = (k.min(l), k.max(l));
+        let index = ANGLE_PAIRS.iter().position(|p| *p == pair);
+        &self.ddR[index.expect("angles are 0 (roll), 1 (pitch) and 2 (yaw)")]
     }
 
     /// Displacement of the body point `r` (body frame, m, relative to the CG) from the CG's

@@ -270,10 +270,8 @@ pub struct Waterline {
 
 /// The pose seen along the hull axis: positions and velocities of axis points.
 struct AxisFrame {
-    /// Displaced position of the CG (m).
-    origin: Vector3<f64>,
-    /// Displaced axis direction `R e_z`.
-    axis: Vector3<f64>,
+    /// The displaced axis.
+    line: Axis,
     /// `dR/d angle_k e_z`: `J(lambda e_z)^T f` has the rotation rows `lambda lever_k . f`.
     lever_directions: [Vector3<f64>; 3],
     /// Velocity of the CG (m/s).
@@ -287,24 +285,12 @@ impl AxisFrame {
     fn new(cg_elevation: f64, x: &Vector6<f64>, v: &Vector6<f64>, kinematics: &Kinematics) -> Self {
         let lever_directions = kinematics.dR.map(|dR| dR.column(2).into_owned());
         Self {
-            origin: Vector3::new(x[0], x[1], cg_elevation + x[2]),
-            axis: kinematics.R.column(2).into_owned(),
+            line: Axis::new(cg_elevation, x, kinematics.R.column(2).into_owned()),
             lever_directions,
             velocity: Vector3::new(v[0], v[1], v[2]),
             spin: lever_directions[0] * v[3]
                 + lever_directions[1] * v[4]
                 + lever_directions[2] * v[5],
-        }
-    }
-
-    fn point(&self, lever: f64) -> Vector3<f64> {
-        self.line().point(lever)
-    }
-
-    fn line(&self) -> Axis {
-        Axis {
-            origin: self.origin,
-            direction: self.axis,
         }
     }
 }
@@ -319,6 +305,15 @@ struct Axis {
 }
 
 impl Axis {
+    /// The axis of the pose `x` with direction `R e_z`, the CG at `z = cg_elevation` (m) at
+    /// rest.
+    fn new(cg_elevation: f64, x: &Vector6<f64>, direction: Vector3<f64>) -> Self {
+        Self {
+            origin: Vector3::new(x[0], x[1], cg_elevation + x[2]),
+            direction,
+        }
+    }
+
     /// The point `lever` (m) above the CG along the axis.
     fn point(&self, lever: f64) -> Vector3<f64> {
         self.origin + self.direction * lever
@@ -370,7 +365,7 @@ impl Resultant {
     ) {
         let motion = StripMotion {
             ramp: self.ramp,
-            axis: frame.axis.into(),
+            axis: frame.line.direction.into(),
             velocity: frame.velocity.into(),
             spin: frame.spin.into(),
         };
@@ -382,7 +377,7 @@ impl Resultant {
     }
 
     fn generalized(&self, frame: &AxisFrame) -> Vector6<f64> {
-        let axis = &frame.axis;
+        let axis = &frame.line.direction;
         let normal = |v: &Vector3<f64>| v - axis * v.dot(axis);
         let force = normal(&self.transverse) + axis * self.axial;
         let lever_force = normal(&self.transverse_lever) + axis * self.axial_lever;
@@ -543,8 +538,8 @@ impl<W: WaveField> Column<'_, W> {
         pressure: Pressure,
         out: &mut LineKinematics,
     ) {
-        let p = self.frame.point(first_lever);
-        let step = self.frame.axis * spacing;
+        let p = self.frame.line.point(first_lever);
+        let step = self.frame.line.direction * spacing;
         let map = &self.map;
         let start = Vector3::new(p.x, p.y, map.scale * p.z + map.offset);
         let step = Vector3::new(step.x, step.y, map.scale * step.z);
@@ -791,7 +786,8 @@ impl MorisonModel {
                 let lever = group.bottom - cg;
                 let force = if index == 0 {
                     self.keel_pressure_area * bottom.dynamic_pressure
-                        + self.keel_added_mass * bottom.acceleration.dot(&column.frame.axis)
+                        + self.keel_added_mass
+                            * bottom.acceleration.dot(&column.frame.line.direction)
                 } else {
                     group.step_pressure_area * bottom.dynamic_pressure
                 };
@@ -819,10 +815,7 @@ impl MorisonModel {
         x: &Vector6<f64>,
         axis: &Vector3<f64>,
     ) -> Waterline {
-        let line = Axis {
-            origin: Vector3::new(x[0], x[1], self.cg_elevation + x[2]),
-            direction: *axis,
-        };
+        let line = Axis::new(self.cg_elevation, x, *axis);
         self.axis_crossing(&line, |p| ramp * wave.elevation(p.x, p.y, t))
     }
 
@@ -843,9 +836,9 @@ impl MorisonModel {
 
     fn wetted<W: WaveField>(&self, wave: &W, ramp: f64, t: f64, frame: &AxisFrame) -> Waterline {
         match self.stretching {
-            Stretching::None => self.axis_crossing(&frame.line(), |_| 0.0),
+            Stretching::None => self.axis_crossing(&frame.line, |_| 0.0),
             Stretching::Wheeler | Stretching::Extrapolation => {
-                self.axis_crossing(&frame.line(), |p| ramp * wave.elevation(p.x, p.y, t))
+                self.axis_crossing(&frame.line, |p| ramp * wave.elevation(p.x, p.y, t))
             }
         }
     }

@@ -167,6 +167,35 @@ fn representable_height(value: f64) -> Result<f64, HydroError> {
     }
 }
 
+/// The parametric spectra's default frequency range, in units of the peak frequency.
+const DEFAULT_RANGE: (f64, f64) = (0.5, 4.0);
+
+/// Whether the dispersion relation can take the frequency `f` (Hz): `(2 pi f)^2` a normal
+/// double.
+fn dispersion_representable(f: f64) -> bool {
+    let omega_squared = (TAU * f) * (TAU * f);
+    omega_squared.is_finite() && omega_squared >= f64::MIN_POSITIVE
+}
+
+/// The reason a frequency `f` (Hz) the dispersion relation cannot take is refused.
+fn beyond_dispersion(f: f64) -> String {
+    format!(
+        "puts the sea's frequencies at {} Hz, where the dispersion relation's (2 pi f)^2 is \
+         beyond a double's range",
+        shown(f)
+    )
+}
+
+/// `Tp` (s), positive, whose default frequency range the dispersion relation can take.
+fn representable_period(value: f64) -> Result<f64, HydroError> {
+    positive("waves.peak_period", value)?;
+    let (lo, hi) = (DEFAULT_RANGE.0 / value, DEFAULT_RANGE.1 / value);
+    match [hi, lo].into_iter().find(|f| !dispersion_representable(*f)) {
+        Some(f) => Err(invalid("waves.peak_period", value, &beyond_dispersion(f))),
+        None => Ok(value),
+    }
+}
+
 /// Unit (`Hs = 1`, `fp = 1`) Pierson-Moskowitz density at `x = f / fp`.
 fn unit_pm(x: f64) -> f64 {
     if x <= 0.0 {
@@ -209,7 +238,7 @@ impl Spectrum {
         peak_period: f64,
     ) -> Result<Self, HydroError> {
         representable_height(significant_height)?;
-        positive("waves.peak_period", peak_period)?;
+        representable_period(peak_period)?;
         Ok(Self::PiersonMoskowitz {
             significant_height,
             peak_period,
@@ -228,7 +257,7 @@ impl Spectrum {
         gamma: f64,
     ) -> Result<Self, HydroError> {
         representable_height(significant_height)?;
-        positive("waves.peak_period", peak_period)?;
+        representable_period(peak_period)?;
         at_least("waves.gamma", gamma, 1.0)?;
         if gamma > 100.0 {
             return Err(invalid("waves.gamma", gamma, "must be at most 100"));
@@ -278,6 +307,13 @@ impl Spectrum {
                     &format!("waves.frequencies[{i}]"),
                     f,
                     "frequencies must be strictly increasing",
+                ));
+            }
+            if *f > 0.0 && !dispersion_representable(*f) {
+                return Err(invalid(
+                    &format!("waves.frequencies[{i}]"),
+                    f,
+                    &beyond_dispersion(*f),
                 ));
             }
         }
@@ -390,39 +426,10 @@ impl Spectrum {
     pub fn default_range(&self) -> (f64, f64) {
         match self {
             Self::PiersonMoskowitz { peak_period, .. } | Self::Jonswap { peak_period, .. } => {
-                (0.5 / peak_period, 4.0 / peak_period)
+                (DEFAULT_RANGE.0 / peak_period, DEFAULT_RANGE.1 / peak_period)
             }
             Self::Table { frequencies, .. } => (frequencies[0], frequencies[frequencies.len() - 1]),
         }
-    }
-
-    /// `InvalidSea` unless `(2 pi f)^2`, which the dispersion relation takes, is a normal double
-    /// over the frequency range `[lo, hi]` (Hz), named by the key that set the range: the
-    /// given limits, the table's frequencies, or the peak period.
-    fn check_representable(&self, lo: f64, hi: f64, given: bool) -> Result<(), HydroError> {
-        let representable = |f: f64| {
-            let omega_squared = (TAU * f) * (TAU * f);
-            omega_squared.is_finite() && omega_squared >= f64::MIN_POSITIVE
-        };
-        let (bad, side) = if !representable(hi) {
-            (hi, "waves.frequency_max")
-        } else if lo > 0.0 && !representable(lo) {
-            (lo, "waves.frequency_min")
-        } else {
-            return Ok(());
-        };
-        let reason = format!(
-            "puts the sea's frequencies at {} Hz, where the dispersion relation's (2 pi f)^2 is \
-             beyond a double's range",
-            shown(bad)
-        );
-        Err(match self {
-            _ if given => invalid(side, bad, &reason),
-            Self::Table { .. } => invalid("waves.frequencies", bad, &reason),
-            Self::PiersonMoskowitz { peak_period, .. } | Self::Jonswap { peak_period, .. } => {
-                invalid("waves.peak_period", *peak_period, &reason)
-            }
-        })
     }
 
     /// The components of the sea state (module docs), in order of increasing frequency.
@@ -463,7 +470,15 @@ impl Spectrum {
                 ),
             ));
         }
-        self.check_representable(lo, hi, options.frequency_range.is_some())?;
+        // The peak period's and a table's own range are checked where they are made; given
+        // limits here.
+        if options.frequency_range.is_some() {
+            for (f, field) in [(hi, "waves.frequency_max"), (lo, "waves.frequency_min")] {
+                if f > 0.0 && !dispersion_representable(f) {
+                    return Err(invalid(field, f, &beyond_dispersion(f)));
+                }
+            }
+        }
         let directions = directional_weights(options.heading, options.spreading)?;
         let table = Cumulative::new(self, lo, hi, n);
         let total = table.total();
@@ -953,18 +968,40 @@ mod tests {
                 "{hs}"
             );
         }
-        // A peak period, or a frequency limit, whose (2 pi f)^2 a double cannot hold is named
-        // (it was a dispersion relation "not converged" for a component's period).
+        // A peak period, a table's frequency or a given frequency limit whose (2 pi f)^2 a
+        // double cannot hold is named (it was a dispersion relation "not converged" for a
+        // component's period).
+        // The peak period is refused where the spectrum is made, as is a table's frequency.
         for tp in [1e-300, 1e300] {
-            let spectrum = Spectrum::jonswap(7.0, tp, 3.3).unwrap();
-            assert!(
-                matches!(
-                    spectrum.discretize(&o),
-                    Err(HydroError::InvalidSea { field, .. }) if field == "waves.peak_period"
-                ),
-                "{tp}"
-            );
+            for spectrum in [
+                Spectrum::pierson_moskowitz(7.0, tp),
+                Spectrum::jonswap(7.0, tp, 3.3),
+            ] {
+                assert!(
+                    matches!(
+                        spectrum,
+                        Err(HydroError::InvalidSea { ref field, .. }) if field == "waves.peak_period"
+                    ),
+                    "{tp}: {spectrum:?}"
+                );
+            }
         }
+        // Just inside the default range's bounds (2 pi f)^2 = MIN_POSITIVE at 0.5 / Tp and MAX
+        // at 4 / Tp, the spectrum is made.
+        let tp_longest = 0.5 * TAU / f64::MIN_POSITIVE.sqrt();
+        let tp_shortest = 4.0 * TAU / f64::MAX.sqrt();
+        for (tp, made) in [
+            (0.99 * tp_longest, true),
+            (1.01 * tp_longest, false),
+            (1.01 * tp_shortest, true),
+            (0.99 * tp_shortest, false),
+        ] {
+            assert_eq!(Spectrum::jonswap(7.0, tp, 3.3).is_ok(), made, "{tp}");
+        }
+        assert!(matches!(
+            Spectrum::table(vec![0.0, 0.1, 1e300], vec![0.0, 1.0, 0.0]),
+            Err(HydroError::InvalidSea { field, .. }) if field == "waves.frequencies[2]"
+        ));
         let mut given = o;
         given.frequency_range = Some((0.01, 1e300));
         assert!(matches!(

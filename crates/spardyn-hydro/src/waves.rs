@@ -784,7 +784,7 @@ mod tests {
             other => panic!("unexpected {other:?}"),
         };
         // Periods whose omega^2 h / g a double cannot hold (a dispersion relation "not
-        // converged" before); just inside, the wave is built.
+        // converged" before); well inside (omega^2 h / g = 4e203 and 4e-197), the wave is built.
         for period in [1e-300, 1e-160, 1e160, 1e300] {
             assert_eq!(
                 name(AiryWave::new(7.0, period, 0.0, 914.4, 9.81)),

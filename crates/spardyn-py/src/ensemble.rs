@@ -87,7 +87,7 @@ pub fn ensemble<'py>(
     for error in output.members.iter().map(|m| m.field_error.as_ref()) {
         fields.push(error.map(|e| e.field.as_str()));
         reasons.push(error.map(|e| e.reason.as_str()));
-        involves.push(error.map_or(&[][..], |e| &e.involves[..]));
+        involves.push(error.map_or(&[][..], |e| e.involves.as_slice()));
     }
     out.set_item("field", fields)?;
     out.set_item("reason", reasons)?;

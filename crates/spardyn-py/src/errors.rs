@@ -41,7 +41,7 @@ impl From<PyCoreErr> for PyErr {
                 // the exception would still carry the whole message.
                 let _ = value.setattr("field", named.field);
                 let _ = value.setattr("reason", named.reason);
-                let _ = value.setattr("involves", named.involves.to_vec());
+                let _ = value.setattr("involves", named.involves);
             });
         }
         exception

@@ -5,7 +5,7 @@
 //! Two output modes: summary only (a few hundred bytes per member), or the full displacement
 //! histories written into one preallocated `members x samples x 6` block (NaN-padded where a
 //! member has fewer samples or failed).
-use crate::error::SimError;
+use crate::error::{FieldError, SimError};
 use crate::model::Spar;
 use crate::parallel::Parallelism;
 use crate::simulate::{Monitor, run, sample_count};
@@ -43,17 +43,8 @@ pub struct MemberOutcome {
     pub message: String,
     /// The case key a failure is about ([`SimError::field_error`]), for the front end to name
     /// the file or override that set it.
-    pub field_error: Option<MemberFieldError>,
+    pub field_error: Option<FieldError>,
     pub summary: Summary,
-}
-
-/// [`crate::error::FieldError`], owned: the key, what is wrong with its value, and the other
-/// keys it was judged with.
-#[derive(Clone, Debug, PartialEq)]
-pub struct MemberFieldError {
-    pub field: String,
-    pub reason: String,
-    pub involves: Vec<&'static str>,
 }
 
 /// Displacement histories of every member: `time[m * samples + k]`,
@@ -83,11 +74,7 @@ fn failed(error: &SimError) -> MemberOutcome {
         },
         error_kind: Some(kind.name()),
         message: error.to_string(),
-        field_error: error.field_error().map(|e| MemberFieldError {
-            field: e.field.to_owned(),
-            reason: e.reason,
-            involves: e.involves.to_vec(),
-        }),
+        field_error: error.field_error(),
         summary: Summary {
             dofs: [DofSummary::NAN; 6],
             tension_max: Vec::new(),

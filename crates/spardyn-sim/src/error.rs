@@ -62,13 +62,13 @@ pub enum SimError {
 
 /// An input error's key ([`SimError::field_error`]).
 #[derive(Clone, Debug, PartialEq)]
-pub struct FieldError<'a> {
+pub struct FieldError {
     /// The dotted input key, e.g. `spar.weight`.
-    pub field: &'a str,
+    pub field: String,
     /// What is wrong with its value, the value included.
     pub reason: String,
     /// The other keys it was judged with.
-    pub involves: &'a [&'static str],
+    pub involves: Vec<&'static str>,
 }
 
 /// What kind of failure an error is, for front ends: bad input, a mooring line that cannot be
@@ -130,7 +130,7 @@ impl SimError {
     /// What an input error says about one input key, for a front end that can say which file
     /// set each key; `None` for the other errors.
     #[must_use]
-    pub fn field_error(&self) -> Option<FieldError<'_>> {
+    pub fn field_error(&self) -> Option<FieldError> {
         match self {
             Self::InvalidInput {
                 field,
@@ -138,14 +138,14 @@ impl SimError {
                 reason,
                 involves,
             } => Some(FieldError {
-                field,
+                field: field.clone(),
                 reason: format!("{reason} (got {value})"),
-                involves,
+                involves: involves.clone(),
             }),
             Self::Hydro(error) => error.field_and_reason().map(|(field, reason)| FieldError {
-                field,
+                field: field.to_owned(),
                 reason,
-                involves: &[],
+                involves: Vec::new(),
             }),
             _ => None,
         }
