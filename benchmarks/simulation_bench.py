@@ -5,7 +5,10 @@
 
 1. spardyn: paper-A (72,000 steps, every nonlinear term on), best of --repeat runs, through
    ``spardyn._native.simulate`` (the core plus the arrays it returns) and ``spardyn.simulate``
-   (plus the labelled Dataset); target under 50 ms.
+   (plus the labelled Dataset); target under 50 ms. Also summary only, as ``cargo bench``'s
+   ``simulation/paper_a_3600s`` runs it: ``spardyn._native.ensemble`` of the one case on one
+   thread (what a sweep member costs), and with Newton's tangent at every iteration
+   (``simulation.tangent_interval = 1``; the default keeps it 20 steps).
 2. NumPy: ``benchmarks/numpy_reference.py``, the same model and step in vectorized NumPy, on
    --numpy-steps steps (default 1000, 50 s) of paper-A, extrapolated per step to 72,000; its
    --iterations load evaluations per step (default 1: spardyn averages 1.000 at 0.01 % on paper-A).
@@ -68,6 +71,9 @@ def main() -> None:
     core, core_cpu, raw = best(args.repeat, _native.simulate, native)
     full, full_cpu, _ = best(args.repeat, spardyn.simulate, case)
     iterations = float(raw["mean_iterations"])
+    summary, summary_cpu, _ = best(args.repeat, _native.ensemble, [native], threads=1)
+    every = case.with_overrides({"simulation.tangent_interval": 1}).native()
+    newton, newton_cpu, _ = best(args.repeat, _native.ensemble, [every], threads=1)
     print(
         f"spardyn._native.simulate  paper-A 3600 s: {core * 1e3:7.1f} ms wall, {core_cpu * 1e3:7.1f} ms CPU, "
         f"{core / STEPS * 1e6:.2f} us per step (target 50 ms)"
@@ -75,6 +81,11 @@ def main() -> None:
     print(
         f"spardyn.simulate          paper-A 3600 s: {full * 1e3:7.1f} ms wall, {full_cpu * 1e3:7.1f} ms CPU "
         f"({iterations:.3f} iterations per step)"
+    )
+    print(
+        f"spardyn._native.ensemble  paper-A 3600 s, summary only, 1 thread: {summary * 1e3:7.1f} ms wall, "
+        f"{summary_cpu * 1e3:7.1f} ms CPU (target 50 ms); with the tangent at every iteration "
+        f"{newton * 1e3:.1f} ms wall, {newton_cpu * 1e3:.1f} ms CPU"
     )
     jonswap = spardyn.load_case("paper-jonswap").native()
     sea, sea_cpu, raw_sea = best(args.repeat, _native.simulate, jonswap)

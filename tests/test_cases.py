@@ -176,6 +176,7 @@ NUMERIC = {
     "simulation.time_step": st.floats(0.001, 1.0),
     "simulation.tolerance": st.floats(1e-12, 0.1),
     "simulation.maximum_iterations": st.integers(1, 1000),
+    "simulation.tangent_interval": st.integers(1, 10_000_000),
     "spar.inertia": st.fixed_dictionaries({key: st.floats(1e6, 1e14) for key in ("roll", "pitch", "yaw")}),
     "description": st.text(),
 }
@@ -360,6 +361,16 @@ BAD_FILES = {
         _set("simulation.maximum_iterations", 10**20),
         "simulation.maximum_iterations",
         "must be <= 10000",
+    ),
+    "zero tangent interval": (
+        _set("simulation.tangent_interval", 0),
+        "simulation.tangent_interval",
+        "must be >= 1",
+    ),
+    "fractional tangent interval": (
+        _set("simulation.tangent_interval", 2.5),
+        "simulation.tangent_interval",
+        "integer",
     ),
     # NaN and infinities
     "nan period": (_set("waves.period", math.nan), "waves.period", "must be a finite number, got nan"),

@@ -458,3 +458,18 @@ def test_the_core_checks_what_the_case_files_check() -> None:
     short["hydrodynamics"]["strip_count"] = 10**9
     with pytest.raises(InputError, match="^hydrodynamics.strip_count = 1000000000 is above the maximum 10000$"):
         _native.simulate(short)
+
+
+def test_newtons_tangent_kept_between_steps_reaches_the_same_response() -> None:
+    # simulation.tangent_interval: the default keeps Newton's tangent for 20 steps, 1 takes one
+    # at every iteration. The same solution of every step to far below the 0.01 % test, but
+    # not the same bits: the key reaches the integrator.
+    case = spardyn.load_case("paper-A", SHORT)
+    assert case.get("simulation.tangent_interval") == 20
+    kept = _native.simulate(case.native())
+    every = _native.simulate(case.with_overrides({"simulation.tangent_interval": 1}).native())
+    response = np.abs(every["displacement"][:, [0, 2, 4]]).max(axis=0)
+    gap = np.abs(kept["displacement"][:, [0, 2, 4]] - every["displacement"][:, [0, 2, 4]]).max(axis=0)
+    assert np.all(gap < 1e-9 * response), gap / response
+    assert np.any(gap > 0.0)
+    np.testing.assert_array_equal(kept["iterations"], every["iterations"])

@@ -2,9 +2,11 @@
 //!
 //! `paper_a_3600s`: `spardyn_sim::simulate::run` on the assembled case A (H0 = 2500 kN,
 //! coupled, Wheeler stretching, drag on the relative velocity, exact elastic catenaries
-//! through the default line tables, Newton at 0.01 %), 3600 s at dt = 0.05 s = 72,000 steps,
-//! summary only (the observer does nothing), one thread; `paper_a_3600s_lines_solved` the
-//! same with every line solved at every evaluation (`mooring.evaluation = "solve"`). The
+//! through the default line tables, Newton at 0.01 % with its tangent every 20 steps), 3600 s
+//! at dt = 0.05 s = 72,000 steps, summary only (the observer does nothing), one thread;
+//! `paper_a_3600s_lines_solved` the same with every line solved at every evaluation
+//! (`mooring.evaluation = "solve"`), `paper_a_3600s_tangent_every_iteration` with Newton's
+//! tangent at every iteration (`simulation.tangent_interval = 1`). The
 //! model is built outside the timed loop; `build` times it alone (hull, mooring initial
 //! configuration, still-water equilibrium, modes, damping).
 //! `integrator_3600s`: the same 72,000 Newmark steps on the same loads without `run`'s
@@ -14,11 +16,14 @@
 //! Breakdown at a pose of the steady state (surge 0.5 m, heave 4 cm, pitch 0.012 rad, moving),
 //! alternating with a pose 1.5 cm away (one step's motion) so the catenaries' warm starts are
 //! as in a run:
-//! - `load/spar`: one load evaluation of the integrator, as `run` makes it once per Newton
-//!   iteration: `Kinematics::new`, `MorisonModel::loads` on `Spar::sea` (the regular wave, no
-//!   current), `Spar::restoring` (mooring evaluate and the linear terms);
+//! - `load/spar`: one load evaluation of the integrator with its tangent, as `run` makes it at
+//!   an iteration that takes Newton's tangent: `Kinematics::new`, `MorisonModel::loads` on
+//!   `Spar::sea` (the regular wave, no current), `Spar::restoring` (mooring evaluate and the
+//!   linear terms); `load/spar_force` the force alone (`Spar::restoring_force`), as at the
+//!   iterations that keep the tangent (19 steps in 20);
 //! - `load/mooring`: `MooringSystem::evaluate_at`, four lines, force and 6x6 stiffness, from
 //!   the line tables (filled on the first calls); `load/mooring_lines_solved` solving them;
+//!   `load/mooring_force` the force alone (`MooringSystem::force_at`);
 //! - `load/morison`: `MorisonModel::loads`, 22 Simpson intervals;
 //! - `load/kinematics`: `Kinematics::new`;
 //! - `output/waterline`: `MorisonModel::waterline`, the wave elevation `run` records at every
@@ -32,7 +37,7 @@ use spardyn_body::{Kinematics, axis_direction};
 use spardyn_sim::model::Spar;
 use spardyn_sim::reference::paper_a;
 use spardyn_sim::simulate::{Monitor, integrator, run};
-use spardyn_sim::spec::LineEvaluationSpec;
+use spardyn_sim::spec::{LineEvaluationSpec, SimulationSpec};
 
 const STEPS: u64 = 72_000;
 
@@ -55,13 +60,23 @@ fn simulation(criterion: &mut Criterion) {
     group.sample_size(10);
     group.throughput(Throughput::Elements(STEPS));
     let solved = lines_solved();
-    for (name, spar) in [
-        ("paper_a_3600s", &spar),
-        ("paper_a_3600s_lines_solved", &solved),
+    // Newton's tangent at every iteration instead of every 20 steps.
+    let every_iteration = SimulationSpec {
+        tangent_interval: 1,
+        ..spec.simulation.clone()
+    };
+    for (name, spar, simulation) in [
+        ("paper_a_3600s", &spar, &spec.simulation),
+        ("paper_a_3600s_lines_solved", &solved, &spec.simulation),
+        (
+            "paper_a_3600s_tangent_every_iteration",
+            &spar,
+            &every_iteration,
+        ),
     ] {
         group.bench_function(name, |bencher| {
             bencher.iter(|| {
-                let summary = run(spar, &spec.simulation, Monitor::default(), |_| {})
+                let summary = run(spar, simulation, Monitor::default(), |_| {})
                     .expect("the paper's case runs");
                 black_box(summary.mean_iterations)
             });
@@ -111,6 +126,34 @@ fn breakdown(criterion: &mut Criterion) {
                 .restoring(x, &kinematics, &mut states)
                 .expect("mooring");
             black_box((wave + force, stiffness))
+        });
+    });
+    // The iterations that keep Newton's tangent (`simulation.tangent_interval`).
+    group.bench_function("spar_force", |bencher| {
+        let mut states = spar.mooring_states();
+        let mut n = 0;
+        bencher.iter(|| {
+            n += 1;
+            let x = &poses[n % 2];
+            let kinematics = Kinematics::new(x);
+            let wave = spar
+                .morison
+                .loads(&spar.sea, 1.0, black_box(t), x, &v, &kinematics);
+            let force = spar
+                .restoring_force(x, &kinematics, &mut states)
+                .expect("mooring");
+            black_box(wave + force)
+        });
+    });
+    group.bench_function("mooring_force", |bencher| {
+        let kinematics = poses.each_ref().map(Kinematics::new);
+        let mut state = spar.mooring.state();
+        let mut n = 0;
+        bencher.iter(|| {
+            n += 1;
+            spar.mooring
+                .force_at(&kinematics[n % 2], &mut state)
+                .expect("mooring")
         });
     });
     let solved = lines_solved();

@@ -409,6 +409,7 @@ _SCHEMA = _Table(
                 "tolerance": _Field(_number(gt=0.0, le=0.1), 1.0e-4),
                 "maximum_iterations": _Field(_integer(ge=1, le=10_000), 30),
                 "iteration": _Field(_choice("newton", "paper"), "newton"),
+                "tangent_interval": _Field(_integer(ge=1, le=10_000_000), 20),
                 "initial_position": _Field(_choice("equilibrium", "design"), "equilibrium"),
                 "output_window": _Field(
                     _numbers(_nonnegative, length=2, what="an array [t0, t1] of two times"), _ABSENT

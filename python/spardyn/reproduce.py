@@ -1415,6 +1415,20 @@ CHOICES: tuple[Choice, ...] = (
         (*_ABRUPT_PEAKS, "iterations"),
     ),
     Choice(
+        "tangent_interval",
+        "Newton's tangent kept between steps",
+        "simulation.tangent_interval",
+        "The paper never updates its K, so it is silent on how often Newton's tangent should be. It is evaluated at the "
+        "first iteration of every 20th step and at every iteration after a step's first (a step the kept tangent does "
+        "not settle at once), and the factorization of the effective stiffness is reused in between, as implicit "
+        "integrators such as CVODE keep a Jacobian for up to 20 steps. Both converge to the same solution of each "
+        "step; a kept tangent leaves about rho / (1 - rho) of the last correction, rho = |K_eff^-1 (K_t - K_kept)|, "
+        "and a0 M (1,600 times the mass at dt = 0.05 s) dominates the mooring's tangent by about six orders: paper-A's "
+        "statistics agree with a tangent at every iteration (1) to about 1e-11, for 1.28x fewer instructions a run.",
+        (("1", {"simulation.tangent_interval": 1}),),
+        (*_ABRUPT_PEAKS, "iterations"),
+    ),
+    Choice(
         "start",
         "Start-up: ramp or abrupt",
         "simulation.start, simulation.ramp_duration",

@@ -3,13 +3,15 @@
 //! default) after one build of the model, printing the fastest and the median wall time (the
 //! upper of the middle two for an even `RUNS`). With `--histories` each run is
 //! `simulate::simulate` instead, which builds the model and records every instant's histories
-//! as `spardyn._native.simulate` does.
+//! as `spardyn._native.simulate` does. `--tangent-interval N` runs with Newton's tangent every
+//! `N` steps instead of the case's (1: every iteration).
 //!
 //! ```text
 //! cargo build --release -p spardyn-benches --bin paper-a
 //! target/release/paper-a 10                  # min, median (ms)
 //! target/release/paper-a 1 --summary         # and the summary, to compare two builds' bits
 //! target/release/paper-a 10 --histories      # recording the histories, as from Python
+//! target/release/paper-a 10 --tangent-interval 1   # Newton's tangent at every iteration
 //! perf stat -e instructions:u,cycles:u target/release/paper-a 6
 //! SPARDYN_ISA=avx2 valgrind --tool=callgrind target/release/paper-a 1
 //! cargo build --profile profiling -p spardyn-benches --bin paper-a   # with symbols, for
@@ -33,22 +35,26 @@ fn main() -> ExitCode {
     let mut runs = 10;
     let mut summary = false;
     let mut histories = false;
-    for argument in std::env::args().skip(1) {
+    let mut spec = paper_a();
+    let mut arguments = std::env::args().skip(1);
+    let positive = |text: Option<String>| {
+        text.and_then(|t| t.parse::<usize>().ok())
+            .filter(|&n| n > 0)
+    };
+    while let Some(argument) = arguments.next() {
         match argument.as_str() {
             "--summary" => summary = true,
             "--histories" => histories = true,
-            count => match count.parse::<usize>() {
-                Ok(count) if count > 0 => runs = count,
-                _ => {
-                    eprintln!(
-                        "usage: paper-a [RUNS] [--summary] [--histories]: RUNS a positive integer, not {count:?}"
-                    );
-                    return ExitCode::FAILURE;
-                }
+            "--tangent-interval" => match positive(arguments.next()) {
+                Some(interval) => spec.simulation.tangent_interval = interval,
+                None => return usage("the interval must be a positive integer"),
+            },
+            count => match positive(Some(count.to_owned())) {
+                Some(count) => runs = count,
+                None => return usage(&format!("RUNS must be a positive integer, not {count:?}")),
             },
         }
     }
-    let spec = paper_a();
     let spar = Spar::build(&spec).expect("the paper's case builds");
     let mut times = Vec::with_capacity(runs);
     let mut last = None;
@@ -70,4 +76,9 @@ fn main() -> ExitCode {
         println!("{:?}", last.expect("at least one run"));
     }
     ExitCode::SUCCESS
+}
+
+fn usage(reason: &str) -> ExitCode {
+    eprintln!("usage: paper-a [RUNS] [--summary] [--histories] [--tangent-interval N]: {reason}");
+    ExitCode::FAILURE
 }

@@ -26,15 +26,15 @@ pub struct Kinematics {
     pub R: Matrix3<f64>,
     /// `dR/d angle_k`, k = roll, pitch, yaw.
     pub dR: [Matrix3<f64>; 3],
-    /// `d2R/(d angle_k d angle_l)` for `k <= l`, in the order of [`ANGLE_PAIRS`]; any pair
-    /// through [`Kinematics::second_derivative`].
-    pub ddR: [Matrix3<f64>; 6],
     /// The translation `t` (m).
     pub translation: Vector3<f64>,
+    /// `Rz e_y` and `Rx^T e_y`, whose outer product is in `d2R/d pitch2`
+    /// ([`Kinematics::second_derivatives`], made only where a tangent needs them).
+    pitch_axes: (Vector3<f64>, Vector3<f64>),
 }
 
 /// The pairs `(k, l)`, `k <= l`, of the angles (0 roll, 1 pitch, 2 yaw) in the order of
-/// [`Kinematics::ddR`].
+/// [`Kinematics::second_derivatives`].
 pub const ANGLE_PAIRS: [(usize, usize); 6] = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
 
 /// `R e_z` of the pose `x`, the body's z axis (the hull axis) in the global frame: the third
@@ -107,26 +107,29 @@ impl Kinematics {
         let pitch = times_rx(&zy_pitch, sx, cx);
         let roll = times_skew_x(&R);
         let yaw = skew_z_times(&R);
-        // (Rz e_y)(e_y^T Rx): Rz's middle column times Rx's middle row.
-        let pitch_pitch = Vector3::new(-sz, cz, 0.0) * Vector3::new(0.0, cx, -sx).transpose() - R;
-        let roll_roll = times_skew_x(&roll);
-        let roll_pitch = times_skew_x(&pitch);
-        let roll_yaw = skew_z_times(&roll);
-        let pitch_yaw = skew_z_times(&pitch);
-        let yaw_yaw = skew_z_times(&yaw);
         Self {
             R,
             dR: [roll, pitch, yaw],
-            ddR: [
-                roll_roll,
-                roll_pitch,
-                roll_yaw,
-                pitch_pitch,
-                pitch_yaw,
-                yaw_yaw,
-            ],
             translation: Vector3::new(x[0], x[1], x[2]),
+            // Rz's middle column and Rx's middle row.
+            pitch_axes: (Vector3::new(-sz, cz, 0.0), Vector3::new(0.0, cx, -sx)),
         }
+    }
+
+    /// `d2R/(d angle_k d angle_l)` for `k <= l`, in the order of [`ANGLE_PAIRS`] (the
+    /// constructor's identities: shuffles of `R` and `dR/d pitch` and one outer product).
+    #[must_use]
+    pub fn second_derivatives(&self) -> [Matrix3<f64>; 6] {
+        let [roll, pitch, yaw] = &self.dR;
+        let (z_axis, x_axis) = &self.pitch_axes;
+        [
+            times_skew_x(roll),
+            times_skew_x(pitch),
+            skew_z_times(roll),
+            z_axis * x_axis.transpose() - self.R,
+            skew_z_times(pitch),
+            skew_z_times(yaw),
+        ]
     }
 
     /// `d2R/(d angle_k d angle_l)` (the same for `(l, k)`), found through [`ANGLE_PAIRS`] (not
@@ -135,10 +138,10 @@ impl Kinematics {
     /// # Panics
     /// For an angle index above 2.
     #[must_use]
-    pub fn second_derivative(&self, k: usize, l: usize) -> &Matrix3<f64> {
+    pub fn second_derivative(&self, k: usize, l: usize) -> Matrix3<f64> {
         let pair = (k.min(l), k.max(l));
         let index = ANGLE_PAIRS.iter().position(|p| *p == pair);
-        &self.ddR[index.expect("angles are 0 (roll), 1 (pitch) and 2 (yaw)")]
+        self.second_derivatives()[index.expect("angles are 0 (roll), 1 (pitch) and 2 (yaw)")]
     }
 
     /// Displacement of the body point `r` (body frame, m, relative to the CG) from the CG's
@@ -204,8 +207,11 @@ impl Kinematics {
 /// order in every build of [`spardyn_isa::multiversion!`]. The first block after
 /// [`PointForces::clear`] is stored rather than added, so that a `PointForces` kept from one
 /// evaluation to the next is never zeroed (2 kB an evaluation otherwise).
+///
+/// `PointForces<false>` sums `Q` alone, for an evaluation that needs no tangent: the points come
+/// without `A`, and `Q` has the same bits as `PointForces<true>`'s (the same lanes and order).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct PointForces {
+pub struct PointForces<const TANGENT: bool = true> {
     /// The points added since the last block was accumulated.
     pending: PointBlock,
     /// Blocks in `sums`; at 0 its contents are left over and unused.
@@ -226,13 +232,14 @@ struct PointBlock {
     r: [PointLanes; 3],
     /// `F` (N).
     f: [PointLanes; 3],
-    /// `A` (N/m), column-major (`[column][row]`).
+    /// `A` (N/m), column-major (`[column][row]`); unused without the tangent.
     a: [[PointLanes; 3]; 3],
     count: usize,
 }
 
 /// The sums of [`PointForces`], 3x3 blocks as plain column-major arrays (`[column][row]`,
 /// nalgebra's layout): nalgebra's generic 3x3 products cost several times the flops here.
+/// Without the tangent only `force` and `force_lever` are summed.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct Sums<T> {
     /// `sum F_i` (N).
@@ -286,9 +293,9 @@ fn gather<const FIRST: bool>(sum: &mut f64, term: f64) {
 
 multiversion! {
     /// Adds the points of `block` to `sums` (stores them if `FIRST`), lane by lane: with
-    /// `b_k = dR_k r` the columns of `B`, `F`, `F r^T`, `A`, `A B`, `B^T A` and `B^T A B`
-    /// (`dR = [dR_k]`, column-major).
-    fn accumulate<M, const FIRST: bool>(
+    /// `b_k = dR_k r` the columns of `B`, `F`, `F r^T`, and if `TANGENT` `A`, `A B`, `B^T A`
+    /// and `B^T A B` (`dR = [dR_k]`, column-major).
+    fn accumulate<M, const FIRST: bool, const TANGENT: bool>(
         dR: &[Matrix3<f64>; 3],
         block: &PointBlock,
         sums: &mut Sums<PointLanes>,
@@ -296,6 +303,20 @@ multiversion! {
         for l in 0..POINT_LANES {
             let r = [block.r[0][l], block.r[1][l], block.r[2][l]];
             let f = [block.f[0][l], block.f[1][l], block.f[2][l]];
+            for column in 0..3 {
+                gather::<FIRST>(&mut sums.force[column][l], f[column]);
+                for (row, &force) in f.iter().enumerate() {
+                    let lever = &mut sums.force_lever[column][row][l];
+                    *lever = if FIRST {
+                        force * r[column]
+                    } else {
+                        M::mul_add(force, r[column], *lever)
+                    };
+                }
+            }
+            if !TANGENT {
+                continue;
+            }
             let mut a = [[0.0; 3]; 3];
             for (column, lanes) in a.iter_mut().zip(&block.a) {
                 for (entry, lane) in column.iter_mut().zip(lanes) {
@@ -313,14 +334,7 @@ multiversion! {
                 fused_times::<M>(&a, b[2]),
             ];
             for column in 0..3 {
-                gather::<FIRST>(&mut sums.force[column][l], f[column]);
                 for row in 0..3 {
-                    let lever = &mut sums.force_lever[column][row][l];
-                    *lever = if FIRST {
-                        f[row] * r[column]
-                    } else {
-                        M::mul_add(f[row], r[column], *lever)
-                    };
                     gather::<FIRST>(&mut sums.translation[column][row][l], a[column][row]);
                     gather::<FIRST>(&mut sums.translation_rotation[column][row][l], ab[column][row]);
                     // (B^T A)_{row, column} = b_row . (A's column); (B^T A B) likewise.
@@ -343,29 +357,32 @@ fn total(lanes: &PointLanes) -> f64 {
     (lanes[0] + lanes[2]) + (lanes[1] + lanes[3])
 }
 
-impl PointForces {
+impl<const TANGENT: bool> PointForces<TANGENT> {
     /// Starts a new sum: forgets the forces added so far, without writing over the sums.
     pub fn clear(&mut self) {
         self.pending.count = 0;
         self.blocks = 0;
     }
 
-    /// Adds the force `F` (N) at the body point `r` (m) with `A = dF/dp` (N/m), at the pose of
-    /// `kinematics`.
-    pub fn add(
+    /// Puts the force `F` at `r` in the pending block (and `A`, with the tangent), and
+    /// accumulates a full block.
+    #[inline(always)]
+    fn push(
         &mut self,
         kinematics: &Kinematics,
         r: &Vector3<f64>,
         F: &Vector3<f64>,
-        A: &Matrix3<f64>,
+        A: Option<&Matrix3<f64>>,
     ) {
         let l = self.pending.count;
         let block = &mut self.pending;
         for c in 0..3 {
             block.r[c][l] = r[c];
             block.f[c][l] = F[c];
-            for row in 0..3 {
-                block.a[c][row][l] = A[(row, c)];
+            if let Some(A) = A {
+                for row in 0..3 {
+                    block.a[c][row][l] = A[(row, c)];
+                }
             }
         }
         block.count += 1;
@@ -383,18 +400,52 @@ impl PointForces {
         for l in block.count..POINT_LANES {
             for c in 0..3 {
                 (block.r[c][l], block.f[c][l]) = (0.0, 0.0);
-                for row in 0..3 {
-                    block.a[c][row][l] = 0.0;
+                if TANGENT {
+                    for row in 0..3 {
+                        block.a[c][row][l] = 0.0;
+                    }
                 }
             }
         }
         if self.blocks == 0 {
-            accumulate::<true>(&kinematics.dR, block, &mut self.sums);
+            accumulate::<true, TANGENT>(&kinematics.dR, block, &mut self.sums);
         } else {
-            accumulate::<false>(&kinematics.dR, block, &mut self.sums);
+            accumulate::<false, TANGENT>(&kinematics.dR, block, &mut self.sums);
         }
         self.blocks += 1;
         block.count = 0;
+    }
+
+    /// `Q` from the summed forces and `S` (`s`, the lanes' totals of `force_lever`).
+    fn force(&self, kinematics: &Kinematics, s: &[[f64; 3]; 3]) -> Vector6<f64> {
+        let [roll, pitch, yaw] = kinematics.dR.each_ref().map(|dR| contraction(dR, s));
+        let f = [0, 1, 2].map(|c| total(&self.sums.force[c]));
+        Vector6::new(f[0], f[1], f[2], roll, pitch, yaw)
+    }
+}
+
+/// The lanes' totals of a 3x3 block of sums.
+fn totals(m: &[[PointLanes; 3]; 3]) -> [[f64; 3]; 3] {
+    let mut total3 = [[0.0; 3]; 3];
+    for column in 0..3 {
+        for row in 0..3 {
+            total3[column][row] = total(&m[column][row]);
+        }
+    }
+    total3
+}
+
+impl PointForces<true> {
+    /// Adds the force `F` (N) at the body point `r` (m) with `A = dF/dp` (N/m), at the pose of
+    /// `kinematics`.
+    pub fn add(
+        &mut self,
+        kinematics: &Kinematics,
+        r: &Vector3<f64>,
+        F: &Vector3<f64>,
+        A: &Matrix3<f64>,
+    ) {
+        self.push(kinematics, r, F, Some(A));
     }
 
     /// `(Q, dQ/dx)` of the forces added since the last [`PointForces::clear`] (or since
@@ -407,21 +458,12 @@ impl PointForces {
             return (Vector6::zeros(), Matrix6::zeros());
         }
         let lanes = &self.sums;
-        let sum = |m: &[[PointLanes; 3]; 3]| {
-            let mut total3 = [[0.0; 3]; 3];
-            for column in 0..3 {
-                for row in 0..3 {
-                    total3[column][row] = total(&m[column][row]);
-                }
-            }
-            total3
-        };
-        let s = sum(&lanes.force_lever);
+        let s = totals(&lanes.force_lever);
         let blocks = [
-            sum(&lanes.translation),
-            sum(&lanes.translation_rotation),
-            sum(&lanes.rotation_translation),
-            sum(&lanes.rotation),
+            totals(&lanes.translation),
+            totals(&lanes.translation_rotation),
+            totals(&lanes.rotation_translation),
+            totals(&lanes.rotation),
         ];
         let mut dQ = Matrix6::zeros();
         for column in 0..3 {
@@ -432,16 +474,35 @@ impl PointForces {
                 dQ[(3 + row, 3 + column)] = blocks[3][column][row];
             }
         }
-        for ((k, l), ddR) in ANGLE_PAIRS.into_iter().zip(&kinematics.ddR) {
+        for ((k, l), ddR) in ANGLE_PAIRS
+            .into_iter()
+            .zip(&kinematics.second_derivatives())
+        {
             let geometric = contraction(ddR, &s);
             dQ[(3 + k, 3 + l)] += geometric;
             if l != k {
                 dQ[(3 + l, 3 + k)] += geometric;
             }
         }
-        let [roll, pitch, yaw] = kinematics.dR.each_ref().map(|dR| contraction(dR, &s));
-        let f = [0, 1, 2].map(|c| total(&lanes.force[c]));
-        (Vector6::new(f[0], f[1], f[2], roll, pitch, yaw), dQ)
+        (self.force(kinematics, &s), dQ)
+    }
+}
+
+impl PointForces<false> {
+    /// Adds the force `F` (N) at the body point `r` (m), at the pose of `kinematics`.
+    pub fn add(&mut self, kinematics: &Kinematics, r: &Vector3<f64>, F: &Vector3<f64>) {
+        self.push(kinematics, r, F, None);
+    }
+
+    /// `Q` of the forces added since the last [`PointForces::clear`] (or since creation), at
+    /// the pose of `kinematics`: the bits of [`PointForces<true>`]'s.
+    #[must_use]
+    pub fn generalized(&mut self, kinematics: &Kinematics) -> Vector6<f64> {
+        self.flush(kinematics);
+        if self.blocks == 0 {
+            return Vector6::zeros();
+        }
+        self.force(kinematics, &totals(&self.sums.force_lever))
     }
 }
 
@@ -510,7 +571,7 @@ mod tests {
             let k = Kinematics::new(&pose(a));
             let (r, F, A) = (Vector3::from_row_slice(&r), Vector3::from_row_slice(&f), Matrix3::from_row_slice(&m));
             let J = k.jacobian(&r);
-            let mut one = PointForces::default();
+            let mut one = PointForces::<true>::default();
             one.add(&k, &r, &F, &A);
             let (Q, dQ) = one.generalized(&k);
             prop_assert!((Q - J.transpose() * F).amax() < 1e-9 * (1.0 + Q.amax()));
@@ -533,7 +594,7 @@ mod tests {
             }
             for isa in InstructionSet::ALL {
                 let Some((sum_Q, sum_dQ)) = isa.run(|| {
-                    let mut sum = PointForces::default();
+                    let mut sum = PointForces::<true>::default();
                     for (r, F, A) in &points {
                         sum.add(&k, r, F, A);
                     }
@@ -543,10 +604,24 @@ mod tests {
                 };
                 prop_assert!((sum_Q - Q).amax() < 1e-9 * (1.0 + Q.amax()));
                 prop_assert!((sum_dQ - expected).amax() < 1e-9 * (1.0 + expected.amax()));
+                // Without the tangent, the same bits of Q (across blocks, and after a clear).
+                let alone = isa.run(|| {
+                    let mut sum = PointForces::<false>::default();
+                    for (r, F, _) in points.iter().rev() {
+                        sum.add(&k, r, &(2.0 * F));
+                    }
+                    let _ = sum.generalized(&k);
+                    sum.clear();
+                    for (r, F, _) in &points {
+                        sum.add(&k, r, F);
+                    }
+                    sum.generalized(&k)
+                });
+                prop_assert_eq!(alone, Some(sum_Q));
                 // Kept and cleared, after a finished sum and after one abandoned halfway, the
                 // sums are a fresh one's, bit for bit.
                 let reused = isa.run(|| {
-                    let mut sum = PointForces::default();
+                    let mut sum = PointForces::<true>::default();
                     for (r, F, A) in points.iter().rev() {
                         sum.add(&k, r, &(3.0 * F), A);
                     }
@@ -564,7 +639,8 @@ mod tests {
                 prop_assert_eq!(reused, Some((sum_Q, sum_dQ)));
             }
             // Nothing added, nothing summed.
-            prop_assert_eq!(PointForces::default().generalized(&k), (Vector6::zeros(), Matrix6::zeros()));
+            prop_assert_eq!(PointForces::<true>::default().generalized(&k), (Vector6::zeros(), Matrix6::zeros()));
+            prop_assert_eq!(PointForces::<false>::default().generalized(&k), Vector6::zeros());
         }
 
         #[test]

@@ -1,7 +1,7 @@
 //! The spar's mooring system: N lines between fairleads on the body and fixed anchors,
 //! giving the generalized restoring force on the 6 DOF and its tangent stiffness.
 
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix2, Matrix3, Matrix6, Vector3, Vector6};
 use spardyn_body::{Kinematics, PointForces};
 
 use crate::error::MooringError;
@@ -60,8 +60,9 @@ pub struct MooringState {
     equilibria: Vec<Option<Equilibrium>>,
     /// One table per line for [`LineEvaluation::Table`], none for [`LineEvaluation::Solve`].
     tables: Vec<LineTable>,
-    /// The sums of the lines' pulls, kept to be reused.
+    /// The sums of the lines' pulls, kept to be reused: with the tangent, and without.
     forces: PointForces,
+    pulls: PointForces<false>,
 }
 
 impl MooringState {
@@ -256,6 +257,7 @@ impl MooringSystem {
                 }
             },
             forces: PointForces::default(),
+            pulls: PointForces::default(),
         }
     }
 
@@ -289,6 +291,48 @@ impl MooringSystem {
         kinematics: &Kinematics,
         state: &mut MooringState,
     ) -> Result<MooringLoad, MooringError> {
+        self.check_state(state)?;
+        let MooringState {
+            equilibria,
+            tables,
+            forces,
+            ..
+        } = state;
+        forces.clear();
+        self.each_pull(kinematics, equilibria, tables, |r, pull| {
+            forces.add(kinematics, r, &pull.force(), &pull.derivative());
+        })?;
+        let (force, mut stiffness) = forces.generalized(kinematics);
+        // K = -dQ/dx, negated on the slice (nalgebra's `Neg` goes through generic iterators).
+        for entry in stiffness.as_mut_slice() {
+            *entry = -*entry;
+        }
+        Ok(MooringLoad { force, stiffness })
+    }
+
+    /// The restoring force alone of [`MooringSystem::evaluate_at`] (its bits), without the
+    /// tangent stiffness: for an iteration that reuses an earlier tangent.
+    #[inline]
+    pub fn force_at(
+        &self,
+        kinematics: &Kinematics,
+        state: &mut MooringState,
+    ) -> Result<Vector6<f64>, MooringError> {
+        self.check_state(state)?;
+        let MooringState {
+            equilibria,
+            tables,
+            pulls,
+            ..
+        } = state;
+        pulls.clear();
+        self.each_pull(kinematics, equilibria, tables, |r, pull| {
+            pulls.add(kinematics, r, &pull.force());
+        })?;
+        Ok(pulls.generalized(kinematics))
+    }
+
+    fn check_state(&self, state: &MooringState) -> Result<(), MooringError> {
         let tables = match self.evaluation {
             LineEvaluation::Solve => 0,
             LineEvaluation::Table(_) => self.lines.len(),
@@ -300,17 +344,27 @@ impl MooringSystem {
                 "was made for a system with other lines or another line evaluation",
             ));
         }
-        let forces = &mut state.forces;
-        forces.clear();
-        let ez = Vector3::z();
+        Ok(())
+    }
+
+    /// Each line's pull at the pose of `kinematics`, given to `take` with its fairlead (body
+    /// frame); each line's solution is kept in its slot of `equilibria`.
+    #[inline(always)]
+    fn each_pull(
+        &self,
+        kinematics: &Kinematics,
+        equilibria: &mut [Option<Equilibrium>],
+        tables: &mut [LineTable],
+        mut take: impl FnMut(&Vector3<f64>, Pull),
+    ) -> Result<(), MooringError> {
         for (index, ((moored, reference), slot)) in self
             .lines
             .iter()
             .zip(&self.references)
-            .zip(state.equilibria.iter_mut())
+            .zip(equilibria.iter_mut())
             .enumerate()
         {
-            let table = state.tables.get_mut(index);
+            let table = tables.get_mut(index);
             let in_line = |source| MooringError::InLine {
                 line: index,
                 source: Box::new(source),
@@ -339,40 +393,74 @@ impl MooringSystem {
             }
             .map_err(in_line)?;
             *slot = Some(e);
-            let (H, V, K) = (e.horizontal_force, e.vertical_force, e.stiffness);
-            let (direction, A) = match self.form {
+            let (direction, turn) = match self.form {
                 SystemForm::Exact => {
                     // One division for the three quotients by the span.
                     let inverse_span = 1.0 / span;
-                    let u = Vector3::new(dx * inverse_span, dy * inverse_span, 0.0);
-                    // d span/dp = -u, d height/dp = e_z, so dH/dp = (-u K00 + e_z K01) and
-                    // the same for V; A = u dH^T + turn - e_z dV^T with the heading's turn
-                    // (I_h - u u^T)(-H / span), written out (u_z = 0).
-                    let (ux, uy, c) = (u.x, u.y, -H * inverse_span);
-                    let dH = [-ux * K[(0, 0)], -uy * K[(0, 0)], K[(0, 1)]];
-                    let dV = [-ux * K[(1, 0)], -uy * K[(1, 0)], K[(1, 1)]];
-                    #[rustfmt::skip]
-                    let A = Matrix3::new(
-                        ux * dH[0] + c * (1.0 - ux * ux), ux * dH[1] - c * ux * uy, ux * dH[2],
-                        uy * dH[0] - c * ux * uy, uy * dH[1] + c * (1.0 - uy * uy), uy * dH[2],
-                        -dV[0], -dV[1], -dV[2],
-                    );
-                    (u, A)
+                    let direction = Vector3::new(dx * inverse_span, dy * inverse_span, 0.0);
+                    (direction, Some(inverse_span))
                 }
-                SystemForm::PaperSprings => {
-                    let u = reference.direction;
-                    // d span/dp = -u; the height and the direction are fixed.
-                    (u, (ez * K[(1, 0)] - u * K[(0, 0)]) * u.transpose())
-                }
+                SystemForm::PaperSprings => (reference.direction, None),
             };
-            forces.add(kinematics, r, &(direction * H - ez * V), &A);
+            take(
+                r,
+                Pull {
+                    direction,
+                    turn,
+                    horizontal: e.horizontal_force,
+                    vertical: e.vertical_force,
+                    stiffness: e.stiffness,
+                },
+            );
         }
-        let (force, mut stiffness) = forces.generalized(kinematics);
-        // K = -dQ/dx, negated on the slice (nalgebra's `Neg` goes through generic iterators).
-        for entry in stiffness.as_mut_slice() {
-            *entry = -*entry;
+        Ok(())
+    }
+}
+
+/// A line's pull on its fairlead at a pose.
+struct Pull {
+    /// `e_h`, the horizontal unit vector toward the anchor.
+    direction: Vector3<f64>,
+    /// `1 / span` (1/m) where the direction turns with the fairlead (the exact form); `None`
+    /// for the paper's springs, whose heading and height are fixed.
+    turn: Option<f64>,
+    /// `H`, `V` (N) and their derivatives `d(H, V)/d(span, height)` (N/m).
+    horizontal: f64,
+    vertical: f64,
+    stiffness: Matrix2<f64>,
+}
+
+impl Pull {
+    /// `F = H e_h - V e_z` (N).
+    #[inline(always)]
+    fn force(&self) -> Vector3<f64> {
+        self.direction * self.horizontal - Vector3::z() * self.vertical
+    }
+
+    /// `A = dF/dp` (N/m).
+    #[inline(always)]
+    fn derivative(&self) -> Matrix3<f64> {
+        let (H, K) = (self.horizontal, self.stiffness);
+        let u = self.direction;
+        match self.turn {
+            Some(inverse_span) => {
+                // d span/dp = -u, d height/dp = e_z, so dH/dp = (-u K00 + e_z K01) and
+                // the same for V; A = u dH^T + turn - e_z dV^T with the heading's turn
+                // (I_h - u u^T)(-H / span), written out (u_z = 0).
+                let (ux, uy, c) = (u.x, u.y, -H * inverse_span);
+                let dH = [-ux * K[(0, 0)], -uy * K[(0, 0)], K[(0, 1)]];
+                let dV = [-ux * K[(1, 0)], -uy * K[(1, 0)], K[(1, 1)]];
+                #[rustfmt::skip]
+                let A = Matrix3::new(
+                    ux * dH[0] + c * (1.0 - ux * ux), ux * dH[1] - c * ux * uy, ux * dH[2],
+                    uy * dH[0] - c * ux * uy, uy * dH[1] + c * (1.0 - uy * uy), uy * dH[2],
+                    -dV[0], -dV[1], -dV[2],
+                );
+                A
+            }
+            // d span/dp = -u; the height and the direction are fixed.
+            None => (Vector3::z() * K[(1, 0)] - u * K[(0, 0)]) * u.transpose(),
         }
-        Ok(MooringLoad { force, stiffness })
     }
 }
 

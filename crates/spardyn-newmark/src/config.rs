@@ -5,8 +5,11 @@ use nalgebra::SVector;
 /// How each time step's nonlinear equation `r(x) = 0` is iterated.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum IterationScheme {
-    /// Newton's method with the tangent returned by every `load` call:
-    /// `x <- x + (K_t + a0 M + a1 (C + C_t))^-1 r(x)`. Quadratic convergence.
+    /// Newton's method with the tangent returned by `load`:
+    /// `x <- x + (K_t + a0 M + a1 (C + C_t))^-1 r(x)`, the tangent evaluated afresh as
+    /// [`NewmarkConfig::tangent_interval`] says (every iteration when it is 1: quadratic
+    /// convergence; an iteration that reuses an older one converges linearly, at the rate
+    /// `|(K_t + a0 M + ...)^-1 (K_t - K_t,old)|`, to the same solution).
     #[default]
     Newton,
     /// The paper's scheme (Agarwal & Jain 2003, section 10, step 7): the effective stiffness
@@ -40,6 +43,17 @@ pub struct NewmarkConfig<const N: usize> {
     pub maximum_iterations: usize,
     /// How the nonlinear equation of each step is iterated.
     pub iteration: IterationScheme,
+    /// Steps between [`IterationScheme::Newton`]'s fresh tangents, >= 1: the first iteration of
+    /// every `tangent_interval`-th step (the first step's too) evaluates the tangent and
+    /// factorizes the effective stiffness, and so does every iteration after a step's first;
+    /// the first iteration of the other steps evaluates the load alone
+    /// ([`StructuralSystem::force`](crate::StructuralSystem::force)) and solves with the last
+    /// factorization. 1 is Newton's method with a new tangent at every iteration. The
+    /// converged solution is the same (`r(x) = 0`); what an older tangent changes is the error
+    /// left when the step ends, about `rate / (1 - rate)` times the last correction instead of
+    /// its square: negligible where `a0 M` dominates the tangent (a spar at a small time step),
+    /// not where the tangent is a large part of the effective stiffness.
+    pub tangent_interval: usize,
     /// Absolute displacement scale of each DOF (its own unit: m, rad, ...), > 0. A step has
     /// converged when the last correction `dx` satisfies
     /// `max_i |dx_i| / (|x_i| + displacement_scale_i) <= tolerance`, so a DOF whose
@@ -50,8 +64,8 @@ pub struct NewmarkConfig<const N: usize> {
 
 impl<const N: usize> Default for NewmarkConfig<N> {
     /// Average acceleration (`beta = 1/4`, `gamma = 1/2`, the paper's choice), `dt = 0.1 s`,
-    /// the paper's 0.01 % (`tolerance = 1e-4`), 30 Newton iterations, a displacement scale of
-    /// `1e-6` for every DOF.
+    /// the paper's 0.01 % (`tolerance = 1e-4`), 30 Newton iterations each with its own tangent
+    /// (`tangent_interval = 1`), a displacement scale of `1e-6` for every DOF.
     fn default() -> Self {
         Self {
             beta: 0.25,
@@ -60,6 +74,7 @@ impl<const N: usize> Default for NewmarkConfig<N> {
             tolerance: 1e-4,
             maximum_iterations: 30,
             iteration: IterationScheme::Newton,
+            tangent_interval: 1,
             displacement_scale: SVector::repeat(1e-6),
         }
     }
@@ -76,6 +91,7 @@ impl<const N: usize> NewmarkConfig<N> {
             ("tolerance", self.tolerance),
             // Exact for any realistic count; 0 is the only invalid value.
             ("maximum_iterations", self.maximum_iterations as f64),
+            ("tangent_interval", self.tangent_interval as f64),
         ]
         .into_iter()
         .chain(

@@ -32,7 +32,10 @@
 //! takes `a_n`: `x_n + dt v_n + dt^2/2 a_n`), with
 //! `x <- x + J^-1 r(x)` where ([`IterationScheme`]):
 //! - Newton (default): `J = K_t + a0 M + a1 (C + C_t)` from the tangent `K_t = -dL/dx`,
-//!   `C_t = -dL/dv` returned with every load;
+//!   `C_t = -dL/dv` returned with the load, evaluated at the first iteration of every
+//!   [`tangent_interval`](NewmarkConfig::tangent_interval)-th step and at every iteration after
+//!   a step's first (every iteration when it is 1); the other iterations solve with the last
+//!   `J`'s factorization and evaluate the force alone;
 //! - Paper: `J = K^ = K_0 + a0 M + a1 C`, the paper's effective stiffness with the tangent
 //!   `K_0` at the initial state, never updated; `K^ x = R^ + L(x) + K_0 x` is the paper's "use
 //!   the difference of the new and the old `[K]` on the load side". It converges linearly to

@@ -22,15 +22,20 @@ pub struct Newmark<S, const N: usize> {
     inertia_damping: SMatrix<f64, N, N>,
     /// Its largest entry, the scale of the singularity test.
     inertia_damping_scale: f64,
-    /// `(K_0 + a0 M + a1 C)^-1` for [`IterationScheme::Paper`].
-    /// An inverse rather than a factorisation is enough: the fixed point of the iteration is
-    /// `r(x) = 0` whatever matrix multiplies the residual, so its rounding only affects the rate.
-    frozen_inverse: Option<SMatrix<f64, N, N>>,
+    /// `factorizations[kept]` is the factorization of the effective stiffness last made from a
+    /// tangent, for the iterations that take none: `K_0 + a0 M + a1 C` for
+    /// [`IterationScheme::Paper`], made at the start; for [`IterationScheme::Newton`] the last
+    /// completed step's that evaluated a tangent. A step factorizes its own tangents into the
+    /// other slot, which becomes the kept one if the step succeeds (no copy). The fixed point of
+    /// the iteration is `r(x) = 0` whatever matrix the residual is solved with, so an older
+    /// one only affects the rate.
+    factorizations: [Option<Lu<N>>; 2],
+    kept: usize,
     state: NewmarkState<N>,
     /// The acceleration of the step before the last (the initial one before the first step),
     /// which the predictor extrapolates from.
     previous_acceleration: SVector<f64, N>,
-    /// The row order partial pivoting gave the last effective stiffness ([`solve_in_order`]).
+    /// The row order partial pivoting gave the last effective stiffness ([`factor_in_order`]).
     pivot_order: [usize; N],
     initial_time: f64,
     /// Completed steps; the time is `initial_time + steps dt`, which does not drift as a running
@@ -83,7 +88,7 @@ where
         let load = system
             .load(time, &displacement, &velocity)
             .map_err(NewmarkError::System)?;
-        ensure_finite_load(&load, true, time)?;
+        ensure_finite_load(&load, time)?;
         let acceleration = solve(mass, load.force - damping * velocity, mass.amax())
             .ok_or(NewmarkError::SingularMass { time })?;
         ensure_finite::<S::Error, N>(acceleration.as_slice(), time)?;
@@ -91,10 +96,11 @@ where
         let constants = Constants::new(config.beta, config.gamma, config.time_step);
         let inertia_damping = constants.a0 * mass + constants.a1 * damping;
         let inertia_damping_scale = largest_magnitude(inertia_damping.as_slice());
-        let frozen_inverse = match config.iteration {
+        let kept = match config.iteration {
+            // The first step evaluates its own.
             IterationScheme::Newton => None,
             IterationScheme::Paper => Some(
-                inverse(
+                factor(
                     load.stiffness + inertia_damping,
                     largest_magnitude(load.stiffness.as_slice()) + inertia_damping_scale,
                 )
@@ -109,7 +115,8 @@ where
             damping,
             inertia_damping,
             inertia_damping_scale,
-            frozen_inverse,
+            factorizations: [kept, None],
+            kept: 0,
             state: NewmarkState {
                 time,
                 displacement,
@@ -128,12 +135,13 @@ where
     /// Solves `r(x) = L(t + dt, x, v(x)) - M a(x) - C v(x) = 0` for the displacement `x` at
     /// `t + dt`, from the predictor `x = x_n + dt v_n + dt^2/4 (3 a_n - a_{n-1})` (the
     /// acceleration extrapolated linearly; `a_{n-1} = a_n` at the first step),
-    /// until the relative change of `x` in one iteration is below the tolerance.
+    /// until the relative change of `x` in one iteration is below the tolerance. Which
+    /// iterations evaluate the tangent is [`NewmarkConfig::tangent_interval`]'s.
     ///
     /// # Errors
     /// [`NewmarkError::NotConverged`], [`NewmarkError::SingularEffectiveStiffness`],
-    /// [`NewmarkError::NonFinite`] (load, tangent or correction; the tangent only for Newton:
-    /// the paper's scheme never reads it after the start), [`NewmarkError::System`].
+    /// [`NewmarkError::NonFinite`] (load, tangent or correction; the tangent where it is
+    /// evaluated), [`NewmarkError::System`].
     /// The state is unchanged after an error.
     pub fn step(&mut self) -> Result<StepInfo, NewmarkError<S::Error>> {
         let dt = self.config.time_step;
@@ -162,18 +170,45 @@ where
         // `u = dt v_n + dt^2/4 (a_n + a_{n+1})`.
         let mut increment = dt * start_velocity
             + (0.25 * dt * dt) * (3.0 * start_acceleration - self.previous_acceleration);
+        // A step whose first iteration takes a tangent (Newton's, every `tangent_interval`).
+        let tangent_due = self
+            .steps
+            .is_multiple_of(self.config.tangent_interval as u64);
+        let spare = 1 - self.kept;
+        let mut tangents = 0;
         let mut worst = (0, f64::INFINITY);
         for iteration in 1..=self.config.maximum_iterations {
             let acceleration = a0 * increment + acceleration_offset;
             let velocity = a1 * increment + velocity_offset;
-            let load = self
-                .system
-                .load(time, &(start + increment), &velocity)
-                .map_err(NewmarkError::System)?;
-            let residual = load.force - self.mass * acceleration - self.damping * velocity;
-            let correction = match &self.frozen_inverse {
-                Some(frozen_inverse) => Some(frozen_inverse * residual),
+            let displacement = start + increment;
+            let residual =
+                |force: SVector<f64, N>| force - self.mass * acceleration - self.damping * velocity;
+            let kept = self.factorizations[self.kept].as_ref();
+            let reuse = match self.config.iteration {
+                IterationScheme::Paper => kept,
+                IterationScheme::Newton if iteration == 1 && !tangent_due => kept,
+                IterationScheme::Newton => None,
+            };
+            let correction = match reuse {
+                Some(kept) => {
+                    let force = self
+                        .system
+                        .force(time, &displacement, &velocity)
+                        .map_err(NewmarkError::System)?;
+                    let correction = kept.solve(&residual(force));
+                    // A non-finite force leaves a non-finite correction.
+                    if !all_finite(correction.as_slice()) {
+                        ensure_finite::<S::Error, N>(force.as_slice(), time)?;
+                        ensure_finite::<S::Error, N>(correction.as_slice(), time)?;
+                    }
+                    correction
+                }
                 None => {
+                    tangents += 1;
+                    let load = self
+                        .system
+                        .load(time, &displacement, &velocity)
+                        .map_err(NewmarkError::System)?;
                     let mut effective = load.stiffness + self.inertia_damping;
                     let mut scale =
                         largest_magnitude(load.stiffness.as_slice()) + self.inertia_damping_scale;
@@ -181,20 +216,23 @@ where
                         effective += a1 * tangent_damping;
                         scale += a1 * largest_magnitude(tangent_damping.as_slice());
                     }
-                    solve_in_order(effective, residual, scale, &mut self.pivot_order)
-                }
-            };
-            // A non-finite entry of the load the correction was made from leaves it singular or
-            // non-finite (every entry takes part in the elimination, and NaN and infinity
-            // propagate), so the load is searched only then, for the error to name it.
-            let correction = match correction {
-                Some(correction) if all_finite(correction.as_slice()) => correction,
-                _ => {
-                    ensure_finite_load(&load, self.frozen_inverse.is_none(), time)?;
-                    let correction =
-                        correction.ok_or(NewmarkError::SingularEffectiveStiffness { time })?;
-                    ensure_finite::<S::Error, N>(correction.as_slice(), time)?;
-                    correction
+                    let fresh = &mut self.factorizations[spare];
+                    *fresh = factor_in_order(effective, scale, &mut self.pivot_order);
+                    let correction = fresh.as_ref().map(|lu| lu.solve(&residual(load.force)));
+                    // A non-finite entry of the load the correction was made from leaves it
+                    // singular or non-finite (every entry takes part in the elimination, and NaN
+                    // and infinity propagate), so the load is searched only then, for the error
+                    // to name it.
+                    match correction {
+                        Some(correction) if all_finite(correction.as_slice()) => correction,
+                        _ => {
+                            ensure_finite_load(&load, time)?;
+                            let correction = correction
+                                .ok_or(NewmarkError::SingularEffectiveStiffness { time })?;
+                            ensure_finite::<S::Error, N>(correction.as_slice(), time)?;
+                            correction
+                        }
+                    }
                 }
             };
             increment += correction;
@@ -219,11 +257,15 @@ where
                 ] {
                     ensure_finite::<S::Error, N>(values, time)?;
                 }
+                if tangents > 0 {
+                    self.kept = spare;
+                }
                 self.previous_acceleration = start_acceleration;
                 self.state = state;
                 self.steps += 1;
                 return Ok(StepInfo {
                     iterations: iteration,
+                    tangents,
                     increment_norm: worst.1,
                 });
             }
@@ -300,16 +342,9 @@ fn ensure_finite<E, const N: usize>(values: &[f64], time: f64) -> Result<(), New
     }
 }
 
-/// `NonFinite` for the load's force, and its tangent if `tangent` (the scheme uses it).
-fn ensure_finite_load<E, const N: usize>(
-    load: &Load<N>,
-    tangent: bool,
-    time: f64,
-) -> Result<(), NewmarkError<E>> {
+/// `NonFinite` for the load's force and tangent.
+fn ensure_finite_load<E, const N: usize>(load: &Load<N>, time: f64) -> Result<(), NewmarkError<E>> {
     ensure_finite::<E, N>(load.force.as_slice(), time)?;
-    if !tangent {
-        return Ok(());
-    }
     ensure_finite::<E, N>(load.stiffness.as_slice(), time)?;
     match &load.damping {
         Some(damping) => ensure_finite::<E, N>(damping.as_slice(), time),
@@ -354,39 +389,76 @@ fn largest_relative_change<const N: usize>(
     worst
 }
 
-/// `matrix^-1 rhs` by Gaussian elimination with partial pivoting. `None` when a pivot is below
+/// An LU factorization with partial pivoting, `P A = L U`: the multipliers of the unit lower
+/// triangle `L` below the diagonal of `lu`, `U` on and above it, the reciprocals of `U`'s
+/// diagonal, and `P` as the original row of each row.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Lu<const N: usize> {
+    lu: SMatrix<f64, N, N>,
+    reciprocals: [f64; N],
+    order: [usize; N],
+}
+
+impl<const N: usize> Lu<N> {
+    /// `A^-1 rhs`: the rows permuted, then forward and back substitution. The operations on
+    /// every entry are those of an elimination that carries the right-hand side along.
+    #[inline(always)]
+    fn solve(&self, rhs: &SVector<f64, N>) -> SVector<f64, N> {
+        let a = &self.lu;
+        let mut x = SVector::<f64, N>::from_fn(|i, _| rhs[self.order[i]]);
+        for k in 0..N {
+            for i in k + 1..N {
+                x[i] -= a[(i, k)] * x[k];
+            }
+        }
+        for k in (0..N).rev() {
+            let mut sum = x[k];
+            for j in k + 1..N {
+                sum -= a[(k, j)] * x[j];
+            }
+            x[k] = sum * self.reciprocals[k];
+        }
+        x
+    }
+}
+
+/// The LU factorization of `matrix` with partial pivoting. `None` when a pivot is below
 /// `N eps scale`: singular to working precision. `scale` is the size of the terms the matrix
 /// was summed from, so that a cancellation such as `K_t = -a0 M` is caught even when it leaves
 /// only rounding.
+fn factor<const N: usize>(matrix: SMatrix<f64, N, N>, scale: f64) -> Option<Lu<N>> {
+    eliminate::<N, true>(matrix, scale, std::array::from_fn(|i| i)).ok()
+}
+
+/// `matrix^-1 rhs` by Gaussian elimination with partial pivoting ([`factor`]).
 fn solve<const N: usize>(
     matrix: SMatrix<f64, N, N>,
     rhs: SVector<f64, N>,
     scale: f64,
 ) -> Option<SVector<f64, N>> {
-    eliminate::<N, true>(matrix, rhs, scale, &mut std::array::from_fn(|i| i)).ok()
+    factor(matrix, scale).map(|lu| lu.solve(&rhs))
 }
 
-/// [`solve`], with the rows taken in `order` first. Partial pivoting's row order hardly ever
+/// [`factor`], with the rows taken in `order` first. Partial pivoting's row order hardly ever
 /// changes between the matrices of one run (they are dominated by `a0 M + a1 C`), and with the
 /// rows in that order from the start the elimination needs no swap, whose data-dependent row
 /// indices keep the matrix in memory rather than in registers. Where a pivot is not the
 /// strictly largest entry left in its column (a tie, or another order), the elimination is
 /// redone with the swaps and `order` becomes theirs. Either way the pivot rows, and so every
-/// operation, are partial pivoting's: the answer has the same bits.
-fn solve_in_order<const N: usize>(
+/// operation, are partial pivoting's: the factors have the same bits.
+fn factor_in_order<const N: usize>(
     matrix: SMatrix<f64, N, N>,
-    rhs: SVector<f64, N>,
     scale: f64,
     order: &mut [usize; N],
-) -> Option<SVector<f64, N>> {
+) -> Option<Lu<N>> {
     let ordered = SMatrix::<f64, N, N>::from_fn(|i, j| matrix[(order[i], j)]);
-    let ordered_rhs = SVector::<f64, N>::from_fn(|i, _| rhs[order[i]]);
-    match eliminate::<N, false>(ordered, ordered_rhs, scale, &mut [0; N]) {
-        Ok(x) => Some(x),
+    match eliminate::<N, false>(ordered, scale, *order) {
+        Ok(lu) => Some(lu),
         Err(Stop::Singular) => None,
         Err(Stop::NeedsSwap) => {
-            *order = std::array::from_fn(|i| i);
-            eliminate::<N, true>(matrix, rhs, scale, order).ok()
+            let lu = factor(matrix, scale)?;
+            *order = lu.order;
+            Some(lu)
         }
     }
 }
@@ -403,23 +475,24 @@ enum Stop {
 /// unrolls every loop and keeps the matrix in registers.
 const UNROLLED: usize = 8;
 
-/// [`solve`]'s elimination: with the row swaps of partial pivoting if `SWAP` (recorded in
-/// `order`, the original rows' indices in their final order), else stopping at the first
-/// column whose diagonal entry is not strictly the largest left in it.
+/// [`factor`]'s elimination of `matrix`, whose rows are the original rows `order`: with the
+/// row swaps of partial pivoting if `SWAP` (the factors' `order` then the rows' final order),
+/// else stopping at the first column whose diagonal entry is not strictly the largest left in
+/// it.
 fn eliminate<const N: usize, const SWAP: bool>(
     matrix: SMatrix<f64, N, N>,
-    rhs: SVector<f64, N>,
     scale: f64,
-    order: &mut [usize; N],
-) -> Result<SVector<f64, N>, Stop> {
-    let mut a = matrix;
-    let mut x = rhs;
+    order: [usize; N],
+) -> Result<Lu<N>, Stop> {
+    let mut lu = Lu {
+        lu: matrix,
+        reciprocals: [0.0; N],
+        order,
+    };
     let threshold = N as f64 * f64::EPSILON * scale;
-    let mut reciprocals = [0.0; N];
     // The first columns one call each with a literal index, so that the loops inside are
     // unrolled; a larger system's further columns in a loop.
-    let mut column =
-        |k: usize| column::<N, SWAP>(k, &mut a, &mut x, &mut reciprocals, order, threshold);
+    let mut column = |k: usize| column::<N, SWAP>(k, &mut lu, threshold);
     macro_rules! unrolled {
         ($($k:literal)*) => {
             $(if $k < N {
@@ -431,28 +504,18 @@ fn eliminate<const N: usize, const SWAP: bool>(
     for k in UNROLLED..N {
         column(k)?;
     }
-    for k in (0..N).rev() {
-        let mut sum = x[k];
-        for j in 0..N {
-            if j > k {
-                sum -= a[(k, j)] * x[j];
-            }
-        }
-        x[k] = sum * reciprocals[k];
-    }
-    Ok(x)
+    Ok(lu)
 }
 
-/// Column `k` of [`eliminate`]: the pivot, then the rows below it.
+/// Column `k` of [`eliminate`]: the pivot, then the rows below it, whose multipliers are kept
+/// in the column (and move with their rows).
 #[inline(always)]
 fn column<const N: usize, const SWAP: bool>(
     k: usize,
-    a: &mut SMatrix<f64, N, N>,
-    x: &mut SVector<f64, N>,
-    reciprocals: &mut [f64; N],
-    order: &mut [usize; N],
+    lu: &mut Lu<N>,
     threshold: f64,
 ) -> Result<(), Stop> {
+    let a = &mut lu.lu;
     let diagonal = a[(k, k)].abs();
     // The loops run over 0..N with the triangle selected by a condition, which a constant `k`
     // decides.
@@ -470,8 +533,7 @@ fn column<const N: usize, const SWAP: bool>(
             return Err(Stop::Singular);
         }
         a.swap_rows(k, pivot_row);
-        x.swap_rows(k, pivot_row);
-        order.swap(k, pivot_row);
+        lu.order.swap(k, pivot_row);
     } else {
         // The diagonal entry strictly the largest left (false past a NaN) is partial
         // pivoting's pivot; otherwise the swaps decide, singular or not.
@@ -488,33 +550,22 @@ fn column<const N: usize, const SWAP: bool>(
             return Err(Stop::Singular);
         }
     }
-    // One division per pivot, kept for the back substitution too: multiplications by it
-    // shorten the chain of dependent divisions (rounding changes by an ulp).
-    reciprocals[k] = 1.0 / a[(k, k)];
+    // One division per pivot, kept for the back substitution: multiplications by it shorten
+    // the chain of dependent divisions (rounding changes by an ulp).
+    let reciprocal = 1.0 / a[(k, k)];
+    lu.reciprocals[k] = reciprocal;
     for i in 0..N {
         if i > k {
-            let factor = a[(i, k)] * reciprocals[k];
+            let factor = a[(i, k)] * reciprocal;
+            a[(i, k)] = factor;
             for j in 0..N {
                 if j > k {
                     a[(i, j)] -= factor * a[(k, j)];
                 }
             }
-            x[i] -= factor * x[k];
         }
     }
     Ok(())
-}
-
-/// `matrix^-1`, column by column with [`solve`] (made once per run, for the paper's scheme).
-fn inverse<const N: usize>(matrix: SMatrix<f64, N, N>, scale: f64) -> Option<SMatrix<f64, N, N>> {
-    let mut inverse = SMatrix::<f64, N, N>::zeros();
-    for j in 0..N {
-        let mut unit = SVector::<f64, N>::zeros();
-        unit[j] = 1.0;
-        let column = solve(matrix, unit, scale)?;
-        inverse.set_column(j, &column);
-    }
-    Some(inverse)
 }
 
 #[cfg(test)]
@@ -544,8 +595,19 @@ mod tests {
         let expected = nalgebra::Vector3::new(1.0, -2.0, 0.5);
         let x = solve(matrix, matrix * expected, 4.0).expect("regular");
         assert!((x - expected).amax() < 1e-15);
-        let inverse = inverse(matrix, 4.0).expect("regular");
-        assert!((inverse * matrix - nalgebra::Matrix3::identity()).amax() < 1e-15);
+        // The factors: P A = L U.
+        let lu = factor(matrix, 4.0).expect("regular");
+        let lower = nalgebra::Matrix3::from_fn(|i, j| match i.cmp(&j) {
+            std::cmp::Ordering::Greater => lu.lu[(i, j)],
+            std::cmp::Ordering::Equal => 1.0,
+            std::cmp::Ordering::Less => 0.0,
+        });
+        let upper = lu.lu.upper_triangle();
+        let permuted = nalgebra::Matrix3::from_fn(|i, j| matrix[(lu.order[i], j)]);
+        assert!((lower * upper - permuted).amax() < 1e-15);
+        for k in 0..3 {
+            assert_eq!(lu.reciprocals[k], 1.0 / upper[(k, k)]);
+        }
     }
 
     #[test]
@@ -568,39 +630,29 @@ mod tests {
         });
         let rhs = SVector::<f64, 6>::from_fn(|i, _| (i as f64 - 2.5) * 1e3);
         let scale = largest_magnitude(matrix.as_slice());
-        let mut swapped = std::array::from_fn(|i| i);
-        let pivoted = eliminate::<6, true>(matrix, rhs, scale, &mut swapped).expect("regular");
+        let pivoting = factor(matrix, scale).expect("regular");
+        let swapped = pivoting.order;
+        let pivoted = pivoting.solve(&rhs);
         assert_ne!(swapped, [0, 1, 2, 3, 4, 5], "the test needs swaps");
         assert!((matrix * pivoted - rhs).amax() < 1e-12 * rhs.amax());
+        // The bits of an elimination that carries the right-hand side along.
+        assert_eq!(pivoted, eliminated(matrix, rhs));
         // From the natural order: redone with the swaps, whose order is kept; in that order no
         // swap is needed. Both give partial pivoting's bits.
         let mut order = std::array::from_fn(|i| i);
-        assert_eq!(
-            solve_in_order(matrix, rhs, scale, &mut order),
-            Some(pivoted)
-        );
+        assert_eq!(factor_in_order(matrix, scale, &mut order), Some(pivoting));
         assert_eq!(order, swapped);
         let ordered = SMatrix::<f64, 6, 6>::from_fn(|i, j| matrix[(order[i], j)]);
-        let ordered_rhs = SVector::<f64, 6>::from_fn(|i, _| rhs[order[i]]);
-        assert_eq!(
-            eliminate::<6, false>(ordered, ordered_rhs, scale, &mut [0; 6]),
-            Ok(pivoted)
-        );
-        assert_eq!(
-            solve_in_order(matrix, rhs, scale, &mut order),
-            Some(pivoted)
-        );
+        assert_eq!(eliminate::<6, false>(ordered, scale, order), Ok(pivoting));
+        assert_eq!(factor_in_order(matrix, scale, &mut order), Some(pivoting));
         // Another matrix's order is noticed and replaced.
         let mut stale = [5, 4, 3, 2, 1, 0];
-        assert_eq!(
-            solve_in_order(matrix, rhs, scale, &mut stale),
-            Some(pivoted)
-        );
+        assert_eq!(factor_in_order(matrix, scale, &mut stale), Some(pivoting));
         assert_eq!(stale, swapped);
         // A tie is left to the swaps.
         let tie = nalgebra::Matrix2::new(1.0, 2.0, -1.0, 3.0);
         assert_eq!(
-            eliminate::<2, false>(tie, Vector2::new(1.0, 1.0), 3.0, &mut [0; 2]),
+            eliminate::<2, false>(tie, 3.0, [0, 1]),
             Err(Stop::NeedsSwap)
         );
         // Beyond the unrolled columns, the loop's: a 10x10 system that needs swaps.
@@ -615,6 +667,35 @@ mod tests {
         let expected = SVector::<f64, 10>::from_fn(|i, _| 1.0 + i as f64);
         let x = solve(large, large * expected, 60.0).expect("regular");
         assert!((x - expected).amax() < 1e-13 * expected.amax());
+    }
+
+    /// Textbook Gaussian elimination with partial pivoting, the right-hand side carried along
+    /// and swapped with the rows, and the pivots' reciprocals multiplied.
+    fn eliminated(mut a: SMatrix<f64, 6, 6>, mut x: SVector<f64, 6>) -> SVector<f64, 6> {
+        let mut reciprocals = [0.0; 6];
+        for k in 0..6 {
+            let pivot = (k..6)
+                .max_by(|&i, &j| a[(i, k)].abs().total_cmp(&a[(j, k)].abs()).then(j.cmp(&i)))
+                .expect("rows left");
+            a.swap_rows(k, pivot);
+            x.swap_rows(k, pivot);
+            reciprocals[k] = 1.0 / a[(k, k)];
+            for i in k + 1..6 {
+                let factor = a[(i, k)] * reciprocals[k];
+                for j in k + 1..6 {
+                    a[(i, j)] -= factor * a[(k, j)];
+                }
+                x[i] -= factor * x[k];
+            }
+        }
+        for k in (0..6).rev() {
+            let mut sum = x[k];
+            for j in k + 1..6 {
+                sum -= a[(k, j)] * x[j];
+            }
+            x[k] = sum * reciprocals[k];
+        }
+        x
     }
 
     #[test]

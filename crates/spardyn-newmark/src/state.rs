@@ -24,6 +24,10 @@ pub struct NewmarkState<const N: usize> {
 pub struct StepInfo {
     /// Number of load evaluations (iterations) the step took, `1..=maximum_iterations`.
     pub iterations: usize,
+    /// How many of them evaluated the tangent and factorized the effective stiffness
+    /// ([`NewmarkConfig::tangent_interval`](crate::NewmarkConfig::tangent_interval)); the
+    /// others reused the last factorization.
+    pub tangents: usize,
     /// The convergence measure of the last iteration, `max_i |dx_i| / (|x_i| + scale_i)`
     /// (dimensionless, `<= tolerance`).
     pub increment_norm: f64,

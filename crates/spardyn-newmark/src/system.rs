@@ -34,6 +34,24 @@ pub trait StructuralSystem<const N: usize> {
         displacement: &SVector<f64, N>,
         velocity: &SVector<f64, N>,
     ) -> Result<Load<N>, Self::Error>;
+
+    /// The force `L(t, x, v)` of [`load`](Self::load) alone (its bits), for an iteration that
+    /// reuses an earlier tangent ([`NewmarkConfig::tangent_interval`]). The default calls
+    /// `load`; a system whose tangent is costly skips it here.
+    ///
+    /// # Errors
+    /// As [`load`](Self::load).
+    ///
+    /// [`NewmarkConfig::tangent_interval`]: crate::NewmarkConfig::tangent_interval
+    fn force(
+        &mut self,
+        time: f64,
+        displacement: &SVector<f64, N>,
+        velocity: &SVector<f64, N>,
+    ) -> Result<SVector<f64, N>, Self::Error> {
+        self.load(time, displacement, velocity)
+            .map(|load| load.force)
+    }
 }
 
 /// The load at one state, with its tangent.
@@ -42,11 +60,12 @@ pub struct Load<const N: usize> {
     /// `L(t, x, v)` (N, N m for the spar).
     pub force: SVector<f64, N>,
     /// Tangent stiffness `K_t = -dL/dx` (N/m, N m/rad, ...). [`IterationScheme::Paper`] uses
-    /// only the one returned at the initial state.
+    /// only the one returned at the initial state, Newton those of the iterations that take a
+    /// tangent ([`NewmarkConfig::tangent_interval`](crate::NewmarkConfig::tangent_interval)).
     ///
     /// [`IterationScheme::Paper`]: crate::IterationScheme::Paper
     pub stiffness: SMatrix<f64, N, N>,
     /// Tangent damping `C_t = -dL/dv` (N s/m, ...), if the load depends on the velocity
-    /// (Morison drag); `None` means zero. Only Newton uses it.
+    /// (Morison drag); `None` means zero. Only Newton uses it, as the stiffness.
     pub damping: Option<SMatrix<f64, N, N>>,
 }

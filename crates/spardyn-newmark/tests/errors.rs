@@ -373,6 +373,32 @@ fn non_finite_loads_are_reported_with_time_and_dof() {
             (poison, other) => panic!("{poison:?}: {other:?}"),
         }
     }
+    // A kept tangent: the first iteration of a step evaluates the force alone, whose
+    // non-finite entry is named as well.
+    let kept = NewmarkConfig {
+        tangent_interval: 10,
+        ..config(0.1)
+    };
+    for poison in [Poison::Force(f64::NAN), Poison::Force(f64::NEG_INFINITY)] {
+        let system = Poisoned {
+            mass: Matrix2::identity(),
+            onset: 0.25,
+            poison,
+        };
+        let mut solver = start(system, kept).unwrap();
+        solver.step().unwrap();
+        assert_eq!(
+            solver.step().unwrap().tangents,
+            1,
+            "the second step's second iteration"
+        );
+        let clean = *solver.state();
+        match solver.step() {
+            Err(NewmarkError::NonFinite { time, dof: 1 }) => assert!((time - 0.3).abs() < 1e-12),
+            other => panic!("{poison:?}: {other:?}"),
+        }
+        assert_eq!(*solver.state(), clean);
+    }
     // At the initial state, and in the initial state itself.
     let system = Poisoned {
         mass: Matrix2::identity(),

@@ -148,3 +148,51 @@ fn forced_drag_system_balances_work_and_energy() {
         }
     }
 }
+
+/// Newton with its tangent kept between steps (`tangent_interval > 1`): a tangent at the
+/// first iteration of every `interval`-th step and at every iteration after a step's first,
+/// the last factorization otherwise, and the solution of Newton proper to the tolerance.
+#[test]
+fn a_kept_tangent_is_refreshed_on_schedule_and_reaches_newtons_solution() {
+    let tolerance = 1e-8;
+    let run = |interval: usize| {
+        let mut solver = forced_nonlinear_six_dof()
+            .integrator(NewmarkConfig {
+                tangent_interval: interval,
+                ..config(0.1, tolerance, IterationScheme::Newton)
+            })
+            .unwrap();
+        let mut path = Vec::new();
+        let mut later_iterations = 0;
+        for step in 0..400 {
+            let info = solver.step().unwrap();
+            let fresh_first = step % interval == 0;
+            let expected = info.iterations - usize::from(!fresh_first);
+            assert_eq!(
+                info.tangents, expected,
+                "interval {interval}, step {step}: {info:?}"
+            );
+            if !fresh_first && info.iterations > 1 {
+                later_iterations += 1;
+            }
+            path.push(solver.state().displacement);
+        }
+        (path, later_iterations)
+    };
+    let (newton, _) = run(1);
+    let (kept, refreshed) = run(5);
+    // The forced system's tangent changes enough that a kept one does not always pass the
+    // test at once: those steps took a fresh one at their second iteration.
+    assert!(refreshed > 0, "no step needed a fresh tangent");
+    let scale = newton.iter().map(|x| x.amax()).fold(0.0, f64::max);
+    let difference = newton
+        .iter()
+        .zip(&kept)
+        .map(|(a, b)| (a - b).amax())
+        .fold(0.0, f64::max);
+    assert!(difference > 0.0, "the kept tangent changed nothing");
+    assert!(
+        difference < 100.0 * tolerance * scale,
+        "{difference:e} of {scale:e}"
+    );
+}

@@ -393,9 +393,26 @@ impl Spar {
     ) -> Result<(Vector6<f64>, Matrix6<f64>), SimError> {
         let mooring = self.mooring.evaluate_at(kinematics, state)?;
         let linear = &self.linear_stiffness;
-        let mut force = mooring.force - linear * x;
+        Ok((self.with_hull(mooring.force, x), mooring.stiffness + linear))
+    }
+
+    /// [`Spar::static_load_at`]'s force alone (its bits), without the tangent.
+    pub fn static_force_at(
+        &self,
+        x: &Vector6<f64>,
+        kinematics: &Kinematics,
+        state: &mut MooringState,
+    ) -> Result<Vector6<f64>, SimError> {
+        let mooring = self.mooring.force_at(kinematics, state)?;
+        Ok(self.with_hull(mooring, x))
+    }
+
+    /// The mooring's generalized force plus the hull's: `Q_m - K_lin x + (B - W) e_z` (N, N m).
+    #[inline(always)]
+    fn with_hull(&self, mooring: Vector6<f64>, x: &Vector6<f64>) -> Vector6<f64> {
+        let mut force = mooring - self.linear_stiffness * x;
         force[2] += self.hydrostatics.buoyancy - self.weight;
-        Ok((force, mooring.stiffness + linear))
+        force
     }
 
     /// The static load the integrator sees: [`Spar::static_load`] when coupled, else each DOF
@@ -413,13 +430,37 @@ impl Spar {
         let mut force = Vector6::zeros();
         let mut stiffness = Matrix6::zeros();
         for (i, state) in states.iter_mut().enumerate().take(6) {
-            let mut alone = self.equilibrium;
-            alone[i] = x[i];
-            let (q, k) = self.static_load(&alone, state)?;
+            let (q, k) = self.static_load(&self.alone(i, x), state)?;
             force[i] = q[i];
             stiffness[(i, i)] = k[(i, i)];
         }
         Ok((force, stiffness))
+    }
+
+    /// [`Spar::restoring`]'s force alone (its bits), without the tangent: for an iteration
+    /// that reuses an earlier tangent.
+    pub fn restoring_force(
+        &self,
+        x: &Vector6<f64>,
+        kinematics: &Kinematics,
+        states: &mut [MooringState],
+    ) -> Result<Vector6<f64>, SimError> {
+        if self.coupled {
+            return self.static_force_at(x, kinematics, &mut states[0]);
+        }
+        let mut force = Vector6::zeros();
+        for (i, state) in states.iter_mut().enumerate().take(6) {
+            let alone = self.alone(i, x);
+            force[i] = self.static_force_at(&alone, &Kinematics::new(&alone), state)?[i];
+        }
+        Ok(force)
+    }
+
+    /// The equilibrium with DOF `i` alone displaced to `x_i` (the uncoupled form).
+    fn alone(&self, i: usize, x: &Vector6<f64>) -> Vector6<f64> {
+        let mut alone = self.equilibrium;
+        alone[i] = x[i];
+        alone
     }
 
     /// The regular wave of a `waves.kind = "regular"` case, `None` for the irregular kinds.

@@ -130,6 +130,7 @@ pub fn paper_a() -> CaseSpec {
             tolerance: 1e-4,
             maximum_iterations: 30,
             iteration: IterationSpec::Newton,
+            tangent_interval: 20,
             initial_position: InitialPosition::Equilibrium,
             output_window: [2400.0, 3600.0],
         },

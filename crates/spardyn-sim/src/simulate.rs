@@ -78,6 +78,25 @@ impl StructuralSystem<6> for SparSystem<'_> {
             damping: None,
         })
     }
+
+    /// [`SparSystem::load`]'s force alone: the mooring's tangent is the costly part of a load.
+    #[inline(always)]
+    fn force(
+        &mut self,
+        t: f64,
+        x: &Vector6<f64>,
+        v: &Vector6<f64>,
+    ) -> Result<Vector6<f64>, SimError> {
+        let kinematics = Kinematics::new(x);
+        let wave = self
+            .spar
+            .morison
+            .loads(&self.spar.sea, self.ramp.at(t), t, x, v, &kinematics);
+        let force = self
+            .spar
+            .restoring_force(x, &kinematics, &mut self.states)?;
+        Ok(wave + force)
+    }
 }
 
 /// Everything recorded at one instant.
@@ -216,6 +235,7 @@ pub fn integrator<'a>(
             IterationSpec::Newton => IterationScheme::Newton,
             IterationSpec::Paper => IterationScheme::Paper,
         },
+        tangent_interval: simulation.tangent_interval,
         displacement_scale: Vector6::from_row_slice(&DISPLACEMENT_SCALE),
         ..NewmarkConfig::default()
     };

@@ -374,6 +374,8 @@ pub struct SimulationSpec {
     pub tolerance: f64,
     pub maximum_iterations: usize,
     pub iteration: IterationSpec,
+    /// Steps between Newton's fresh tangents (`NewmarkConfig::tangent_interval`).
+    pub tangent_interval: usize,
     /// Where the platform is at rest at t = 0.
     pub initial_position: InitialPosition,
     /// Time window of the steady-state statistics (s).

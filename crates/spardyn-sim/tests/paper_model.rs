@@ -127,3 +127,49 @@ fn paper_a_full_run_is_finite_converged_and_symmetric() {
         }
     }
 }
+
+/// The force alone that the integrator evaluates between tangents is the full evaluation's, bit
+/// for bit, coupled and uncoupled; and a run with Newton's tangent at every iteration
+/// (`tangent_interval = 1`) reaches the default run's response to far below the 0.01 % test.
+#[test]
+fn paper_a_kept_tangent_changes_nothing_that_matters() {
+    use spardyn_body::Kinematics;
+    for coupled in [true, false] {
+        let mut spec = paper_a();
+        spec.stiffness.coupled = coupled;
+        let spar = Spar::build(&spec).expect("builds");
+        let pose = spar.equilibrium + nalgebra::Vector6::new(3.0, -0.5, 0.2, 0.002, -0.01, 0.003);
+        let kinematics = Kinematics::new(&pose);
+        let (mut full, mut alone) = (spar.mooring_states(), spar.mooring_states());
+        let (force, _) = spar
+            .restoring(&pose, &kinematics, &mut full)
+            .expect("evaluates");
+        let force_alone = spar
+            .restoring_force(&pose, &kinematics, &mut alone)
+            .expect("evaluates");
+        assert_eq!(force_alone, force, "coupled: {coupled}");
+    }
+    let default = paper_a();
+    assert!(default.simulation.tangent_interval > 1);
+    let mut newton = paper_a();
+    newton.simulation.tangent_interval = 1;
+    let kept = simulate(&default, Monitor::default())
+        .expect("runs")
+        .summary;
+    let every = simulate(&newton, Monitor::default()).expect("runs").summary;
+    assert_eq!(kept.mean_iterations, every.mean_iterations);
+    let mut largest = 0.0_f64;
+    for dof in [0, 2, 4] {
+        let (a, b) = (kept.dofs[dof], every.dofs[dof]);
+        for (x, y) in [
+            (a.max, b.max),
+            (a.min, b.min),
+            (a.mean, b.mean),
+            (a.amplitude, b.amplitude),
+        ] {
+            largest = largest.max((x - y).abs() / y.abs());
+        }
+    }
+    // 1.2e-11 measured; not 0, or the option would not reach the integrator.
+    assert!(largest > 0.0 && largest < 1e-9, "{largest:e}");
+}

@@ -312,3 +312,34 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    #[test]
+    fn the_force_alone_has_the_bits_of_the_full_evaluation(
+        translation in prop::array::uniform3(-15.0f64..15.0),
+        rotation in prop::array::uniform3(-0.08f64..0.08),
+        paper_springs in any::<bool>(),
+        table in any::<bool>(),
+    ) {
+        let form = if paper_springs { SystemForm::PaperSprings } else { SystemForm::Exact };
+        let (mut system, _, _) = paper_system(form, StretchModel::Exact);
+        if table {
+            system = system
+                .with_evaluation(LineEvaluation::Table(TableSettings::default()))
+                .expect("valid settings");
+        }
+        let [a, b, c] = translation;
+        let [d, e, f] = rotation;
+        let kinematics = Kinematics::new(&pose([a, b, 0.3 * c, d, e, f]));
+        // From the same warm start, as the integrator's iterations are.
+        let mut warm = system.state();
+        system.evaluate_at(&Kinematics::new(&pose([a, b, 0.0, 0.0, 0.0, 0.0])), &mut warm).expect("evaluates");
+        let (mut full, mut alone) = (warm.clone(), warm);
+        let load = system.evaluate_at(&kinematics, &mut full).expect("evaluates");
+        let force = system.force_at(&kinematics, &mut alone).expect("evaluates");
+        prop_assert_eq!(force, load.force);
+        prop_assert_eq!(alone.equilibria(), full.equilibria());
+    }
+}
