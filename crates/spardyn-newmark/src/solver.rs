@@ -22,15 +22,14 @@ pub struct Newmark<S, const N: usize> {
     inertia_damping: SMatrix<f64, N, N>,
     /// Its largest entry, the scale of the singularity test.
     inertia_damping_scale: f64,
-    /// `factorizations[kept]` is the factorization of the effective stiffness last made from a
-    /// tangent, for the iterations that take none: `K_0 + a0 M + a1 C` for
-    /// [`IterationScheme::Paper`], made at the start; for [`IterationScheme::Newton`] the last
-    /// completed step's that evaluated a tangent. A step factorizes its own tangents into the
-    /// other slot, which becomes the kept one if the step succeeds (no copy). The fixed point of
-    /// the iteration is `r(x) = 0` whatever matrix the residual is solved with, so an older
-    /// one only affects the rate.
-    factorizations: [Option<Lu<N>>; 2],
-    kept: usize,
+    /// The inverse of the effective stiffness last made from a tangent, for the iterations
+    /// that take none: `(K_0 + a0 M + a1 C)^-1` for [`IterationScheme::Paper`], made at the
+    /// start; for [`IterationScheme::Newton`] the last completed step's that evaluated a
+    /// tangent (made only if [`NewmarkConfig::tangent_interval`] is above 1: at 1 none is
+    /// reused). An inverse rather than the factors: a product is cheaper than two
+    /// substitutions, and the fixed point of the iteration is `r(x) = 0` whatever matrix
+    /// multiplies the residual, so its rounding, like an older tangent, only affects the rate.
+    kept: Option<SMatrix<f64, N, N>>,
     state: NewmarkState<N>,
     /// The acceleration of the step before the last (the initial one before the first step),
     /// which the predictor extrapolates from.
@@ -104,7 +103,8 @@ where
                     load.stiffness + inertia_damping,
                     largest_magnitude(load.stiffness.as_slice()) + inertia_damping_scale,
                 )
-                .ok_or(NewmarkError::SingularEffectiveStiffness { time })?,
+                .ok_or(NewmarkError::SingularEffectiveStiffness { time })?
+                .inverse(),
             ),
         };
         Ok(Self {
@@ -115,8 +115,7 @@ where
             damping,
             inertia_damping,
             inertia_damping_scale,
-            factorizations: [kept, None],
-            kept: 0,
+            kept,
             state: NewmarkState {
                 time,
                 displacement,
@@ -174,7 +173,7 @@ where
         let tangent_due = self
             .steps
             .is_multiple_of(self.config.tangent_interval as u64);
-        let spare = 1 - self.kept;
+        let mut fresh = None;
         let mut tangents = 0;
         let mut worst = (0, f64::INFINITY);
         for iteration in 1..=self.config.maximum_iterations {
@@ -183,7 +182,7 @@ where
             let displacement = start + increment;
             let residual =
                 |force: SVector<f64, N>| force - self.mass * acceleration - self.damping * velocity;
-            let kept = self.factorizations[self.kept].as_ref();
+            let kept = self.kept.as_ref();
             let reuse = match self.config.iteration {
                 IterationScheme::Paper => kept,
                 IterationScheme::Newton if iteration == 1 && !tangent_due => kept,
@@ -195,7 +194,7 @@ where
                         .system
                         .force(time, &displacement, &velocity)
                         .map_err(NewmarkError::System)?;
-                    let correction = kept.solve(&residual(force));
+                    let correction = kept * residual(force);
                     // A non-finite force leaves a non-finite correction.
                     if !all_finite(correction.as_slice()) {
                         ensure_finite::<S::Error, N>(force.as_slice(), time)?;
@@ -216,8 +215,7 @@ where
                         effective += a1 * tangent_damping;
                         scale += a1 * largest_magnitude(tangent_damping.as_slice());
                     }
-                    let fresh = &mut self.factorizations[spare];
-                    *fresh = factor_in_order(effective, scale, &mut self.pivot_order);
+                    fresh = factor_in_order(effective, scale, &mut self.pivot_order);
                     let correction = fresh.as_ref().map(|lu| lu.solve(&residual(load.force)));
                     // A non-finite entry of the load the correction was made from leaves it
                     // singular or non-finite (every entry takes part in the elimination, and NaN
@@ -257,8 +255,8 @@ where
                 ] {
                     ensure_finite::<S::Error, N>(values, time)?;
                 }
-                if tangents > 0 {
-                    self.kept = spare;
+                if let Some(lu) = fresh.filter(|_| self.config.tangent_interval > 1) {
+                    self.kept = Some(lu.inverse());
                 }
                 self.previous_acceleration = start_acceleration;
                 self.state = state;
@@ -419,6 +417,16 @@ impl<const N: usize> Lu<N> {
             x[k] = sum * self.reciprocals[k];
         }
         x
+    }
+
+    /// `A^-1`, column by column with [`Lu::solve`].
+    fn inverse(&self) -> SMatrix<f64, N, N> {
+        let mut inverse = SMatrix::<f64, N, N>::zeros();
+        for j in 0..N {
+            let unit = SVector::<f64, N>::from_fn(|i, _| if i == j { 1.0 } else { 0.0 });
+            inverse.set_column(j, &self.solve(&unit));
+        }
+        inverse
     }
 }
 
@@ -608,6 +616,7 @@ mod tests {
         for k in 0..3 {
             assert_eq!(lu.reciprocals[k], 1.0 / upper[(k, k)]);
         }
+        assert!((lu.inverse() * matrix - nalgebra::Matrix3::identity()).amax() < 1e-15);
     }
 
     #[test]
