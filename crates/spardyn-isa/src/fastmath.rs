@@ -151,13 +151,25 @@ const COS_CHEBYSHEV: [f64; 9] = [
     4.608977003001797e-14,
 ];
 
+/// `c[0] + c[1] z + ... + c[8] z^8` by Estrin's scheme: pairs, then pairs of pairs in `z^2`,
+/// `z^4` and `z^8`, a chain of five operations where Horner's is nine (a scalar `cos` is
+/// waited on: the waterline's secant).
+#[inline(always)]
+fn estrin9<M: MulAdd>(c: &[f64; 9], z: f64) -> f64 {
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let low = M::mul_add(M::mul_add(c[3], z, c[2]), z2, M::mul_add(c[1], z, c[0]));
+    let high = M::mul_add(M::mul_add(c[7], z, c[6]), z2, M::mul_add(c[5], z, c[4]));
+    M::mul_add(c[8], z4 * z4, M::mul_add(high, z4, low))
+}
+
 /// `cos x` (module docs).
 #[inline(always)]
 pub fn cos<M: MulAdd>(x: f64) -> f64 {
     let shifted = x * std::f64::consts::FRAC_1_PI + ROUNDER;
     let q = shifted - ROUNDER;
     let r = (x - q * (2.0 * PIO2_HI)) - q * (2.0 * PIO2_LO);
-    let c = polynomial::<M, 9>(&COS_CHEBYSHEV, r * r);
+    let c = estrin9::<M>(&COS_CHEBYSHEV, r * r);
     // The low bit of `shifted` is that of q (two's complement): odd q flips the sign.
     f64::from_bits(c.to_bits() ^ (shifted.to_bits() << 63))
 }
