@@ -112,61 +112,56 @@ fn breakdown(criterion: &mut Criterion) {
     let v = Vector6::new(0.3, 0.0, 0.002, 0.0, 0.005, 0.0);
     let t = 3000.0;
     let mut group = criterion.benchmark_group("load");
-    group.bench_function("spar", |bencher| {
-        let mut states = spar.mooring_states();
-        let mut n = 0;
-        bencher.iter(|| {
-            n += 1;
-            let x = &poses[n % 2];
-            let kinematics = Kinematics::new(x);
-            let wave = spar
-                .morison
-                .loads(&spar.sea, 1.0, black_box(t), x, &v, &kinematics);
-            let (force, stiffness) = spar
-                .restoring(x, &kinematics, &mut states)
-                .expect("mooring");
-            black_box((wave + force, stiffness))
+    // With the tangent, as at an iteration that takes Newton's; the force alone, as at those
+    // that keep it (`simulation.tangent_interval`).
+    for (name, tangent) in [("spar", true), ("spar_force", false)] {
+        group.bench_function(name, |bencher| {
+            let mut states = spar.mooring_states();
+            let mut n = 0;
+            bencher.iter(|| {
+                n += 1;
+                let x = &poses[n % 2];
+                let kinematics = Kinematics::new(x);
+                let wave = spar
+                    .morison
+                    .loads(&spar.sea, 1.0, black_box(t), x, &v, &kinematics);
+                if tangent {
+                    let (force, stiffness) = spar
+                        .restoring(x, &kinematics, &mut states)
+                        .expect("mooring");
+                    black_box((wave + force, Some(stiffness)))
+                } else {
+                    let force = spar
+                        .restoring_force(x, &kinematics, &mut states)
+                        .expect("mooring");
+                    black_box((wave + force, None))
+                }
+            });
         });
-    });
-    // The iterations that keep Newton's tangent (`simulation.tangent_interval`).
-    group.bench_function("spar_force", |bencher| {
-        let mut states = spar.mooring_states();
-        let mut n = 0;
-        bencher.iter(|| {
-            n += 1;
-            let x = &poses[n % 2];
-            let kinematics = Kinematics::new(x);
-            let wave = spar
-                .morison
-                .loads(&spar.sea, 1.0, black_box(t), x, &v, &kinematics);
-            let force = spar
-                .restoring_force(x, &kinematics, &mut states)
-                .expect("mooring");
-            black_box(wave + force)
-        });
-    });
-    group.bench_function("mooring_force", |bencher| {
-        let kinematics = poses.each_ref().map(Kinematics::new);
-        let mut state = spar.mooring.state();
-        let mut n = 0;
-        bencher.iter(|| {
-            n += 1;
-            spar.mooring
-                .force_at(&kinematics[n % 2], &mut state)
-                .expect("mooring")
-        });
-    });
+    }
     let solved = lines_solved();
-    for (name, spar) in [("mooring", &spar), ("mooring_lines_solved", &solved)] {
+    for (name, spar, tangent) in [
+        ("mooring", &spar, true),
+        ("mooring_force", &spar, false),
+        ("mooring_lines_solved", &solved, true),
+    ] {
         group.bench_function(name, |bencher| {
             let kinematics = poses.each_ref().map(Kinematics::new);
             let mut state = spar.mooring.state();
             let mut n = 0;
             bencher.iter(|| {
                 n += 1;
-                spar.mooring
-                    .evaluate_at(&kinematics[n % 2], &mut state)
-                    .expect("mooring")
+                let kinematics = &kinematics[n % 2];
+                if tangent {
+                    let load = spar.mooring.evaluate_at(kinematics, &mut state);
+                    black_box(load.expect("mooring").force)
+                } else {
+                    black_box(
+                        spar.mooring
+                            .force_at(kinematics, &mut state)
+                            .expect("mooring"),
+                    )
+                }
             });
         });
     }
