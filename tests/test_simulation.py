@@ -458,6 +458,10 @@ def test_the_core_checks_what_the_case_files_check() -> None:
     short["hydrodynamics"]["strip_count"] = 10**9
     with pytest.raises(InputError, match="^hydrodynamics.strip_count = 1000000000 is above the maximum 10000$"):
         _native.simulate(short)
+    short["hydrodynamics"]["strip_count"] = 22
+    short["simulation"]["tangent_interval"] = 0
+    with pytest.raises(InputError, match=r"^simulation\.tangent_interval: must be positive"):
+        _native.simulate(short)
 
 
 def test_newtons_tangent_kept_between_steps_reaches_the_same_response() -> None:

@@ -152,15 +152,13 @@ fn breakdown(criterion: &mut Criterion) {
             bencher.iter(|| {
                 n += 1;
                 let kinematics = &kinematics[n % 2];
+                // The whole result kept, so that none of it is left out.
                 if tangent {
                     let load = spar.mooring.evaluate_at(kinematics, &mut state);
-                    black_box(load.expect("mooring").force)
+                    black_box(load.expect("mooring"));
                 } else {
-                    black_box(
-                        spar.mooring
-                            .force_at(kinematics, &mut state)
-                            .expect("mooring"),
-                    )
+                    let force = spar.mooring.force_at(kinematics, &mut state);
+                    black_box(force.expect("mooring"));
                 }
             });
         });

@@ -1419,8 +1419,9 @@ CHOICES: tuple[Choice, ...] = (
         "Newton's tangent kept between steps",
         "simulation.tangent_interval",
         "The paper never updates its K, so it is silent on how often Newton's tangent should be. It is evaluated at the "
-        "first iteration of every 20th step and at every iteration after a step's first (a step the kept tangent does "
-        "not settle at once), and the factorization of the effective stiffness is reused in between, as implicit "
+        "first iteration of the first step and of every 20th step after it, and at every iteration after a step's first "
+        "(a step the kept tangent does not settle at once); the inverse of the effective stiffness is reused in "
+        "between, as implicit "
         "integrators such as CVODE keep a Jacobian for up to 20 steps. Both converge to the same solution of each "
         "step; a kept tangent leaves about rho / (1 - rho) of the last correction, rho = |K_eff^-1 (K_t - K_kept)|, "
         "and a0 M (1,600 times the mass at dt = 0.05 s) dominates the mooring's tangent by about six orders: paper-A's "

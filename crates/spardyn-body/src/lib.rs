@@ -374,12 +374,17 @@ impl<const TANGENT: bool> PointForces<TANGENT> {
         F: &Vector3<f64>,
         A: Option<&Matrix3<f64>>,
     ) {
+        debug_assert_eq!(
+            A.is_some(),
+            TANGENT,
+            "A comes with the tangent, and only then"
+        );
         let l = self.pending.count;
         let block = &mut self.pending;
         for c in 0..3 {
             block.r[c][l] = r[c];
             block.f[c][l] = F[c];
-            if let Some(A) = A {
+            if let Some(A) = A.filter(|_| TANGENT) {
                 for row in 0..3 {
                     block.a[c][row][l] = A[(row, c)];
                 }

@@ -44,11 +44,12 @@ pub struct NewmarkConfig<const N: usize> {
     /// How the nonlinear equation of each step is iterated.
     pub iteration: IterationScheme,
     /// Steps between [`IterationScheme::Newton`]'s fresh tangents, >= 1: the first iteration of
-    /// every `tangent_interval`-th step (the first step's too) evaluates the tangent and
-    /// factorizes the effective stiffness, and so does every iteration after a step's first;
-    /// the first iteration of the other steps evaluates the load alone
-    /// ([`StructuralSystem::force`](crate::StructuralSystem::force)) and solves with the last
-    /// factorization. 1 is Newton's method with a new tangent at every iteration. The
+    /// the first step and of every `tangent_interval`-th step after it (steps 1, k + 1,
+    /// 2k + 1, ...) evaluates the tangent and factorizes the effective stiffness, and so does
+    /// every iteration after a step's first; the first iteration of the other steps evaluates
+    /// the load alone ([`StructuralSystem::force`](crate::StructuralSystem::force)) and solves
+    /// with the inverse of the last effective stiffness a completed step made from a tangent.
+    /// 1 is Newton's method with a new tangent at every iteration. The
     /// converged solution is the same (`r(x) = 0`); what an older tangent changes is the error
     /// left when the step ends, about `rate / (1 - rate)` times the last correction instead of
     /// its square: negligible where `a0 M` dominates the tangent (a spar at a small time step),

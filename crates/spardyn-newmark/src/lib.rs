@@ -32,10 +32,10 @@
 //! takes `a_n`: `x_n + dt v_n + dt^2/2 a_n`), with
 //! `x <- x + J^-1 r(x)` where ([`IterationScheme`]):
 //! - Newton (default): `J = K_t + a0 M + a1 (C + C_t)` from the tangent `K_t = -dL/dx`,
-//!   `C_t = -dL/dv` returned with the load, evaluated at the first iteration of every
-//!   [`tangent_interval`](NewmarkConfig::tangent_interval)-th step and at every iteration after
-//!   a step's first (every iteration when it is 1); the other iterations solve with the last
-//!   `J`'s factorization and evaluate the force alone;
+//!   `C_t = -dL/dv` returned with the load, evaluated at the first iteration of the first step
+//!   and of every [`tangent_interval`](NewmarkConfig::tangent_interval)-th step after it, and
+//!   at every iteration after a step's first (every iteration when it is 1); the other
+//!   iterations evaluate the force alone and multiply it by the last `J`'s inverse;
 //! - Paper: `J = K^ = K_0 + a0 M + a1 C`, the paper's effective stiffness with the tangent
 //!   `K_0` at the initial state, never updated; `K^ x = R^ + L(x) + K_0 x` is the paper's "use
 //!   the difference of the new and the old `[K]` on the load side". It converges linearly to
@@ -68,8 +68,9 @@
 //! # Ok::<(), spardyn_newmark::NewmarkError<std::convert::Infallible>>(())
 //! ```
 //!
-//! Everything per step is on the stack (`SVector`, `SMatrix`, an `N x N` LU per Newton
-//! iteration); the load evaluations are the system's cost.
+//! Everything per step is on the stack (`SVector`, `SMatrix`, an `N x N` LU per iteration that
+//! takes a tangent, and its inverse, `N` substitutions, once per step that took one when the
+//! tangent is kept); the load evaluations are the system's cost.
 #![allow(non_snake_case)]
 
 mod config;

@@ -678,6 +678,46 @@ mod tests {
         assert!((x - expected).amax() < 1e-13 * expected.amax());
     }
 
+    #[test]
+    fn the_kept_inverse_is_replaced_by_each_completed_steps_tangent_and_kept_after_a_failure() {
+        use crate::test_models::forced_nonlinear_six_dof;
+        let config = NewmarkConfig {
+            time_step: 0.1,
+            tolerance: 1e-8,
+            tangent_interval: 5,
+            ..NewmarkConfig::default()
+        };
+        let mut solver = forced_nonlinear_six_dof().integrator(config).unwrap();
+        let mut refreshed_late = 0;
+        for step in 0..200 {
+            let before = solver.kept;
+            let info = solver.step().unwrap();
+            if info.tangents == 0 {
+                assert_eq!(solver.kept, before, "step {step}");
+            } else {
+                assert_ne!(solver.kept, before, "step {step}");
+                refreshed_late += usize::from(step % 5 != 0);
+            }
+        }
+        assert!(
+            refreshed_late > 0,
+            "no step took a tangent at its second iteration"
+        );
+        // A step that fails (one iteration cannot settle a step that moves at 1e-8) leaves the
+        // inverse, with the state: a step due for a tangent (200) and one that is not (201).
+        for _ in 0..2 {
+            solver.config.maximum_iterations = 1;
+            let (kept, state) = (solver.kept, solver.state);
+            assert!(matches!(
+                solver.step(),
+                Err(NewmarkError::NotConverged { .. })
+            ));
+            assert_eq!((solver.kept, solver.state), (kept, state));
+            solver.config.maximum_iterations = 30;
+            solver.step().unwrap();
+        }
+    }
+
     /// Textbook Gaussian elimination with partial pivoting, the right-hand side carried along
     /// and swapped with the rows, and the pivots' reciprocals multiplied.
     fn eliminated(mut a: SMatrix<f64, 6, 6>, mut x: SVector<f64, 6>) -> SVector<f64, 6> {

@@ -26,7 +26,7 @@ pub struct StepInfo {
     pub iterations: usize,
     /// How many of them evaluated the tangent and factorized the effective stiffness
     /// ([`NewmarkConfig::tangent_interval`](crate::NewmarkConfig::tangent_interval)); the
-    /// others reused the last factorization.
+    /// others solved with the kept inverse.
     pub tangents: usize,
     /// The convergence measure of the last iteration, `max_i |dx_i| / (|x_i| + scale_i)`
     /// (dimensionless, `<= tolerance`).

@@ -66,6 +66,7 @@ pub struct Load<const N: usize> {
     /// [`IterationScheme::Paper`]: crate::IterationScheme::Paper
     pub stiffness: SMatrix<f64, N, N>,
     /// Tangent damping `C_t = -dL/dv` (N s/m, ...), if the load depends on the velocity
-    /// (Morison drag); `None` means zero. Only Newton uses it, as the stiffness.
+    /// (Morison drag); `None` means zero. Only Newton uses it, at the iterations that take a
+    /// tangent.
     pub damping: Option<SMatrix<f64, N, N>>,
 }

@@ -85,7 +85,7 @@ fn config(time_step: f64) -> NewmarkConfig<2> {
 #[test]
 fn bad_configs_name_the_field_and_value() {
     let good = config(0.1);
-    let cases: [(NewmarkConfig<2>, &str, f64); 8] = [
+    let cases: [(NewmarkConfig<2>, &str, f64); 9] = [
         (
             NewmarkConfig {
                 time_step: 0.0,
@@ -125,6 +125,14 @@ fn bad_configs_name_the_field_and_value() {
                 ..good
             },
             "tolerance",
+            0.0,
+        ),
+        (
+            NewmarkConfig {
+                tangent_interval: 0,
+                ..good
+            },
+            "tangent_interval",
             0.0,
         ),
         (

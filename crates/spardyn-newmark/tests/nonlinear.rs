@@ -150,8 +150,9 @@ fn forced_drag_system_balances_work_and_energy() {
 }
 
 /// Newton with its tangent kept between steps (`tangent_interval > 1`): a tangent at the
-/// first iteration of every `interval`-th step and at every iteration after a step's first,
-/// the last factorization otherwise, and the solution of Newton proper to the tolerance.
+/// first iteration of the first step and of every `interval`-th step after it and at every
+/// iteration after a step's first, the kept inverse otherwise, and the solution of Newton
+/// proper to the tolerance.
 #[test]
 fn a_kept_tangent_is_refreshed_on_schedule_and_reaches_newtons_solution() {
     let tolerance = 1e-8;
@@ -195,4 +196,25 @@ fn a_kept_tangent_is_refreshed_on_schedule_and_reaches_newtons_solution() {
         difference < 100.0 * tolerance * scale,
         "{difference:e} of {scale:e}"
     );
+}
+
+/// The paper's scheme never takes a tangent after the start, whatever `tangent_interval` says.
+#[test]
+fn the_paper_scheme_ignores_the_tangent_interval() {
+    let run = |interval: usize| {
+        let mut solver = forced_nonlinear_six_dof()
+            .integrator(NewmarkConfig {
+                tangent_interval: interval,
+                ..config(0.1, 1e-8, IterationScheme::Paper)
+            })
+            .unwrap();
+        (0..100)
+            .map(|_| {
+                let info = solver.step().unwrap();
+                assert_eq!(info.tangents, 0);
+                solver.state().displacement
+            })
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(run(1), run(7));
 }
