@@ -385,14 +385,6 @@ impl MooringSystem {
                     (reference.span + excursion, reference.height)
                 }
             };
-            // The warm start, made only where a line is solved.
-            let guess = || slot.as_ref().map(|e| e.predict(span, height));
-            let e = match table {
-                Some(table) => table.equilibrium(&moored.line, span, height, guess),
-                None => moored.line.equilibrium(span, height, guess()),
-            }
-            .map_err(in_line)?;
-            *slot = Some(e);
             let (direction, turn) = match self.form {
                 SystemForm::Exact => {
                     // One division for the three quotients by the span.
@@ -402,16 +394,34 @@ impl MooringSystem {
                 }
                 SystemForm::PaperSprings => (reference.direction, None),
             };
-            take(
-                r,
-                Pull {
-                    direction,
-                    turn,
-                    horizontal: e.horizontal_force,
-                    vertical: e.vertical_force,
-                    stiffness: e.stiffness,
-                },
-            );
+            let pull = |e: &Equilibrium| Pull {
+                direction,
+                turn,
+                horizontal: e.horizontal_force,
+                vertical: e.vertical_force,
+                stiffness: e.stiffness,
+            };
+            // The warm start, made only where a line is solved.
+            let guess = || slot.as_ref().map(|e| e.predict(span, height));
+            // Each way to the solution hands it on by itself, rather than through one merged
+            // result in memory that the pull would wait on.
+            match table {
+                Some(table) => {
+                    let e = table
+                        .equilibrium(&moored.line, span, height, guess)
+                        .map_err(in_line)?;
+                    take(r, pull(&e));
+                    *slot = Some(e);
+                }
+                None => {
+                    let e = moored
+                        .line
+                        .equilibrium(span, height, guess())
+                        .map_err(in_line)?;
+                    take(r, pull(&e));
+                    *slot = Some(e);
+                }
+            }
         }
         Ok(())
     }
