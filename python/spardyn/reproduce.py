@@ -1421,11 +1421,11 @@ CHOICES: tuple[Choice, ...] = (
         "The paper never updates its K, so it is silent on how often Newton's tangent should be. It is evaluated at the "
         "first iteration of the first step and of every 20th step after it, and at every iteration after a step's first "
         "(a step the kept tangent does not settle at once); the inverse of the effective stiffness is reused in "
-        "between, as implicit "
-        "integrators such as CVODE keep a Jacobian for up to 20 steps. Both converge to the same solution of each "
+        "between, as implicit integrators do (CVODE rebuilds its Newton matrix at least every 20 steps). Both converge to the same solution of each "
         "step; a kept tangent leaves about rho / (1 - rho) of the last correction, rho = |K_eff^-1 (K_t - K_kept)|, "
-        "and a0 M (1,600 times the mass at dt = 0.05 s) dominates the mooring's tangent by about six orders: paper-A's "
-        "statistics agree with a tangent at every iteration (1) to about 1e-11, for 1.28x fewer instructions a run.",
+        "and a0 M (1,600 times the mass at dt = 0.05 s, above 4.2e11 N/m in surge) dominates the mooring's tangent "
+        "(about 2.4e5 N/m in surge) by six orders: paper-A's statistics agree with a tangent at every iteration (1) to "
+        "about 1e-11, for 1.3x fewer instructions a run than that.",
         (("1", {"simulation.tangent_interval": 1}),),
         (*_ABRUPT_PEAKS, "iterations"),
     ),

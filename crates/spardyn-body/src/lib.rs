@@ -132,18 +132,6 @@ impl Kinematics {
         ]
     }
 
-    /// `d2R/(d angle_k d angle_l)` (the same for `(l, k)`), found through [`ANGLE_PAIRS`] (not
-    /// on the time step: the sums take the pairs in order).
-    ///
-    /// # Panics
-    /// For an angle index above 2.
-    #[must_use]
-    pub fn second_derivative(&self, k: usize, l: usize) -> Matrix3<f64> {
-        let pair = (k.min(l), k.max(l));
-        let index = ANGLE_PAIRS.iter().position(|p| *p == pair);
-        self.second_derivatives()[index.expect("angles are 0 (roll), 1 (pitch) and 2 (yaw)")]
-    }
-
     /// Displacement of the body point `r` (body frame, m, relative to the CG) from the CG's
     /// reference position: `t + R r` (m).
     #[must_use]
@@ -181,10 +169,10 @@ impl Kinematics {
     #[must_use]
     pub fn geometric_stiffness(&self, r: &Vector3<f64>, F: &Vector3<f64>) -> Matrix6<f64> {
         let mut G = Matrix6::zeros();
-        for k in 0..3 {
-            for l in 0..3 {
-                G[(3 + k, 3 + l)] = (self.second_derivative(k, l) * r).dot(F);
-            }
+        for ((k, l), ddR) in ANGLE_PAIRS.into_iter().zip(&self.second_derivatives()) {
+            let entry = (ddR * r).dot(F);
+            G[(3 + k, 3 + l)] = entry;
+            G[(3 + l, 3 + k)] = entry;
         }
         G
     }

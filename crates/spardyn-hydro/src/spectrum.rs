@@ -151,8 +151,9 @@ fn invalid(field: &str, value: impl Shown, reason: &str) -> HydroError {
 }
 
 /// `Hs` (m) whose spectrum a double holds: positive, with a variance `Hs^2 / 16` (m^2) that is a
-/// normal number (about 6e-154 < Hs < 5e153 m), so that the densities neither underflow to a
-/// sea without energy nor overflow into infinite amplitudes.
+/// normal number and an `Hs^2` a double holds (`4 sqrt(MIN_POSITIVE)` = 6e-154 <= Hs <=
+/// `sqrt(MAX)` = 1.3e154 m), so that the densities neither underflow to a sea without energy
+/// nor overflow into infinite amplitudes.
 fn representable_height(value: f64) -> Result<f64, HydroError> {
     positive("waves.significant_height", value)?;
     let variance = value * value / 16.0;
@@ -495,13 +496,19 @@ impl Spectrum {
         }
         // The amplitudes are `sqrt(2 E)`, `E` at most the total.
         if !(2.0 * total).is_finite() {
-            let field = match self {
-                Self::Table { .. } => "waves.densities",
-                _ => "waves.significant_height",
+            // The key and its value (a table's total energy, a parametric sea's Hs).
+            let (field, value) = match self {
+                Self::Table { .. } => ("waves.densities", total),
+                Self::PiersonMoskowitz {
+                    significant_height, ..
+                }
+                | Self::Jonswap {
+                    significant_height, ..
+                } => ("waves.significant_height", *significant_height),
             };
             return Err(invalid(
                 field,
-                total,
+                value,
                 &format!(
                     "the spectrum's energy between {} and {} Hz overflows a double",
                     shown(lo),
@@ -936,11 +943,13 @@ mod tests {
 
     #[test]
     fn a_significant_height_beyond_a_doubles_range_is_named() {
-        // Hs^2 / 16 is normal for 4 sqrt(2.2e-308) = 6e-154 < Hs < 4 sqrt(1.8e308) = 5.4e153:
-        // outside, the sea had no energy (blamed on the frequency band) or infinite amplitudes
-        // (blamed on a component).
+        // Hs^2 / 16 is normal from Hs = 4 sqrt(2.2e-308) = 6e-154, and Hs^2 finite up to
+        // sqrt(1.8e308) = 1.3e154: outside, the sea had no energy (blamed on the frequency band)
+        // or infinite amplitudes (blamed on a component). Just below the upper bound the
+        // spectrum's energy (Hs^2 times the peak period's powers) overflows instead, named by the
+        // same key with Hs's value.
         let smallest = 4.0 * f64::MIN_POSITIVE.sqrt();
-        let largest = 4.0 * f64::MAX.sqrt();
+        let largest = f64::MAX.sqrt();
         for hs in [1e-300, 0.99 * smallest, 1.01 * largest, 1e200] {
             for spectrum in [
                 Spectrum::pierson_moskowitz(hs, 12.5),
@@ -956,6 +965,17 @@ mod tests {
         }
         // Just inside, the components are finite.
         let o = options(200, Discretization::EqualEnergy, 0);
+        // Just below the upper bound the energy overflows: the same key, with Hs's value.
+        let hs = 0.99 * largest;
+        match Spectrum::jonswap(hs, 12.5, 3.3)
+            .and_then(|s| s.discretize(&options(200, Discretization::EqualEnergy, 0)))
+        {
+            Err(HydroError::InvalidSea { field, value, .. }) => {
+                assert_eq!(field, "waves.significant_height");
+                assert_eq!(value, hs.shown());
+            }
+            other => panic!("{other:?}"),
+        }
         for hs in [1.01 * smallest, 1e100] {
             let components = Spectrum::jonswap(hs, 12.5, 3.3)
                 .unwrap()

@@ -35,7 +35,8 @@
 //!   `C_t = -dL/dv` returned with the load, evaluated at the first iteration of the first step
 //!   and of every [`tangent_interval`](NewmarkConfig::tangent_interval)-th step after it, and
 //!   at every iteration after a step's first (every iteration when it is 1); the other
-//!   iterations evaluate the force alone and multiply it by the last `J`'s inverse;
+//!   iterations evaluate the force alone and multiply the residual by the inverse of the `J` of
+//!   the last completed step that took a tangent;
 //! - Paper: `J = K^ = K_0 + a0 M + a1 C`, the paper's effective stiffness with the tangent
 //!   `K_0` at the initial state, never updated; `K^ x = R^ + L(x) + K_0 x` is the paper's "use
 //!   the difference of the new and the old `[K]` on the load side". It converges linearly to

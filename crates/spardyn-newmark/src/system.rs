@@ -6,8 +6,8 @@ use nalgebra::{SMatrix, SVector};
 ///
 /// `M` and `C` are constant; everything else (external load minus the restoring force, linear
 /// or not) is the load `L`. The integrator reads [`mass`](Self::mass) and
-/// [`damping`](Self::damping) once, when it is built, and calls [`load`](Self::load) once per
-/// iteration.
+/// [`damping`](Self::damping) once, when it is built, and calls [`load`](Self::load) (or
+/// [`force`](Self::force), where it keeps an earlier tangent) once per iteration.
 pub trait StructuralSystem<const N: usize> {
     /// The system's own failure (for the spar: a mooring line that cannot be solved, ...).
     type Error: std::error::Error + 'static;

@@ -68,9 +68,8 @@ pub struct Spar {
     pub wave_heading: f64,
     /// Waves (regular or irregular) and current: what the run sees.
     pub sea: Sea,
-    pub additional_stiffness: Matrix6<f64>,
-    /// The hydrostatic plus the additional stiffness, summed once here rather than at every
-    /// load evaluation.
+    /// The hydrostatic plus the additional stiffness (`spar.additional_stiffness`), summed once
+    /// here rather than at every load evaluation.
     pub linear_stiffness: Matrix6<f64>,
     pub coupled: bool,
     /// Still-water equilibrium from the design position (m, rad).
@@ -125,15 +124,14 @@ fn check_inertias(
     inertia: [f64; 3],
     given: bool,
 ) -> Result<(), SimError> {
-    const DOFS: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
-    // The largest entry (the scale) is on the diagonal of a positive definite matrix.
-    let largest = (0..6)
-        .max_by(|&a, &b| full_mass[(a, a)].total_cmp(&full_mass[(b, b)]))
-        .unwrap_or(0);
     let threshold = SMALLEST_RELATIVE_INERTIA * full_mass.amax();
     for k in 0..3 {
         let entry = full_mass[(3 + k, 3 + k)];
         if entry <= threshold {
+            // The largest entry (the scale) is on the diagonal of a positive definite matrix.
+            let largest = (0..6)
+                .max_by(|&a, &b| full_mass[(a, a)].total_cmp(&full_mass[(b, b)]))
+                .unwrap_or(0);
             // Too small, or the largest entry too large: both are judged.
             let mut involves = INERTIA_INPUTS.to_vec();
             if largest >= 3 {
@@ -147,10 +145,10 @@ fn check_inertias(
                      most {} ({SMALLEST_RELATIVE_INERTIA:e} of its largest entry, {}'s {}): the \
                      mass matrix is nearly singular",
                     shown(entry - inertia[k]),
-                    DOFS[3 + k],
+                    crate::DOF_NAMES[3 + k],
                     shown(entry),
                     shown(threshold),
-                    DOFS[largest],
+                    crate::DOF_NAMES[largest],
                     shown(full_mass[(largest, largest)])
                 ),
                 &involves,
@@ -316,7 +314,6 @@ impl Spar {
             heave_added_mass: heave,
             wave_heading: waves.heading.to_radians(),
             sea,
-            additional_stiffness,
             linear_stiffness,
             coupled: spec.stiffness.coupled,
             equilibrium: Vector6::zeros(),
@@ -773,7 +770,13 @@ mod tests {
                     &tiny,
                     &field,
                     "nearly singular",
-                    INERTIA_INPUTS
+                    &[
+                        "spar.weight",
+                        "site.gravity",
+                        "spar.sections",
+                        "site.water_density",
+                        "hydrodynamics.inertia_coefficient",
+                    ]
                 ));
             } else {
                 // Roll and pitch have the added mass of the hull about the CG.
