@@ -58,11 +58,11 @@ impl Current {
         water_depth: f64,
     ) -> Result<Self, HydroError> {
         if !(speed.is_finite() && speed >= 0.0) {
-            return Err(HydroError::InvalidSea {
-                field: "current.speed".into(),
-                value: spardyn_report::shown(speed),
-                reason: "must be finite and >= 0".into(),
-            });
+            return Err(HydroError::invalid_sea(
+                "current.speed",
+                speed,
+                "must be finite and >= 0",
+            ));
         }
         finite("current.heading", heading_rad)?;
         positive("water_depth", water_depth)?;

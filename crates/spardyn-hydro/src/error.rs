@@ -1,6 +1,6 @@
 //! Errors of the hydrodynamic models: every variant names the offending input and its value.
 
-use spardyn_report::shown;
+use spardyn_report::{Shown, shown};
 use thiserror::Error;
 
 /// Invalid input to a hydrodynamic model, or a solve that did not converge.
@@ -112,6 +112,19 @@ pub enum HydroError {
 }
 
 impl HydroError {
+    /// [`HydroError::InvalidSea`] for `field`'s `value` (shown to six digits) and the reason.
+    pub(crate) fn invalid_sea(
+        field: impl Into<String>,
+        value: impl Shown,
+        reason: impl Into<String>,
+    ) -> Self {
+        Self::InvalidSea {
+            field: field.into(),
+            value: value.shown(),
+            reason: reason.into(),
+        }
+    }
+
     /// The input an error about one input names, and what is wrong with its value (the value
     /// included, as `must be positive and finite (got -1)`); `None` for the others. Read off
     /// the message, `{field} = {value} {requirement}`, so that each requirement is worded once.

@@ -552,10 +552,12 @@ impl IrregularSea {
     ) -> Result<Self, HydroError> {
         positive("water_depth", water_depth)?;
         positive("gravity", gravity)?;
-        let bad = |i: usize, what: &str, value: f64| HydroError::InvalidSea {
-            field: format!("waves component {i} {what}"),
-            value: spardyn_report::shown(value),
-            reason: "must be finite and non-negative".into(),
+        let bad = |i: usize, what: &str, value: f64| {
+            HydroError::invalid_sea(
+                format!("waves component {i} {what}"),
+                value,
+                "must be finite and non-negative",
+            )
         };
         for (i, c) in components.iter().enumerate() {
             for (what, value, ok) in [

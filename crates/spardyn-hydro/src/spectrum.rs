@@ -39,7 +39,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use spardyn_report::{Shown, shown};
+use spardyn_report::shown;
 
 use crate::error::{HydroError, at_least, finite, positive};
 
@@ -142,14 +142,6 @@ pub struct Component {
     pub phase: f64,
 }
 
-fn invalid(field: &str, value: impl Shown, reason: &str) -> HydroError {
-    HydroError::InvalidSea {
-        field: field.to_owned(),
-        value: value.shown(),
-        reason: reason.to_owned(),
-    }
-}
-
 /// `Hs` (m) whose spectrum a double holds: positive, with a variance `Hs^2 / 16` (m^2) that is a
 /// normal number and an `Hs^2` a double holds (`4 sqrt(MIN_POSITIVE)` = 6e-154 <= Hs <=
 /// `sqrt(MAX)` = 1.3e154 m), so that the densities neither underflow to a sea without energy
@@ -160,7 +152,7 @@ fn representable_height(value: f64) -> Result<f64, HydroError> {
     if variance.is_finite() && variance >= f64::MIN_POSITIVE {
         Ok(value)
     } else {
-        Err(invalid(
+        Err(HydroError::invalid_sea(
             "waves.significant_height",
             value,
             "is beyond a double's range: its variance Hs^2 / 16 underflows or overflows",
@@ -192,7 +184,11 @@ fn representable_period(value: f64) -> Result<f64, HydroError> {
     positive("waves.peak_period", value)?;
     let (lo, hi) = (DEFAULT_RANGE.0 / value, DEFAULT_RANGE.1 / value);
     match [hi, lo].into_iter().find(|f| !dispersion_representable(*f)) {
-        Some(f) => Err(invalid("waves.peak_period", value, &beyond_dispersion(f))),
+        Some(f) => Err(HydroError::invalid_sea(
+            "waves.peak_period",
+            value,
+            beyond_dispersion(f),
+        )),
         None => Ok(value),
     }
 }
@@ -261,7 +257,11 @@ impl Spectrum {
         representable_period(peak_period)?;
         at_least("waves.gamma", gamma, 1.0)?;
         if gamma > 100.0 {
-            return Err(invalid("waves.gamma", gamma, "must be at most 100"));
+            return Err(HydroError::invalid_sea(
+                "waves.gamma",
+                gamma,
+                "must be at most 100",
+            ));
         }
         Ok(Self::Jonswap {
             significant_height,
@@ -279,17 +279,17 @@ impl Spectrum {
     /// finite with a positive total.
     pub fn table(frequencies: Vec<f64>, densities: Vec<f64>) -> Result<Self, HydroError> {
         if frequencies.len() < 2 {
-            return Err(invalid(
+            return Err(HydroError::invalid_sea(
                 "waves.frequencies",
                 frequencies.len(),
                 "needs at least two points",
             ));
         }
         if densities.len() != frequencies.len() {
-            return Err(invalid(
+            return Err(HydroError::invalid_sea(
                 "waves.densities",
                 densities.len(),
-                &format!(
+                format!(
                     "must have as many entries as waves.frequencies ({})",
                     frequencies.len()
                 ),
@@ -297,38 +297,38 @@ impl Spectrum {
         }
         for (i, f) in frequencies.iter().enumerate() {
             if !(f.is_finite() && *f >= 0.0) {
-                return Err(invalid(
-                    &format!("waves.frequencies[{i}]"),
+                return Err(HydroError::invalid_sea(
+                    format!("waves.frequencies[{i}]"),
                     f,
                     "must be finite and >= 0",
                 ));
             }
             if i > 0 && *f <= frequencies[i - 1] {
-                return Err(invalid(
-                    &format!("waves.frequencies[{i}]"),
+                return Err(HydroError::invalid_sea(
+                    format!("waves.frequencies[{i}]"),
                     f,
                     "frequencies must be strictly increasing",
                 ));
             }
             if *f > 0.0 && !dispersion_representable(*f) {
-                return Err(invalid(
-                    &format!("waves.frequencies[{i}]"),
+                return Err(HydroError::invalid_sea(
+                    format!("waves.frequencies[{i}]"),
                     f,
-                    &beyond_dispersion(*f),
+                    beyond_dispersion(*f),
                 ));
             }
         }
         for (i, s) in densities.iter().enumerate() {
             if !(s.is_finite() && *s >= 0.0) {
-                return Err(invalid(
-                    &format!("waves.densities[{i}]"),
+                return Err(HydroError::invalid_sea(
+                    format!("waves.densities[{i}]"),
                     s,
                     "must be finite and >= 0",
                 ));
             }
         }
         if densities.iter().all(|s| *s == 0.0) {
-            return Err(invalid(
+            return Err(HydroError::invalid_sea(
                 "waves.densities",
                 0_usize,
                 "the spectrum has no energy",
@@ -444,7 +444,7 @@ impl Spectrum {
     ) -> Result<Vec<Component>, HydroError> {
         let n = options.component_count;
         if n == 0 || n > 100_000 {
-            return Err(invalid(
+            return Err(HydroError::invalid_sea(
                 "waves.component_count",
                 n,
                 "must be between 1 and 100000",
@@ -455,17 +455,17 @@ impl Spectrum {
             .frequency_range
             .unwrap_or_else(|| self.default_range());
         if !(lo.is_finite() && lo >= 0.0) {
-            return Err(invalid(
+            return Err(HydroError::invalid_sea(
                 "waves.frequency_min",
                 lo,
                 "must be finite and >= 0",
             ));
         }
         if !(hi.is_finite() && hi > lo) {
-            return Err(invalid(
+            return Err(HydroError::invalid_sea(
                 "waves.frequency_max",
                 hi,
-                &format!(
+                format!(
                     "must be finite and above waves.frequency_min = {}",
                     shown(lo)
                 ),
@@ -476,7 +476,7 @@ impl Spectrum {
         if options.frequency_range.is_some() {
             for (f, field) in [(hi, "waves.frequency_max"), (lo, "waves.frequency_min")] {
                 if f > 0.0 && !dispersion_representable(f) {
-                    return Err(invalid(field, f, &beyond_dispersion(f)));
+                    return Err(HydroError::invalid_sea(field, f, beyond_dispersion(f)));
                 }
             }
         }
@@ -484,10 +484,10 @@ impl Spectrum {
         let table = Cumulative::new(self, lo, hi, n);
         let total = table.total();
         if total.is_nan() || total <= 0.0 {
-            return Err(invalid(
+            return Err(HydroError::invalid_sea(
                 "waves.frequency_min",
                 lo,
-                &format!(
+                format!(
                     "the spectrum has no energy between {} and {} Hz",
                     shown(lo),
                     shown(hi)
@@ -506,10 +506,10 @@ impl Spectrum {
                     significant_height, ..
                 } => ("waves.significant_height", *significant_height),
             };
-            return Err(invalid(
+            return Err(HydroError::invalid_sea(
                 field,
                 value,
-                &format!(
+                format!(
                     "the spectrum's energy between {} and {} Hz overflows a double",
                     shown(lo),
                     shown(hi)
@@ -557,7 +557,7 @@ fn directional_weights(
     };
     positive("waves.spreading_exponent", exponent)?;
     if !(2..=360).contains(&direction_count) {
-        return Err(invalid(
+        return Err(HydroError::invalid_sea(
             "waves.direction_count",
             direction_count,
             "must be between 2 and 360 with a spreading",
@@ -661,6 +661,7 @@ impl<'a> Cumulative<'a> {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+    use spardyn_report::Shown;
 
     fn options(n: usize, discretization: Discretization, seed: u64) -> DiscretizationOptions {
         DiscretizationOptions {

@@ -235,30 +235,30 @@ impl AiryWave {
         finite("heading", heading_rad)?;
         // 0 is still water; a wave is below twice the depth (its trough above the seabed).
         if !(height == 0.0 || height > 0.0 && height < 2.0 * water_depth) {
-            return Err(HydroError::InvalidSea {
-                field: "waves.height".into(),
-                value: spardyn_report::shown(height),
-                reason: format!(
+            return Err(HydroError::invalid_sea(
+                "waves.height",
+                height,
+                format!(
                     "must be 0 (still water) or positive and below twice the water depth, {} m",
                     spardyn_report::shown(2.0 * water_depth)
                 ),
-            });
+            ));
         }
         let omega = std::f64::consts::TAU / period;
         // The dispersion relation in `omega^2 h / g`: beyond a double's range there is no wave
         // number to solve for (it was a dispersion relation "not converged").
         let depth_ratio = omega * omega * water_depth / gravity;
         if !(depth_ratio.is_finite() && depth_ratio >= f64::MIN_POSITIVE) {
-            return Err(HydroError::InvalidSea {
-                field: "waves.period".into(),
-                value: spardyn_report::shown(period),
-                reason: format!(
+            return Err(HydroError::invalid_sea(
+                "waves.period",
+                period,
+                format!(
                     "is beyond a double's range for the dispersion relation: omega^2 h / g = {} \
                      with h = {} m",
                     spardyn_report::shown(depth_ratio),
                     spardyn_report::shown(water_depth)
                 ),
-            });
+            ));
         }
         let k = wavenumber(omega, water_depth, gravity)?;
         let amplitude = 0.5 * height;
