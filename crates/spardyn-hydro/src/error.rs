@@ -93,6 +93,23 @@ pub enum HydroError {
         /// What is wrong with it.
         reason: String,
     },
+    /// The dispersion relation `x tanh x = omega^2 h / g` has no wave number a double holds:
+    /// `omega^2 h / g` (or `k` itself) overflows, underflows or is not finite.
+    #[error(
+        "the dispersion relation has no wave number a double holds for period {} s in {} m of \
+         water: omega^2 h / g = {} is beyond a double's range",
+        shown(*.period),
+        shown(*.water_depth),
+        shown(*.depth_ratio)
+    )]
+    DispersionOutOfRange {
+        /// Wave period (s).
+        period: f64,
+        /// Water depth (m).
+        water_depth: f64,
+        /// `omega^2 h / g`.
+        depth_ratio: f64,
+    },
     /// Newton's iteration on the dispersion relation did not reach machine precision.
     #[error(
         "the dispersion relation did not converge for period {} s, depth {} m \
@@ -122,6 +139,28 @@ impl HydroError {
             field: field.into(),
             value: value.shown(),
             reason: reason.into(),
+        }
+    }
+
+    /// This error with a [`HydroError::DispersionOutOfRange`] blamed on the input `field` of
+    /// `value` that set the frequency (an [`HydroError::InvalidSea`]); any other unchanged.
+    pub(crate) fn dispersion_blamed_on(self, field: impl Into<String>, value: f64) -> Self {
+        match self {
+            Self::DispersionOutOfRange {
+                water_depth,
+                depth_ratio,
+                ..
+            } => Self::invalid_sea(
+                field,
+                value,
+                format!(
+                    "is beyond a double's range for the dispersion relation: omega^2 h / g = {} \
+                     with h = {} m",
+                    shown(depth_ratio),
+                    shown(water_depth)
+                ),
+            ),
+            other => other,
         }
     }
 

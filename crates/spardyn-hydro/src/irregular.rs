@@ -538,7 +538,9 @@ impl IrregularSea {
     ///
     /// # Errors
     /// [`HydroError::NotPositive`] for the depth or gravity; [`HydroError::InvalidSea`] for a
-    /// component with a negative or non-finite amplitude, frequency, heading or phase.
+    /// component with a negative or non-finite amplitude, frequency, heading or phase, or a
+    /// frequency the dispersion relation cannot take in this depth (`omega^2 h / g` beyond a
+    /// double's range, [`wavenumber`]).
     ///
     /// The amplitudes may add up past the depth: their sum is the elevation only when every
     /// phase lines up, and it grows as the square root of the component count for a given
@@ -572,12 +574,15 @@ impl IrregularSea {
             }
         }
         let mut waves = Vec::with_capacity(components.len());
-        for c in components
+        for (i, c) in components
             .iter()
-            .filter(|c| c.amplitude > 0.0 && c.frequency > 0.0)
+            .enumerate()
+            .filter(|(_, c)| c.amplitude > 0.0 && c.frequency > 0.0)
         {
             let omega = std::f64::consts::TAU * c.frequency;
-            let k = wavenumber(omega, water_depth, gravity)?;
+            let k = wavenumber(omega, water_depth, gravity).map_err(|e| {
+                e.dispersion_blamed_on(format!("waves component {i} frequency"), c.frequency)
+            })?;
             let kh = k * water_depth;
             let exp_minus_2kh = (-2.0 * kh).exp();
             let velocity = omega * c.amplitude / -(-2.0 * kh).exp_m1();
@@ -1139,6 +1144,15 @@ mod tests {
         assert!(matches!(
             IrregularSea::new(vec![component, bad], 100.0, 9.81),
             Err(HydroError::InvalidSea { field, .. }) if field == "waves component 1 amplitude"
+        ));
+        // A frequency whose omega^2 h / g a double cannot hold is named by its component (it
+        // was a dispersion relation "not converged" with a NaN residual).
+        let mut fast = component;
+        fast.frequency = 0.99 * f64::MAX.sqrt() / std::f64::consts::TAU;
+        assert!(matches!(
+            IrregularSea::new(vec![component, component, fast], 100.0, 9.81),
+            Err(HydroError::InvalidSea { field, reason, .. })
+                if field == "waves component 2 frequency" && reason.contains("omega^2 h / g")
         ));
         // Amplitudes that add up past the depth are accepted (the doc comment of `new`): at
         // half a period their trough is 120 m down in 100 m of water (the Morison loads of

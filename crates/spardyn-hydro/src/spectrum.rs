@@ -199,7 +199,12 @@ fn unit_pm(x: f64) -> f64 {
         return 0.0;
     }
     let inverse4 = (1.0 / x).powi(4);
-    5.0 / 16.0 * inverse4 / x * (-1.25 * inverse4).exp()
+    let decay = (-1.25 * inverse4).exp();
+    // Below x = 0.2 the decay underflows to 0 first, where x^-5 may overflow (0 inf = NaN).
+    if decay == 0.0 {
+        return 0.0;
+    }
+    5.0 / 16.0 * inverse4 / x * decay
 }
 
 /// The JONSWAP peak enhancement `gamma^r` at `x = f / fp`.
@@ -735,6 +740,15 @@ mod tests {
         assert_relative_eq!(pm.density(0.13), j1.density(0.13), max_relative = 1e-14);
         let j = Spectrum::jonswap(3.0, 10.0, 3.3).unwrap();
         assert!(j.density(0.1) > j.density(0.099) && j.density(0.1) > j.density(0.101));
+        // Far below the peak the density is 0, not 0 x^-5 = NaN where x^-5 overflows
+        // (x < 1e-62), nor a subnormal remnant where the decay underflows (x < 0.2); above
+        // it, it is the formula's positive value.
+        for spectrum in [pm, j] {
+            for f in [1e-300, 1e-70, 1e-10, 0.019] {
+                assert_eq!(spectrum.density(f), 0.0, "{f}");
+            }
+            assert!(spectrum.density(0.022) > 0.0);
+        }
     }
 
     #[test]

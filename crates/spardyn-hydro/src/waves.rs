@@ -158,12 +158,23 @@ pub trait WaveField {
 ///
 /// # Errors
 /// [`HydroError::NotPositive`] for a non-positive or non-finite input;
+/// [`HydroError::DispersionOutOfRange`] where `omega^2 h / g` or `k` is beyond a double's range
+/// (not finite, or below the smallest normal double);
 /// [`HydroError::DispersionNotConverged`] if Newton stalls (not observed in practice).
 pub fn wavenumber(omega: f64, water_depth: f64, gravity: f64) -> Result<f64, HydroError> {
     positive("angular_frequency", omega)?;
     positive("water_depth", water_depth)?;
     positive("gravity", gravity)?;
     let y = omega * omega * water_depth / gravity;
+    let normal = |v: f64| v.is_finite() && v >= f64::MIN_POSITIVE;
+    let out_of_range = || HydroError::DispersionOutOfRange {
+        period: std::f64::consts::TAU / omega,
+        water_depth,
+        depth_ratio: y,
+    };
+    if !normal(y) {
+        return Err(out_of_range());
+    }
     let mut x = y / y.powf(0.75).tanh().powf(2.0 / 3.0);
     for _ in 0..50 {
         let tanh = x.tanh();
@@ -176,7 +187,12 @@ pub fn wavenumber(omega: f64, water_depth: f64, gravity: f64) -> Result<f64, Hyd
     }
     let residual = (x * x.tanh() - y).abs() / y;
     if x.is_finite() && x > 0.0 && residual <= 1e-13 {
-        Ok(x / water_depth)
+        let k = x / water_depth;
+        if normal(k) {
+            Ok(k)
+        } else {
+            Err(out_of_range())
+        }
     } else {
         Err(HydroError::DispersionNotConverged {
             period: std::f64::consts::TAU / omega,
@@ -245,22 +261,8 @@ impl AiryWave {
             ));
         }
         let omega = std::f64::consts::TAU / period;
-        // The dispersion relation in `omega^2 h / g`: beyond a double's range there is no wave
-        // number to solve for (it was a dispersion relation "not converged").
-        let depth_ratio = omega * omega * water_depth / gravity;
-        if !(depth_ratio.is_finite() && depth_ratio >= f64::MIN_POSITIVE) {
-            return Err(HydroError::invalid_sea(
-                "waves.period",
-                period,
-                format!(
-                    "is beyond a double's range for the dispersion relation: omega^2 h / g = {} \
-                     with h = {} m",
-                    spardyn_report::shown(depth_ratio),
-                    spardyn_report::shown(water_depth)
-                ),
-            ));
-        }
-        let k = wavenumber(omega, water_depth, gravity)?;
+        let k = wavenumber(omega, water_depth, gravity)
+            .map_err(|e| e.dispersion_blamed_on("waves.period", period))?;
         let amplitude = 0.5 * height;
         // 1 - e^{-2kh} without cancellation in shallow water.
         let sinh_denominator = -(-2.0 * k * water_depth).exp_m1();
@@ -555,6 +557,33 @@ mod tests {
             shallow * (1.0 + (shallow * depth).powi(2) / 6.0),
             max_relative = 1e-8
         );
+        // Beyond a double's range there is no wave number: omega^2 h / g overflows (it gave a
+        // residual NaN "not converged"), underflows, or k = omega^2 / g does (g below 1).
+        for (omega, depth, gravity) in [
+            (f64::MAX.sqrt(), 320.0, 9.81),
+            (f64::MIN_POSITIVE.sqrt(), 1e-3, 9.81),
+            (0.5 * f64::MAX.sqrt(), 1.0, 0.01),
+        ] {
+            assert!(
+                matches!(
+                    wavenumber(omega, depth, gravity),
+                    Err(HydroError::DispersionOutOfRange { water_depth, .. }) if water_depth == depth
+                ),
+                "{omega} {depth} {gravity}"
+            );
+        }
+        // Just inside, k is normal and solves the relation.
+        for (omega, depth) in [
+            (1e-3 * f64::MAX.sqrt(), 320.0),
+            (1e3 * f64::MIN_POSITIVE.sqrt(), 1.0),
+        ] {
+            let k = wavenumber(omega, depth, 9.81).unwrap();
+            assert_relative_eq!(
+                9.81 * k * (k * depth).tanh(),
+                omega * omega,
+                max_relative = 1e-13
+            );
+        }
         // The paper's wave: deep water, lambda = g T^2 / (2 pi) = 243.96 m.
         assert_relative_eq!(
             paper_wave(0.0).wavelength(),

@@ -5,17 +5,21 @@
 //! `"table"` are [`Spectrum`]s discretized into the components of an [`IrregularSea`]
 //! (`spardyn_hydro::spectrum` documents the discretization, the seeded phases and the cos-2s
 //! spreading). The current is added to the fluid velocity, so it enters the Morison drag only.
+use std::f64::consts::TAU;
 use std::ops::Range;
 
 use nalgebra::Vector3;
 pub use spardyn_hydro::Component;
 use spardyn_hydro::{
     AiryWave, Current, CurrentProfile, Discretization, DiscretizationOptions, FluidKinematics,
-    IrregularSea, LineKinematics, Pressure, Spectrum, Spreading, WaveField, WithCurrent,
+    HydroError, IrregularSea, LineKinematics, Pressure, Spectrum, Spreading, WaveField,
+    WithCurrent, wavenumber,
 };
 
 use crate::error::{SimError, shown};
-use crate::spec::{CaseSpec, CurrentProfileSpec, DiscretizationSpec, WaveKind, WavesSpec};
+use crate::spec::{
+    CaseSpec, CurrentProfileSpec, DiscretizationSpec, SiteSpec, WaveKind, WavesSpec,
+};
 
 /// The waves of a case.
 // The regular wave carries its precomputed constants inline: boxing it would add an
@@ -147,7 +151,8 @@ pub fn components_of(waves: &WavesSpec) -> Result<Option<Vec<Component>>, SimErr
 /// The case's sea: its waves and current.
 ///
 /// # Errors
-/// [`SimError::Hydro`] for invalid waves or current.
+/// [`SimError::Hydro`] for invalid waves or current; [`SimError::InvalidInput`] for an irregular
+/// sea with a frequency the dispersion relation cannot take in the site's water.
 pub fn sea_of(spec: &CaseSpec) -> Result<Sea, SimError> {
     let site = &spec.site;
     let waves = match components_of(&spec.waves)? {
@@ -161,11 +166,14 @@ pub fn sea_of(spec: &CaseSpec) -> Result<Sea, SimError> {
                 site.gravity,
             )?)
         }
-        Some(components) => Waves::Irregular(IrregularSea::new(
-            components,
-            site.water_depth,
-            site.gravity,
-        )?),
+        Some(components) => {
+            solvable_frequencies(&spec.waves, site, &components)?;
+            Waves::Irregular(IrregularSea::new(
+                components,
+                site.water_depth,
+                site.gravity,
+            )?)
+        }
     };
     let c = &spec.current;
     let current = Current::new(
@@ -182,6 +190,64 @@ pub fn sea_of(spec: &CaseSpec) -> Result<Sea, SimError> {
     Ok(WithCurrent { waves, current })
 }
 
+/// The irregular sea's highest and lowest component frequencies against the dispersion relation
+/// in the site's water: where `omega^2 h / g` is beyond a double's range there is no wave number
+/// ([`wavenumber`]), and the key that set the frequency is named: the given limit, else the
+/// peak period or the table.
+///
+/// # Errors
+/// [`SimError::InvalidInput`] for a frequency without a wave number.
+fn solvable_frequencies(
+    waves: &WavesSpec,
+    site: &SiteSpec,
+    components: &[Component],
+) -> Result<(), SimError> {
+    let frequencies = components
+        .iter()
+        .filter(|c| c.amplitude > 0.0 && c.frequency > 0.0)
+        .map(|c| c.frequency);
+    let extremes = [
+        (
+            frequencies.clone().fold(0.0, f64::max),
+            waves.frequency_max,
+            "waves.frequency_max",
+        ),
+        (
+            frequencies.fold(f64::INFINITY, f64::min),
+            waves.frequency_min,
+            "waves.frequency_min",
+        ),
+    ];
+    for (f, given, limit) in extremes
+        .into_iter()
+        .filter(|(f, ..)| f.is_finite() && *f > 0.0)
+    {
+        let Err(HydroError::DispersionOutOfRange { depth_ratio, .. }) =
+            wavenumber(TAU * f, site.water_depth, site.gravity)
+        else {
+            continue;
+        };
+        let (field, value) = match (given, waves.kind) {
+            (Some(value), _) => (limit, value),
+            (None, WaveKind::Table) => ("waves.frequencies", f),
+            (None, _) => ("waves.peak_period", waves.peak_period),
+        };
+        return Err(SimError::invalid_input(
+            field,
+            value,
+            format!(
+                "puts a component at {} Hz, where the dispersion relation's omega^2 h / g = {} \
+                 with h = {} m is beyond a double's range",
+                shown(f),
+                shown(depth_ratio),
+                shown(site.water_depth)
+            ),
+            &["site.water_depth", "site.gravity"],
+        ));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -194,6 +260,42 @@ mod tests {
             }) => Some((field, involves)),
             _ => None,
         }
+    }
+
+    #[test]
+    fn a_frequency_without_a_wave_number_names_the_key_that_set_it() {
+        // Just above the shortest peak period the spectrum takes, (2 pi f)^2 at 4 / Tp is a
+        // double but omega^2 h / g is not in 320 m of water (it was a dispersion relation "not
+        // converged" with a NaN residual).
+        let mut case = paper_a();
+        case.waves.kind = WaveKind::Jonswap;
+        case.waves.significant_height = 7.0;
+        case.waves.peak_period = 1.01 * 4.0 * TAU / f64::MAX.sqrt();
+        let field = |case: &CaseSpec| match sea_of(case) {
+            Err(SimError::InvalidInput {
+                field,
+                involves,
+                reason,
+                ..
+            }) => {
+                assert!(reason.contains("omega^2 h / g"), "{reason}");
+                assert_eq!(involves, ["site.water_depth", "site.gravity"]);
+                field
+            }
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(field(&case), "waves.peak_period");
+        case.waves.frequency_max = Some(0.99 * f64::MAX.sqrt() / TAU);
+        assert_eq!(field(&case), "waves.frequency_max");
+        // At the lowest end omega^2 h / g underflows in shallow enough water: a table's sea
+        // whose (2 pi f)^2 is normal.
+        let mut case = paper_a();
+        case.waves.kind = WaveKind::Table;
+        (case.waves.frequencies, case.waves.densities) = (vec![3e-155, 6e-155], vec![1.0, 1.0]);
+        case.site.water_depth = 1e-3;
+        assert_eq!(field(&case), "waves.frequencies");
+        case.site.water_depth = 320.0;
+        assert!(sea_of(&case).is_ok());
     }
 
     #[test]
