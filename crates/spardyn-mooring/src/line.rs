@@ -399,7 +399,8 @@ impl Line {
             },
             None => cold(),
         }?;
-        self.check_tensions(&equilibrium)?;
+        let e = &equilibrium;
+        self.check_tensions(e.span, e.height, e.horizontal_force, e.vertical_force)?;
         Ok(equilibrium)
     }
 
@@ -484,27 +485,33 @@ impl Line {
     /// strain limit or its maximum tension at the equilibrium `e`.
     // Inlined for the common case, where every tension is within the smallest limit.
     #[inline]
-    pub(crate) fn check_tensions(&self, e: &Equilibrium) -> Result<(), MooringError> {
-        let H = e.horizontal_force;
+    pub(crate) fn check_tensions(
+        &self,
+        span: f64,
+        height: f64,
+        H: f64,
+        V: f64,
+    ) -> Result<(), MooringError> {
         // Every segment's top tension is at most the fairlead's, sqrt(H^2 + max(V, 0)^2) (the
         // vertical force only falls down the line): within the smallest limit, all pass.
-        let top = e.vertical_force.max(0.0);
+        let top = V.max(0.0);
         if H * H + top * top <= self.tension_bound * self.tension_bound {
             return Ok(());
         }
-        self.check_segment_tensions(e)
+        self.check_segment_tensions(span, height, H, V)
     }
 
     /// [`Line::check_tensions`] segment by segment.
     #[cold]
     #[inline(never)]
-    fn check_segment_tensions(&self, e: &Equilibrium) -> Result<(), MooringError> {
-        let H = e.horizontal_force;
-        for (segment, load) in self
-            .segments
-            .iter()
-            .zip(segment_loads(&self.segments, e.vertical_force))
-        {
+    fn check_segment_tensions(
+        &self,
+        span: f64,
+        height: f64,
+        H: f64,
+        V: f64,
+    ) -> Result<(), MooringError> {
+        for (segment, load) in self.segments.iter().zip(segment_loads(&self.segments, V)) {
             // A segment's largest tension is at its top; compare squares to skip the sqrt.
             let squared = H * H + load.top * load.top;
             let elastic = self.strain_limit * segment.axial_stiffness;
@@ -513,8 +520,8 @@ impl Line {
                     segment: segment.name.clone(),
                     tension: squared.sqrt(),
                     limit: elastic,
-                    span: e.span,
-                    height: e.height,
+                    span,
+                    height,
                 });
             }
             if let Some(limit) = segment.maximum_tension
@@ -524,8 +531,8 @@ impl Line {
                     segment: segment.name.clone(),
                     tension: squared.sqrt(),
                     limit,
-                    span: e.span,
-                    height: e.height,
+                    span,
+                    height,
                 });
             }
         }

@@ -401,22 +401,21 @@ impl MooringSystem {
                 vertical: e.vertical_force,
                 stiffness: e.stiffness,
             };
-            // The warm start, made only where a line is solved.
-            let guess = || slot.as_ref().map(|e| e.predict(span, height));
             // Each way to the solution hands it on by itself, rather than through one merged
             // result in memory that the pull would wait on.
             match table {
                 Some(table) => {
                     let e = table
-                        .equilibrium(&moored.line, span, height, guess)
+                        .equilibrium(&moored.line, span, height, slot)
                         .map_err(in_line)?;
-                    take(r, pull(&e));
-                    *slot = Some(e);
+                    take(r, pull(e));
                 }
                 None => {
+                    // The warm start from the last solution.
+                    let guess = slot.as_ref().map(|e| e.predict(span, height));
                     let e = moored
                         .line
-                        .equilibrium(span, height, guess())
+                        .equilibrium(span, height, guess)
                         .map_err(in_line)?;
                     take(r, pull(&e));
                     *slot = Some(e);

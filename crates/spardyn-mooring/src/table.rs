@@ -42,7 +42,7 @@ use spardyn_isa::{MulAdd, multiversion};
 
 use crate::catenary::closure;
 use crate::error::MooringError;
-use crate::line::{Equilibrium, Line, LineGuess, Regime};
+use crate::line::{Equilibrium, Line, Regime};
 
 /// Grid and acceptance test of a [`LineTable`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -158,17 +158,23 @@ impl LineTable {
         self.settings.spacing / f64::from(1_u32 << level)
     }
 
-    /// [`Line::equilibrium`] of `line` from the table: interpolated where a cell passed its
-    /// check, solved (from `guess()`, asked for only then) where none did. `line` must be the
-    /// line the table was made for. The tension limits are checked as for a solve;
-    /// `iterations` is 0 and `residual` the tolerance for an interpolated answer.
-    pub fn equilibrium(
+    /// [`Line::equilibrium`] of `line` from the table, written into `slot`: interpolated where
+    /// a cell passed its check, solved where none did, from the solution `slot` holds (the
+    /// line's last, `None` for a cold start). `line` must be the line the table was made for.
+    /// The tension limits are checked as for a solve, and on an error `slot` is left as it
+    /// was; `iterations` is 0 and `residual` the tolerance for an interpolated answer, which
+    /// is built in `slot` rather than moved there (a copy the caller's reads waited on).
+    // Always: in both of the mooring's evaluations (with and without the tangent); out of
+    // line, a paper-A run took 1.7 % more instructions.
+    #[inline(always)]
+    pub fn equilibrium<'s>(
         &mut self,
         line: &Line,
         span: f64,
         height: f64,
-        guess: impl FnOnce() -> Option<LineGuess>,
-    ) -> Result<Equilibrium, MooringError> {
+        slot: &'s mut Option<Equilibrium>,
+    ) -> Result<&'s Equilibrium, MooringError> {
+        let guess = |slot: &Option<Equilibrium>| slot.as_ref().map(|e| e.predict(span, height));
         // Coordinates in cells of `level` and the cell they fall in (non-negative below, so
         // the truncating cast is the floor, without baseline x86-64's `floor` call). The scales
         // are read in place: a copy of them per call was ten moves.
@@ -180,7 +186,7 @@ impl LineTable {
         let ((u, w), _) = locate(&self.cells_per_metre, LEVELS - 1);
         // Off the table (and NaN): the solver gives the answer or says what is wrong.
         if !((0.0..1e15).contains(&u) && (0.0..1e15).contains(&w)) {
-            return line.equilibrium(span, height, guess());
+            return Ok(slot.insert(line.equilibrium(span, height, guess(slot))?));
         }
         let cached = self.last.as_ref().and_then(|(key, _)| {
             let (local, found) = locate(&self.cells_per_metre, key.0);
@@ -207,17 +213,22 @@ impl LineTable {
         };
         match cell {
             // `last` never holds a `Refine` (the search above descends through them).
-            Cell::Refine | Cell::Solve => line.equilibrium(span, height, guess()),
+            Cell::Refine | Cell::Solve => {
+                Ok(slot.insert(line.equilibrium(span, height, guess(slot))?))
+            }
             Cell::Patch(patch) => {
-                let e = patch.equilibrium(
+                let (forces, stiffness) = patch.evaluate(u - key.1 as f64, w - key.2 as f64);
+                line.check_tensions(span, height, forces.x, forces.y)?;
+                Ok(slot.insert(Equilibrium {
                     span,
                     height,
-                    u - key.1 as f64,
-                    w - key.2 as f64,
-                    self.settings.tolerance,
-                );
-                line.check_tensions(&e)?;
-                Ok(e)
+                    horizontal_force: forces.x,
+                    vertical_force: forces.y,
+                    stiffness,
+                    regime: patch.regime,
+                    iterations: 0,
+                    residual: self.settings.tolerance,
+                }))
             }
         }
     }
@@ -341,23 +352,6 @@ impl Patch {
             Vector2::new(value[0], value[2]),
             Matrix2::new(value[1], height[0], value[3], height[2]),
         )
-    }
-
-    /// The interpolated [`Equilibrium`] at `(span, height)`, local coordinates `(u, w)`.
-    // Inlined, the answer is built where the caller keeps it rather than copied out.
-    #[inline]
-    fn equilibrium(&self, span: f64, height: f64, u: f64, w: f64, residual: f64) -> Equilibrium {
-        let (forces, stiffness) = self.evaluate(u, w);
-        Equilibrium {
-            span,
-            height,
-            horizontal_force: forces.x,
-            vertical_force: forces.y,
-            stiffness,
-            regime: self.regime,
-            iterations: 0,
-            residual,
-        }
     }
 
     /// The check of the module docs at the centre of the cell `key`: same regime, fairlead

@@ -17,8 +17,9 @@ fn errors(stretch: StretchModel, settings: TableSettings) -> (f64, f64, usize, u
             let span = span0 - 40.0 + 0.5 * f64::from(a) + 0.137;
             let height = height0 - 6.0 + 0.5 * f64::from(b) + 0.311;
             let exact = line.equilibrium(span, height, None).expect("exact");
+            let mut slot = None;
             let tabulated = table
-                .equilibrium(&line, span, height, || None)
+                .equilibrium(&line, span, height, &mut slot)
                 .expect("table");
             let tension = exact.fairlead_tension();
             force = force
@@ -56,7 +57,7 @@ fn a_coarse_table_refines_and_a_tight_one_solves() {
     let (line, span0, height0) = paper_a(StretchModel::Exact);
     let mut table = LineTable::new(TableSettings::default());
     table
-        .equilibrium(&line, span0 + 6.1, height0, || None)
+        .equilibrium(&line, span0 + 6.1, height0, &mut None)
         .expect("table");
     assert!(table.cells.values().any(|c| matches!(c, Cell::Refine)));
     // A tolerance no patch can meet makes every cell an exact solve, with the solve's answer.
@@ -64,8 +65,9 @@ fn a_coarse_table_refines_and_a_tight_one_solves() {
         spacing: 0.5,
         tolerance: 1e-300,
     });
+    let mut slot = None;
     let e = tight
-        .equilibrium(&line, span0 + 1.3, height0 - 0.7, || None)
+        .equilibrium(&line, span0 + 1.3, height0 - 0.7, &mut slot)
         .expect("solve");
     let exact = line
         .equilibrium(span0 + 1.3, height0 - 0.7, None)
@@ -83,23 +85,35 @@ fn table_reports_the_solver_errors() {
     let (line, span0, height0) = paper_a(StretchModel::Exact);
     let mut table = LineTable::new(TableSettings::default());
     // Far beyond the line's reach: overstretched, as the solve says.
-    let far = table.equilibrium(&line, span0 + 400.0, height0, || None);
+    let far = table
+        .equilibrium(&line, span0 + 400.0, height0, &mut None)
+        .map(|_| ())
+        .expect_err("too far");
     assert_eq!(
-        std::mem::discriminant(&far.expect_err("too far")),
+        std::mem::discriminant(&far),
         std::mem::discriminant(
             &line
                 .equilibrium(span0 + 400.0, height0, None)
                 .expect_err("too far")
         )
     );
+    // A failed evaluation leaves the slot's last solution as it was.
+    let mut slot = Some(line.equilibrium(span0, height0, None).expect("exact"));
+    let last = slot;
     assert!(matches!(
-        table.equilibrium(&line, f64::NAN, height0, || None),
+        table.equilibrium(&line, f64::NAN, height0, &mut slot),
         Err(MooringError::InvalidInput { field: "span", .. })
     ));
     assert!(matches!(
-        table.equilibrium(&line, span0, -1.0, || None),
+        table.equilibrium(&line, span0, -1.0, &mut slot),
         Err(MooringError::FairleadBelowSeabed { height: -1.0 })
     ));
+    assert!(
+        table
+            .equilibrium(&line, span0 + 400.0, height0, &mut slot)
+            .is_err()
+    );
+    assert_eq!(slot, last);
 }
 
 #[test]
