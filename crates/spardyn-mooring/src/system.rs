@@ -63,6 +63,8 @@ pub struct MooringState {
     /// The sums of the lines' pulls, kept to be reused: with the tangent, and without.
     forces: PointForces,
     pulls: PointForces<false>,
+    /// Each line's way to its anchor at the pose being evaluated.
+    ways: Vec<Way>,
 }
 
 impl MooringState {
@@ -258,6 +260,7 @@ impl MooringSystem {
             },
             forces: PointForces::default(),
             pulls: PointForces::default(),
+            ways: Vec::with_capacity(self.lines.len()),
         }
     }
 
@@ -296,10 +299,11 @@ impl MooringSystem {
             equilibria,
             tables,
             forces,
+            ways,
             ..
         } = state;
         forces.clear();
-        self.each_pull(kinematics, equilibria, tables, |r, pull| {
+        self.each_pull(kinematics, equilibria, tables, ways, |r, pull| {
             forces.add(kinematics, r, &pull.force(), &pull.derivative());
         })?;
         let (force, mut stiffness) = forces.generalized(kinematics);
@@ -323,10 +327,11 @@ impl MooringSystem {
             equilibria,
             tables,
             pulls,
+            ways,
             ..
         } = state;
         pulls.clear();
-        self.each_pull(kinematics, equilibria, tables, |r, pull| {
+        self.each_pull(kinematics, equilibria, tables, ways, |r, pull| {
             pulls.add(kinematics, r, &pull.force());
         })?;
         Ok(pulls.generalized(kinematics))
@@ -348,52 +353,45 @@ impl MooringSystem {
     }
 
     /// Each line's pull at the pose of `kinematics`, given to `take` with its fairlead (body
-    /// frame); each line's solution is kept in its slot of `equilibria`.
+    /// frame); each line's solution is kept in its slot of `equilibria`. Every line's way to
+    /// its anchor is found first (`ways`, one per line), so that a line's square root and
+    /// division do not wait behind the previous line's solution.
     #[inline(always)]
     fn each_pull(
         &self,
         kinematics: &Kinematics,
         equilibria: &mut [Option<Equilibrium>],
         tables: &mut [LineTable],
+        ways: &mut Vec<Way>,
         mut take: impl FnMut(&Vector3<f64>, Pull),
     ) -> Result<(), MooringError> {
-        for (index, ((moored, reference), slot)) in self
+        ways.clear();
+        ways.extend(
+            self.lines
+                .iter()
+                .zip(&self.references)
+                .map(|(moored, reference)| self.way(kinematics, moored, reference)),
+        );
+        for (index, ((moored, way), slot)) in self
             .lines
             .iter()
-            .zip(&self.references)
+            .zip(ways.iter())
             .zip(equilibria.iter_mut())
             .enumerate()
         {
-            let table = tables.get_mut(index);
             let in_line = |source| MooringError::InLine {
                 line: index,
                 source: Box::new(source),
             };
-            let r = &moored.fairlead;
-            let p = kinematics.point(r);
-            // The horizontal way to the anchor (the exact form's span and direction).
-            let (dx, dy) = (moored.anchor.x - p.x, moored.anchor.y - p.y);
-            let (span, height) = match self.form {
-                SystemForm::Exact => {
-                    let height = p.z - self.seabed_z;
-                    check_height(height, self.water_depth).map_err(in_line)?;
-                    // Not `hypot` (slow in glibc) nor `mul_add` (a libm call without FMA).
-                    ((dx * dx + dy * dy).sqrt(), height)
-                }
-                SystemForm::PaperSprings => {
-                    let excursion = -(p - r).dot(&reference.direction);
-                    (reference.span + excursion, reference.height)
-                }
-            };
-            let (direction, turn) = match self.form {
-                SystemForm::Exact => {
-                    // One division for the three quotients by the span.
-                    let inverse_span = 1.0 / span;
-                    let direction = Vector3::new(dx * inverse_span, dy * inverse_span, 0.0);
-                    (direction, Some(inverse_span))
-                }
-                SystemForm::PaperSprings => (reference.direction, None),
-            };
+            let Way {
+                span,
+                height,
+                direction,
+                turn,
+            } = *way;
+            if self.form == SystemForm::Exact {
+                check_height(height, self.water_depth).map_err(in_line)?;
+            }
             let pull = |e: &Equilibrium| Pull {
                 direction,
                 turn,
@@ -401,9 +399,10 @@ impl MooringSystem {
                 vertical: e.vertical_force,
                 stiffness: e.stiffness,
             };
+            let r = &moored.fairlead;
             // Each way to the solution hands it on by itself, rather than through one merged
             // result in memory that the pull would wait on.
-            match table {
+            match tables.get_mut(index) {
                 Some(table) => {
                     let e = table
                         .equilibrium(&moored.line, span, height, slot)
@@ -424,6 +423,50 @@ impl MooringSystem {
         }
         Ok(())
     }
+
+    /// The way from a line's fairlead to its anchor at the pose of `kinematics`.
+    #[inline(always)]
+    fn way(&self, kinematics: &Kinematics, moored: &MooredLine, reference: &Reference) -> Way {
+        let r = &moored.fairlead;
+        let p = kinematics.point(r);
+        match self.form {
+            SystemForm::Exact => {
+                // The horizontal way to the anchor.
+                let (dx, dy) = (moored.anchor.x - p.x, moored.anchor.y - p.y);
+                // Not `hypot` (slow in glibc) nor `mul_add` (a libm call without FMA).
+                let span = (dx * dx + dy * dy).sqrt();
+                // One division for the three quotients by the span.
+                let inverse_span = 1.0 / span;
+                Way {
+                    span,
+                    height: p.z - self.seabed_z,
+                    direction: Vector3::new(dx * inverse_span, dy * inverse_span, 0.0),
+                    turn: Some(inverse_span),
+                }
+            }
+            SystemForm::PaperSprings => Way {
+                span: reference.span - (p - r).dot(&reference.direction),
+                height: reference.height,
+                direction: reference.direction,
+                turn: None,
+            },
+        }
+    }
+}
+
+/// A line's way to its anchor at a pose: the span and height its solution is for, and the
+/// direction of its pull.
+#[derive(Clone, Copy, Debug, Default)]
+struct Way {
+    /// Horizontal fairlead-anchor distance (m).
+    span: f64,
+    /// Fairlead height above the seabed (m).
+    height: f64,
+    /// `e_h`, the horizontal unit vector toward the anchor.
+    direction: Vector3<f64>,
+    /// `1 / span` (1/m) where the direction turns with the fairlead (the exact form); `None`
+    /// for the paper's springs.
+    turn: Option<f64>,
 }
 
 /// A line's pull on its fairlead at a pose.
