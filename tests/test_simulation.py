@@ -59,14 +59,37 @@ def test_dataset_dimensions_coordinates_and_units(short: spardyn.Result) -> None
     # A head sea: the wave elevation grows to the 3.5 m amplitude once ramped in (to the
     # secant's 1e-6 m where the displaced axis meets the surface).
     assert np.abs(ds["wave_elevation"].values).max() == pytest.approx(3.5, abs=1e-3)
-    # The closed form at the recorded point: eta = r(t) H/2 cos(k x - omega t), r = (1 - cos(pi
-    # t / T_r)) / 2 up to T_r (20 s here), then 1, deep water (tanh(k h) = 1 - 7e-21)
-    # k = omega^2 / g. x is where the displaced axis meets the surface: z_G + heave +
-    # l cos(pitch) = eta at x = surge + l sin(pitch), z_G = -(draft - CG above keel) (the axis
-    # moves 2.9 m by 20 s).
+    # The recorded elevation is the waterline of the step's last load evaluation, at the pose
+    # before the last correction (as the tensions are): measured within 2.9e-7 m of the closed
+    # form at the recorded pose (at that pose itself it was within 4.5e-13 m). A sample a step
+    # late would be up to 0.18 m off (a omega dt).
+    np.testing.assert_allclose(
+        ds["wave_elevation"].values, _closed_form_elevation(short), rtol=0, atol=1e-6
+    )
+    # At rest the four lines pull alike, 2.72 MN (H0 = 2500 kN at 30 deg is 2887 kN at the design
+    # height; the spar has sunk 2.8 m); in the head sea the side lines (90 and 270 deg) mirror
+    # each other at every instant. Measured within 4e-14 of the tension (round-off); the run
+    # spans 2.57-2.90 MN.
+    tension = ds["fairlead_tension"].values
+    np.testing.assert_allclose(tension[0], tension[0, 0], rtol=1e-12, atol=0)
     case = short.case
+    h0, angle = case.get("mooring.initial_horizontal_force"), case.get("mooring.fairlead_angle")
+    assert tension[0, 0] < h0 / math.cos(math.radians(angle))
+    np.testing.assert_allclose(tension[:, 1], tension[:, 3], rtol=1e-12, atol=0)
+    assert tension.min() > 2.5e6 and tension.max() < 3.0e6
+
+
+def _closed_form_elevation(result: spardyn.Result) -> np.ndarray:
+    """The regular head sea's elevation where the displaced axis of each recorded pose meets it.
+
+    eta = r(t) H/2 cos(k x - omega t), r = (1 - cos(pi t / T_r)) / 2 up to T_r, then 1; deep
+    water (tanh(k h) = 1 - 7e-21) k = omega^2 / g. x is where the displaced axis meets the
+    surface: z_G + heave + l cos(pitch) = eta at x = surge + l sin(pitch), z_G = -(draft - CG
+    above keel).
+    """
+    case, ds = result.case, result.dataset
     t = ds["time"].values
-    pose = ds["displacement"].values + short.equilibrium
+    pose = ds["displacement"].values + result.equilibrium
     omega = 2.0 * math.pi / case.get("waves.period")
     ramp_duration = case.get("simulation.ramp_duration")
     ramp = np.where(t < ramp_duration, 0.5 * (1.0 - np.cos(math.pi * t / ramp_duration)), 1.0)
@@ -77,18 +100,19 @@ def test_dataset_dimensions_coordinates_and_units(short: spardyn.Result) -> None
     for _ in range(10):  # fixed point in l, contracting by k H/2 tan(pitch) < 2e-3 per pass
         lever = (eta + cg_depth - pose[:, 2]) / np.cos(pose[:, 4])
         eta = ramp * amplitude * np.cos(k * (pose[:, 0] + lever * np.sin(pose[:, 4])) - omega * t)
-    # Measured within 4.5e-13 m: the secant converges far past its 1e-6 m step.
-    np.testing.assert_allclose(ds["wave_elevation"].values, eta, rtol=0, atol=1e-9)
-    # At rest the four lines pull alike, 2.72 MN (H0 = 2500 kN at 30 deg is 2887 kN at the design
-    # height; the spar has sunk 2.8 m); in the head sea the side lines (90 and 270 deg) mirror
-    # each other at every instant. Measured within 4e-14 of the tension (round-off); the run
-    # spans 2.57-2.90 MN.
-    tension = ds["fairlead_tension"].values
-    np.testing.assert_allclose(tension[0], tension[0, 0], rtol=1e-12, atol=0)
-    h0, angle = case.get("mooring.initial_horizontal_force"), case.get("mooring.fairlead_angle")
-    assert tension[0, 0] < h0 / math.cos(math.radians(angle))
-    np.testing.assert_allclose(tension[:, 1], tension[:, 3], rtol=1e-12, atol=0)
-    assert tension.min() > 2.5e6 and tension.max() < 3.0e6
+    return eta
+
+
+def test_without_stretching_the_elevation_is_found_at_the_recorded_pose() -> None:
+    # The load stops at z = 0 there, so the elevation is the secant's at the recorded pose
+    # itself: measured within 4.5e-13 m of the closed form.
+    result = spardyn.simulate("paper-A", {**SHORT, "hydrodynamics.stretching": "none"})
+    np.testing.assert_allclose(
+        result.dataset["wave_elevation"].values,
+        _closed_form_elevation(result),
+        rtol=0,
+        atol=1e-9,
+    )
 
 
 def test_equilibrium_is_the_solved_still_water_pose(short: spardyn.Result) -> None:

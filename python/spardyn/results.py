@@ -74,8 +74,13 @@ def dataset_from_arrays(
     time: (n,) s.
     displacement: (n, 6) surge, sway, heave in m; roll, pitch, yaw in rad.
     velocity: (n, 6) in m/s and rad/s.
-    wave_elevation: (n,) m.
+    wave_elevation: (n,) m, where the spar's displaced axis meets the surface, ramp included.
     fairlead_tension: (n, lines) N, one column a mooring line.
+
+    The core reads the tensions and (with stretching) the elevation off each step's last load
+    evaluation, at the pose before the step's last correction: within the iteration tolerance
+    of the recorded pose (paper-A: tensions within 3.5e-9 of themselves, the elevation within
+    1.8e-8 m).
     iterations: (n,) iterations each time step took.
     attrs: global attributes. ``case`` may be a :class:`spardyn.cases.Case`: it becomes the
         attributes ``case`` (its name), ``case_source`` and ``case_toml`` (its full text).

@@ -694,6 +694,7 @@ impl MorisonModel {
     /// at time `t` (s), with the wave's kinematics and elevation multiplied by `ramp` (in
     /// [0, 1]; the caller's start-up ramp). `kinematics` must be `Kinematics::new(x)`.
     #[must_use]
+    #[inline]
     pub fn loads<W: WaveField>(
         &self,
         wave: &W,
@@ -703,11 +704,27 @@ impl MorisonModel {
         v: &Vector6<f64>,
         kinematics: &Kinematics,
     ) -> Vector6<f64> {
+        self.loads_and_waterline(wave, ramp, t, x, v, kinematics).0
+    }
+
+    /// [`MorisonModel::loads`] and the waterline they were integrated to: where the displaced
+    /// axis crosses the ramped surface ([`MorisonModel::waterline`]'s answer at this pose), or
+    /// `z = 0` for [`Stretching::None`].
+    #[must_use]
+    pub fn loads_and_waterline<W: WaveField>(
+        &self,
+        wave: &W,
+        ramp: f64,
+        t: f64,
+        x: &Vector6<f64>,
+        v: &Vector6<f64>,
+        kinematics: &Kinematics,
+    ) -> (Vector6<f64>, Waterline) {
         let frame = AxisFrame::new(self.cg_elevation, x, v, kinematics);
         let surface = self.wetted(wave, ramp, t, &frame);
         let wetted = surface.height_above_keel;
         if wetted <= 0.0 {
-            return Vector6::zeros();
+            return (Vector6::zeros(), surface);
         }
         let column = Column {
             wave,
@@ -737,7 +754,7 @@ impl MorisonModel {
                 }
             }
         });
-        total.generalized(&frame)
+        (total.generalized(&frame), surface)
     }
 
     /// The nodes of section `index`, `group`, below `wetted` (m above the keel), with the

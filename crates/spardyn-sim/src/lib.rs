@@ -7,6 +7,7 @@ pub mod damping;
 pub mod ensemble;
 pub mod error;
 pub mod frequency;
+mod huge_pages;
 pub mod modal;
 pub mod model;
 pub mod parallel;

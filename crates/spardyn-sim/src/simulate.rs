@@ -4,12 +4,14 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use nalgebra::{Matrix6, Vector6};
 use spardyn_body::{Kinematics, axis_direction};
+use spardyn_hydro::{Stretching, Waterline};
 use spardyn_mooring::MooringState;
 use spardyn_newmark::{
     IterationScheme, Load, Newmark, NewmarkConfig, NewmarkError, StructuralSystem,
 };
 
 use crate::error::SimError;
+use crate::huge_pages::history_buffer;
 use crate::model::Spar;
 use crate::spec::{CaseSpec, InitialPosition, IterationSpec, SimulationSpec, StartSpec};
 use crate::summary::{Summary, SummaryAccumulator};
@@ -48,6 +50,8 @@ pub struct SparSystem<'a> {
     spar: &'a Spar,
     states: Vec<MooringState>,
     ramp: Ramp,
+    /// The waterline the last load was integrated to (`None` before the first).
+    waterline: Option<Waterline>,
 }
 
 impl StructuralSystem<6> for SparSystem<'_> {
@@ -67,10 +71,15 @@ impl StructuralSystem<6> for SparSystem<'_> {
     #[inline(always)]
     fn load(&mut self, t: f64, x: &Vector6<f64>, v: &Vector6<f64>) -> Result<Load<6>, SimError> {
         let kinematics = Kinematics::new(x);
-        let wave = self
-            .spar
-            .morison
-            .loads(&self.spar.sea, self.ramp.at(t), t, x, v, &kinematics);
+        let (wave, waterline) = self.spar.morison.loads_and_waterline(
+            &self.spar.sea,
+            self.ramp.at(t),
+            t,
+            x,
+            v,
+            &kinematics,
+        );
+        self.waterline = Some(waterline);
         let (force, stiffness) = self.spar.restoring(x, &kinematics, &mut self.states)?;
         Ok(Load {
             force: wave + force,
@@ -88,10 +97,15 @@ impl StructuralSystem<6> for SparSystem<'_> {
         v: &Vector6<f64>,
     ) -> Result<Vector6<f64>, SimError> {
         let kinematics = Kinematics::new(x);
-        let wave = self
-            .spar
-            .morison
-            .loads(&self.spar.sea, self.ramp.at(t), t, x, v, &kinematics);
+        let (wave, waterline) = self.spar.morison.loads_and_waterline(
+            &self.spar.sea,
+            self.ramp.at(t),
+            t,
+            x,
+            v,
+            &kinematics,
+        );
+        self.waterline = Some(waterline);
         let force = self
             .spar
             .restoring_force(x, &kinematics, &mut self.states)?;
@@ -119,23 +133,36 @@ pub struct Sample<'a> {
     ramp: Ramp,
     /// The pose from the design position (m, rad).
     pose: &'a Vector6<f64>,
+    /// The waterline of the step's last load evaluation.
+    waterline: Option<Waterline>,
 }
 
 impl Sample<'_> {
-    /// Wave elevation where the spar's displaced axis pierces the surface, ramp included (m):
-    /// computed on demand, since a summary-only run never reads it.
+    /// Wave elevation where the spar's displaced axis pierces the surface, ramp included (m).
+    /// Where the wave load is integrated to the surface (Wheeler stretching or extrapolation)
+    /// it is the waterline of the step's last load evaluation, at the pose before the last
+    /// correction, as the tensions are (within 1.8e-8 m of this pose's in paper-A, 2.9e-7 m at
+    /// dt = 0.1 s, `tests/test_simulation.py`); without stretching, whose load stops at
+    /// `z = 0`, it is found at this pose on demand.
     #[must_use]
     pub fn wave_elevation(&self) -> f64 {
-        self.spar
-            .morison
-            .waterline(
-                &self.spar.sea,
-                self.ramp.at(self.time),
-                self.time,
-                self.pose,
-                &axis_direction(self.pose),
-            )
-            .elevation
+        match self.waterline {
+            Some(waterline) if self.spar.morison.stretching() != Stretching::None => {
+                waterline.elevation
+            }
+            _ => {
+                self.spar
+                    .morison
+                    .waterline(
+                        &self.spar.sea,
+                        self.ramp.at(self.time),
+                        self.time,
+                        self.pose,
+                        &axis_direction(self.pose),
+                    )
+                    .elevation
+            }
+        }
     }
 }
 
@@ -243,6 +270,7 @@ pub fn integrator<'a>(
         spar,
         states: spar.mooring_states(),
         ramp,
+        waterline: None,
     };
     let start = match simulation.initial_position {
         InitialPosition::Equilibrium => spar.equilibrium,
@@ -305,6 +333,7 @@ pub fn run(
             spar,
             ramp,
             pose: &state.displacement,
+            waterline: newmark.system().waterline,
         });
         if index > 0 {
             if let Some(counter) = monitor.steps {
@@ -373,12 +402,12 @@ pub struct Histories {
 impl Histories {
     fn with_capacity(samples: usize, lines: usize) -> Self {
         Self {
-            time: Vec::with_capacity(samples),
-            displacement: Vec::with_capacity(samples * 6),
-            velocity: Vec::with_capacity(samples * 6),
-            wave_elevation: Vec::with_capacity(samples),
-            fairlead_tension: Vec::with_capacity(samples * lines),
-            iterations: Vec::with_capacity(samples),
+            time: history_buffer(samples),
+            displacement: history_buffer(samples * 6),
+            velocity: history_buffer(samples * 6),
+            wave_elevation: history_buffer(samples),
+            fairlead_tension: history_buffer(samples * lines),
+            iterations: history_buffer(samples),
             lines,
         }
     }

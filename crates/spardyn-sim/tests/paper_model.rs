@@ -3,10 +3,11 @@
 //! and records the fairlead tensions of its poses.
 use std::f64::consts::PI;
 
+use spardyn_body::axis_direction;
 use spardyn_sim::DOF_NAMES;
 use spardyn_sim::model::Spar;
 use spardyn_sim::reference::paper_a;
-use spardyn_sim::simulate::{Monitor, simulate};
+use spardyn_sim::simulate::{Monitor, Ramp, simulate};
 
 #[test]
 fn paper_a_equilibrium_balances_weight_buoyancy_and_mooring_pull() {
@@ -107,16 +108,32 @@ fn paper_a_full_run_is_finite_converged_and_symmetric() {
     // the step's last mooring evaluation, at the pose before its last correction (at most
     // 0.01 % of the displacement); evaluated afresh at the pose they are within 3.5e-9 of them
     // (measured), where the tension of the step before is up to 8.8e-4 away.
+    // So is the wave elevation (Wheeler stretching): within 1.8e-8 m of the waterline found
+    // afresh at the recorded pose (measured), where a step's change is up to 0.09 m.
     let histories = &output.histories;
     assert_eq!(histories.fairlead_tension.len(), 4 * 72_001);
-    let spar = Spar::build(&paper_a()).expect("builds");
+    let spec = paper_a();
+    let spar = Spar::build(&spec).expect("builds");
+    let ramp = Ramp {
+        duration: spec.simulation.ramp_duration,
+    };
     let mut state = spar.mooring.state();
-    for (response, recorded) in histories
+    for (((response, recorded), elevation), &t) in histories
         .displacements()
         .iter()
         .zip(histories.fairlead_tension.chunks(4))
+        .zip(&histories.wave_elevation)
+        .zip(&histories.time)
     {
         let pose = nalgebra::Vector6::from_row_slice(response) + spar.equilibrium;
+        let waterline =
+            spar.morison
+                .waterline(&spar.sea, ramp.at(t), t, &pose, &axis_direction(&pose));
+        assert!(
+            (elevation - waterline.elevation).abs() < 1e-7,
+            "recorded {elevation} m against {} m at t = {t} s",
+            waterline.elevation
+        );
         spar.mooring.evaluate(&pose, &mut state).expect("mooring");
         for (equilibrium, recorded) in state.equilibria().iter().zip(recorded) {
             let tension = equilibrium.expect("evaluated").fairlead_tension();
