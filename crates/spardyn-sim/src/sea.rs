@@ -35,6 +35,7 @@ pub enum Waves {
 pub type Sea = WithCurrent<Waves>;
 
 impl WaveField for Waves {
+    #[inline]
     fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
         match self {
             Self::Regular(wave) => wave.elevation(x, y, t),
