@@ -482,7 +482,8 @@ impl Line {
     }
 
     /// `Overstretched` or `TensionLimit` for the first segment whose top tension exceeds its
-    /// strain limit or its maximum tension at the equilibrium `e`.
+    /// strain limit or its maximum tension under the fairlead forces `H`, `V` (N) of a
+    /// solution at `(span, height)` (m, named in the error).
     // Inlined for the common case, where every tension is within the smallest limit.
     #[inline]
     pub(crate) fn check_tensions(
