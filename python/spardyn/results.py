@@ -76,15 +76,15 @@ def dataset_from_arrays(
     velocity: (n, 6) in m/s and rad/s.
     wave_elevation: (n,) m, where the spar's displaced axis meets the surface, ramp included.
     fairlead_tension: (n, lines) N, one column a mooring line.
+    iterations: (n,) iterations each time step took.
+    attrs: global attributes. ``case`` may be a :class:`spardyn.cases.Case`: it becomes the
+        attributes ``case`` (its name), ``case_source`` and ``case_toml`` (its full text).
+        Booleans become ``"true"``/``"false"``, tables JSON text (netCDF 3 stores neither).
 
     The core reads the tensions and (with stretching) the elevation off each step's last load
     evaluation, at the pose before the step's last correction: within the iteration tolerance
     of the recorded pose (paper-A: tensions within 3.5e-9 of themselves, the elevation within
     1.8e-8 m).
-    iterations: (n,) iterations each time step took.
-    attrs: global attributes. ``case`` may be a :class:`spardyn.cases.Case`: it becomes the
-        attributes ``case`` (its name), ``case_source`` and ``case_toml`` (its full text).
-        Booleans become ``"true"``/``"false"``, tables JSON text (netCDF 3 stores neither).
     """
     time = _array("time", time, (None,))
     n = time.shape[0]
