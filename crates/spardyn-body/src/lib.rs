@@ -431,6 +431,7 @@ fn totals(m: &[[PointLanes; 3]; 3]) -> [[f64; 3]; 3] {
 impl PointForces<true> {
     /// Adds the force `F` (N) at the body point `r` (m) with `A = dF/dp` (N/m), at the pose of
     /// `kinematics`.
+    #[inline]
     pub fn add(
         &mut self,
         kinematics: &Kinematics,
@@ -483,6 +484,7 @@ impl PointForces<true> {
 
 impl PointForces<false> {
     /// Adds the force `F` (N) at the body point `r` (m), at the pose of `kinematics`.
+    #[inline]
     pub fn add(&mut self, kinematics: &Kinematics, r: &Vector3<f64>, F: &Vector3<f64>) {
         self.push(kinematics, r, F, None);
     }
@@ -490,6 +492,7 @@ impl PointForces<false> {
     /// `Q` of the forces added since the last [`PointForces::clear`] (or since creation), at
     /// the pose of `kinematics`: the bits of [`PointForces<true>`]'s.
     #[must_use]
+    #[inline]
     pub fn generalized(&mut self, kinematics: &Kinematics) -> Vector6<f64> {
         self.flush(kinematics);
         if self.blocks == 0 {

@@ -311,6 +311,7 @@ const LANES: usize = 4;
 
 /// Whether every entry is finite: `0 v` is 0 for every finite `v` and NaN otherwise, summed in
 /// lanes.
+#[inline]
 fn all_finite(values: &[f64]) -> bool {
     let (blocks, rest) = values.as_chunks::<LANES>();
     let mut lanes = [0.0; LANES];
