@@ -26,8 +26,9 @@
 //!   `load/mooring_force` the force alone (`MooringSystem::force_at`);
 //! - `load/morison`: `MorisonModel::loads`, 22 Simpson intervals;
 //! - `load/kinematics`: `Kinematics::new`;
-//! - `output/waterline`: `MorisonModel::waterline`, the wave elevation `run` records at every
-//!   instant (with a second `Kinematics::new` there).
+//! - `output/waterline`: `MorisonModel::waterline` from `axis_direction`, the wave elevation
+//!   `run` records at every instant without stretching (with stretching it reads the step's
+//!   last load's waterline instead).
 
 use std::hint::black_box;
 

@@ -81,10 +81,11 @@ def dataset_from_arrays(
         attributes ``case`` (its name), ``case_source`` and ``case_toml`` (its full text).
         Booleans become ``"true"``/``"false"``, tables JSON text (netCDF 3 stores neither).
 
-    The core reads the tensions and (with stretching) the elevation off each step's last load
-    evaluation, at the pose before the step's last correction: within the iteration tolerance
-    of the recorded pose (paper-A: tensions within 3.5e-9 of themselves, the elevation within
-    1.8e-8 m).
+    The core reads the elevation (with stretching) and a coupled run's tensions off each step's
+    last load evaluation, at the pose before the step's last correction: within the iteration
+    tolerance of the recorded pose (paper-A: the tensions within a relative 3.5e-9, the elevation
+    within 1.8e-8 m; 5.2e-6 m in a JONSWAP sea). An uncoupled run solves its lines again at the
+    recorded pose.
     """
     time = _array("time", time, (None,))
     n = time.shape[0]

@@ -94,10 +94,10 @@ pub enum HydroError {
         reason: String,
     },
     /// The dispersion relation `x tanh x = omega^2 h / g` has no wave number a double holds:
-    /// `omega^2 h / g` (or `k` itself) overflows, underflows or is not finite.
+    /// `omega^2 h / g`, or `k = x / h` itself, overflows, underflows or is not finite.
     #[error(
         "the dispersion relation has no wave number a double holds for period {} s in {} m of \
-         water: omega^2 h / g = {} is beyond a double's range",
+         water (omega^2 h / g = {}): it is beyond a double's range",
         shown(*.period),
         shown(*.water_depth),
         shown(*.depth_ratio)
@@ -154,10 +154,10 @@ impl HydroError {
                 field,
                 value,
                 format!(
-                    "is beyond a double's range for the dispersion relation: omega^2 h / g = {} \
-                     with h = {} m",
-                    shown(depth_ratio),
-                    shown(water_depth)
+                    "is beyond a double's range for the dispersion relation: no wave number a \
+                     double holds in h = {} m (omega^2 h / g = {})",
+                    shown(water_depth),
+                    shown(depth_ratio)
                 ),
             ),
             other => other,

@@ -1149,11 +1149,19 @@ mod tests {
         // was a dispersion relation "not converged" with a NaN residual).
         let mut fast = component;
         fast.frequency = 0.99 * f64::MAX.sqrt() / std::f64::consts::TAU;
-        assert!(matches!(
-            IrregularSea::new(vec![component, component, fast], 100.0, 9.81),
-            Err(HydroError::InvalidSea { field, reason, .. })
-                if field == "waves component 2 frequency" && reason.contains("omega^2 h / g")
-        ));
+        // So is one whose angular frequency 2 pi f overflows.
+        let mut infinite = component;
+        infinite.frequency = f64::MAX / 2.0;
+        for bad in [fast, infinite] {
+            assert!(
+                matches!(
+                    IrregularSea::new(vec![component, component, bad], 100.0, 9.81),
+                    Err(HydroError::InvalidSea { field, reason, .. })
+                        if field == "waves component 2 frequency" && reason.contains("no wave number")
+                ),
+                "{bad:?}"
+            );
+        }
         // Amplitudes that add up past the depth are accepted (the doc comment of `new`): at
         // half a period their trough is 120 m down in 100 m of water (the Morison loads of
         // such a trough: `morison::tests::a_trough_below_the_seabed_wets_nothing`).

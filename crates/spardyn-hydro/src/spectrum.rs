@@ -741,8 +741,8 @@ mod tests {
         let j = Spectrum::jonswap(3.0, 10.0, 3.3).unwrap();
         assert!(j.density(0.1) > j.density(0.099) && j.density(0.1) > j.density(0.101));
         // Far below the peak the density is 0, not 0 x^-5 = NaN where x^-5 overflows
-        // (x < 1e-62), nor a subnormal remnant where the decay underflows (x < 0.2); above
-        // it, it is the formula's positive value.
+        // (x < 1e-62), from where the decay underflows to 0 (x < 0.2); above it, it is the
+        // formula's positive value.
         for spectrum in [pm, j] {
             for f in [1e-300, 1e-70, 1e-10, 0.019] {
                 assert_eq!(spectrum.density(f), 0.0, "{f}");

@@ -157,12 +157,18 @@ pub trait WaveField {
 /// Fenton & McKee (1990), `x0 = y / tanh(y^(3/4))^(2/3)` (within 2 %), to machine precision.
 ///
 /// # Errors
-/// [`HydroError::NotPositive`] for a non-positive or non-finite input;
-/// [`HydroError::DispersionOutOfRange`] where `omega^2 h / g` or `k` is beyond a double's range
-/// (not finite, or below the smallest normal double);
-/// [`HydroError::DispersionNotConverged`] if Newton stalls (not observed in practice).
+/// [`HydroError::NotPositive`] for a non-positive or NaN `omega` and a non-positive or
+/// non-finite depth or gravity; [`HydroError::DispersionOutOfRange`] where `omega^2 h / g` or
+/// `k` is beyond a double's range (not finite, or below the smallest normal double: an infinite
+/// `omega` among them); [`HydroError::DispersionNotConverged`] if Newton stalls (not observed
+/// in practice).
 pub fn wavenumber(omega: f64, water_depth: f64, gravity: f64) -> Result<f64, HydroError> {
-    positive("angular_frequency", omega)?;
+    if omega.is_nan() || omega <= 0.0 {
+        return Err(HydroError::NotPositive {
+            field: "angular_frequency".into(),
+            value: omega,
+        });
+    }
     positive("water_depth", water_depth)?;
     positive("gravity", gravity)?;
     let y = omega * omega * water_depth / gravity;
@@ -558,11 +564,13 @@ mod tests {
             max_relative = 1e-8
         );
         // Beyond a double's range there is no wave number: omega^2 h / g overflows (it gave a
-        // residual NaN "not converged"), underflows, or k = omega^2 / g does (g below 1).
+        // residual NaN "not converged"), underflows, or k = omega^2 / g does while omega^2 h / g
+        // = 0.025 MAX does not (g below 1, h below g), or omega itself is infinite.
         for (omega, depth, gravity) in [
             (f64::MAX.sqrt(), 320.0, 9.81),
             (f64::MIN_POSITIVE.sqrt(), 1e-3, 9.81),
-            (0.5 * f64::MAX.sqrt(), 1.0, 0.01),
+            (0.5 * f64::MAX.sqrt(), 1e-3, 0.01),
+            (f64::INFINITY, 320.0, 9.81),
         ] {
             assert!(
                 matches!(

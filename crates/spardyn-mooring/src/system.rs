@@ -456,7 +456,7 @@ impl MooringSystem {
 
 /// A line's way to its anchor at a pose: the span and height its solution is for, and the
 /// direction of its pull.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug)]
 struct Way {
     /// Horizontal fairlead-anchor distance (m).
     span: f64,

@@ -192,9 +192,10 @@ pub fn sea_of(spec: &CaseSpec) -> Result<Sea, SimError> {
 }
 
 /// The irregular sea's highest and lowest component frequencies against the dispersion relation
-/// in the site's water: where `omega^2 h / g` is beyond a double's range there is no wave number
-/// ([`wavenumber`]), and the key that set the frequency is named: the given limit, else the
-/// peak period or the table.
+/// in the site's water: where `omega^2 h / g` or `k` is beyond a double's range there is no wave
+/// number ([`wavenumber`]), and the key that set the frequency is named: the given limit, else
+/// the peak period or the table. (The components [`IrregularSea::new`] keeps, those of positive
+/// amplitude and frequency, so that its own per-component error is never reached from here.)
 ///
 /// # Errors
 /// [`SimError::InvalidInput`] for a frequency without a wave number.
@@ -237,11 +238,11 @@ fn solvable_frequencies(
             field,
             value,
             format!(
-                "puts a component at {} Hz, where the dispersion relation's omega^2 h / g = {} \
-                 with h = {} m is beyond a double's range",
+                "puts a component at {} Hz, where the dispersion relation has no wave number a \
+                 double holds in h = {} m (omega^2 h / g = {})",
                 shown(f),
-                shown(depth_ratio),
-                shown(site.water_depth)
+                shown(site.water_depth),
+                shown(depth_ratio)
             ),
             &["site.water_depth", "site.gravity"],
         ));
@@ -279,7 +280,7 @@ mod tests {
                 reason,
                 ..
             }) => {
-                assert!(reason.contains("omega^2 h / g"), "{reason}");
+                assert!(reason.contains("no wave number"), "{reason}");
                 assert_eq!(involves, ["site.water_depth", "site.gravity"]);
                 field
             }

@@ -54,6 +54,30 @@ pub struct SparSystem<'a> {
     waterline: Option<Waterline>,
 }
 
+impl SparSystem<'_> {
+    /// The Morison load at the pose `x` moving at `v` at time `t`, keeping the waterline it was
+    /// integrated to (for the recorded wave elevation).
+    #[inline(always)]
+    fn wave_load(
+        &mut self,
+        t: f64,
+        x: &Vector6<f64>,
+        v: &Vector6<f64>,
+        kinematics: &Kinematics,
+    ) -> Vector6<f64> {
+        let (wave, waterline) = self.spar.morison.loads_and_waterline(
+            &self.spar.sea,
+            self.ramp.at(t),
+            t,
+            x,
+            v,
+            kinematics,
+        );
+        self.waterline = Some(waterline);
+        wave
+    }
+}
+
 impl StructuralSystem<6> for SparSystem<'_> {
     type Error = SimError;
 
@@ -71,15 +95,7 @@ impl StructuralSystem<6> for SparSystem<'_> {
     #[inline(always)]
     fn load(&mut self, t: f64, x: &Vector6<f64>, v: &Vector6<f64>) -> Result<Load<6>, SimError> {
         let kinematics = Kinematics::new(x);
-        let (wave, waterline) = self.spar.morison.loads_and_waterline(
-            &self.spar.sea,
-            self.ramp.at(t),
-            t,
-            x,
-            v,
-            &kinematics,
-        );
-        self.waterline = Some(waterline);
+        let wave = self.wave_load(t, x, v, &kinematics);
         let (force, stiffness) = self.spar.restoring(x, &kinematics, &mut self.states)?;
         Ok(Load {
             force: wave + force,
@@ -97,15 +113,7 @@ impl StructuralSystem<6> for SparSystem<'_> {
         v: &Vector6<f64>,
     ) -> Result<Vector6<f64>, SimError> {
         let kinematics = Kinematics::new(x);
-        let (wave, waterline) = self.spar.morison.loads_and_waterline(
-            &self.spar.sea,
-            self.ramp.at(t),
-            t,
-            x,
-            v,
-            &kinematics,
-        );
-        self.waterline = Some(waterline);
+        let wave = self.wave_load(t, x, v, &kinematics);
         let force = self
             .spar
             .restoring_force(x, &kinematics, &mut self.states)?;
@@ -141,9 +149,10 @@ impl Sample<'_> {
     /// Wave elevation where the spar's displaced axis pierces the surface, ramp included (m).
     /// Where the wave load is integrated to the surface (Wheeler stretching or extrapolation)
     /// it is the waterline of the step's last load evaluation, at the pose before the last
-    /// correction, as the tensions are (within 1.8e-8 m of this pose's in paper-A, 2.9e-7 m at
-    /// dt = 0.1 s, `tests/test_simulation.py`); without stretching, whose load stops at
-    /// `z = 0`, it is found at this pose on demand.
+    /// correction, as a coupled run's tensions are (within 1.8e-8 m of this pose's in paper-A,
+    /// coupled or not, 2.9e-7 m at dt = 0.1 s, `tests/test_simulation.py`; 5.2e-6 m in a
+    /// JONSWAP sea, paper-jonswap); without stretching, whose load stops at `z = 0`, it is found
+    /// at this pose on demand.
     #[must_use]
     pub fn wave_elevation(&self) -> f64 {
         match self.waterline {
