@@ -60,7 +60,7 @@ def test_dataset_dimensions_coordinates_and_units(short: spardyn.Result) -> None
     # secant's 1e-6 m where the displaced axis meets the surface).
     assert np.abs(ds["wave_elevation"].values).max() == pytest.approx(3.5, abs=1e-3)
     # The recorded elevation is the waterline of the step's last load evaluation, at the pose
-    # before the last correction (as the tensions are): measured within 2.9e-7 m of the closed
+    # before the last correction (as a coupled run's tensions are): measured within 2.9e-7 m of the closed
     # form at the recorded pose (at that pose itself it was within 4.5e-13 m). A sample a step
     # late would be up to 0.18 m off (a omega dt).
     np.testing.assert_allclose(
@@ -490,8 +490,9 @@ def test_the_core_checks_what_the_case_files_check() -> None:
 
 def test_newtons_tangent_kept_between_steps_reaches_the_same_response() -> None:
     # simulation.tangent_interval: the default keeps Newton's tangent for 20 steps, 1 takes one
-    # at every iteration. The same solution of every step to far below the 0.01 % test, but
-    # not the same bits: the key reaches the integrator.
+    # at every iteration. The same solution of every step to far below the 0.01 % test
+    # (measured 1.1e-11, 7.2e-10 and 2.0e-12 of surge, heave and pitch), but not the same bits:
+    # the key reaches the integrator.
     case = spardyn.load_case("paper-A", SHORT)
     assert case.get("simulation.tangent_interval") == 20
     kept = _native.simulate(case.native())

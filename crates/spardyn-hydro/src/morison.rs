@@ -707,9 +707,10 @@ impl MorisonModel {
         self.loads_and_waterline(wave, ramp, t, x, v, kinematics).0
     }
 
-    /// [`MorisonModel::loads`] and the waterline they were integrated to: where the displaced
-    /// axis crosses the ramped surface ([`MorisonModel::waterline`]'s answer at this pose), or
-    /// `z = 0` for [`Stretching::None`].
+    /// [`MorisonModel::loads`] and, where they were integrated to the surface (Wheeler
+    /// stretching, extrapolation), the waterline: where the displaced axis crosses the ramped
+    /// surface ([`MorisonModel::waterline`]'s answer at this pose). `None` for
+    /// [`Stretching::None`], whose loads stop at `z = 0` without finding the surface.
     #[must_use]
     pub fn loads_and_waterline<W: WaveField>(
         &self,
@@ -719,12 +720,13 @@ impl MorisonModel {
         x: &Vector6<f64>,
         v: &Vector6<f64>,
         kinematics: &Kinematics,
-    ) -> (Vector6<f64>, Waterline) {
+    ) -> (Vector6<f64>, Option<Waterline>) {
         let frame = AxisFrame::new(self.cg_elevation, x, v, kinematics);
         let surface = self.wetted(wave, ramp, t, &frame);
+        let found = (self.stretching != Stretching::None).then_some(surface);
         let wetted = surface.height_above_keel;
         if wetted <= 0.0 {
-            return (Vector6::zeros(), surface);
+            return (Vector6::zeros(), found);
         }
         let column = Column {
             wave,
@@ -754,7 +756,7 @@ impl MorisonModel {
                 }
             }
         });
-        (total.generalized(&frame), surface)
+        (total.generalized(&frame), found)
     }
 
     /// The nodes of section `index`, `group`, below `wetted` (m above the keel), with the

@@ -383,18 +383,12 @@ impl MooringSystem {
                 line: index,
                 source: Box::new(source),
             };
-            let Way {
-                span,
-                height,
-                direction,
-                turn,
-            } = *way;
+            let (span, height) = (way.span, way.height);
             if self.form == SystemForm::Exact {
                 check_height(height, self.water_depth).map_err(in_line)?;
             }
             let pull = |e: &Equilibrium| Pull {
-                direction,
-                turn,
+                way: *way,
                 horizontal: e.horizontal_force,
                 vertical: e.vertical_force,
                 stiffness: e.stiffness,
@@ -465,17 +459,14 @@ struct Way {
     /// `e_h`, the horizontal unit vector toward the anchor.
     direction: Vector3<f64>,
     /// `1 / span` (1/m) where the direction turns with the fairlead (the exact form); `None`
-    /// for the paper's springs.
+    /// for the paper's springs, whose heading and height are fixed.
     turn: Option<f64>,
 }
 
 /// A line's pull on its fairlead at a pose.
 struct Pull {
-    /// `e_h`, the horizontal unit vector toward the anchor.
-    direction: Vector3<f64>,
-    /// `1 / span` (1/m) where the direction turns with the fairlead (the exact form); `None`
-    /// for the paper's springs, whose heading and height are fixed.
-    turn: Option<f64>,
+    /// The way to the anchor the pull is along.
+    way: Way,
     /// `H`, `V` (N) and their derivatives `d(H, V)/d(span, height)` (N/m).
     horizontal: f64,
     vertical: f64,
@@ -486,15 +477,15 @@ impl Pull {
     /// `F = H e_h - V e_z` (N).
     #[inline(always)]
     fn force(&self) -> Vector3<f64> {
-        self.direction * self.horizontal - Vector3::z() * self.vertical
+        self.way.direction * self.horizontal - Vector3::z() * self.vertical
     }
 
     /// `A = dF/dp` (N/m).
     #[inline(always)]
     fn derivative(&self) -> Matrix3<f64> {
         let (H, K) = (self.horizontal, self.stiffness);
-        let u = self.direction;
-        match self.turn {
+        let u = self.way.direction;
+        match self.way.turn {
             Some(inverse_span) => {
                 // d span/dp = -u, d height/dp = e_z, so dH/dp = (-u K00 + e_z K01) and
                 // the same for V; A = u dH^T + turn - e_z dV^T with the heading's turn

@@ -4,7 +4,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use nalgebra::{Matrix6, Vector6};
 use spardyn_body::{Kinematics, axis_direction};
-use spardyn_hydro::{Stretching, Waterline};
+use spardyn_hydro::Waterline;
 use spardyn_mooring::MooringState;
 use spardyn_newmark::{
     IterationScheme, Load, Newmark, NewmarkConfig, NewmarkError, StructuralSystem,
@@ -50,7 +50,8 @@ pub struct SparSystem<'a> {
     spar: &'a Spar,
     states: Vec<MooringState>,
     ramp: Ramp,
-    /// The waterline the last load was integrated to (`None` before the first).
+    /// The surface's waterline the last load was integrated to (`None` before the first, and
+    /// without stretching: [`spardyn_hydro::MorisonModel::loads_and_waterline`]).
     waterline: Option<Waterline>,
 }
 
@@ -73,7 +74,7 @@ impl SparSystem<'_> {
             v,
             kinematics,
         );
-        self.waterline = Some(waterline);
+        self.waterline = waterline;
         wave
     }
 }
@@ -141,7 +142,7 @@ pub struct Sample<'a> {
     ramp: Ramp,
     /// The pose from the design position (m, rad).
     pose: &'a Vector6<f64>,
-    /// The waterline of the step's last load evaluation.
+    /// The surface's waterline of the step's last load evaluation, where it found one.
     waterline: Option<Waterline>,
 }
 
@@ -155,23 +156,16 @@ impl Sample<'_> {
     /// at this pose on demand.
     #[must_use]
     pub fn wave_elevation(&self) -> f64 {
-        match self.waterline {
-            Some(waterline) if self.spar.morison.stretching() != Stretching::None => {
-                waterline.elevation
-            }
-            _ => {
-                self.spar
-                    .morison
-                    .waterline(
-                        &self.spar.sea,
-                        self.ramp.at(self.time),
-                        self.time,
-                        self.pose,
-                        &axis_direction(self.pose),
-                    )
-                    .elevation
-            }
-        }
+        let waterline = self.waterline.unwrap_or_else(|| {
+            self.spar.morison.waterline(
+                &self.spar.sea,
+                self.ramp.at(self.time),
+                self.time,
+                self.pose,
+                &axis_direction(self.pose),
+            )
+        });
+        waterline.elevation
     }
 }
 

@@ -526,7 +526,7 @@ fn waterline_of_a_tilted_hull_lies_on_the_surface() {
         );
         // The waterline the loads were integrated to is this one, bit for bit, with either
         // stretching that follows the surface, and the loads are `loads`'; without stretching
-        // it is the crossing of z = 0.
+        // the loads stop at z = 0 and give none.
         let v = Vector6::new(0.3, -0.2, 0.1, 0.01, -0.02, 0.03);
         for stretching in [
             Stretching::Wheeler,
@@ -539,17 +539,13 @@ fn waterline_of_a_tilted_hull_lies_on_the_surface() {
             };
             let (q, integrated) = model.loads_and_waterline(&steep, 1.0, t, &x, &v, &kinematics);
             assert_eq!(q, model.loads(&steep, 1.0, t, &x, &v, &kinematics));
+            let expected = (stretching != Stretching::None).then_some(line);
+            assert_eq!(integrated, expected, "{stretching:?}");
             if stretching == Stretching::None {
-                let zero = kinematics.point(&Vector3::new(
-                    0.0,
-                    0.0,
-                    integrated.height_above_keel - CG_ABOVE_KEEL,
-                ));
-                assert!((zero.z + Z_G).abs() < 1e-9, "{stretching:?}");
-                // (read off the axis point at the crossing: round-off of 1e2 m)
-                assert!(integrated.elevation.abs() < 1e-12);
-            } else {
-                assert_eq!(integrated, line, "{stretching:?}");
+                // Integrated to the axis' crossing of z = 0 instead.
+                let wetted = model.wetted_length(&steep, 1.0, t, &x, &kinematics);
+                let zero = kinematics.point(&Vector3::new(0.0, 0.0, wetted - CG_ABOVE_KEEL));
+                assert!((zero.z + Z_G).abs() < 1e-9, "{}", zero.z + Z_G);
             }
         }
     }
