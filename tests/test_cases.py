@@ -58,7 +58,7 @@ def test_every_shipped_case_loads_and_round_trips(name: str) -> None:
 
 
 def test_paper_a_holds_the_papers_data() -> None:
-    # Tables 1 and 2 of the paper (MODEL.md section 6).
+    # Tables 1 and 2 of the paper (docs/model.md section 14).
     data = PAPER_A.data
     assert data["site"]["water_depth"] == 914.4
     assert data["spar"]["weight"] == 2.6e9

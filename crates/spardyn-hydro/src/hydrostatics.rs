@@ -1,4 +1,4 @@
-//! Hydrostatic restoring of the upright hull (MODEL.md section 3).
+//! Hydrostatic restoring of the upright hull (docs/model.md section 4).
 //!
 //! For small motions about the upright equilibrium, the restoring force of the still-water
 //! pressure is `-K x` with, about the CG,

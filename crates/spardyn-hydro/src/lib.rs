@@ -1,6 +1,6 @@
 //! Everything hydrodynamic about the spar hull: geometry, hydrostatics, mass and added mass,
 //! linear waves and the Morison wave loads on the moving hull (Agarwal & Jain 2003, sections
-//! 8-9; MODEL.md sections 1, 3 and 4).
+//! 8-9; docs/model.md sections 1 and 4-7).
 //!
 //! # Frame and units
 //! SI throughout (m, s, kg, N, rad). Global frame: X along the wave at heading 0, Z up, `z = 0`
@@ -34,7 +34,7 @@
 //!   Froude-Krylov pressure on the keel, steps and tapers and the keel disc's inertia; returned
 //!   as `Q = sum J^T f` (N, N m).
 //!
-//! # Modelling choices (where the paper is silent; MODEL.md's \[choice\] items)
+//! # Modelling choices (where the paper is silent; docs/model.md's \[choice\] items)
 //! - **Draft** (paper data, [`reference`](mod@reference)): 198.14 m, twice the centre of
 //!   buoyancy's height 92.4 + 6.67 m of a uniform cylinder.
 //! - **Inertias**: [`solid_cylinder_inertia`] spreads the mass uniformly over the hull's solid

@@ -1,4 +1,5 @@
-//! Structural mass, inertia estimates and the Morison added mass (MODEL.md section 3, eq. 29).
+//! Structural mass, inertia estimates and the Morison added mass (docs/model.md section 5,
+//! paper eq. 29).
 //!
 //! The added mass per unit length of a slender strip is `a(zeta) = (Cm - 1) rho pi D^2 / 4`,
 //! acting on the strip's acceleration normal to the axis. A strip at height `z` has, at the
@@ -17,7 +18,7 @@ use crate::error::{HydroError, positive};
 use crate::fluid::Fluid;
 use crate::geometry::{Hull, circle_area};
 
-/// How the heave added mass `A33` is modelled (the paper is silent: MODEL.md section 3).
+/// How the heave added mass `A33` is modelled (the paper is silent: docs/model.md section 5).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum HeaveAddedMass {
     /// `rho D_keel^3 / 6`: half the added mass `rho D^3 / 3` of a disc in infinite fluid, since
@@ -63,7 +64,7 @@ pub fn rigid_body_mass(mass: f64, inertia: [f64; 3]) -> Result<Matrix6<f64>, Hyd
 ///
 /// with `rho_s = mass / volume`. For one cylinder of radius R and length L this is
 /// `m (R^2/4 + L^2/12) + m d^2` (d the CG's offset from the centroid) and `m R^2 / 2`.
-/// It is an estimate: the paper does not give the inertias (MODEL.md section 3).
+/// It is an estimate: the paper does not give the inertias (docs/model.md section 5).
 ///
 /// # Errors
 /// [`HydroError::NotPositive`] if `mass` is not positive and finite.

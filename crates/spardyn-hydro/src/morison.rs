@@ -1,6 +1,6 @@
 //! Wave loads on the moving hull: Morison strips, Froude-Krylov pressure on the keel and on
-//! horizontal-facing areas, integrated up to the instantaneous free surface (MODEL.md section 4,
-//! paper eqs. 29-31).
+//! horizontal-facing areas, integrated up to the instantaneous free surface (docs/model.md
+//! section 7, paper eqs. 29-31).
 //!
 //! The loads per metre are integrated along the wetted axis by the composite Simpson rule:
 //! every call of [`MorisonModel::loads`] places its nodes on the displaced axis, each node the
@@ -60,7 +60,7 @@
 //! instead of an `exp` and a `sin_cos` per component and node).
 //!
 //! # Heave
-//! **Choice** (the paper is silent, MODEL.md section 4): the vertical load is the dynamic
+//! **Choice** (the paper is silent, docs/model.md section 7.2): the vertical load is the dynamic
 //! (Froude-Krylov) pressure on the keel face and on every horizontal-facing area (steps,
 //! tapers, a submerged top), plus the keel disc's inertia term `m_keel e . du/dt` with the
 //! keel-disc added mass `rho D_keel^3 / 6` (the diffraction force matching

@@ -1,5 +1,5 @@
-//! The paper's spar, water and wave (Agarwal & Jain 2003, Tables 1-2; MODEL.md section 6), shared
-//! by the tests and the benches.
+//! The paper's spar, water and wave (Agarwal & Jain 2003, Tables 1-2; docs/model.md section
+//! 14), shared by the tests and the benches.
 
 use crate::error::HydroError;
 use crate::fluid::Fluid;

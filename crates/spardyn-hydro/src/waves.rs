@@ -1,9 +1,10 @@
 //! Wave fields: the free-surface elevation and the fluid kinematics below it.
 //!
 //! [`WaveField`] is what the Morison model needs from a sea state, so irregular seas can be
-//! added later; [`AiryWave`] is the regular linear (Airy) wave of MODEL.md eqs. 24-28 travelling
-//! along the heading `beta` (from +X toward +Y). With `s = z + h` the height above the seabed,
-//! `a = H/2`, the unit direction `d = (cos beta, sin beta, 0)` and the phase
+//! added later; [`AiryWave`] is the regular linear (Airy) wave of the paper's eqs. 24-28
+//! (docs/model.md section 6.1) travelling along the heading `beta` (from +X toward +Y). With
+//! `s = z + h` the height above the seabed, `a = H/2`, the unit direction
+//! `d = (cos beta, sin beta, 0)` and the phase
 //! `theta = k (x cos beta + y sin beta) - omega t`:
 //!
 //! ```text
