@@ -19,7 +19,7 @@
    working), and the largest difference of surge, heave and pitch is printed relative to the
    response, to show the two compute the same thing.
 
-The figures are recorded in benches/README.md ("Simulation", "Irregular sea").
+The figures, and the machine they came from, are in benches/README.md ("Python scripts").
 """
 
 from __future__ import annotations

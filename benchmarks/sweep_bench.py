@@ -1,6 +1,6 @@
 """Benchmarks of spardyn sweeps from Python: parallel efficiency, throughput, peak memory.
 
-    python benchmarks/sweep_bench.py                      # all three, the issue's sizes
+    python benchmarks/sweep_bench.py                      # all three at full size
     python benchmarks/sweep_bench.py --only efficiency    # one of them
     python benchmarks/sweep_bench.py --throughput-members 1000 --memory-members 10000   # quicker
 
@@ -16,7 +16,7 @@
 
 Members vary the wave (height 3-7 m, period 10-15 s; uniform random samples, seeded, for the
 throughput and memory runs) so no two are equal.
-The figures are recorded in benches/README.md ("Sweeps (Python)").
+The figures, and the machine they came from, are in benches/README.md ("Python scripts").
 """
 
 from __future__ import annotations

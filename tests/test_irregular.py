@@ -1,4 +1,4 @@
-"""Irregular seas and current (issue 6): spectra, components, the simulated elevation, the
+"""Irregular seas and current: spectra, components, the simulated elevation, the
 current's static offset, and the case validation of the new keys."""
 
 from __future__ import annotations
@@ -40,7 +40,8 @@ def test_discretized_variance_is_m0_within_one_percent(overrides: dict) -> None:
     tp = case.get("waves.peak_period")
     f = np.linspace(0.5 / tp, 4.0 / tp, 200_001)
     m0 = np.trapezoid(target_spectrum(case, f), f)  # target over the discretized range
-    # Issue 6: within 1 %. The bins carry their own energy, so it holds for every seed.
+    # Within 1 % of the target variance. The bins carry their own energy, so it holds for
+    # every seed.
     assert _variance(case) == pytest.approx(m0, rel=1e-2)
     # The default range [0.5, 4] fp keeps 99.5 % of Hs^2/16 = m0 over all frequencies.
     assert _variance(case) == pytest.approx(7.0**2 / 16.0, rel=6e-3)
@@ -190,7 +191,7 @@ def test_existing_cases_are_unchanged_by_the_current_table() -> None:
 
 
 def test_time_domain_transfer_function_matches_the_frequency_domain_rao() -> None:
-    # Issue 6: small sea, Cd = 0, no stretching: the linear regime, where the simulated H1
+    # A small sea, Cd = 0, no stretching: the linear regime, where the simulated H1
     # transfer function must be the core's frequency-domain RAO (spardyn.rao) within 2 %.
     duration = 10_000.0
     case = spardyn.load_case(
@@ -220,7 +221,7 @@ def test_time_domain_transfer_function_matches_the_frequency_domain_rao() -> Non
     rao = spardyn.rao(case, f[band])
     for dof in ("surge", "pitch"):
         ratio = np.abs(h.sel(dof=dof).values[band]) / np.abs(rao.sel(dof=dof).values)
-        # 2 % (the issue's): each H1 value is a Hann-window-weighted average of the RAO over the
+        # 2 %: each H1 value is a Hann-window-weighted average of the RAO over the
         # components near its bin (0.0025 Hz wide, where surge's |RAO| ~ f^-2 changes by ~5 %),
         # scattered by the weak second-order response (coherence > 0.998); 23 half-overlapping
         # 400 s segments. Measured: surge 1.3 %, pitch 0.64 % at worst.

@@ -1,4 +1,4 @@
-"""The frequency-domain RAO with the drag linearized (issue 6): against the drag-free RAO, the
+"""The frequency-domain RAO with the drag linearized: against the drag-free RAO, the
 time-domain steady state of a regular wave, and the sea state's severity."""
 
 from __future__ import annotations

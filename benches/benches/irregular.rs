@@ -1,10 +1,10 @@
-//! Cost of the irregular sea (issue 6): paper-A in the JONSWAP sea of `paper-jonswap`
+//! Cost of the irregular sea: paper-A in the JONSWAP sea of `paper-jonswap`
 //! (Hs = 7 m, Tp = 12.5 s, gamma = 3.3, 200 components, 914.4 m of water).
 //!
 //! `loads/*`: one `MorisonModel::loads` call (22 intervals, Wheeler) at a small offset pose, in the
 //! irregular sea and, for scale, in the paper's regular wave. `elevation`: one surface
 //! elevation (200 components). `run_3h`: the whole time-domain run of `paper-jonswap`, 112,000
-//! steps of 0.1 s (400 s ramp plus three hours), summary only: the issue's target is 1 s.
+//! steps of 0.1 s (400 s ramp plus three hours), summary only (target 1 s).
 
 use std::hint::black_box;
 use std::time::Duration;

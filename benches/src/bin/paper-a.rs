@@ -1,7 +1,8 @@
-//! The driver of benches/README.md's instruction counts and alternations: `simulate::run` on
-//! the paper's case A (3600 s at dt = 0.05 s, summary only, one thread), `RUNS` times (10 by
-//! default) after one build of the model, printing the fastest and the median wall time (the
-//! upper of the middle two for an even `RUNS`). With `--histories` each run is
+//! A driver for instruction counts and for timing two builds alternately (benches/README.md,
+//! "Comparing two commits"): `simulate::run` on the paper's case A (3600 s at dt = 0.05 s,
+//! summary only, one thread), `RUNS` times (10 by default) after one build of the model,
+//! printing the fastest and the median wall time (the upper of the middle two for an even
+//! `RUNS`). With `--histories` each run is
 //! `simulate::simulate` instead, which builds the model and records every instant's histories
 //! as `spardyn._native.simulate` does. `--tangent-interval N` runs with Newton's tangent every
 //! `N` steps instead of the case's (1: every iteration).

@@ -42,9 +42,9 @@
 //! surface. **Choice**: Simpson's rule (fourth order) rather than midpoint strips (second
 //! order); for the paper's spar at rest the surge and pitch loads of 20 intervals are within
 //! 2e-5 and 8e-5 of the closed form, against 8e-4 and 1.6e-3 for 40 midpoint strips (the
-//! paper's cases use 22: benches/README.md, "Fifth pass"). With `eta_c` the elevation at
-//! that crossing and `h` the water depth, a wetted point at height `z` takes the linear
-//! kinematics at `z'`:
+//! paper's cases use 22, the smallest count tried that keeps every paper-A statistic within
+//! 0.1 % of the converged integral). With `eta_c` the elevation at that crossing and `h` the
+//! water depth, a wetted point at height `z` takes the linear kinematics at `z'`:
 //!
 //! - [`Stretching::Wheeler`]: `z' = (z - eta_c) h / (h + eta_c)`, so `z = eta_c` maps to the
 //!   still water level and the seabed to itself;

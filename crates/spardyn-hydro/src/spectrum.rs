@@ -778,8 +778,8 @@ mod tests {
             for seed in [0, 1, 12345] {
                 let components = pm.discretize(&options(200, kind, seed)).unwrap();
                 assert_eq!(components.len(), 200);
-                // 1 % is the tolerance; bins carry their own energy, so it holds for
-                // every seed to quadrature precision.
+                // Within 1 % of the target variance, and in fact to quadrature precision for
+                // every seed: the bins carry their own energy.
                 assert_relative_eq!(variance(&components), target, max_relative = 1e-2);
                 assert_relative_eq!(variance(&components), target, max_relative = 1e-8);
             }

@@ -1,11 +1,11 @@
 //! Buffers for long time histories, backed by transparent huge pages where Linux offers them.
 //!
 //! A run's histories are written once, front to back, into memory fresh from the kernel, and
-//! each 4 KiB page costs a fault on first touch: 14 MB took 9.1 ms on the 2026 benchmark VM,
-//! against 0.5 ms in 2 MiB pages (benches/README.md, "Tenth pass"), about the work of 10,000
-//! time steps. Where transparent huge pages are enabled only on request (`madvise`, the
-//! default of most distributions), [`history_buffer`] asks for them on Linux; on other systems
-//! it is `Vec::with_capacity`.
+//! each 4 KiB page costs a fault on first touch: 14 MB took 9.1 ms on the development machine
+//! (an AMD EPYC Zen 3 VM), against 0.5 ms in 2 MiB pages, about the work of 10,000 time steps
+//! (docs/performance-history.md). Where transparent huge pages are enabled only on request
+//! (`madvise`, the default of most distributions), [`history_buffer`] asks for them on Linux;
+//! on other systems it is `Vec::with_capacity`.
 //!
 //! The advice is best effort and stays with the address range: a kernel without transparent
 //! huge pages refuses it (the memory is then mapped as it would have been), and if the

@@ -58,7 +58,7 @@ fn paper_a_equilibrium_balances_weight_buoyancy_and_mooring_pull() {
         "pull {pull} vs linear {linear}"
     );
     // The paper's data do not balance at the design draft: weight + pull exceed the buoyancy
-    // by 36.6 MN, so the spar sinks about 2.8 m (issue 3, "Check the paper's data").
+    // by 36.6 MN, so the spar sinks about 2.8 m (docs/model.md section 9).
     assert!(x[2] < -2.7 && x[2] > -2.9, "heave {}", x[2]);
 }
 

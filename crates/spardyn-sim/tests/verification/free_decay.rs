@@ -66,7 +66,7 @@ fn undamped_decay_along_each_mode_has_the_eigen_period() {
             "{}: eigen {:.4} s, measured {measured:.4} s, error {error:.2e}",
             DOF_NAMES[dof], eigen[dof]
         );
-        // The 1 %.
+        // 1 %, the accuracy a free decay must show of the natural periods.
         assert!(error.abs() < 0.01, "{}: {error:e}", DOF_NAMES[dof]);
         // Tighter: against the scheme's own period of the linearized system, the rest is the
         // restoring's nonlinearity at these amplitudes (4e-5 in surge at 0.5 m, where the
@@ -146,8 +146,9 @@ fn heave_decay_from_the_design_position_through_the_core_run() {
     eprintln!(
         "heave from the design position: eigen {eigen:.4} s, measured {measured:.4} s, error {error:.2e}"
     );
-    // The 1 %, and tighter 1e-4: dt = 0.05 s gives an elongation of 1e-5, and the
-    // 2.8 m amplitude only a nonlinearity of the lines' vertical pull (hydrostatics linear).
+    // 1 % (the free decays' accuracy), and tighter 1e-4: dt = 0.05 s gives an elongation of
+    // 1e-5, and the 2.8 m amplitude only a nonlinearity of the lines' vertical pull
+    // (hydrostatics linear).
     assert!(error.abs() < 0.01, "{error:e}");
     assert!(error.abs() < 1e-4, "{error:e}");
     // Upright and symmetric: no other DOF moves (round-off of the 2.6e9 N balance only).

@@ -153,7 +153,8 @@ fn steady_state_matches_the_frequency_domain_solution() {
             from_rao.norm(),
             amplitude / from_rao.norm() - 1.0
         );
-        // The 1 %: on the complex amplitude and on the summary's steady-state amplitude.
+        // 1 %, the accuracy the linear case must show: on the complex amplitude and on the
+        // summary's steady-state amplitude.
         assert!(rao_error < 0.01, "{}: {rao_error:e}", DOF_NAMES[dof]);
         assert!(
             (amplitude / from_rao.norm() - 1.0).abs() < 0.01,
@@ -171,7 +172,7 @@ fn steady_state_matches_the_frequency_domain_solution() {
             measured.arg(),
             amplitude / want.norm() - 1.0,
         );
-        // The 1 %, on the complex amplitude (magnitude and phase), and tighter 1e-3:
+        // 1 % on the complex amplitude (magnitude and phase), as above, and tighter 1e-3:
         // Newmark's error at omega dt = 0.025 ((omega dt)^2 / 12 = 5e-5), the strips' (7e-5),
         // the leakage of the slow surge transient into a 96-period projection and the
         // second-order wave terms (k a = 1.3e-3 times small factors): 2e-4 measured.

@@ -1,5 +1,5 @@
 //! Verification of the coupled 6-DOF simulation against properties that hold whatever the
-//! paper says (issue 3, "Verification"): free decay at the eigen periods, the linear case
+//! paper says: free decay at the eigen periods, the linear case
 //! against the frequency-domain solution, energy conservation without damping, second-order
 //! convergence in time, still water at rest, and the symmetry of the response under the wave
 //! heading. One test binary, one module per property; every tolerance is stated beside its
