@@ -16,9 +16,8 @@ import xarray as xr
 
 from spardyn import _native
 from spardyn.cases import Case, load_case
+from spardyn.dofs import DOFS
 from spardyn.results import dataset_from_arrays
-
-DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
 
 @dataclass(frozen=True)

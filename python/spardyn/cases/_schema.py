@@ -1,0 +1,305 @@
+"""The case file's schema: tables of fields, in file order, and the validation of a table
+against it (types, ranges of single values, required and unknown keys)."""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from spardyn.cases._fields import (
+    _boolean,
+    _choice,
+    _FieldError,
+    _format_path,
+    _integer,
+    _Invalid,
+    _join,
+    _KeyPath,
+    _kind,
+    _matrix6,
+    _number,
+    _numbers,
+    _string,
+    _table_name,
+)
+
+_REQUIRED = object()  # no default: the key must be given
+_ABSENT = object()  # optional, no default: left out of ``Case.data``
+
+
+@dataclass(frozen=True)
+class _Field:
+    check: Callable[[Any], Any]
+    default: Any = _REQUIRED
+
+
+@dataclass(frozen=True)
+class _Table:
+    fields: Mapping[str, _Field | _Table | _Tables | _StringOrTable | _Tagged]
+
+
+@dataclass(frozen=True)
+class _Tables:
+    """An array of tables with at least ``min_length`` entries."""
+
+    table: _Table
+    min_length: int = 1
+
+
+@dataclass(frozen=True)
+class _StringOrTable:
+    """One of a few strings, or a table (``spar.inertia``)."""
+
+    strings: tuple[str, ...]
+    table: _Table
+    default: Any = _REQUIRED
+
+
+@dataclass(frozen=True)
+class _Tagged:
+    """A table whose keys depend on its ``tag`` key (``[waves]`` by ``kind``)."""
+
+    tag: str
+    default: str
+    variants: Mapping[str, _Table] = field(default_factory=dict)
+
+
+_positive = _number(gt=0.0)
+_nonnegative = _number(ge=0.0)
+_finite = _number()
+
+_SECTION = _Table(
+    {
+        "length": _Field(_positive),
+        "diameter": _Field(_positive, _ABSENT),
+        "bottom_diameter": _Field(_positive, _ABSENT),
+        "top_diameter": _Field(_positive, _ABSENT),
+        "drag_coefficient": _Field(_nonnegative, _ABSENT),
+        "inertia_coefficient": _Field(_number(ge=1.0), _ABSENT),
+    }
+)
+
+_SEGMENT = _Table(
+    {
+        "name": _Field(_string(nonempty=True)),
+        "length": _Field(_positive, _ABSENT),
+        "weight_per_length": _Field(_positive),
+        "diameter": _Field(_positive),
+        "effective_area": _Field(_positive, _ABSENT),
+        "axial_stiffness": _Field(_positive, _ABSENT),
+        "maximum_tension": _Field(_positive, _ABSENT),
+    }
+)
+
+_ZEROS6 = [[0.0] * 6 for _ in range(6)]
+
+# Wave kinds: each is a table of its own keys besides ``kind``. Adding a kind is adding an entry
+# here (and teaching the core to read it).
+def _irregular(spectrum: Mapping[str, _Field]) -> _Table:
+    """The keys of an irregular kind: its spectrum's, then the discretization's."""
+    return _Table(
+        {
+            **spectrum,
+            "heading": _Field(_finite, 0.0),
+            "seed": _Field(_integer(ge=0, le=2**64 - 1), 0),
+            "component_count": _Field(_integer(ge=1, le=100000), 200),
+            "discretization": _Field(_choice("equal_frequency", "equal_energy"), "equal_frequency"),
+            "frequency_min": _Field(_nonnegative, _ABSENT),
+            "frequency_max": _Field(_positive, _ABSENT),
+            "spreading_exponent": _Field(_positive, _ABSENT),
+            "direction_count": _Field(_integer(ge=1, le=360), 1),
+        }
+    )
+
+
+_PARAMETRIC = {"significant_height": _Field(_positive), "peak_period": _Field(_positive)}
+
+_WAVE_KINDS = {
+    "regular": _Table(
+        {
+            "height": _Field(_nonnegative),
+            "period": _Field(_positive),
+            "heading": _Field(_finite, 0.0),
+        }
+    ),
+    "jonswap": _irregular({**_PARAMETRIC, "gamma": _Field(_number(ge=1.0, le=100.0), 3.3)}),
+    "pierson_moskowitz": _irregular(_PARAMETRIC),
+    "table": _irregular(
+        {
+            "frequencies": _Field(_numbers(_nonnegative, min_length=2, what="an array of at least two frequencies")),
+            "densities": _Field(_numbers(_nonnegative, min_length=2, what="an array of at least two densities")),
+        }
+    ),
+}
+
+_SCHEMA = _Table(
+    {
+        "name": _Field(_string(nonempty=True)),
+        "description": _Field(_string(), ""),
+        "site": _Table(
+            {
+                "water_depth": _Field(_positive),
+                "water_density": _Field(_positive, 1025.0),
+                "gravity": _Field(_positive, 9.81),
+            }
+        ),
+        "spar": _Table(
+            {
+                "weight": _Field(_positive),
+                "draft": _Field(_positive),
+                "cg_above_keel": _Field(_positive),
+                "inertia": _StringOrTable(
+                    ("solid_cylinder",),
+                    _Table({"roll": _Field(_positive), "pitch": _Field(_positive), "yaw": _Field(_positive)}),
+                    "solid_cylinder",
+                ),
+                "imbalance": _Field(_choice("sink", "ballast"), "sink"),
+                "additional_stiffness": _Field(_matrix6, _ZEROS6),
+                "additional_damping": _Field(_matrix6, _ZEROS6),
+                "sections": _Tables(_SECTION),
+            }
+        ),
+        "mooring": _Table(
+            {
+                "initial_horizontal_force": _Field(_positive),
+                "fairlead_angle": _Field(_number(gt=0.0, lt=90.0)),
+                "fairlead_angle_from": _Field(_choice("horizontal", "vertical"), "horizontal"),
+                "headings": _Field(_numbers(_finite, min_length=1, what="a non-empty array of numbers")),
+                "fairlead_radius": _Field(_nonnegative),
+                "fairlead_above_cg": _Field(_finite),
+                "youngs_modulus": _Field(_positive, 2.0e11),
+                "maximum_strain": _Field(_number(gt=0.0, le=0.2), 0.02),
+                "model": _Field(_choice("exact", "paper"), "exact"),
+                "stretch": _Field(_choice("exact", "paper"), "exact"),
+                "evaluation": _Field(_choice("table", "solve"), "table"),
+                "table_spacing": _Field(_number(gt=0.0, le=100.0), 0.5),
+                "table_tolerance": _Field(_number(gt=0.0, le=1.0), 1e-6),
+                "segments": _Tables(_SEGMENT),
+            }
+        ),
+        "hydrodynamics": _Table(
+            {
+                "drag_coefficient": _Field(_nonnegative, 1.0),
+                "inertia_coefficient": _Field(_number(ge=1.0), 2.0),
+                "stretching": _Field(_choice("wheeler", "none", "extrapolation"), "wheeler"),
+                "heave_added_mass": _Field(_choice("keel_disk", "none", "lateral"), "keel_disk"),
+                "strip_count": _Field(_integer(ge=1, le=10000), 22),
+            }
+        ),
+        "waves": _Tagged("kind", "regular", _WAVE_KINDS),
+        "current": _Table(
+            {
+                "speed": _Field(_nonnegative, 0.0),
+                "heading": _Field(_finite, 0.0),
+                "profile": _Field(_choice("uniform", "power_law"), "uniform"),
+                "exponent": _Field(_positive, 1.0 / 7.0),
+            }
+        ),
+        "damping": _Table(
+            {
+                "ratio": _Field(_number(ge=0.0, lt=1.0), 0.05),
+                "form": _Field(_choice("modal", "rayleigh"), "modal"),
+                "rayleigh_periods": _Field(
+                    _numbers(_positive, length=2, what="an array [T1, T2] of two periods"), _ABSENT
+                ),
+            }
+        ),
+        "stiffness": _Table({"coupled": _Field(_boolean, True)}),
+        "simulation": _Table(
+            {
+                "time_step": _Field(_positive),
+                "duration": _Field(_positive),
+                "start": _Field(_choice("ramp", "abrupt"), "ramp"),
+                "ramp_duration": _Field(_nonnegative, 400.0),
+                "tolerance": _Field(_number(gt=0.0, le=0.1), 1.0e-4),
+                "maximum_iterations": _Field(_integer(ge=1, le=10_000), 30),
+                "iteration": _Field(_choice("newton", "paper"), "newton"),
+                "tangent_interval": _Field(_integer(ge=1, le=10_000_000), 20),
+                "initial_position": _Field(_choice("equilibrium", "design"), "equilibrium"),
+                "output_window": _Field(
+                    _numbers(_nonnegative, length=2, what="an array [t0, t1] of two times"), _ABSENT
+                ),
+            }
+        ),
+    }
+)
+
+
+def schema_keys() -> list[str]:
+    """Every key a case file may have, as dotted names in file order; keys of an array of
+    tables are written ``spar.sections[].length``, of each wave kind ``waves.height``."""
+
+    def walk(node: Any, prefix: str) -> list[str]:
+        if isinstance(node, _Tables):
+            return walk(node.table, f"{prefix}[]")
+        if isinstance(node, _StringOrTable):
+            return [prefix, *walk(node.table, prefix)]
+        if isinstance(node, _Tagged):
+            keys = [f"{prefix}.{node.tag}"]
+            for variant in node.variants.values():
+                keys += [key for key in walk(variant, prefix) if key not in keys]
+            return keys
+        if isinstance(node, _Table):
+            keys = []
+            for key, child in node.fields.items():
+                keys += walk(child, f"{prefix}.{key}" if prefix else key)
+            return keys
+        return [prefix]
+
+    return ["extends", *walk(_SCHEMA, "")]
+
+
+def _validate_table(spec: _Table, raw: Any, path: _KeyPath) -> dict[str, Any]:
+    if not isinstance(raw, Mapping):
+        raise _FieldError(path, f"must be a table, got {_kind(raw)}")
+    for key in raw:
+        if key not in spec.fields:
+            valid = ", ".join(spec.fields)
+            raise _FieldError(_join(path, key), f"unknown key; valid keys of {_table_name(path)}: {valid}")
+    out: dict[str, Any] = {}
+    for key, node in spec.fields.items():
+        here = _join(path, key)
+        if key in raw:
+            out[key] = _validate_node(node, raw[key], here)
+        elif isinstance(node, (_Table, _Tagged)):
+            out[key] = _validate_node(node, {}, here)  # a missing table: its defaults, if it has them
+        elif isinstance(node, _Tables) or node.default is _REQUIRED:
+            raise _FieldError(here, "required key missing")
+        elif node.default is not _ABSENT:
+            out[key] = copy.deepcopy(node.default)
+    return out
+
+
+def _validate_node(node: Any, value: Any, path: _KeyPath) -> Any:
+    if isinstance(node, _Table):
+        return _validate_table(node, value, path)
+    if isinstance(node, _Tables):
+        if isinstance(value, Mapping) or not isinstance(value, (list, tuple)):
+            raise _FieldError(path, f"must be an array of tables ([[{_format_path(path)}]]), got {_kind(value)}")
+        if len(value) < node.min_length:
+            raise _FieldError(path, f"needs at least {node.min_length} entry, got {len(value)}")
+        return [_validate_table(node.table, item, _join(path, index)) for index, item in enumerate(value)]
+    if isinstance(node, _StringOrTable):
+        if isinstance(value, Mapping):
+            return _validate_table(node.table, value, path)
+        if isinstance(value, str) and value in node.strings:
+            return value
+        options = ", ".join(f'"{option}"' for option in node.strings)
+        keys = ", ".join(node.table.fields)
+        raise _FieldError(path, f"must be {options} or a table {{{keys}}}, got {_kind(value)}")
+    if isinstance(node, _Tagged):
+        if not isinstance(value, Mapping):
+            raise _FieldError(path, f"must be a table, got {_kind(value)}")
+        tag_path = _join(path, node.tag)
+        try:
+            kind = _choice(*node.variants)(value.get(node.tag, node.default))
+        except _Invalid as error:
+            raise _FieldError(tag_path, error.reason) from None
+        variant = _Table({node.tag: _Field(_choice(*node.variants), node.default), **node.variants[kind].fields})
+        return _validate_table(variant, value, path)
+    try:
+        return node.check(value)
+    except _Invalid as error:
+        raise _FieldError((*path, *error.at), error.reason) from None
