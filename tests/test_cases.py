@@ -531,7 +531,11 @@ def test_a_case_without_name_needs_one_from_a_dict() -> None:
         (["waves.height=inf"], "waves.height", "must be a finite number, got inf"),
         (["waves.height=true"], "waves.height", "got the boolean true"),
         (["extends=paper-B"], "extends", "cannot be overridden"),
-        (["simulation.duration=1800"], "simulation.output_window", "must end by simulation.duration = 1800.0"),
+        (
+                ["simulation.output_window=[2400.0, 3600.0]", "simulation.duration=1800"],
+                "simulation.output_window",
+                "must end by simulation.duration = 1800.0",
+            ),
     ],
 )
 def test_bad_overrides_name_the_field(overrides: Any, field: str, reason: str) -> None:
@@ -603,14 +607,15 @@ def test_extends_errors_blame_the_right_file(tmp_path: Path) -> None:
 def test_checks_across_fields_blame_the_last_setter_and_say_where_each_came_from(tmp_path: Path) -> None:
     # The window comes from paper-A, the duration that breaks it from the child: the child is
     # blamed (a grandchild that touches neither leaves the blame with the child).
-    (tmp_path / "child.toml").write_text('extends = "paper-A"\n[simulation]\nduration = 100.0\nramp_duration = 10.0\n')
+    (tmp_path / "windowed.toml").write_text('extends = "paper-A"\n[simulation]\noutput_window = [2400.0, 3600.0]\n')
+    (tmp_path / "child.toml").write_text('extends = "windowed.toml"\n[simulation]\nduration = 100.0\n')
     (tmp_path / "grandchild.toml").write_text('extends = "child.toml"\n[waves]\nheight = 3.0\n')
     child = str(tmp_path / "child.toml")
     for name in ("child.toml", "grandchild.toml"):
         error = case_error(lambda: load_case(tmp_path / name))
         assert (error.file, error.field) == (child, "simulation.output_window")
         assert error.reason.endswith(
-            f"(simulation.output_window set in shipped:paper-A; simulation.duration set in {child})"
+            f"(simulation.output_window set in {tmp_path / 'windowed.toml'}; simulation.duration set in {child})"
         )
     # An override against the file: the loaded file is named, and which value the override set.
     error = case_error(lambda: load_case("paper-A", ["simulation.time_step=4000"]))
@@ -623,27 +628,26 @@ def test_checks_across_fields_blame_the_last_setter_and_say_where_each_came_from
     assert error.reason.endswith("(spar.draft set in shipped:paper-A; spar.sections set by an override)")
     # A key an override unset (None, back to its default) is said to be so, not "set".
     error = case_error(
-        lambda: load_case(
-            "paper-A",
-            {"simulation.duration": 300.0, "simulation.output_window": [200.0, 300.0], "simulation.ramp_duration": None},
-        )
+        lambda: load_case("paper-jonswap", {"waves.spreading_exponent": 2.0, "waves.direction_count": None})
     )
-    assert error.field == "simulation.ramp_duration"
-    assert error.reason.endswith("(simulation.ramp_duration unset by an override; simulation.duration set by an override)")
+    assert error.field == "waves.direction_count"
+    assert error.reason.endswith(
+        "(waves.direction_count unset by an override; waves.spreading_exponent set by an override)"
+    )
     # A required key of an array entry unset by an override: the override, not the file.
     (tmp_path / "plain.toml").write_text('extends = "paper-A"\n')
     error = case_error(lambda: load_case(tmp_path / "plain.toml", {"mooring.segments[1].length": None}))
     assert (error.file, error.field) == (str(tmp_path / "plain.toml"), "mooring.segments[1].length")
     assert error.reason.endswith("(unset by an override)")
     # A default against a value given, and both given in one file (no notes).
-    text = PAPER_A.to_toml().replace("duration = 3600.0", "duration = 100.0")
-    text = text.replace("output_window = [2400.0, 3600.0]", "output_window = [0.0, 100.0]")
-    (tmp_path / "own.toml").write_text(text.replace("ramp_duration = 400.0\n", ""))
+    spread = load_case("paper-jonswap").to_toml().replace("direction_count = 1\n", "spreading_exponent = 2.0\n")
+    (tmp_path / "own.toml").write_text(spread)
+    text = PAPER_A.to_toml().replace("duration = 3600.0", "duration = 100.0\nramp_duration = 400.0")
     (tmp_path / "both.toml").write_text(text)
     own = str(tmp_path / "own.toml")
     error = case_error(lambda: load_case(own))
-    assert (error.file, error.field) == (own, "simulation.ramp_duration")
-    assert error.reason.endswith(f"(simulation.ramp_duration is the default; simulation.duration set in {own})")
+    assert (error.file, error.field) == (own, "waves.direction_count")
+    assert error.reason.endswith(f"(waves.direction_count is the default; waves.spreading_exponent set in {own})")
     error = case_error(lambda: load_case(tmp_path / "both.toml"))
     assert (error.file, error.field) == (str(tmp_path / "both.toml"), "simulation.ramp_duration")
     assert error.reason == "must be at most simulation.duration = 100.0 s, got 400.0"

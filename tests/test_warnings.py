@@ -84,7 +84,7 @@ def test_a_warning_is_blamed_on_whoever_made_the_input_doubtful(tmp_path: Path) 
 def test_a_derived_window_comes_from_where_the_duration_does(tmp_path: Path) -> None:
     # No output_window anywhere: the last third of a 500 s run starts inside the 400 s ramp,
     # and the file that shortened the run is the one named.
-    text = load_case("paper-A", {"simulation.output_window": None}).to_toml()
+    text = load_case("paper-A", {"simulation.ramp_duration": 400.0}).to_toml()
     assert "output_window" not in text
     (tmp_path / "parent.toml").write_text(text)
     (tmp_path / "short.toml").write_text('extends = "parent.toml"\n[simulation]\nduration = 500.0\n')

@@ -234,7 +234,9 @@ fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
     if t1 > s.duration {
         return Err(bad("output_window", t1, "must end by simulation.duration"));
     }
-    if t1 - t0 < s.time_step {
+    // Within the rounding the summary allows at the window's ends, so that [59.95, 60] spans
+    // a step of 0.05 s.
+    if t1 - t0 < s.time_step - 1e-9 * t1.abs().max(1.0) {
         return Err(bad(
             "output_window",
             t1 - t0,

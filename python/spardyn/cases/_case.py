@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import copy
+import os
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any, TypeVar
 
 from spardyn._format import toml_dumps
-from spardyn.cases._checks import _cross_check
-from spardyn.cases._fields import _FieldError, _format_path, _KeyPath
+from spardyn.cases._checks import _cross_check, default_ramp_duration
+from spardyn.cases._fields import _FieldError, _format_path, _KeyPath, _kind
 from spardyn.cases._reading import (
     _OVERRIDE,
     _UNSET,
@@ -21,6 +22,7 @@ from spardyn.cases._reading import (
     _read,
     _record,
     _resolve,
+    _too_deep,
 )
 from spardyn.cases._schema import _SCHEMA, _validate_node
 from spardyn.errors import CaseError, CaseWarning, InputError
@@ -53,6 +55,11 @@ class Case:
     def __init__(
         self, table: Mapping[str, Any], source: str = "<dict>", overrides: Sequence[str] | Mapping[str, Any] = ()
     ) -> None:
+        if not isinstance(table, Mapping):
+            raise InputError(f"Case: the table must be a mapping of the case's keys, got {_kind(table)}")
+        too_deep = _too_deep(table)
+        if too_deep:
+            raise CaseError(source, "", f"not a case: {too_deep}")
         raw, provenance = _resolve(copy.deepcopy(dict(table)), source, Path.cwd(), (source,))
         self._set(raw, provenance, source, overrides, default_name=None)
 
@@ -151,8 +158,9 @@ class Case:
         each segment's ``axial_stiffness`` explicit (``youngs_modulus * effective_area`` when not
         given) and its optional keys present as ``None`` when absent (the first segment's
         ``length`` is ``None`` when it is derived from the initial configuration);
-        ``damping.rayleigh_periods`` ``None`` when absent; ``simulation.output_window`` a
-        2-list (the last third of the duration when absent). Angles stay in degrees.
+        ``damping.rayleigh_periods`` ``None`` when absent; ``simulation.ramp_duration``
+        400 s, or a third of the duration when that is shorter, when absent;
+        ``simulation.output_window`` a 2-list (the last third of the duration when absent). Angles stay in degrees.
         """
         data = copy.deepcopy(self.data)
         hydrodynamics = data["hydrodynamics"]
@@ -181,6 +189,7 @@ class Case:
         data["damping"].setdefault("rayleigh_periods", None)
         simulation = data["simulation"]
         duration = simulation["duration"]
+        simulation.setdefault("ramp_duration", default_ramp_duration(duration))
         simulation.setdefault("output_window", [duration * 2.0 / 3.0, duration])
         return data
 
@@ -265,7 +274,10 @@ def _origin(provenance: Mapping[_KeyPath, str], path: _KeyPath) -> tuple[int, st
 
 
 # Defaults derived from another key (Case.native): such a value comes from where that key does.
-_DERIVED: dict[_KeyPath, _KeyPath] = {("simulation", "output_window"): ("simulation", "duration")}
+_DERIVED: dict[_KeyPath, _KeyPath] = {
+    ("simulation", "output_window"): ("simulation", "duration"),
+    ("simulation", "ramp_duration"): ("simulation", "duration"),
+}
 
 
 def _case_error(error: _FieldError, provenance: Mapping[_KeyPath, str], source: str) -> CaseError:
@@ -310,5 +322,7 @@ def load_case(name_or_path: str | Path, overrides: Sequence[str] | Mapping[str, 
 
     Raises :class:`~spardyn.errors.CaseError` naming the file, the field and the reason.
     """
+    if not isinstance(name_or_path, (str, os.PathLike)):
+        raise InputError(f"load_case: the case must be a shipped case name or a path, got {_kind(name_or_path)}")
     file = _read(name_or_path, None, None)
     return Case._build(file, overrides, default_name=file.stem)

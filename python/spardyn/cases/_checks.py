@@ -151,6 +151,22 @@ def _check_damping(data: Mapping[str, Any]) -> None:
             )
 
 
+# The ramp when a case gives none: about two surge periods of a deep-water spar, and never more
+# than a third of the run, so that the default output window (the last third) starts after it.
+DEFAULT_RAMP_SECONDS = 400.0
+
+
+def default_ramp_duration(duration: float) -> float:
+    """``simulation.ramp_duration``'s default (s): 400 s, or a third of ``duration`` if shorter."""
+    return min(DEFAULT_RAMP_SECONDS, duration / 3.0)
+
+
+def window_slack(end: float) -> float:
+    """The rounding a window's length may carry (s): the core takes a sample as inside the window
+    within ``1e-9 max(|t1|, 1)`` of its ends, so ``[59.95, 60]`` spans a step of 0.05 s."""
+    return 1e-9 * max(abs(end), 1.0)
+
+
 def _check_simulation(data: Mapping[str, Any]) -> None:
     simulation = data["simulation"]
     step, duration = simulation["time_step"], simulation["duration"]
@@ -160,10 +176,11 @@ def _check_simulation(data: Mapping[str, Any]) -> None:
             f"must be less than simulation.duration = {duration!r} s, got {step!r}",
             involves=[("simulation", "duration")],
         )
-    if not simulation["ramp_duration"] <= duration:
+    ramp = simulation.get("ramp_duration", default_ramp_duration(duration))
+    if not ramp <= duration:
         raise _FieldError(
             ("simulation", "ramp_duration"),
-            f"must be at most simulation.duration = {duration!r} s, got {simulation['ramp_duration']!r}",
+            f"must be at most simulation.duration = {duration!r} s, got {ramp!r}",
             involves=[("simulation", "duration")],
         )
     if "output_window" in simulation:
@@ -178,7 +195,7 @@ def _check_simulation(data: Mapping[str, Any]) -> None:
                 f"must end by simulation.duration = {duration!r} s, got [{start!r}, {end!r}]",
                 involves=[("simulation", "duration")],
             )
-        if end - start < step:
+        if end - start < step - window_slack(end):
             raise _FieldError(
                 ("simulation", "output_window"),
                 f"must span at least one time step (simulation.time_step = {step!r} s), got [{start!r}, {end!r}]",

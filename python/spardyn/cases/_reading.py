@@ -6,6 +6,7 @@ from __future__ import annotations
 import copy
 import os
 import re
+import stat
 import tomllib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -14,12 +15,18 @@ from importlib.resources.abc import Traversable
 from pathlib import Path
 from typing import Any
 
-from spardyn.cases._fields import _format_path, _KeyPath, _kind
-from spardyn.errors import CaseError
+from spardyn.cases._fields import _format_path, _Invalid, _KeyPath, _kind
+from spardyn.errors import CaseError, InputError
 
 _KEY = r"[A-Za-z0-9_-]+"
 _PATH = re.compile(rf"{_KEY}(?:\[\d+\])*(?:\.{_KEY}(?:\[\d+\])*)*")
 _OVERRIDE = "override"  # provenance of a value set by an override
+# A case file is a few kilobytes (a spectrum table some hundreds): anything larger is not one, and
+# reading it whole (``extends = "/dev/zero"``) would exhaust the memory.
+MAXIMUM_FILE_BYTES = 16 * 1024 * 1024
+# Deeper arrays or tables than any case key has (a 6x6 matrix is two levels): the parser and the
+# checks recurse, and thousands of levels would exhaust the interpreter's stack.
+MAXIMUM_NESTING = 32
 _UNSET = "unset"  # provenance of a key an override removed (``None``: back to its default)
 
 
@@ -34,12 +41,36 @@ def _parse_path(text: str) -> _KeyPath | None:
     return tuple(path)
 
 
+def nesting_depth(value: Any) -> int:
+    """How many arrays and tables ``value`` has inside each other (a number: 0), found without
+    recursion, so that any depth can be measured."""
+    deepest, pending = 0, [(value, 0)]
+    while pending:
+        item, depth = pending.pop()
+        deepest = max(deepest, depth)
+        if isinstance(item, Mapping):
+            pending.extend((child, depth + 1) for child in item.values())
+        elif isinstance(item, (list, tuple)):
+            pending.extend((child, depth + 1) for child in item)
+    return deepest
+
+
+def _too_deep(value: Any) -> str | None:
+    depth = nesting_depth(value)
+    if depth > MAXIMUM_NESTING:
+        return f"arrays or tables nested {depth} levels deep, more than the {MAXIMUM_NESTING} a case may have"
+    return None
+
+
 def _parse_value(text: str) -> Any:
-    """A TOML value (``5``, ``false``, ``[0, 120]``, ``"x"``), or else the text itself."""
+    """A TOML value (``5``, ``false``, ``[0, 120]``, ``"x"``), or else the text itself; a value
+    nested too deeply to parse is an :class:`_Invalid`."""
     try:
         return tomllib.loads(f"value = {text}")["value"]
     except tomllib.TOMLDecodeError:
         return text
+    except RecursionError:
+        raise _Invalid(f"arrays or tables nested more than the {MAXIMUM_NESTING} levels a case may have") from None
 
 
 def parse_override(text: str) -> tuple[str, Any]:
@@ -53,12 +84,20 @@ def parse_override(text: str) -> tuple[str, Any]:
     path = path.strip()
     if _parse_path(path) is None:
         raise CaseError(_OVERRIDE, path, "is not a dotted path like waves.height or mooring.segments[1].length")
-    return path, _parse_value(value.strip())
+    try:
+        return path, _parse_value(value.strip())
+    except _Invalid as error:
+        raise CaseError(_OVERRIDE, path, error.reason) from None
 
 
 def _overrides(overrides: Sequence[str] | Mapping[str, Any] | str) -> list[tuple[_KeyPath, Any]]:
     if isinstance(overrides, str):
         overrides = [overrides]
+    if not isinstance(overrides, (Mapping, list, tuple)):
+        raise InputError(
+            "overrides must be DOTTED.PATH=VALUE strings or a mapping {dotted.path: value}, "
+            f"got {_kind(overrides)}"
+        )
     items = list(overrides.items()) if isinstance(overrides, Mapping) else [parse_override(text) for text in overrides]
     out = []
     for dotted, value in items:
@@ -69,6 +108,9 @@ def _overrides(overrides: Sequence[str] | Mapping[str, Any] | str) -> list[tuple
             )
         if path[0] == "extends":
             raise CaseError(_OVERRIDE, dotted, "cannot be overridden: load the other case instead")
+        too_deep = _too_deep(value)
+        if too_deep:
+            raise CaseError(_OVERRIDE, dotted, too_deep)
         out.append((path, value))
     return out
 
@@ -138,12 +180,24 @@ def _read(name_or_path: str | Path, base: Traversable | Path | None, referrer: t
     path = Path(name_or_path)
     if base is not None and not path.is_absolute():
         path = Path(os.path.normpath(Path(str(base.joinpath(str(path))))))
+
+    def refused(reason: str) -> CaseError:
+        return CaseError(*referrer, f"{reason}: {path}") if referrer else CaseError(str(path), "", reason)
+
     try:
-        text = path.read_text(encoding="utf-8")
+        # Only a regular file: a FIFO would block the read, a device never end it.
+        status = path.stat()
+        if not stat.S_ISREG(status.st_mode):
+            raise refused("not a regular file")
+        if status.st_size > MAXIMUM_FILE_BYTES:
+            raise refused(f"{status.st_size} bytes, more than the {MAXIMUM_FILE_BYTES} a case file may have")
+        with path.open("rb") as stream:
+            data = stream.read(MAXIMUM_FILE_BYTES + 1)
+        if len(data) > MAXIMUM_FILE_BYTES:
+            raise refused(f"more than the {MAXIMUM_FILE_BYTES} bytes a case file may have")
+        text = data.decode("utf-8")
     except FileNotFoundError:
-        if referrer:
-            raise CaseError(*referrer, f"no such file: {path}") from None
-        raise CaseError(str(path), "", "no such file") from None
+        raise refused("no such file") from None
     except UnicodeDecodeError:
         raise CaseError(str(path), "", "not UTF-8 text") from None
     except OSError as error:
@@ -153,9 +207,15 @@ def _read(name_or_path: str | Path, base: Traversable | Path | None, referrer: t
 
 def _parse_toml(file: _File) -> dict[str, Any]:
     try:
-        return tomllib.loads(file.text)
+        table = tomllib.loads(file.text)
     except tomllib.TOMLDecodeError as error:
         raise CaseError(file.source, "", f"not valid TOML: {error}") from None
+    except RecursionError:
+        table = None
+    too_deep = _too_deep(table) if table is not None else f"nested more than the {MAXIMUM_NESTING} levels a case may have"
+    if too_deep:
+        raise CaseError(file.source, "", f"not a case: {too_deep}")
+    return table
 
 
 def _leaves(table: Mapping[str, Any], path: _KeyPath = ()) -> list[_KeyPath]:

@@ -212,7 +212,7 @@ _SCHEMA = _Table(
                 "time_step": _Field(_positive),
                 "duration": _Field(_positive),
                 "start": _Field(_choice("ramp", "abrupt"), "ramp"),
-                "ramp_duration": _Field(_nonnegative, 400.0),
+                "ramp_duration": _Field(_nonnegative, _ABSENT),
                 "tolerance": _Field(_number(gt=0.0, le=0.1), 1.0e-4),
                 "maximum_iterations": _Field(_integer(ge=1, le=10_000), 30),
                 "iteration": _Field(_choice("newton", "paper"), "newton"),
