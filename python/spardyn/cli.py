@@ -7,8 +7,9 @@
     spardyn periods [--json]
     spardyn reproduce [--out DIR] [--json] [--quick]
     spardyn sweep SPEC.toml [--threads N] [--dask ADDRESS] [--out FILE.nc] [--json]
+    spardyn import moordyn FILE.dat [--out CASE.toml]
 
-Every command takes ``--case`` (a shipped case name or a TOML file, default ``paper-A``) and
+Every command but ``import`` takes ``--case`` (a shipped case name or a TOML file, default ``paper-A``) and
 repeatable ``--set`` overrides. A bad case or a failed solve prints ``spardyn: error: ...`` and
 exits with status 2.
 """
@@ -39,7 +40,7 @@ from spardyn.spectra import DRAG_MODELS
 __all__ = ["build_parser", "main", "parse_args", "parse_excursions", "progress_callback"]
 
 DEFAULT_CASE = "paper-A"
-COMMANDS = ("run", "mooring", "periods", "reproduce", "sweep")
+COMMANDS = ("run", "mooring", "periods", "reproduce", "sweep", "import")
 _MAXIMUM_POINTS = 1_000_001
 
 
@@ -144,6 +145,19 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--out", type=Path, metavar="FILE.nc", help="write the sweep's dataset here")
     sweep.add_argument("--json", action="store_true", help="print the sweep's summary as one JSON object")
     sweep.set_defaults(handler=_dispatch("spardyn.sweeps"))
+
+    imports = commands.add_parser("import", help="turn another program's input file into case tables")
+    formats = imports.add_subparsers(dest="format", metavar="FORMAT", required=True)
+    moordyn = formats.add_parser("moordyn", help="a MoorDyn input file's lines as [mooring] (docs/moordyn.md)")
+    moordyn.add_argument("file", type=Path, metavar="FILE.dat", help="the MoorDyn input file (v2; v1 tolerated)")
+    moordyn.add_argument("--out", type=Path, metavar="CASE.toml", help="write the table here (default: stdout)")
+    for flag, unit, default in (
+        ("--water-density", "kg/m^3", "the file's OPTIONS rho, else 1025"),
+        ("--gravity", "m/s^2", "the file's OPTIONS g, else 9.80665"),
+        ("--water-depth", "m", "the file's OPTIONS WtrDpth, else the deepest fixed point's"),
+    ):
+        moordyn.add_argument(flag, type=_positive_float, metavar=unit, help=f"default: {default}")
+    moordyn.set_defaults(handler=_dispatch("spardyn.moordyn"))
     return parser
 
 
@@ -154,6 +168,16 @@ def _positive_int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
+    return value
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (math.isfinite(value) and value > 0.0):
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text}")
     return value
 
 
