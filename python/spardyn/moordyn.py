@@ -38,7 +38,15 @@ from typing import Any
 from spardyn._format import toml_dumps
 from spardyn.errors import SpardynError
 
-__all__ = ["DEFAULT_GRAVITY", "DEFAULT_WATER_DENSITY", "MoorDynError", "MoorDynImport", "main", "parse_moordyn", "read_moordyn"]
+__all__ = [
+    "DEFAULT_GRAVITY",
+    "DEFAULT_WATER_DENSITY",
+    "MoorDynError",
+    "MoorDynImport",
+    "main",
+    "parse_moordyn",
+    "read_moordyn",
+]
 
 DEFAULT_WATER_DENSITY = 1025.0  # kg/m^3, MoorDyn's rho default
 DEFAULT_GRAVITY = 9.80665  # m/s^2, standard gravity (OpenFAST's; MoorDyn-C's own default is 9.81)
@@ -202,16 +210,22 @@ def _line_types(section: _Section, source: str) -> dict[str, _LineType]:
         count = len(row.tokens)
         if count < 4 or count > 4 + len(_V2_TYPE_EXTRAS):
             raise MoorDynError(
-                source, row.line, f"LINE TYPES: expected Name Diam MassDen EA and up to 9 more columns, got {count} values"
+                source,
+                row.line,
+                f"LINE TYPES: expected Name Diam MassDen EA and up to 9 more columns, got {count} values",
             )
         name, diameter, mass, stiffness = row.tokens[:4]
         if name in types:
-            raise MoorDynError(source, row.line, f"LINE TYPES: duplicate type {name!r} (first at line {types[name].line})")
+            raise MoorDynError(
+                source, row.line, f"LINE TYPES: duplicate type {name!r} (first at line {types[name].line})"
+            )
         stiffnesses = stiffness.split("|")
         extras = _V1_TYPE_EXTRAS if count == 4 + len(_V1_TYPE_EXTRAS) else _V2_TYPE_EXTRAS
         dropped = _nonzero(extras, row.tokens[4:])
         if len(stiffnesses) > 1:
-            dropped.insert(0, f"EA = {stiffness} (the static EA {stiffnesses[0]} is taken; the dynamic part is dropped)")
+            dropped.insert(
+                0, f"EA = {stiffness} (the static EA {stiffnesses[0]} is taken; the dynamic part is dropped)"
+            )
         types[name] = _LineType(
             name,
             _positive(diameter, source, row, f"LINE TYPES {name}: Diam (m)"),
@@ -231,8 +245,8 @@ _VESSEL = ("VESSEL", "VES", "COUPLED", "CPLD")
 _FREE = ("FREE", "CONNECT", "CON", "POINT")
 _BODY = re.compile(r"BODY(\d+)")
 _TURBINE = re.compile(r"TURBINE(\d+)")
-_V2_POINT_EXTRAS = ("CdA", "Ca")
-_V1_POINT_EXTRAS = ("FX", "FY", "FZ", "CdA", "CA")
+_V2_POINT_EXTRAS: tuple[str, ...] = ("CdA", "Ca")
+_V1_POINT_EXTRAS: tuple[str, ...] = ("FX", "FY", "FZ", "CdA", "CA")
 
 
 @dataclass(frozen=True)
@@ -254,7 +268,7 @@ def _points(section: _Section, source: str) -> dict[int, _Point]:
         count = len(row.tokens)
         if count == 7 + len(_V1_POINT_EXTRAS):
             extras = _V1_POINT_EXTRAS
-        elif 7 <= count <= 7 + len(_V2_POINT_EXTRAS):
+        elif count == 7 + len(_V2_POINT_EXTRAS):
             extras = _V2_POINT_EXTRAS
         else:
             raise MoorDynError(
@@ -286,11 +300,15 @@ def _points(section: _Section, source: str) -> dict[int, _Point]:
                 f"POINTS {number}: unknown attachment {attachment!r} (expected Fixed, Vessel or Coupled, Free or "
                 f"Connect, Body#, Turbine#)",
             )
-        x, y, z = (_number(token, source, row, f"POINTS {number}: {axis} (m)") for token, axis in zip(row.tokens[2:5], "XYZ"))
+        x, y, z = (
+            _number(token, source, row, f"POINTS {number}: {axis} (m)") for token, axis in zip(row.tokens[2:5], "XYZ")
+        )
         mass = _number(row.tokens[5], source, row, f"POINTS {number}: Mass (kg)")
         volume = _number(row.tokens[6], source, row, f"POINTS {number}: Volume (m^3)")
         if mass < 0.0 or volume < 0.0:
-            raise MoorDynError(source, row.line, f"POINTS {number}: Mass and Volume must be >= 0, got {mass:g} and {volume:g}")
+            raise MoorDynError(
+                source, row.line, f"POINTS {number}: Mass and Volume must be >= 0, got {mass:g} and {volume:g}"
+            )
         dropped = _nonzero(extras, row.tokens[7:])
         points[number] = _Point(number, attachment, kind, body, (x, y, z), mass, volume, row.line, tuple(dropped))
     return points
@@ -321,8 +339,14 @@ def _lines(section: _Section, source: str, types: Mapping[str, _LineType], point
     seen: dict[int, int] = {}
     for row in section.rows:
         if len(row.tokens) not in (6, 7):
-            columns = "Line LineType UnstrLen NumSegs NodeAnch NodeFair" if v1 else "ID LineType AttachA AttachB UnstrLen NumSegs"
-            raise MoorDynError(source, row.line, f"LINES: expected {columns} and the outputs, got {len(row.tokens)} values")
+            columns = (
+                "Line LineType UnstrLen NumSegs NodeAnch NodeFair"
+                if v1
+                else "ID LineType AttachA AttachB UnstrLen NumSegs"
+            )
+            raise MoorDynError(
+                source, row.line, f"LINES: expected {columns} and the outputs, got {len(row.tokens)} values"
+            )
         number = _integer(row.tokens[0], source, row, "LINES: ID")
         if number in seen:
             raise MoorDynError(source, row.line, f"LINES: duplicate ID {number} (first at line {seen[number]})")
@@ -361,7 +385,9 @@ def _bodies(section: _Section | None, source: str) -> dict[int, _Body]:
     bodies: dict[int, _Body] = {}
     for row in section.rows if section else ():
         if len(row.tokens) < 8:
-            raise MoorDynError(source, row.line, f"BODIES: expected ID Attachment X0 Y0 Z0 r0 p0 y0 ..., got {len(row.tokens)} values")
+            raise MoorDynError(
+                source, row.line, f"BODIES: expected ID Attachment X0 Y0 Z0 r0 p0 y0 ..., got {len(row.tokens)} values"
+            )
         number = _integer(row.tokens[0], source, row, "BODIES: ID")
         pose = tuple(_number(token, source, row, f"BODIES {number}: pose") for token in row.tokens[2:8])
         bodies[number] = _Body(number, row.tokens[1], pose, row.line)
@@ -401,7 +427,7 @@ def _setting(
             return _Setting(given, f"{flag}; the file's {found[1][1].tokens[1]} = {found[1][0]} not used")
         return _Setting(given, flag)
     if found:
-        key, (token, row) = found
+        token, row = found[1]
         hint = f" (a bathymetry file is not supported: give {flag})" if name == "water_depth" else ""
         value = _positive(token, source, row, f"OPTIONS {row.tokens[1]}{hint}")
         return _Setting(value, f"OPTIONS {row.tokens[1]}, line {row.line}")
@@ -458,7 +484,9 @@ class _System:
                 f"(z = -{_fmt(self.depth)} m): not an anchor"
             )
         elif point.kind == "turbine":
-            self.problems[point.id] = f"point {point.id} ({point.attachment}): a FAST.Farm turbine's point, not imported"
+            self.problems[point.id] = (
+                f"point {point.id} ({point.attachment}): a FAST.Farm turbine's point, not imported"
+            )
         elif point.kind == "body":
             body = bodies.get(point.body or 0)
             if body is None:
@@ -498,7 +526,9 @@ class _System:
                 if problem is None:
                     chains.append(chain)
                 else:
-                    problems.append(f"lines {_ids(chain.lines)} from fairlead point {fairlead}: {problem}; not imported")
+                    problems.append(
+                        f"lines {_ids(chain.lines)} from fairlead point {fairlead}: {problem}; not imported"
+                    )
         for line in self.lines:
             if line.id not in visited:
                 problems.append(
@@ -524,12 +554,19 @@ class _System:
             if role == "rod":
                 return chain, f"line {line.id} ends at the rod end {there} (rods are not carried over)"
             if role == "fairlead":
-                return chain, f"line {line.id} ends at point {there}, another fairlead (a line between two platform points)"
+                return (
+                    chain,
+                    f"line {line.id} ends at point {there}, another fairlead (a line between two platform points)",
+                )
             if role == "other":
                 return chain, self.problems[int(there)]
             joined = self.at[int(there)]
             if len(joined) != 2:
-                what = "ends in the water (a free end)" if len(joined) == 1 else f"joins {len(joined)} lines ({_ids(joined)}): a branch"
+                what = (
+                    "ends in the water (a free end)"
+                    if len(joined) == 1
+                    else f"joins {len(joined)} lines ({_ids(joined)}): a branch"
+                )
                 return chain, f"free point {there} {what}, not a link between two segments"
             following = joined[1] if joined[0] is line else joined[0]
             if following.id in visited:
@@ -607,7 +644,11 @@ def parse_moordyn(
     sections, unknown = _split_sections(text, source)
     for kind in ("line_types", "points", "lines"):
         if kind not in sections:
-            raise MoorDynError(source, None, f"no {_SECTION_NAMES[kind]} section (a header line like '---- {_SECTION_NAMES[kind]} ----')")
+            raise MoorDynError(
+                source,
+                None,
+                f"no {_SECTION_NAMES[kind]} section (a header line like '---- {_SECTION_NAMES[kind]} ----')",
+            )
     types = _line_types(sections["line_types"], source)
     points = _points(sections["points"], source)
     lines = _lines(sections["lines"], source, types, points)
@@ -629,7 +670,9 @@ def parse_moordyn(
     not_carried = list(system.problems.values())
     not_carried += problems
     if not chains:
-        raise MoorDynError(source, None, "no line runs from a fairlead to an anchor on the seabed: " + "; ".join(not_carried))
+        raise MoorDynError(
+            source, None, "no line runs from a fairlead to an anchor on the seabed: " + "; ".join(not_carried)
+        )
 
     used = {line.type for chain in chains for line in chain.lines}
     entries = [_entry(chain, types, points, system, rho.value, g.value, source, not_carried) for chain in chains]
@@ -638,8 +681,10 @@ def parse_moordyn(
     not_carried += _not_carried(types, used, points, chains, lines, options, sections, unknown)
     notes = [
         f"[mooring] imported from the MoorDyn file {source} by `spardyn import moordyn`.",
-        f"Water density {_fmt(rho.value)} kg/m^3 ({rho.source}), gravity {_fmt(g.value)} m/s^2 ({g.source}), "
-        f"water depth {_fmt(depth.value)} m ({depth.source}): give [site] the same.",
+        (
+            f"Water density {_fmt(rho.value)} kg/m^3 ({rho.source}), gravity {_fmt(g.value)} m/s^2 ({g.source}), "
+            f"water depth {_fmt(depth.value)} m ({depth.source}): give [site] the same."
+        ),
         "weight_per_length = (MassDen - rho pi Diam^2 / 4) g, the weight in water (N/m).",
         "fairlead: relative to the platform's reference point (the still-water level on the axis) at the zero pose.",
     ]
@@ -700,7 +745,9 @@ def _entry(
             continue
         net = point.mass - rho * point.volume
         if net == 0.0:
-            not_carried.append(f"point {point.id}: its mass and volume cancel in water (no net weight): taken as a plain joint")
+            not_carried.append(
+                f"point {point.id}: its mass and volume cancel in water (no net weight): taken as a plain joint"
+            )
             continue
         loads.append(
             {
@@ -769,16 +816,23 @@ def _not_carried(
         if point.id not in on_chain:
             continue
         if point.dropped:
-            out.append(f"point {point.id} ({point.attachment}): {', '.join(point.dropped)} (point drag, added mass, steady forces)")
+            out.append(
+                f"point {point.id} ({point.attachment}): {', '.join(point.dropped)} (point drag, added mass, steady forces)"
+            )
         loads = [f"{name} = {_fmt(value)}" for name, value in (("Mass", point.mass), ("Volume", point.volume)) if value]
         if point.id in ends and loads:
-            out.append(f"point {point.id} ({point.attachment}): {', '.join(loads)} (a fairlead or an anchor takes no load of its own)")
+            out.append(
+                f"point {point.id} ({point.attachment}): {', '.join(loads)} (a fairlead or an anchor takes no load of its own)"
+            )
     imported = [line for chain in chains for line in chain.lines]
     counts = {line.segments for line in imported}
     if len(counts) == 1:
         out.append(f"NumSegs (the lumped-mass discretisation): {counts.pop()} on lines {_ids(imported)}")
     else:
-        out.append("NumSegs (the lumped-mass discretisation): " + ", ".join(f"line {line.id}: {line.segments}" for line in imported))
+        out.append(
+            "NumSegs (the lumped-mass discretisation): "
+            + ", ".join(f"line {line.id}: {line.segments}" for line in imported)
+        )
     outputs = [f"line {line.id}: {line.outputs}" for line in lines if line.outputs != "-"]
     if outputs:
         out.append("LineOutputs (per-line output files): " + ", ".join(outputs))
@@ -786,8 +840,8 @@ def _not_carried(
     rest = [f"{row.tokens[1]} = {value}" for key, (value, row) in options.items() if key not in used_keys]
     if rest:
         out.append(f"OPTIONS: {', '.join(rest)} (simulation settings of a dynamic model)")
-    for kind, what in _OTHER_SECTIONS.items():
-        section = sections.get(kind)
+    for name, what in _OTHER_SECTIONS.items():
+        section = sections.get(name)
         if section is not None and section.rows:
             rows = f"{len(section.rows)} row{'s' if len(section.rows) > 1 else ''}, lines {section.rows[0].line}-{section.rows[-1].line}"
             out.append(f"{section.phrase} ({rows}): {what}")
@@ -795,7 +849,9 @@ def _not_carried(
         channels = ", ".join(row.tokens[0] for row in sections["outputs"].rows)
         out.append(f"OUTPUTS: {channels} (output channels)")
     for section in unknown:
-        out.append(f"section '{section.phrase}' at line {section.line}: not a MoorDyn section name, {len(section.rows)} lines skipped")
+        out.append(
+            f"section '{section.phrase}' at line {section.line}: not a MoorDyn section name, {len(section.rows)} lines skipped"
+        )
     return out
 
 
