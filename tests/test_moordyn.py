@@ -186,11 +186,11 @@ def test_branches_and_odd_points_are_listed_and_the_rest_imported() -> None:
     imported = parse_moordyn(text)
     assert [line["anchor"] for line in imported.mooring["lines"]] == [[-800.0, 0.0]]
     listed = "\n".join(imported.not_carried)
-    assert "lines 2 from fairlead point 2: free point 4 joins 3 lines (1, 2, 3): a branch" in listed
-    assert "lines 3 from fairlead point 3: free point 4 joins 3 lines (1, 2, 3): a branch" in listed
+    assert "line 2 from fairlead point 2: free point 4 joins 3 lines (1, 2, 3): a branch" in listed
+    assert "line 3 from fairlead point 3: free point 4 joins 3 lines (1, 2, 3): a branch" in listed
     assert "line 1 (points 1 to 4): not on a chain from a fairlead" in listed
     assert "point 7 (Fixed) at z = -150 m is fixed but not on the seabed (z = -300 m)" in listed
-    assert "lines 5 from fairlead point 8: point 7 (Fixed)" in listed
+    assert "line 5 from fairlead point 8: point 7 (Fixed)" in listed
 
 
 def test_rods_bodies_and_unknown_sections_are_listed() -> None:
@@ -212,7 +212,7 @@ def test_rods_bodies_and_unknown_sections_are_listed() -> None:
     (line,) = imported.mooring["lines"]
     assert line["fairlead"] == [6.0, 0.0, -20.0]  # on the coupled body at z = -10
     listed = "\n".join(imported.not_carried)
-    assert "lines 2 from fairlead point 3: line 2 ends at the rod end R1A" in listed
+    assert "line 2 from fairlead point 3: line 2 ends at the rod end R1A" in listed
     assert "BODIES (1 row, lines" in listed and "RODS (1 row" in listed
     assert "LineOutputs (per-line output files): line 1: pt" in listed
     assert "section 'MY NOTES'" in listed

@@ -452,6 +452,11 @@ def _ids(lines: Sequence[_Line]) -> str:
     return ", ".join(str(line.id) for line in lines)
 
 
+def _named(lines: Sequence[_Line]) -> str:
+    """``"line 2"`` or ``"lines 2, 1"``."""
+    return f"line{'s' if len(lines) > 1 else ''} {_ids(lines)}"
+
+
 class _System:
     """The file's points and lines with each point's role on a chain."""
 
@@ -526,9 +531,7 @@ class _System:
                 if problem is None:
                     chains.append(chain)
                 else:
-                    problems.append(
-                        f"lines {_ids(chain.lines)} from fairlead point {fairlead}: {problem}; not imported"
-                    )
+                    problems.append(f"{_named(chain.lines)} from fairlead point {fairlead}: {problem}; not imported")
         for line in self.lines:
             if line.id not in visited:
                 problems.append(
@@ -691,7 +694,7 @@ def parse_moordyn(
     for index, chain in enumerate(chains):
         via = f" via points {', '.join(map(str, chain.points[1:-1]))}" if len(chain.points) > 2 else ""
         notes.append(
-            f"mooring.lines[{index}]: MoorDyn line{'s' if len(chain.lines) > 1 else ''} {_ids(chain.lines)}, "
+            f"mooring.lines[{index}]: MoorDyn {_named(chain.lines)}, "
             f"fairlead point {chain.points[0]} to anchor point {chain.points[-1]}{via}"
         )
     return MoorDynImport(mooring, not_carried, notes, source)
