@@ -218,6 +218,24 @@ def test_rods_bodies_and_unknown_sections_are_listed() -> None:
     assert "section 'MY NOTES'" in listed
 
 
+def test_point_and_type_details_are_listed() -> None:
+    text = _deck(
+        "poly 0.2 80.0 1e8|3e8 0 0 0 0 0 0\n",
+        "1 Fixed 800 0 -300 0 0 0 0\n"
+        "2 Vessel 6 0 -20 150 0 0 0\n"  # a mass on the fairlead
+        "3 Free 400 0 -250 0 0 2.5 0.8\n"  # a plain joint with drag and added mass
+        "4 Free 0 0 -50 0 0 0 0\n",  # no line attached
+        "1 poly 1 3 450 10 -\n2 poly 3 2 400 10 -\n",
+    )
+    imported = parse_moordyn(text)
+    assert [segment["axial_stiffness"] for segment in imported.mooring["segments"]] == [1e8, 1e8]
+    listed = "\n".join(imported.not_carried)
+    assert "EA = 1e8|3e8 (the static EA 1e8 is taken; the dynamic part is dropped)" in listed
+    assert "point 2 (Vessel): Mass = 150 (a fairlead or an anchor takes no load of its own)" in listed
+    assert "point 3 (Free): CdA = 2.5, Ca = 0.8" in listed
+    assert "point 4 (Free): no line is attached to it" in listed
+
+
 def test_moordyn_v1_names_and_columns_give_the_same_table() -> None:
     v1 = (
         "MoorDyn v1 input file\n"

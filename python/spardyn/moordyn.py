@@ -730,7 +730,7 @@ def _entry(
                 source,
                 kind.line,
                 f"LINE TYPES {kind.name}: weight in water (MassDen - rho pi Diam^2/4) g = {weight:.6g} N/m "
-                f"(line {line.id}): a line that floats cannot be a segment",
+                f"(used by LINES {line.id}): a line that floats cannot be a segment",
             )
         segments.append(
             {
