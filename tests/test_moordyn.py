@@ -215,7 +215,7 @@ def test_rods_bodies_and_unknown_sections_are_listed() -> None:
     assert "line 2 from fairlead point 3: line 2 ends at the rod end R1A" in listed
     assert "BODIES (1 row, lines" in listed and "RODS (1 row" in listed
     assert "LineOutputs (per-line output files): line 1: pt" in listed
-    assert "section 'MY NOTES'" in listed
+    assert "1 line after 'MY NOTES' at line " in listed
 
 
 def test_point_and_type_details_are_listed() -> None:
@@ -234,6 +234,14 @@ def test_point_and_type_details_are_listed() -> None:
     assert "point 2 (Vessel): Mass = 150 (a fairlead or an anchor takes no load of its own)" in listed
     assert "point 3 (Free): CdA = 2.5, Ca = 0.8" in listed
     assert "point 4 (Free): no line is attached to it" in listed
+
+
+def test_rows_after_the_last_line_are_listed() -> None:
+    text = _CLUMPED.replace("300 WtrDpth\n", "---------------\n300 WtrDpth\n")
+    imported = parse_moordyn(text)
+    number = _line_of(text, "300 WtrDpth")
+    assert f"1 line after the end of the file's sections at line {number - 1}: skipped" in imported.not_carried
+    assert "the deepest fixed point's" in imported.notes[1]  # the skipped WtrDpth is not read
 
 
 def test_moordyn_v1_names_and_columns_give_the_same_table() -> None:

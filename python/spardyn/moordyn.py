@@ -74,7 +74,6 @@ _COMMENT = re.compile(r"[!#%]")
 
 # The key phrases of each section, upper case; v1's names beside v2's.
 _SECTIONS: dict[str, tuple[str, ...]] = {
-    "front": ("MOORDYN INPUT FILE", "MOORDYN"),
     "line_types": ("LINE TYPES", "LINE TYPE", "LINE DICTIONARY"),
     "rod_types": ("ROD TYPES", "ROD DICTIONARY"),
     "bodies": ("BODIES", "BODY LIST", "BODY PROPERTIES"),
@@ -86,7 +85,7 @@ _SECTIONS: dict[str, tuple[str, ...]] = {
     "external_loads": ("EXTERNAL LOADS",),
     "options": ("OPTIONS", "SOLVER OPTIONS"),
     "outputs": ("OUTPUTS", "OUTPUT", "OUTPUT LIST"),
-    "end": ("NEED THIS LINE",),
+    "end": ("NEED THIS LINE", ""),  # the last line; "": a line of dashes alone
 }
 _KIND_OF_PHRASE = {phrase: kind for kind, phrases in _SECTIONS.items() for phrase in phrases}
 # Sections that are tables: a column-name line and a units line come before the rows.
@@ -110,29 +109,29 @@ class _Section:
 
 
 def _split_sections(text: str, source: str) -> tuple[dict[str, _Section], list[_Section]]:
-    """The file's sections by kind, and those whose key phrase is not MoorDyn's."""
+    """The file's sections by kind, and the others: those whose key phrase is not MoorDyn's and
+    what follows the last line (``need this line``, dashes alone), whose rows are skipped. The
+    title section (``MoorDyn Input File``) and the text before it are free text."""
     sections: dict[str, _Section] = {}
-    unknown: list[_Section] = []
+    skipped: list[_Section] = []
     current: _Section | None = None
     preamble = 0  # lines of a table's column names and units still to skip
     for number, raw in enumerate(text.splitlines(), start=1):
         header = _HEADER.match(raw)
         if header:
             phrase = " ".join((header["phrase"] or "").upper().split())
-            kind = _KIND_OF_PHRASE.get(phrase, "unknown" if phrase else "end")
-            if phrase.startswith("MOORDYN"):
-                kind = "front"  # the title line: "MoorDyn v2 Input File", ...
+            kind = "front" if phrase.startswith("MOORDYN") else _KIND_OF_PHRASE.get(phrase, "unknown")
             current = _Section(kind, phrase, number)
-            if kind == "unknown":
-                unknown.append(current)
-            elif kind not in ("front", "end"):
+            if kind in ("unknown", "end"):
+                skipped.append(current)
+            elif kind != "front":
                 if kind in sections:
                     first = sections[kind]
                     raise MoorDynError(source, number, f"a second {phrase} section (the first is at line {first.line})")
                 sections[kind] = current
             preamble = 2 if kind in _TABLES else 0
             continue
-        if current is None or current.kind in ("front", "end"):
+        if current is None or current.kind == "front":
             continue  # free text: the title, notes, the Echo flag
         if preamble:
             if raw.strip():
@@ -147,7 +146,7 @@ def _split_sections(text: str, source: str) -> tuple[dict[str, _Section], list[_
             current = None
             continue
         current.rows.append(_Row(number, tokens))
-    return sections, unknown
+    return sections, skipped
 
 
 def _number(token: str, source: str, row: _Row, what: str) -> float:
@@ -644,7 +643,7 @@ def parse_moordyn(
     gravity 9.80665, and the depth is the deepest fixed point's. Raises :class:`MoorDynError`
     naming the file, the line and the reason.
     """
-    sections, unknown = _split_sections(text, source)
+    sections, skipped = _split_sections(text, source)
     for kind in ("line_types", "points", "lines"):
         if kind not in sections:
             raise MoorDynError(
@@ -681,7 +680,7 @@ def parse_moordyn(
     entries = [_entry(chain, types, points, system, rho.value, g.value, source, not_carried) for chain in chains]
     mooring = _hoisted(entries)
 
-    not_carried += _not_carried(types, used, points, chains, lines, options, sections, unknown)
+    not_carried += _not_carried(types, used, points, chains, lines, options, sections, skipped)
     notes = [
         f"[mooring] imported from the MoorDyn file {source} by `spardyn import moordyn`.",
         (
@@ -800,7 +799,7 @@ def _not_carried(
     lines: Sequence[_Line],
     options: Mapping[str, tuple[str, _Row]],
     sections: Mapping[str, _Section],
-    unknown: Sequence[_Section],
+    skipped: Sequence[_Section],
 ) -> list[str]:
     out: list[str] = []
     for kind in types.values():
@@ -851,10 +850,11 @@ def _not_carried(
     if "outputs" in sections and sections["outputs"].rows:
         channels = ", ".join(row.tokens[0] for row in sections["outputs"].rows)
         out.append(f"OUTPUTS: {channels} (output channels)")
-    for section in unknown:
-        out.append(
-            f"section '{section.phrase}' at line {section.line}: not a MoorDyn section name, {len(section.rows)} lines skipped"
-        )
+    for section in skipped:
+        if section.rows:
+            header = f"'{section.phrase}'" if section.kind == "unknown" else "the end of the file's sections"
+            count = len(section.rows)
+            out.append(f"{count} line{'s' if count > 1 else ''} after {header} at line {section.line}: skipped")
     return out
 
 
