@@ -241,7 +241,7 @@ def test_rows_after_the_last_line_are_listed() -> None:
     imported = parse_moordyn(text)
     number = _line_of(text, "300 WtrDpth")
     assert f"1 line after the end of the file's sections at line {number - 1}: skipped" in imported.not_carried
-    assert "the deepest fixed point's" in imported.notes[1]  # the skipped WtrDpth is not read
+    assert "the deepest fixed point" in imported.notes[1]  # the skipped WtrDpth is not read
 
 
 def test_moordyn_v1_names_and_columns_give_the_same_table() -> None:
@@ -279,7 +279,7 @@ def test_moordyn_v1_names_and_columns_give_the_same_table() -> None:
 
 def test_water_depth_from_the_deepest_fixed_point_when_not_given() -> None:
     imported = parse_moordyn(_CLUMPED.replace("300 WtrDpth\n", "0.001 dtM\n"))
-    assert "water depth 300 m (the deepest fixed point's; the file gives no WtrDpth)" in imported.notes[1]
+    assert "water depth 300 m (point 1's, the deepest fixed point; the file gives no WtrDpth)" in imported.notes[1]
     assert len(imported.mooring["lines"]) == 1
 
 
@@ -383,6 +383,8 @@ def test_a_file_without_lines_or_without_a_chain(tmp_path: Path) -> None:
     text = _deck(
         _CHAIN, "1 Fixed 800 0 -300 0 0 0 0\n2 Free 6 0 -20 0 0 0 0\n", "1 chain 1 2 850 10 -\n", "300 WtrDpth\n"
     )
+    with pytest.raises(MoorDynError, match=r"^<text>: gravity \(--gravity\) must be a finite number > 0, got nan$"):
+        parse_moordyn(_CLUMPED, gravity=math.nan)
     with pytest.raises(MoorDynError, match=r"^x.dat: no line runs from a fairlead to an anchor on the seabed: line 1"):
         parse_moordyn(text, "x.dat")
 

@@ -399,7 +399,7 @@ def _bodies(section: _Section | None, source: str) -> dict[int, _Body]:
 
 @dataclass(frozen=True)
 class _Setting:
-    value: float | None
+    value: float
     source: str  # where the value came from, for the comment block
 
 
@@ -416,21 +416,21 @@ def _options(section: _Section | None, source: str) -> dict[str, tuple[str, _Row
 _OPTION_KEYS = {"water_density": ("rho", "rhow"), "gravity": ("g", "gravity"), "water_depth": ("wtrdpth", "depth")}
 
 
-def _setting(
-    name: str, given: float | None, options: Mapping[str, tuple[str, _Row]], source: str, default: float | None
-) -> _Setting:
-    found = next(((key, options[key]) for key in _OPTION_KEYS[name] if key in options), None)
+def _setting(name: str, given: float | None, options: Mapping[str, tuple[str, _Row]], source: str) -> _Setting | None:
+    """The flag's value, else the file's OPTIONS entry, else ``None``."""
+    found = next((options[key] for key in _OPTION_KEYS[name] if key in options), None)
     flag = "--" + name.replace("_", "-")
     if given is not None:
-        if found:
-            return _Setting(given, f"{flag}; the file's {found[1][1].tokens[1]} = {found[1][0]} not used")
-        return _Setting(given, flag)
-    if found:
-        token, row = found[1]
-        hint = f" (a bathymetry file is not supported: give {flag})" if name == "water_depth" else ""
-        value = _positive(token, source, row, f"OPTIONS {row.tokens[1]}{hint}")
-        return _Setting(value, f"OPTIONS {row.tokens[1]}, line {row.line}")
-    return _Setting(default, "the default" if default is not None else "")
+        if not (math.isfinite(given) and given > 0.0):
+            raise MoorDynError(source, None, f"{name} ({flag}) must be a finite number > 0, got {given!r}")
+        return _Setting(given, f"{flag}; the file's {found[1].tokens[1]} = {found[0]} not used" if found else flag)
+    if found is None:
+        return None
+    token, row = found
+    hint = f" (a bathymetry file is not supported: give {flag})" if name == "water_depth" else ""
+    return _Setting(
+        _positive(token, source, row, f"OPTIONS {row.tokens[1]}{hint}"), f"OPTIONS {row.tokens[1]}, line {row.line}"
+    )
 
 
 # ---------------------------------------------------------------------------------------------
@@ -657,15 +657,9 @@ def parse_moordyn(
     bodies = _bodies(sections.get("bodies"), source)
     options = _options(sections.get("options"), source)
 
-    rho = _setting("water_density", water_density, options, source, DEFAULT_WATER_DENSITY)
-    g = _setting("gravity", gravity, options, source, DEFAULT_GRAVITY)
-    depth = _setting("water_depth", water_depth, options, source, None)
-    if depth.value is None:
-        fixed = [point.position[2] for point in points.values() if point.kind == "fixed"]
-        if not fixed:
-            raise MoorDynError(source, None, "no water depth: no fixed point, no OPTIONS WtrDpth and no --water-depth")
-        depth = _Setting(-min(fixed), "the deepest fixed point's; the file gives no WtrDpth")
-    assert rho.value is not None and g.value is not None and depth.value is not None
+    rho = _setting("water_density", water_density, options, source) or _Setting(DEFAULT_WATER_DENSITY, "the default")
+    g = _setting("gravity", gravity, options, source) or _Setting(DEFAULT_GRAVITY, "the default")
+    depth = _setting("water_depth", water_depth, options, source) or _deepest_fixed_point(points, source)
 
     system = _System(points, lines, bodies, depth.value, source)
     chains, problems = system.chains()
@@ -697,6 +691,18 @@ def parse_moordyn(
             f"fairlead point {chain.points[0]} to anchor point {chain.points[-1]}{via}"
         )
     return MoorDynImport(mooring, not_carried, notes, source)
+
+
+def _deepest_fixed_point(points: Mapping[int, _Point], source: str) -> _Setting:
+    """The water depth when neither a flag nor the file gives it: the deepest fixed point's."""
+    deepest = min(
+        (point for point in points.values() if point.kind == "fixed"), key=lambda point: point.position[2], default=None
+    )
+    if deepest is None or deepest.position[2] >= 0.0:
+        raise MoorDynError(
+            source, None, "no water depth: no OPTIONS WtrDpth, no --water-depth and no fixed point under water"
+        )
+    return _Setting(-deepest.position[2], f"point {deepest.id}'s, the deepest fixed point; the file gives no WtrDpth")
 
 
 def _unique(name: str, taken: set[str]) -> str:
