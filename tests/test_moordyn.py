@@ -118,6 +118,16 @@ def test_flags_take_the_place_of_the_options() -> None:
     assert "water density 1000 kg/m^3 (--water-density; the file's rho = 1025.0 not used)" in imported.notes[1].lower()
 
 
+@pytest.mark.parametrize("key", ["rho", "rhoW", "WtrDnsty"])
+def test_the_water_density_under_each_of_its_option_names(key: str) -> None:
+    imported = parse_moordyn(_CLUMPED.replace("300 WtrDpth\n", f"300 WtrDpth\n1000.0 {key}\n"))
+    assert f"Water density 1000 kg/m^3 (OPTIONS {key}, line " in imported.notes[1]
+    heavier = parse_moordyn(_CLUMPED).mooring["segments"][1]["weight_per_length"]
+    # The chain displaces pi 0.09^2 / 4 m^3/m, of 25 kg/m^3 less dense water.
+    expected = heavier + 25.0 * math.pi * 0.09**2 / 4.0 * DEFAULT_GRAVITY
+    assert imported.mooring["segments"][1]["weight_per_length"] == pytest.approx(expected, rel=1e-12)
+
+
 # --- chains of lines -----------------------------------------------------------------------
 
 
@@ -213,7 +223,7 @@ def test_rods_bodies_and_unknown_sections_are_listed() -> None:
     assert line["fairlead"] == [6.0, 0.0, -20.0]  # on the coupled body at z = -10
     listed = "\n".join(imported.not_carried)
     assert "line 2 from fairlead point 3: line 2 ends at the rod end R1A" in listed
-    assert "BODIES (1 row, lines" in listed and "RODS (1 row" in listed
+    assert "BODIES (1 row, line " in listed and "RODS (1 row, line " in listed
     assert "LineOutputs (per-line output files): line 1: pt" in listed
     assert "1 line after 'MY NOTES' at line " in listed
 

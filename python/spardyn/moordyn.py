@@ -413,7 +413,11 @@ def _options(section: _Section | None, source: str) -> dict[str, tuple[str, _Row
     return options
 
 
-_OPTION_KEYS = {"water_density": ("rho", "rhow"), "gravity": ("g", "gravity"), "water_depth": ("wtrdpth", "depth")}
+_OPTION_KEYS = {
+    "water_density": ("rho", "rhow", "wtrdnsty"),
+    "gravity": ("g", "gravity"),
+    "water_depth": ("wtrdpth", "depth"),
+}
 
 
 def _setting(name: str, given: float | None, options: Mapping[str, tuple[str, _Row]], source: str) -> _Setting | None:
@@ -851,7 +855,10 @@ def _not_carried(
     for name, what in _OTHER_SECTIONS.items():
         section = sections.get(name)
         if section is not None and section.rows:
-            rows = f"{len(section.rows)} row{'s' if len(section.rows) > 1 else ''}, lines {section.rows[0].line}-{section.rows[-1].line}"
+            first, last = section.rows[0].line, section.rows[-1].line
+            rows = (
+                f"1 row, line {first}" if len(section.rows) == 1 else f"{len(section.rows)} rows, lines {first}-{last}"
+            )
             out.append(f"{section.phrase} ({rows}): {what}")
     if "outputs" in sections and sections["outputs"].rows:
         channels = ", ".join(row.tokens[0] for row in sections["outputs"].rows)
