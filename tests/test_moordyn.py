@@ -188,7 +188,7 @@ def test_branches_and_odd_points_are_listed_and_the_rest_imported() -> None:
         "1 Fixed 800 0 -300 0 0 0 0\n"
         "2 Vessel 6 1 -20 0 0 0 0\n3 Vessel 6 -1 -20 0 0 0 0\n"
         "4 Free 100 0 -60 0 0 0 0\n"  # a bridle: lines 2 and 3 meet line 1 here
-        "5 Fixed -800 0 -300 0 0 0 0\n6 Vessel -6 0 -20 0 0 0 0\n"  # a plain line
+        "5 Fixed -800 0 -300 0 0 0 0\n6 Fairlead -6 0 -20 0 0 0 0\n"  # a plain line
         "7 Fixed 0 800 -150 0 0 0 0\n8 Vessel 0 6 -20 0 0 0 0\n",  # an anchor off the seabed
         "1 chain 1 4 700 10 -\n2 chain 4 2 100 5 -\n3 chain 4 3 100 5 -\n4 chain 5 6 850 10 -\n5 chain 7 8 800 10 -\n",
         "300 WtrDpth\n",
@@ -207,7 +207,7 @@ def test_rods_bodies_and_unknown_sections_are_listed() -> None:
     text = _deck(
         _CHAIN,
         "1 Fixed 800 0 -300 0 0 0 0\n2 Body1 6 0 -10 0 0 0 0\n3 Vessel -6 0 -20 0 0 0 0\n",
-        "1 chain 1 2 850 10 pt\n2 chain R1A 3 50 5 -\n",
+        "1 chain 1 P2 850 10 pt\n2 chain Rod1a 3 50 5 -\n",
     ).replace(
         "---------------------- POINTS",
         "---------------------- BODIES ---\nID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG I Volume CdA Ca\n"
@@ -330,6 +330,12 @@ def _line_of(text: str, needle: str) -> int:
             "3   chain     3        9 ",
             "3   chain     3        9",
             "LINES 3: AttachB = 9: no such point",
+        ),
+        (
+            "1   chain     1        4 ",
+            "1   chain     X1       4 ",
+            "X1",
+            "LINES 1: AttachA must be a point ID or a rod end R#A/R#B, got 'X1'",
         ),
         (
             "902.2     20       -\n3",

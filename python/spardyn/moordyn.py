@@ -240,7 +240,7 @@ def _line_types(section: _Section, source: str) -> dict[str, _LineType]:
 
 # Attachment words of points, upper case.
 _FIXED = ("FIXED", "FIX", "ANCHOR")
-_VESSEL = ("VESSEL", "VES", "COUPLED", "CPLD")
+_VESSEL = ("VESSEL", "VES", "COUPLED", "CPLD", "FAIRLEAD")
 _FREE = ("FREE", "CONNECT", "CON", "POINT")
 _BODY = re.compile(r"BODY(\d+)")
 _TURBINE = re.compile(r"TURBINE(\d+)")
@@ -313,7 +313,10 @@ def _points(section: _Section, source: str) -> dict[int, _Point]:
     return points
 
 
-_ROD_END = re.compile(r"R(\d+)([AB])", re.IGNORECASE)
+# A line's end: a point ID, written bare or after P, Point, C or Con ("3", "P3"), or a rod end
+# ("R1A", "Rod1B").
+_POINT_END = re.compile(r"(?:P|POINT|C|CON)?(\d+)", re.IGNORECASE)
+_ROD_END = re.compile(r"(?:R|ROD)(\d+)([AB])", re.IGNORECASE)
 
 
 @dataclass(frozen=True)
@@ -358,10 +361,14 @@ def _lines(section: _Section, source: str, types: Mapping[str, _LineType], point
         ends: list[int | str] = []
         for key, label in (("a", "AttachA"), ("b", "AttachB")):
             token = value[key]
-            if _ROD_END.fullmatch(token):
-                ends.append(token.upper())
+            if rod := _ROD_END.fullmatch(token):
+                ends.append(f"R{int(rod[1])}{rod[2].upper()}")
                 continue
-            point = _integer(token, source, row, f"LINES {number}: {label} (a point ID or a rod end R#A/R#B)")
+            if not (match := _POINT_END.fullmatch(token)):
+                raise MoorDynError(
+                    source, row.line, f"LINES {number}: {label} must be a point ID or a rod end R#A/R#B, got {token!r}"
+                )
+            point = int(match[1])
             if point not in points:
                 raise MoorDynError(source, row.line, f"LINES {number}: {label} = {point}: no such point in POINTS")
             ends.append(point)
