@@ -349,6 +349,22 @@ impl Line {
         self.total_weight
     }
 
+    /// The anchor's tension for `equilibrium` (N): `H` where the line touches down (the
+    /// frictionless seabed passes the grounded part's tension `H` on to the anchor), and
+    /// `sqrt(H^2 + (V - W_total)^2)` where the whole line hangs and the anchor carries the
+    /// uplift `V - W_total`.
+    #[must_use]
+    pub fn anchor_tension(&self, equilibrium: &Equilibrium) -> f64 {
+        let H = equilibrium.horizontal_force;
+        match equilibrium.regime {
+            Regime::Touchdown { .. } => H,
+            Regime::FullySuspended => {
+                let uplift = (equilibrium.vertical_force - self.total_weight).max(0.0);
+                (H * H + uplift * uplift).sqrt()
+            }
+        }
+    }
+
     /// Name of a regime with the segment it touches down in, e.g. `"touchdown in clump"`,
     /// `"fully suspended"`.
     #[must_use]

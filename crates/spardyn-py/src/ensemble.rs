@@ -6,8 +6,13 @@ use pyo3::types::{PyDict, PyList};
 use spardyn_sim::DOF_NAMES;
 use spardyn_sim::ensemble::run_ensemble;
 use spardyn_sim::parallel::Parallelism;
+use spardyn_sim::summary::{Statistics, Summary};
+
+/// One of a summary's per-line statistics.
+type LineStatistics = fn(&Summary) -> &Vec<Statistics>;
 
 use crate::case::extract_case;
+use crate::simulation::FLOAT_STATISTICS;
 use crate::detached::run_detached;
 use crate::errors::PyCoreErr;
 
@@ -95,17 +100,18 @@ pub fn ensemble<'py>(
     let summary = PyDict::new(py);
     for (index, name) in DOF_NAMES.iter().enumerate() {
         let dof = PyDict::new(py);
-        let stat = |f: fn(&spardyn_sim::summary::DofSummary) -> f64| {
+        let stat = |f: &dyn Fn(&spardyn_sim::summary::DofSummary) -> f64| {
             Array1::from_iter(output.members.iter().map(|m| f(&m.summary.dofs[index])))
                 .into_pyarray(py)
         };
-        dof.set_item("max", stat(|d| d.max))?;
-        dof.set_item("min", stat(|d| d.min))?;
-        dof.set_item("mean", stat(|d| d.mean))?;
-        dof.set_item("amplitude", stat(|d| d.amplitude))?;
-        dof.set_item("record_max", stat(|d| d.record_max))?;
-        dof.set_item("record_min", stat(|d| d.record_min))?;
-        dof.set_item("record_peak", stat(|d| d.record_peak))?;
+        for (key, value) in FLOAT_STATISTICS {
+            dof.set_item(key, stat(&|d| value(&d.window)))?;
+        }
+        dof.set_item("upcrossings", stat(&|d| d.window.upcrossings as f64))?;
+        dof.set_item("amplitude", stat(&|d| d.amplitude))?;
+        dof.set_item("record_max", stat(&|d| d.record_max))?;
+        dof.set_item("record_min", stat(&|d| d.record_min))?;
+        dof.set_item("record_peak", stat(&|d| d.record_peak))?;
         summary.set_item(name, dof)?;
     }
     out.set_item("summary", summary)?;
@@ -115,7 +121,7 @@ pub fn ensemble<'py>(
         .map(|m| m.summary.tension_max.len())
         .max()
         .unwrap_or(0);
-    let tensions = |f: fn(&spardyn_sim::summary::Summary) -> &Vec<f64>| {
+    let tensions = |f: fn(&Summary) -> &Vec<f64>| {
         Array2::from_shape_fn((members, lines), |(m, l)| {
             f(&output.members[m].summary)
                 .get(l)
@@ -126,6 +132,38 @@ pub fn ensemble<'py>(
     };
     out.set_item("tension_max", tensions(|s| &s.tension_max))?;
     out.set_item("tension_min", tensions(|s| &s.tension_min))?;
+    // Each line's window statistics, `{stat: (members, lines)}`, and the elevation's.
+    for (key, of) in [
+        ("fairlead_tension_statistics", (|s| &s.fairlead_tension) as LineStatistics),
+        ("anchor_tension_statistics", |s| &s.anchor_tension),
+    ] {
+        let table = PyDict::new(py);
+        let per_line = |f: &dyn Fn(&Statistics) -> f64| {
+            Array2::from_shape_fn((members, lines), |(m, l)| {
+                of(&output.members[m].summary).get(l).map_or(f64::NAN, f)
+            })
+            .into_pyarray(py)
+        };
+        for (stat, value) in FLOAT_STATISTICS {
+            table.set_item(stat, per_line(&value))?;
+        }
+        table.set_item("upcrossings", per_line(&|s| s.upcrossings as f64))?;
+        out.set_item(key, table)?;
+    }
+    let elevation = PyDict::new(py);
+    let member = |f: &dyn Fn(&Summary) -> f64| {
+        Array1::from_iter(output.members.iter().map(|m| f(&m.summary))).into_pyarray(py)
+    };
+    for (stat, value) in FLOAT_STATISTICS {
+        elevation.set_item(stat, member(&|s| value(&s.wave_elevation)))?;
+    }
+    elevation.set_item(
+        "upcrossings",
+        member(&|s| s.wave_elevation.upcrossings as f64),
+    )?;
+    elevation.set_item("hs", member(&|s| s.wave_elevation.significant))?;
+    elevation.set_item("tp", member(&|s| s.peak_period))?;
+    out.set_item("wave_elevation_statistics", elevation)?;
     out.set_item(
         "mean_iterations",
         Array1::from_iter(output.members.iter().map(|m| m.summary.mean_iterations))

@@ -5,22 +5,43 @@ use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use spardyn_sim::summary::Summary;
+use spardyn_sim::summary::{Statistics, Summary};
 use spardyn_sim::{DOF_NAMES, simulate::Monitor};
 
 use crate::case::extract_case;
 use crate::detached::run_detached;
 use crate::errors::{InputError, PyCoreErr};
 
-/// The summary as `{dof: {stat: value}}`.
+/// The window statistics of one response with a float value, by the keys Python reads them
+/// by (`upcrossings`, a count, is apart).
+pub const FLOAT_STATISTICS: [(&str, fn(&Statistics) -> f64); 7] = [
+    ("mean", |s| s.mean),
+    ("std", |s| s.std),
+    ("max", |s| s.max),
+    ("min", |s| s.min),
+    ("significant", |s| s.significant),
+    ("tz", |s| s.tz),
+    ("mpm", |s| s.mpm),
+];
+
+/// One response's window statistics as `{stat: value}` (NaN where undefined: `tz` and `mpm`
+/// without an up-crossing).
+pub fn statistics_dict<'py>(py: Python<'py>, s: &Statistics) -> PyResult<Bound<'py, PyDict>> {
+    let out = PyDict::new(py);
+    for (key, value) in FLOAT_STATISTICS {
+        out.set_item(key, value(s))?;
+    }
+    out.set_item("upcrossings", s.upcrossings)?;
+    Ok(out)
+}
+
+/// The summary as `{dof: {stat: value}}`: the window statistics, the amplitude and the
+/// record's extremes.
 pub fn summary_dict<'py>(py: Python<'py>, summary: &Summary) -> PyResult<Bound<'py, PyDict>> {
     let out = PyDict::new(py);
     for (name, d) in DOF_NAMES.iter().zip(&summary.dofs) {
-        let dof = PyDict::new(py);
+        let dof = statistics_dict(py, &d.window)?;
         for (key, value) in [
-            ("max", d.max),
-            ("min", d.min),
-            ("mean", d.mean),
             ("amplitude", d.amplitude),
             ("record_max", d.record_max),
             ("record_min", d.record_min),
@@ -30,6 +51,30 @@ pub fn summary_dict<'py>(py: Python<'py>, summary: &Summary) -> PyResult<Bound<'
         }
         out.set_item(name, dof)?;
     }
+    Ok(out)
+}
+
+/// The lines' and the elevation's window statistics: `{"fairlead": [per line], "anchor":
+/// [per line], "wave_elevation": {..., "hs", "tp"}}`.
+pub fn response_statistics_dict<'py>(
+    py: Python<'py>,
+    summary: &Summary,
+) -> PyResult<Bound<'py, PyDict>> {
+    let out = PyDict::new(py);
+    for (key, lines) in [
+        ("fairlead", &summary.fairlead_tension),
+        ("anchor", &summary.anchor_tension),
+    ] {
+        let each = lines
+            .iter()
+            .map(|s| statistics_dict(py, s))
+            .collect::<PyResult<Vec<_>>>()?;
+        out.set_item(key, each)?;
+    }
+    let elevation = statistics_dict(py, &summary.wave_elevation)?;
+    elevation.set_item("hs", summary.wave_elevation.significant)?;
+    elevation.set_item("tp", summary.peak_period)?;
+    out.set_item("wave_elevation", elevation)?;
     Ok(out)
 }
 
@@ -51,7 +96,8 @@ fn shape_error(error: impl std::fmt::Display) -> PyErr {
 /// dict
 ///     ``time`` (n,), ``displacement`` and ``velocity`` (n, 6) from the still-water equilibrium,
 ///     ``wave_elevation`` (n,), ``fairlead_tension`` (n, lines), ``iterations`` (n,),
-///     ``equilibrium`` (6,), ``summary``, ``tension_max``, ``tension_min``, ``mean_iterations``.
+///     ``equilibrium`` (6,), ``summary``, ``statistics`` (the lines' tensions and the wave
+///     elevation over the window), ``tension_max``, ``tension_min``, ``mean_iterations``.
 #[pyfunction]
 #[pyo3(signature = (case, progress=None))]
 pub fn simulate<'py>(
@@ -110,6 +156,10 @@ pub fn simulate<'py>(
         PyArray1::from_slice(py, output.equilibrium.as_slice()),
     )?;
     out.set_item("summary", summary_dict(py, &output.summary)?)?;
+    out.set_item(
+        "statistics",
+        response_statistics_dict(py, &output.summary)?,
+    )?;
     out.set_item(
         "tension_max",
         PyArray1::from_vec(py, output.summary.tension_max.clone()),

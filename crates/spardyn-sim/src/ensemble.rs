@@ -10,7 +10,7 @@ use crate::model::Spar;
 use crate::parallel::Parallelism;
 use crate::simulate::{Monitor, run, sample_count};
 use crate::spec::CaseSpec;
-use crate::summary::{DofSummary, Summary};
+use crate::summary::Summary;
 
 /// The largest block of histories an ensemble allocates (4 GiB).
 pub const MAXIMUM_HISTORY_BYTES: usize = 4 << 30;
@@ -75,12 +75,7 @@ fn failed(error: &SimError) -> MemberOutcome {
         error_kind: Some(kind.name()),
         message: error.to_string(),
         field_error: error.field_error(),
-        summary: Summary {
-            dofs: [DofSummary::NAN; 6],
-            tension_max: Vec::new(),
-            tension_min: Vec::new(),
-            mean_iterations: f64::NAN,
-        },
+        summary: Summary::failed(),
     }
 }
 

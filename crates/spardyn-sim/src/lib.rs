@@ -11,11 +11,13 @@ mod huge_pages;
 pub mod modal;
 pub mod model;
 pub mod parallel;
+mod peak_period;
 pub mod plausibility;
 pub mod reference;
 pub mod sea;
 pub mod simulate;
 pub mod spec;
+mod statistics;
 pub mod summary;
 
 pub use error::{ErrorKind, SimError};

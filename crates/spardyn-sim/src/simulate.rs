@@ -14,7 +14,7 @@ use crate::error::SimError;
 use crate::huge_pages::history_buffer;
 use crate::model::Spar;
 use crate::spec::{CaseSpec, InitialPosition, IterationSpec, SimulationSpec, StartSpec};
-use crate::summary::{Summary, SummaryAccumulator};
+use crate::summary::{Responses, Summary, SummaryAccumulator};
 
 /// Absolute scale of the Newmark convergence test (its `displacement_scale`): 1 mm for the
 /// translations, 1e-5 rad for the rotations, so that a DOF at rest is tested on
@@ -136,6 +136,8 @@ pub struct Sample<'a> {
     /// evaluation, at the pose before the last correction (within the iteration tolerance of
     /// this one: 3.5e-9 of the tension in paper-A, `tests/paper_model.rs`).
     pub fairlead_tension: &'a [f64],
+    /// Anchor tension of each line (N), from the same solutions as `fairlead_tension`.
+    pub anchor_tension: &'a [f64],
     /// Newmark iterations of the step that reached this instant (0 for the initial state).
     pub iterations: usize,
     spar: &'a Spar,
@@ -296,8 +298,10 @@ pub fn run(
     let mut newmark = integrator(spar, simulation)?;
     let ramp = newmark.system().ramp;
     let lines = spar.mooring.lines().len();
-    let mut summary = SummaryAccumulator::new(simulation.output_window, lines);
+    let mut summary =
+        SummaryAccumulator::new(simulation.output_window, lines, simulation.time_step);
     let mut tensions = vec![0.0; lines];
+    let mut anchor_tensions = vec![0.0; lines];
     // Tensions for output: coupled runs reuse the integrator's last mooring solve; the uncoupled
     // form solves the lines once more at the converged pose.
     let mut output_state = spar.mooring.state();
@@ -323,23 +327,36 @@ pub fn run(
                 .evaluate(&state.displacement, &mut output_state)?;
             output_state.equilibria()
         };
-        for (tension, equilibrium) in tensions.iter_mut().zip(equilibria) {
-            *tension = equilibrium.map_or(f64::NAN, |e| e.fairlead_tension());
+        for ((fairlead, anchor), (equilibrium, moored)) in tensions
+            .iter_mut()
+            .zip(&mut anchor_tensions)
+            .zip(equilibria.iter().zip(spar.mooring.lines()))
+        {
+            (*fairlead, *anchor) = equilibrium.map_or((f64::NAN, f64::NAN), |e| {
+                (e.fairlead_tension(), moored.line.anchor_tension(&e))
+            });
         }
         let response = state.displacement - spar.equilibrium;
-        summary.add(state.time, &response, &tensions);
-        observe(&Sample {
+        let sample = Sample {
             index,
             time: state.time,
             displacement: &response,
             velocity: &state.velocity,
             fairlead_tension: &tensions,
+            anchor_tension: &anchor_tensions,
             iterations,
             spar,
             ramp,
             pose: &state.displacement,
             waterline: newmark.system().waterline,
-        });
+        };
+        let responses = Responses {
+            displacement: &response,
+            fairlead_tension: &tensions,
+            anchor_tension: &anchor_tensions,
+        };
+        summary.add(state.time, &responses, || sample.wave_elevation());
+        observe(&sample);
         if index > 0 {
             if let Some(counter) = monitor.steps {
                 counter.fetch_add(1, Ordering::Relaxed);

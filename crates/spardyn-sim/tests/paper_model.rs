@@ -69,9 +69,10 @@ fn paper_a_full_run_is_finite_converged_and_symmetric() {
     assert_eq!(output.histories.time.len(), 72_001);
     for (name, dof) in DOF_NAMES.iter().zip(&summary.dofs) {
         for value in [
-            dof.max,
-            dof.min,
-            dof.mean,
+            dof.window.max,
+            dof.window.min,
+            dof.window.mean,
+            dof.window.std,
             dof.amplitude,
             dof.record_max,
             dof.record_min,
@@ -179,9 +180,9 @@ fn paper_a_kept_tangent_changes_nothing_that_matters() {
     for dof in [0, 2, 4] {
         let (a, b) = (kept.dofs[dof], every.dofs[dof]);
         for (x, y) in [
-            (a.max, b.max),
-            (a.min, b.min),
-            (a.mean, b.mean),
+            (a.window.max, b.window.max),
+            (a.window.min, b.window.min),
+            (a.window.mean, b.window.mean),
             (a.amplitude, b.amplitude),
         ] {
             largest = largest.max((x - y).abs() / y.abs());
