@@ -34,7 +34,7 @@ import numpy as np
 from spardyn._format import jsonable
 from spardyn.cases import Case, load_case, shipped_cases
 from spardyn.errors import CaseWarning, SpardynError
-from spardyn.results import DOFS, summary_table, write_outputs
+from spardyn.results import DOFS, run_summary, summary_table, tension_table, write_outputs
 from spardyn.spectra import DRAG_MODELS
 
 __all__ = ["build_parser", "main", "parse_args", "parse_excursions", "progress_callback"]
@@ -242,11 +242,18 @@ def _run(args: argparse.Namespace) -> int:
     with progress_callback(f"simulating {case.name}") as progress:
         result = simulate(case, progress=progress)
     if args.json:
-        _print_json(result.summary)
+        _print_json(run_summary(result))
     else:
         window = case.native()["simulation"]["output_window"]
         print(f"case {case.name} ({case.source}): response over t = {window[0]:g} to {window[1]:g} s")
         print(summary_table(result.summary))
+        print("\nline tensions (kN; tz in s)")
+        print(tension_table(result.statistics["tensions"]))
+        elevation = result.statistics["wave_elevation"]
+        print(
+            f"\nwave elevation at the spar: Hs {elevation['hs']:.4g} m (4 sigma), Tp {elevation['tp']:.4g} s, "
+            f"Tz {elevation['tz']:.4g} s, max {elevation['max']:.4g} m"
+        )
     if args.out is not None:
         for path in write_outputs(result, args.out, rao_drag=args.rao_drag).values():
             print(f"wrote {path}", file=sys.stderr)

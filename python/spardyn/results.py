@@ -19,7 +19,15 @@ import xarray as xr
 from spardyn._format import jsonable
 from spardyn.errors import InputError
 
-__all__ = ["DOFS", "dataset_from_arrays", "sea_state_figures", "summary_table", "write_outputs"]
+__all__ = [
+    "DOFS",
+    "dataset_from_arrays",
+    "run_summary",
+    "sea_state_figures",
+    "summary_table",
+    "tension_table",
+    "write_outputs",
+]
 
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 """The six degrees of freedom, in the order of every 6-vector."""
@@ -170,11 +178,40 @@ def summary_table(summary: Mapping[str, Mapping[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+def run_summary(result: Any) -> dict[str, Any]:
+    """What ``run --json`` prints and ``summary.json`` holds: each DOF's statistics
+    (``result.summary``) beside ``tensions`` and ``wave_elevation`` (``result.statistics``)."""
+    return {**result.summary, **getattr(result, "statistics", {})}
+
+
+_TENSION_COLUMNS = ("mean", "std", "max", "min", "mpm", "tz", "upcrossings")
+
+
+def tension_table(tensions: Mapping[str, Mapping[str, Any]]) -> str:
+    """A text table of each line's fairlead and anchor tension over the output window (kN; ``tz``
+    in s, ``upcrossings`` a count)."""
+    header = ["line", "end", *_TENSION_COLUMNS]
+    rows = []
+    for line, statistics in tensions.items():
+        for end, values in (("fairlead", statistics), ("anchor", statistics.get("anchor", {}))):
+            cells = []
+            for key in _TENSION_COLUMNS:
+                value = values.get(key)
+                scale = 1e-3 if key not in ("tz", "upcrossings") and value is not None else 1.0
+                cells.append(_number(None if value is None else float(value) * scale))
+            rows.append([line, end, *cells])
+    widths = [max(len(row[column]) for row in [header, *rows]) for column in range(len(header))]
+    return "\n".join(
+        "  ".join([row[0].ljust(widths[0]), row[1].ljust(widths[1])] + [c.rjust(w) for c, w in zip(row[2:], widths[2:], strict=True)]).rstrip()
+        for row in [header, *rows]
+    )
+
+
 def write_outputs(result: Any, out_dir: str | Path, rao_drag: str = "linearized") -> dict[str, Path]:
     """Write a run's files into ``out_dir`` (created if needed) and return them by kind.
 
     - ``timeseries.nc``: ``result.dataset`` as netCDF 3 (scipy engine);
-    - ``summary.json``: ``result.summary``;
+    - ``summary.json``: :func:`run_summary` (what ``run --json`` prints);
     - ``case.toml``: the case, when ``result.case`` is one;
     - ``time_histories.png``: surge, heave and pitch over the whole record, and
       ``time_histories_window.png`` over the output window (when the case gives it);
@@ -186,7 +223,7 @@ def write_outputs(result: Any, out_dir: str | Path, rao_drag: str = "linearized"
     out.mkdir(parents=True, exist_ok=True)
     written = {"timeseries": out / "timeseries.nc", "summary": out / "summary.json"}
     result.dataset.to_netcdf(written["timeseries"], engine="scipy")
-    written["summary"].write_text(json.dumps(jsonable(result.summary), indent=2) + "\n", encoding="utf-8")
+    written["summary"].write_text(json.dumps(jsonable(run_summary(result)), indent=2) + "\n", encoding="utf-8")
 
     from spardyn import plots  # matplotlib only when figures are wanted
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -27,18 +27,26 @@ class Result:
     Attributes
     ----------
     case : the case that was run.
-    summary : per DOF, ``max``, ``min``, ``mean``, ``amplitude`` (half the peak-to-peak) over the
-        output window and ``record_max``, ``record_min``, ``record_peak`` over the whole record
-        (m or rad, relative to the still-water equilibrium).
+    summary : per DOF (m or rad, relative to the still-water equilibrium), over the output
+        window the :data:`WINDOW_STATISTICS` (``mean``, ``std``, ``max``, ``min``,
+        ``significant``, ``tz``, ``upcrossings``, ``mpm``) and ``amplitude`` (half the
+        peak-to-peak), over the whole record ``record_max``, ``record_min``, ``record_peak``.
     dataset : the time histories (``displacement``, ``velocity``, ``wave_elevation``,
         ``fairlead_tension``, ``iterations``) as an xarray Dataset.
     equilibrium : the still-water equilibrium pose from the design position (m, rad).
+    statistics : ``tensions``: per line (keyed by its index, as the dataset's ``line``), the
+        window statistics of the fairlead tension (N) with ``record_max`` and ``record_min``
+        over the whole record, and under ``anchor`` those of the anchor tension;
+        ``wave_elevation``: the elevation's window statistics (m) with ``hs`` (4 sigma) and
+        ``tp`` (s, the peak of its Welch spectrum). ``tz`` and ``mpm`` are NaN for a response
+        that never crosses its mean upwards in the window.
     """
 
     case: Case
     summary: dict[str, dict[str, float]]
     dataset: xr.Dataset
     equilibrium: np.ndarray
+    statistics: dict[str, Any] = field(default_factory=dict)
 
     @property
     def mean_offset(self) -> np.ndarray:
@@ -92,8 +100,31 @@ def simulate(
         raw["iterations"],
         attrs,
     )
-    summary = {dof: {k: float(v) for k, v in raw["summary"][dof].items()} for dof in DOFS}
-    return Result(case, summary, dataset, np.asarray(raw["equilibrium"], dtype=float))
+    summary = {dof: _numbers(raw["summary"][dof]) for dof in DOFS}
+    return Result(case, summary, dataset, np.asarray(raw["equilibrium"], dtype=float), _response_statistics(raw))
+
+
+WINDOW_STATISTICS = ("mean", "std", "max", "min", "significant", "tz", "upcrossings", "mpm")
+"""The statistics of every response over the output window (docs/model.md, "Statistics")."""
+
+
+def _numbers(statistics: dict[str, Any]) -> dict[str, Any]:
+    """Floats, but the up-crossing count, an int."""
+    return {key: int(value) if key == "upcrossings" else float(value) for key, value in statistics.items()}
+
+
+def _response_statistics(raw: dict[str, Any]) -> dict[str, Any]:
+    """:attr:`Result.statistics` from the core's ``statistics``, ``tension_max`` and ``tension_min``."""
+    core = raw["statistics"]
+    tensions = {}
+    for line, (fairlead, anchor) in enumerate(zip(core["fairlead"], core["anchor"], strict=True)):
+        tensions[str(line)] = {
+            **_numbers(fairlead),
+            "record_max": float(raw["tension_max"][line]),
+            "record_min": float(raw["tension_min"][line]),
+            "anchor": _numbers(anchor),
+        }
+    return {"tensions": tensions, "wave_elevation": _numbers(core["wave_elevation"])}
 
 
 def periods(case: Case | str = "paper-A", about: Sequence[float] | None = None) -> dict[str, dict[str, float]]:

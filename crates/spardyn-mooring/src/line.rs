@@ -349,20 +349,20 @@ impl Line {
         self.total_weight
     }
 
-    /// The anchor's tension for `equilibrium` (N): `H` where the line touches down (the
-    /// frictionless seabed passes the grounded part's tension `H` on to the anchor), and
-    /// `sqrt(H^2 + (V - W_total)^2)` where the whole line hangs and the anchor carries the
-    /// uplift `V - W_total`.
+    /// The anchor's uplift for `equilibrium` (N): `max(V - W_total, 0)`, zero where the line
+    /// touches down.
+    fn anchor_vertical_force(&self, equilibrium: &Equilibrium) -> f64 {
+        (equilibrium.vertical_force - self.total_weight).max(0.0)
+    }
+
+    /// The anchor's tension for `equilibrium` (N): `sqrt(H^2 + Va^2)`, `Va` the anchor's uplift;
+    /// `H` where the line touches down (the frictionless seabed passes the grounded part's
+    /// tension on to the anchor).
     #[must_use]
     pub fn anchor_tension(&self, equilibrium: &Equilibrium) -> f64 {
-        let H = equilibrium.horizontal_force;
-        match equilibrium.regime {
-            Regime::Touchdown { .. } => H,
-            Regime::FullySuspended => {
-                let uplift = (equilibrium.vertical_force - self.total_weight).max(0.0);
-                (H * H + uplift * uplift).sqrt()
-            }
-        }
+        equilibrium
+            .horizontal_force
+            .hypot(self.anchor_vertical_force(equilibrium))
     }
 
     /// Name of a regime with the segment it touches down in, e.g. `"touchdown in clump"`,
@@ -444,7 +444,7 @@ impl Line {
             suspended_lengths.push(load.suspended);
             segment_tensions.push([H.hypot(load.top), H.hypot(load.bottom)]);
         }
-        let anchor_vertical_force = (V - self.total_weight).max(0.0);
+        let anchor_vertical_force = self.anchor_vertical_force(equilibrium);
         LineSolution {
             span: equilibrium.span,
             height: equilibrium.height,
@@ -453,7 +453,7 @@ impl Line {
             anchor_horizontal_force: H,
             anchor_vertical_force,
             fairlead_tension: H.hypot(V),
-            anchor_tension: H.hypot(anchor_vertical_force),
+            anchor_tension: self.anchor_tension(equilibrium),
             regime: equilibrium.regime,
             regime_name: self.regime_name(equilibrium.regime),
             touchdown_segment: equilibrium.regime.touchdown_segment(),

@@ -13,7 +13,8 @@
 //!                                              distributed peaks, DNV-RP-C205 3.5.8: N = T / tz)
 //! ```
 //!
-//! The mean and variance are accumulated by Welford's update. The up-crossings of a level
+//! The mean is the plain sum over `n`; the variance is accumulated by Welford's update, which
+//! does not lose the small variance of a large mean (a tension's) to cancellation. The up-crossings of a level
 //! known only at the end are counted from the signal's turning points: between two turning
 //! points the samples are monotone, so a rising run from `a` to `b` crosses `mean` upwards
 //! exactly once if `a < mean <= b` and a falling run never does. The turning points are a few
@@ -66,6 +67,8 @@ enum Trend {
 /// One response's running state.
 #[derive(Clone, Debug)]
 struct Channel {
+    sum: f64,
+    /// Welford's running mean.
     mean: f64,
     /// Sum of squared deviations from the running mean (Welford's `M2`).
     squares: f64,
@@ -91,6 +94,7 @@ impl WindowStatistics {
     #[must_use]
     pub fn new(channels: usize) -> Self {
         let channel = Channel {
+            sum: 0.0,
             mean: 0.0,
             squares: 0.0,
             min: f64::INFINITY,
@@ -117,6 +121,7 @@ impl WindowStatistics {
         self.last_time = t;
         let weight = 1.0 / self.count as f64;
         for (channel, x) in self.channels.iter_mut().zip(values) {
+            channel.sum += x;
             let delta = x - channel.mean;
             channel.mean += delta * weight;
             channel.squares += delta * (x - channel.mean);
@@ -151,7 +156,7 @@ impl WindowStatistics {
         if self.count == 0 {
             return Statistics::NAN;
         }
-        let mean = channel.mean;
+        let mean = channel.sum / self.count as f64;
         let std = (channel.squares / self.count as f64).max(0.0).sqrt();
         let points = &channel.turning_points;
         let ends = points.iter().skip(1).chain(std::iter::once(&channel.last));
