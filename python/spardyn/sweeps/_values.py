@@ -1,0 +1,72 @@
+"""What the parts of a sweep share: its limits, the error of a bad description, and how values
+are checked and named in messages."""
+
+from __future__ import annotations
+
+import numbers
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from spardyn.errors import InputError
+
+_MAXIMUM_MEMBERS = 1_000_000  # a larger study is several sweeps: its result would not fit in memory
+_MAXIMUM_THREADS = 1024  # far past any machine's cores; more only slows the run down
+# The largest value of each whole-number option (``sweep`` arguments and ``[options]`` keys).
+_MAXIMA = {"threads": _MAXIMUM_THREADS, "chunk_size": _MAXIMUM_MEMBERS}
+
+
+class _SpecError(Exception):
+    """A bad sweep description: ``field`` (e.g. ``grid."waves.height"``) and the reason."""
+
+    def __init__(self, field: str, reason: str) -> None:
+        super().__init__(reason)
+        self.field = field
+        self.reason = reason
+
+
+def _quoted(section: str, path: str) -> str:
+    return f'{section}."{path}"'
+
+
+def _kind(value: Any) -> str:
+    if isinstance(value, bool):
+        return f"the boolean {str(value).lower()}"
+    if isinstance(value, str):
+        return f'the string "{value}"'
+    if isinstance(value, Mapping):
+        return "a table"
+    if isinstance(value, (list, tuple)):
+        return "an array"
+    return f"{value!r} ({type(value).__name__})"
+
+
+def _plain(value: Any) -> Any:
+    """numpy scalars and arrays as Python numbers and lists (overrides, JSON, pickles)."""
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, (list, tuple)):
+        return [_plain(item) for item in value]
+    if isinstance(value, Mapping):
+        return {key: _plain(item) for key, item in value.items()}
+    return value
+
+
+def _is_integer(value: Any) -> bool:
+    return isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_))
+
+
+def _is_real(value: Any) -> bool:
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+
+
+def _positive(name: str, value: Any) -> int | None:
+    """A whole-number option (``threads``, ``chunk_size``) checked against its range."""
+    if value is None:
+        return None
+    if not _is_integer(value) or not 1 <= value <= _MAXIMA[name]:
+        raise InputError(f"sweep: {name} must be a whole number in [1, {_MAXIMA[name]}] or None, got {_kind(value)}")
+    return int(value)

@@ -1,0 +1,153 @@
+"""The result of a sweep: per-member results, collected in member order whatever order the
+chunks finish in, as one labelled ``xarray.Dataset``."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    import xarray as xr
+
+    from spardyn.sweeps.plan import _Plan
+
+DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+STATS = ("max", "min", "mean", "amplitude", "record_max", "record_min", "record_peak")
+"""The statistics of each degree of freedom, as the core names them."""
+
+_UNITS = ("m", "m", "m", "rad", "rad", "rad")
+_STAT_NAMES = {
+    "max": "maximum over the output window",
+    "min": "minimum over the output window",
+    "mean": "mean over the output window",
+    "amplitude": "steady-state amplitude (half the peak-to-peak over the output window)",
+    "record_max": "maximum over the record",
+    "record_min": "minimum over the record",
+    "record_peak": "signed value of largest magnitude over the record",
+}
+
+
+def _strings(values: Any) -> np.ndarray:
+    # Object arrays: a fixed-width one would be as wide as the longest message for every member.
+    return np.array([str(value) for value in values], dtype=object)
+
+
+class _Results:
+    """Collects per-member results in member order, whatever order the chunks finish in."""
+
+    def __init__(self, count: int, lines: int, histories: bool) -> None:
+        self.count = count
+        self.lines = lines
+        self.histories = histories
+        self.stats = {(dof, stat): np.full(count, np.nan) for dof in DOFS for stat in STATS}
+        self.mean_iterations = np.full(count, np.nan)
+        self.status = np.full(count, "", dtype=object)
+        self.error_kind = np.full(count, "", dtype=object)
+        self.message = np.full(count, "", dtype=object)
+        self.warning = np.full(count, "", dtype=object)
+        self.tension: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # (members, max, min)
+        self.history: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # (members, time, x)
+        self.threads: set[int] = set()
+
+    def fail(self, member: int, kind: str, message: str) -> None:
+        self.status[member] = "failed"
+        self.error_kind[member] = kind
+        self.message[member] = message
+
+    def add(self, members: np.ndarray, result: Mapping[str, Any]) -> None:
+        """The native ensemble's result for ``members`` (indices, in the order they were sent)."""
+        self.status[members] = _strings(result["status"])
+        self.error_kind[members] = _strings("" if kind is None else kind for kind in result["error_kind"])
+        self.message[members] = _strings(result["message"])
+        summary = result["summary"]
+        for dof in DOFS:
+            for stat in STATS:
+                self.stats[dof, stat][members] = summary[dof][stat]
+        self.mean_iterations[members] = result["mean_iterations"]
+        self.tension.append(
+            (members, np.asarray(result["tension_max"], dtype=float), np.asarray(result["tension_min"], dtype=float))
+        )
+        if self.histories:
+            self.history.append(
+                (members, np.asarray(result["time"], dtype=float), np.asarray(result["displacement"], dtype=float))
+            )
+        self.threads.add(int(result["threads"]))
+
+    def _tensions(self) -> tuple[np.ndarray, np.ndarray]:
+        lines = max([self.lines, *(maximum.shape[1] for _, maximum, _ in self.tension)])
+        maximum = np.full((self.count, lines), np.nan)
+        minimum = np.full((self.count, lines), np.nan)
+        for members, piece_max, piece_min in self.tension:
+            maximum[members, : piece_max.shape[1]] = piece_max
+            minimum[members, : piece_min.shape[1]] = piece_min
+        return maximum, minimum
+
+    def _histories(self) -> tuple[np.ndarray, np.ndarray]:
+        steps = max([0, *(times.shape[1] for _, times, _ in self.history)])
+        times = np.full((self.count, steps), np.nan)
+        displacement = np.full((self.count, steps, 6), np.nan)
+        for members, piece_time, piece_x in self.history:
+            times[members, : piece_time.shape[1]] = piece_time
+            displacement[members, : piece_x.shape[1]] = piece_x
+        return times, displacement
+
+    def dataset(self, plan: _Plan, attrs: Mapping[str, Any]) -> xr.Dataset:
+        dims, shape = plan.dims, plan.shape
+
+        def shaped(array: np.ndarray) -> np.ndarray:
+            return array.reshape(shape + array.shape[1:])
+
+        data: dict[str, Any] = {}
+        for (dof, stat), values in self.stats.items():
+            unit = _UNITS[DOFS.index(dof)]
+            data[f"{dof}_{stat}"] = (dims, shaped(values), {"long_name": f"{dof} {_STAT_NAMES[stat]}", "units": unit})
+        maximum, minimum = self._tensions()
+        data["tension_max"] = (
+            (*dims, "line"),
+            shaped(maximum),
+            {"long_name": "maximum fairlead tension over the record", "units": "N"},
+        )
+        data["tension_min"] = (
+            (*dims, "line"),
+            shaped(minimum),
+            {"long_name": "minimum fairlead tension over the record", "units": "N"},
+        )
+        data["mean_iterations"] = (
+            dims,
+            shaped(self.mean_iterations),
+            {"long_name": "mean Newmark iterations per time step", "units": "1"},
+        )
+        data["status"] = (dims, shaped(self.status), {"long_name": 'member status: "ok", "failed" or "cancelled"'})
+        data["error_kind"] = (dims, shaped(self.error_kind), {"long_name": "error class of a failed member"})
+        data["message"] = (dims, shaped(self.message), {"long_name": "error message of a failed member"})
+        data["warning"] = (
+            dims,
+            shaped(self.warning),
+            {"long_name": "physically doubtful input of a member (spardyn.errors.CaseWarning), empty when none"},
+        )
+
+        coords: dict[str, Any] = dict(plan.coords)
+        coords["line"] = ("line", np.arange(maximum.shape[1], dtype=np.int64), {"long_name": "mooring line index"})
+        if self.histories:
+            times, displacement = self._histories()
+            data["displacement"] = (
+                (*dims, "time", "dof"),
+                shaped(displacement),
+                {
+                    "long_name": "displacement of the centre of gravity from the still-water equilibrium",
+                    "units": "m (surge, sway, heave), rad (roll, pitch, yaw)",
+                },
+            )
+            ok = self.status == "ok"
+            rows = times[ok] if ok.any() else times[:0]
+            if len(rows) and all(np.array_equal(row, rows[0], equal_nan=True) for row in rows):
+                coords["time"] = ("time", rows[0].copy(), {"long_name": "time", "units": "s"})
+            else:  # members with different time steps or durations: each its own times
+                data["member_time"] = ((*dims, "time"), shaped(times), {"long_name": "time", "units": "s"})
+            coords["dof"] = ("dof", list(DOFS), {"long_name": "degree of freedom"})
+            coords["dof_unit"] = ("dof", list(_UNITS), {"long_name": "unit of the displacement"})
+        import xarray as xr
+
+        return xr.Dataset(data, coords=coords, attrs=dict(attrs))

@@ -1,0 +1,164 @@
+"""``spardyn.sweep``: a sweep described in Python, planned, run here or on Dask, and returned as
+one dataset."""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from collections.abc import Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from spardyn.cases import Case, load_case
+from spardyn.errors import CaseError, InputError
+from spardyn.sweeps._values import _kind, _positive, _SpecError
+from spardyn.sweeps.chunks import _Progress
+from spardyn.sweeps.dataset import _Results
+from spardyn.sweeps.local import _LOCAL_CHUNK, _run_local
+from spardyn.sweeps.plan import _Plan, _plan
+
+if TYPE_CHECKING:
+    import xarray as xr
+    from distributed import Client
+
+
+def _as_case(base_case: Case | str | os.PathLike[str]) -> Case:
+    if isinstance(base_case, Case):
+        return base_case
+    if isinstance(base_case, (str, os.PathLike)):
+        return load_case(base_case)
+    raise InputError(f"sweep: base_case must be a Case, a shipped case name or a path, got {_kind(base_case)}")
+
+
+def sweep(
+    base_case: Case | str | os.PathLike[str],
+    grid: Mapping[str, Sequence[Any]] | None = None,
+    members: Sequence[Mapping[str, Any] | Sequence[str]] | None = None,
+    random: Mapping[str, Any] | None = None,
+    *,
+    threads: int | None = None,
+    histories: bool = False,
+    dask: str | Client | None = None,
+    chunk_size: int | None = None,
+    progress: bool | Callable[[float], None] = False,
+) -> xr.Dataset:
+    """Run every member of a sweep and return the labelled results.
+
+    Parameters
+    ----------
+    base_case:
+        A :class:`~spardyn.cases.Case`, a shipped case name or the path of a case file.
+    grid, members, random:
+        Exactly one: ``{path: [values]}`` (full factorial, one dimension per parameter), a list
+        of override mappings (or of ``"path=VALUE"`` lists) along ``member``, or
+        ``{"count": n, "seed": s, "parameters": {path: [low, high]}}`` (uniform samples along
+        ``member``). See the module documentation.
+    threads:
+        Locally, the rayon threads (``None``: all cores). On Dask, the ensemble threads of each
+        task (``None``: 1, as each worker thread runs a task).
+    histories:
+        Also return ``displacement`` (..., time, dof), m and rad. Needs memory for every step of
+        every member.
+    dask:
+        ``None`` runs here; ``"local"`` starts a ``distributed.LocalCluster`` for the run;
+        another string is the address of a running scheduler; or a ``distributed.Client``.
+        The result is the same dataset, bit for bit, as the local run's.
+    chunk_size:
+        Members per ensemble call (one Dask task each). Default: 1024 locally, on Dask enough
+        for about four tasks per worker thread.
+    progress:
+        ``True`` draws a progress bar on stderr; a callable gets the fraction of members done.
+
+    Returns
+    -------
+    xarray.Dataset
+        Variables ``<dof>_<stat>``, ``tension_max``/``tension_min`` (N, ``line`` dimension),
+        ``mean_iterations``, ``status``, ``error_kind``, ``message`` and, with ``histories``,
+        ``displacement``; attributes ``base_case``, ``threads``, ``wall_seconds`` and more.
+        A member that does not validate, or fails in the core, has status ``"failed"``, its
+        error and NaN numbers; the others are unaffected.
+
+    Raises
+    ------
+    CaseError
+        A bad sweep description (no or several member kinds, an empty grid axis, a parameter
+        the base case does not have, a bad random range) or a base case that does not load.
+    InputError
+        ``threads`` (1 to 1024) or ``chunk_size`` (1 to 1e6) not a whole number in range; a bad
+        ``dask`` value, or a cluster without workers.
+    """
+    start = time.perf_counter()
+    base = _as_case(base_case)
+    threads = _positive("threads", threads)
+    chunk_size = _positive("chunk_size", chunk_size)
+    try:
+        plan = _plan(base, grid, members, random)
+    except _SpecError as error:
+        raise CaseError("sweep()", error.field, error.reason) from None
+    return _execute(base, plan, threads, bool(histories), dask, chunk_size, progress, start, {})
+
+
+def _execute(
+    base: Case,
+    plan: _Plan,
+    threads: int | None,
+    histories: bool,
+    dask: Any,
+    chunk_size: int | None,
+    progress: bool | Callable[[float], None],
+    start: float,
+    extra_attrs: Mapping[str, Any],
+) -> xr.Dataset:
+    """Run ``plan`` here or on Dask; ``progress=True`` draws the command line's bar on stderr."""
+    if callable(progress) or not progress:
+        callback = progress if callable(progress) else None
+        return _execute_plan(base, plan, threads, histories, dask, chunk_size, callback, start, extra_attrs)
+    from spardyn.sweeps.cli import member_bar
+
+    with member_bar(len(plan.overrides), f"sweep of {base.name}") as callback:
+        return _execute_plan(base, plan, threads, histories, dask, chunk_size, callback, start, extra_attrs)
+
+
+def _execute_plan(
+    base: Case,
+    plan: _Plan,
+    threads: int | None,
+    histories: bool,
+    dask: Any,
+    chunk_size: int | None,
+    callback: Callable[[float], None] | None,
+    start: float,
+    extra_attrs: Mapping[str, Any],
+) -> xr.Dataset:
+    count = len(plan.overrides)
+    results = _Results(count, len(base.data["mooring"]["headings"]), histories)
+    progress = _Progress(callback, count)
+    if dask is None:
+        run = _run_local(base, plan, results, threads, chunk_size or _LOCAL_CHUNK, progress)
+    else:
+        from spardyn.sweeps.cluster import _run_dask
+
+        run = _run_dask(base, plan, results, threads, chunk_size, progress, dask)
+    from spardyn import _native
+
+    failed = int(np.count_nonzero(results.status != "ok"))
+    attrs: dict[str, Any] = {
+        "title": f"spardyn sweep of {base.name}",
+        "base_case": base.name,
+        "base_case_source": base.source,
+        "base_case_toml": base.to_toml(),
+        "sweep_kind": plan.kind,
+        "parameters": json.dumps(plan.parameters),
+        **plan.attrs,
+        "members": count,
+        "failed": failed,
+        "warned": int(np.count_nonzero(results.warning != "")),
+        "histories": int(histories),
+        "spardyn_version": str(getattr(_native, "__version__", "")),
+        **extra_attrs,
+        **run,
+        "wall_seconds": time.perf_counter() - start,
+    }
+    return results.dataset(plan, attrs)

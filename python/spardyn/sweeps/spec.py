@@ -1,0 +1,176 @@
+"""Sweep specs: a sweep described in a TOML file, read and checked by :func:`load_sweep_spec`."""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import time
+import tomllib
+from collections.abc import Callable, Mapping
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from spardyn.cases import Case, load_case
+from spardyn.errors import CaseError
+from spardyn.sweeps._values import _MAXIMA, _is_integer, _kind, _positive, _SpecError
+from spardyn.sweeps.plan import _KINDS, _plan
+from spardyn.sweeps.run import _execute
+
+if TYPE_CHECKING:
+    import xarray as xr
+    from distributed import Client
+
+
+@dataclasses.dataclass(frozen=True)
+class SweepSpec:
+    """A sweep read from TOML by :func:`load_sweep_spec`.
+
+    Attributes
+    ----------
+    path: the spec file.
+    base: the base case (``base`` key), validated.
+    grid, members, random: the one member description the file gives (the others ``None``),
+        in the form :func:`sweep` takes.
+    threads, histories, chunk_size: the ``[options]`` (``None``/``False`` when absent).
+    text: the file's text.
+    """
+
+    path: Path
+    base: Case
+    grid: dict[str, list[Any]] | None = None
+    members: list[dict[str, Any]] | None = None
+    random: dict[str, Any] | None = None
+    threads: int | None = None
+    histories: bool = False
+    chunk_size: int | None = None
+    text: str = ""
+
+    @property
+    def kind(self) -> str:
+        return "grid" if self.grid is not None else "members" if self.members is not None else "random"
+
+    def with_base(self, base: Case) -> SweepSpec:
+        """The same sweep from another base case (e.g. the spec's base with ``--set`` applied)."""
+        return dataclasses.replace(self, base=base)
+
+    def run(
+        self,
+        *,
+        threads: int | None = None,
+        dask: str | Client | None = None,
+        chunk_size: int | None = None,
+        histories: bool | None = None,
+        progress: bool | Callable[[float], None] = False,
+    ) -> xr.Dataset:
+        """:func:`sweep` of this spec; arguments given here win over the ``[options]``."""
+        start = time.perf_counter()
+        threads = _positive("threads", threads if threads is not None else self.threads)
+        chunk_size = _positive("chunk_size", chunk_size if chunk_size is not None else self.chunk_size)
+        try:
+            plan = _plan(self.base, self.grid, self.members, self.random)
+        except _SpecError as error:
+            raise CaseError(str(self.path), error.field, error.reason) from None
+        keep = self.histories if histories is None else bool(histories)
+        extra = {"spec": str(self.path), "spec_toml": self.text}
+        return _execute(self.base, plan, threads, keep, dask, chunk_size, progress, start, extra)
+
+
+def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """``{"waves": {"height": v}}`` (an unquoted dotted key) -> ``{"waves.height": v}``."""
+    out: dict[str, Any] = {}
+    for key, value in table.items():
+        path = f"{prefix}.{key}" if prefix else key
+        if isinstance(value, Mapping):
+            out.update(_flatten(value, path))
+        else:
+            out[path] = value
+    return out
+
+
+_SPEC_KEYS = ("base", *_KINDS, "options")
+_OPTIONS = {
+    "threads": f"an integer in [1, {_MAXIMA['threads']}]",
+    "histories": "true or false",
+    "chunk_size": f"an integer in [1, {_MAXIMA['chunk_size']}]",
+}
+
+
+def _spec_options(raw: Any) -> dict[str, Any]:
+    if not isinstance(raw, Mapping):
+        raise _SpecError("options", f"must be a table, got {_kind(raw)}")
+    options: dict[str, Any] = {}
+    for key, value in raw.items():
+        if key not in _OPTIONS:
+            raise _SpecError(f"options.{key}", f"unknown key; valid keys of [options]: {', '.join(_OPTIONS)}")
+        good = isinstance(value, bool) if key == "histories" else _is_integer(value) and 1 <= value <= _MAXIMA[key]
+        if not good:
+            raise _SpecError(f"options.{key}", f"must be {_OPTIONS[key]}, got {_kind(value)}")
+        options[key] = value
+    return options
+
+
+def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
+    """Read and check a sweep spec (TOML; see the module documentation).
+
+    ``base`` is a shipped case name or a case file, relative to the spec's directory. Exactly
+    one of ``[grid]``, ``[random]`` or ``[[members]]``; parameter paths may be quoted
+    (``"waves.height" = [...]``) or plain dotted keys. Each grid or random parameter must name a
+    value of the base case, and the grid and random values are checked here; the members'
+    overrides are checked member by member when the sweep runs.
+
+    Raises :class:`~spardyn.errors.CaseError` naming the spec file and the key (or the base
+    case file, when that is what does not validate).
+    """
+    path = Path(path)
+    source = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise CaseError(source, "", "no such file") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise CaseError(source, "", f"cannot read: {error}") from None
+    try:
+        table = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise CaseError(source, "", f"not valid TOML: {error}") from None
+    try:
+        for key in table:
+            if key not in _SPEC_KEYS:
+                raise _SpecError(key, f"unknown key; valid keys of a sweep spec: {', '.join(_SPEC_KEYS)}")
+        name = table.get("base")
+        if not isinstance(name, str) or not name.strip():
+            reason = "required key missing" if name is None else f"must be a case name or path, got {_kind(name)}"
+            raise _SpecError("base", f"{reason} (a shipped case such as paper-A, or a case file)")
+        options = _spec_options(table.get("options", {}))
+        grid = _flatten(table["grid"]) if isinstance(table.get("grid"), Mapping) else table.get("grid")
+        members = table.get("members")
+        if isinstance(members, list):
+            members = [_flatten(member) if isinstance(member, Mapping) else member for member in members]
+        random = table.get("random")
+        if isinstance(random, Mapping) and isinstance(random.get("parameters"), Mapping):
+            random = {**random, "parameters": _flatten(random["parameters"])}
+    except _SpecError as error:
+        raise CaseError(source, error.field, error.reason) from None
+
+    shipped = not (name.endswith(".toml") or "/" in name or os.sep in name)
+    try:
+        base = load_case(name if shipped else path.parent / name)
+    except CaseError as error:
+        if error.field:  # a value of the base case: its own file and field say it best
+            raise
+        raise CaseError(source, "base", f"{error.file}: {error.reason}") from None
+    try:
+        plan = _plan(base, grid, members, random)  # checks the description now, not at run time
+    except _SpecError as error:
+        raise CaseError(source, error.field, error.reason) from None
+    return SweepSpec(
+        path=path,
+        base=base,
+        grid=grid if plan.kind == "grid" else None,
+        members=plan.overrides if plan.kind == "members" else None,
+        random=random if plan.kind == "random" else None,
+        threads=options.get("threads"),
+        histories=options.get("histories", False),
+        chunk_size=options.get("chunk_size"),
+        text=text,
+    )
