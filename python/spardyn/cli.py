@@ -141,6 +141,8 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("spec", type=Path, metavar="SPEC.toml", help="the sweep description")
     sweep.add_argument("--threads", type=_positive_int, metavar="N", help="worker threads of the local run (default: all cores); with --dask, threads per task (default 1)")
     sweep.add_argument("--dask", metavar="ADDRESS", help="run on this dask distributed scheduler")
+    sweep.add_argument("--connect-timeout", type=float, metavar="SECONDS", help="with --dask ADDRESS, seconds to reach the scheduler (default 5)")
+    sweep.add_argument("--worker-timeout", type=float, metavar="SECONDS", help="with --dask, seconds the sweep waits while the cluster has no worker (default 60)")
     sweep.add_argument("--out", type=Path, metavar="FILE.nc", help="write the sweep's dataset here")
     sweep.add_argument("--json", action="store_true", help="print the sweep's summary as one JSON object")
     sweep.set_defaults(handler=_dispatch("spardyn.sweeps"))

@@ -21,6 +21,7 @@ __all__ = [
     "CaseError",
     "CaseWarning",
     "CatenaryError",
+    "ClusterError",
     "ConvergenceError",
     "InputError",
     "SpardynError",
@@ -87,6 +88,11 @@ class CaseError(_Named, InputError):
 
     def __init__(self, file: str, field: str, reason: str) -> None:
         super().__init__(self._message(file, field, reason))
+
+
+class ClusterError(InputError):
+    """A Dask cluster that cannot run a sweep: no scheduler at the address, no workers, or
+    every worker lost for longer than the sweep waits."""
 
 
 class CatenaryError(SpardynError):

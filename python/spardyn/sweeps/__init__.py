@@ -40,6 +40,8 @@ A sweep spec is a TOML file (:func:`load_sweep_spec`)::
     threads = 2                 # rayon threads, 1 to 1024 (default: all cores)
     histories = false           # keep the displacement time histories
     chunk_size = 256            # members per ensemble call / Dask task, 1 to 1e6
+    connect_timeout = 5.0       # with a scheduler address: seconds to reach it
+    worker_timeout = 60.0       # on Dask: seconds without any worker before the sweep gives up
 
 A sweep has at most 1e6 members (a larger study is several sweeps).
 

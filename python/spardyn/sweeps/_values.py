@@ -3,6 +3,8 @@ are checked and named in messages."""
 
 from __future__ import annotations
 
+import dataclasses
+import math
 import numbers
 from collections.abc import Mapping
 from typing import Any
@@ -13,6 +15,9 @@ from spardyn.errors import InputError
 
 _MAXIMUM_MEMBERS = 1_000_000  # a larger study is several sweeps: its result would not fit in memory
 _MAXIMUM_THREADS = 1024  # far past any machine's cores; more only slows the run down
+# The defaults of the Dask waits (seconds): to reach the scheduler, and to go without workers.
+_CONNECT_TIMEOUT = 5.0
+_WORKER_TIMEOUT = 60.0
 # The largest value of each whole-number option (``sweep`` arguments and ``[options]`` keys).
 _MAXIMA = {"threads": _MAXIMUM_THREADS, "chunk_size": _MAXIMUM_MEMBERS}
 
@@ -70,3 +75,30 @@ def _positive(name: str, value: Any) -> int | None:
     if not _is_integer(value) or not 1 <= value <= _MAXIMA[name]:
         raise InputError(f"sweep: {name} must be a whole number in [1, {_MAXIMA[name]}] or None, got {_kind(value)}")
     return int(value)
+
+
+def _seconds(name: str, value: Any, default: float) -> float:
+    """A wait in seconds (``connect_timeout``, ``worker_timeout``): a finite number > 0."""
+    if value is None:
+        return default
+    if not _is_real(value) or not (math.isfinite(value) and value > 0):
+        raise InputError(f"sweep: {name} must be a number of seconds > 0, or None for {default:g}, got {_kind(value)}")
+    return float(value)
+
+
+@dataclasses.dataclass(frozen=True)
+class _Cluster:
+    """Where a sweep runs on Dask (a scheduler address, ``"local"`` or a ``distributed.Client``)
+    and how long it waits: ``connect_timeout`` to reach the scheduler, ``worker_timeout``
+    without any worker before it gives up (s)."""
+
+    dask: Any
+    connect_timeout: float = _CONNECT_TIMEOUT
+    worker_timeout: float = _WORKER_TIMEOUT
+
+    @classmethod
+    def of(cls, dask: Any, connect_timeout: Any, worker_timeout: Any) -> _Cluster | None:
+        """The checked settings; ``None`` for a local run (``dask`` is ``None``)."""
+        connect = _seconds("connect_timeout", connect_timeout, _CONNECT_TIMEOUT)
+        workers = _seconds("worker_timeout", worker_timeout, _WORKER_TIMEOUT)
+        return None if dask is None else cls(dask, connect, workers)

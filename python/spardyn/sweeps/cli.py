@@ -53,7 +53,8 @@ def main(args: argparse.Namespace) -> int:
     """``spardyn sweep SPEC.toml [--threads N] [--dask ADDRESS] [--out FILE.nc] [--json]``.
 
     ``args`` has ``spec``, ``threads``, ``dask``, ``out`` and ``json`` (and ``set``: overrides
-    applied to the spec's base case). Returns the exit status: 0 when the sweep ran (failed
+    applied to the spec's base case; ``connect_timeout`` and ``worker_timeout``: seconds, over
+    the spec's ``[options]``). Returns the exit status: 0 when the sweep ran (failed
     members are reported, not fatal), 2 on a bad spec, 130 when interrupted.
     """
     out = getattr(args, "out", None)
@@ -68,7 +69,13 @@ def main(args: argparse.Namespace) -> int:
         print(f"spardyn: error: {error}", file=sys.stderr)
         return 2
     try:
-        dataset = spec.run(threads=args.threads, dask=args.dask, progress=sys.stderr.isatty())
+        dataset = spec.run(
+            threads=args.threads,
+            dask=args.dask,
+            progress=sys.stderr.isatty(),
+            connect_timeout=getattr(args, "connect_timeout", None),
+            worker_timeout=getattr(args, "worker_timeout", None),
+        )
     except KeyboardInterrupt:
         print("spardyn: sweep interrupted", file=sys.stderr)
         return 130

@@ -6,13 +6,14 @@ from __future__ import annotations
 
 import contextlib
 import math
+import time
 from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from spardyn.errors import InputError
-from spardyn.sweeps._values import _kind
+from spardyn.errors import ClusterError, InputError
+from spardyn.sweeps._values import _Cluster, _kind
 from spardyn.sweeps.chunks import _blame_failures, _chunks, _Progress, _validated
 
 if TYPE_CHECKING:
@@ -23,7 +24,7 @@ if TYPE_CHECKING:
     from spardyn.sweeps.plan import _Plan
 
 _TASKS_PER_THREAD = 4  # Dask chunks per worker thread, so a slow worker does not hold the end
-_WORKER_WAIT_SECONDS = 60.0
+_POLL_SECONDS = 0.5  # how often a sweep waiting on its tasks checks that the cluster has workers
 
 
 def _run_chunk(cases: list[dict[str, Any]], threads: int | None, histories: bool) -> dict[str, Any]:
@@ -33,41 +34,92 @@ def _run_chunk(cases: list[dict[str, Any]], threads: int | None, histories: bool
     return _native.ensemble(cases, threads=threads, histories=histories)
 
 
+def _checked_address(address: str) -> str:
+    """A scheduler address that can be tried: well formed, a port in range, and for
+    ``inproc://`` a scheduler in this process (a ``Client`` half-built on anything else hangs
+    the interpreter's exit in its destructor)."""
+    from distributed.comm import get_address_host_port, parse_address
+    from distributed.comm.inproc import global_manager
+
+    try:
+        scheme, location = parse_address(address)
+    except ValueError as error:
+        raise InputError(f"sweep: no Dask scheduler at {address!r}: {error}") from None
+    if scheme == "inproc":
+        try:
+            listening = global_manager.get_listener_for(location) is not None
+        except ValueError:  # not an address of this process
+            listening = False
+        if not listening:
+            raise ClusterError(f"sweep: no Dask scheduler at {address!r}: no such scheduler in this process")
+        return address
+    try:
+        port = get_address_host_port(address)[1]
+    except ValueError as error:
+        raise InputError(f"sweep: no Dask scheduler at {address!r}: {error}") from None
+    if not 1 <= port <= 65535:
+        raise InputError(f"sweep: no Dask scheduler at {address!r}: port {port} is not in 1 to 65535")
+    return address
+
+
 @contextlib.contextmanager
-def _dask_client(dask: Any) -> Iterator[Client]:
-    """The client for ``dask``: a ``distributed.Client`` as is, ``"local"`` a LocalCluster for
-    this run, any other string a scheduler address. What this opens, it closes."""
+def _dask_client(cluster: _Cluster) -> Iterator[Client]:
+    """The client for ``cluster.dask``: a ``distributed.Client`` as is, ``"local"`` a
+    LocalCluster for this run, any other string a scheduler address, reached within
+    ``cluster.connect_timeout``. What this opens, it closes."""
     try:
         from distributed import Client, LocalCluster
     except ImportError:
         raise InputError(
             'sweep: dask needs the distributed package: pip install "spardyn[dask]" (or "dask[distributed]")'
         ) from None
+    dask = cluster.dask
     if isinstance(dask, Client):
         yield dask
     elif dask == "local":
         # Port 0: the scheduler's HTTP server on any free port, as 8787 may be taken.
         options = {"processes": True, "dashboard_address": ":0", "scheduler_kwargs": {"dashboard": False}}
-        with LocalCluster(**options) as cluster, Client(cluster) as client:
+        with LocalCluster(**options) as local, Client(local) as client:
             yield client
     elif isinstance(dask, str) and dask.strip():
-        from distributed.comm import get_address_host_port, parse_address
-
-        address = dask.strip()
+        address = _checked_address(dask.strip())
         try:
-            # A malformed address fails here: a Client half-built on it hangs the interpreter's
-            # exit for a minute in its destructor.
-            if parse_address(address)[0] != "inproc":
-                get_address_host_port(address)
             # Not the default client: the sweep submits to it directly, and a default one that
             # fails to start would leave dask's global scheduler set to a client that is not there.
-            client = Client(address, set_as_default=False)
-        except (ValueError, OSError) as error:  # a malformed address, no scheduler there
-            raise InputError(f"sweep: no Dask scheduler at {address!r}: {error}") from None
+            client = Client(address, set_as_default=False, timeout=cluster.connect_timeout)
+        except (OSError, TimeoutError) as error:  # nothing listening, or not a scheduler
+            raise ClusterError(
+                f"sweep: no Dask scheduler at {address!r} (connect timeout {cluster.connect_timeout:g} s): {error}"
+            ) from None
         with client:
             yield client
     else:
         raise InputError(f'sweep: dask must be a scheduler address, "local" or a distributed.Client, got {_kind(dask)}')
+
+
+class _Workers:
+    """Watches that the cluster has workers: :meth:`check` raises :class:`ClusterError` once
+    it has been seen without any for ``timeout`` seconds."""
+
+    def __init__(self, client: Client, timeout: float, count: int) -> None:
+        self.client = client
+        self.timeout = timeout
+        self.count = count
+        self.lost: float | None = None  # when it was first seen without workers
+
+    def check(self, done: int) -> None:
+        if self.client.nthreads():
+            self.lost = None
+            return
+        now = time.monotonic()
+        if self.lost is None:
+            self.lost = now
+        elif now - self.lost >= self.timeout:
+            raise ClusterError(
+                f"sweep: the Dask cluster at {self.client.scheduler.address} has had no workers for "
+                f"{self.timeout:g} s ({done} of {self.count} members done); start workers, or wait "
+                "longer with worker_timeout (--worker-timeout)"
+            )
 
 
 def _run_dask(
@@ -77,38 +129,46 @@ def _run_dask(
     threads: int | None,
     chunk_size: int | None,
     progress: _Progress,
-    dask: Any,
+    cluster: _Cluster,
 ) -> dict[str, Any]:
-    from distributed import as_completed
+    from distributed import wait
+    from distributed.scheduler import KilledWorker
 
-    with _dask_client(dask) as client:
-        if not client.nthreads():  # a cluster just started: its workers may still be joining
-            try:
-                client.wait_for_workers(1, timeout=_WORKER_WAIT_SECONDS)
-            except TimeoutError:
-                raise InputError(
-                    f"sweep: the Dask cluster at {client.scheduler.address} has no workers "
-                    f"(waited {_WORKER_WAIT_SECONDS:g} s)"
-                ) from None
-        worker_threads = sum(client.nthreads().values())
+    # The client current in this block: distributed.wait finds it there (it is not the default).
+    with _dask_client(cluster) as client, client.as_current():
         count = len(plan.overrides)
+        workers = _Workers(client, cluster.worker_timeout, count)
+        while not client.nthreads():  # a cluster just started: its workers may still be joining
+            workers.check(0)
+            time.sleep(_POLL_SECONDS)
+        worker_threads = sum(client.nthreads().values())
         size = chunk_size or max(1, math.ceil(count / (_TASKS_PER_THREAD * worker_threads)))
         # Each task's ensemble runs on one thread unless told otherwise: the worker's threads
         # already run tasks side by side.
         per_task = threads or 1
         in_flight = 2 * worker_threads  # bounds what waits on the scheduler, and client memory
         pending: dict[Any, tuple[np.ndarray, int]] = {}
-        finished = as_completed()
         done = 0
 
-        def collect(future: Any) -> None:
+        def collect(most: int) -> None:
+            """Wait until at most ``most`` tasks are pending, taking in those that finish."""
             nonlocal done
-            indices, sent = pending.pop(future)
-            result = future.result()
-            results.add(indices, result)
-            _blame_failures(base, plan, results, indices, result)
-            done += sent
-            progress.set(done)
+            while len(pending) > most:
+                try:
+                    finished = wait(list(pending), timeout=_POLL_SECONDS, return_when="FIRST_COMPLETED").done
+                except TimeoutError:
+                    workers.check(done)
+                    continue
+                for future in finished:
+                    indices, sent = pending.pop(future)
+                    try:
+                        result = future.result()
+                    except KilledWorker as error:
+                        raise ClusterError(f"sweep: Dask workers died running a task: {error}") from None
+                    results.add(indices, result)
+                    _blame_failures(base, plan, results, indices, result)
+                    done += sent
+                    progress.set(done)
 
         try:
             for members in _chunks(count, size):
@@ -119,11 +179,8 @@ def _run_dask(
                     continue
                 future = client.submit(_run_chunk, natives, per_task, results.histories, pure=False)
                 pending[future] = (indices, len(natives))
-                finished.add(future)
-                while len(pending) >= in_flight:
-                    collect(next(finished))
-            for future in finished:
-                collect(future)
+                collect(in_flight - 1)
+            collect(0)
         finally:
             if pending:
                 client.cancel(list(pending))

@@ -13,7 +13,7 @@ import numpy as np
 
 from spardyn.cases import Case, load_case
 from spardyn.errors import CaseError, InputError
-from spardyn.sweeps._values import _kind, _positive, _SpecError
+from spardyn.sweeps._values import _Cluster, _kind, _positive, _SpecError
 from spardyn.sweeps.chunks import _Progress
 from spardyn.sweeps.dataset import _Results
 from spardyn.sweeps.local import _LOCAL_CHUNK, _run_local
@@ -43,6 +43,8 @@ def sweep(
     dask: str | Client | None = None,
     chunk_size: int | None = None,
     progress: bool | Callable[[float], None] = False,
+    connect_timeout: float | None = None,
+    worker_timeout: float | None = None,
 ) -> xr.Dataset:
     """Run every member of a sweep and return the labelled results.
 
@@ -70,6 +72,13 @@ def sweep(
         for about four tasks per worker thread.
     progress:
         ``True`` draws a progress bar on stderr; a callable gets the fraction of members done.
+    connect_timeout:
+        With a scheduler address, the seconds to reach it (``None``: 5) before
+        :class:`~spardyn.errors.ClusterError`.
+    worker_timeout:
+        On Dask, the seconds the sweep waits while the cluster has no worker (before the first
+        joins, or after all are lost; ``None``: 60) before :class:`~spardyn.errors.ClusterError`.
+        A worker lost while others remain costs nothing: its tasks run again elsewhere.
 
     Returns
     -------
@@ -87,17 +96,21 @@ def sweep(
         the base case does not have, a bad random range) or a base case that does not load.
     InputError
         ``threads`` (1 to 1024) or ``chunk_size`` (1 to 1e6) not a whole number in range; a bad
-        ``dask`` value, or a cluster without workers.
+        ``dask`` value, or a timeout that is not a number of seconds > 0.
+    ClusterError
+        No scheduler at the address within ``connect_timeout``, or no workers for
+        ``worker_timeout`` (an ``InputError`` too).
     """
     start = time.perf_counter()
     base = _as_case(base_case)
     threads = _positive("threads", threads)
     chunk_size = _positive("chunk_size", chunk_size)
+    cluster = _Cluster.of(dask, connect_timeout, worker_timeout)
     try:
         plan = _plan(base, grid, members, random)
     except _SpecError as error:
         raise CaseError("sweep()", error.field, error.reason) from None
-    return _execute(base, plan, threads, bool(histories), dask, chunk_size, progress, start, {})
+    return _execute(base, plan, threads, bool(histories), cluster, chunk_size, progress, start, {})
 
 
 def _execute(
@@ -105,7 +118,7 @@ def _execute(
     plan: _Plan,
     threads: int | None,
     histories: bool,
-    dask: Any,
+    cluster: _Cluster | None,
     chunk_size: int | None,
     progress: bool | Callable[[float], None],
     start: float,
@@ -114,11 +127,11 @@ def _execute(
     """Run ``plan`` here or on Dask; ``progress=True`` draws the command line's bar on stderr."""
     if callable(progress) or not progress:
         callback = progress if callable(progress) else None
-        return _execute_plan(base, plan, threads, histories, dask, chunk_size, callback, start, extra_attrs)
+        return _execute_plan(base, plan, threads, histories, cluster, chunk_size, callback, start, extra_attrs)
     from spardyn.sweeps.cli import member_bar
 
     with member_bar(len(plan.overrides), f"sweep of {base.name}") as callback:
-        return _execute_plan(base, plan, threads, histories, dask, chunk_size, callback, start, extra_attrs)
+        return _execute_plan(base, plan, threads, histories, cluster, chunk_size, callback, start, extra_attrs)
 
 
 def _execute_plan(
@@ -126,7 +139,7 @@ def _execute_plan(
     plan: _Plan,
     threads: int | None,
     histories: bool,
-    dask: Any,
+    cluster: _Cluster | None,
     chunk_size: int | None,
     callback: Callable[[float], None] | None,
     start: float,
@@ -135,12 +148,12 @@ def _execute_plan(
     count = len(plan.overrides)
     results = _Results(count, len(base.data["mooring"]["headings"]), histories)
     progress = _Progress(callback, count)
-    if dask is None:
+    if cluster is None:
         run = _run_local(base, plan, results, threads, chunk_size or _LOCAL_CHUNK, progress)
     else:
         from spardyn.sweeps.cluster import _run_dask
 
-        run = _run_dask(base, plan, results, threads, chunk_size, progress, dask)
+        run = _run_dask(base, plan, results, threads, chunk_size, progress, cluster)
     from spardyn import _native
 
     failed = int(np.count_nonzero(results.status != "ok"))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 import os
 import time
 import tomllib
@@ -12,7 +13,7 @@ from typing import TYPE_CHECKING, Any
 
 from spardyn.cases import Case, load_case
 from spardyn.errors import CaseError
-from spardyn.sweeps._values import _MAXIMA, _is_integer, _kind, _positive, _SpecError
+from spardyn.sweeps._values import _MAXIMA, _Cluster, _is_integer, _is_real, _kind, _positive, _SpecError
 from spardyn.sweeps.plan import _KINDS, _plan
 from spardyn.sweeps.run import _execute
 
@@ -31,7 +32,8 @@ class SweepSpec:
     base: the base case (``base`` key), validated.
     grid, members, random: the one member description the file gives (the others ``None``),
         in the form :func:`sweep` takes.
-    threads, histories, chunk_size: the ``[options]`` (``None``/``False`` when absent).
+    threads, histories, chunk_size, connect_timeout, worker_timeout: the ``[options]``
+        (``None``/``False`` when absent).
     text: the file's text.
     """
 
@@ -44,6 +46,8 @@ class SweepSpec:
     histories: bool = False
     chunk_size: int | None = None
     text: str = ""
+    connect_timeout: float | None = None
+    worker_timeout: float | None = None
 
     @property
     def kind(self) -> str:
@@ -61,18 +65,25 @@ class SweepSpec:
         chunk_size: int | None = None,
         histories: bool | None = None,
         progress: bool | Callable[[float], None] = False,
+        connect_timeout: float | None = None,
+        worker_timeout: float | None = None,
     ) -> xr.Dataset:
         """:func:`sweep` of this spec; arguments given here win over the ``[options]``."""
         start = time.perf_counter()
         threads = _positive("threads", threads if threads is not None else self.threads)
         chunk_size = _positive("chunk_size", chunk_size if chunk_size is not None else self.chunk_size)
+        cluster = _Cluster.of(
+            dask,
+            connect_timeout if connect_timeout is not None else self.connect_timeout,
+            worker_timeout if worker_timeout is not None else self.worker_timeout,
+        )
         try:
             plan = _plan(self.base, self.grid, self.members, self.random)
         except _SpecError as error:
             raise CaseError(str(self.path), error.field, error.reason) from None
         keep = self.histories if histories is None else bool(histories)
         extra = {"spec": str(self.path), "spec_toml": self.text}
-        return _execute(self.base, plan, threads, keep, dask, chunk_size, progress, start, extra)
+        return _execute(self.base, plan, threads, keep, cluster, chunk_size, progress, start, extra)
 
 
 def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
@@ -92,7 +103,17 @@ _OPTIONS = {
     "threads": f"an integer in [1, {_MAXIMA['threads']}]",
     "histories": "true or false",
     "chunk_size": f"an integer in [1, {_MAXIMA['chunk_size']}]",
+    "connect_timeout": "a number of seconds > 0",
+    "worker_timeout": "a number of seconds > 0",
 }
+
+
+def _good_option(key: str, value: Any) -> bool:
+    if key == "histories":
+        return isinstance(value, bool)
+    if key in _MAXIMA:
+        return _is_integer(value) and 1 <= value <= _MAXIMA[key]
+    return _is_real(value) and math.isfinite(value) and value > 0
 
 
 def _spec_options(raw: Any) -> dict[str, Any]:
@@ -102,8 +123,7 @@ def _spec_options(raw: Any) -> dict[str, Any]:
     for key, value in raw.items():
         if key not in _OPTIONS:
             raise _SpecError(f"options.{key}", f"unknown key; valid keys of [options]: {', '.join(_OPTIONS)}")
-        good = isinstance(value, bool) if key == "histories" else _is_integer(value) and 1 <= value <= _MAXIMA[key]
-        if not good:
+        if not _good_option(key, value):
             raise _SpecError(f"options.{key}", f"must be {_OPTIONS[key]}, got {_kind(value)}")
         options[key] = value
     return options
@@ -172,5 +192,7 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
         threads=options.get("threads"),
         histories=options.get("histories", False),
         chunk_size=options.get("chunk_size"),
+        connect_timeout=options.get("connect_timeout"),
+        worker_timeout=options.get("worker_timeout"),
         text=text,
     )
