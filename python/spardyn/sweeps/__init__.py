@@ -49,8 +49,9 @@ with ``[random]`` as ``count = 1000``, ``seed = 7`` and ``[random.parameters]``
 ``"waves.height" = [3.0, 7.0]`` (low, high); or ``[[members]]`` tables of overrides.
 """
 
+from spardyn.dofs import DOFS
 from spardyn.sweeps.cli import main
-from spardyn.sweeps.dataset import DOFS, STATS
+from spardyn.sweeps.dataset import STATS
 from spardyn.sweeps.netcdf import write_netcdf
 from spardyn.sweeps.run import sweep
 from spardyn.sweeps.spec import SweepSpec, load_sweep_spec

@@ -8,16 +8,16 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from spardyn.dofs import DOFS, UNITS
+
 if TYPE_CHECKING:
     import xarray as xr
 
     from spardyn.sweeps.plan import _Plan
 
-DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 STATS = ("max", "min", "mean", "amplitude", "record_max", "record_min", "record_peak")
 """The statistics of each degree of freedom, as the core names them."""
 
-_UNITS = ("m", "m", "m", "rad", "rad", "rad")
 _STAT_NAMES = {
     "max": "maximum over the output window",
     "min": "minimum over the output window",
@@ -101,7 +101,7 @@ class _Results:
 
         data: dict[str, Any] = {}
         for (dof, stat), values in self.stats.items():
-            unit = _UNITS[DOFS.index(dof)]
+            unit = UNITS[dof]
             data[f"{dof}_{stat}"] = (dims, shaped(values), {"long_name": f"{dof} {_STAT_NAMES[stat]}", "units": unit})
         maximum, minimum = self._tensions()
         data["tension_max"] = (
@@ -147,7 +147,7 @@ class _Results:
             else:  # members with different time steps or durations: each its own times
                 data["member_time"] = ((*dims, "time"), shaped(times), {"long_name": "time", "units": "s"})
             coords["dof"] = ("dof", list(DOFS), {"long_name": "degree of freedom"})
-            coords["dof_unit"] = ("dof", list(_UNITS), {"long_name": "unit of the displacement"})
+            coords["dof_unit"] = ("dof", [UNITS[dof] for dof in DOFS], {"long_name": "unit of the displacement"})
         import xarray as xr
 
         return xr.Dataset(data, coords=coords, attrs=dict(attrs))
