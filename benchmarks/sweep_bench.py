@@ -14,6 +14,15 @@
    simulated duration: this one simulates 60 s per member by default (--memory-duration) to
    finish in minutes.
 
+4. Dask (not in the default set: ``--only dask``): a LocalCluster of --dask-workers worker
+   processes of one thread each, its start-up (the cluster, then the workers' first task, which
+   imports spardyn) timed apart from the sweeps; a task's round trip, the pickled size and time
+   of a chunk's cases and of its result; then --dask-members members of paper-A (3,600 s each)
+   on the cluster and on as many local threads, alternately (--repeat times: other work on a
+   shared machine lands on both alike), with the client process's CPU time (the client and,
+   in a LocalCluster, the scheduler) during the cluster's runs. Throughput ratio = local wall /
+   cluster wall (the sweeps' own ``wall_seconds``), target >= 0.85.
+
 Members vary the wave (height 3-7 m, period 10-15 s; uniform random samples, seeded, for the
 throughput and memory runs) so no two are equal.
 The figures, and the machine they came from, are in benches/README.md ("Python scripts").
@@ -30,7 +39,7 @@ import sys
 import time
 from typing import Any
 
-PARTS = ("efficiency", "throughput", "memory")
+PARTS = ("efficiency", "throughput", "memory", "dask")
 WAVES = {"waves.height": [3.0, 7.0], "waves.period": [10.0, 15.0]}
 GIB = 1024**3
 
@@ -177,13 +186,101 @@ def memory(options: argparse.Namespace) -> dict[str, Any]:
     return {**facts, "peak_over_gib": peak / GIB}
 
 
+def _round_trip_ms(client: Any, count: int = 20) -> float:
+    """The median time of a task that does nothing, submitted and gathered one at a time."""
+    times = []
+    for index in range(count):
+        start = time.perf_counter()
+        client.submit(int, index, pure=False).result()
+        times.append(time.perf_counter() - start)
+    return 1e3 * sorted(times)[len(times) // 2]
+
+
+def dask(options: argparse.Namespace) -> dict[str, Any]:
+    import pickle
+
+    from distributed import Client, LocalCluster
+    from spardyn import _native
+    from spardyn.cases import load_case
+    from spardyn.sweeps import sweep
+
+    workers = options.dask_workers
+    base = load_case("paper-A")
+    members = wave_members(options.dask_members)
+    start = time.perf_counter()
+    cluster = LocalCluster(
+        n_workers=workers,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=":0",
+        scheduler_kwargs={"dashboard": False},
+    )
+    client = Client(cluster)
+    cluster_s = time.perf_counter() - start
+    try:
+        start = time.perf_counter()
+        sweep(base, members=members[:workers], dask=client, chunk_size=1)  # every worker imports spardyn
+        first_s = time.perf_counter() - start
+        round_trip = _round_trip_ms(client)
+        chunk = [base.with_overrides(member).native() for member in members[: max(1, len(members) // (4 * workers))]]
+        start = time.perf_counter()
+        sent = pickle.dumps(chunk)
+        sent_ms = 1e3 * (time.perf_counter() - start)
+        returned = len(pickle.dumps(_native.ensemble(chunk[:1], threads=1))) * len(chunk)
+        print(
+            f"dask start-up ({workers} workers x 1 thread): cluster {cluster_s:.2f} s, first task on every worker "
+            f"{first_s:.2f} s; a task's round trip {round_trip:.1f} ms; a chunk of {len(chunk)} cases "
+            f"{len(sent) / 1e3:.0f} kB pickled in {sent_ms:.2f} ms, its result about {returned / 1e3:.0f} kB",
+            flush=True,
+        )
+        local_s: list[float] = []
+        remote_s: list[float] = []
+        client_cpu_s: list[float] = []
+        for _ in range(options.repeat):
+            local_s.append(float(sweep(base, members=members, threads=workers).attrs["wall_seconds"]))
+            cpu = time.process_time()
+            remote = sweep(base, members=members, dask=client)
+            client_cpu_s.append(time.process_time() - cpu)
+            remote_s.append(float(remote.attrs["wall_seconds"]))
+    finally:
+        client.close()
+        cluster.close()
+    ratio = min(local_s) / min(remote_s)
+    pairs = sorted(local / remote for local, remote in zip(local_s, remote_s, strict=True))
+    paired = pairs[len(pairs) // 2]
+    print(
+        f"dask sweep ({len(members)} members of paper-A, first task {remote.attrs['chunk_size']}, alternately "
+        f"{options.repeat} times): local {workers} threads {' '.join(f'{t:.2f}' for t in local_s)} s, "
+        f"cluster {' '.join(f'{t:.2f}' for t in remote_s)} s (client+scheduler CPU "
+        f"{' '.join(f'{t:.2f}' for t in client_cpu_s)} s); throughput ratio: best of each {ratio:.3f}, "
+        f"median of the pairs {paired:.3f} (target >= 0.85)",
+        flush=True,
+    )
+    return {
+        "workers": workers,
+        "members": len(members),
+        "cluster_start_s": cluster_s,
+        "first_task_s": first_s,
+        "round_trip_ms": round_trip,
+        "chunk_cases": len(chunk),
+        "chunk_bytes": len(sent),
+        "chunk_pickle_ms": sent_ms,
+        "local_s": local_s,
+        "cluster_s": remote_s,
+        "client_cpu_s": client_cpu_s,
+        "chunk_size": int(remote.attrs["chunk_size"]),
+        "throughput_ratio": ratio,
+        "paired_ratio": paired,
+    }
+
+
 def _load() -> str:
     return " ".join(f"{value:.2f}" for value in os.getloadavg())
 
 
 def parse(argv: list[str] | None = None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--only", default=",".join(PARTS), help=f"comma-separated subset of {', '.join(PARTS)}")
+    parser.add_argument("--only", default=",".join(PARTS[:3]), help=f"comma-separated subset of {', '.join(PARTS)}")
     parser.add_argument("--efficiency-members", type=int, default=64, help="members of the 1 vs 2 thread runs")
     parser.add_argument("--throughput-members", type=int, default=10_000, help="members of the throughput run")
     parser.add_argument("--memory-members", type=int, default=100_000, help="members of the memory run")
@@ -192,6 +289,8 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--memory-duration", type=float, default=60.0, help="s per member of the memory run")
     parser.add_argument("--threads", type=int, default=None, help="threads of the throughput and memory runs")
     parser.add_argument("--repeat", type=int, default=3, help="repeats of each efficiency run (the best is kept)")
+    parser.add_argument("--dask-members", type=int, default=64, help="members of the dask runs (paper-A, 3,600 s)")
+    parser.add_argument("--dask-workers", type=int, default=2, help="worker processes (1 thread each) of the dask runs")
     parser.add_argument("--json", metavar="FILE", help="also write the figures to FILE as JSON")
     parser.add_argument("--memory-child", action="store_true", help=argparse.SUPPRESS)
     options = parser.parse_args(argv)

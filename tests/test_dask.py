@@ -11,7 +11,8 @@ import json
 
 import numpy as np
 import pytest
-
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from spardyn.cases import load_case
 from spardyn.sweeps import main, sweep
 
@@ -118,3 +119,26 @@ def test_a_malformed_scheduler_address_is_an_input_error(base):
 
     with pytest.raises(InputError, match="no Dask scheduler at 'garbage'"):
         sweep(base, members=[{}], dask="garbage")
+
+
+@settings(max_examples=200)
+@given(
+    count=st.integers(0, 5000),
+    threads=st.integers(1, 64),
+    per_thread=st.integers(1, 8),
+    largest=st.integers(1, 2000),
+)
+def test_guided_chunks_cover_the_members_once_and_shrink(count, threads, per_thread, largest):
+    from spardyn.sweeps.chunks import _guided_chunks
+
+    chunks = list(_guided_chunks(count, threads, per_thread, largest))
+    assert [member for chunk in chunks for member in chunk] == list(range(count))
+    sizes = [len(chunk) for chunk in chunks]
+    assert all(1 <= size <= largest for size in sizes)
+    assert sizes == sorted(sizes, reverse=True)  # the last tasks are the smallest
+    if sizes:
+        # Each chunk is at most 1 / (per_thread * threads) of what was left (rounded up).
+        left = count
+        for size in sizes:
+            assert size <= max(1, -(-left // (per_thread * threads)))
+            left -= size

@@ -4,6 +4,7 @@ that caused them, and the progress counted in members."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterator, Mapping
 from typing import TYPE_CHECKING, Any
 
@@ -69,3 +70,14 @@ def _blame_failures(base: Case, plan: _Plan, results: _Results, indices: np.ndar
 def _chunks(count: int, size: int) -> Iterator[range]:
     for start in range(0, count, size):
         yield range(start, min(start + size, count))
+
+
+def _guided_chunks(count: int, threads: int, per_thread: int, largest: int) -> Iterator[range]:
+    """Chunks that shrink as the sweep goes: each ``1 / (per_thread * threads)`` of the members
+    still to send (at most ``largest``, at least one), so the first tasks are large and the last
+    ones are single members, and no thread waits long at the end for another's last task."""
+    start = 0
+    while start < count:
+        size = min(largest, max(1, math.ceil((count - start) / (per_thread * threads))))
+        yield range(start, start + size)
+        start += size

@@ -14,7 +14,7 @@ import numpy as np
 
 from spardyn.errors import ClusterError, InputError
 from spardyn.sweeps._values import _Cluster, _kind
-from spardyn.sweeps.chunks import _blame_failures, _chunks, _Progress, _validated
+from spardyn.sweeps.chunks import _blame_failures, _chunks, _guided_chunks, _Progress, _validated
 
 if TYPE_CHECKING:
     from distributed import Client
@@ -23,7 +23,10 @@ if TYPE_CHECKING:
     from spardyn.sweeps.dataset import _Results
     from spardyn.sweeps.plan import _Plan
 
-_TASKS_PER_THREAD = 4  # Dask chunks per worker thread, so a slow worker does not hold the end
+# The first task of a sweep holds 1 / (4 x worker threads) of its members, each next one as much
+# of those left (at most 1024 members: a few MB of case dicts), down to single members at the end.
+_TASKS_PER_THREAD = 4
+_LARGEST_TASK = 1024
 _POLL_SECONDS = 0.5  # how often a sweep waiting on its tasks checks that the cluster has workers
 
 
@@ -142,7 +145,11 @@ def _run_dask(
             workers.check(0)
             time.sleep(_POLL_SECONDS)
         worker_threads = sum(client.nthreads().values())
-        size = chunk_size or max(1, math.ceil(count / (_TASKS_PER_THREAD * worker_threads)))
+        if chunk_size is None:
+            chunks = _guided_chunks(count, worker_threads, _TASKS_PER_THREAD, _LARGEST_TASK)
+            size = min(_LARGEST_TASK, max(1, math.ceil(count / (_TASKS_PER_THREAD * worker_threads))))
+        else:
+            chunks, size = _chunks(count, chunk_size), chunk_size
         # Each task's ensemble runs on one thread unless told otherwise: the worker's threads
         # already run tasks side by side.
         per_task = threads or 1
@@ -171,7 +178,7 @@ def _run_dask(
                     progress.set(done)
 
         try:
-            for members in _chunks(count, size):
+            for members in chunks:
                 natives, indices = _validated(base, plan, members, results)
                 done += len(members) - len(natives)
                 progress.set(done)

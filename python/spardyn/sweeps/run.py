@@ -68,8 +68,9 @@ def sweep(
         another string is the address of a running scheduler; or a ``distributed.Client``.
         The result is the same dataset, bit for bit, as the local run's.
     chunk_size:
-        Members per ensemble call (one Dask task each). Default: 1024 locally, on Dask enough
-        for about four tasks per worker thread.
+        Members per ensemble call (one Dask task each). Default: 1024 locally; on Dask each
+        task a quarter of the members still to send per worker thread (at most 1024), so the
+        tasks shrink to single members at the end and no thread waits on another's last one.
     progress:
         ``True`` draws a progress bar on stderr; a callable gets the fraction of members done.
     connect_timeout:
