@@ -11,13 +11,15 @@ import json
 import math
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import xarray as xr
 
 from spardyn._format import jsonable
 from spardyn.errors import InputError
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 __all__ = ["DOFS", "dataset_from_arrays", "sea_state_figures", "summary_table", "write_outputs"]
 
@@ -105,6 +107,8 @@ def dataset_from_arrays(
             attributes[key] = _attribute(value)
 
     translation = "m (surge, sway, heave), rad (roll, pitch, yaw)"
+    import xarray as xr  # here, not at the top: the CLI starts without xarray
+
     return xr.Dataset(
         data_vars={
             "displacement": (
@@ -227,6 +231,8 @@ def sea_state_figures(result: Any, out_dir: Path, window: Any, rao_drag: str = "
     components = spectra.wave_components(case)["frequency"]
     frequency = welch["frequency"].values
     band = frequency[(frequency >= components.min()) & (frequency <= components.max())]
+    import xarray as xr  # here, not at the top: the CLI starts without xarray
+
     target = xr.DataArray(spectra.target_spectrum(case, band), coords={"frequency": band}, dims="frequency")
     rao = spectra.rao(case, band, drag=rao_drag)
     predicted = np.abs(rao) ** 2 * target

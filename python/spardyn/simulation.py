@@ -9,15 +9,17 @@ from __future__ import annotations
 import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import xarray as xr
 
 from spardyn import _native
 from spardyn.cases import Case, load_case
 from spardyn.dofs import DOFS
 from spardyn.results import dataset_from_arrays
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 
 @dataclass(frozen=True)

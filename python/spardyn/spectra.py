@@ -21,13 +21,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from spardyn import _native
 from spardyn.cases import Case, load_case
 from spardyn.errors import InputError
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 __all__ = [
     "DRAG_MODELS",
@@ -127,6 +130,8 @@ def response_spectra(
     nperseg = _samples_per_segment(segment, fs, data.sizes["time"])
     frequency, eta = signal.welch(data["wave_elevation"].values, fs=fs, nperseg=nperseg)
     _, x = signal.welch(data["displacement"].values, fs=fs, nperseg=nperseg, axis=0)
+    import xarray as xr  # here, not at the top: the CLI starts without xarray
+
     return xr.Dataset(
         {
             "wave_elevation": (("frequency",), eta, {"units": "m2/Hz"}),
@@ -162,6 +167,8 @@ def transfer_function(
     with np.errstate(divide="ignore", invalid="ignore"):
         h = p_ex / p_ee[:, None]
         coherence = np.abs(p_ex) ** 2 / (p_ee[:, None] * p_xx)
+    import xarray as xr  # here, not at the top: the CLI starts without xarray
+
     return xr.DataArray(
         h,
         dims=("frequency", "dof"),
@@ -192,6 +199,8 @@ def rao(
     """
     frequency = _frequencies(frequencies, positive=True)
     values = _case(case).core(_native.rao, 2.0 * np.pi * frequency, drag)
+    import xarray as xr  # here, not at the top: the CLI starts without xarray
+
     return xr.DataArray(
         values,
         dims=("frequency", "dof"),
