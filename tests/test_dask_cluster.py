@@ -183,6 +183,21 @@ def test_losing_every_worker_fails_after_the_worker_timeout(cluster, base):
     assert 2.0 <= waited < 30.0, waited
 
 
+def test_losing_the_scheduler_fails_at_once(cluster, base):
+    lost: list[float] = []
+
+    def progress(fraction: float) -> None:
+        if not lost and fraction > 0.0:
+            cluster.kill(cluster.scheduler)
+            lost.append(time.monotonic())
+
+    with pytest.raises(
+        ClusterError, match=r"lost the Dask scheduler at tcp://127\.0\.0\.1:\d+ \(\d+ of 16 members done\)"
+    ):
+        sweep(base, members=WAVES, dask=cluster.address, chunk_size=1, progress=progress)
+    assert lost and time.monotonic() - lost[0] < 30.0
+
+
 def test_nothing_listening_fails_within_the_connect_timeout(base):
     start = time.monotonic()
     with pytest.raises(ClusterError, match=r"no Dask scheduler at 'tcp://127\.0\.0\.1:\d+' \(connect timeout 1 s\)"):

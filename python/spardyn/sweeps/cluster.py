@@ -8,6 +8,7 @@ import contextlib
 import math
 import time
 from collections.abc import Iterator
+from concurrent.futures import CancelledError
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -140,6 +141,7 @@ def _run_dask(
     # The client current in this block: distributed.wait finds it there (it is not the default).
     with _dask_client(cluster) as client, client.as_current():
         count = len(plan.overrides)
+        address = client.scheduler.address
         workers = _Workers(client, cluster.worker_timeout, count)
         while not client.nthreads():  # a cluster just started: its workers may still be joining
             workers.check(0)
@@ -163,15 +165,19 @@ def _run_dask(
             while len(pending) > most:
                 try:
                     finished = wait(list(pending), timeout=_POLL_SECONDS, return_when="FIRST_COMPLETED").done
+                    results_of = [(future, future.result()) for future in finished]
                 except TimeoutError:
                     workers.check(done)
                     continue
-                for future in finished:
+                except KilledWorker as error:
+                    raise ClusterError(f"sweep: Dask workers died running a task: {error}") from None
+                except (CancelledError, OSError) as error:  # the scheduler gone: its tasks cancelled
+                    reason = str(error).strip().splitlines()[-1] if str(error).strip() else type(error).__name__
+                    raise ClusterError(
+                        f"sweep: lost the Dask scheduler at {address} ({done} of {count} members done): {reason}"
+                    ) from None
+                for future, result in results_of:
                     indices, sent = pending.pop(future)
-                    try:
-                        result = future.result()
-                    except KilledWorker as error:
-                        raise ClusterError(f"sweep: Dask workers died running a task: {error}") from None
                     results.add(indices, result)
                     _blame_failures(base, plan, results, indices, result)
                     done += sent
