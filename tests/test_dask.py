@@ -26,8 +26,8 @@ SHORT = {
     "simulation.output_window": [30.0, 60.0],
     "simulation.ramp_duration": 20.0,
 }
-# The attributes that describe where a sweep ran, not what it computed.
-RUN_ATTRIBUTES = {"threads", "wall_seconds", "dask_scheduler", "dask_workers", "chunk_size"}
+# The attributes that describe where and from what file a sweep ran, not what it computed.
+RUN_ATTRIBUTES = {"threads", "wall_seconds", "dask_scheduler", "dask_workers", "chunk_size", "spec", "spec_toml"}
 
 
 @pytest.fixture(scope="module")

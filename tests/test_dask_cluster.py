@@ -17,11 +17,11 @@ import time
 from collections.abc import Iterator
 from pathlib import Path
 
-import numpy as np
 import pytest
 from spardyn.cases import load_case
 from spardyn.errors import ClusterError, InputError
 from spardyn.sweeps import sweep
+from test_dask import assert_same  # the same comparison as on a LocalCluster
 
 distributed = pytest.importorskip("distributed")
 
@@ -31,8 +31,6 @@ PYTHON = Path(__file__).resolve().parents[1] / "python"
 # Waves of paper-A's own 3,600 s records (0.3 s a member on this machine): long enough that a
 # worker is killed while tasks are still queued.
 WAVES = [{"waves.height": 3.0 + 0.25 * index, "waves.period": 10.0 + 0.3 * index} for index in range(16)]
-# The attributes that describe where a sweep ran, not what it computed.
-RUN_ATTRIBUTES = {"threads", "wall_seconds", "dask_scheduler", "dask_workers", "chunk_size", "spec", "spec_toml"}
 START_SECONDS = 60.0  # the longest a scheduler or worker may take to start on a loaded machine
 
 
@@ -123,17 +121,6 @@ def base():
 @pytest.fixture(scope="module")
 def local(base):
     return sweep(base, members=WAVES, threads=2)
-
-
-def assert_same(local, remote) -> None:
-    assert set(local.variables) == set(remote.variables)
-    for name in local.variables:
-        a, b = local[name], remote[name]
-        assert a.dims == b.dims, name
-        assert np.array_equal(a.values, b.values, equal_nan=a.dtype.kind == "f"), name
-    assert {key: value for key, value in local.attrs.items() if key not in RUN_ATTRIBUTES} == {
-        key: value for key, value in remote.attrs.items() if key not in RUN_ATTRIBUTES
-    }
 
 
 def test_the_command_by_address_equals_the_local_run(cluster, local, tmp_path):

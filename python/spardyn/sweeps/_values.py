@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from spardyn.cases._fields import _kind
 from spardyn.errors import InputError
 
 _MAXIMUM_MEMBERS = 1_000_000  # a larger study is several sweeps: its result would not fit in memory
@@ -33,18 +34,6 @@ class _SpecError(Exception):
 
 def _quoted(section: str, path: str) -> str:
     return f'{section}."{path}"'
-
-
-def _kind(value: Any) -> str:
-    if isinstance(value, bool):
-        return f"the boolean {str(value).lower()}"
-    if isinstance(value, str):
-        return f'the string "{value}"'
-    if isinstance(value, Mapping):
-        return "a table"
-    if isinstance(value, (list, tuple)):
-        return "an array"
-    return f"{value!r} ({type(value).__name__})"
 
 
 def _plain(value: Any) -> Any:

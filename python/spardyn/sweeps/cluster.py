@@ -13,8 +13,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from spardyn.cases._fields import _kind
 from spardyn.errors import ClusterError, InputError
-from spardyn.sweeps._values import _Cluster, _kind
+from spardyn.sweeps._values import _Cluster
 from spardyn.sweeps.chunks import _blame_failures, _chunks, _guided_chunks, _Progress, _validated
 
 if TYPE_CHECKING:

@@ -15,8 +15,9 @@ import numpy as np
 
 from spardyn._format import jsonable
 from spardyn.cases import Case, parse_override
+from spardyn.cases._fields import _kind
 from spardyn.errors import CaseError
-from spardyn.sweeps._values import _MAXIMUM_MEMBERS, _is_integer, _is_real, _kind, _plain, _quoted, _SpecError
+from spardyn.sweeps._values import _MAXIMUM_MEMBERS, _is_integer, _is_real, _plain, _quoted, _SpecError
 
 _KINDS = ("grid", "members", "random")
 

@@ -3,17 +3,19 @@ one dataset."""
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from spardyn.cases import Case, load_case
+from spardyn.cases._fields import _kind
 from spardyn.errors import CaseError, InputError
-from spardyn.sweeps._values import _Cluster, _kind, _positive, _SpecError
+from spardyn.sweeps._values import _Cluster, _positive, _SpecError
 from spardyn.sweeps.chunks import _Progress
 from spardyn.sweeps.dataset import _Results
 from spardyn.sweeps.local import _LOCAL_CHUNK, _run_local
@@ -114,6 +116,20 @@ def sweep(
     return _execute(base, plan, threads, bool(histories), cluster, chunk_size, progress, start, {})
 
 
+@contextlib.contextmanager
+def _callback(
+    progress: bool | Callable[[float], None], total: int, name: str
+) -> Iterator[Callable[[float], None] | None]:
+    """``progress`` as a callable (or ``None``): ``True`` draws the command line's bar on stderr."""
+    if callable(progress) or not progress:
+        yield progress if callable(progress) else None
+        return
+    from spardyn.sweeps.cli import member_bar
+
+    with member_bar(total, f"sweep of {name}") as bar:
+        yield bar
+
+
 def _execute(
     base: Case,
     plan: _Plan,
@@ -125,36 +141,16 @@ def _execute(
     start: float,
     extra_attrs: Mapping[str, Any],
 ) -> xr.Dataset:
-    """Run ``plan`` here or on Dask; ``progress=True`` draws the command line's bar on stderr."""
-    if callable(progress) or not progress:
-        callback = progress if callable(progress) else None
-        return _execute_plan(base, plan, threads, histories, cluster, chunk_size, callback, start, extra_attrs)
-    from spardyn.sweeps.cli import member_bar
-
-    with member_bar(len(plan.overrides), f"sweep of {base.name}") as callback:
-        return _execute_plan(base, plan, threads, histories, cluster, chunk_size, callback, start, extra_attrs)
-
-
-def _execute_plan(
-    base: Case,
-    plan: _Plan,
-    threads: int | None,
-    histories: bool,
-    cluster: _Cluster | None,
-    chunk_size: int | None,
-    callback: Callable[[float], None] | None,
-    start: float,
-    extra_attrs: Mapping[str, Any],
-) -> xr.Dataset:
     count = len(plan.overrides)
     results = _Results(count, len(base.data["mooring"]["headings"]), histories)
-    progress = _Progress(callback, count)
-    if cluster is None:
-        run = _run_local(base, plan, results, threads, chunk_size or _LOCAL_CHUNK, progress)
-    else:
-        from spardyn.sweeps.cluster import _run_dask
+    with _callback(progress, count, base.name) as callback:
+        counted = _Progress(callback, count)
+        if cluster is None:
+            run = _run_local(base, plan, results, threads, chunk_size or _LOCAL_CHUNK, counted)
+        else:
+            from spardyn.sweeps.cluster import _run_dask
 
-        run = _run_dask(base, plan, results, threads, chunk_size, progress, cluster)
+            run = _run_dask(base, plan, results, threads, chunk_size, counted, cluster)
     from spardyn import _native
 
     failed = int(np.count_nonzero(results.status != "ok"))

@@ -12,8 +12,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from spardyn.cases import Case, load_case
+from spardyn.cases._fields import _kind
 from spardyn.errors import CaseError
-from spardyn.sweeps._values import _MAXIMA, _Cluster, _is_integer, _is_real, _kind, _positive, _SpecError
+from spardyn.sweeps._values import _MAXIMA, _Cluster, _is_integer, _is_real, _positive, _SpecError
 from spardyn.sweeps.plan import _KINDS, _plan
 from spardyn.sweeps.run import _execute
 
