@@ -105,7 +105,9 @@ def _grid_plan(base: Case, grid: Any) -> _Plan:
     paths = list(axes)
     _check_member_count("grid", math.prod(len(values) for values in axes.values()))
     overrides = [dict(zip(paths, combination, strict=True)) for combination in itertools.product(*axes.values())]
-    coords = {path: ((path,), _column(values)) for path, values in axes.items()}
+    coords: dict[str, tuple[tuple[str, ...], np.ndarray]] = {
+        path: ((path,), _column(values)) for path, values in axes.items()
+    }
     shape = tuple(len(values) for values in axes.values())
     return _Plan("grid", overrides, tuple(paths), shape, coords)
 

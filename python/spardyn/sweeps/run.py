@@ -8,6 +8,7 @@ import json
 import os
 import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -29,8 +30,10 @@ if TYPE_CHECKING:
 def _as_case(base_case: Case | str | os.PathLike[str]) -> Case:
     if isinstance(base_case, Case):
         return base_case
-    if isinstance(base_case, (str, os.PathLike)):
+    if isinstance(base_case, str):
         return load_case(base_case)
+    if isinstance(base_case, os.PathLike):
+        return load_case(Path(base_case))
     raise InputError(f"sweep: base_case must be a Case, a shipped case name or a path, got {_kind(base_case)}")
 
 

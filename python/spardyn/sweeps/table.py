@@ -26,7 +26,7 @@ def _flat(dataset: xr.Dataset, name: str) -> np.ndarray:
     return variable.values.reshape(-1, *variable.shape[members:])
 
 
-def _parameters_of(dataset: xr.Dataset, flat_members: Sequence[int]) -> list[dict[str, Any]]:
+def _parameters_of(dataset: xr.Dataset, flat_members: Sequence[int] | np.ndarray) -> list[dict[str, Any]]:
     """The swept parameter values of the members at ``flat_members`` (flat, C order)."""
     dims = _member_dims(dataset)
     shape = dataset["status"].shape
