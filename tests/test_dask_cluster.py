@@ -170,6 +170,27 @@ def test_losing_every_worker_fails_after_the_worker_timeout(cluster, base):
     assert 2.0 <= waited < 30.0, waited
 
 
+def test_a_scheduler_without_workers_fails_after_the_worker_timeout(tmp_path):
+    spec = tmp_path / "spec.toml"
+    spec.write_text('base = "paper-A"\n[grid]\n"waves.height" = [3.0, 5.0]\n', encoding="utf-8")
+    empty = Cluster(workers=0)
+    try:
+        command = [sys.executable, "-m", "spardyn.cli", "sweep", str(spec), "--dask", empty.address]
+        finished = subprocess.run(
+            [*command, "--worker-timeout", "1.5"],
+            env=environment(),
+            capture_output=True,
+            text=True,
+            timeout=120,
+            check=False,
+        )
+    finally:
+        empty.close()
+    assert finished.returncode == 2, finished.stderr
+    assert f"the Dask cluster at {empty.address} has had no workers for 1.5 s (0 of 2 members done)" in finished.stderr
+    assert "Traceback" not in finished.stderr
+
+
 def test_losing_the_scheduler_fails_at_once(cluster, base):
     lost: list[float] = []
 
