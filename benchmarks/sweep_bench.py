@@ -21,7 +21,8 @@
    on the cluster and on as many local threads, alternately (--repeat times: other work on a
    shared machine lands on both alike), with the client process's CPU time (the client and,
    in a LocalCluster, the scheduler) during the cluster's runs. Throughput ratio = local wall /
-   cluster wall (the sweeps' own ``wall_seconds``), target >= 0.85.
+   cluster wall (the sweeps' own ``wall_seconds``), target >= 0.85. ``--dask-address
+   tcp://HOST:PORT`` measures a running ``dask scheduler`` and its workers instead.
 
 Members vary the wave (height 3-7 m, period 10-15 s; uniform random samples, seeded, for the
 throughput and memory runs) so no two are equal.
@@ -31,6 +32,7 @@ The figures, and the machine they came from, are in benches/README.md ("Python s
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import resource
@@ -208,14 +210,19 @@ def dask(options: argparse.Namespace) -> dict[str, Any]:
     base = load_case("paper-A")
     members = wave_members(options.dask_members)
     start = time.perf_counter()
-    cluster = LocalCluster(
-        n_workers=workers,
-        threads_per_worker=1,
-        processes=True,
-        dashboard_address=":0",
-        scheduler_kwargs={"dashboard": False},
-    )
-    client = Client(cluster)
+    cluster: Any = contextlib.nullcontext()
+    if options.dask_address:  # a running `dask scheduler` and its workers, as a user's
+        client = Client(options.dask_address)
+        workers = sum(client.nthreads().values())
+    else:
+        cluster = LocalCluster(
+            n_workers=workers,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=":0",
+            scheduler_kwargs={"dashboard": False},
+        )
+        client = Client(cluster)
     cluster_s = time.perf_counter() - start
     try:
         start = time.perf_counter()
@@ -228,7 +235,7 @@ def dask(options: argparse.Namespace) -> dict[str, Any]:
         sent_ms = 1e3 * (time.perf_counter() - start)
         returned = len(pickle.dumps(_native.ensemble(chunk[:1], threads=1))) * len(chunk)
         print(
-            f"dask start-up ({workers} workers x 1 thread): cluster {cluster_s:.2f} s, first task on every worker "
+            f"dask start-up ({workers} worker threads): {'client' if options.dask_address else 'cluster'} {cluster_s:.2f} s, first task on every worker "
             f"{first_s:.2f} s; a task's round trip {round_trip:.1f} ms; a chunk of {len(chunk)} cases "
             f"{len(sent) / 1e3:.0f} kB pickled in {sent_ms:.2f} ms, its result about {returned / 1e3:.0f} kB",
             flush=True,
@@ -244,7 +251,8 @@ def dask(options: argparse.Namespace) -> dict[str, Any]:
             remote_s.append(float(remote.attrs["wall_seconds"]))
     finally:
         client.close()
-        cluster.close()
+        with cluster:  # a LocalCluster closes here
+            pass
     ratio = min(local_s) / min(remote_s)
     pairs = sorted(local / remote for local, remote in zip(local_s, remote_s, strict=True))
     paired = pairs[len(pairs) // 2]
@@ -291,6 +299,7 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--repeat", type=int, default=3, help="repeats of each efficiency run (the best is kept)")
     parser.add_argument("--dask-members", type=int, default=64, help="members of the dask runs (paper-A, 3,600 s)")
     parser.add_argument("--dask-workers", type=int, default=2, help="worker processes (1 thread each) of the dask runs")
+    parser.add_argument("--dask-address", help="the dask part on this running scheduler (its workers' threads)")
     parser.add_argument("--json", metavar="FILE", help="also write the figures to FILE as JSON")
     parser.add_argument("--memory-child", action="store_true", help=argparse.SUPPRESS)
     options = parser.parse_args(argv)
