@@ -298,7 +298,7 @@ def test_reproduce_and_sweep_dispatch(
     monkeypatch.setitem(sys.modules, module, fake)
     assert cli.main(argv) == (status or 0)
     (args,) = seen
-    assert args.command == argv[0] and args.case == "paper-A"
+    assert args.command == argv[0] and args.case == ("paper-A" if argv[0] == "reproduce" else None)
 
 
 # --- progress ------------------------------------------------------------------------------

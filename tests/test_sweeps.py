@@ -269,6 +269,23 @@ def test_progress_reaches_one(base):
             'random.parameters."waves.height"',
             "low < high",
         ),
+        # high - low overflowed: a numpy warning and infinite members.
+        (
+            {"random": {"count": 2, "seed": 1, "parameters": {"waves.height": [-1.7e308, 1.7e308]}}},
+            'random.parameters."waves.height"',
+            "high - low must be a finite number",
+        ),
+        (
+            {"random": {"count": 2, "seed": 1, "parameters": {"waves.height": [1, 10**400]}}},
+            'random.parameters."waves.height"',
+            "finite low < high",
+        ),
+        # Values that are not TOML's: an OverflowError and a TypeError from the plan.
+        ({"grid": {"waves.height": [10**400, 3.0]}}, 'grid."waves.height"[0]', "beyond the range of a number"),
+        ({"grid": {"waves.height": [3.0, object()]}}, 'grid."waves.height"[1]', "must be a TOML value"),
+        ({"grid": {"waves.height": [[[[1.0]]], {1: 2}]}}, 'grid."waves.height"[1]', "must be a TOML value"),
+        ({"members": [{"waves.height": object()}]}, 'members[0]."waves.height"', "must be a TOML value"),
+        ({"members": [{"waves.height": -(10**400)}]}, 'members[0]."waves.height"', "beyond the range"),
     ],
 )
 def test_a_bad_sweep_description_is_a_case_error(base, arguments, field, reason):
@@ -413,6 +430,24 @@ def test_random_and_members_specs(tmp_path, short_case):
         ),
         ('base = "paper-A"\nmembers = [1, 2]\n', "members[0]", "table of overrides"),
         ('base = "paper-A"\n[grid\n', "", "not valid TOML"),
+        # Both spellings of one path: 3.0 was silently dropped.
+        (
+            'base = "paper-A"\n[grid]\n"waves.height" = [3.0]\nwaves.height = [5.0]\n',
+            'grid."waves.height"',
+            "is given twice",
+        ),
+        (
+            'base = "paper-A"\n[[members]]\n"waves.height" = 3.0\nwaves.height = 5.0\n',
+            'members[0]."waves.height"',
+            "is given twice",
+        ),
+        (
+            'base = "paper-A"\n[random]\ncount = 2\nseed = 1\n[random.parameters]\n'
+            '"waves.height" = [1, 2]\nwaves.height = [3, 4]\n',
+            'random.parameters."waves.height"',
+            "is given twice",
+        ),
+        ('base = "paper-A"\n[grid]\n"waves.height" = ' + "[" * 3000 + "]" * 3000 + "\n", "", "nested"),
     ],
 )
 def test_bad_specs_name_the_file_and_the_key(tmp_path, text, field, reason):
@@ -446,7 +481,7 @@ def test_a_base_case_that_does_not_validate_names_its_own_file(tmp_path):
 
 
 def arguments(spec: Path, **given) -> argparse.Namespace:
-    values = {"spec": spec, "threads": None, "dask": None, "out": None, "json": False, "case": "paper-A", "set": []}
+    values = {"spec": spec, "threads": None, "dask": None, "out": None, "json": False, "case": None, "set": []}
     values.update(given)
     return argparse.Namespace(**values)
 
@@ -493,6 +528,30 @@ def test_command_bad_spec_exits_2(tmp_path, capsys):
     assert main(arguments(path, json=True)) == 2
     captured = capsys.readouterr()
     assert captured.out == "" and 'grid."waves.height"' in captured.err
+
+
+def test_case_replaces_the_specs_base(spec_with_a_failure, tmp_path, capsys):
+    # --case was ignored (exit 0, the spec's base run all the same).
+    other = write(tmp_path / "other.toml", SHORT_TOML.replace('name = "paper-A-short"', 'name = "other"'))
+    status = main(arguments(spec_with_a_failure, json=True, case=str(other), set=["damping.ratio=0.04"]))
+    assert status == 0
+    facts = json.loads(capsys.readouterr().out)
+    assert facts["base"] == "other" and facts["members"] == 2
+    from spardyn.cli import parse_args
+
+    assert parse_args(["sweep", "s.toml"]).case is None  # no --case: the spec's base
+    bad = write(tmp_path / "bad.toml", 'extends = "paper-A"\n[waves]\nheight = -2.0\n')
+    assert main(arguments(spec_with_a_failure, case=str(bad))) == 2
+    assert "bad.toml" in capsys.readouterr().err
+
+
+def test_a_spec_that_is_not_a_regular_file_is_refused(tmp_path):
+    import os
+
+    fifo = tmp_path / "spec.toml"
+    os.mkfifo(fifo)  # reading it would block forever
+    with pytest.raises(CaseError, match="not a regular file"):
+        load_sweep_spec(fifo)
 
 
 def test_the_spardyn_command_dispatches_here(spec_with_a_failure, capsys):

@@ -6,7 +6,7 @@
     spardyn mooring [--excursions START:STOP:STEP] [--json] [--csv FILE] [--plot FILE]
     spardyn periods [--json]
     spardyn reproduce [--out DIR] [--json] [--quick]
-    spardyn sweep SPEC.toml [--threads N] [--dask ADDRESS] [--out FILE.nc] [--json]
+    spardyn sweep SPEC.toml [--threads N] [--dask ADDRESS] [--out FILE.nc [--resume]] [--json]
     spardyn import moordyn FILE.dat [--out CASE.toml]
 
 Every command but ``import`` takes ``--case`` (a shipped case name or a TOML file, default ``paper-A``) and
@@ -70,12 +70,12 @@ def parse_excursions(spec: str) -> np.ndarray:
     return excursions
 
 
-def _common(parser: argparse.ArgumentParser) -> None:
+def _common(parser: argparse.ArgumentParser, case_help: str = f"(default: {DEFAULT_CASE})") -> None:
     parser.add_argument(
         "--case",
         default=DEFAULT_CASE,
         metavar="NAME|PATH",
-        help=f"a shipped case name or a TOML case file (default: {DEFAULT_CASE})",
+        help=f"a shipped case name or a TOML case file {case_help}",
     )
     parser.add_argument(
         "--set",
@@ -101,7 +101,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = commands.add_parser("run", help="simulate a case and summarise its steady-state response")
     _common(run)
-    run.add_argument("--out", type=Path, metavar="DIR", help="write timeseries.nc, summary.json and figures here")
+    run.add_argument("--out", type=Path, metavar="DIR", help="write timeseries.nc, summary.json and figures here (a new or empty directory)")
+    run.add_argument(
+        "--force",
+        action="store_true",
+        help="with --out, write into a directory that is not empty: an earlier run's files there are replaced or removed",
+    )
     run.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     run.add_argument(
         "--rao-drag",
@@ -138,13 +143,15 @@ def build_parser() -> argparse.ArgumentParser:
     reproduce.set_defaults(handler=_dispatch("spardyn.reproduce"))
 
     sweep = commands.add_parser("sweep", help="run a parameter sweep described by a TOML file")
-    _common(sweep)
+    _common(sweep, "as the base case, instead of the spec's base (default: the spec's)")
+    sweep.set_defaults(case=None)  # only a --case given replaces the spec's base
     sweep.add_argument("spec", type=Path, metavar="SPEC.toml", help="the sweep description")
     sweep.add_argument("--threads", type=_positive_int, metavar="N", help="worker threads of the local run (default: all cores); with --dask, threads per task (default 1)")
     sweep.add_argument("--dask", metavar="ADDRESS", help="run on this dask distributed scheduler")
     sweep.add_argument("--connect-timeout", type=float, metavar="SECONDS", help="with --dask ADDRESS, seconds to reach the scheduler (default 5)")
     sweep.add_argument("--worker-timeout", type=float, metavar="SECONDS", help="with --dask, seconds the sweep waits while the cluster has no worker (default 60)")
-    sweep.add_argument("--out", type=Path, metavar="FILE.nc", help="write the sweep's dataset here")
+    sweep.add_argument("--out", type=Path, metavar="FILE.nc", help="write the sweep's dataset here (finished members kept in FILE.nc.journal as it goes)")
+    sweep.add_argument("--resume", action="store_true", help="with --out, take the members an interrupted run kept in FILE.nc.journal and compute the rest")
     sweep.add_argument("--json", action="store_true", help="print the sweep's summary as one JSON object")
     sweep.set_defaults(handler=_dispatch("spardyn.sweeps"))
 
@@ -239,6 +246,11 @@ def _print_json(value: Any) -> None:
 
 def _run(args: argparse.Namespace) -> int:
     case = _load(args)
+    if args.out is not None:  # before the run, not after it
+        from spardyn.outputs import check_directory
+        from spardyn.results import OUTPUT_FILES, output_files
+
+        check_directory(args.out, "--out", output_files(case), force=args.force, ours=OUTPUT_FILES)
     from spardyn.simulation import simulate
 
     with progress_callback(f"simulating {case.name}") as progress:
@@ -313,6 +325,15 @@ def write_curve_csv(curve: dict[str, Any], path: Path) -> None:
 
 def _mooring(args: argparse.Namespace) -> int:
     case = _load(args)
+    from spardyn.outputs import check_file
+
+    if args.csv is not None:
+        check_file(args.csv, "--csv")
+    if args.plot is not None:
+        from spardyn import plots
+
+        plots.check_image_path(args.plot, "--plot")
+        check_file(args.plot, "--plot")
     from spardyn import _native
 
     curve = case.core(_native.mooring_curve, np.ascontiguousarray(args.excursions, dtype=np.float64))
@@ -320,14 +341,16 @@ def _mooring(args: argparse.Namespace) -> int:
         _print_json({"case": case.name, **curve})
     else:
         print(mooring_table(case, curve))
+    from spardyn.outputs import replacing
+
     if args.csv is not None:
-        write_curve_csv(curve, args.csv)
+        with replacing(args.csv) as partial:
+            write_curve_csv(curve, partial)
         print(f"wrote {args.csv}", file=sys.stderr)
     if args.plot is not None:
-        from spardyn import plots
-
         force = case.data["mooring"]["initial_horizontal_force"]
-        plots.force_excursion({f"H0 = {force / 1e3:g} kN": curve}, args.plot)
+        with replacing(args.plot) as partial:
+            plots.force_excursion({f"H0 = {force / 1e3:g} kN": curve}, partial)
         print(f"wrote {args.plot}", file=sys.stderr)
     return 0
 

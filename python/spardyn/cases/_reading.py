@@ -167,9 +167,12 @@ class _File:
     stem: str
 
 
-def _read(name_or_path: str | Path, base: Traversable | Path | None, referrer: tuple[str, str] | None) -> _File:
+def _read(
+    name_or_path: str | Path, base: Traversable | Path | None, referrer: tuple[str, str] | None, kind: str = "case"
+) -> _File:
     """Read a shipped case or a file, a relative path being relative to ``base`` (as given when
-    ``None``); ``referrer`` = (file, field) that named it, for errors."""
+    ``None``); ``referrer`` = (file, field) that named it, for errors; ``kind`` what the file is
+    (``"case"``, ``"sweep spec"``), for errors."""
     if _is_shipped_name(name_or_path):
         name = str(name_or_path)
         entry = _shipped_dir().joinpath(f"{name}.toml")
@@ -190,11 +193,11 @@ def _read(name_or_path: str | Path, base: Traversable | Path | None, referrer: t
         if not stat.S_ISREG(status.st_mode):
             raise refused("not a regular file")
         if status.st_size > MAXIMUM_FILE_BYTES:
-            raise refused(f"{status.st_size} bytes, more than the {MAXIMUM_FILE_BYTES} a case file may have")
+            raise refused(f"{status.st_size} bytes, more than the {MAXIMUM_FILE_BYTES} a {kind} file may have")
         with path.open("rb") as stream:
             data = stream.read(MAXIMUM_FILE_BYTES + 1)
         if len(data) > MAXIMUM_FILE_BYTES:
-            raise refused(f"more than the {MAXIMUM_FILE_BYTES} bytes a case file may have")
+            raise refused(f"more than the {MAXIMUM_FILE_BYTES} bytes a {kind} file may have")
         text = data.decode("utf-8")
     except FileNotFoundError:
         raise refused("no such file") from None
@@ -205,7 +208,7 @@ def _read(name_or_path: str | Path, base: Traversable | Path | None, referrer: t
     return _File(text, str(path), path.parent, path.stem)
 
 
-def _parse_toml(file: _File) -> dict[str, Any]:
+def _parse_toml(file: _File, kind: str = "case") -> dict[str, Any]:
     try:
         table = tomllib.loads(file.text)
     except tomllib.TOMLDecodeError as error:
@@ -214,7 +217,7 @@ def _parse_toml(file: _File) -> dict[str, Any]:
         table = None
     too_deep = _too_deep(table) if table is not None else f"nested more than the {MAXIMUM_NESTING} levels a case may have"
     if too_deep:
-        raise CaseError(file.source, "", f"not a case: {too_deep}")
+        raise CaseError(file.source, "", f"not a {kind}: {too_deep}")
     return table
 
 

@@ -49,6 +49,42 @@ def _plain(value: Any) -> Any:
     return value
 
 
+def _finite(value: Any) -> float | None:
+    """A real number as a float, ``None`` when it is not finite or beyond a float's range
+    (``10**400``)."""
+    try:
+        number = float(value)
+    except OverflowError:
+        return None
+    return number if math.isfinite(number) else None
+
+
+def _value_problem(value: Any) -> str | None:
+    """Why ``value`` cannot be a swept value (``None`` when it can): a TOML value (a boolean, a
+    number within a float's range, a string, or arrays and tables of those, nested at most as
+    deep as a case's), or ``None`` (the key back to its default, as in an override)."""
+    from spardyn.cases._reading import MAXIMUM_NESTING, nesting_depth
+
+    depth = nesting_depth(value)
+    if depth > MAXIMUM_NESTING:
+        return f"arrays or tables nested {depth} levels deep, more than the {MAXIMUM_NESTING} a case may have"
+    pending = [value]
+    while pending:
+        item = pending.pop()
+        if item is None or isinstance(item, (bool, str)) or (_is_real(item) and not _is_integer(item)):
+            continue
+        if _is_integer(item):
+            if _finite(item) is None:
+                return f"{_kind(item)} is beyond the range of a number (about 1.8e308)"
+        elif isinstance(item, Mapping) and all(isinstance(key, str) for key in item):
+            pending.extend(item.values())
+        elif isinstance(item, (list, tuple)):
+            pending.extend(item)
+        else:
+            return f"must be a TOML value (a number, string, boolean, or an array or table of those), got {_kind(item)}"
+    return None
+
+
 def _is_integer(value: Any) -> bool:
     return isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_))
 

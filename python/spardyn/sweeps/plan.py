@@ -17,7 +17,16 @@ from spardyn._format import jsonable
 from spardyn.cases import Case, parse_override
 from spardyn.cases._fields import _kind
 from spardyn.errors import CaseError
-from spardyn.sweeps._values import _MAXIMUM_MEMBERS, _is_integer, _is_real, _plain, _quoted, _SpecError
+from spardyn.sweeps._values import (
+    _MAXIMUM_MEMBERS,
+    _finite,
+    _is_integer,
+    _is_real,
+    _plain,
+    _quoted,
+    _SpecError,
+    _value_problem,
+)
 
 _KINDS = ("grid", "members", "random")
 
@@ -58,6 +67,9 @@ def _values(raw: Any, field_name: str) -> list[Any]:
         raise _SpecError(field_name, "must be a non-empty array of values, got an empty array")
     seen: dict[str, int] = {}
     for index, value in enumerate(values):
+        problem = _value_problem(value)
+        if problem:
+            raise _SpecError(f"{field_name}[{index}]", problem)
         key = json.dumps(float(value) if _is_real(value) else value, sort_keys=True, default=repr)
         if key in seen:
             raise _SpecError(field_name, f"values must be distinct: entries {seen[key]} and {index} are both {value!r}")
@@ -119,7 +131,11 @@ def _member_overrides(raw: Any, index: int) -> dict[str, Any]:
         for path, value in raw.items():
             if not isinstance(path, str):
                 raise _SpecError(field_name, f"override keys must be dotted paths, got {path!r}")
-            overrides[path] = _plain(value)
+            value = _plain(value)
+            problem = _value_problem(value)
+            if problem:
+                raise _SpecError(_quoted(field_name, path), problem)
+            overrides[path] = value
         return overrides
     if isinstance(raw, Sequence) and not isinstance(raw, (str, bytes)):
         overrides = {}
@@ -176,9 +192,11 @@ def _random_plan(base: Case, random: Any) -> _Plan:
         pair = _plain(raw)
         if not (isinstance(pair, list) and len(pair) == 2 and all(_is_real(value) for value in pair)):
             raise _SpecError(field_name, f"must be [low, high], two numbers, got {_kind(pair)}")
-        low, high = (float(value) for value in pair)
-        if not (math.isfinite(low) and math.isfinite(high) and low < high):
-            raise _SpecError(field_name, f"must be [low, high] with finite low < high, got [{low!r}, {high!r}]")
+        low, high = (_finite(value) for value in pair)
+        if low is None or high is None or not low < high:
+            raise _SpecError(field_name, f"must be [low, high] with finite low < high, got {_kind(pair)}")
+        if not math.isfinite(high - low):  # low + (high - low) u would be infinite
+            raise _SpecError(field_name, f"high - low must be a finite number (at most about 1.8e308), got {_kind(pair)}")
         _check_parameter(base, str(path), field_name)
         bounds.append((low, high))
     count = int(count)

@@ -6,15 +6,15 @@ import dataclasses
 import math
 import os
 import time
-import tomllib
 from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from spardyn.cases import Case, load_case
 from spardyn.cases._fields import _kind
+from spardyn.cases._reading import _parse_toml, _read
 from spardyn.errors import CaseError
-from spardyn.sweeps._values import _MAXIMA, _Cluster, _is_integer, _is_real, _positive, _SpecError
+from spardyn.sweeps._values import _MAXIMA, _Cluster, _is_integer, _is_real, _positive, _quoted, _SpecError
 from spardyn.sweeps.plan import _KINDS, _plan
 from spardyn.sweeps.run import _execute
 
@@ -68,6 +68,8 @@ class SweepSpec:
         progress: bool | Callable[[float], None] = False,
         connect_timeout: float | None = None,
         worker_timeout: float | None = None,
+        journal: str | os.PathLike[str] | None = None,
+        resume: bool = False,
     ) -> xr.Dataset:
         """:func:`sweep` of this spec; arguments given here win over the ``[options]``."""
         start = time.perf_counter()
@@ -84,16 +86,21 @@ class SweepSpec:
             raise CaseError(str(self.path), error.field, error.reason) from None
         keep = self.histories if histories is None else bool(histories)
         extra = {"spec": str(self.path), "spec_toml": self.text}
-        return _execute(self.base, plan, threads, keep, cluster, chunk_size, progress, start, extra)
+        return _execute(self.base, plan, threads, keep, cluster, chunk_size, progress, start, extra, journal, resume)
 
 
-def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
-    """``{"waves": {"height": v}}`` (an unquoted dotted key) -> ``{"waves.height": v}``."""
-    out: dict[str, Any] = {}
+def _flatten(table: Mapping[str, Any], section: str, prefix: str = "", out: dict[str, Any] | None = None) -> dict[str, Any]:
+    """``{"waves": {"height": v}}`` (an unquoted dotted key) -> ``{"waves.height": v}``, in the
+    file's order. A path given twice (``"waves.height"`` quoted and ``waves.height`` plain) is a
+    :class:`_SpecError` against ``section``: one of the two would be dropped. (The spec's nesting
+    is bounded when it is read.)"""
+    out = {} if out is None else out
     for key, value in table.items():
         path = f"{prefix}.{key}" if prefix else key
         if isinstance(value, Mapping):
-            out.update(_flatten(value, path))
+            _flatten(value, section, path, out)
+        elif path in out:
+            raise _SpecError(_quoted(section, path), "is given twice (quoted and as a dotted key): give it once")
         else:
             out[path] = value
     return out
@@ -144,16 +151,10 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
     """
     path = Path(path)
     source = str(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise CaseError(source, "", "no such file") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise CaseError(source, "", f"cannot read: {error}") from None
-    try:
-        table = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as error:
-        raise CaseError(source, "", f"not valid TOML: {error}") from None
+    # As a case file is read: a regular file of at most 16 MiB, nested at most 32 levels.
+    file = _read(path, None, None, kind="sweep spec")
+    text = file.text
+    table = _parse_toml(file, kind="sweep spec")
     try:
         for key in table:
             if key not in _SPEC_KEYS:
@@ -163,13 +164,16 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
             reason = "required key missing" if name is None else f"must be a case name or path, got {_kind(name)}"
             raise _SpecError("base", f"{reason} (a shipped case such as paper-A, or a case file)")
         options = _spec_options(table.get("options", {}))
-        grid = _flatten(table["grid"]) if isinstance(table.get("grid"), Mapping) else table.get("grid")
+        grid = _flatten(table["grid"], "grid") if isinstance(table.get("grid"), Mapping) else table.get("grid")
         members = table.get("members")
         if isinstance(members, list):
-            members = [_flatten(member) if isinstance(member, Mapping) else member for member in members]
+            members = [
+                _flatten(member, f"members[{index}]") if isinstance(member, Mapping) else member
+                for index, member in enumerate(members)
+            ]
         random = table.get("random")
         if isinstance(random, Mapping) and isinstance(random.get("parameters"), Mapping):
-            random = {**random, "parameters": _flatten(random["parameters"])}
+            random = {**random, "parameters": _flatten(random["parameters"], "random.parameters")}
     except _SpecError as error:
         raise CaseError(source, error.field, error.reason) from None
 
