@@ -17,7 +17,9 @@ from matplotlib.figure import Figure
 
 from spardyn.errors import InputError
 
-__all__ = ["force_excursion", "response_spectra", "time_histories", "transfer_functions", "wave_elevation"]
+__all__ = [
+    "check_image_path",
+    "force_excursion", "response_spectra", "time_histories", "transfer_functions", "wave_elevation"]
 
 _UNITS = {"surge": "m", "sway": "m", "heave": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
 _RESPONSE_DOFS = ("surge", "heave", "pitch")
@@ -33,6 +35,19 @@ def _figure(rows: int = 1, *, height: float = 4.0) -> tuple[Figure, list[Any]]:
 def _joined(prefix: str, text: str, separator: str = ": ") -> str:
     """``prefix + separator + text``, or ``text`` alone when there is no prefix."""
     return f"{prefix}{separator}{text}" if prefix else text
+
+
+def check_image_path(path: str | Path, flag: str) -> None:
+    """That matplotlib can write an image of ``path``'s kind (its suffix: ``.png``, ``.pdf``,
+    ``.svg``, ...); :class:`InputError` naming ``flag`` and the kinds it can, otherwise."""
+    kinds = FigureCanvasAgg.get_supported_filetypes()
+    suffix = Path(path).suffix.lower().lstrip(".")
+    if suffix not in kinds:
+        given = f"its suffix .{suffix}" if suffix else "no suffix"
+        raise InputError(
+            f"{flag} {path}: cannot draw an image with {given}; use one of "
+            + ", ".join(f".{kind}" for kind in sorted(kinds))
+        )
 
 
 def _save(figure: Figure, path: str | Path | None) -> None:

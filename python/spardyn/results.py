@@ -21,7 +21,15 @@ from spardyn.errors import InputError
 if TYPE_CHECKING:
     import xarray as xr
 
-__all__ = ["DOFS", "dataset_from_arrays", "sea_state_figures", "summary_table", "write_outputs"]
+__all__ = [
+    "DOFS",
+    "OUTPUT_FILES",
+    "dataset_from_arrays",
+    "output_files",
+    "sea_state_figures",
+    "summary_table",
+    "write_outputs",
+]
 
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 """The six degrees of freedom, in the order of every 6-vector."""
@@ -174,6 +182,30 @@ def summary_table(summary: Mapping[str, Mapping[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+OUTPUT_FILES = (
+    "timeseries.nc",
+    "summary.json",
+    "case.toml",
+    "time_histories.png",
+    "time_histories_window.png",
+    "wave_elevation.png",
+    "response_spectra.png",
+    "rao.png",
+)
+"""Every file :func:`write_outputs` may write."""
+
+
+def output_files(case: Any) -> list[str]:
+    """The files :func:`write_outputs` writes for a run of ``case`` (a :class:`Case`, or
+    ``None`` for a result without one), known before the run."""
+    if case is None or not hasattr(case, "native"):
+        return ["timeseries.nc", "summary.json", "time_histories.png"]
+    names = list(OUTPUT_FILES[:5])
+    if case.get("waves.kind") != "regular":
+        names += OUTPUT_FILES[5:]
+    return names
+
+
 def write_outputs(result: Any, out_dir: str | Path, rao_drag: str = "linearized") -> dict[str, Path]:
     """Write a run's files into ``out_dir`` (created if needed) and return them by kind.
 
@@ -185,25 +217,36 @@ def write_outputs(result: Any, out_dir: str | Path, rao_drag: str = "linearized"
     - for an irregular sea, over the output window (:func:`sea_state_figures`):
       ``wave_elevation.png``, ``response_spectra.png`` and ``rao.png``, the frequency-domain RAO
       with the drag ``rao_drag`` (``"linearized"`` or ``"none"``).
+
+    Each file is written under a temporary name and renamed (:func:`spardyn.outputs.replacing`):
+    it is complete, or the earlier one is left. :func:`output_files` names them beforehand.
     """
+    from spardyn.outputs import replacing
+
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written = {"timeseries": out / "timeseries.nc", "summary": out / "summary.json"}
-    result.dataset.to_netcdf(written["timeseries"], engine="scipy")
-    written["summary"].write_text(json.dumps(jsonable(result.summary), indent=2) + "\n", encoding="utf-8")
+    with replacing(written["timeseries"]) as partial:
+        result.dataset.to_netcdf(partial, engine="scipy")
+    with replacing(written["summary"]) as partial:
+        partial.write_text(json.dumps(jsonable(result.summary), indent=2) + "\n", encoding="utf-8")
 
     from spardyn import plots  # matplotlib only when figures are wanted
 
     case = getattr(result, "case", None)
     window = None
     if case is not None and hasattr(case, "native"):
-        written["case"] = case.save(out / "case.toml")
+        written["case"] = out / "case.toml"
+        with replacing(written["case"]) as partial:
+            case.save(partial)
         window = case.native()["simulation"]["output_window"]
     written["time_histories"] = out / "time_histories.png"
-    plots.time_histories(result.dataset, written["time_histories"])
+    with replacing(written["time_histories"]) as partial:
+        plots.time_histories(result.dataset, partial)
     if window is not None:
         written["time_histories_window"] = out / "time_histories_window.png"
-        plots.time_histories(result.dataset, written["time_histories_window"], window=window)
+        with replacing(written["time_histories_window"]) as partial:
+            plots.time_histories(result.dataset, partial, window=window)
         if case.get("waves.kind") != "regular":
             written.update(sea_state_figures(result, out, window, rao_drag))
     return written
@@ -236,8 +279,13 @@ def sea_state_figures(result: Any, out_dir: Path, window: Any, rao_drag: str = "
     target = xr.DataArray(spectra.target_spectrum(case, band), coords={"frequency": band}, dims="frequency")
     rao = spectra.rao(case, band, drag=rao_drag)
     predicted = np.abs(rao) ** 2 * target
+    from spardyn.outputs import replacing
+
     written = {name: out_dir / f"{name}.png" for name in ("wave_elevation", "response_spectra", "rao")}
-    plots.wave_elevation(result.dataset, written["wave_elevation"], window=(start, end))
-    plots.response_spectra(welch, target, written["response_spectra"], predicted=predicted, title=case.name)
-    plots.transfer_functions(measured, rao, written["rao"], title=case.name)
+    with replacing(written["wave_elevation"]) as partial:
+        plots.wave_elevation(result.dataset, partial, window=(start, end))
+    with replacing(written["response_spectra"]) as partial:
+        plots.response_spectra(welch, target, partial, predicted=predicted, title=case.name)
+    with replacing(written["rao"]) as partial:
+        plots.transfer_functions(measured, rao, partial, title=case.name)
     return written

@@ -6,6 +6,8 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from spardyn.outputs import replacing
+
 if TYPE_CHECKING:
     import xarray as xr
 
@@ -14,10 +16,6 @@ def write_netcdf(dataset: xr.Dataset, path: str | os.PathLike[str]) -> Path:
     """Write a sweep's dataset as netCDF 3 (scipy engine), atomically: the file appears complete
     or not at all. ``xr.open_dataset(path)`` reads it back equal."""
     path = Path(path)
-    partial = path.with_name(f".{path.name}.partial-{os.getpid()}")
-    try:
+    with replacing(path) as partial:
         dataset.to_netcdf(partial, engine="scipy")
-        os.replace(partial, path)
-    finally:
-        partial.unlink(missing_ok=True)
     return path
