@@ -38,11 +38,13 @@ class _Progress:
             self.callback(min(done / self.total, 1.0))
 
 
-def _validated(base: Case, plan: _Plan, members: range, results: _Results) -> tuple[list[dict[str, Any]], np.ndarray]:
-    """The native dicts of the members of ``members`` that validate, and their indices; the
-    others are recorded as failed."""
+def _validated(
+    base: Case, plan: _Plan, members: np.ndarray, results: _Results
+) -> tuple[list[dict[str, Any]], np.ndarray]:
+    """The native dicts of the members of ``members`` (indices) that validate, and their
+    indices; the others are recorded as failed."""
     natives, indices = [], []
-    for member in members:
+    for member in map(int, members):
         try:
             case = base.with_overrides(plan.overrides[member])
         except CaseError as error:
@@ -67,17 +69,28 @@ def _blame_failures(base: Case, plan: _Plan, results: _Results, indices: np.ndar
             results.fail(int(member), type(blamed).__name__, str(blamed))
 
 
-def _chunks(count: int, size: int) -> Iterator[range]:
-    for start in range(0, count, size):
-        yield range(start, min(start + size, count))
+def _collected(base: Case, plan: _Plan, results: _Results, indices: np.ndarray, result: Mapping[str, Any]) -> None:
+    """A chunk's result taken in: kept in the sweep's journal first (when it has one), then
+    in ``results``, its failures blamed."""
+    if results.journal is not None:
+        results.journal.add(indices, result)
+    results.add(indices, result)
+    _blame_failures(base, plan, results, indices, result)
 
 
-def _guided_chunks(count: int, threads: int, per_thread: int, largest: int) -> Iterator[range]:
-    """Chunks that shrink as the sweep goes: each ``1 / (per_thread * threads)`` of the members
-    still to send (at most ``largest``, at least one), so the first tasks are large and the last
-    ones are single members, and no thread waits long at the end for another's last task."""
-    start = 0
+def _chunks(todo: np.ndarray, size: int) -> Iterator[np.ndarray]:
+    """The members ``todo`` (indices, in order) in chunks of ``size``."""
+    for start in range(0, len(todo), size):
+        yield todo[start : start + size]
+
+
+def _guided_chunks(todo: np.ndarray, threads: int, per_thread: int, largest: int) -> Iterator[np.ndarray]:
+    """Chunks of ``todo`` that shrink as the sweep goes: each ``1 / (per_thread * threads)`` of
+    the members still to send (at most ``largest``, at least one), so the first tasks are large
+    and the last ones are single members, and no thread waits long at the end for another's
+    last task."""
+    start, count = 0, len(todo)
     while start < count:
         size = min(largest, max(1, math.ceil((count - start) / (per_thread * threads))))
-        yield range(start, start + size)
+        yield todo[start : start + size]
         start += size

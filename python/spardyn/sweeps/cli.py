@@ -6,13 +6,16 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import shutil
 import sys
 from collections.abc import Callable, Iterator
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 from spardyn._format import jsonable
+from spardyn.cases import load_case
 from spardyn.errors import InputError
+from spardyn.outputs import check_file
+from spardyn.sweeps.journal import journal_path, kept_members
 from spardyn.sweeps.netcdf import write_netcdf
 from spardyn.sweeps.spec import load_sweep_spec
 from spardyn.sweeps.table import _warned, sweep_summary, sweep_table
@@ -50,24 +53,38 @@ def _report_warnings(dataset: xr.Dataset) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    """``spardyn sweep SPEC.toml [--threads N] [--dask ADDRESS] [--out FILE.nc] [--json]``.
+    """``spardyn sweep SPEC.toml [--case NAME|PATH] [--set ...] [--threads N] [--dask ADDRESS]
+    [--out FILE.nc [--resume]] [--json]``.
 
-    ``args`` has ``spec``, ``threads``, ``dask``, ``out`` and ``json`` (and ``set``: overrides
-    applied to the spec's base case; ``connect_timeout`` and ``worker_timeout``: seconds, over
-    the spec's ``[options]``). Returns the exit status: 0 when the sweep ran (failed
-    members are reported, not fatal), 2 on a bad spec, 130 when interrupted.
+    ``args`` has ``spec``, ``threads``, ``dask``, ``out`` and ``json`` (and ``case``: a base
+    case instead of the spec's; ``set``: overrides applied to the base case;
+    ``connect_timeout`` and ``worker_timeout``: seconds, over the spec's ``[options]``;
+    ``resume``). With ``out``, each finished chunk is kept in the journal ``OUT.journal`` as the
+    sweep goes (:mod:`spardyn.sweeps.journal`), removed once ``out`` is written; ``resume``
+    takes what an interrupted run of the same sweep kept there and computes the rest. Returns
+    the exit status: 0 when the sweep ran (failed members are reported, not fatal), 2 on a bad
+    spec, 130 when interrupted.
     """
     out = getattr(args, "out", None)
+    resume = bool(getattr(args, "resume", False))
     try:
+        if resume and out is None:
+            raise InputError("--resume: needs --out FILE.nc (the journal is kept beside it)")
         spec = load_sweep_spec(args.spec)
-        overrides = getattr(args, "set", None)
-        if overrides:
+        overrides = getattr(args, "set", None) or []
+        case = getattr(args, "case", None)
+        if case is not None:  # --case: this base case instead of the spec's
+            spec = spec.with_base(load_case(case, overrides))
+        elif overrides:
             spec = spec.with_base(spec.base.with_overrides(overrides))
-        if out is not None and not Path(out).parent.is_dir():  # before the run, not after it
-            raise InputError(f"--out {out}: no such directory {Path(out).parent}")
+        if out is not None:  # before the run, not after it
+            check_file(out, "--out")
     except InputError as error:
         print(f"spardyn: error: {error}", file=sys.stderr)
         return 2
+    journal = None if out is None else journal_path(out)
+    if resume and journal is not None and journal.is_dir():
+        print(f"spardyn: resuming from {journal}: {kept_members(journal)} members kept", file=sys.stderr)
     try:
         dataset = spec.run(
             threads=args.threads,
@@ -75,12 +92,16 @@ def main(args: argparse.Namespace) -> int:
             progress=sys.stderr.isatty(),
             connect_timeout=getattr(args, "connect_timeout", None),
             worker_timeout=getattr(args, "worker_timeout", None),
+            journal=journal,
+            resume=resume,
         )
     except KeyboardInterrupt:
-        print("spardyn: sweep interrupted", file=sys.stderr)
+        kept = f"; the finished members are kept in {journal} (--resume)" if journal is not None else ""
+        print(f"spardyn: sweep interrupted{kept}", file=sys.stderr)
         return 130
     if out is not None:
         write_netcdf(dataset, out)
+        shutil.rmtree(journal, ignore_errors=True)
     _report_warnings(dataset)
     if args.json:
         print(json.dumps(jsonable({**sweep_summary(dataset), "spec": str(spec.path), "out": out}), allow_nan=False))

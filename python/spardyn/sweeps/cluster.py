@@ -16,7 +16,7 @@ import numpy as np
 from spardyn.cases._fields import _kind
 from spardyn.errors import ClusterError, InputError
 from spardyn.sweeps._values import _Cluster
-from spardyn.sweeps.chunks import _blame_failures, _chunks, _guided_chunks, _Progress, _validated
+from spardyn.sweeps.chunks import _chunks, _collected, _guided_chunks, _Progress, _validated
 
 if TYPE_CHECKING:
     from distributed import Client
@@ -135,7 +135,9 @@ def _run_dask(
     chunk_size: int | None,
     progress: _Progress,
     cluster: _Cluster,
+    todo: np.ndarray,
 ) -> dict[str, Any]:
+    """Run the members ``todo`` (indices; the others are done already) as Dask tasks."""
     from distributed import wait
     from distributed.scheduler import KilledWorker
 
@@ -145,20 +147,20 @@ def _run_dask(
         address = client.scheduler.address
         workers = _Workers(client, cluster.worker_timeout, count)
         while not client.nthreads():  # a cluster just started: its workers may still be joining
-            workers.check(0)
+            workers.check(count - len(todo))
             time.sleep(_POLL_SECONDS)
         worker_threads = sum(client.nthreads().values())
         if chunk_size is None:
-            chunks = _guided_chunks(count, worker_threads, _TASKS_PER_THREAD, _LARGEST_TASK)
-            size = min(_LARGEST_TASK, max(1, math.ceil(count / (_TASKS_PER_THREAD * worker_threads))))
+            chunks = _guided_chunks(todo, worker_threads, _TASKS_PER_THREAD, _LARGEST_TASK)
+            size = min(_LARGEST_TASK, max(1, math.ceil(len(todo) / (_TASKS_PER_THREAD * worker_threads))))
         else:
-            chunks, size = _chunks(count, chunk_size), chunk_size
+            chunks, size = _chunks(todo, chunk_size), chunk_size
         # Each task's ensemble runs on one thread unless told otherwise: the worker's threads
         # already run tasks side by side.
         per_task = threads or 1
         in_flight = 2 * worker_threads  # bounds what waits on the scheduler, and client memory
         pending: dict[Any, tuple[np.ndarray, int]] = {}
-        done = 0
+        done = count - len(todo)
 
         def collect(most: int) -> None:
             """Wait until at most ``most`` tasks are pending, taking in those that finish."""
@@ -179,8 +181,7 @@ def _run_dask(
                     ) from None
                 for future, result in results_of:
                     indices, sent = pending.pop(future)
-                    results.add(indices, result)
-                    _blame_failures(base, plan, results, indices, result)
+                    _collected(base, plan, results, indices, result)
                     done += sent
                     progress.set(done)
 

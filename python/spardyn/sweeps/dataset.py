@@ -13,6 +13,7 @@ from spardyn.dofs import DOFS, UNITS
 if TYPE_CHECKING:
     import xarray as xr
 
+    from spardyn.sweeps.journal import Journal
     from spardyn.sweeps.plan import _Plan
 
 STATS = ("max", "min", "mean", "amplitude", "record_max", "record_min", "record_peak")
@@ -50,6 +51,7 @@ class _Results:
         self.tension: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # (members, max, min)
         self.history: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # (members, time, x)
         self.threads: set[int] = set()
+        self.journal: Journal | None = None  # where each chunk's result is kept as it comes in
 
     def fail(self, member: int, kind: str, message: str) -> None:
         self.status[member] = "failed"

@@ -6,7 +6,9 @@ from __future__ import annotations
 import os
 from typing import TYPE_CHECKING, Any
 
-from spardyn.sweeps.chunks import _blame_failures, _chunks, _Progress, _validated
+import numpy as np
+
+from spardyn.sweeps.chunks import _chunks, _collected, _Progress, _validated
 
 if TYPE_CHECKING:
     from spardyn.cases import Case
@@ -14,6 +16,16 @@ if TYPE_CHECKING:
     from spardyn.sweeps.plan import _Plan
 
 _LOCAL_CHUNK = 1024  # members per local ensemble call: a few MB of case dicts
+# With a journal, a chunk of 32 members a thread: what a crash can lose, at a cost of about 1 %
+# (the threads idle at a chunk's end).
+_JOURNALED_CHUNK_PER_THREAD = 32
+
+
+def _local_chunk(threads: int | None, journaled: bool) -> int:
+    """The default members of a local ensemble call."""
+    if not journaled:
+        return _LOCAL_CHUNK
+    return min(_LOCAL_CHUNK, _JOURNALED_CHUNK_PER_THREAD * (threads or _available_cores()))
 
 
 def _available_cores() -> int:
@@ -24,19 +36,27 @@ def _available_cores() -> int:
 
 
 def _run_local(
-    base: Case, plan: _Plan, results: _Results, threads: int | None, chunk_size: int, progress: _Progress
+    base: Case,
+    plan: _Plan,
+    results: _Results,
+    threads: int | None,
+    chunk_size: int,
+    progress: _Progress,
+    todo: np.ndarray,
 ) -> dict[str, Any]:
+    """Run the members ``todo`` (indices; the others are done already) in chunks."""
     from spardyn import _native
 
-    for members in _chunks(len(plan.overrides), chunk_size):
+    done = len(plan.overrides) - len(todo)
+    for members in _chunks(todo, chunk_size):
         natives, indices = _validated(base, plan, members, results)
-        done = members.start + len(members) - len(natives)  # failed validation: done already
+        done += len(members) - len(natives)  # failed validation: done already
         progress.set(done)
         if natives:
             report = (lambda n, d=done: progress.set(d + n)) if progress.wanted else None
             result = _native.ensemble(natives, threads=threads, histories=results.histories, progress=report)
-            results.add(indices, result)
-            _blame_failures(base, plan, results, indices, result)
-        progress.set(members.stop)
+            _collected(base, plan, results, indices, result)
+            done += len(natives)
+        progress.set(done)
     used = max(results.threads) if results.threads else (threads or _available_cores())
     return {"threads": used}

@@ -17,9 +17,10 @@ from spardyn.cases import Case, load_case
 from spardyn.cases._fields import _kind
 from spardyn.errors import CaseError, InputError
 from spardyn.sweeps._values import _Cluster, _positive, _SpecError
-from spardyn.sweeps.chunks import _Progress
+from spardyn.sweeps.chunks import _blame_failures, _Progress
 from spardyn.sweeps.dataset import _Results
-from spardyn.sweeps.local import _LOCAL_CHUNK, _run_local
+from spardyn.sweeps.journal import Journal
+from spardyn.sweeps.local import _local_chunk, _run_local
 from spardyn.sweeps.plan import _Plan, _plan
 
 if TYPE_CHECKING:
@@ -50,6 +51,8 @@ def sweep(
     progress: bool | Callable[[float], None] = False,
     connect_timeout: float | None = None,
     worker_timeout: float | None = None,
+    journal: str | os.PathLike[str] | None = None,
+    resume: bool = False,
 ) -> xr.Dataset:
     """Run every member of a sweep and return the labelled results.
 
@@ -85,6 +88,14 @@ def sweep(
         On Dask, the seconds the sweep waits while the cluster has no worker (before the first
         joins, or after all are lost; ``None``: 60) before :class:`~spardyn.errors.ClusterError`.
         A worker lost while others remain costs nothing: its tasks run again elsewhere.
+    journal:
+        A directory where each finished chunk is kept as it comes back
+        (:mod:`spardyn.sweeps.journal`; ``spardyn sweep --out FILE`` uses ``FILE.journal``).
+        Started afresh unless ``resume``. Locally the chunks are then 32 members a thread.
+    resume:
+        With ``journal``: take the chunks it kept (of this same sweep, else
+        :class:`~spardyn.errors.InputError`) and compute only the other members. The dataset
+        is the uninterrupted run's, value for value.
 
     Returns
     -------
@@ -116,7 +127,31 @@ def sweep(
         plan = _plan(base, grid, members, random)
     except _SpecError as error:
         raise CaseError("sweep()", error.field, error.reason) from None
-    return _execute(base, plan, threads, bool(histories), cluster, chunk_size, progress, start, {})
+    return _execute(base, plan, threads, bool(histories), cluster, chunk_size, progress, start, {}, journal, resume)
+
+
+def _opened_journal(
+    path: str | os.PathLike[str], resume: bool, base: Case, plan: _Plan, histories: bool
+) -> Journal:
+    from spardyn import _native
+
+    version = str(getattr(_native, "__version__", ""))
+    return Journal.open(
+        path, base_toml=base.to_toml(), overrides=plan.overrides, histories=histories, version=version, resume=resume
+    )
+
+
+def _replayed(journal: Journal, base: Case, plan: _Plan, results: _Results) -> np.ndarray:
+    """The chunks ``journal`` kept, taken into ``results`` as when they were computed; returns
+    the members still to run."""
+    done = np.zeros(len(plan.overrides), dtype=bool)
+    for indices, result in journal.chunks():
+        if not (len(indices) and 0 <= indices.min() and indices.max() < len(done)):
+            continue  # not this sweep's members (the fingerprint matched): computed again
+        results.add(indices, result)
+        _blame_failures(base, plan, results, indices, result)
+        done[indices] = True
+    return np.flatnonzero(~done)
 
 
 @contextlib.contextmanager
@@ -143,18 +178,28 @@ def _execute(
     progress: bool | Callable[[float], None],
     start: float,
     extra_attrs: Mapping[str, Any],
+    journal: str | os.PathLike[str] | None = None,
+    resume: bool = False,
 ) -> xr.Dataset:
+    from spardyn import _native
+
     count = len(plan.overrides)
     results = _Results(count, len(base.data["mooring"]["headings"]), histories)
+    todo = np.arange(count, dtype=np.intp)
+    if journal is not None:
+        kept = _opened_journal(journal, resume, base, plan, histories)
+        todo = _replayed(kept, base, plan, results)
+        results.journal = kept
     with _callback(progress, count, base.name) as callback:
         counted = _Progress(callback, count)
+        counted.set(count - len(todo))
         if cluster is None:
-            run = _run_local(base, plan, results, threads, chunk_size or _LOCAL_CHUNK, counted)
+            size = chunk_size or _local_chunk(threads, journal is not None)
+            run = _run_local(base, plan, results, threads, size, counted, todo)
         else:
             from spardyn.sweeps.cluster import _run_dask
 
-            run = _run_dask(base, plan, results, threads, chunk_size, counted, cluster)
-    from spardyn import _native
+            run = _run_dask(base, plan, results, threads, chunk_size, counted, cluster, todo)
 
     failed = int(np.count_nonzero(results.status != "ok"))
     attrs: dict[str, Any] = {
