@@ -131,7 +131,7 @@ def test_a_malformed_scheduler_address_is_an_input_error(base):
 def test_guided_chunks_cover_the_members_once_and_shrink(count, threads, per_thread, largest):
     from spardyn.sweeps.chunks import _guided_chunks
 
-    chunks = list(_guided_chunks(count, threads, per_thread, largest))
+    chunks = list(_guided_chunks(np.arange(count), threads, per_thread, largest))
     assert [member for chunk in chunks for member in chunk] == list(range(count))
     sizes = [len(chunk) for chunk in chunks]
     assert all(1 <= size <= largest for size in sizes)
