@@ -8,7 +8,7 @@
 use crate::error::{FieldError, SimError};
 use crate::model::Spar;
 use crate::parallel::Parallelism;
-use crate::simulate::{Monitor, run, sample_count};
+use crate::simulate::{Monitor, recorded_count, run};
 use crate::spec::CaseSpec;
 use crate::summary::{DofSummary, Summary};
 
@@ -95,7 +95,7 @@ pub fn run_ensemble(
         specs
             .iter()
             .filter_map(|s| s.as_ref().ok())
-            .map(|s| sample_count(&s.simulation))
+            .map(|s| recorded_count(&s.simulation))
             .max()
             .unwrap_or(0)
     } else {
@@ -136,10 +136,11 @@ pub fn run_ensemble(
             cancel: Some(&parallelism.cancel),
         };
         run(&spar, &spec.simulation, monitor, |sample| {
-            if keep_histories {
-                time[sample.index] = sample.time;
-                displacement[sample.index * 6..sample.index * 6 + 6]
-                    .copy_from_slice(sample.displacement.as_slice());
+            let interval = spec.simulation.record_interval;
+            if keep_histories && sample.index % interval == 0 {
+                let row = sample.index / interval;
+                time[row] = sample.time;
+                displacement[row * 6..row * 6 + 6].copy_from_slice(sample.displacement.as_slice());
             }
         })
     })?;

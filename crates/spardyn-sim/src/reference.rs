@@ -133,6 +133,7 @@ pub fn paper_a() -> CaseSpec {
             tangent_interval: 20,
             initial_position: InitialPosition::Equilibrium,
             output_window: [2400.0, 3600.0],
+            record_interval: 1,
         },
     }
 }

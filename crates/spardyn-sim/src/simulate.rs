@@ -185,6 +185,13 @@ pub fn sample_count(simulation: &SimulationSpec) -> usize {
     step_count(simulation).saturating_add(1)
 }
 
+/// Number of recorded instants of a run's histories: t = 0 and every
+/// `simulation.record_interval`-th step after it.
+#[must_use]
+pub fn recorded_count(simulation: &SimulationSpec) -> usize {
+    step_count(simulation) / simulation.record_interval.max(1) + 1
+}
+
 fn step_count(simulation: &SimulationSpec) -> usize {
     let steps = (simulation.duration / simulation.time_step).round();
     if steps.is_finite() && steps >= 1.0 {
@@ -223,6 +230,14 @@ fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
             "ramp_duration",
             s.ramp_duration,
             "must be finite and non-negative",
+        ));
+    }
+    if !(1..=MAXIMUM_STEPS).contains(&s.record_interval) {
+        return Err(SimError::invalid_input(
+            "simulation.record_interval",
+            s.record_interval.to_string().as_str(),
+            "must be a whole number of steps in [1, 1e7]",
+            &[],
         ));
     }
     let [t0, t1] = s.output_window;
@@ -457,9 +472,12 @@ pub fn simulate(spec: &CaseSpec, monitor: Monitor<'_>) -> Result<RunOutput, SimE
     validate(&spec.simulation)?;
     let spar = Spar::build(spec)?;
     let mut histories =
-        Histories::with_capacity(sample_count(&spec.simulation), spar.mooring.lines().len());
+        Histories::with_capacity(recorded_count(&spec.simulation), spar.mooring.lines().len());
+    let interval = spec.simulation.record_interval;
     let summary = run(&spar, &spec.simulation, monitor, |sample| {
-        histories.push(sample)
+        if sample.index % interval == 0 {
+            histories.push(sample);
+        }
     })?;
     Ok(RunOutput {
         summary,
@@ -503,6 +521,39 @@ mod tests {
                 "simulation.output_window",
                 "{window:?}"
             );
+        }
+    }
+
+    #[test]
+    fn a_record_interval_keeps_every_kth_instant_and_the_same_statistics() {
+        let mut every = paper_a();
+        every.simulation.duration = 101.0; // 2,020 steps: not a multiple of 7
+        every.simulation.output_window = [50.0, 101.0];
+        let mut sparse = every.clone();
+        sparse.simulation.record_interval = 7;
+        let full = simulate(&every, Monitor::default()).unwrap();
+        let kept = simulate(&sparse, Monitor::default()).unwrap();
+        assert_eq!(recorded_count(&sparse.simulation), 2020 / 7 + 1);
+        assert_eq!(kept.histories.time.len(), 2020 / 7 + 1);
+        let rows: Vec<f64> = full.histories.time.iter().step_by(7).copied().collect();
+        assert_eq!(kept.histories.time, rows);
+        let rows: Vec<[f64; 6]> = full.histories.displacements().iter().step_by(7).copied().collect();
+        assert_eq!(kept.histories.displacements(), rows.as_slice());
+        let lines = full.histories.lines;
+        let rows: Vec<f64> = full
+            .histories
+            .fairlead_tension
+            .chunks(lines)
+            .step_by(7)
+            .flatten()
+            .copied()
+            .collect();
+        assert_eq!(kept.histories.fairlead_tension, rows);
+        // The statistics are over every step, recorded or not.
+        assert_eq!(format!("{:?}", kept.summary), format!("{:?}", full.summary));
+        for bad in [0, MAXIMUM_STEPS + 1] {
+            sparse.simulation.record_interval = bad;
+            assert_eq!(rejected_field(&sparse), "simulation.record_interval");
         }
     }
 }

@@ -380,6 +380,14 @@ pub struct SimulationSpec {
     pub initial_position: InitialPosition,
     /// Time window of the steady-state statistics (s).
     pub output_window: [f64; 2],
+    /// Steps between the recorded instants of the time histories: every `record_interval`-th
+    /// step from t = 0 is kept (1: every step). The statistics use every step all the same.
+    #[serde(default = "every_step")]
+    pub record_interval: usize,
+}
+
+const fn every_step() -> usize {
+    1
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
