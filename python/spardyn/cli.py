@@ -101,11 +101,16 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = commands.add_parser("run", help="simulate a case and summarise its steady-state response")
     _common(run)
-    run.add_argument("--out", type=Path, metavar="DIR", help="write timeseries.nc, summary.json and figures here (a new or empty directory)")
+    run.add_argument(
+        "--out",
+        type=Path,
+        metavar="DIR",
+        help="write timeseries.nc, summary.json and figures here (a new or empty directory)",
+    )
     run.add_argument(
         "--force",
         action="store_true",
-        help="with --out, write into a directory that is not empty: an earlier run's files there are replaced or removed",
+        help="with --out, write into a directory that is not empty: an earlier run's files are replaced or removed",
     )
     run.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     run.add_argument(
@@ -150,8 +155,17 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--dask", metavar="ADDRESS", help="run on this dask distributed scheduler")
     sweep.add_argument("--connect-timeout", type=float, metavar="SECONDS", help="with --dask ADDRESS, seconds to reach the scheduler (default 5)")
     sweep.add_argument("--worker-timeout", type=float, metavar="SECONDS", help="with --dask, seconds the sweep waits while the cluster has no worker (default 60)")
-    sweep.add_argument("--out", type=Path, metavar="FILE.nc", help="write the sweep's dataset here (finished members kept in FILE.nc.journal as it goes)")
-    sweep.add_argument("--resume", action="store_true", help="with --out, take the members an interrupted run kept in FILE.nc.journal and compute the rest")
+    sweep.add_argument(
+        "--out",
+        type=Path,
+        metavar="FILE.nc",
+        help="write the sweep's dataset here (finished members kept in FILE.nc.journal as it goes)",
+    )
+    sweep.add_argument(
+        "--resume",
+        action="store_true",
+        help="with --out, take the members an interrupted run kept in FILE.nc.journal and compute the rest",
+    )
     sweep.add_argument("--json", action="store_true", help="print the sweep's summary as one JSON object")
     sweep.set_defaults(handler=_dispatch("spardyn.sweeps"))
 

@@ -19,7 +19,12 @@ from spardyn.errors import InputError
 
 __all__ = [
     "check_image_path",
-    "force_excursion", "response_spectra", "time_histories", "transfer_functions", "wave_elevation"]
+    "force_excursion",
+    "response_spectra",
+    "time_histories",
+    "transfer_functions",
+    "wave_elevation",
+]
 
 _UNITS = {"surge": "m", "sway": "m", "heave": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
 _RESPONSE_DOFS = ("surge", "heave", "pitch")

@@ -215,7 +215,9 @@ def _parse_toml(file: _File, kind: str = "case") -> dict[str, Any]:
         raise CaseError(file.source, "", f"not valid TOML: {error}") from None
     except RecursionError:
         table = None
-    too_deep = _too_deep(table) if table is not None else f"nested more than the {MAXIMUM_NESTING} levels a case may have"
+    too_deep = (
+        _too_deep(table) if table is not None else f"nested more than the {MAXIMUM_NESTING} levels a case may have"
+    )
     if too_deep:
         raise CaseError(file.source, "", f"not a {kind}: {too_deep}")
     return table
