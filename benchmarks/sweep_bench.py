@@ -22,7 +22,8 @@
    shared machine lands on both alike), with the client process's CPU time (the client and,
    in a LocalCluster, the scheduler) during the cluster's runs. Throughput ratio = local wall /
    cluster wall (the sweeps' own ``wall_seconds``), target >= 0.85. ``--dask-address
-   tcp://HOST:PORT`` measures a running ``dask scheduler`` and its workers instead.
+   tcp://HOST:PORT`` measures a running ``dask scheduler`` and its workers instead, each sweep
+   given the address as a user's is (so its time includes connecting to the scheduler).
 
 Members vary the wave (height 3-7 m, period 10-15 s; uniform random samples, seeded, for the
 throughput and memory runs) so no two are equal.
@@ -246,7 +247,8 @@ def dask(options: argparse.Namespace) -> dict[str, Any]:
         for _ in range(options.repeat):
             local_s.append(float(sweep(base, members=members, threads=workers).attrs["wall_seconds"]))
             cpu = time.process_time()
-            remote = sweep(base, members=members, dask=client)
+            # By address, as a user's sweep connects (its wall time includes reaching the scheduler).
+            remote = sweep(base, members=members, dask=options.dask_address or client)
             client_cpu_s.append(time.process_time() - cpu)
             remote_s.append(float(remote.attrs["wall_seconds"]))
     finally:
