@@ -35,6 +35,19 @@ def test_replacing_leaves_the_earlier_file_when_the_writer_fails(tmp_path):
     assert path.read_text() == "new" and sorted(tmp_path.iterdir()) == [path]
 
 
+def test_a_killed_writers_temporary_file_is_removed_by_the_next(tmp_path):
+    path = tmp_path / "sweep.nc"
+    dead = subprocess.Popen([sys.executable, "-c", ""])
+    dead.wait()
+    left = tmp_path / f".sweep.partial-{dead.pid}.nc"  # what SIGKILL mid-write leaves
+    left.write_bytes(b"")
+    alive = tmp_path / f".sweep.partial-{os.getppid()}.nc"  # a writer still at work
+    alive.write_bytes(b"")
+    with replacing(path) as partial:
+        partial.write_text("complete")
+    assert sorted(entry.name for entry in tmp_path.iterdir()) == [alive.name, "sweep.nc"]
+
+
 def test_run_out_written_file_by_file_through_a_temporary_name(fake_core: Any, tmp_path, monkeypatch, capsys):
     out = tmp_path / "run"
     assert cli.main(["run", "--out", str(out)]) == 0

@@ -6,6 +6,7 @@ none, and at most a hidden ``.NAME.partial-PID.EXT``)."""
 from __future__ import annotations
 
 import contextlib
+import glob
 import os
 import tempfile
 from collections.abc import Iterable, Iterator
@@ -72,11 +73,28 @@ def check_directory(
     return path
 
 
+def _remove_stale_partials(path: Path) -> None:
+    """The temporary files of ``path`` that processes killed while writing it left (SIGKILL
+    runs no clean-up); a living process's are left to it."""
+    prefix, suffix = f".{path.stem}.partial-", path.suffix
+    for stale in path.parent.glob(f"{glob.escape(prefix)}*{glob.escape(suffix)}"):
+        pid = stale.name[len(prefix) : len(stale.name) - len(suffix) or None]
+        if not pid.isdigit():
+            continue
+        try:
+            os.kill(int(pid), 0)
+        except ProcessLookupError:
+            stale.unlink(missing_ok=True)
+        except PermissionError:  # another user's living process
+            pass
+
+
 @contextlib.contextmanager
 def replacing(path: str | os.PathLike[str]) -> Iterator[Path]:
     """A temporary name beside ``path`` (same suffix, so writers that go by it still can) to
     write to; renamed to ``path`` when the block ends without an error, removed otherwise."""
     path = Path(path)
+    _remove_stale_partials(path)
     partial = path.with_name(f".{path.stem}.partial-{os.getpid()}{path.suffix}")
     try:
         yield partial
