@@ -45,6 +45,10 @@ A sweep spec is a TOML file (:func:`load_sweep_spec`)::
 
 A sweep has at most 1e6 members (a larger study is several sweeps).
 
+With ``journal=DIR`` (``spardyn sweep --out FILE`` uses ``FILE.journal``) each finished chunk is
+kept on disk as it comes back, and ``resume=True`` computes only the members the journal lacks
+(:mod:`spardyn.sweeps.journal`).
+
 with ``[random]`` as ``count = 1000``, ``seed = 7`` and ``[random.parameters]``
 ``"waves.height" = [3.0, 7.0]`` (low, high); or ``[[members]]`` tables of overrides.
 """
