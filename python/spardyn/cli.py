@@ -7,6 +7,8 @@
     spardyn periods [--json]
     spardyn reproduce [--out DIR] [--json] [--quick]
     spardyn sweep SPEC.toml [--threads N] [--dask ADDRESS] [--out FILE.nc] [--json]
+    spardyn sensitivity SPEC.toml [--method sobol|morris] [--threads N] [--dask ADDRESS|local]
+                        [--out FILE.nc] [--json] [--plot FILE]
 
 Every command takes ``--case`` (a shipped case name or a TOML file, default ``paper-A``) and
 repeatable ``--set`` overrides. A bad case or a failed solve prints ``spardyn: error: ...`` and
@@ -39,7 +41,7 @@ from spardyn.spectra import DRAG_MODELS
 __all__ = ["build_parser", "main", "parse_args", "parse_excursions", "progress_callback"]
 
 DEFAULT_CASE = "paper-A"
-COMMANDS = ("run", "mooring", "periods", "reproduce", "sweep")
+COMMANDS = ("run", "mooring", "periods", "reproduce", "sweep", "sensitivity")
 _MAXIMUM_POINTS = 1_000_001
 
 
@@ -144,6 +146,17 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--out", type=Path, metavar="FILE.nc", help="write the sweep's dataset here")
     sweep.add_argument("--json", action="store_true", help="print the sweep's summary as one JSON object")
     sweep.set_defaults(handler=_dispatch("spardyn.sweeps"))
+
+    sensitivity = commands.add_parser("sensitivity", help="global sensitivity (Sobol or Morris) described by a TOML file")
+    _common(sensitivity)
+    sensitivity.add_argument("spec", type=Path, metavar="SPEC.toml", help="the study (docs/design.md)")
+    sensitivity.add_argument("--method", choices=("sobol", "morris"), help="replace the spec's method")
+    sensitivity.add_argument("--threads", type=_positive_int, metavar="N", help="worker threads of the local run (default: all cores); with --dask, threads per task (default 1)")
+    sensitivity.add_argument("--dask", metavar="ADDRESS", help='run on this dask distributed scheduler ("local": a local cluster)')
+    sensitivity.add_argument("--out", type=Path, metavar="FILE.nc", help="write the members' sweep dataset here")
+    sensitivity.add_argument("--json", action="store_true", help="print the indices as one JSON object")
+    sensitivity.add_argument("--plot", type=Path, metavar="FILE", help="draw the indices into an image file")
+    sensitivity.set_defaults(handler=_dispatch("spardyn.design.sensitivity"))
     return parser
 
 

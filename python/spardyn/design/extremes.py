@@ -1,0 +1,209 @@
+"""Short-term extremes across seeds: a Gumbel fit of per-seed maxima.
+
+A response's maximum over one realisation of a sea state (one ``waves.seed``) is a random
+variable; over many seeds it is close to a Gumbel (type I largest) distribution, with CDF
+
+    F(x) = exp(-exp(-(x - mu) / beta))          (mu: location, beta > 0: scale, units of x)
+
+as DNV-OS-E301 (Ch.2 Sec.2, characteristic line tension) and DNV-RP-C205 (3.5.11) use for the
+short-term extreme of a design sea state. From the fit:
+
+- the most probable maximum (MPM) is the mode of the distribution, ``mu``;
+- the ``p`` fractile (90 % by default) is ``F^-1(p) = mu - beta ln(-ln p)``.
+
+Minima (``*_min``) are fitted as the maxima of the negated values and negated back, so the
+"MPM" of a minimum is its most probable (lowest) value.
+
+Two estimators (``method``):
+
+- ``"mle"`` (the default): maximum likelihood, :func:`scipy.stats.gumbel_r.fit`. It is the
+  asymptotically efficient estimator: for Gumbel data its location and scale have the smallest
+  variance of any consistent estimator as the seed count grows, so its fractile is the tighter
+  one for a given number of simulations.
+- ``"moments"``: the method of moments, ``beta = sqrt(6) s / pi`` and ``mu = m - gamma_E beta``
+  (``m``, ``s``: the sample mean and standard deviation with ``n - 1``, ``gamma_E`` = 0.5772...
+  Euler's constant), closed form and robust to one outlying seed.
+
+A fit needs at least :data:`MINIMUM_SEEDS` finite maxima.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import scipy.stats
+import xarray as xr
+
+from spardyn.errors import InputError
+
+__all__ = ["GumbelFit", "METHODS", "MINIMUM_SEEDS", "fit_gumbel", "gumbel_extremes", "reduce_over"]
+
+MINIMUM_SEEDS = 3
+"""The fewest maxima a two-parameter fit is made from (two would fit any pair exactly)."""
+
+METHODS = ("mle", "moments")
+_EULER_GAMMA = 0.5772156649015329
+
+
+@dataclasses.dataclass(frozen=True)
+class GumbelFit:
+    """A Gumbel distribution of maxima: ``location`` (mu) and ``scale`` (beta), in the
+    units of the maxima; ``count``: how many maxima it was fitted to."""
+
+    location: float
+    scale: float
+    count: int
+
+    @property
+    def most_probable_maximum(self) -> float:
+        """The mode, ``mu``."""
+        return self.location
+
+    def fractile(self, p: float) -> float:
+        """The value not exceeded with probability ``p``: ``mu - beta ln(-ln p)``."""
+        _check_probability(p, "fractile")
+        return self.location - self.scale * math.log(-math.log(p))
+
+
+def _check_probability(p: Any, name: str) -> float:
+    if isinstance(p, bool) or not isinstance(p, (int, float, np.floating)) or not 0.0 < float(p) < 1.0:
+        raise InputError(f"{name}: must be a probability strictly between 0 and 1, got {p!r}")
+    return float(p)
+
+
+def _check_method(method: str) -> str:
+    if method not in METHODS:
+        raise InputError(f"method: must be one of {', '.join(METHODS)}, got {method!r}")
+    return method
+
+
+def fit_gumbel(maxima: Sequence[float] | np.ndarray, method: str = "mle") -> GumbelFit:
+    """Fit a Gumbel distribution to per-seed maxima (NaNs, e.g. failed members, left out).
+
+    Raises :class:`~spardyn.errors.InputError` for fewer than :data:`MINIMUM_SEEDS` finite
+    values, an infinite value or an unknown ``method``.
+    """
+    _check_method(method)
+    values = np.asarray(maxima, dtype=float).ravel()
+    if np.isinf(values).any():
+        raise InputError(f"maxima: must be finite (NaN for a missing seed), got {values[np.isinf(values)][0]!r}")
+    values = values[~np.isnan(values)]
+    if values.size < MINIMUM_SEEDS:
+        raise InputError(
+            f"maxima: a Gumbel fit needs at least {MINIMUM_SEEDS} seeds, got {values.size} finite values"
+        )
+    if np.ptp(values) == 0.0:  # every seed the same maximum: a point mass
+        return GumbelFit(float(values[0]), 0.0, int(values.size))
+    if method == "moments":
+        scale = math.sqrt(6.0) * float(np.std(values, ddof=1)) / math.pi
+        return GumbelFit(float(np.mean(values)) - _EULER_GAMMA * scale, scale, int(values.size))
+    location, scale = scipy.stats.gumbel_r.fit(values)
+    return GumbelFit(float(location), float(scale), int(values.size))
+
+
+def _row_extremes(values: np.ndarray, fractile: float, method: str, sign: float) -> tuple[float, ...]:
+    finite = values[np.isfinite(values)]
+    if finite.size < MINIMUM_SEEDS:
+        return (math.nan, math.nan, math.nan, math.nan, float(finite.size))
+    fit = fit_gumbel(sign * finite, method)
+    return (
+        sign * fit.most_probable_maximum,
+        sign * fit.fractile(fractile),
+        sign * fit.location,
+        fit.scale,
+        float(fit.count),
+    )
+
+
+_OUTPUTS = ("mpm", "fractile", "gumbel_location", "gumbel_scale", "seeds")
+
+
+def gumbel_extremes(
+    values: np.ndarray, axis: int = -1, fractile: float = 0.9, method: str = "mle", kind: str = "max"
+) -> dict[str, np.ndarray]:
+    """Gumbel fits along ``axis`` of ``values`` (the seeds), for every other index.
+
+    ``kind``: ``"max"`` fits maxima, ``"min"`` minima (as maxima of ``-values``). Returns arrays
+    of the other axes' shape: ``mpm``, ``fractile`` (the ``fractile`` quantile of the extreme:
+    for minima, the value undershot with probability ``1 - fractile``), ``gumbel_location``
+    (signed like the values), ``gumbel_scale`` and ``seeds`` (the finite values each fit used).
+    Where fewer than :data:`MINIMUM_SEEDS` are finite the numbers are NaN.
+    """
+    fractile = _check_probability(fractile, "fractile")
+    _check_method(method)
+    if kind not in ("max", "min"):
+        raise InputError(f'kind: must be "max" or "min", got {kind!r}')
+    array = np.moveaxis(np.asarray(values, dtype=float), axis, -1)
+    if np.isinf(array).any():
+        raise InputError("values: must be finite (NaN for a missing seed)")
+    rows = array.reshape(-1, array.shape[-1])
+    sign = 1.0 if kind == "max" else -1.0
+    out = np.array([_row_extremes(row, fractile, method, sign) for row in rows]).reshape(-1, len(_OUTPUTS))
+    return {name: out[:, column].reshape(array.shape[:-1]) for column, name in enumerate(_OUTPUTS)}
+
+
+def _extreme_kind(name: str) -> str | None:
+    if name.endswith("max"):
+        return "max"
+    if name.endswith("min"):
+        return "min"
+    return None
+
+
+def reduce_over(
+    dataset: xr.Dataset,
+    dim: str = "waves.seed",
+    variables: Sequence[str] | None = None,
+    fractile: float = 0.9,
+    method: str = "mle",
+) -> xr.Dataset:
+    """A sweep's dataset reduced over its seed dimension to design extremes.
+
+    For each variable (default: every numeric one along ``dim`` whose name ends in ``max`` or
+    ``min``, e.g. ``surge_max``, ``tension_max``), a Gumbel fit over ``dim`` for every other
+    index (swept parameter, line): ``<name>_mpm``, ``<name>_fractile``,
+    ``<name>_gumbel_location``, ``<name>_gumbel_scale`` (units of the variable) and
+    ``<name>_seeds`` (finite maxima used: a failed member's NaN is left out). The attributes
+    record ``reduced_over``, ``fractile`` and ``gumbel_method``.
+
+    Raises :class:`~spardyn.errors.InputError` naming ``reduce.over`` when ``dim`` is not a
+    dimension or has fewer than :data:`MINIMUM_SEEDS` entries, ``reduce.variables`` for a
+    variable that is not there or not an extreme.
+    """
+    if dim not in dataset.dims:
+        raise InputError(f"reduce.over: {dim!r} is not a dimension of the sweep (its dimensions: {', '.join(map(str, dataset.dims))})")
+    if dataset.sizes[dim] < MINIMUM_SEEDS:
+        raise InputError(
+            f"reduce.over: a Gumbel fit needs at least {MINIMUM_SEEDS} seeds, the sweep has {dataset.sizes[dim]} along {dim!r}"
+        )
+    if variables is None:
+        variables = [
+            str(name)
+            for name, variable in dataset.data_vars.items()
+            if dim in variable.dims and np.issubdtype(variable.dtype, np.floating) and _extreme_kind(str(name))
+        ]
+    data: dict[str, Any] = {}
+    for name in variables:
+        if name not in dataset.data_vars:
+            raise InputError(f"reduce.variables: no variable {name!r} in the sweep")
+        variable = dataset[name]
+        kind = _extreme_kind(name)
+        if kind is None or dim not in variable.dims or not np.issubdtype(variable.dtype, np.floating):
+            raise InputError(f"reduce.variables: {name!r} is not a maximum or minimum along {dim!r}")
+        results = xr.apply_ufunc(
+            lambda array, k=kind: tuple(gumbel_extremes(array, -1, fractile, method, k).values()),
+            variable,
+            input_core_dims=[[dim]],
+            output_core_dims=[[]] * len(_OUTPUTS),
+        )
+        units = variable.attrs.get("units", "")
+        for output, result in zip(_OUTPUTS, results, strict=True):
+            attrs = {"units": "1" if output == "seeds" else units, "long_name": f"{output} of {name} over {dim}"}
+            data[f"{name}_{output}"] = result.assign_attrs(attrs)
+    reduced = xr.Dataset(data)
+    reduced.attrs.update({"reduced_over": dim, "fractile": fractile, "gumbel_method": method})
+    return reduced

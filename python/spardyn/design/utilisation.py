@@ -1,0 +1,143 @@
+"""Line tension utilisation: the ULS check of DNV-OS-E301 (Ch.2 Sec.2).
+
+The design tension of a line is its characteristic mean and dynamic tensions with partial
+factors, checked against the characteristic strength of the line (all in N):
+
+    T_d = gamma_mean T_c,mean + gamma_dyn T_c,dyn
+    S_c = 0.95 S_mbs                          (S_mbs: the minimum breaking strength)
+    utilisation u = T_d / S_c                 (the check passes when u <= 1)
+
+``T_c,mean`` is the mean tension in the design sea state (pretension and mean environmental
+loads), ``T_c,dyn = T_c - T_c,mean`` the dynamic part of the characteristic extreme ``T_c``
+(the most probable maximum of a Gumbel fit over seeds, :mod:`spardyn.design.extremes`). The
+partial factors of DNV-OS-E301 for a dynamic analysis:
+
+- consequence class 1 (a line's failure is unlikely to lead to unacceptable consequences):
+  gamma_mean = 1.1, gamma_dyn = 1.5;
+- consequence class 2 (a failure may well lead to them): gamma_mean = 1.4, gamma_dyn = 2.1.
+
+A line of several segments is checked segment by segment against each segment's
+``minimum_breaking_load`` with the fairlead tension, which bounds every segment's tension in a
+quasi-static catenary (the tension falls by the submerged weight of the line below it); the
+governing segment is the one of largest utilisation.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from spardyn.errors import InputError
+
+__all__ = ["CONSEQUENCE_CLASSES", "PartialFactors", "UlsCheck", "line_utilisation", "partial_factors", "uls_check"]
+
+STRENGTH_FACTOR = 0.95
+"""S_c = 0.95 S_mbs (DNV-OS-E301)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class PartialFactors:
+    """The partial factors on the mean and the dynamic tension."""
+
+    gamma_mean: float
+    gamma_dyn: float
+
+
+CONSEQUENCE_CLASSES = {1: PartialFactors(1.1, 1.5), 2: PartialFactors(1.4, 2.1)}
+"""DNV-OS-E301's ULS factors for a dynamic analysis, by consequence class."""
+
+
+@dataclasses.dataclass(frozen=True)
+class UlsCheck:
+    """The ULS check's numbers (arrays broadcast from the inputs): ``design_tension`` T_d (N),
+    ``characteristic_strength`` S_c (N) and ``utilisation`` T_d / S_c."""
+
+    design_tension: Any
+    characteristic_strength: Any
+    utilisation: Any
+
+    @property
+    def passes(self) -> Any:
+        """``utilisation <= 1`` (False where it is NaN)."""
+        return np.asarray(self.utilisation) <= 1.0
+
+
+def _positive_factor(value: Any, name: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)) or not (
+        math.isfinite(value) and value > 0.0
+    ):
+        raise InputError(f"{name}: must be a finite number > 0, got {value!r}")
+    return float(value)
+
+
+def partial_factors(
+    consequence_class: int | None = 1, gamma_mean: float | None = None, gamma_dyn: float | None = None
+) -> PartialFactors:
+    """The factors of ``consequence_class`` (1 or 2), with ``gamma_mean``/``gamma_dyn`` given
+    instead where not ``None`` (``consequence_class=None`` needs both)."""
+    if consequence_class is None:
+        if gamma_mean is None or gamma_dyn is None:
+            raise InputError("consequence_class: without a class, give both gamma_mean and gamma_dyn")
+        default = PartialFactors(gamma_mean, gamma_dyn)
+    elif consequence_class in CONSEQUENCE_CLASSES and not isinstance(consequence_class, bool):
+        default = CONSEQUENCE_CLASSES[consequence_class]
+    else:
+        raise InputError(f"consequence_class: must be 1 or 2 (DNV-OS-E301), got {consequence_class!r}")
+    return PartialFactors(
+        _positive_factor(default.gamma_mean if gamma_mean is None else gamma_mean, "gamma_mean"),
+        _positive_factor(default.gamma_dyn if gamma_dyn is None else gamma_dyn, "gamma_dyn"),
+    )
+
+
+def uls_check(
+    mean_tension: Any,
+    extreme_tension: Any,
+    minimum_breaking_load: Any,
+    consequence_class: int | None = 1,
+    gamma_mean: float | None = None,
+    gamma_dyn: float | None = None,
+) -> UlsCheck:
+    """The ULS check of a line (or of arrays of them, broadcast; xarray DataArrays keep their
+    labels): ``mean_tension`` T_c,mean and ``extreme_tension`` T_c (N), the
+    ``minimum_breaking_load`` S_mbs (N). NaN (a failed member) gives NaN.
+
+    Raises :class:`~spardyn.errors.InputError` for a breaking load not finite and > 0, or an
+    extreme below the mean (the dynamic tension would be negative).
+    """
+    factors = partial_factors(consequence_class, gamma_mean, gamma_dyn)
+    strength = np.asarray(minimum_breaking_load, dtype=float)
+    if not (np.isfinite(strength).all() and (strength > 0.0).all()):
+        raise InputError(f"minimum_breaking_load: must be finite and > 0 N, got {minimum_breaking_load!r}")
+    mean, extreme = np.asarray(mean_tension, dtype=float), np.asarray(extreme_tension, dtype=float)
+    below = np.broadcast_to(extreme < mean, np.broadcast_shapes(mean.shape, extreme.shape))
+    if below.any():
+        index = np.unravel_index(int(np.argmax(below)), below.shape)
+        raise InputError(
+            f"extreme_tension: below the mean tension at {tuple(map(int, index))}: "
+            f"{np.broadcast_to(extreme, below.shape)[index]:.6g} N < {np.broadcast_to(mean, below.shape)[index]:.6g} N"
+        )
+    design = factors.gamma_mean * mean_tension + factors.gamma_dyn * (extreme_tension - mean_tension)
+    characteristic = STRENGTH_FACTOR * minimum_breaking_load
+    return UlsCheck(design, characteristic, design / characteristic)
+
+
+def line_utilisation(
+    mean_tension: float,
+    extreme_tension: float,
+    minimum_breaking_loads: Sequence[float],
+    consequence_class: int | None = 1,
+    gamma_mean: float | None = None,
+    gamma_dyn: float | None = None,
+) -> tuple[np.ndarray, int]:
+    """Each segment's utilisation under the fairlead tension (see the module documentation)
+    and the index of the governing segment (the largest)."""
+    loads = np.asarray(minimum_breaking_loads, dtype=float)
+    if loads.ndim != 1 or loads.size == 0:
+        raise InputError(f"minimum_breaking_loads: must be one load per segment (N), got {minimum_breaking_loads!r}")
+    check = uls_check(mean_tension, extreme_tension, loads, consequence_class, gamma_mean, gamma_dyn)
+    utilisation = np.asarray(check.utilisation, dtype=float)
+    return utilisation, int(np.argmax(utilisation))
