@@ -21,9 +21,12 @@ __all__ = ["rainflow_cycles", "turning_points"]
 
 def turning_points(series: np.ndarray) -> np.ndarray:
     """The reversals of ``series``: its first and last values and every value where the slope
-    changes sign (a run of equal values counted once), as ``rainflow.reversals`` gives them."""
+    changes sign (a run of equal values counted once), as ``rainflow.reversals`` gives them
+    (none for a single value)."""
     values = np.asarray(series, dtype=float)
-    if values.size < 3:
+    if values.size < 2:  # no slope: no reversal
+        return values[:0].copy()
+    if values.size == 2:
         return values.copy()
     step = np.diff(values)
     moving = np.flatnonzero(step != 0.0)
