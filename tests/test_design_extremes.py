@@ -14,9 +14,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from spardyn.design import fit_gumbel, gumbel_extremes, line_utilisation, reduce_over, uls_check
-from spardyn.design.extremes import GumbelFit
+from spardyn.design.extremes import GumbelFit, ReduceSpec, reduce_spec
 from spardyn.design.utilisation import partial_factors
-from spardyn.errors import InputError
+from spardyn.errors import CaseError, InputError
 
 EULER_GAMMA = 0.5772156649015329
 
@@ -74,12 +74,16 @@ def test_mle_fit_maximises_the_likelihood() -> None:
     factor=st.floats(0.1, 10.0),
     seed=st.integers(0, 2**16),
 )
-def test_moments_fit_is_affine_equivariant(location: float, scale: float, shift: float, factor: float, seed: int) -> None:
+def test_moments_fit_is_affine_equivariant(
+    location: float, scale: float, shift: float, factor: float, seed: int
+) -> None:
     sample = gumbel_sample(location, scale, 12, seed)
     fit = fit_gumbel(sample, "moments")
     moved = fit_gumbel(factor * sample + shift, "moments")
     assert moved.scale == pytest.approx(factor * fit.scale, rel=1e-9)
-    assert moved.location == pytest.approx(factor * fit.location + shift, rel=1e-9, abs=1e-9 * (abs(shift) + scale * factor))
+    assert moved.location == pytest.approx(
+        factor * fit.location + shift, rel=1e-9, abs=1e-9 * (abs(shift) + scale * factor)
+    )
 
 
 def test_too_few_seeds_and_bad_input_are_named() -> None:
@@ -192,3 +196,16 @@ def test_uls_bad_input() -> None:
         uls_check(3.0, 2.0, 10.0)
     with pytest.raises(InputError, match="gamma_mean: must be a finite number > 0"):
         uls_check(1.0, 2.0, 10.0, gamma_mean=-1.0)
+
+
+def test_reduce_table_of_a_sweep_spec() -> None:
+    spec = reduce_spec({"over": "waves.seed", "fractile": 0.95, "method": "moments"}, "sweep.toml")
+    assert spec == ReduceSpec("waves.seed", 0.95, "moments", None)
+    reduced = spec.apply(seed_sweep())
+    assert reduced.attrs["fractile"] == 0.95 and reduced.attrs["gumbel_method"] == "moments"
+    with pytest.raises(CaseError, match="sweep.toml: reduce.fractile: must be a probability"):
+        reduce_spec({"fractile": 90}, "sweep.toml")
+    with pytest.raises(CaseError, match="sweep.toml: reduce.method: must be one of mle, moments"):
+        reduce_spec({"method": "lsq"}, "sweep.toml")
+    with pytest.raises(CaseError, match="sweep.toml: reduce.seeds: unknown key"):
+        reduce_spec({"seeds": 10}, "sweep.toml")

@@ -24,7 +24,8 @@ from spardyn.design import (
     tn_curve,
 )
 from spardyn.design.cycle_counting import turning_points
-from spardyn.errors import InputError
+from spardyn.design.fatigue import SECONDS_PER_YEAR, fatigue_spec
+from spardyn.errors import CaseError, InputError
 
 # ASTM E1049-85 (2011), Fig. 6 and its table of 5.4.4 (rainflow counting): the load history
 # -2, 1, -3, 5, -1, 3, -4, 4, -2 counts as
@@ -33,7 +34,7 @@ ASTM_TABLE = {3.0: 0.5, 4.0: 1.5, 6.0: 0.5, 8.0: 1.0, 9.0: 0.5}  # range (units)
 
 
 def test_astm_e1049_worked_example() -> None:
-    ranges, means, counts = rainflow_cycles(np.array(ASTM_SERIES))
+    ranges, _, counts = rainflow_cycles(np.array(ASTM_SERIES))
     table: Counter[float] = Counter()
     for value, count in zip(ranges, counts, strict=True):
         table[float(value)] += float(count)
@@ -160,3 +161,35 @@ def test_scatter_diagram_bad_input_names_the_key() -> None:
         design_life_damage([1.0, math.nan], 1.0, [0.5, 0.5], 1.0)
     with pytest.raises(InputError, match="series: must be a one-dimensional finite load history"):
         rainflow_cycles(np.array([1.0, math.nan, 2.0]))
+
+
+def test_fatigue_spec_table_and_evaluation() -> None:
+    table = {
+        "curve": "studless_chain",
+        "diameter": 0.1,
+        "design_life": 20,
+        "reference_cycles": 100,
+        "scatter": [{"hs": 2.0, "tp": 8.0, "probability": 0.75}, {"hs": 5.0, "tp": 11.0, "probability": 0.25}],
+    }
+    spec = fatigue_spec(table, "spec.toml")
+    assert spec.members[1] == {"waves.significant_height": 5.0, "waves.peak_period": 11.0}
+    t = np.linspace(0.0, 100.0, 100 * 8 + 1)  # 100 cycles of 1 s in a 100 s record
+    small, large = (2.5e6 - a * np.cos(2.0 * np.pi * t) for a in (1.0e5, 5.0e5))
+    result = spec.evaluate([small, large], duration=100.0)
+    stress = np.array([2.0e5, 1.0e6]) / (chain_area(0.1) * 1e6)
+    per_record = 100.0 * stress**3 / 6.0e10
+    assert result["damage"] == pytest.approx(per_record, rel=1e-10)
+    assert result["del"] == pytest.approx([2.0e5, 1.0e6], rel=1e-10)  # 100 cycles, N_ref = 100
+    expected = 20 * SECONDS_PER_YEAR * (0.75 * per_record[0] + 0.25 * per_record[1]) / 100.0
+    assert result["life_damage"] == pytest.approx(expected, rel=1e-10)
+    assert result["life_years"] == pytest.approx(20.0 / expected, rel=1e-10)
+    with pytest.raises(InputError, match=r"fatigue.scatter\[1\]: no damage \(a failed member\?\)"):
+        spec.evaluate([small, np.full(5, math.nan)], duration=100.0)
+    with pytest.raises(CaseError, match="spec.toml: fatigue.curve: unknown preset 'chain'"):
+        fatigue_spec({**table, "curve": "chain"}, "spec.toml")
+    with pytest.raises(CaseError, match="spec.toml: fatigue.scatter: the probabilities must sum to 1"):
+        fatigue_spec({**table, "scatter": table["scatter"][:1]}, "spec.toml")
+    with pytest.raises(CaseError, match="spec.toml: fatigue.area: give the nominal area"):
+        fatigue_spec({**table, "area": 0.01}, "spec.toml")
+    with pytest.raises(CaseError, match="spec.toml: fatigue.design_life: must be a finite number > 0"):
+        fatigue_spec({**table, "design_life": 0}, "spec.toml")

@@ -13,13 +13,15 @@ global sensitivity (docs/design.md).
 """
 
 from spardyn.design.cycle_counting import rainflow_cycles
-from spardyn.design.extremes import GumbelFit, fit_gumbel, gumbel_extremes, reduce_over
+from spardyn.design.extremes import GumbelFit, ReduceSpec, fit_gumbel, gumbel_extremes, reduce_over, reduce_spec
 from spardyn.design.fatigue import (
     TN_CURVES,
+    FatigueSpec,
     TNCurve,
     chain_area,
     damage_equivalent_load,
     design_life_damage,
+    fatigue_spec,
     miner_damage,
     scatter_members,
     tension_damage,
@@ -36,16 +38,19 @@ from spardyn.design.utilisation import CONSEQUENCE_CLASSES, PartialFactors, UlsC
 
 __all__ = [
     "CONSEQUENCE_CLASSES",
+    "TN_CURVES",
+    "FatigueSpec",
     "GumbelFit",
     "PartialFactors",
+    "ReduceSpec",
     "SensitivitySpec",
     "TNCurve",
-    "TN_CURVES",
     "UlsCheck",
     "analyse",
     "chain_area",
     "damage_equivalent_load",
     "design_life_damage",
+    "fatigue_spec",
     "fit_gumbel",
     "gumbel_extremes",
     "line_utilisation",
@@ -53,6 +58,7 @@ __all__ = [
     "miner_damage",
     "rainflow_cycles",
     "reduce_over",
+    "reduce_spec",
     "run_sensitivity",
     "scatter_members",
     "sensitivity_spec",

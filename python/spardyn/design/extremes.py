@@ -31,16 +31,25 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 import scipy.stats
 import xarray as xr
 
-from spardyn.errors import InputError
+from spardyn.errors import CaseError, InputError
 
-__all__ = ["GumbelFit", "METHODS", "MINIMUM_SEEDS", "fit_gumbel", "gumbel_extremes", "reduce_over"]
+__all__ = [
+    "METHODS",
+    "MINIMUM_SEEDS",
+    "GumbelFit",
+    "ReduceSpec",
+    "fit_gumbel",
+    "gumbel_extremes",
+    "reduce_over",
+    "reduce_spec",
+]
 
 MINIMUM_SEEDS = 3
 """The fewest maxima a two-parameter fit is made from (two would fit any pair exactly)."""
@@ -93,9 +102,7 @@ def fit_gumbel(maxima: Sequence[float] | np.ndarray, method: str = "mle") -> Gum
         raise InputError(f"maxima: must be finite (NaN for a missing seed), got {values[np.isinf(values)][0]!r}")
     values = values[~np.isnan(values)]
     if values.size < MINIMUM_SEEDS:
-        raise InputError(
-            f"maxima: a Gumbel fit needs at least {MINIMUM_SEEDS} seeds, got {values.size} finite values"
-        )
+        raise InputError(f"maxima: a Gumbel fit needs at least {MINIMUM_SEEDS} seeds, got {values.size} finite values")
     if np.ptp(values) == 0.0:  # every seed the same maximum: a point mass
         return GumbelFit(float(values[0]), 0.0, int(values.size))
     if method == "moments":
@@ -175,7 +182,9 @@ def reduce_over(
     variable that is not there or not an extreme.
     """
     if dim not in dataset.dims:
-        raise InputError(f"reduce.over: {dim!r} is not a dimension of the sweep (its dimensions: {', '.join(map(str, dataset.dims))})")
+        raise InputError(
+            f"reduce.over: {dim!r} is not a dimension of the sweep (its dimensions: {', '.join(map(str, dataset.dims))})"
+        )
     if dataset.sizes[dim] < MINIMUM_SEEDS:
         raise InputError(
             f"reduce.over: a Gumbel fit needs at least {MINIMUM_SEEDS} seeds, the sweep has {dataset.sizes[dim]} along {dim!r}"
@@ -207,3 +216,51 @@ def reduce_over(
     reduced = xr.Dataset(data)
     reduced.attrs.update({"reduced_over": dim, "fractile": fractile, "gumbel_method": method})
     return reduced
+
+
+@dataclasses.dataclass(frozen=True)
+class ReduceSpec:
+    """The ``[reduce]`` table of a sweep spec: :func:`reduce_over` with these arguments."""
+
+    over: str = "waves.seed"
+    fractile: float = 0.9
+    method: str = "mle"
+    variables: tuple[str, ...] | None = None
+
+    def apply(self, dataset: xr.Dataset) -> xr.Dataset:
+        return reduce_over(dataset, self.over, self.variables, self.fractile, self.method)
+
+
+_REDUCE_KEYS = ("over", "fractile", "method", "variables")
+
+
+def reduce_spec(table: Any, source: str) -> ReduceSpec:
+    """A sweep spec's ``[reduce]`` table (``over``, ``fractile``, ``method``, ``variables``; all
+    optional) checked; a :class:`CaseError` naming ``source`` and ``reduce.KEY``."""
+    if not isinstance(table, Mapping):
+        raise CaseError(source, "reduce", f"must be a table, got {table!r}")
+    for key in table:
+        if key not in _REDUCE_KEYS:
+            raise CaseError(source, f"reduce.{key}", f"unknown key; valid keys of [reduce]: {', '.join(_REDUCE_KEYS)}")
+    over = table.get("over", ReduceSpec.over)
+    if not isinstance(over, str) or not over:
+        raise CaseError(source, "reduce.over", f"must be the name of the seed dimension, got {over!r}")
+    try:
+        fractile = _check_probability(table.get("fractile", ReduceSpec.fractile), "fractile")
+        method = _check_method(table.get("method", ReduceSpec.method))
+    except InputError as error:
+        key, _, reason = str(error).partition(": ")
+        raise CaseError(source, f"reduce.{key}", reason) from None
+    variables = table.get("variables")
+    if variables is not None:
+        if (
+            isinstance(variables, str)
+            or not isinstance(variables, Sequence)
+            or not variables
+            or not all(isinstance(name, str) for name in variables)
+        ):
+            raise CaseError(
+                source, "reduce.variables", f"must be a non-empty array of variable names, got {variables!r}"
+            )
+        variables = tuple(variables)
+    return ReduceSpec(over, fractile, method, variables)

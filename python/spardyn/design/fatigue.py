@@ -47,15 +47,18 @@ from typing import Any
 import numpy as np
 
 from spardyn.design.cycle_counting import rainflow_cycles
-from spardyn.errors import InputError
+from spardyn.errors import CaseError, InputError
 
 __all__ = [
     "SCATTER_TOLERANCE",
-    "TNCurve",
+    "SECONDS_PER_YEAR",
     "TN_CURVES",
+    "FatigueSpec",
+    "TNCurve",
     "chain_area",
     "damage_equivalent_load",
     "design_life_damage",
+    "fatigue_spec",
     "miner_damage",
     "scatter_members",
     "tension_damage",
@@ -63,6 +66,7 @@ __all__ = [
 ]
 
 SECONDS_PER_YEAR = 365.25 * 86400.0
+"""A Julian year, s: design lives are given in years."""
 SCATTER_TOLERANCE = 1e-6
 """How far a scatter diagram's probabilities may sum from 1."""
 
@@ -92,8 +96,10 @@ TN_CURVES = {
 
 
 def _positive(value: Any, name: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)) or not (
-        math.isfinite(value) and value > 0.0
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, float, np.floating))
+        or not (math.isfinite(value) and value > 0.0)
     ):
         raise InputError(f"{name}: must be a finite number > 0, got {value!r}")
     return float(value)
@@ -182,12 +188,16 @@ def design_life_damage(
     used = p > 0.0
     missing = np.flatnonzero(used & ~np.isfinite(d))
     if missing.size:
-        raise InputError(f"{field}[{missing[0]}]: no damage (a failed member?) for a sea state of probability {p[missing[0]]:g}")
+        raise InputError(
+            f"{field}[{missing[0]}]: no damage (a failed member?) for a sea state of probability {p[missing[0]]:g}"
+        )
     life = _positive(design_life, "design_life")
     return float(life * np.sum(p[used] * d[used] / t[used]))
 
 
-def scatter_members(rows: Sequence[Mapping[str, Any]], field: str = "scatter") -> tuple[list[dict[str, float]], np.ndarray]:
+def scatter_members(
+    rows: Sequence[Mapping[str, Any]], field: str = "scatter"
+) -> tuple[list[dict[str, float]], np.ndarray]:
     """A scatter diagram's rows (``{"hs": m, "tp": s, "probability": p}``) as sweep members
     (``waves.significant_height``, ``waves.peak_period`` overrides) and their probabilities."""
     if isinstance(rows, (str, bytes, Mapping)) or not isinstance(rows, Sequence) or not rows:
@@ -204,3 +214,72 @@ def scatter_members(rows: Sequence[Mapping[str, Any]], field: str = "scatter") -
         )
         probabilities.append(row["probability"])
     return members, _probabilities(probabilities, field)
+
+
+@dataclasses.dataclass(frozen=True)
+class FatigueSpec:
+    """The ``[fatigue]`` table of a sweep spec (:func:`fatigue_spec`): the T-N ``curve``, the
+    nominal ``area`` (m^2), the ``design_life`` (s), the ``reference_cycles`` of the DEL (with
+    the curve's ``m``), the scatter diagram's ``members`` (overrides) and ``probabilities``."""
+
+    curve: TNCurve
+    area: float
+    design_life: float
+    reference_cycles: float
+    members: tuple[dict[str, float], ...]
+    probabilities: np.ndarray
+
+    def evaluate(self, tensions: Sequence[Any], duration: float) -> dict[str, Any]:
+        """One line's fatigue from its tension history (N) in each sea state (member order),
+        each ``duration`` s long: ``damage`` (each record's Miner sum), ``del`` (N, each
+        record's damage-equivalent range for the curve's ``m`` and ``reference_cycles``),
+        ``life_damage`` (over the design life) and ``life_years`` (when ``D_life`` reaches 1).
+        A sea state of probability 0 may have no record (``None`` or NaN: a failed member);
+        another is an error naming ``fatigue.scatter[k]``."""
+        if len(tensions) != len(self.members):
+            raise InputError(f"fatigue: one tension record per sea state, got {len(tensions)} for {len(self.members)}")
+        damage, equivalent = [], []
+        for record in tensions:
+            if record is None or not np.isfinite(np.asarray(record, dtype=float)).all():  # a failed member
+                damage.append(math.nan)
+                equivalent.append(math.nan)
+                continue
+            ranges, _, counts = rainflow_cycles(record)
+            damage.append(miner_damage(ranges, counts, self.area, self.curve))
+            equivalent.append(damage_equivalent_load(ranges, counts, self.curve.m, self.reference_cycles))
+        life_damage = design_life_damage(damage, duration, self.probabilities, self.design_life, "fatigue.scatter")
+        life = math.inf if life_damage == 0.0 else self.design_life / life_damage / SECONDS_PER_YEAR
+        return {"damage": np.array(damage), "del": np.array(equivalent), "life_damage": life_damage, "life_years": life}
+
+
+_FATIGUE_KEYS = ("curve", "a_d", "m", "area", "diameter", "design_life", "reference_cycles", "scatter")
+
+
+def fatigue_spec(table: Any, source: str) -> FatigueSpec:
+    """A sweep spec's ``[fatigue]`` table checked (docs/design.md): ``curve`` (a preset) or
+    ``a_d`` and ``m``; ``area`` (m^2) or a chain's bar ``diameter`` (m); ``design_life``
+    (years); ``reference_cycles`` (default 1e7); ``[[fatigue.scatter]]`` rows of ``hs``,
+    ``tp``, ``probability``. A :class:`CaseError` naming ``source`` and ``fatigue.KEY``."""
+    if not isinstance(table, Mapping):
+        raise CaseError(source, "fatigue", f"must be a table, got {table!r}")
+    for key in table:
+        if key not in _FATIGUE_KEYS:
+            raise CaseError(
+                source, f"fatigue.{key}", f"unknown key; valid keys of [fatigue]: {', '.join(_FATIGUE_KEYS)}"
+            )
+    for required in ("design_life", "scatter"):
+        if required not in table:
+            raise CaseError(source, f"fatigue.{required}", "required key missing")
+    if ("area" in table) == ("diameter" in table):
+        raise CaseError(source, "fatigue.area", "give the nominal area (m^2) or a chain's diameter (m), one of the two")
+    try:
+        curve = tn_curve(table.get("curve"), table.get("a_d"), table.get("m"))
+        area = _positive(table["area"], "area") if "area" in table else chain_area(table["diameter"])
+        life = _positive(table["design_life"], "design_life") * SECONDS_PER_YEAR
+        reference = _positive(table.get("reference_cycles", 1e7), "reference_cycles")
+        members, probabilities = scatter_members(table["scatter"], "scatter")
+    except InputError as error:
+        key, _, reason = str(error).partition(": ")
+        key = "curve" if key == "tn_curve" else key
+        raise CaseError(source, f"fatigue.{key}", reason) from None
+    return FatigueSpec(curve, area, life, reference, tuple(members), probabilities)

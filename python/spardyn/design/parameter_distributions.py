@@ -26,7 +26,7 @@ import scipy.stats
 
 from spardyn.errors import CaseError
 
-__all__ = ["DISTRIBUTIONS", "BOUNDED", "parameter_distribution"]
+__all__ = ["BOUNDED", "DISTRIBUTIONS", "parameter_distribution"]
 
 _KEYS = {
     "uniform": ("range",),
@@ -66,7 +66,9 @@ def parameter_distribution(table: Any, source: str, field: str) -> tuple[str, An
     allowed = ("distribution", *_KEYS[kind])
     for key in table:
         if key not in allowed:
-            raise CaseError(source, f"{field}.{key}", f"unknown key for a {kind} parameter; its keys: {', '.join(allowed)}")
+            raise CaseError(
+                source, f"{field}.{key}", f"unknown key for a {kind} parameter; its keys: {', '.join(allowed)}"
+            )
     for key in _KEYS[kind]:
         if key not in table:
             raise CaseError(source, f"{field}.{key}", f"required key missing for a {kind} parameter")

@@ -157,7 +157,9 @@ def sensitivity_spec(
     if not _is_int(samples) or samples < 2:
         raise CaseError(source, "samples", f"must be an integer >= 2, got {samples!r}")
     if method == "sobol" and samples & (samples - 1):
-        raise CaseError(source, "samples", f"must be a power of 2 for a Sobol study (the sequence's balance), got {samples}")
+        raise CaseError(
+            source, "samples", f"must be a power of 2 for a Sobol study (the sequence's balance), got {samples}"
+        )
     if not _is_int(seed) or not 0 <= seed < 2**32:
         raise CaseError(source, "seed", f"must be an integer in [0, 2^32), got {seed!r}")
     if not isinstance(second_order, bool):
@@ -168,22 +170,31 @@ def sensitivity_spec(
         raise CaseError(source, "outputs", f"must be a non-empty array of statistic names, got {outputs!r}")
     for index, output in enumerate(outputs):
         if not isinstance(output, str) or not _OUTPUT.match(output):
-            raise CaseError(source, f"outputs[{index}]", f'must be a statistic name such as "surge_amplitude" or "tension_max[0]", got {output!r}')
+            raise CaseError(
+                source,
+                f"outputs[{index}]",
+                f'must be a statistic name such as "surge_amplitude" or "tension_max[0]", got {output!r}',
+            )
     if not isinstance(parameters, Mapping) or len(parameters) < 1:
-        raise CaseError(source, "parameters", "must be a non-empty table of case key = { range = [low, high] } or a distribution")
+        raise CaseError(
+            source, "parameters", "must be a non-empty table of case key = { range = [low, high] } or a distribution"
+        )
     study = []
     for path, table in parameters.items():
         field = f'parameters."{path}"'
         try:
             value = base.get(path)
         except KeyError:
-            raise CaseError(source, field, f"is not a parameter of case {base.name} (no such key; see docs/case-format.md)") from None
+            raise CaseError(
+                source, field, f"is not a parameter of case {base.name} (no such key; see docs/case-format.md)"
+            ) from None
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise CaseError(source, field, f"must name a number of the case, its value is {value!r}")
         kind, distribution = parameter_distribution(table, source, field)
         if method == "morris" and kind not in BOUNDED:
             raise CaseError(
-                source, f"{field}.distribution",
+                source,
+                f"{field}.distribution",
                 f"a Morris grid reaches the 0 and 1 quantiles, which a {kind} distribution does not have: "
                 "use a range or a truncated_normal",
             )
@@ -272,7 +283,7 @@ def member_overrides(spec: SensitivitySpec, unit: np.ndarray) -> list[dict[str, 
         member: dict[str, Any] = {}
         for parameter, column in zip(spec.parameters, columns, strict=True):
             value = float(column[row])
-            member[parameter.path] = int(round(value)) if parameter.integer and math.isfinite(value) else value
+            member[parameter.path] = round(value) if parameter.integer and math.isfinite(value) else value
         members.append(member)
     return members
 
@@ -321,8 +332,12 @@ def _sobol(spec: SensitivitySpec, y: np.ndarray, names: list[str]) -> dict[str, 
     from SALib.analyze import sobol
 
     found = sobol.analyze(
-        spec.problem, y, calc_second_order=spec.second_order, num_resamples=_RESAMPLES,
-        conf_level=_CONFIDENCE, seed=spec.seed,
+        spec.problem,
+        y,
+        calc_second_order=spec.second_order,
+        num_resamples=_RESAMPLES,
+        conf_level=_CONFIDENCE,
+        seed=spec.seed,
     )
     out: dict[str, dict[str, Any]] = {}
     for i, name in enumerate(names):
@@ -330,9 +345,7 @@ def _sobol(spec: SensitivitySpec, y: np.ndarray, names: list[str]) -> dict[str, 
         if spec.second_order:
             for key in ("S2", "S2_conf"):
                 matrix = found[key]  # upper triangle filled
-                entry[key] = {
-                    other: float(matrix[min(i, j), max(i, j)]) for j, other in enumerate(names) if j != i
-                }
+                entry[key] = {other: float(matrix[min(i, j), max(i, j)]) for j, other in enumerate(names) if j != i}
         out[name] = entry
     return out
 
@@ -406,8 +419,12 @@ def run_sensitivity(
             raise CaseError(spec.source, f"outputs[{index}]", str(error).removeprefix("outputs: ")) from None
     unit = unit_samples(spec)
     dataset = sweep(
-        spec.base, members=member_overrides(spec, unit), threads=threads, dask=dask,
-        chunk_size=spec.chunk_size, progress=progress or False,
+        spec.base,
+        members=member_overrides(spec, unit),
+        threads=threads,
+        dask=dask,
+        chunk_size=spec.chunk_size,
+        progress=progress or False,
     )
     analysed = analyse(spec, unit, {output: output_values(dataset, output) for output in spec.outputs})
     summary = {
@@ -432,11 +449,12 @@ def _cell(value: float) -> str:
 
 def sensitivity_table(summary: Mapping[str, Any]) -> str:
     """The text ``spardyn sensitivity`` prints: one table an output, one row a parameter."""
-    lines = [
+    header = (
         f"{summary['method']} study of {summary['base']}: {summary['members']} members "
         f"({summary['samples']} samples), {summary['failed']} failed, {summary['wall_seconds']:.3g} s "
         f"on {summary['threads']} threads"
-    ]
+    )
+    lines = [header]
     morris = summary["method"] == "morris"
     keys = ("mu_star", "mu_star_conf", "sigma") if morris else ("S1", "S1_conf", "ST", "ST_conf")
     for output, by_parameter in summary["indices"].items():
@@ -471,8 +489,12 @@ def plot(summary: Mapping[str, Any], path: str | os.PathLike[str]) -> None:
             x = np.arange(len(names))
             for offset, key in ((-0.2, "S1"), (0.2, "ST")):
                 ax.bar(
-                    x + offset, [entries[n][key] for n in names], 0.4,
-                    yerr=[entries[n][f"{key}_conf"] for n in names], label=key, capsize=3,
+                    x + offset,
+                    [entries[n][key] for n in names],
+                    0.4,
+                    yerr=[entries[n][f"{key}_conf"] for n in names],
+                    label=key,
+                    capsize=3,
                 )
             ax.set_xticks(x, names)
             ax.set_ylabel("Sobol index")

@@ -67,8 +67,10 @@ class UlsCheck:
 
 
 def _positive_factor(value: Any, name: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)) or not (
-        math.isfinite(value) and value > 0.0
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, float, np.floating))
+        or not (math.isfinite(value) and value > 0.0)
     ):
         raise InputError(f"{name}: must be a finite number > 0, got {value!r}")
     return float(value)
