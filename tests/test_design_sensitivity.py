@@ -6,16 +6,19 @@ from __future__ import annotations
 
 import json
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+import xarray as xr
 from SALib.analyze import sobol
 
 from spardyn import load_case
 from spardyn.cli import main
 from spardyn.design import analyse, load_sensitivity_spec, run_sensitivity, sensitivity_spec
-from spardyn.design.sensitivity import member_overrides, unit_samples
+from spardyn.design.sensitivity import json_summary, member_overrides, unit_samples
 from spardyn.errors import CaseError
 
 SHORT = ["simulation.duration=100", "simulation.output_window=[50,100]"]
@@ -52,39 +55,71 @@ def test_ishigami_analytic_indices() -> None:
     assert total == pytest.approx([0.5576, 0.4424, 0.2437], abs=1e-4)
 
 
-def test_sobol_indices_of_the_ishigami_function(base) -> None:
-    spec = sensitivity_spec(base, {key: {"range": [-math.pi, math.pi]} for key in KEYS}, ["y"], samples=1024, seed=1)
-    unit = unit_samples(spec)
-    assert unit.shape == (1024 * 8, 3) == (spec.members, 3)
-    result = analyse(spec, unit, {"y": ishigami(values_of(spec, unit))})["y"]
-    assert result["used"] == spec.members
+def closed_form(function, keys=KEYS, failing=()):
+    """An evaluator of ``function`` of the members' ``keys``: the step of ``run_sensitivity``
+    that is otherwise the sweep; the members numbered in ``failing`` fail (NaN, "failed")."""
+
+    def evaluate(members):
+        x = np.array([[member[key] for key in keys] for member in members])
+        y = function(x)
+        status = np.full(len(members), "ok", dtype=object)
+        status[list(failing)] = "failed"
+        y[list(failing)] = math.nan
+        return xr.Dataset({"y": ("member", y), "status": ("member", status)})
+
+    return evaluate
+
+
+def write_spec(tmp_path: Path, parameters: dict[str, str], method: str, samples: int, seed: int) -> Path:
+    path = tmp_path / f"{method}.toml"
+    table = "\n".join(f'"{key}" = {value}' for key, value in parameters.items())
+    path.write_text(
+        f'base = "paper-A"\nmethod = "{method}"\nsamples = {samples}\nseed = {seed}\noutputs = ["y"]\n'
+        f"[parameters]\n{table}\n"
+    )
+    return path
+
+
+def test_sobol_indices_of_the_ishigami_function(tmp_path: Path) -> None:
+    # The command's path (a spec file, run_sensitivity, the --json summary) with the Ishigami
+    # function in place of the sweep.
+    path = write_spec(tmp_path, dict.fromkeys(KEYS, "{ range = [-3.141592653589793, 3.141592653589793] }"), "sobol", 1024, 1)
+    spec = load_sensitivity_spec(path)
+    assert spec.members == 1024 * 8
+    summary = run_sensitivity(spec, evaluate=closed_form(ishigami)).summary
+    assert summary["used"]["y"] == spec.members and summary["failed"] == 0
+    printed = json_summary(summary)
+    assert set(printed) == {"method", "members", "failed", "indices"}
+    assert (printed["method"], printed["members"], printed["failed"]) == ("sobol", 8192, 0)
     first, total = ishigami_indices()
     for key, s1, st in zip(KEYS, first, total, strict=True):
-        entry = result["indices"][key]
+        entry = printed["indices"]["y"][key]
+        assert set(entry) == {"S1", "S1_conf", "ST", "ST_conf"}
         assert entry["S1"] == pytest.approx(s1, abs=0.03)
         assert entry["ST"] == pytest.approx(st, abs=0.03)
         assert 0.0 < entry["S1_conf"] < 0.1
     # The x1-x3 interaction is the only second-order term: S2_13 = ST_3 here.
-    assert result["indices"][KEYS[0]]["S2"][KEYS[2]] == pytest.approx(total[2], abs=0.06)
-    assert result["indices"][KEYS[2]]["S2"][KEYS[0]] == result["indices"][KEYS[0]]["S2"][KEYS[2]]
-    assert abs(result["indices"][KEYS[0]]["S2"][KEYS[1]]) < 0.06
+    indices = summary["indices"]["y"]
+    assert indices[KEYS[0]]["S2"][KEYS[2]] == pytest.approx(total[2], abs=0.06)
+    assert indices[KEYS[2]]["S2"][KEYS[0]] == indices[KEYS[0]]["S2"][KEYS[2]]
+    assert abs(indices[KEYS[0]]["S2"][KEYS[1]]) < 0.06
 
 
 def test_failed_members_drop_their_block(base) -> None:
     spec = sensitivity_spec(base, {key: {"range": [-math.pi, math.pi]} for key in KEYS}, ["y"], samples=1024, seed=1)
     unit = unit_samples(spec)
-    y = ishigami(values_of(spec, unit))
-    failed = np.random.default_rng(0).choice(y.size, 200, replace=False)
-    y[failed] = math.nan
-    result = analyse(spec, unit, {"y": y})["y"]
+    failed = np.random.default_rng(0).choice(spec.members, 200, replace=False)
+    summary = run_sensitivity(spec, evaluate=closed_form(ishigami, failing=failed)).summary
+    assert summary["failed"] == 200 == json_summary(summary)["failed"]
     blocks = len(set(failed // spec.block))
-    assert result["used"] == (1024 - blocks) * spec.block
+    assert summary["used"]["y"] == (1024 - blocks) * spec.block
     # The same estimate as the study of the remaining base points alone.
+    y = ishigami(values_of(spec, unit))
     keep = np.repeat(~np.isin(np.arange(1024), failed // spec.block), spec.block)
     alone = sobol.analyze(spec.problem, y[keep], num_resamples=100, seed=spec.seed)
-    assert result["indices"][KEYS[1]]["S1"] == pytest.approx(float(alone["S1"][1]), rel=1e-12)
+    assert summary["indices"]["y"][KEYS[1]]["S1"] == pytest.approx(float(alone["S1"][1]), rel=1e-12)
     first, _ = ishigami_indices()
-    assert result["indices"][KEYS[1]]["S1"] == pytest.approx(first[1], abs=0.05)
+    assert summary["indices"]["y"][KEYS[1]]["S1"] == pytest.approx(first[1], abs=0.05)
 
 
 def test_sobol_indices_of_a_linear_model_with_distributions(base) -> None:
@@ -105,19 +140,21 @@ def test_sobol_indices_of_a_linear_model_with_distributions(base) -> None:
     assert indices[KEYS[0]]["S2"][KEYS[1]] == pytest.approx(0.0, abs=0.03)
 
 
-def test_morris_of_a_linear_model(base) -> None:
+def test_morris_of_a_linear_model(tmp_path: Path) -> None:
     # Y = 2 x1 - 3 x2 + 0 x3 on uniform ranges of widths 1, 2, 4: each elementary effect over a
     # unit quantile step is the coefficient times the width: mu* = 2, 6, 0 and sigma = 0.
-    parameters = {KEYS[0]: {"range": [0.0, 1.0]}, KEYS[1]: {"range": [5.0, 7.0]}, KEYS[2]: {"range": [0.0, 4.0]}}
-    spec = sensitivity_spec(base, parameters, ["y"], method="morris", samples=20, seed=2)
-    unit = unit_samples(spec)
-    assert unit.shape == (20 * 4, 3)
-    x = values_of(spec, unit)
-    indices = analyse(spec, unit, {"y": 2.0 * x[:, 0] - 3.0 * x[:, 1]})["y"]["indices"]
+    ranges = {KEYS[0]: "{ range = [0.0, 1.0] }", KEYS[1]: "{ range = [5.0, 7.0] }", KEYS[2]: "{ range = [0.0, 4.0] }"}
+    spec = load_sensitivity_spec(write_spec(tmp_path, ranges, "morris", 20, 2))
+    assert spec.members == 20 * 4
+    summary = run_sensitivity(spec, evaluate=closed_form(lambda x: 2.0 * x[:, 0] - 3.0 * x[:, 1])).summary
+    printed = json_summary(summary)
+    assert set(printed) == {"method", "members", "failed", "indices"} and printed["method"] == "morris"
     for key, mu_star in zip(KEYS, (2.0, 6.0, 0.0), strict=True):
-        assert indices[key]["mu_star"] == pytest.approx(mu_star, abs=1e-9)
-        assert indices[key]["sigma"] == pytest.approx(0.0, abs=1e-9)
-    assert indices[KEYS[1]]["mu"] == pytest.approx(-6.0, abs=1e-9)
+        entry = printed["indices"]["y"][key]
+        assert set(entry) == {"mu_star", "sigma"}
+        assert entry["mu_star"] == pytest.approx(mu_star, abs=1e-9)
+        assert entry["sigma"] == pytest.approx(0.0, abs=1e-9)
+    assert summary["indices"]["y"][KEYS[1]]["mu"] == pytest.approx(-6.0, abs=1e-9)
 
 
 def test_spec_errors_name_the_key(base, tmp_path: Path) -> None:
@@ -203,14 +240,38 @@ def test_the_command(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None
     status = main(["sensitivity", str(spec), *sets, "--threads", "1", "--json", "--plot", str(plot), "--out", str(out)])
     assert status == 0
     printed = json.loads(capsys.readouterr().out)
-    assert {"method", "members", "failed", "indices"} <= set(printed)
-    assert set(printed["indices"]["surge_amplitude"]["waves.height"]) >= {"S1", "S1_conf", "ST", "ST_conf"}
+    assert set(printed) == {"method", "members", "failed", "indices"}
+    assert set(printed["indices"]) == {"surge_amplitude", "tension_max[0]"}
+    assert set(printed["indices"]["surge_amplitude"]) == {"waves.height", "damping.ratio"}
+    assert set(printed["indices"]["surge_amplitude"]["waves.height"]) == {"S1", "S1_conf", "ST", "ST_conf"}
     assert plot.stat().st_size > 0 and out.stat().st_size > 0
     status = main(["sensitivity", str(spec), *sets, "--threads", "1", "--method", "morris"])
     assert status == 0
     text = capsys.readouterr().out
     assert text.startswith("morris study of paper-A: 24 members (8 samples), 0 failed")
     assert "mu_star" in text
+
+
+def test_the_command_as_a_subprocess(tmp_path: Path) -> None:
+    # A damping range reaching below 0: those members fail validation, are counted and left out.
+    spec = write_tiny(tmp_path, low_damping=-0.01)
+    sets = [item for pair in zip(["--set"] * 2, SHORT, strict=True) for item in pair]
+    done = subprocess.run(
+        [sys.executable, "-m", "spardyn.cli", "sensitivity", str(spec), *sets, "--threads", "2", "--json"],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert done.returncode == 0, done.stderr
+    printed = json.loads(done.stdout)
+    assert set(printed) == {"method", "members", "failed", "indices"}
+    assert printed["method"] == "sobol" and printed["members"] == 48
+    low = load_sensitivity_spec(spec)
+    damping = member_overrides(low, unit_samples(low))
+    assert printed["failed"] == sum(member["damping.ratio"] < 0.0 for member in damping) > 0
+    for output in ("surge_amplitude", "tension_max[0]"):
+        for entry in printed["indices"][output].values():
+            assert set(entry) == {"S1", "S1_conf", "ST", "ST_conf"}
 
 
 def test_the_command_on_a_bad_spec(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -220,3 +281,18 @@ def test_the_command_on_a_bad_spec(tmp_path: Path, capsys: pytest.CaptureFixture
     )
     assert main(["sensitivity", str(spec)]) == 2
     assert "bad.toml: samples: must be a power of 2" in capsys.readouterr().err
+
+
+def test_run_sensitivity_on_dask_is_the_local_result(tmp_path: Path) -> None:
+    distributed = pytest.importorskip("distributed")
+    spec = load_sensitivity_spec(write_tiny(tmp_path))
+    spec = spec.with_base(spec.base.with_overrides(SHORT))
+    with (
+        distributed.LocalCluster(
+            n_workers=1, threads_per_worker=2, processes=False, dashboard_address=":0", scheduler_kwargs={"dashboard": False}
+        ) as cluster,
+        distributed.Client(cluster) as client,
+    ):
+        remote = run_sensitivity(spec, dask=client).summary
+    assert remote["members"] == 48 and remote["failed"] == 0
+    assert remote["indices"] == run_sensitivity(spec, threads=1).summary["indices"]

@@ -47,7 +47,6 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from spardyn._format import jsonable
 from spardyn.cases import Case, load_case
 from spardyn.design.parameter_distributions import BOUNDED, parameter_distribution
 from spardyn.errors import CaseError, InputError
@@ -62,10 +61,12 @@ __all__ = [
     "SensitivitySpec",
     "StudyParameter",
     "analyse",
+    "json_summary",
     "load_sensitivity_spec",
     "main",
     "member_overrides",
     "run_sensitivity",
+    "sweep_evaluator",
     "sensitivity_spec",
     "unit_samples",
 ]
@@ -395,38 +396,69 @@ class SensitivityResult:
     dataset: xr.Dataset
 
 
+Evaluate = Callable[[list[dict[str, Any]]], "xr.Dataset"]
+"""Runs a study's members (case overrides, in design order) and returns a dataset along
+``member`` with each output's variable and ``status`` (``"ok"`` or not)."""
+
+
+def sweep_evaluator(
+    spec: SensitivitySpec,
+    threads: int | None = None,
+    dask: str | Client | None = None,
+    progress: bool | Callable[[float], None] | None = None,
+) -> Evaluate:
+    """The members run as one sweep of the spec's base case (``spardyn.sweep``), locally on
+    ``threads`` or on Dask. The outputs are checked first on a one-member sweep of the base
+    case, so a name that is not a statistic fails before the study runs."""
+    from spardyn.sweeps import sweep
+
+    probe = sweep(spec.base, members=[{}], threads=threads)
+    _output_values(spec, probe)
+
+    def evaluate(members: list[dict[str, Any]]) -> xr.Dataset:
+        return sweep(
+            spec.base,
+            members=members,
+            threads=threads,
+            dask=dask,
+            chunk_size=spec.chunk_size,
+            progress=progress or False,
+        )
+
+    return evaluate
+
+
+def _output_values(spec: SensitivitySpec, dataset: xr.Dataset) -> dict[str, np.ndarray]:
+    values = {}
+    for index, output in enumerate(spec.outputs):
+        try:
+            values[output] = output_values(dataset, output)
+        except InputError as error:
+            raise CaseError(spec.source, f"outputs[{index}]", str(error).removeprefix("outputs: ")) from None
+    return values
+
+
 def run_sensitivity(
     spec: SensitivitySpec,
     threads: int | None = None,
     dask: str | Client | None = None,
     progress: bool | Callable[[float], None] | None = None,
+    evaluate: Evaluate | None = None,
 ) -> SensitivityResult:
-    """Sample, run the members as one sweep, analyse.
+    """Sample, run the members, analyse: what ``spardyn sensitivity`` does.
 
-    The outputs are checked first on a one-member sweep of the base case (a name that is not a
-    statistic fails before the study runs). ``summary``: ``method``, ``members``, ``failed``,
-    ``samples``, ``parameters``, ``outputs``, ``used`` (members in each output's estimate) and
-    ``indices`` ``{output: {parameter: {...}}}`` (:func:`analyse`).
+    ``evaluate`` runs the members (default: :func:`sweep_evaluator` of ``threads``, ``dask`` and
+    ``progress``; a test passes a closed-form function instead). ``summary``: ``method``,
+    ``members``, ``failed``, ``samples``, ``parameters``, ``outputs``, ``used`` (members in each
+    output's estimate) and ``indices`` ``{output: {parameter: {...}}}`` (:func:`analyse`);
+    :func:`json_summary` is the part ``--json`` prints.
     """
-    from spardyn.sweeps import sweep
-
     threads = spec.threads if threads is None else threads
-    probe = sweep(spec.base, members=[{}], threads=threads)
-    for index, output in enumerate(spec.outputs):
-        try:
-            output_values(probe, output)
-        except InputError as error:
-            raise CaseError(spec.source, f"outputs[{index}]", str(error).removeprefix("outputs: ")) from None
+    if evaluate is None:
+        evaluate = sweep_evaluator(spec, threads, dask, progress)
     unit = unit_samples(spec)
-    dataset = sweep(
-        spec.base,
-        members=member_overrides(spec, unit),
-        threads=threads,
-        dask=dask,
-        chunk_size=spec.chunk_size,
-        progress=progress or False,
-    )
-    analysed = analyse(spec, unit, {output: output_values(dataset, output) for output in spec.outputs})
+    dataset = evaluate(member_overrides(spec, unit))
+    analysed = analyse(spec, unit, _output_values(spec, dataset))
     summary = {
         "method": spec.method,
         "base": spec.base.name,
@@ -441,6 +473,34 @@ def run_sensitivity(
         "threads": int(dataset.attrs.get("threads", 0)),
     }
     return SensitivityResult(summary, dataset)
+
+
+JSON_INDICES = {"sobol": ("S1", "S1_conf", "ST", "ST_conf"), "morris": ("mu_star", "sigma")}
+"""The indices ``--json`` prints for each output and parameter, by method."""
+
+
+def json_summary(summary: Mapping[str, Any]) -> dict[str, Any]:
+    """What ``spardyn sensitivity --json`` prints: ``{"method", "members", "failed", "indices":
+    {STATISTIC: {PARAMETER: {"S1", "S1_conf", "ST", "ST_conf"}}}}`` (Morris: ``mu_star``,
+    ``sigma``); ``failed`` counts the members left out (with their blocks, see the module
+    documentation). An index that could not be estimated is ``null``."""
+    keys = JSON_INDICES[summary["method"]]
+    return {
+        "method": summary["method"],
+        "members": summary["members"],
+        "failed": summary["failed"],
+        "indices": {
+            output: {
+                parameter: {key: _finite_or_none(entry[key]) for key in keys}
+                for parameter, entry in by_parameter.items()
+            }
+            for output, by_parameter in summary["indices"].items()
+        },
+    }
+
+
+def _finite_or_none(value: float) -> float | None:
+    return float(value) if math.isfinite(value) else None
 
 
 def _cell(value: float) -> str:
@@ -496,7 +556,7 @@ def plot(summary: Mapping[str, Any], path: str | os.PathLike[str]) -> None:
                     label=key,
                     capsize=3,
                 )
-            ax.set_xticks(x, names)
+            ax.set_xticks(x, names, rotation=15, ha="right")
             ax.set_ylabel("Sobol index")
             ax.legend()
         ax.set_title(output)
@@ -528,7 +588,7 @@ def main(args: argparse.Namespace) -> int:
         plot(result.summary, args.plot)
         print(f"wrote {args.plot}", file=sys.stderr)
     if args.json:
-        print(json.dumps(jsonable({**result.summary, "spec": str(args.spec)}), allow_nan=False))
+        print(json.dumps(json_summary(result.summary), allow_nan=False))
     else:
         print(sensitivity_table(result.summary))
     return 0
