@@ -11,8 +11,7 @@
                         [--out FILE.nc] [--json] [--plot FILE]
     spardyn import moordyn FILE.dat [--out CASE.toml]
 
-Every command but ``import`` takes ``--case`` (a shipped case name or a TOML file, default
-``paper-A``) and
+Every command but ``import`` takes ``--case`` (a shipped case name or a TOML file, default ``paper-A``) and
 repeatable ``--set`` overrides. A bad case or a failed solve prints ``spardyn: error: ...`` and
 exits with status 2.
 """
