@@ -11,7 +11,6 @@ import pytest
 import rainflow
 from hypothesis import given
 from hypothesis import strategies as st
-
 from spardyn.design import (
     TN_CURVES,
     chain_area,

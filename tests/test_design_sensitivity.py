@@ -14,7 +14,6 @@ import numpy as np
 import pytest
 import xarray as xr
 from SALib.analyze import sobol
-
 from spardyn import load_case
 from spardyn.cli import main
 from spardyn.design import analyse, load_sensitivity_spec, run_sensitivity, sensitivity_spec
@@ -83,7 +82,9 @@ def write_spec(tmp_path: Path, parameters: dict[str, str], method: str, samples:
 def test_sobol_indices_of_the_ishigami_function(tmp_path: Path) -> None:
     # The command's path (a spec file, run_sensitivity, the --json summary) with the Ishigami
     # function in place of the sweep.
-    path = write_spec(tmp_path, dict.fromkeys(KEYS, "{ range = [-3.141592653589793, 3.141592653589793] }"), "sobol", 1024, 1)
+    path = write_spec(
+        tmp_path, dict.fromkeys(KEYS, "{ range = [-3.141592653589793, 3.141592653589793] }"), "sobol", 1024, 1
+    )
     spec = load_sensitivity_spec(path)
     assert spec.members == 1024 * 8
     summary = run_sensitivity(spec, evaluate=closed_form(ishigami)).summary
@@ -258,6 +259,7 @@ def test_the_command_as_a_subprocess(tmp_path: Path) -> None:
     sets = [item for pair in zip(["--set"] * 2, SHORT, strict=True) for item in pair]
     done = subprocess.run(
         [sys.executable, "-m", "spardyn.cli", "sensitivity", str(spec), *sets, "--threads", "2", "--json"],
+        check=False,
         capture_output=True,
         text=True,
         timeout=600,
@@ -289,7 +291,11 @@ def test_run_sensitivity_on_dask_is_the_local_result(tmp_path: Path) -> None:
     spec = spec.with_base(spec.base.with_overrides(SHORT))
     with (
         distributed.LocalCluster(
-            n_workers=1, threads_per_worker=2, processes=False, dashboard_address=":0", scheduler_kwargs={"dashboard": False}
+            n_workers=1,
+            threads_per_worker=2,
+            processes=False,
+            dashboard_address=":0",
+            scheduler_kwargs={"dashboard": False},
         ) as cluster,
         distributed.Client(cluster) as client,
     ):

@@ -807,6 +807,7 @@ class SweepSpec:
         in the form :func:`sweep` takes.
     threads, histories, chunk_size: the ``[options]`` (``None``/``False`` when absent).
     text: the file's text.
+    reduce: the ``[reduce]`` table (:class:`spardyn.design.ReduceSpec`), or ``None``.
     """
 
     path: Path
@@ -818,6 +819,7 @@ class SweepSpec:
     histories: bool = False
     chunk_size: int | None = None
     text: str = ""
+    reduce: Any = None
 
     @property
     def kind(self) -> str:
@@ -861,7 +863,7 @@ def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
-_SPEC_KEYS = ("base", *_KINDS, "options")
+_SPEC_KEYS = ("base", *_KINDS, "options", "reduce")
 _OPTIONS = {
     "threads": f"an integer in [1, {_MAXIMA['threads']}]",
     "histories": "true or false",
@@ -937,6 +939,12 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
         plan = _plan(base, grid, members, random)  # checks the description now, not at run time
     except _SpecError as error:
         raise CaseError(source, error.field, error.reason) from None
+    reduce = None
+    if "reduce" in table:  # design extremes over seeds (docs/design.md)
+        from spardyn.design.extremes import reduce_spec
+
+        reduce = reduce_spec(table["reduce"], source)
+        reduce.check(dict(zip(plan.dims, plan.shape, strict=True)), source)
     return SweepSpec(
         path=path,
         base=base,
@@ -947,6 +955,7 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
         histories=options.get("histories", False),
         chunk_size=options.get("chunk_size"),
         text=text,
+        reduce=reduce,
     )
 
 
@@ -1135,13 +1144,23 @@ def main(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         print("spardyn: sweep interrupted", file=sys.stderr)
         return 130
+    extremes = None if spec.reduce is None else spec.reduce.apply(dataset)
     if out is not None:
-        write_netcdf(dataset, out)
+        write_netcdf(dataset if extremes is None else dataset.merge(extremes), out)
     _report_warnings(dataset)
     if args.json:
-        print(json.dumps(jsonable({**sweep_summary(dataset), "spec": str(spec.path), "out": out}), allow_nan=False))
+        summary = {**sweep_summary(dataset), "spec": str(spec.path), "out": out}
+        if extremes is not None:
+            from spardyn.design.extremes import extremes_summary
+
+            summary["extremes"] = extremes_summary(extremes)
+        print(json.dumps(jsonable(summary), allow_nan=False))
     else:
         print(sweep_table(dataset))
+        if extremes is not None:
+            from spardyn.design.extremes import extremes_table
+
+            print(extremes_table(extremes))
     if out is not None:
         print(f"wrote {out}", file=sys.stderr)
     return 0

@@ -156,7 +156,8 @@ class Case:
         ``top_diameter``, ``drag_coefficient`` and ``inertia_coefficient`` explicit (the
         ``diameter`` shorthand expanded, the coefficients defaulting to ``[hydrodynamics]``);
         each segment's ``axial_stiffness`` explicit (``youngs_modulus * effective_area`` when not
-        given) and its optional keys present as ``None`` when absent (the first segment's
+        given), its optional keys present as ``None`` when absent and ``minimum_breaking_load``
+        (a design key, :mod:`spardyn.design.utilisation`) left out (the first segment's
         ``length`` is ``None`` when it is derived from the initial configuration);
         ``damping.rayleigh_periods`` ``None`` when absent; ``simulation.ramp_duration``
         400 s, or a third of the duration when that is shorter, when absent;
@@ -179,6 +180,7 @@ class Case:
         data["spar"]["sections"] = sections
         modulus = data["mooring"]["youngs_modulus"]
         for segment in data["mooring"]["segments"]:
+            segment.pop("minimum_breaking_load", None)  # a design key: the core has no use for it
             for key in ("length", "effective_area", "maximum_tension"):
                 segment.setdefault(key, None)
             if segment.get("axial_stiffness") is None:

@@ -90,6 +90,8 @@ _SEGMENT = _Table(
         "effective_area": _Field(_positive, _ABSENT),
         "axial_stiffness": _Field(_positive, _ABSENT),
         "maximum_tension": _Field(_positive, _ABSENT),
+        # The ULS check's strength (spardyn.design.utilisation); not read by the core.
+        "minimum_breaking_load": _Field(_positive, _ABSENT),
     }
 )
 

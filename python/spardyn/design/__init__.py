@@ -8,12 +8,25 @@ global sensitivity (docs/design.md).
 - :mod:`~spardyn.design.cycle_counting` and :mod:`~spardyn.design.fatigue`: rainflow counting
   (ASTM E1049-85), T-N curves, Miner's sum, damage-equivalent loads, design-life damage from a
   scatter diagram.
+- :mod:`~spardyn.design.seeds` and :mod:`~spardyn.design.line_fatigue`: a case run over seeds
+  or over a scatter diagram's sea states (:mod:`~spardyn.design.sea_states`), each line's
+  tension read in one place (:mod:`~spardyn.design.line_tensions`): extremes, the ULS check of
+  every segment, every line's fatigue.
 - :mod:`~spardyn.design.parameter_distributions` and :mod:`~spardyn.design.sensitivity`: Sobol
   and Morris studies with SALib, run as one sweep.
 """
 
 from spardyn.design.cycle_counting import rainflow_cycles
-from spardyn.design.extremes import GumbelFit, ReduceSpec, fit_gumbel, gumbel_extremes, reduce_over, reduce_spec
+from spardyn.design.extremes import (
+    GumbelFit,
+    ReduceSpec,
+    extremes_summary,
+    extremes_table,
+    fit_gumbel,
+    gumbel_extremes,
+    reduce_over,
+    reduce_spec,
+)
 from spardyn.design.fatigue import (
     TN_CURVES,
     FatigueSpec,
@@ -27,6 +40,8 @@ from spardyn.design.fatigue import (
     tension_damage,
     tn_curve,
 )
+from spardyn.design.line_fatigue import scatter_fatigue
+from spardyn.design.seeds import SeedStudy, seed_study, uls
 from spardyn.design.sensitivity import (
     SensitivitySpec,
     analyse,
@@ -43,6 +58,7 @@ __all__ = [
     "GumbelFit",
     "PartialFactors",
     "ReduceSpec",
+    "SeedStudy",
     "SensitivitySpec",
     "TNCurve",
     "UlsCheck",
@@ -50,6 +66,8 @@ __all__ = [
     "chain_area",
     "damage_equivalent_load",
     "design_life_damage",
+    "extremes_summary",
+    "extremes_table",
     "fatigue_spec",
     "fit_gumbel",
     "gumbel_extremes",
@@ -60,9 +78,12 @@ __all__ = [
     "reduce_over",
     "reduce_spec",
     "run_sensitivity",
+    "scatter_fatigue",
     "scatter_members",
+    "seed_study",
     "sensitivity_spec",
     "tension_damage",
     "tn_curve",
+    "uls",
     "uls_check",
 ]

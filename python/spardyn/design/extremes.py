@@ -45,6 +45,8 @@ __all__ = [
     "MINIMUM_SEEDS",
     "GumbelFit",
     "ReduceSpec",
+    "extremes_summary",
+    "extremes_table",
     "fit_gumbel",
     "gumbel_extremes",
     "reduce_over",
@@ -230,6 +232,23 @@ class ReduceSpec:
     def apply(self, dataset: xr.Dataset) -> xr.Dataset:
         return reduce_over(dataset, self.over, self.variables, self.fractile, self.method)
 
+    def check(self, sizes: Mapping[str, int], source: str) -> None:
+        """Before a sweep runs: ``over`` must be one of its dimensions (``sizes``: each
+        dimension's length) with at least :data:`MINIMUM_SEEDS` entries; a :class:`CaseError`
+        naming ``source`` and ``reduce.over``."""
+        if self.over not in sizes:
+            raise CaseError(
+                source,
+                "reduce.over",
+                f"{self.over!r} is not a dimension of the sweep (a [grid] key; its dimensions: {', '.join(sizes)})",
+            )
+        if sizes[self.over] < MINIMUM_SEEDS:
+            raise CaseError(
+                source,
+                "reduce.over",
+                f"a Gumbel fit needs at least {MINIMUM_SEEDS} seeds, the sweep has {sizes[self.over]} along {self.over!r}",
+            )
+
 
 _REDUCE_KEYS = ("over", "fractile", "method", "variables")
 
@@ -264,3 +283,51 @@ def reduce_spec(table: Any, source: str) -> ReduceSpec:
             )
         variables = tuple(variables)
     return ReduceSpec(over, fractile, method, variables)
+
+
+def _reduced_names(reduced: xr.Dataset) -> list[str]:
+    return [str(name)[: -len("_mpm")] for name in reduced.data_vars if str(name).endswith("_mpm")]
+
+
+def extremes_summary(reduced: xr.Dataset) -> dict[str, Any]:
+    """A reduction as plain data (``spardyn sweep --json``'s ``extremes``): ``over``,
+    ``fractile``, ``method`` and, per reduced variable, its ``mpm``, ``fractile``,
+    ``gumbel_location``, ``gumbel_scale`` and ``seeds`` (numbers, or nested lists over the
+    variable's other dimensions, e.g. ``line``), with its ``dims`` and ``units``."""
+    variables = {}
+    for name in _reduced_names(reduced):
+        mpm = reduced[f"{name}_mpm"]
+        entry: dict[str, Any] = {"dims": [str(dim) for dim in mpm.dims], "units": mpm.attrs.get("units", "")}
+        entry.update({output: reduced[f"{name}_{output}"].values.tolist() for output in _OUTPUTS})
+        variables[name] = entry
+    return {
+        "over": reduced.attrs["reduced_over"],
+        "fractile": reduced.attrs["fractile"],
+        "method": reduced.attrs["gumbel_method"],
+        "variables": variables,
+    }
+
+
+def _number(value: float, width: int) -> str:
+    return f"{value:>{width}.6g}" if math.isfinite(value) else f"{'-':>{width}}"
+
+
+def extremes_table(reduced: xr.Dataset) -> str:
+    """The text ``spardyn sweep`` prints after a ``[reduce]``: one row a reduced variable (and
+    index of its other dimensions, e.g. ``tension_max[2]`` for line 2), with its MPM, fractile,
+    Gumbel scale and the seeds used."""
+    fractile = f"{reduced.attrs['fractile']:g} fractile"
+    lines = [
+        f"Gumbel extremes over {reduced.attrs['reduced_over']} ({reduced.attrs['gumbel_method']}):",
+        f"  {'variable':<24}{'mpm':>14}{fractile:>16}{'scale':>14}{'seeds':>7}  units",
+    ]
+    for name in _reduced_names(reduced):
+        columns = [reduced[f"{name}_{output}"].values for output in ("mpm", "fractile", "gumbel_scale", "seeds")]
+        units = reduced[f"{name}_mpm"].attrs.get("units", "")
+        for index in np.ndindex(columns[0].shape):
+            label = name + "".join(f"[{i}]" for i in index)
+            mpm, upper, scale, seeds = (float(column[index]) for column in columns)
+            lines.append(
+                f"  {label:<24}{_number(mpm, 14)}{_number(upper, 16)}{_number(scale, 14)}{int(seeds):>7}  {units}"
+            )
+    return "\n".join(lines)

@@ -229,9 +229,9 @@ class FatigueSpec:
     members: tuple[dict[str, float], ...]
     probabilities: np.ndarray
 
-    def evaluate(self, tensions: Sequence[Any], duration: float) -> dict[str, Any]:
+    def evaluate(self, tensions: Sequence[Any], duration: Any) -> dict[str, Any]:
         """One line's fatigue from its tension history (N) in each sea state (member order),
-        each ``duration`` s long: ``damage`` (each record's Miner sum), ``del`` (N, each
+        each ``duration`` s long (one number, or one a sea state): ``damage`` (each record's Miner sum), ``del`` (N, each
         record's damage-equivalent range for the curve's ``m`` and ``reference_cycles``),
         ``life_damage`` (over the design life) and ``life_years`` (when ``D_life`` reaches 1).
         A sea state of probability 0 may have no record (``None`` or NaN: a failed member);

@@ -66,8 +66,8 @@ __all__ = [
     "main",
     "member_overrides",
     "run_sensitivity",
-    "sweep_evaluator",
     "sensitivity_spec",
+    "sweep_evaluator",
     "unit_samples",
 ]
 

@@ -1,0 +1,36 @@
+"""Each mooring line's fairlead tension over a run's output window, and the statistics of it
+the design checks use.
+
+The one place :mod:`spardyn.design` reads line tensions from: the ``fairlead_tension`` history
+(N, one column a line) of :func:`spardyn.simulate`'s dataset, cut to the case's output window.
+When the core reports per-line statistics itself, :func:`tension_statistics` reads them instead
+and nothing else changes.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from spardyn.simulation import Result
+
+__all__ = ["STATISTICS", "tension_statistics", "window_tension"]
+
+STATISTICS = ("mean", "max", "min")
+"""The per-line statistics :func:`tension_statistics` gives, N."""
+
+
+def window_tension(result: Result) -> np.ndarray:
+    """The fairlead tension of every line over the output window, ``(samples, lines)``, N."""
+    start, end = result.case.native()["simulation"]["output_window"]
+    tension = result.dataset["fairlead_tension"]
+    return np.asarray(tension.sel(time=slice(start, end)).values, dtype=float)
+
+
+def tension_statistics(result: Result) -> dict[str, np.ndarray]:
+    """Each line's ``mean``, ``max`` and ``min`` fairlead tension over the output window (N),
+    arrays of one entry a line."""
+    tension = window_tension(result)
+    return {"mean": tension.mean(axis=0), "max": tension.max(axis=0), "min": tension.min(axis=0)}

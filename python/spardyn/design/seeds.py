@@ -1,0 +1,127 @@
+"""The design sea state over seeds: per-seed maxima, their Gumbel extremes and the ULS check of
+each line (DNV-OS-E301 Ch.2 Sec.2).
+
+:func:`seed_study` runs one case with each ``waves.seed`` (:mod:`spardyn.design.sea_states`)
+and keeps, per seed, each DOF's ``max`` and ``min`` and each line's fairlead tension ``max``,
+``min`` and ``mean`` over the output window (:mod:`spardyn.design.line_tensions`); the extremes
+are :func:`~spardyn.design.extremes.reduce_over` those seeds. :func:`uls` checks every line and
+segment against the case's ``minimum_breaking_load``: ``T_c`` the MPM of the fairlead tension
+maxima, ``T_c,mean`` the mean tension averaged over the seeds.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from spardyn.cases import Case, load_case
+from spardyn.design.extremes import MINIMUM_SEEDS, reduce_over
+from spardyn.design.line_tensions import STATISTICS, tension_statistics
+from spardyn.design.sea_states import run_members
+from spardyn.design.utilisation import partial_factors, uls_check
+from spardyn.dofs import DOFS, UNITS
+from spardyn.errors import CaseError, InputError
+
+__all__ = ["SEED", "SeedStudy", "seed_study", "uls"]
+
+SEED = "waves.seed"
+
+
+@dataclasses.dataclass(frozen=True)
+class SeedStudy:
+    """``case``: the base case; ``seeds``: the per-seed dataset (dimensions ``waves.seed`` and
+    ``line``: ``<dof>_max``, ``<dof>_min``, ``tension_max``, ``tension_min``, ``tension_mean``,
+    ``status``, ``message``); ``extremes``: their Gumbel reduction over the seeds
+    (:func:`~spardyn.design.extremes.reduce_over`) with ``tension_mean``, the mean tension of
+    each line averaged over the seeds that ran."""
+
+    case: Case
+    seeds: xr.Dataset
+    extremes: xr.Dataset
+
+
+def seed_study(
+    base: Case | str,
+    seeds: Sequence[int],
+    fractile: float = 0.9,
+    method: str = "mle",
+    threads: int | None = None,
+) -> SeedStudy:
+    """Run ``base`` (an irregular sea) once per seed and fit the extremes. Failed seeds keep
+    NaN and their message and are left out of the fits; fewer than
+    :data:`~spardyn.design.extremes.MINIMUM_SEEDS` seeds, or a regular sea, is an
+    :class:`~spardyn.errors.InputError` naming ``seeds`` or ``waves.kind``."""
+    case = base if isinstance(base, Case) else load_case(base)
+    if case.data["waves"]["kind"] == "regular":
+        raise InputError(f"waves.kind: case {case.name} has a regular wave, the same for every seed")
+    seeds = list(seeds)
+    if len(seeds) < MINIMUM_SEEDS or len(set(seeds)) != len(seeds):
+        raise InputError(f"seeds: a Gumbel fit needs at least {MINIMUM_SEEDS} distinct seeds, got {seeds!r}")
+    runs = run_members(case, [{SEED: seed} for seed in seeds], threads)
+    lines = len(case.data["mooring"]["headings"])
+    data: dict[str, Any] = {}
+    for dof in DOFS:
+        for stat in ("max", "min"):
+            values = [run.result.summary[dof][stat] if run.result else math.nan for run in runs]
+            data[f"{dof}_{stat}"] = ((SEED,), np.array(values), {"units": UNITS[dof]})
+    for stat in STATISTICS:
+        values = [tension_statistics(run.result)[stat] if run.result else np.full(lines, math.nan) for run in runs]
+        data[f"tension_{stat}"] = ((SEED, "line"), np.array(values), {"units": "N"})
+    data["status"] = ((SEED,), np.array(["ok" if run.ok else "failed" for run in runs], dtype=object))
+    data["message"] = ((SEED,), np.array([run.error for run in runs], dtype=object))
+    per_seed = xr.Dataset(data, coords={SEED: np.array(seeds, dtype=np.int64), "line": np.arange(lines)})
+    per_seed.attrs["base_case"] = case.name
+    extremes = reduce_over(per_seed, SEED, fractile=fractile, method=method)
+    extremes["tension_mean"] = per_seed["tension_mean"].mean(SEED, skipna=True).assign_attrs(units="N")
+    return SeedStudy(case, per_seed, extremes)
+
+
+def uls(
+    study: SeedStudy,
+    consequence_class: int | None = 1,
+    gamma_mean: float | None = None,
+    gamma_dyn: float | None = None,
+) -> xr.Dataset:
+    """The ULS check of every line and segment (dimensions ``line``, ``segment``):
+    ``design_tension`` and ``characteristic_strength`` (N), ``utilisation`` and ``passes``, and
+    per line the ``governing_segment`` (its largest utilisation). A segment without a
+    ``minimum_breaking_load`` is NaN (not checked); a case with none is a
+    :class:`~spardyn.errors.CaseError` naming ``mooring.segments[0].minimum_breaking_load``."""
+    partial_factors(consequence_class, gamma_mean, gamma_dyn)  # the factors checked first
+    segments = study.case.data["mooring"]["segments"]
+    loads = np.array([segment.get("minimum_breaking_load", math.nan) for segment in segments], dtype=float)
+    if np.isnan(loads).all():
+        raise CaseError(
+            str(study.case.source),
+            "mooring.segments[0].minimum_breaking_load",
+            "no segment has a minimum breaking load (N): the ULS check needs one",
+        )
+    mbs = xr.DataArray(loads, dims="segment", coords={"segment": [segment["name"] for segment in segments]})
+    checked = mbs.fillna(1.0)  # a placeholder, masked below
+    check = uls_check(
+        study.extremes["tension_mean"],
+        study.extremes["tension_max_mpm"],
+        checked,
+        consequence_class,
+        gamma_mean,
+        gamma_dyn,
+    )
+    given = mbs.notnull()
+    utilisation = check.utilisation.where(given)
+    out = xr.Dataset(
+        {
+            "design_tension": check.design_tension.broadcast_like(utilisation).assign_attrs(units="N"),
+            "characteristic_strength": check.characteristic_strength.where(given).assign_attrs(units="N"),
+            "utilisation": utilisation.assign_attrs(units="1"),
+            "passes": utilisation <= 1.0,
+            "governing_segment": utilisation.fillna(-1.0).idxmax("segment"),
+        }
+    )
+    factors = partial_factors(consequence_class, gamma_mean, gamma_dyn)
+    out.attrs.update(gamma_mean=factors.gamma_mean, gamma_dyn=factors.gamma_dyn)
+    return out
