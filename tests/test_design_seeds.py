@@ -25,6 +25,7 @@ from spardyn.errors import CaseError, InputError
 
 SHORT = {
     "simulation.duration": 300.0,
+    "simulation.ramp_duration": 100.0,
     "simulation.output_window": [100.0, 300.0],
     "waves.component_count": 50,
 }
@@ -78,7 +79,7 @@ def test_uls_of_every_line_and_segment(study) -> None:
     assert list(check.segment.values) == names
     # The anchor line has the smaller breaking load under the same fairlead tension: it governs.
     assert (check["governing_segment"].values == check.segment.values[2]).all()
-    assert bool(check["passes"].all())
+    assert bool(check["passes"].isel(segment=[0, 2]).all()) and not check["passes"].isel(segment=1).any()
     class2 = uls(study, consequence_class=2)
     assert (class2["utilisation"].isel(segment=0) > check["utilisation"].isel(segment=0)).all()
     given = uls(study, gamma_mean=1.0, gamma_dyn=1.0)
@@ -94,7 +95,7 @@ def test_uls_needs_a_breaking_load(study) -> None:
 
 
 def test_a_failed_seed_is_reported_and_left_out(case) -> None:
-    study = seed_study(case, [1, 2, 3, 2**64], threads=2)  # 2^64: not a valid seed
+    study = seed_study(case, [1, 2, 3, -1], threads=2)  # -1: not a valid seed
     status = study.seeds["status"].values
     assert list(status) == ["ok", "ok", "ok", "failed"]
     assert "waves.seed" in study.seeds["message"].values[3]
@@ -128,12 +129,13 @@ FATIGUE = {
 def test_scatter_fatigue_of_every_line(case) -> None:
     spec = fatigue_spec(FATIGUE, "test")
     fatigue = scatter_fatigue(case, spec, threads=2)
-    assert fatigue.sizes == {"sea_state": 2, "line": 3}
+    lines = len(case.data["mooring"]["headings"])
+    assert fatigue.sizes == {"sea_state": 2, "line": lines}
     assert list(fatigue["status"].values) == ["ok", "ok"]
     # Each record's damage is its own rainflow count on the rope's curve ...
     member = case.with_overrides({"waves.significant_height": 7.0, "waves.peak_period": 12.5})
     record = window_tension(spardyn.simulate(member))
-    for line in range(3):
+    for line in range(lines):
         damage = tension_damage(record[:, line], 0.0032, tn_curve("stranded_rope"))
         assert fatigue["damage"].sel(sea_state=1, line=line).item() == pytest.approx(damage, rel=1e-12)
     # ... and the life damage their time-weighted sum: D = T_life sum p_k D_k / T_k, T_k = 200 s.
@@ -145,6 +147,7 @@ def test_scatter_fatigue_of_every_line(case) -> None:
     assert (fatigue["damage"].isel(sea_state=1) > fatigue["damage"].isel(sea_state=0)).all()
 
 
+@pytest.mark.filterwarnings("ignore::spardyn.errors.CaseWarning")
 def test_a_failed_sea_state_of_some_probability_is_an_error(case) -> None:
     table = {
         **FATIGUE,
@@ -161,7 +164,7 @@ def write_seed_spec(tmp_path: Path, reduce: str) -> Path:
 
 
 def short_sets() -> list[str]:
-    sets = ["simulation.duration=300", "simulation.output_window=[100,300]", "waves.component_count=50"]
+    sets = [f"{key}={value}" for key, value in SHORT.items()]
     return [item for value in sets for item in ("--set", value)]
 
 

@@ -74,7 +74,7 @@ def seed_study(
         data[f"tension_{stat}"] = ((SEED, "line"), np.array(values), {"units": "N"})
     data["status"] = ((SEED,), np.array(["ok" if run.ok else "failed" for run in runs], dtype=object))
     data["message"] = ((SEED,), np.array([run.error for run in runs], dtype=object))
-    per_seed = xr.Dataset(data, coords={SEED: np.array(seeds, dtype=np.int64), "line": np.arange(lines)})
+    per_seed = xr.Dataset(data, coords={SEED: np.array(seeds), "line": np.arange(lines)})
     per_seed.attrs["base_case"] = case.name
     extremes = reduce_over(per_seed, SEED, fractile=fractile, method=method)
     extremes["tension_mean"] = per_seed["tension_mean"].mean(SEED, skipna=True).assign_attrs(units="N")
@@ -90,7 +90,7 @@ def uls(
     """The ULS check of every line and segment (dimensions ``line``, ``segment``):
     ``design_tension`` and ``characteristic_strength`` (N), ``utilisation`` and ``passes``, and
     per line the ``governing_segment`` (its largest utilisation). A segment without a
-    ``minimum_breaking_load`` is NaN (not checked); a case with none is a
+    ``minimum_breaking_load`` is not checked (NaN, ``passes`` false); a case with none is a
     :class:`~spardyn.errors.CaseError` naming ``mooring.segments[0].minimum_breaking_load``."""
     partial_factors(consequence_class, gamma_mean, gamma_dyn)  # the factors checked first
     segments = study.case.data["mooring"]["segments"]
@@ -113,13 +113,21 @@ def uls(
     )
     given = mbs.notnull()
     utilisation = check.utilisation.where(given)
+
+    def plain(array: xr.DataArray, units: str, long_name: str) -> xr.DataArray:
+        array = array.copy()
+        array.attrs = {"units": units, "long_name": long_name}
+        return array
+
     out = xr.Dataset(
         {
-            "design_tension": check.design_tension.broadcast_like(utilisation).assign_attrs(units="N"),
-            "characteristic_strength": check.characteristic_strength.where(given).assign_attrs(units="N"),
-            "utilisation": utilisation.assign_attrs(units="1"),
-            "passes": utilisation <= 1.0,
-            "governing_segment": utilisation.fillna(-1.0).idxmax("segment"),
+            "design_tension": plain(
+                check.design_tension.broadcast_like(utilisation), "N", "T_d = gamma_mean T_mean + gamma_dyn T_dyn"
+            ),
+            "characteristic_strength": plain(check.characteristic_strength.where(given), "N", "S_c = 0.95 MBS"),
+            "utilisation": plain(utilisation, "1", "T_d / S_c"),
+            "passes": plain(utilisation <= 1.0, "1", "checked (a breaking load given) and T_d <= S_c"),
+            "governing_segment": plain(utilisation.fillna(-1.0).idxmax("segment"), "", "the largest utilisation"),
         }
     )
     factors = partial_factors(consequence_class, gamma_mean, gamma_dyn)
