@@ -16,10 +16,11 @@ import pytest
 import spardyn
 import xarray as xr
 from spardyn import load_case
-from spardyn.design import fatigue_spec, reduce_over, tension_damage, tn_curve
+from spardyn.design import extremes_summary, extremes_table, fatigue_spec, reduce_over, tension_damage, tn_curve
+from spardyn.design.extremes import ReduceSpec
 from spardyn.design.fatigue import SECONDS_PER_YEAR
 from spardyn.design.line_fatigue import scatter_fatigue
-from spardyn.design.line_tensions import window_tension
+from spardyn.design.line_tensions import MEAN_TENSION, window_tension
 from spardyn.design.seeds import seed_study, uls
 from spardyn.errors import CaseError, InputError
 
@@ -64,12 +65,12 @@ def test_mean_tension_is_the_window_average(case, study) -> None:
     assert (study.seeds["tension_min"] < study.seeds["tension_mean"]).all()
     assert (study.seeds["tension_mean"] < study.seeds["tension_max"]).all()
     expected = study.seeds["tension_mean"].mean("waves.seed").values
-    np.testing.assert_allclose(study.extremes["tension_mean"].values, expected, rtol=1e-12)
+    np.testing.assert_allclose(study.extremes["tension_mean_average"].values, expected, rtol=1e-12)
 
 
 def test_uls_of_every_line_and_segment(study) -> None:
     check = uls(study)  # consequence class 1: 1.1 on the mean, 1.5 on the dynamic tension
-    mean = study.extremes["tension_mean"].values
+    mean = study.extremes["tension_mean_average"].values
     extreme = study.extremes["tension_max_mpm"].values
     for segment, mbl in ((0, 8.0e6), (2, 6.0e6)):
         by_hand = (1.1 * mean + 1.5 * (extreme - mean)) / (0.95 * mbl)
@@ -84,6 +85,35 @@ def test_uls_of_every_line_and_segment(study) -> None:
     assert (class2["utilisation"].isel(segment=0) > check["utilisation"].isel(segment=0)).all()
     given = uls(study, gamma_mean=1.0, gamma_dyn=1.0)
     np.testing.assert_allclose(given["design_tension"].isel(segment=0).values, extreme, rtol=1e-12)
+
+
+def test_the_reduce_table_checks_the_lines_too(case, study) -> None:
+    # A [reduce] of the per-seed dataset is the study's extremes, with the ULS as uls_ variables.
+    reduced = ReduceSpec(consequence_class=2).apply(study.seeds, case)
+    assert reduced.attrs["uls"] == "checked"
+    np.testing.assert_allclose(
+        reduced["uls_utilisation"].values, uls(study, consequence_class=2)["utilisation"].values, rtol=1e-12
+    )
+    summary = extremes_summary(reduced)
+    assert summary["uls"]["checked"] and summary["uls"]["segments"] == list(reduced.segment.values)
+    assert summary["uls"]["gamma_mean"] == 1.4 and len(summary["uls"]["utilisation"]) == case_lines(case)
+    text = extremes_table(reduced)
+    assert "ULS utilisation T_d / (0.95 MBS) (gamma_mean 1.4, gamma_dyn 2.1):" in text and "line[2]" in text
+    # Without breaking loads there is nothing to check.
+    assert "uls" not in ReduceSpec().apply(study.seeds, load_case("paper-jonswap")).attrs
+    # A summary-only sweep has each line's mean tension once the core reports it; until then
+    # the reduction says why it did not check.
+    ds = spardyn.sweep(case, grid={"waves.seed": SEEDS}, threads=2)
+    swept = ReduceSpec().apply(ds, case)
+    if MEAN_TENSION in ds:
+        np.testing.assert_allclose(swept["uls_utilisation"].values, uls(study)["utilisation"].values, rtol=1e-9)
+    else:
+        assert swept.attrs["uls"].startswith("not checked: the sweep has no tension_mean")
+        assert "ULS: not checked" in extremes_table(swept)
+
+
+def case_lines(case) -> int:
+    return len(case.data["mooring"]["headings"])
 
 
 def test_uls_needs_a_breaking_load(study) -> None:
@@ -218,6 +248,8 @@ def test_the_sweep_command_reduces_over_seeds(tmp_path: Path, case, study) -> No
         ("[reduce]\nfractile = 1.5\n", "reduce.fractile: must be a probability strictly between 0 and 1"),
         ('[reduce]\nmethod = "lmoments"\n', "reduce.method: must be one of mle, moments"),
         ('[reduce]\nover = "waves.seed"\nwhat = 1\n', "reduce.what: unknown key"),
+        ("[reduce]\nconsequence_class = 3\n", "reduce.consequence_class: must be 1 or 2"),
+        ("[reduce]\ngamma_dyn = -1.0\n", "reduce.gamma_dyn: must be a finite number > 0"),
     ],
 )
 def test_a_bad_reduce_table_names_the_key(tmp_path: Path, reduce: str, message: str) -> None:

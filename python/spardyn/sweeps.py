@@ -1144,7 +1144,7 @@ def main(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         print("spardyn: sweep interrupted", file=sys.stderr)
         return 130
-    extremes = None if spec.reduce is None else spec.reduce.apply(dataset)
+    extremes = None if spec.reduce is None else spec.reduce.apply(dataset, spec.base)
     if out is not None:
         write_netcdf(dataset if extremes is None else dataset.merge(extremes), out)
     _report_warnings(dataset)

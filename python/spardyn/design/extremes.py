@@ -32,13 +32,18 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import scipy.stats
 import xarray as xr
 
+from spardyn.design.line_tensions import MEAN_TENSION
+from spardyn.design.utilisation import partial_factors, segment_uls
 from spardyn.errors import CaseError, InputError
+
+if TYPE_CHECKING:
+    from spardyn.cases import Case
 
 __all__ = [
     "METHODS",
@@ -176,8 +181,10 @@ def reduce_over(
     ``min``, e.g. ``surge_max``, ``tension_max``), a Gumbel fit over ``dim`` for every other
     index (swept parameter, line): ``<name>_mpm``, ``<name>_fractile``,
     ``<name>_gumbel_location``, ``<name>_gumbel_scale`` (units of the variable) and
-    ``<name>_seeds`` (finite maxima used: a failed member's NaN is left out). The attributes
-    record ``reduced_over``, ``fractile`` and ``gumbel_method``.
+    ``<name>_seeds`` (finite maxima used: a failed member's NaN is left out). Each line's mean
+    tension (:data:`~spardyn.design.line_tensions.MEAN_TENSION`), where the dataset has it, is
+    averaged over ``dim`` as ``tension_mean_average`` (N). The attributes record
+    ``reduced_over``, ``fractile`` and ``gumbel_method``.
 
     Raises :class:`~spardyn.errors.InputError` naming ``reduce.over`` when ``dim`` is not a
     dimension or has fewer than :data:`MINIMUM_SEEDS` entries, ``reduce.variables`` for a
@@ -215,6 +222,10 @@ def reduce_over(
         for output, result in zip(_OUTPUTS, results, strict=True):
             attrs = {"units": "1" if output == "seeds" else units, "long_name": f"{output} of {name} over {dim}"}
             data[f"{name}_{output}"] = result.assign_attrs(attrs)
+    if MEAN_TENSION in dataset.data_vars and dim in dataset[MEAN_TENSION].dims:
+        average = dataset[MEAN_TENSION].mean(dim, skipna=True)
+        average.attrs = {"units": "N", "long_name": f"{MEAN_TENSION} averaged over {dim}"}
+        data[f"{MEAN_TENSION}_average"] = average
     reduced = xr.Dataset(data)
     reduced.attrs.update({"reduced_over": dim, "fractile": fractile, "gumbel_method": method})
     return reduced
@@ -222,15 +233,37 @@ def reduce_over(
 
 @dataclasses.dataclass(frozen=True)
 class ReduceSpec:
-    """The ``[reduce]`` table of a sweep spec: :func:`reduce_over` with these arguments."""
+    """The ``[reduce]`` table of a sweep spec: :func:`reduce_over` with these arguments, and
+    the ULS check's partial factors (:func:`~spardyn.design.utilisation.partial_factors`)."""
 
     over: str = "waves.seed"
     fractile: float = 0.9
     method: str = "mle"
     variables: tuple[str, ...] | None = None
+    consequence_class: int | None = 1
+    gamma_mean: float | None = None
+    gamma_dyn: float | None = None
 
-    def apply(self, dataset: xr.Dataset) -> xr.Dataset:
-        return reduce_over(dataset, self.over, self.variables, self.fractile, self.method)
+    def apply(self, dataset: xr.Dataset, case: Case | None = None) -> xr.Dataset:
+        """:func:`reduce_over` the sweep; when ``case`` (the sweep's base) gives a
+        ``minimum_breaking_load``, also the ULS check of every line and segment
+        (:func:`~spardyn.design.utilisation.segment_uls`) as ``uls_<name>`` variables. It needs
+        each line's mean tension: a sweep without it says why in the attribute ``uls``."""
+        reduced = reduce_over(dataset, self.over, self.variables, self.fractile, self.method)
+        if case is None or not any("minimum_breaking_load" in segment for segment in case.data["mooring"]["segments"]):
+            return reduced
+        if f"{MEAN_TENSION}_average" not in reduced or "tension_max_mpm" not in reduced:
+            reduced.attrs["uls"] = (
+                f"not checked: the sweep has no {MEAN_TENSION} and tension_max to fit "
+                "(spardyn.design.seed_study gives them)"
+            )
+            return reduced
+        check = segment_uls(reduced, case, self.consequence_class, self.gamma_mean, self.gamma_dyn)
+        reduced = reduced.merge(check.rename({name: f"uls_{name}" for name in check.data_vars}))
+        reduced.attrs.update(
+            uls="checked", uls_gamma_mean=check.attrs["gamma_mean"], uls_gamma_dyn=check.attrs["gamma_dyn"]
+        )
+        return reduced
 
     def check(self, sizes: Mapping[str, int], source: str) -> None:
         """Before a sweep runs: ``over`` must be one of its dimensions (``sizes``: each
@@ -250,12 +283,13 @@ class ReduceSpec:
             )
 
 
-_REDUCE_KEYS = ("over", "fractile", "method", "variables")
+_REDUCE_KEYS = ("over", "fractile", "method", "variables", "consequence_class", "gamma_mean", "gamma_dyn")
 
 
 def reduce_spec(table: Any, source: str) -> ReduceSpec:
-    """A sweep spec's ``[reduce]`` table (``over``, ``fractile``, ``method``, ``variables``; all
-    optional) checked; a :class:`CaseError` naming ``source`` and ``reduce.KEY``."""
+    """A sweep spec's ``[reduce]`` table (``over``, ``fractile``, ``method``, ``variables``,
+    ``consequence_class``, ``gamma_mean``, ``gamma_dyn``; all optional) checked; a
+    :class:`CaseError` naming ``source`` and ``reduce.KEY``."""
     if not isinstance(table, Mapping):
         raise CaseError(source, "reduce", f"must be a table, got {table!r}")
     for key in table:
@@ -264,9 +298,11 @@ def reduce_spec(table: Any, source: str) -> ReduceSpec:
     over = table.get("over", ReduceSpec.over)
     if not isinstance(over, str) or not over:
         raise CaseError(source, "reduce.over", f"must be the name of the seed dimension, got {over!r}")
+    consequence_class = table.get("consequence_class", None if {"gamma_mean", "gamma_dyn"} <= set(table) else 1)
     try:
         fractile = _check_probability(table.get("fractile", ReduceSpec.fractile), "fractile")
         method = _check_method(table.get("method", ReduceSpec.method))
+        partial_factors(consequence_class, table.get("gamma_mean"), table.get("gamma_dyn"))
     except InputError as error:
         key, _, reason = str(error).partition(": ")
         raise CaseError(source, f"reduce.{key}", reason) from None
@@ -282,7 +318,9 @@ def reduce_spec(table: Any, source: str) -> ReduceSpec:
                 source, "reduce.variables", f"must be a non-empty array of variable names, got {variables!r}"
             )
         variables = tuple(variables)
-    return ReduceSpec(over, fractile, method, variables)
+    return ReduceSpec(
+        over, fractile, method, variables, consequence_class, table.get("gamma_mean"), table.get("gamma_dyn")
+    )
 
 
 def _reduced_names(reduced: xr.Dataset) -> list[str]:
@@ -300,11 +338,33 @@ def extremes_summary(reduced: xr.Dataset) -> dict[str, Any]:
         entry: dict[str, Any] = {"dims": [str(dim) for dim in mpm.dims], "units": mpm.attrs.get("units", "")}
         entry.update({output: reduced[f"{name}_{output}"].values.tolist() for output in _OUTPUTS})
         variables[name] = entry
-    return {
+    summary = {
         "over": reduced.attrs["reduced_over"],
         "fractile": reduced.attrs["fractile"],
         "method": reduced.attrs["gumbel_method"],
         "variables": variables,
+    }
+    if f"{MEAN_TENSION}_average" in reduced:
+        summary[f"{MEAN_TENSION}_average"] = reduced[f"{MEAN_TENSION}_average"].values.tolist()
+    if "uls" in reduced.attrs:
+        summary["uls"] = _uls_summary(reduced)
+    return summary
+
+
+def _uls_summary(reduced: xr.Dataset) -> dict[str, Any]:
+    if "uls_utilisation" not in reduced:
+        return {"checked": False, "reason": reduced.attrs["uls"]}
+    utilisation = reduced["uls_utilisation"]
+    return {
+        "checked": True,
+        "gamma_mean": reduced.attrs["uls_gamma_mean"],
+        "gamma_dyn": reduced.attrs["uls_gamma_dyn"],
+        "dims": [str(dim) for dim in utilisation.dims],
+        "segments": [str(name) for name in reduced["segment"].values],
+        **{
+            key: reduced[f"uls_{key}"].values.tolist()
+            for key in ("design_tension", "characteristic_strength", "utilisation", "passes", "governing_segment")
+        },
     }
 
 
@@ -330,4 +390,18 @@ def extremes_table(reduced: xr.Dataset) -> str:
             lines.append(
                 f"  {label:<24}{_number(mpm, 14)}{_number(upper, 16)}{_number(scale, 14)}{int(seeds):>7}  {units}"
             )
+    if "uls_utilisation" in reduced:
+        utilisation = reduced["uls_utilisation"].transpose(..., "segment")
+        segments = [str(name) for name in reduced["segment"].values]
+        lines.append(
+            f"ULS utilisation T_d / (0.95 MBS) (gamma_mean {reduced.attrs['uls_gamma_mean']:g}, "
+            f"gamma_dyn {reduced.attrs['uls_gamma_dyn']:g}):"
+        )
+        lines.append(f"  {'line':<24}" + "".join(f"{name:>16}" for name in segments))
+        values = utilisation.values
+        for index in np.ndindex(values.shape[:-1]):
+            label = "line" + "".join(f"[{i}]" for i in index)
+            lines.append(f"  {label:<24}" + "".join(_number(float(value), 16) for value in values[index]))
+    elif "uls" in reduced.attrs:
+        lines.append(f"ULS: {reduced.attrs['uls']}")
     return "\n".join(lines)

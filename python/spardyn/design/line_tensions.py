@@ -16,10 +16,13 @@ import numpy as np
 if TYPE_CHECKING:
     from spardyn.simulation import Result
 
-__all__ = ["STATISTICS", "tension_statistics", "window_tension"]
+__all__ = ["MEAN_TENSION", "STATISTICS", "tension_statistics", "window_tension"]
 
 STATISTICS = ("mean", "max", "min")
 """The per-line statistics :func:`tension_statistics` gives, N."""
+MEAN_TENSION = "tension_mean"
+"""The dataset variable of each line's mean fairlead tension (N, a ``line`` dimension): a
+:func:`~spardyn.design.seeds.seed_study`'s, or a sweep's once the core reports it."""
 
 
 def window_tension(result: Result) -> np.ndarray:

@@ -23,9 +23,9 @@ from spardyn.cases import Case, load_case
 from spardyn.design.extremes import MINIMUM_SEEDS, reduce_over
 from spardyn.design.line_tensions import STATISTICS, tension_statistics
 from spardyn.design.sea_states import run_members
-from spardyn.design.utilisation import partial_factors, uls_check
+from spardyn.design.utilisation import segment_uls
 from spardyn.dofs import DOFS, UNITS
-from spardyn.errors import CaseError, InputError
+from spardyn.errors import InputError
 
 __all__ = ["SEED", "SeedStudy", "seed_study", "uls"]
 
@@ -37,8 +37,8 @@ class SeedStudy:
     """``case``: the base case; ``seeds``: the per-seed dataset (dimensions ``waves.seed`` and
     ``line``: ``<dof>_max``, ``<dof>_min``, ``tension_max``, ``tension_min``, ``tension_mean``,
     ``status``, ``message``); ``extremes``: their Gumbel reduction over the seeds
-    (:func:`~spardyn.design.extremes.reduce_over`) with ``tension_mean``, the mean tension of
-    each line averaged over the seeds that ran."""
+    (:func:`~spardyn.design.extremes.reduce_over`), with ``tension_mean_average``, each line's
+    mean tension averaged over the seeds that ran."""
 
     case: Case
     seeds: xr.Dataset
@@ -76,9 +76,7 @@ def seed_study(
     data["message"] = ((SEED,), np.array([run.error for run in runs], dtype=object))
     per_seed = xr.Dataset(data, coords={SEED: np.array(seeds), "line": np.arange(lines)})
     per_seed.attrs["base_case"] = case.name
-    extremes = reduce_over(per_seed, SEED, fractile=fractile, method=method)
-    extremes["tension_mean"] = per_seed["tension_mean"].mean(SEED, skipna=True).assign_attrs(units="N")
-    return SeedStudy(case, per_seed, extremes)
+    return SeedStudy(case, per_seed, reduce_over(per_seed, SEED, fractile=fractile, method=method))
 
 
 def uls(
@@ -87,49 +85,6 @@ def uls(
     gamma_mean: float | None = None,
     gamma_dyn: float | None = None,
 ) -> xr.Dataset:
-    """The ULS check of every line and segment (dimensions ``line``, ``segment``):
-    ``design_tension`` and ``characteristic_strength`` (N), ``utilisation`` and ``passes``, and
-    per line the ``governing_segment`` (its largest utilisation). A segment without a
-    ``minimum_breaking_load`` is not checked (NaN, ``passes`` false); a case with none is a
-    :class:`~spardyn.errors.CaseError` naming ``mooring.segments[0].minimum_breaking_load``."""
-    partial_factors(consequence_class, gamma_mean, gamma_dyn)  # the factors checked first
-    segments = study.case.data["mooring"]["segments"]
-    loads = np.array([segment.get("minimum_breaking_load", math.nan) for segment in segments], dtype=float)
-    if np.isnan(loads).all():
-        raise CaseError(
-            str(study.case.source),
-            "mooring.segments[0].minimum_breaking_load",
-            "no segment has a minimum breaking load (N): the ULS check needs one",
-        )
-    mbs = xr.DataArray(loads, dims="segment", coords={"segment": [segment["name"] for segment in segments]})
-    checked = mbs.fillna(1.0)  # a placeholder, masked below
-    check = uls_check(
-        study.extremes["tension_mean"],
-        study.extremes["tension_max_mpm"],
-        checked,
-        consequence_class,
-        gamma_mean,
-        gamma_dyn,
-    )
-    given = mbs.notnull()
-    utilisation = check.utilisation.where(given)
-
-    def plain(array: xr.DataArray, units: str, long_name: str) -> xr.DataArray:
-        array = array.copy()
-        array.attrs = {"units": units, "long_name": long_name}
-        return array
-
-    out = xr.Dataset(
-        {
-            "design_tension": plain(
-                check.design_tension.broadcast_like(utilisation), "N", "T_d = gamma_mean T_mean + gamma_dyn T_dyn"
-            ),
-            "characteristic_strength": plain(check.characteristic_strength.where(given), "N", "S_c = 0.95 MBS"),
-            "utilisation": plain(utilisation, "1", "T_d / S_c"),
-            "passes": plain(utilisation <= 1.0, "1", "checked (a breaking load given) and T_d <= S_c"),
-            "governing_segment": plain(utilisation.fillna(-1.0).idxmax("segment"), "", "the largest utilisation"),
-        }
-    )
-    factors = partial_factors(consequence_class, gamma_mean, gamma_dyn)
-    out.attrs.update(gamma_mean=factors.gamma_mean, gamma_dyn=factors.gamma_dyn)
-    return out
+    """The ULS check of every line and segment of ``study``
+    (:func:`~spardyn.design.utilisation.segment_uls` of its extremes and case)."""
+    return segment_uls(study.extremes, study.case, consequence_class, gamma_mean, gamma_dyn)

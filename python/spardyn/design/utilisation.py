@@ -27,13 +27,25 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import xarray as xr
 
-from spardyn.errors import InputError
+from spardyn.errors import CaseError, InputError
 
-__all__ = ["CONSEQUENCE_CLASSES", "PartialFactors", "UlsCheck", "line_utilisation", "partial_factors", "uls_check"]
+if TYPE_CHECKING:
+    from spardyn.cases import Case
+
+__all__ = [
+    "CONSEQUENCE_CLASSES",
+    "PartialFactors",
+    "UlsCheck",
+    "line_utilisation",
+    "partial_factors",
+    "segment_uls",
+    "uls_check",
+]
 
 STRENGTH_FACTOR = 0.95
 """S_c = 0.95 S_mbs (DNV-OS-E301)."""
@@ -143,3 +155,62 @@ def line_utilisation(
     check = uls_check(mean_tension, extreme_tension, loads, consequence_class, gamma_mean, gamma_dyn)
     utilisation = np.asarray(check.utilisation, dtype=float)
     return utilisation, int(np.argmax(utilisation))
+
+
+def segment_uls(
+    extremes: xr.Dataset,
+    case: Case,
+    consequence_class: int | None = 1,
+    gamma_mean: float | None = None,
+    gamma_dyn: float | None = None,
+) -> xr.Dataset:
+    """The ULS check of every line and segment from a reduction over seeds
+    (:func:`~spardyn.design.extremes.reduce_over`): ``T_c`` its ``tension_max_mpm``,
+    ``T_c,mean`` its ``tension_mean_average``, each segment's ``minimum_breaking_load`` from
+    ``case``. Returns ``design_tension`` and ``characteristic_strength`` (N), ``utilisation``
+    and ``passes`` over the extremes' dimensions and ``segment``, and the
+    ``governing_segment`` (the largest utilisation). A segment without a breaking load is not
+    checked (NaN, ``passes`` false); a case with none is a :class:`CaseError` naming
+    ``mooring.segments[0].minimum_breaking_load``."""
+    factors = partial_factors(consequence_class, gamma_mean, gamma_dyn)
+    segments = case.data["mooring"]["segments"]
+    loads = np.array([segment.get("minimum_breaking_load", math.nan) for segment in segments], dtype=float)
+    if np.isnan(loads).all():
+        raise CaseError(
+            str(case.source),
+            "mooring.segments[0].minimum_breaking_load",
+            "no segment has a minimum breaking load (N): the ULS check needs one",
+        )
+    for name in ("tension_max_mpm", "tension_mean_average"):
+        if name not in extremes:
+            raise InputError(f"extremes: no {name} (the ULS check needs the lines' maxima and mean tensions)")
+    mbs = xr.DataArray(loads, dims="segment", coords={"segment": [segment["name"] for segment in segments]})
+    given = mbs.notnull()
+    check = uls_check(
+        extremes["tension_mean_average"],
+        extremes["tension_max_mpm"],
+        mbs.fillna(1.0),  # a placeholder where none is given, masked below
+        None,
+        factors.gamma_mean,
+        factors.gamma_dyn,
+    )
+    utilisation = check.utilisation.where(given)
+
+    def plain(array: xr.DataArray, units: str, long_name: str) -> xr.DataArray:
+        array = array.copy()
+        array.attrs = {"units": units, "long_name": long_name}
+        return array
+
+    out = xr.Dataset(
+        {
+            "design_tension": plain(
+                check.design_tension.broadcast_like(utilisation), "N", "T_d = gamma_mean T_mean + gamma_dyn T_dyn"
+            ),
+            "characteristic_strength": plain(check.characteristic_strength.where(given), "N", "S_c = 0.95 MBS"),
+            "utilisation": plain(utilisation, "1", "T_d / S_c"),
+            "passes": plain(utilisation <= 1.0, "1", "checked (a breaking load given) and T_d <= S_c"),
+            "governing_segment": plain(utilisation.fillna(-1.0).idxmax("segment"), "", "the largest utilisation"),
+        }
+    )
+    out.attrs.update(gamma_mean=factors.gamma_mean, gamma_dyn=factors.gamma_dyn)
+    return out
