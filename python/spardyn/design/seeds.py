@@ -67,11 +67,12 @@ def seed_study(
     data: dict[str, Any] = {}
     for dof in DOFS:
         for stat in ("max", "min"):
-            values = [run.result.summary[dof][stat] if run.result else math.nan for run in runs]
-            data[f"{dof}_{stat}"] = ((SEED,), np.array(values), {"units": UNITS[dof]})
+            extremes = [run.result.summary[dof][stat] if run.result else math.nan for run in runs]
+            data[f"{dof}_{stat}"] = ((SEED,), np.array(extremes), {"units": UNITS[dof]})
+    missing = dict.fromkeys(STATISTICS, np.full(lines, math.nan))
+    tensions = [tension_statistics(run.result) if run.result else missing for run in runs]
     for stat in STATISTICS:
-        values = [tension_statistics(run.result)[stat] if run.result else np.full(lines, math.nan) for run in runs]
-        data[f"tension_{stat}"] = ((SEED, "line"), np.array(values), {"units": "N"})
+        data[f"tension_{stat}"] = ((SEED, "line"), np.array([per_run[stat] for per_run in tensions]), {"units": "N"})
     data["status"] = ((SEED,), np.array(["ok" if run.ok else "failed" for run in runs], dtype=object))
     data["message"] = ((SEED,), np.array([run.error for run in runs], dtype=object))
     per_seed = xr.Dataset(data, coords={SEED: np.array(seeds), "line": np.arange(lines)})

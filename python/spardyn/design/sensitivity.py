@@ -152,7 +152,7 @@ def sensitivity_spec(
     """A checked study: ``parameters`` maps case keys to their tables (see
     :mod:`spardyn.design.parameter_distributions`), ``outputs`` names dataset statistics.
     A :class:`CaseError` naming ``source`` and the key for anything invalid."""
-    base = base if isinstance(base, Case) else load_case(base)
+    base = base if isinstance(base, Case) else load_case(base if isinstance(base, str) else Path(base))
     if method not in METHODS:
         raise CaseError(source, "method", f"must be one of {', '.join(METHODS)}, got {method!r}")
     if not _is_int(samples) or samples < 2:
@@ -291,7 +291,7 @@ def member_overrides(spec: SensitivitySpec, unit: np.ndarray) -> list[dict[str, 
 
 def _kept_blocks(ok: np.ndarray, block: int) -> np.ndarray:
     """Which sampling blocks have every member usable."""
-    return ok.reshape(-1, block).all(axis=1)
+    return np.asarray(ok.reshape(-1, block).all(axis=1))
 
 
 def analyse(spec: SensitivitySpec, unit: np.ndarray, outputs: Mapping[str, np.ndarray]) -> dict[str, Any]:
