@@ -99,6 +99,8 @@ def test_the_reduce_table_checks_the_lines_too(case, study) -> None:
     assert summary["uls"]["gamma_mean"] == 1.4 and len(summary["uls"]["utilisation"]) == case_lines(case)
     text = extremes_table(reduced)
     assert "ULS utilisation T_d / (0.95 MBS) (gamma_mean 1.4, gamma_dyn 2.1):" in text and "line[2]" in text
+    without = ReduceSpec(variables=("surge_max",)).apply(study.seeds, case)
+    assert without.attrs["uls"] == "not checked: reduce.variables leaves out tension_max"
     # Without breaking loads there is nothing to check.
     assert "uls" not in ReduceSpec().apply(study.seeds, load_case("paper-jonswap")).attrs
     # A summary-only sweep has each line's mean tension once the core reports it; until then
@@ -108,7 +110,7 @@ def test_the_reduce_table_checks_the_lines_too(case, study) -> None:
     if MEAN_TENSION in ds:
         np.testing.assert_allclose(swept["uls_utilisation"].values, uls(study)["utilisation"].values, rtol=1e-9)
     else:
-        assert swept.attrs["uls"].startswith("not checked: the sweep has no tension_mean")
+        assert swept.attrs["uls"].startswith("not checked: the sweep has no tension_mean (each line's mean")
         assert "ULS: not checked" in extremes_table(swept)
 
 

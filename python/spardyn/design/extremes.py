@@ -252,11 +252,14 @@ class ReduceSpec:
         reduced = reduce_over(dataset, self.over, self.variables, self.fractile, self.method)
         if case is None or not any("minimum_breaking_load" in segment for segment in case.data["mooring"]["segments"]):
             return reduced
-        if f"{MEAN_TENSION}_average" not in reduced or "tension_max_mpm" not in reduced:
+        if f"{MEAN_TENSION}_average" not in reduced:
             reduced.attrs["uls"] = (
-                f"not checked: the sweep has no {MEAN_TENSION} and tension_max to fit "
-                "(spardyn.design.seed_study gives them)"
+                f"not checked: the sweep has no {MEAN_TENSION} (each line's mean tension; "
+                "spardyn.design.seed_study gives it)"
             )
+            return reduced
+        if "tension_max_mpm" not in reduced:
+            reduced.attrs["uls"] = "not checked: reduce.variables leaves out tension_max"
             return reduced
         check = segment_uls(reduced, case, self.consequence_class, self.gamma_mean, self.gamma_dyn)
         reduced = reduced.merge(check.rename({name: f"uls_{name}" for name in check.data_vars}))
