@@ -340,6 +340,7 @@ def extremes_summary(reduced: xr.Dataset) -> dict[str, Any]:
         mpm = reduced[f"{name}_mpm"]
         entry: dict[str, Any] = {"dims": [str(dim) for dim in mpm.dims], "units": mpm.attrs.get("units", "")}
         entry.update({output: reduced[f"{name}_{output}"].values.tolist() for output in _OUTPUTS})
+        entry["seeds"] = reduced[f"{name}_seeds"].values.astype(int).tolist()  # a count
         variables[name] = entry
     summary = {
         "over": reduced.attrs["reduced_over"],
