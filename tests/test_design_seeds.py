@@ -19,7 +19,7 @@ from spardyn import load_case
 from spardyn.design import extremes_summary, extremes_table, fatigue_spec, reduce_over, tension_damage, tn_curve
 from spardyn.design.extremes import ReduceSpec
 from spardyn.design.fatigue import SECONDS_PER_YEAR
-from spardyn.design.line_fatigue import scatter_fatigue
+from spardyn.design.line_fatigue import load_fatigue_study, scatter_fatigue
 from spardyn.design.line_tensions import MEAN_TENSION, window_tension
 from spardyn.design.seeds import seed_study, uls
 from spardyn.errors import CaseError, InputError
@@ -265,3 +265,21 @@ def test_the_shipped_seed_example_loads() -> None:
     spec = spardyn.load_sweep_spec(example)
     assert spec.reduce.over == "waves.seed" and spec.grid["waves.seed"] == list(range(1, 11))
     assert math.isclose(spec.reduce.fractile, 0.9)
+
+
+def test_the_shipped_fatigue_study_loads(tmp_path: Path) -> None:
+    example = Path(__file__).parents[1] / "python/spardyn/sweeps_examples/fatigue-paper-jonswap.toml"
+    case, spec = load_fatigue_study(example)
+    assert case.name == "paper-jonswap" and spec.curve == tn_curve("stranded_rope")
+    assert [member["waves.significant_height"] for member in spec.members] == [3.0, 5.0, 7.0]
+    assert spec.design_life == 20 * SECONDS_PER_YEAR
+    bad = tmp_path / "bad.toml"
+    bad.write_text('base = "paper-jonswap"\n[fatigue]\ncurve = "rope"\n')
+    with pytest.raises(CaseError, match="bad.toml: fatigue.design_life: required key missing"):
+        load_fatigue_study(bad)
+    bad.write_text('[fatigue]\ncurve = "rope"\n')
+    with pytest.raises(CaseError, match="bad.toml: base: required key missing"):
+        load_fatigue_study(bad)
+    bad.write_text('base = "paper-jonswap"\nfatigues = 1\n')
+    with pytest.raises(CaseError, match="bad.toml: fatigues: unknown key"):
+        load_fatigue_study(bad)

@@ -40,7 +40,7 @@ from spardyn.design.fatigue import (
     tension_damage,
     tn_curve,
 )
-from spardyn.design.line_fatigue import scatter_fatigue
+from spardyn.design.line_fatigue import load_fatigue_study, scatter_fatigue
 from spardyn.design.seeds import SeedStudy, seed_study, uls
 from spardyn.design.sensitivity import (
     SensitivitySpec,
@@ -72,6 +72,7 @@ __all__ = [
     "fit_gumbel",
     "gumbel_extremes",
     "line_utilisation",
+    "load_fatigue_study",
     "load_sensitivity_spec",
     "miner_damage",
     "rainflow_cycles",

@@ -1,19 +1,25 @@
 """Fatigue of every mooring line over a scatter diagram: each sea state of the ``[fatigue]``
 table run once (:mod:`spardyn.design.sea_states`), each line's fairlead tension over the output
 window (:mod:`spardyn.design.line_tensions`) counted and summed
-(:meth:`~spardyn.design.fatigue.FatigueSpec.evaluate`)."""
+(:meth:`~spardyn.design.fatigue.FatigueSpec.evaluate`); a study file names the case and the
+table (:func:`load_fatigue_study`)."""
 
 from __future__ import annotations
+
+import os
+import tomllib
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
 from spardyn.cases import Case, load_case
-from spardyn.design.fatigue import SECONDS_PER_YEAR, FatigueSpec
+from spardyn.design.fatigue import SECONDS_PER_YEAR, FatigueSpec, fatigue_spec
 from spardyn.design.line_tensions import window_tension
 from spardyn.design.sea_states import run_members
+from spardyn.errors import CaseError
 
-__all__ = ["scatter_fatigue"]
+__all__ = ["load_fatigue_study", "scatter_fatigue"]
 
 
 def scatter_fatigue(base: Case | str, spec: FatigueSpec, threads: int | None = None) -> xr.Dataset:
@@ -56,3 +62,34 @@ def scatter_fatigue(base: Case | str, spec: FatigueSpec, threads: int | None = N
             "design_life_years": spec.design_life / SECONDS_PER_YEAR,
         },
     )
+
+
+_STUDY_KEYS = ("base", "fatigue")
+
+
+def load_fatigue_study(path: str | os.PathLike[str]) -> tuple[Case, FatigueSpec]:
+    """A fatigue study file (TOML): ``base``, a shipped case name or a case file relative to
+    the study, and the ``[fatigue]`` table (:func:`~spardyn.design.fatigue.fatigue_spec`).
+    Returns the base case and the checked table; a :class:`~spardyn.errors.CaseError` names
+    the file and the key."""
+    path = Path(path)
+    source = str(path)
+    try:
+        table = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise CaseError(source, "", "no such file") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise CaseError(source, "", f"cannot read: {error}") from None
+    except tomllib.TOMLDecodeError as error:
+        raise CaseError(source, "", f"not valid TOML: {error}") from None
+    for key in table:
+        if key not in _STUDY_KEYS:
+            raise CaseError(source, key, f"unknown key; valid keys of a fatigue study: {', '.join(_STUDY_KEYS)}")
+    for key in _STUDY_KEYS:
+        if key not in table:
+            raise CaseError(source, key, "required key missing")
+    name = table["base"]
+    if not isinstance(name, str) or not name.strip():
+        raise CaseError(source, "base", f"must be a case name or path, got {name!r}")
+    shipped = not (name.endswith(".toml") or "/" in name or os.sep in name)
+    return load_case(name if shipped else path.parent / name), fatigue_spec(table["fatigue"], source)
