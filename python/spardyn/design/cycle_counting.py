@@ -6,7 +6,8 @@ the loads into classes (``fatpack``'s counting works on class boundaries), full 
 as 1 and the residue's ranges as half cycles (0.5), as the standard counts them. The series is
 first reduced here to its turning points with numpy (a point where the slope changes sign, the
 first and last points, repeated values dropped), the same points ``rainflow.reversals`` finds:
-a three-hour record at 0.1 s (108,000 points) counts in about 10 ms instead of about 50 ms.
+a three-hour record at 0.1 s (108,001 points, 1,861 turning points) counts in about 2 ms, against
+about 100 ms for ``rainflow`` on the raw series.
 """
 
 from __future__ import annotations
