@@ -33,6 +33,13 @@ def test_fractile_and_mode_are_the_closed_forms() -> None:
     assert fit.fractile(0.9) == pytest.approx(14.50073, abs=1e-5)  # 10 + 2 * 2.250367
     # exp(-1) is the CDF at the mode: the fractile of p = 1/e is the location itself.
     assert fit.fractile(math.exp(-1.0)) == pytest.approx(10.0, abs=1e-12)
+    # scipy's own Gumbel: the same quantiles, and its density peaks at the MPM.
+    for p in (0.5, 0.9, 0.99):
+        assert fit.fractile(p) == pytest.approx(scipy.stats.gumbel_r(10.0, 2.0).ppf(p), rel=1e-14)
+    grid = np.linspace(5.0, 15.0, 100001)
+    assert grid[np.argmax(scipy.stats.gumbel_r(10.0, 2.0).pdf(grid))] == pytest.approx(
+        fit.most_probable_maximum, abs=1e-4
+    )
 
 
 @pytest.mark.parametrize("method", ["mle", "moments"])
