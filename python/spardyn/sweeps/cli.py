@@ -99,14 +99,24 @@ def main(args: argparse.Namespace) -> int:
         kept = f"; the finished members are kept in {journal} (--resume)" if journal is not None else ""
         print(f"spardyn: sweep interrupted{kept}", file=sys.stderr)
         return 130
+    extremes = None if spec.reduce is None else spec.reduce.apply(dataset, spec.base)
     if out is not None:
-        write_netcdf(dataset, out)
+        write_netcdf(dataset if extremes is None else dataset.merge(extremes), out)
         shutil.rmtree(journal, ignore_errors=True)
     _report_warnings(dataset)
     if args.json:
-        print(json.dumps(jsonable({**sweep_summary(dataset), "spec": str(spec.path), "out": out}), allow_nan=False))
+        summary = {**sweep_summary(dataset), "spec": str(spec.path), "out": out}
+        if extremes is not None:
+            from spardyn.design.extremes import extremes_summary
+
+            summary["extremes"] = extremes_summary(extremes)
+        print(json.dumps(jsonable(summary), allow_nan=False))
     else:
         print(sweep_table(dataset))
+        if extremes is not None:
+            from spardyn.design.extremes import extremes_table
+
+            print(extremes_table(extremes))
     if out is not None:
         print(f"wrote {out}", file=sys.stderr)
     return 0

@@ -36,6 +36,7 @@ class SweepSpec:
     threads, histories, chunk_size, connect_timeout, worker_timeout: the ``[options]``
         (``None``/``False`` when absent).
     text: the file's text.
+    reduce: the ``[reduce]`` table (:class:`spardyn.design.ReduceSpec`), or ``None``.
     """
 
     path: Path
@@ -47,6 +48,7 @@ class SweepSpec:
     histories: bool = False
     chunk_size: int | None = None
     text: str = ""
+    reduce: Any = None
     connect_timeout: float | None = None
     worker_timeout: float | None = None
 
@@ -106,7 +108,7 @@ def _flatten(table: Mapping[str, Any], section: str, prefix: str = "", out: dict
     return out
 
 
-_SPEC_KEYS = ("base", *_KINDS, "options")
+_SPEC_KEYS = ("base", *_KINDS, "options", "reduce")
 _OPTIONS = {
     "threads": f"an integer in [1, {_MAXIMA['threads']}]",
     "histories": "true or false",
@@ -188,6 +190,12 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
         plan = _plan(base, grid, members, random)  # checks the description now, not at run time
     except _SpecError as error:
         raise CaseError(source, error.field, error.reason) from None
+    reduce = None
+    if "reduce" in table:  # design extremes over seeds (docs/design.md)
+        from spardyn.design.extremes import reduce_spec
+
+        reduce = reduce_spec(table["reduce"], source)
+        reduce.check(dict(zip(plan.dims, plan.shape, strict=True)), source)
     return SweepSpec(
         path=path,
         base=base,
@@ -200,4 +208,5 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
         connect_timeout=options.get("connect_timeout"),
         worker_timeout=options.get("worker_timeout"),
         text=text,
+        reduce=reduce,
     )
