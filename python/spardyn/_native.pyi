@@ -19,7 +19,8 @@ def line_profile(
     """Points along one line: horizontal distance from the anchor and height above the seabed (m)."""
 
 def simulate(case: dict[str, Any], progress: Callable[[float], object] | None = None) -> dict[str, Any]:
-    """Runs ``case`` in the time domain with the GIL released."""
+    """Runs ``case`` in the time domain with the GIL released: the histories, ``summary`` (per
+    DOF), ``statistics`` (per line at both ends, the elevation), the tensions' extremes."""
 
 def periods(case: dict[str, Any], about: npt.NDArray[np.float64] | None = None) -> dict[str, list[float]]:
     """Natural periods (s) about the still-water equilibrium or the pose ``about``."""
@@ -34,8 +35,11 @@ def ensemble(
 
     Per member: ``status``, ``error_kind``, ``message``; for a failure about one case key,
     ``field``, ``reason`` and ``involves`` (the other keys it was judged with), else ``None``,
-    ``None`` and ``[]``; the summary statistics, ``mean_iterations``, the tensions and, with
-    ``histories``, the time and displacement histories."""
+    ``None`` and ``[]``; the summary statistics, ``mean_iterations``, the tensions' extremes,
+    the window statistics of the lines (``fairlead_tension_statistics`` and
+    ``anchor_tension_statistics``, ``{stat: (members, lines)}``) and of the elevation
+    (``wave_elevation_statistics``, with ``hs`` and ``tp``) and, with ``histories``, the time and
+    displacement histories."""
 
 def wave_components(case: dict[str, Any]) -> dict[str, npt.NDArray[np.float64]]:
     """The components of the case's irregular sea, in frequency order: ``frequency`` (Hz),

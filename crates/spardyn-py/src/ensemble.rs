@@ -11,6 +11,15 @@ use spardyn_sim::summary::{Statistics, Summary};
 /// One of a summary's per-line statistics.
 type LineStatistics = fn(&Summary) -> &Vec<Statistics>;
 
+/// The up-crossing count in a float array: NaN where the other statistics are (a failed member).
+fn upcrossings(s: &Statistics) -> f64 {
+    if s.mean.is_nan() {
+        f64::NAN
+    } else {
+        s.upcrossings as f64
+    }
+}
+
 use crate::case::extract_case;
 use crate::simulation::FLOAT_STATISTICS;
 use crate::detached::run_detached;
@@ -107,7 +116,7 @@ pub fn ensemble<'py>(
         for (key, value) in FLOAT_STATISTICS {
             dof.set_item(key, stat(&|d| value(&d.window)))?;
         }
-        dof.set_item("upcrossings", stat(&|d| d.window.upcrossings as f64))?;
+        dof.set_item("upcrossings", stat(&|d| upcrossings(&d.window)))?;
         dof.set_item("amplitude", stat(&|d| d.amplitude))?;
         dof.set_item("record_max", stat(&|d| d.record_max))?;
         dof.set_item("record_min", stat(&|d| d.record_min))?;
@@ -147,7 +156,7 @@ pub fn ensemble<'py>(
         for (stat, value) in FLOAT_STATISTICS {
             table.set_item(stat, per_line(&value))?;
         }
-        table.set_item("upcrossings", per_line(&|s| s.upcrossings as f64))?;
+        table.set_item("upcrossings", per_line(&upcrossings))?;
         out.set_item(key, table)?;
     }
     let elevation = PyDict::new(py);
@@ -159,7 +168,7 @@ pub fn ensemble<'py>(
     }
     elevation.set_item(
         "upcrossings",
-        member(&|s| s.wave_elevation.upcrossings as f64),
+        member(&|s| upcrossings(&s.wave_elevation)),
     )?;
     elevation.set_item("hs", member(&|s| s.wave_elevation.significant))?;
     elevation.set_item("tp", member(&|s| s.peak_period))?;
