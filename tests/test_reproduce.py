@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 from spardyn import _native, reproduce
+from spardyn.reproduce import command, runs
 from spardyn._format import jsonable
 from spardyn.cases import load_case
 from spardyn.errors import InputError
@@ -31,7 +32,7 @@ RESPONSE = ("surge", "heave", "pitch")
 @pytest.fixture(scope="module")
 def written(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict[str, Any], Path]:
     out = tmp_path_factory.mktemp("reproduce")
-    return reproduce.reproduce(out, quick=True, progress=False), out
+    return reproduce.reproduce(out, quick=True), out
 
 
 @pytest.fixture(scope="module")
@@ -150,13 +151,11 @@ def _scaled(data: dict[str, Any], factor: float) -> dict[str, Any]:
 
 
 def test_the_papers_numbers_come_from_the_data_file(report: dict[str, Any], monkeypatch: pytest.MonkeyPatch) -> None:
-    original = reproduce.paper_results()
     factor = 1.25
-    monkeypatch.setattr(reproduce, "paper_results", lambda: _scaled(original, factor))
     # A still shorter record keeps this second reproduction cheap; the paper's values do not
     # depend on it.
     monkeypatch.setattr(
-        reproduce,
+        runs,
         "QUICK",
         {
             "simulation.time_step": 0.2,
@@ -165,7 +164,7 @@ def test_the_papers_numbers_come_from_the_data_file(report: dict[str, Any], monk
             "simulation.output_window": [150.0, 200.0],
         },
     )
-    changed = reproduce.reproduce(quick=True, progress=False)
+    changed = reproduce.reproduce(quick=True, paper=_scaled(reproduce.paper_results(), factor))
     compared = 0
     for table in reproduce.TABLES:
         for before, after in zip(report[table], changed[table], strict=True):
@@ -280,16 +279,16 @@ def _args(**values: Any) -> argparse.Namespace:
 def test_main_prints_one_json_object(report: dict[str, Any], monkeypatch: pytest.MonkeyPatch, capsys: Any) -> None:
     calls = []
 
-    def fake(out: Any, quick: bool, progress: bool, overrides: Any, docs: Any) -> dict[str, Any]:
-        calls.append((out, quick, overrides, docs))
+    def fake(out: Any, quick: bool, progress: Any, overrides: Any) -> dict[str, Any]:
+        calls.append((out, quick, overrides))
         return report
 
-    monkeypatch.setattr(reproduce, "reproduce", fake)
+    monkeypatch.setattr(command, "reproduce", fake)
     assert reproduce.main(_args(json=True, set=["waves.height=6"])) == 0
     printed = json.loads(capsys.readouterr().out)
     assert set(printed) >= {*reproduce.TABLES, "fig7", "demonstrations"}
-    # --set reaches every run; the docs are never rewritten by a quick or overridden run.
-    assert calls == [(None, True, ("waves.height=6",), None)]
+    # --set reaches every run.
+    assert calls == [(None, True, ("waves.height=6",))]
     assert reproduce.main(_args()) == 0
     text = capsys.readouterr().out
     assert "Table 3" in text and "Table 8" in text

@@ -16,7 +16,6 @@ exits with status 2.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import csv
 import importlib
 import json
@@ -24,7 +23,7 @@ import math
 import os
 import sys
 import warnings
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -35,6 +34,7 @@ from spardyn.cases import Case, load_case, shipped_cases
 from spardyn.errors import CaseWarning, SpardynError
 from spardyn.results import DOFS, summary_table, write_outputs
 from spardyn.spectra import DRAG_MODELS
+from spardyn.terminal import progress_callback
 
 __all__ = ["build_parser", "main", "parse_args", "parse_excursions", "progress_callback"]
 
@@ -174,33 +174,6 @@ def _with_default_command(argv: list[str]) -> list[str]:
 def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     """Parse the command line (``sys.argv[1:]`` when ``argv`` is ``None``); exits on bad syntax."""
     return build_parser().parse_args(_with_default_command(list(sys.argv[1:] if argv is None else argv)))
-
-
-@contextlib.contextmanager
-def progress_callback(description: str, stream: TextIO | None = None) -> Iterator[Callable[[float], None] | None]:
-    """A ``progress(fraction)`` callable drawing a tqdm bar on ``stream`` (stderr) when it is a
-    terminal, else ``None``; the bar closes when the ``with`` block ends."""
-    stream = sys.stderr if stream is None else stream
-    if not (hasattr(stream, "isatty") and stream.isatty()):
-        yield None
-        return
-    from tqdm import tqdm
-
-    steps = 1000
-    with tqdm(
-        total=steps,
-        desc=description,
-        file=stream,
-        leave=False,
-        bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}",
-    ) as bar:
-
-        def update(fraction: float) -> None:
-            done = int(min(max(float(fraction), 0.0), 1.0) * steps)
-            if done > bar.n:
-                bar.update(done - bar.n)
-
-        yield update
 
 
 def _load(args: argparse.Namespace) -> Case:

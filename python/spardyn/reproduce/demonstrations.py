@@ -1,0 +1,355 @@
+"""The demonstrations behind Tables 4-8: sets of runs whose numbers explain where ours and the
+paper's differ (each returns the demonstration and the facts the tables' notes quote).
+
+- ``surge_startup``: the paper's surge maxima are the slow surge mode's start-up swing;
+- ``startup_estimate``: every variant's swing against its free-mode estimate;
+- ``heave_offset``: the readings of the paper's model tested against its heave maxima;
+- ``drag``: drag as the slow mode's damping rather than its excitation.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from spardyn import _native
+from spardyn.errors import SpardynError
+from spardyn.reproduce.independent import waterplane_stiffness
+from spardyn.reproduce.paper import TABLE3_CASES, percent_change, variant_cases, variant_surge
+from spardyn.reproduce.runs import ABRUPT, DESIGN_START, Runs, largest_excursion, response_series, wave_period
+from spardyn.simulation import Result, periods
+
+__all__ = [
+    "DAMPING_RATIOS",
+    "RAMPS",
+    "drag_demonstration",
+    "estimate_demonstration",
+    "heave_demonstration",
+    "startup_demonstration",
+]
+
+
+# Ramp lengths (s) of the start-up study, besides the case's own.
+RAMPS = (12.5, 50.0, 100.0, 200.0)
+# Structural damping ratios of the start-up study, besides the cases' 5 % and 3 %.
+DAMPING_RATIOS = (0.01, 0.10, 0.20)
+
+
+def startup_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str, Any], dict[str, float]]:
+    """``surge_startup``: case A's abrupt start against the ramped one, other ramps and damping ratios."""
+    name = TABLE3_CASES["A"]
+    case = runs.case(name)
+    period = wave_period(case)
+    abrupt = runs.get(name, ABRUPT)
+    ramped = runs.get(name)
+    eigen = periods(case)["eigen"]
+    window = case.native()["simulation"]["output_window"]
+    duration = float(case.get("simulation.duration"))
+    ramp = float(case.get("simulation.ramp_duration"))
+    rows = []
+    for label, result in (
+        ("abrupt start", abrupt),
+        (f"ramp {ramp:g} s (default)", ramped),
+    ):
+        value, when = largest_excursion(result, "surge")
+        rows.append(
+            {
+                "start": label,
+                "record_peak_m": value,
+                "peak_time_s": when,
+                "first_period_peak_m": largest_excursion(result, "surge", (0.0, period))[0],
+                "half_surge_period_peak_m": largest_excursion(result, "surge", (0.0, eigen["surge"] / 2.0))[0],
+                "window_peak_m": largest_excursion(result, "surge", window)[0],
+                "steady_amplitude_m": result.summary["surge"]["amplitude"],
+                "steady_mean_m": result.summary["surge"]["mean"],
+            }
+        )
+    ramps = []
+    for length in RAMPS:
+        if length >= duration or length == ramp:
+            continue
+        result = runs.get(name, {"simulation.ramp_duration": length})
+        value, when = largest_excursion(result, "surge")
+        ramps.append({"ramp_s": length, "record_peak_m": value, "peak_time_s": when})
+    ramps.append(
+        {
+            "ramp_s": ramp,
+            "record_peak_m": rows[1]["record_peak_m"],
+            "peak_time_s": rows[1]["peak_time_s"],
+        }
+    )
+    ramps.append(
+        {
+            "ramp_s": 0.0,
+            "record_peak_m": rows[0]["record_peak_m"],
+            "peak_time_s": rows[0]["peak_time_s"],
+        }
+    )
+    ramps.sort(key=lambda row: row["ramp_s"])
+    damping = []
+    for ratio in sorted({*DAMPING_RATIOS, float(case.get("damping.ratio"))}):
+        result = (
+            runs.get(name, {**ABRUPT, "damping.ratio": ratio}) if ratio != float(case.get("damping.ratio")) else abrupt
+        )
+        value, when = largest_excursion(result, "surge")
+        damping.append({"damping_ratio": ratio, "record_peak_m": value, "peak_time_s": when})
+    amplitude = ramped.summary["surge"]["amplitude"]
+    estimate = amplitude * eigen["surge"] / period
+    peak, when = rows[0]["record_peak_m"], rows[0]["peak_time_s"]
+    facts = {
+        "abrupt_peak": peak,
+        "abrupt_time": when,
+        "ramped_peak": rows[1]["record_peak_m"],
+        "first_period_peak": rows[0]["first_period_peak_m"],
+        "amplitude": amplitude,
+        "mean": ramped.summary["surge"]["mean"],
+        "estimate": estimate,
+        "eigen_surge": eigen["surge"],
+        "ratio": abs(peak) / amplitude,
+        "short_ramp_peak": ramps[1]["record_peak_m"] if len(ramps) > 1 else float("nan"),
+        "short_ramp": ramps[1]["ramp_s"] if len(ramps) > 1 else float("nan"),
+        "low_damping_peak": damping[0]["record_peak_m"],
+        "high_damping_peak": damping[-1]["record_peak_m"],
+    }
+    paper_surge = variant_surge(paper, name)
+    verified = (
+        facts["ratio"] > 10.0 and abs(estimate / abs(peak) - 1.0) < 0.25 and abs(when / eigen["surge"] - 0.25) < 0.1
+    )
+    verdict = "verified" if verified else "not verified"
+    demo = {
+        "title": "Surge maxima: the slow surge mode's start-up swing (abrupt start)",
+        "question": (
+            "Do the paper's surge maxima come from applying the wave abruptly to a platform at rest "
+            "(the start-up transient of the slow surge mode)?"
+        ),
+        "rows": rows,
+        "ramps": ramps,
+        "damping": damping,
+        "finding": (
+            f"Hypothesis {verdict}. With the abrupt start the surge swings to {peak:+.2f} m at t = {when:.1f} s "
+            f"(the paper: {paper_surge:+.3f} m), {facts['ratio']:.0f} times the true steady-state amplitude "
+            f"({amplitude:.3f} m about a mean of {facts['mean']:+.3f} m, ramped start), and the swing peaks at "
+            f"{when / eigen['surge']:.2f} of the surge period ({eigen['surge']:.1f} s with added mass), as a free "
+            f"oscillation started by a velocity does. Its size is that of the free mode the start leaves: the "
+            f"wave-frequency velocity the platform should have at t = 0, amplitude x 2 pi / T, over the surge mode's "
+            f"frequency, gives {estimate:.2f} m. Structural damping trims the first swing only modestly: 1 % to 20 % "
+            f"damping gives {facts['low_damping_peak']:+.2f} to {facts['high_damping_peak']:+.2f} m. A ramp removes "
+            f"it ({rows[1]['record_peak_m']:+.3f} m over the whole record with the {ramp:g} s ramp); a "
+            f"{facts['short_ramp']:g} s ramp leaves {facts['short_ramp_peak']:+.2f} m, of the other sign: the size "
+            "and the sign of such a 'maximum' are set by how the wave is switched on, not by the sea state. Within "
+            f"the first wave period ({period:g} s, the span of the paper's Figs. 8-18) our abrupt-start surge only "
+            f"reaches {facts['first_period_peak']:+.2f} m: the paper's maxima are not first-period values of our model."
+        ),
+    }
+    return demo, facts
+
+
+def estimate_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str, Any], dict[str, dict[str, float]]]:
+    """``startup_estimate``: each variant's abrupt-start maximum against steady amplitude x mode period / wave
+    period."""
+    rows = []
+    facts: dict[str, dict[str, float]] = {}
+    for name in variant_cases(paper):
+        case = runs.case(name)
+        eigen = periods(case)["eigen"]
+        period = wave_period(case)
+        abrupt, ramped = runs.get(name, ABRUPT), runs.get(name)
+        row: dict[str, Any] = {"case": name}
+        for dof in ("surge", "pitch"):
+            amplitude = ramped.summary[dof]["amplitude"]
+            row[f"{dof}_period_s"] = eigen[dof]
+            row[f"{dof}_steady_amplitude"] = amplitude
+            row[f"{dof}_estimate"] = amplitude * eigen[dof] / period
+            row[f"{dof}_abrupt_peak"] = abrupt.summary[dof]["record_peak"]
+            row[f"{dof}_peak_time_s"] = largest_excursion(abrupt, dof)[1]
+        rows.append(row)
+        facts[name] = row
+    return (
+        {
+            "title": "Start-up swing of every variant against its free-mode estimate",
+            "question": (
+                "Does each variant's abrupt-start maximum follow from its slow-mode period and its wave-frequency "
+                "response (estimate: steady amplitude x mode period / wave period)?"
+            ),
+            "rows": rows,
+            "finding": (
+                "The abrupt-start surge and pitch maxima follow the free-mode estimate within "
+                + f"{max(abs(abs(r['surge_abrupt_peak']) / r['surge_estimate'] - 1) for r in rows) * 100:.0f} % (surge) and "
+                + f"{max(abs(abs(r['pitch_abrupt_peak']) / r['pitch_estimate'] - 1) for r in rows) * 100:.0f} % (pitch): "
+                "a variant changes its maximum mainly through the period of the mode the start excites (H0 through "
+                "the mooring stiffness, Cm through the added mass), and through the damping of that mode's first "
+                "swing (drag), not through the wave force it carries."
+            ),
+        },
+        facts,
+    )
+
+
+def heave_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str, Any], dict[str, float]]:
+    """``heave_offset``: the readings of the paper's model tested against its heave maxima, and the force
+    budget of its heave."""
+    name = TABLE3_CASES["A"]
+    case = runs.case(name)
+    period = wave_period(case)
+    uncoupled = next(
+        v["case"] for t in paper["tables"] for v in t["variants"] if v["case"] != name and t["id"] == "table5"
+    )
+    rows = []
+
+    def add(label: str, result: Result | SpardynError, from_design: bool = False) -> None:
+        if isinstance(result, SpardynError):
+            rows.append({"run": label, "error": str(result)})
+            return
+        shift = float(result.equilibrium[2]) if from_design else 0.0
+        t, x = response_series(result, "heave")
+        x = x + shift
+        index = int(np.argmax(np.abs(x)))
+        first = t <= period + 1e-9
+        rows.append(
+            {
+                "run": label,
+                "measured_from": "design position" if from_design else "equilibrium",
+                "record_peak_m": float(x[index]),
+                "peak_time_s": float(t[index]),
+                "first_period_extreme_m": float(x[first][np.argmax(np.abs(x[first]))]),
+                "equilibrium_heave_m": float(result.equilibrium[2]),
+                "steady_mean_m": result.summary["heave"]["mean"] + shift,
+                "steady_amplitude_m": result.summary["heave"]["amplitude"],
+            }
+        )
+
+    add("ramped start (true steady state)", runs.get(name))
+    add("abrupt start", runs.get(name, ABRUPT))
+    add("abrupt start, uncoupled K", runs.get(uncoupled, ABRUPT))
+    add(
+        "abrupt start from the design position",
+        runs.attempt(name, DESIGN_START),
+        from_design=True,
+    )
+    add(
+        "abrupt start, weight ballasted to balance (imbalance = ballast)",
+        runs.attempt(name, {**ABRUPT, "spar.imbalance": "ballast"}),
+    )
+    add(
+        "abrupt start, lateral added mass in heave",
+        runs.attempt(name, {**ABRUPT, "hydrodynamics.heave_added_mass": "lateral"}),
+    )
+    add(
+        "abrupt start, the paper's spring mooring (model = paper)",
+        runs.attempt(name, {**ABRUPT, "mooring.model": "paper"}),
+    )
+    height = float(case.get("waves.height"))
+    half = runs.get(name, {"waves.height": height / 2.0})
+    full = runs.get(name)
+    mean_ratio = half.summary["heave"]["mean"] / full.summary["heave"]["mean"]
+    # The most the mooring can do: the change of the lines' total vertical pull at the paper's
+    # surge maximum (lines along the surge axis see -x and +x; the two across it, second order).
+    paper_surge = variant_surge(paper, name)
+    paper_heave = next(v["heave"] for t in paper["tables"] for v in t["variants"] if v["case"] == name)
+    paper_uncoupled = next(v["heave"] for t in paper["tables"] for v in t["variants"] if v["case"] == uncoupled)
+    curve = _native.mooring_curve(case.native(), np.array([-abs(paper_surge), 0.0, abs(paper_surge)]))
+    vertical = curve["vertical_force_N"]
+    stiffness = waterplane_stiffness(case)
+    mooring_change = float(vertical[0] + vertical[2] - 2.0 * vertical[1])
+    needed = stiffness * abs(paper_heave)
+    total_pull = float(len(case.get("mooring.headings")) * vertical[1])
+    facts = {
+        "steady_mean": rows[0]["steady_mean_m"],
+        "steady_amplitude": rows[0]["steady_amplitude_m"],
+        "abrupt_peak": rows[1]["record_peak_m"],
+        "uncoupled_peak": rows[2]["record_peak_m"],
+        "design_peak": rows[3].get("record_peak_m", float("nan")),
+        "design_first": rows[3].get("first_period_extreme_m", float("nan")),
+        "sink": rows[3].get("equilibrium_heave_m", float("nan")),
+        "lateral_peak": rows[5].get("record_peak_m", float("nan")),
+        "paper_model_peak": rows[6].get("record_peak_m", float("nan")),
+        "mean_ratio": mean_ratio,
+        "mooring_change_kN": mooring_change / 1e3,
+        "mooring_heave": -mooring_change / stiffness,
+        "needed_MN": needed / 1e6,
+        "total_pull_MN": total_pull / 1e6,
+    }
+    demo = {
+        "title": "Heave: what could give the paper's heave maxima?",
+        "question": (
+            f"The paper's heave maxima ({paper_heave:+.3f} m in case A, nearly removed by the uncoupled stiffness) are "
+            "far from ours: which reading of its model gives them?"
+        ),
+        "rows": rows,
+        "force_budget": {
+            "waterplane_stiffness_N_per_m": stiffness,
+            "paper_surge_m": paper_surge,
+            "vertical_pull_change_at_paper_surge_kN": mooring_change / 1e3,
+            "heave_from_that_change_m": -mooring_change / stiffness,
+            "force_for_paper_heave_MN": needed / 1e6,
+            "total_vertical_pull_at_rest_MN": total_pull / 1e6,
+        },
+        "wave_height_scaling": {
+            "height_m": [height / 2.0, height],
+            "steady_mean_m": [
+                half.summary["heave"]["mean"],
+                full.summary["heave"]["mean"],
+            ],
+        },
+        "finding": (
+            f"Not explained. Our heave is small: {facts['steady_amplitude']:.4f} m amplitude about a mean of "
+            f"{facts['steady_mean']:+.4f} m in the steady state (that mean is second order in the wave: half the "
+            f"wave height gives {mean_ratio:.3f} of it), {facts['abrupt_peak']:+.3f} m at most with the abrupt start, "
+            f"and about the same with the uncoupled stiffness ({facts['uncoupled_peak']:+.3f} m). The paper's uncoupled "
+            f"maximum ({paper_uncoupled:+.4f} m) is {abs(paper_uncoupled) / facts['steady_amplitude']:.1f} times our "
+            f"steady heave amplitude, so it is not our keel-pressure response either. No tested reading gives {paper_heave:+.3f} m: "
+            f"starting from the design position, where weight and mooring pull exceed the buoyancy and the spar sinks "
+            f"{-facts['sink']:.2f} m to its equilibrium, swings to {facts['design_peak']:+.2f} m from the design "
+            f"position ({facts['design_first']:+.2f} m within the first wave period); the lateral added mass in heave "
+            f"gives {facts['lateral_peak']:+.3f} m, the paper's spring mooring {facts['paper_model_peak']:+.3f} m. The "
+            f"mooring cannot supply it: {abs(paper_heave):.3f} m of sink needs {facts['needed_MN']:.1f} MN more "
+            f"downward pull (waterplane stiffness {stiffness / 1e6:.2f} MN/m), while at the paper's surge maximum "
+            f"the lines' total vertical pull changes by {facts['mooring_change_kN']:+.0f} kN (a heave of "
+            f"{facts['mooring_heave']:+.4f} m) and is only {facts['total_pull_MN']:.2f} MN at rest."
+        ),
+    }
+    return demo, facts
+
+
+def drag_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str, Any], dict[str, float]]:
+    """``drag``: the Table 8 pair (Cd and Cd = 0), abrupt and ramped."""
+    table = next(t for t in paper["tables"] if t["id"] == "table8")
+    (base, without) = (v["case"] for v in table["variants"])
+    rows = []
+    for name in (base, without):
+        case = runs.case(name)
+        abrupt, ramped = runs.get(name, ABRUPT), runs.get(name)
+        rows.append(
+            {
+                "case": name,
+                "drag_coefficient": float(case.get("hydrodynamics.drag_coefficient")),
+                "abrupt_surge_peak_m": abrupt.summary["surge"]["record_peak"],
+                "peak_time_s": largest_excursion(abrupt, "surge")[1],
+                "steady_surge_amplitude_m": ramped.summary["surge"]["amplitude"],
+                "steady_surge_mean_m": ramped.summary["surge"]["mean"],
+                "abrupt_window_surge_amplitude_m": abrupt.summary["surge"]["amplitude"],
+            }
+        )
+    facts = {
+        "steady_change": percent_change(rows[0]["steady_surge_amplitude_m"], rows[1]["steady_surge_amplitude_m"]),
+        "abrupt_change": percent_change(rows[0]["abrupt_surge_peak_m"], rows[1]["abrupt_surge_peak_m"]),
+        "window_change": percent_change(
+            rows[0]["abrupt_window_surge_amplitude_m"],
+            rows[1]["abrupt_window_surge_amplitude_m"],
+        ),
+    }
+    demo = {
+        "title": "Drag: excitation or damping?",
+        "question": "Why does Cd = 0 raise our surge maximum when the paper's falls?",
+        "rows": rows,
+        "finding": (
+            f"Removing drag changes the true steady-state surge amplitude by {facts['steady_change']:+.1f} % (drag is a "
+            f"small part of the wave force on a 40 m cylinder) but the abrupt-start swing by {facts['abrupt_change']:+.1f} % "
+            f"and the amplitude left in the abrupt run's output window by {facts['window_change']:+.0f} %: drag on the "
+            "hull's own velocity (relative-velocity Morison, eq. 30) is the main damping of the slow surge mode. A model in "
+            "which drag only adds force would lose surge without it, as the paper reports; ours loses damping."
+        ),
+    }
+    return demo, facts
