@@ -201,3 +201,31 @@ def test_frequencies_take_any_array_like_and_name_a_bad_shape() -> None:
         spardyn.rao("paper-A", [0.05, -0.08])
     with pytest.raises(InputError, match=r"^frequencies\[0\]: must be finite \(Hz\), got nan$"):
         spardyn.spectra.target_spectrum(case, [np.nan])
+
+
+def test_sea_state_spectra_resolve_a_quarter_window_over_the_seas_band() -> None:
+    from spardyn.spectra import sea_state_spectra, transfer_function, wave_components
+
+    case = spardyn.load_case(
+        "paper-jonswap",
+        [
+            "simulation.duration=900",
+            "simulation.ramp_duration=100",
+            "simulation.output_window=[100, 900]",
+            "waves.component_count=50",
+        ],
+    )
+    result = spardyn.simulate(case)
+    computed = sea_state_spectra(result.dataset, case, (100.0, 900.0), "none")
+    # Segments of a quarter of the 800 s window: Welch's resolution 1 / 200 s.
+    frequency = computed.welch["frequency"].values
+    assert frequency[1] - frequency[0] == pytest.approx(1.0 / 200.0, rel=1e-12)
+    # The band: every Welch frequency within the components' span, and no other.
+    span = wave_components(case)["frequency"]
+    band = computed.rao["frequency"].values
+    assert band.min() >= span.min() and band.max() <= span.max()
+    assert np.count_nonzero((frequency >= span.min()) & (frequency <= span.max())) == band.size
+    # The transfer function is the one computed alone with that segment.
+    alone = transfer_function(result.dataset, window=(100.0, 900.0), segment=200.0)
+    np.testing.assert_array_equal(computed.transfer_function.values, alone.values)
+    assert computed.rao.attrs["drag"] == "none"

@@ -214,24 +214,19 @@ def sea_state_figures(result: Any, out_dir: Path, window: Any, rao_drag: str = "
     - ``rao.png``: the run's H1 transfer function against the frequency-domain RAO with the drag
       ``rao_drag``.
 
-    Welch segments are a quarter of the window, at most 1200 s (at least four averages); the
-    frequencies are those the sea's components span.
+    The spectra are computed by :func:`spardyn.spectra.sea_state_spectra` (Welch segments a
+    quarter of the window, at most 1200 s; the frequencies those the sea's components span) and
+    drawn by :mod:`spardyn.plots`.
     """
     from spardyn import plots, spectra
 
     case = result.case
     start, end = float(window[0]), float(window[1])
-    segment = min(1200.0, (end - start) / 4.0)
-    welch = spectra.response_spectra(result.dataset, window=(start, end), segment=segment)
-    measured = spectra.transfer_function(result.dataset, window=(start, end), segment=segment, spectra=welch)
-    components = spectra.wave_components(case)["frequency"]
-    frequency = welch["frequency"].values
-    band = frequency[(frequency >= components.min()) & (frequency <= components.max())]
-    target = xr.DataArray(spectra.target_spectrum(case, band), coords={"frequency": band}, dims="frequency")
-    rao = spectra.rao(case, band, drag=rao_drag)
-    predicted = np.abs(rao) ** 2 * target
+    computed = spectra.sea_state_spectra(result.dataset, case, (start, end), rao_drag)
     written = {name: out_dir / f"{name}.png" for name in ("wave_elevation", "response_spectra", "rao")}
     plots.wave_elevation(result.dataset, written["wave_elevation"], window=(start, end))
-    plots.response_spectra(welch, target, written["response_spectra"], predicted=predicted, title=case.name)
-    plots.transfer_functions(measured, rao, written["rao"], title=case.name)
+    plots.response_spectra(
+        computed.welch, computed.target, written["response_spectra"], predicted=computed.predicted, title=case.name
+    )
+    plots.transfer_functions(computed.transfer_function, computed.rao, written["rao"], title=case.name)
     return written

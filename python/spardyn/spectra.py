@@ -15,12 +15,15 @@
   inertia, dynamic-pressure and keel-disc load of the model's Morison strips; ``B``, ``F_d`` the
   drag linearized for the case's sea state, or zero with ``drag="none"``), to compare with
   :func:`transfer_function`.
+- :func:`sea_state_spectra`: all of these for one irregular run over a window, as the figures of
+  ``spardyn run --out`` show them (:func:`spardyn.results.sea_state_figures` draws them).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
@@ -31,9 +34,11 @@ from spardyn.errors import InputError
 
 __all__ = [
     "DRAG_MODELS",
+    "SeaStateSpectra",
     "rao",
     "response_spectra",
     "response_statistics",
+    "sea_state_spectra",
     "target_spectrum",
     "transfer_function",
     "wave_components",
@@ -199,3 +204,46 @@ def rao(
         name="rao",
         attrs={"drag": drag},
     )
+
+
+@dataclass(frozen=True)
+class SeaStateSpectra:
+    """The spectra of one irregular run over a window (:func:`sea_state_spectra`).
+
+    Attributes
+    ----------
+    welch : the run's Welch spectra (:func:`response_spectra`): ``wave_elevation`` (m2/Hz) and
+        ``displacement`` (m2/Hz or rad2/Hz) over all of Welch's frequencies (Hz).
+    transfer_function : the run's H1 transfer function (:func:`transfer_function`), m/m or rad/m.
+    target : the case's S(f) (m2/Hz) over ``band``, Welch's frequencies within those the sea's
+        components span.
+    rao : the frequency-domain RAO (:func:`rao`) over the same band.
+    predicted : the frequency-domain response spectra ``|RAO|^2 S`` (frequency, dof) over the band.
+    """
+
+    welch: xr.Dataset
+    transfer_function: xr.DataArray
+    target: xr.DataArray
+    rao: xr.DataArray
+    predicted: xr.DataArray
+
+
+def sea_state_spectra(
+    dataset: xr.Dataset, case: Case | str, window: Sequence[float], rao_drag: str = "linearized"
+) -> SeaStateSpectra:
+    """The spectra of an irregular run of ``case`` over ``window = (t0, t1)`` s: Welch spectra and
+    the H1 transfer function with segments a quarter of the window, at most 1200 s (at least four
+    averages), against the target S(f) and the frequency-domain RAO with the drag ``rao_drag``
+    over the frequencies the sea's components span."""
+    case = _case(case)
+    start, end = float(window[0]), float(window[1])
+    segment = min(1200.0, (end - start) / 4.0)
+    welch = response_spectra(dataset, window=(start, end), segment=segment)
+    measured = transfer_function(dataset, window=(start, end), segment=segment, spectra=welch)
+    components = wave_components(case)["frequency"]
+    frequency = welch["frequency"].values
+    band = frequency[(frequency >= components.min()) & (frequency <= components.max())]
+    target = xr.DataArray(target_spectrum(case, band), coords={"frequency": band}, dims="frequency")
+    response = rao(case, band, drag=rao_drag)
+    predicted = np.abs(response) ** 2 * target
+    return SeaStateSpectra(welch, measured, target, response, predicted)
