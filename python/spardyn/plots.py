@@ -15,11 +15,11 @@ import xarray as xr
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from spardyn.dofs import UNITS as _UNITS
 from spardyn.errors import InputError
 
 __all__ = ["force_excursion", "response_spectra", "time_histories", "transfer_functions", "wave_elevation"]
 
-_UNITS = {"surge": "m", "sway": "m", "heave": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
 _RESPONSE_DOFS = ("surge", "heave", "pitch")
 
 

@@ -17,14 +17,12 @@ import numpy as np
 import xarray as xr
 
 from spardyn._format import jsonable
+from spardyn.dofs import DOFS, UNITS
 from spardyn.errors import InputError
 
 __all__ = ["DOFS", "dataset_from_arrays", "sea_state_figures", "summary_table", "write_outputs"]
 
-DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
-"""The six degrees of freedom, in the order of every 6-vector."""
-
-_UNITS = ("m", "m", "m", "rad", "rad", "rad")
+_UNITS = tuple(UNITS[dof] for dof in DOFS)
 _SUMMARY_COLUMNS = (
     ("max", "max"),
     ("min", "min"),
@@ -158,9 +156,8 @@ def summary_table(summary: Mapping[str, Mapping[str, Any]]) -> str:
     for statistics in summary.values():  # any further statistics, after the usual ones
         columns += [(key, key.replace("_", " ")) for key in statistics if key not in dict(columns)]
     header = ["dof", "unit", *(title for _, title in columns)]
-    units = dict(zip(DOFS, _UNITS, strict=True))
     order = [dof for dof in DOFS if dof in summary] + [dof for dof in summary if dof not in DOFS]
-    rows = [[dof, units.get(dof, ""), *(_number(summary[dof].get(key)) for key, _ in columns)] for dof in order]
+    rows = [[dof, UNITS.get(dof, ""), *(_number(summary[dof].get(key)) for key, _ in columns)] for dof in order]
     widths = [max(len(row[column]) for row in [header, *rows]) for column in range(len(header))]
     lines = []
     for row in [header, *rows]:

@@ -30,6 +30,7 @@ import xarray as xr
 
 from spardyn import _native
 from spardyn.cases import Case, load_case
+from spardyn.dofs import DOFS
 from spardyn.errors import InputError
 
 __all__ = [
@@ -43,8 +44,6 @@ __all__ = [
     "transfer_function",
     "wave_components",
 ]
-
-DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
 
 def _case(case: Case | str) -> Case:

@@ -12,6 +12,8 @@ from collections.abc import Iterable, Mapping
 from importlib import resources
 from typing import Any
 
+from spardyn.dofs import UNITS
+
 __all__ = [
     "NO_TREND_PERCENT",
     "PAPER_FIGURES",
@@ -36,14 +38,6 @@ ROW_KEYS = (
     "demonstrations",
 )
 RESPONSE_DOFS = ("surge", "heave", "pitch")
-UNITS = {
-    "surge": "m",
-    "sway": "m",
-    "heave": "m",
-    "roll": "rad",
-    "pitch": "rad",
-    "yaw": "rad",
-}
 
 # The cases of Table 3 (the paper's "case A" and "case B").
 TABLE3_CASES = {"A": "paper-A", "B": "paper-B"}

@@ -11,8 +11,8 @@ from pathlib import Path
 from typing import Any
 
 from spardyn._format import jsonable
+from spardyn.dofs import DOFS
 from spardyn.reproduce.paper import RESPONSE_DOFS, ROW_KEYS, TABLES, paper_results
-from spardyn.simulation import DOFS
 
 __all__ = ["TITLES", "report_markdown", "terminal_tables", "write_csv"]
 

@@ -10,11 +10,12 @@ from typing import Any
 import numpy as np
 
 from spardyn.cases import Case
+from spardyn.dofs import DOFS
 from spardyn.errors import InputError
 from spardyn.reproduce.fig7 import h0_label
 from spardyn.reproduce.paper import TABLE3_CASES, table_row, variant_surge
 from spardyn.reproduce.runs import ABRUPT, Runs, pose_at_peak
-from spardyn.simulation import DOFS, periods
+from spardyn.simulation import periods
 
 __all__ = ["table3"]
 
