@@ -143,7 +143,7 @@ def validation_markdown(report: Mapping[str, Any]) -> str:
         + f" ({settings['runs']} runs). Every number on it is computed by that command "
         "from the shipped cases (`python/spardyn/cases/`), except the paper's, which come from "
         "`python/spardyn/data/paper_results.toml`; the choices' text is `python/spardyn/data/choices.toml`. "
-        "The model is restated in `MODEL.md`; the case keys in `docs/case-format.md`. To regenerate it, run "
+        "The model is stated in `docs/model.md`; the case keys in `docs/case-format.md`. To regenerate it, run "
         "`scripts/regenerate-validation` in this checkout (a full `spardyn reproduce --out` into a temporary "
         "directory, whose `validation.md` replaces this file); `spardyn reproduce --out DIR` writes only into DIR.",
         "",
