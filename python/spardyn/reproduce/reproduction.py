@@ -138,8 +138,9 @@ def write_files(
     paper: Mapping[str, Any] | None = None,
 ) -> None:
     """Write ``report.md`` (citing ``figures``, paths relative to ``out``), ``reproduction.csv``
-    and ``validation.md`` into ``out``, and list them in ``report["files"]``."""
+    and ``validation.md`` into ``out`` (created if needed), and list them in ``report["files"]``."""
     figures = figures or {}
+    out.mkdir(parents=True, exist_ok=True)
     (out / "report.md").write_text(report_markdown(report, figures, paper), encoding="utf-8")
     write_csv(report, out / "reproduction.csv")
     (out / "validation.md").write_text(validation_markdown(report), encoding="utf-8")
