@@ -267,7 +267,7 @@ def _strain_entry(runs: Runs) -> dict[str, Any]:
     base = runs.case(TABLE3_CASES["A"])
     stiffness = float(base.native()["mooring"]["segments"][0]["axial_stiffness"])
     limit = float(base.get("mooring.maximum_strain"))
-    largest, where = 0.0, ""
+    largest, where = 0.0, []
     for key, result in runs.results.items():
         if isinstance(result, SpardynError):
             continue

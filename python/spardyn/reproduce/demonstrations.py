@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from spardyn import _native
-from spardyn.errors import SpardynError
+from spardyn.errors import InputError, SpardynError
 from spardyn.reproduce.independent import waterplane_stiffness
 from spardyn.reproduce.paper import TABLE3_CASES, percent_change, variant_cases, variant_surge
 from spardyn.reproduce.runs import ABRUPT, DESIGN_START, Runs, largest_excursion, response_series, wave_period
@@ -48,7 +48,7 @@ def startup_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[st
     window = case.native()["simulation"]["output_window"]
     duration = float(case.get("simulation.duration"))
     ramp = float(case.get("simulation.ramp_duration"))
-    rows = []
+    rows: list[dict[str, Any]] = []
     for label, result in (
         ("abrupt start", abrupt),
         (f"ramp {ramp:g} s (default)", ramped),
@@ -66,7 +66,7 @@ def startup_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[st
                 "steady_mean_m": result.summary["surge"]["mean"],
             }
         )
-    ramps = []
+    ramps: list[dict[str, Any]] = []
     for length in RAMPS:
         if length >= duration or length == ramp:
             continue
@@ -88,7 +88,7 @@ def startup_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[st
         }
     )
     ramps.sort(key=lambda row: row["ramp_s"])
-    damping = []
+    damping: list[dict[str, Any]] = []
     for ratio in sorted({*DAMPING_RATIOS, float(case.get("damping.ratio"))}):
         result = (
             runs.get(name, {**ABRUPT, "damping.ratio": ratio}) if ratio != float(case.get("damping.ratio")) else abrupt
@@ -149,7 +149,7 @@ def startup_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[st
 def estimate_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str, Any], dict[str, dict[str, float]]]:
     """``startup_estimate``: each variant's abrupt-start maximum against steady amplitude x mode period / wave
     period."""
-    rows = []
+    rows: list[dict[str, Any]] = []
     facts: dict[str, dict[str, float]] = {}
     for name in variant_cases(paper):
         case = runs.case(name)
@@ -196,7 +196,7 @@ def heave_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str,
     uncoupled = next(
         v["case"] for t in paper["tables"] for v in t["variants"] if v["case"] != name and t["id"] == "table5"
     )
-    rows = []
+    rows: list[dict[str, Any]] = []
 
     def add(label: str, result: Result | SpardynError, from_design: bool = False) -> None:
         if isinstance(result, SpardynError):
@@ -247,6 +247,8 @@ def heave_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str,
     # The most the mooring can do: the change of the lines' total vertical pull at the paper's
     # surge maximum (lines along the surge axis see -x and +x; the two across it, second order).
     paper_surge = variant_surge(paper, name)
+    if paper_surge is None:
+        raise InputError(f"the paper's data give no variant of case {name}")
     paper_heave = next(v["heave"] for t in paper["tables"] for v in t["variants"] if v["case"] == name)
     paper_uncoupled = next(v["heave"] for t in paper["tables"] for v in t["variants"] if v["case"] == uncoupled)
     curve = _native.mooring_curve(case.native(), np.array([-abs(paper_surge), 0.0, abs(paper_surge)]))
@@ -317,7 +319,7 @@ def drag_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str, 
     """``drag``: the Table 8 pair (Cd and Cd = 0), abrupt and ramped."""
     table = next(t for t in paper["tables"] if t["id"] == "table8")
     (base, without) = (v["case"] for v in table["variants"])
-    rows = []
+    rows: list[dict[str, Any]] = []
     for name in (base, without):
         case = runs.case(name)
         abrupt, ramped = runs.get(name, ABRUPT), runs.get(name)

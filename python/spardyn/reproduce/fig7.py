@@ -40,6 +40,14 @@ def _crossover(excursion: np.ndarray, first: np.ndarray, second: np.ndarray) -> 
     return None
 
 
+def _inextensible(case: Case) -> Case:
+    """The case with its lines :data:`INEXTENSIBLE_FACTOR` times stiffer: the core's stand-in for
+    an inextensible line."""
+    return case.with_overrides(
+        {"mooring.youngs_modulus": float(case.get("mooring.youngs_modulus")) * INEXTENSIBLE_FACTOR}
+    )
+
+
 def _fig7_readings(paper: Mapping[str, Any], force: float, excursion: float, key: str) -> float | None:
     for reading in paper.get("fig7", {}).get("readings", []):
         if reading.get("initial_horizontal_force") == force and reading.get("excursion") == excursion:
@@ -53,12 +61,9 @@ def fig7(paper: Mapping[str, Any], runs: Runs) -> tuple[list[dict[str, Any]], di
     cases = [runs.case(name) for name in TABLE3_CASES.values()]
     curves = {h0_label(case): _native.mooring_curve(case.native(), FIG7_EXCURSIONS.copy()) for case in cases}
     slack = [x for x in FIG7_SAMPLES if x < 0.0]
-    demo_rows = []
+    demo_rows: list[dict[str, Any]] = []
     for case, (label, curve) in zip(cases, curves.items(), strict=True):
-        stiff = case.with_overrides(
-            {"mooring.youngs_modulus": float(case.get("mooring.youngs_modulus")) * INEXTENSIBLE_FACTOR}
-        )
-        core_stiff = _native.mooring_curve(stiff.native(), np.asarray(slack, dtype=float))
+        core_stiff = _native.mooring_curve(_inextensible(case).native(), np.asarray(slack, dtype=float))
         independent = inextensible_curve(case, slack)
         for i, x in enumerate(slack):
             elastic = float(np.interp(x, curve["excursion_m"], curve["horizontal_force_N"]))
@@ -131,25 +136,19 @@ def fig7(paper: Mapping[str, Any], runs: Runs) -> tuple[list[dict[str, Any]], di
 def _crossover_demonstration(cases: Sequence[Case], exact: float | None, paper_value: float | None) -> dict[str, Any]:
     """Where the two H0 curves cross, with the exact elastic, the paper's approximate and an
     inextensible line."""
-    variants = {
+    variants: dict[str, dict[str, Any] | None] = {
         "exact elastic catenary (default)": {},
         "the paper's approximate stretch (eqs. 8-9)": {"mooring.stretch": "paper"},
         f"inextensible (EA x {INEXTENSIBLE_FACTOR:g})": None,
     }
-    rows = []
+    rows: list[dict[str, Any]] = []
     for label, overrides in variants.items():
         if label.startswith("exact"):
             value = exact
         else:
             forces = []
             for case in cases:
-                changed = (
-                    case.with_overrides(overrides)
-                    if overrides is not None
-                    else case.with_overrides(
-                        {"mooring.youngs_modulus": float(case.get("mooring.youngs_modulus")) * INEXTENSIBLE_FACTOR}
-                    )
-                )
+                changed = case.with_overrides(overrides) if overrides is not None else _inextensible(case)
                 forces.append(_native.mooring_curve(changed.native(), FIG7_EXCURSIONS.copy())["horizontal_force_N"])
             value = _crossover(FIG7_EXCURSIONS, forces[0], forces[1])
         rows.append({"line_model": label, "crossover_excursion_m": value})

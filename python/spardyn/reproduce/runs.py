@@ -13,6 +13,7 @@ import json
 import os
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -23,6 +24,7 @@ from spardyn.simulation import Result, simulate
 
 __all__ = ["ABRUPT", "DESIGN_START", "QUICK", "Runs"]
 
+NO_OVERRIDES: Mapping[str, Any] = MappingProxyType({})
 ABRUPT = {"simulation.start": "abrupt"}
 DESIGN_START = {"simulation.start": "abrupt", "simulation.initial_position": "design"}
 QUICK = {
@@ -49,11 +51,11 @@ class Runs:
     planned: list[tuple[str, dict[str, Any]]] = field(default_factory=list)
     unplanned: int = 0
 
-    def case(self, name: str, overrides: Mapping[str, Any] = ()) -> Case:
+    def case(self, name: str, overrides: Mapping[str, Any] = NO_OVERRIDES) -> Case:
         base = load_case(name, list(self.user_overrides))
         return base.with_overrides({**(QUICK if self.quick else {}), **dict(overrides)})
 
-    def want(self, name: str, overrides: Mapping[str, Any] = ()) -> None:
+    def want(self, name: str, overrides: Mapping[str, Any] = NO_OVERRIDES) -> None:
         overrides = dict(overrides)
         if all(run_key(name, overrides) != run_key(*known) for known in self.planned):
             self.planned.append((name, overrides))
@@ -79,7 +81,7 @@ class Runs:
                     future.cancel()
                 raise
 
-    def attempt(self, name: str, overrides: Mapping[str, Any] = ()) -> Result | SpardynError:
+    def attempt(self, name: str, overrides: Mapping[str, Any] = NO_OVERRIDES) -> Result | SpardynError:
         """The run's result, or the error it failed with (run now if it was not planned)."""
         key = run_key(name, dict(overrides))
         if key not in self.results:
@@ -90,7 +92,7 @@ class Runs:
                 self.results[key] = error
         return self.results[key]
 
-    def get(self, name: str, overrides: Mapping[str, Any] = ()) -> Result:
+    def get(self, name: str, overrides: Mapping[str, Any] = NO_OVERRIDES) -> Result:
         """The run's result; re-raises the error it failed with."""
         result = self.attempt(name, overrides)
         if isinstance(result, SpardynError):
