@@ -364,3 +364,18 @@ def test_solid_cylinder_inertia_written_out_repeats_the_core() -> None:
     shell = case.with_overrides({"spar.inertia": reproduce.cylinder_inertia(case, "shell")})
     assert periods(shell)["diagonal"]["pitch"] > periods(case)["diagonal"]["pitch"]
     assert periods(shell)["diagonal"]["yaw"] > periods(case)["diagonal"]["yaw"]
+
+
+def test_a_set_key_wins_over_the_quick_settings() -> None:
+    # --quick shortens the record (time step 0.1 s, 600 s); a key the user sets keeps the user's
+    # value, the other quick settings still apply.
+    runs = reproduction.Runs(quick=True, user_overrides=("simulation.time_step=0.02", "waves.height=6"))
+    case = runs.case("paper-A")
+    assert float(case.get("simulation.time_step")) == 0.02
+    assert float(case.get("simulation.duration")) == 600.0
+    assert float(case.get("waves.height")) == 6.0
+    # A study's own override still comes last.
+    assert float(runs.case("paper-A", {"simulation.time_step": 0.1}).get("simulation.time_step")) == 0.1
+    # Without --quick nothing is shortened.
+    full = reproduction.Runs(user_overrides=("simulation.time_step=0.02",)).case("paper-A")
+    assert float(full.get("simulation.duration")) == 3600.0

@@ -3,7 +3,8 @@ parallel (the core releases the GIL), then looked up by (case, overrides); and t
 measurements the studies take on them.
 
 A run's case is built the same way for every study: the user's ``--set`` overrides first, then
-the quick settings (``--quick``), then the study's own overrides.
+the quick settings (``--quick``) of the keys ``--set`` leaves alone (the user's value wins), then
+the study's own overrides.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from spardyn.cases import Case, load_case
+from spardyn.cases import Case, load_case, parse_override
 from spardyn.errors import SpardynError
 from spardyn.simulation import Result, simulate
 
@@ -43,7 +44,7 @@ def run_key(name: str, overrides: Mapping[str, Any]) -> str:
 @dataclass
 class Runs:
     """The runs of one reproduction. ``case(name, overrides)`` builds a case the way every study
-    does (``--set`` first, then the quick settings, then the study's overrides)."""
+    does (``--set`` first, then the quick settings it leaves, then the study's overrides)."""
 
     quick: bool = False
     user_overrides: tuple[str, ...] = ()
@@ -53,7 +54,14 @@ class Runs:
 
     def case(self, name: str, overrides: Mapping[str, Any] = NO_OVERRIDES) -> Case:
         base = load_case(name, list(self.user_overrides))
-        return base.with_overrides({**(QUICK if self.quick else {}), **dict(overrides)})
+        return base.with_overrides({**self.quick_settings(), **dict(overrides)})
+
+    def quick_settings(self) -> dict[str, Any]:
+        """The settings of ``--quick`` (none without it), less the keys the user's ``--set`` gives."""
+        if not self.quick:
+            return {}
+        given = {parse_override(text)[0] for text in self.user_overrides}
+        return {key: value for key, value in QUICK.items() if key not in given}
 
     def want(self, name: str, overrides: Mapping[str, Any] = NO_OVERRIDES) -> None:
         overrides = dict(overrides)
