@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import copy
 import csv
+import importlib
 import itertools
 import json
 import math
@@ -379,3 +380,84 @@ def test_a_set_key_wins_over_the_quick_settings() -> None:
     # Without --quick nothing is shortened.
     full = reproduction.Runs(user_overrides=("simulation.time_step=0.02",)).case("paper-A")
     assert float(full.get("simulation.duration")) == 3600.0
+
+
+# --- verdicts are chosen from the numbers ------------------------------------------------------
+
+
+def test_the_verdict_tests_and_their_thresholds() -> None:
+    from spardyn.reproduce import verdicts
+
+    assert verdicts.agrees(10.9, 10.0) and not verdicts.agrees(11.1, 10.0)  # 10 %
+    assert verdicts.agrees(-10.9, -10.0) and not verdicts.agrees(float("nan"), 1.0)
+    assert verdicts.agrees(100.9, 100.0, verdicts.SAME_PERCENT) and not verdicts.agrees(101.1, 100.0, 1.0)
+    assert verdicts.closer(12.0, 10.74, 10.87) and not verdicts.closer(12.0, 10.87, 10.74)
+    assert verdicts.same_sign(-1.0, -3.0) and not verdicts.same_sign(-1.0, 6.13)
+    assert verdicts.between(0.0385, 0.0126, 0.06) and not verdicts.between(0.07, 0.0126, 0.06)
+    text = verdicts.thresholds_markdown()
+    assert "10 %" in text and "1 %" in text and "50 %" in text
+
+
+def test_findings_follow_the_numbers_they_quote() -> None:
+    # The modules (the package's names fig7 and table3 are the studies' functions).
+    demonstrations, fig7, table3 = (
+        importlib.import_module(f"spardyn.reproduce.{name}") for name in ("demonstrations", "fig7", "table3")
+    )
+
+    damping = {"steady_change": 1.8, "abrupt_change": 18.6, "window_change": 147.0}
+    assert "is the main damping" in demonstrations._drag_finding(damping, -24.47)
+    weaker = demonstrations._drag_finding({**damping, "window_change": 40.0}, -24.47)
+    assert "not mainly" in weaker and "is the main damping" not in weaker
+    assert "ours does too" in demonstrations._drag_finding({**damping, "abrupt_change": -5.0}, -24.47)
+    assert "which the paper does not report" in demonstrations._drag_finding(damping, 3.0)
+    # The paper's stretch moves the crossover toward 12 m (10.74 -> 10.87 m), or away from it.
+    assert "toward its value" in fig7._crossover_verdict(10.74, 10.87, 12.0)
+    assert "away from its value" in fig7._crossover_verdict(10.87, 10.74, 12.0)
+    assert "beyond what" in fig7._crossover_verdict(10.74, 8.0, 12.0)
+    case = {"at_mean": 214.08, "t0": 214.16, "at_paper": 374.85, "paper_surge": 392.23, "lateral": 39.90}
+    assert table3._verdicts({**case, "paper_heave": 39.79}) == {
+        "is_t0": "is",
+        "mean": "no change from t = 0",
+        "is_paper": "is",
+        "are_paper": "are",
+        "is_lateral": "is",
+    }
+    moved = table3._verdicts({**case, "at_mean": 230.0, "at_paper": 300.0, "paper_heave": 30.0})
+    assert moved["is_t0"] == moved["is_paper"] == moved["is_lateral"] == "is not"
+    assert moved["mean"] == "+7.4 % from t = 0"
+
+
+def test_the_choices_prose_is_filled_from_the_run() -> None:
+    choices = importlib.import_module("spardyn.reproduce.choices")  # the module, not the function
+
+    (strips,) = [choice for choice in reproduce.CHOICES if choice.id == "strip_count"]
+    figures = {"effect_1": "EFFECT", "converged_1": "CONVERGED"}
+    shipped = choices.fill(strips.reason, figures, load_case("paper-A"), "strip_count")
+    assert "on 22 intervals; 80 EFFECT: the integration is CONVERGED." in shipped
+    changed = choices.fill(strips.reason, figures, load_case("paper-A", ["hydrodynamics.strip_count=30"]), "x")
+    assert "on 30 intervals" in changed
+    with pytest.raises(InputError, match=r"strip_count: \{effect_1\} is not a figure"):
+        choices.fill(strips.reason, {}, load_case("paper-A"), "strip_count")
+    with pytest.raises(InputError, match=r"\{spar.nothing\} is not a case key"):
+        choices.fill("{spar.nothing}", {}, load_case("paper-A"), "x")
+    assert choices.number_text(2.0e11, ".1e") == "2.0e11" and choices.number_text(3.8e-7, ".1e") == "3.8e-7"
+    # Computed readings: f times the value (after --set), and the fairleads at a given height.
+    runs = reproduction.Runs(user_overrides=("simulation.time_step=0.04",))
+    assert choices._choice_overrides({"simulation.time_step": {"times": 0.5}}, runs) == {"simulation.time_step": 0.02}
+    moved = choices._choice_overrides({"mooring.fairlead_above_cg": {"fairlead_height": 808.8}}, runs)
+    # Table 2's geometry: 914.4 - (198.14 - 92.4 - 0.2) = 808.86 m; 6 cm lower is 0.14 m above the CG.
+    assert moved["mooring.fairlead_above_cg"] == pytest.approx(0.14, abs=1e-9)
+    with pytest.raises(InputError, match="not a computed override"):
+        choices._choice_overrides({"waves.height": {"plus": 1.0}}, runs)
+
+
+def test_the_report_states_no_figure_the_run_did_not_compute(report: dict[str, Any]) -> None:
+    # The choices' reasons are filled: no placeholder is left, and the readings computed from the
+    # case (half the modulus, half the time step) are halves of the run's values.
+    for entry in report["choices"]:
+        assert "{" not in entry["reason"] and "}" not in entry["reason"], entry["id"]
+    (modulus,) = [entry for entry in report["choices"] if entry["id"] == "youngs_modulus"]
+    assert modulus["rows"][1]["reading"] == "half: 1.0e11 Pa"
+    (tangent,) = [entry for entry in report["choices"] if entry["id"] == "tangent_interval"]
+    # Quick mode: dt = 0.1 s, a0 = 4 / dt^2 = 400.
+    assert "a0 M (400 times the mass at dt = 0.1 s" in tangent["reason"]

@@ -41,7 +41,10 @@ The modules, by concern:
 - :mod:`~spardyn.reproduce.fig7`, :mod:`~spardyn.reproduce.table3`,
   :mod:`~spardyn.reproduce.tables` (Tables 4-8): the studies;
 - :mod:`~spardyn.reproduce.demonstrations`: the runs behind Tables 4-8's notes;
-- :mod:`~spardyn.reproduce.choices`: the model choices where the paper is silent, measured;
+- :mod:`~spardyn.reproduce.choices`: the model choices where the paper is silent, measured (the
+  figures of their prose filled in from the run);
+- :mod:`~spardyn.reproduce.verdicts`: the tests that choose every verdict sentence, and their
+  thresholds (stated on the page);
 - :mod:`~spardyn.reproduce.independent`: deliberately independent cross-checks of the core;
 - :mod:`~spardyn.reproduce.report`, :mod:`~spardyn.reproduce.validation`,
   :mod:`~spardyn.reproduce.figures`: the renderings (terminal, Markdown, CSV, validation notes,

@@ -17,13 +17,15 @@ import numpy as np
 from spardyn import _native
 from spardyn.errors import InputError, SpardynError
 from spardyn.reproduce.independent import waterplane_stiffness
-from spardyn.reproduce.paper import TABLE3_CASES, percent_change, variant_cases, variant_surge
+from spardyn.reproduce.paper import NO_TREND_PERCENT, TABLE3_CASES, TOLERANCE_PERCENT, percent_change, variant_cases, variant_surge
 from spardyn.reproduce.runs import ABRUPT, DESIGN_START, Runs, largest_excursion, response_series, wave_period
+from spardyn.reproduce.verdicts import MODEST_PERCENT, SAME_PERCENT, agrees, same_sign
 from spardyn.simulation import Result, periods
 
 __all__ = [
     "DAMPING_RATIOS",
     "RAMPS",
+    "drag_damps",
     "drag_demonstration",
     "estimate_demonstration",
     "heave_demonstration",
@@ -35,6 +37,13 @@ __all__ = [
 RAMPS = (12.5, 50.0, 100.0, 200.0)
 # Structural damping ratios of the start-up study, besides the cases' 5 % and 3 %.
 DAMPING_RATIOS = (0.01, 0.10, 0.20)
+# The tests of the start-up hypothesis: the abrupt-start maximum is more than STARTUP_RATIO times
+# the steady amplitude, the free-mode estimate is within STARTUP_ESTIMATE_PERCENT % of it, and it
+# comes within STARTUP_PHASE_MARGIN (of the surge period) of a quarter period, as the first swing
+# of a free oscillation started by a velocity does.
+STARTUP_RATIO = 10.0
+STARTUP_ESTIMATE_PERCENT = 25.0
+STARTUP_PHASE_MARGIN = 0.1
 
 
 def startup_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str, Any], dict[str, float]]:
@@ -114,10 +123,34 @@ def startup_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[st
         "high_damping_peak": damping[-1]["record_peak_m"],
     }
     paper_surge = variant_surge(paper, name)
-    verified = (
-        facts["ratio"] > 10.0 and abs(estimate / abs(peak) - 1.0) < 0.25 and abs(when / eigen["surge"] - 0.25) < 0.1
+    tests = (
+        f"more than {STARTUP_RATIO:g} times the steady amplitude, the free-mode estimate within "
+        f"{STARTUP_ESTIMATE_PERCENT:g} % of it and its time within {STARTUP_PHASE_MARGIN:g} of a quarter surge period"
     )
-    verdict = "verified" if verified else "not verified"
+    verified = (
+        facts["ratio"] > STARTUP_RATIO
+        and agrees(estimate, abs(peak), STARTUP_ESTIMATE_PERCENT)
+        and abs(when / eigen["surge"] - 0.25) < STARTUP_PHASE_MARGIN
+    )
+    spread = abs(facts["high_damping_peak"] - facts["low_damping_peak"]) / abs(peak) * 100.0
+    trim = (
+        f"trims the first swing only modestly ({spread:.0f} % of it)"
+        if spread < MODEST_PERCENT
+        else f"changes the first swing markedly ({spread:.0f} % of it)"
+    )
+    short_sign = (
+        "of the other sign: the size and the sign"
+        if not same_sign(facts["short_ramp_peak"], peak)
+        else "of the same sign: the size"
+    )
+    removed = abs(rows[1]["record_peak_m"]) < 2.0 * amplitude
+    first = facts["first_period_peak"]
+    first_text = (
+        f"our abrupt-start surge reaches {first:+.2f} m, the paper's maximum within {TOLERANCE_PERCENT:g} %"
+        if paper_surge is not None and agrees(abs(first), abs(paper_surge))
+        else f"our abrupt-start surge only reaches {first:+.2f} m: the paper's maxima are not first-period values "
+        "of our model"
+    )
     demo = {
         "title": "Surge maxima: the slow surge mode's start-up swing (abrupt start)",
         "question": (
@@ -128,19 +161,21 @@ def startup_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[st
         "ramps": ramps,
         "damping": damping,
         "finding": (
-            f"Hypothesis {verdict}. With the abrupt start the surge swings to {peak:+.2f} m at t = {when:.1f} s "
+            f"Hypothesis {'verified' if verified else 'not verified'} (its tests: the abrupt-start maximum "
+            f"{tests}). With the abrupt start the surge swings to {peak:+.2f} m at t = {when:.1f} s "
             f"(the paper: {paper_surge:+.3f} m), {facts['ratio']:.0f} times the true steady-state amplitude "
             f"({amplitude:.3f} m about a mean of {facts['mean']:+.3f} m, ramped start), and the swing peaks at "
             f"{when / eigen['surge']:.2f} of the surge period ({eigen['surge']:.1f} s with added mass), as a free "
             f"oscillation started by a velocity does. Its size is that of the free mode the start leaves: the "
             f"wave-frequency velocity the platform should have at t = 0, amplitude x 2 pi / T, over the surge mode's "
-            f"frequency, gives {estimate:.2f} m. Structural damping trims the first swing only modestly: 1 % to 20 % "
-            f"damping gives {facts['low_damping_peak']:+.2f} to {facts['high_damping_peak']:+.2f} m. A ramp removes "
-            f"it ({rows[1]['record_peak_m']:+.3f} m over the whole record with the {ramp:g} s ramp); a "
-            f"{facts['short_ramp']:g} s ramp leaves {facts['short_ramp_peak']:+.2f} m, of the other sign: the size "
-            "and the sign of such a 'maximum' are set by how the wave is switched on, not by the sea state. Within "
-            f"the first wave period ({period:g} s, the span of the paper's Figs. 8-18) our abrupt-start surge only "
-            f"reaches {facts['first_period_peak']:+.2f} m: the paper's maxima are not first-period values of our model."
+            f"frequency, gives {estimate:.2f} m. Structural damping {trim}: {100 * damping[0]['damping_ratio']:g} % "
+            f"to {100 * damping[-1]['damping_ratio']:g} % damping gives {facts['low_damping_peak']:+.2f} to "
+            f"{facts['high_damping_peak']:+.2f} m. A ramp "
+            f"{'removes' if removed else 'does not remove'} it ({rows[1]['record_peak_m']:+.3f} m over the whole "
+            f"record with the {ramp:g} s ramp, {'within' if removed else 'beyond'} twice the steady amplitude); a "
+            f"{facts['short_ramp']:g} s ramp leaves {facts['short_ramp_peak']:+.2f} m, {short_sign} of such a "
+            "'maximum' are set by how the wave is switched on, not by the sea state. Within "
+            f"the first wave period ({period:g} s, the span of the paper's Figs. 8-18) {first_text}."
         ),
     }
     return demo, facts
@@ -295,24 +330,60 @@ def heave_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str,
                 full.summary["heave"]["mean"],
             ],
         },
-        "finding": (
-            f"Not explained. Our heave is small: {facts['steady_amplitude']:.4f} m amplitude about a mean of "
-            f"{facts['steady_mean']:+.4f} m in the steady state (that mean is second order in the wave: half the "
-            f"wave height gives {mean_ratio:.3f} of it), {facts['abrupt_peak']:+.3f} m at most with the abrupt start, "
-            f"and about the same with the uncoupled stiffness ({facts['uncoupled_peak']:+.3f} m). The paper's uncoupled "
-            f"maximum ({paper_uncoupled:+.4f} m) is {abs(paper_uncoupled) / facts['steady_amplitude']:.1f} times our "
-            f"steady heave amplitude, so it is not our keel-pressure response either. No tested reading gives {paper_heave:+.3f} m: "
-            f"starting from the design position, where weight and mooring pull exceed the buoyancy and the spar sinks "
-            f"{-facts['sink']:.2f} m to its equilibrium, swings to {facts['design_peak']:+.2f} m from the design "
-            f"position ({facts['design_first']:+.2f} m within the first wave period); the lateral added mass in heave "
-            f"gives {facts['lateral_peak']:+.3f} m, the paper's spring mooring {facts['paper_model_peak']:+.3f} m. The "
-            f"mooring cannot supply it: {abs(paper_heave):.3f} m of sink needs {facts['needed_MN']:.1f} MN more "
-            f"downward pull (waterplane stiffness {stiffness / 1e6:.2f} MN/m), while at the paper's surge maximum "
-            f"the lines' total vertical pull changes by {facts['mooring_change_kN']:+.0f} kN (a heave of "
-            f"{facts['mooring_heave']:+.4f} m) and is only {facts['total_pull_MN']:.2f} MN at rest."
-        ),
+        "finding": _heave_finding(facts, paper_heave, paper_uncoupled, stiffness, mean_ratio, rows),
     }
     return demo, facts
+
+
+def _heave_finding(
+    facts: Mapping[str, float],
+    paper_heave: float,
+    paper_uncoupled: float,
+    stiffness: float,
+    mean_ratio: float,
+    rows: list[dict[str, Any]],
+) -> str:
+    """The heave demonstration's finding, its verdicts chosen from the numbers."""
+    readings = [row for row in rows[1:] if "record_peak_m" in row]
+    explaining = [row["run"] for row in readings if agrees(row["record_peak_m"], paper_heave)]
+    verdict = (
+        f"Explained by {'; '.join(explaining)} (within {TOLERANCE_PERCENT:g} % of the paper's {paper_heave:+.3f} m)."
+        if explaining
+        else f"Not explained: no tested reading comes within {TOLERANCE_PERCENT:g} % of the paper's {paper_heave:+.3f} m."
+    )
+    size = (
+        "small (under a tenth of the paper's maximum)"
+        if facts["steady_amplitude"] < abs(paper_heave) / 10.0
+        else "not small (a tenth of the paper's maximum or more)"
+    )
+    uncoupled = (
+        f"the same within {TOLERANCE_PERCENT:g} %"
+        if agrees(facts["uncoupled_peak"], facts["abrupt_peak"])
+        else f"{percent_change(facts['abrupt_peak'], facts['uncoupled_peak']):+.0f} % from it"
+    )
+    order = "second" if agrees(mean_ratio, 0.25) else "not second"
+    ratio = abs(paper_uncoupled) / facts["steady_amplitude"]
+    keel = (
+        "so it is not our keel-pressure response either"
+        if not agrees(ratio, 1.0)
+        else f"as our keel-pressure response is (within {TOLERANCE_PERCENT:g} %)"
+    )
+    supplies = abs(facts["mooring_change_kN"]) * 1e3 >= facts["needed_MN"] * 1e6
+    return (
+        f"{verdict} Our heave is {size}: {facts['steady_amplitude']:.4f} m amplitude "
+        f"about a mean of {facts['steady_mean']:+.4f} m in the steady state (that mean is {order} order in the wave: "
+        f"half the wave height gives {mean_ratio:.3f} of it, a quarter being second order), {facts['abrupt_peak']:+.3f} m at most with the abrupt "
+        f"start, and {uncoupled} with the uncoupled stiffness ({facts['uncoupled_peak']:+.3f} m). The paper's uncoupled "
+        f"maximum ({paper_uncoupled:+.4f} m) is {ratio:.1f} times our steady heave amplitude, {keel}. Starting from "
+        f"the design position, where weight and mooring pull exceed the buoyancy and the spar sinks "
+        f"{-facts['sink']:.2f} m to its equilibrium, swings to {facts['design_peak']:+.2f} m from the design "
+        f"position ({facts['design_first']:+.2f} m within the first wave period); the lateral added mass in heave "
+        f"gives {facts['lateral_peak']:+.3f} m, the paper's spring mooring {facts['paper_model_peak']:+.3f} m. The "
+        f"mooring {'could' if supplies else 'cannot'} supply it: {abs(paper_heave):.3f} m of sink needs "
+        f"{facts['needed_MN']:.1f} MN more downward pull (waterplane stiffness {stiffness / 1e6:.2f} MN/m), while at "
+        f"the paper's surge maximum the lines' total vertical pull changes by {facts['mooring_change_kN']:+.0f} kN (a "
+        f"heave of {facts['mooring_heave']:+.4f} m) and is {facts['total_pull_MN']:.2f} MN at rest."
+    )
 
 
 def drag_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str, Any], dict[str, float]]:
@@ -346,12 +417,40 @@ def drag_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str, 
         "title": "Drag: excitation or damping?",
         "question": "Why does Cd = 0 raise our surge maximum when the paper's falls?",
         "rows": rows,
-        "finding": (
-            f"Removing drag changes the true steady-state surge amplitude by {facts['steady_change']:+.1f} % (drag is a "
-            f"small part of the wave force on a 40 m cylinder) but the abrupt-start swing by {facts['abrupt_change']:+.1f} % "
-            f"and the amplitude left in the abrupt run's output window by {facts['window_change']:+.0f} %: drag on the "
-            "hull's own velocity (relative-velocity Morison, eq. 30) is the main damping of the slow surge mode. A model in "
-            "which drag only adds force would lose surge without it, as the paper reports; ours loses damping."
-        ),
+        "finding": _drag_finding(facts, float(table["percent"]["surge"])),
     }
     return demo, facts
+
+
+def drag_damps(facts: Mapping[str, float]) -> bool:
+    """Whether drag is the slow surge mode's main damping: without it the free surge left in the
+    abrupt run's output window more than doubles (structural damping alone leaves it)."""
+    return facts["window_change"] > 100.0
+
+
+def _drag_finding(facts: Mapping[str, float], paper_change: float) -> str:
+    """The drag demonstration's finding, its verdicts chosen from the numbers."""
+    small = abs(facts["steady_change"]) < TOLERANCE_PERCENT
+    if drag_damps(facts):
+        role = "is the main damping of the slow surge mode (without it the free surge left in the window more than doubles)"
+    elif facts["window_change"] > NO_TREND_PERCENT:
+        role = "damps the slow surge mode, though not mainly (without it the free surge left in the window grows, but less than double)"
+    else:
+        role = "does not damp the slow surge mode (without it the free surge left in the window does not grow)"
+    ours_loses = facts["abrupt_change"] < -NO_TREND_PERCENT
+    contrast = (
+        "A model in which drag only adds force would lose surge without it, "
+        + ("as the paper reports" if paper_change < -NO_TREND_PERCENT else "which the paper does not report")
+        + ("; ours does too." if ours_loses else "; ours loses damping.")
+    )
+    return (
+        f"Removing drag changes the true steady-state surge amplitude by {facts['steady_change']:+.1f} % "
+        + (
+            f"(under {TOLERANCE_PERCENT:g} %: drag is a small part of the wave force on the hull) "
+            if small
+            else f"(at least {TOLERANCE_PERCENT:g} %: drag is a sizeable part of the wave force on the hull) "
+        )
+        + f"but the abrupt-start swing by {facts['abrupt_change']:+.1f} % and the amplitude left in the abrupt run's "
+        f"output window by {facts['window_change']:+.0f} %: drag on the hull's own velocity (relative-velocity "
+        f"Morison, eq. 30) {role}. {contrast}"
+    )

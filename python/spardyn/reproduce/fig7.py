@@ -14,6 +14,7 @@ from spardyn.cases import Case
 from spardyn.reproduce.independent import inextensible_curve
 from spardyn.reproduce.paper import TABLE3_CASES, table_row
 from spardyn.reproduce.runs import Runs
+from spardyn.reproduce.verdicts import MODEST_PERCENT, SAME_PERCENT, closer
 
 __all__ = ["FIG7_EXCURSIONS", "FIG7_SAMPLES", "INEXTENSIBLE_FACTOR", "fig7"]
 
@@ -89,10 +90,11 @@ def fig7(paper: Mapping[str, Any], runs: Runs) -> tuple[list[dict[str, Any]], di
         "rows": demo_rows,
         "finding": (
             f"The core with the line made {INEXTENSIBLE_FACTOR:g} times stiffer and an independent "
-            f"inextensible catenary written for this check (paper eqs. 1-7 and section 6 only) agree to "
-            f"{agreement:.1g} %; elasticity changes the slack branch by at most {elasticity:.1f} %. The slack "
-            "branch is set by the line's geometry and weight (Table 1): its force falls as the clump settles "
-            "on the seabed; the elasticity only modifies it."
+            f"inextensible catenary written for this check (paper eqs. 1-7 and section 6 only) "
+            f"{'agree' if agreement < SAME_PERCENT else 'disagree'} ({agreement:.1g} % apart); elasticity changes "
+            f"the slack branch by at most {elasticity:.1f} %. The slack branch is set by the line's geometry and "
+            "weight (Table 1): its force falls as the clump settles on the seabed; the elasticity "
+            + ("only modifies it." if elasticity < MODEST_PERCENT else "changes it markedly.")
         ),
     }
     rows = []
@@ -160,12 +162,26 @@ def _crossover_demonstration(cases: Sequence[Case], exact: float | None, paper_v
         "finding": (
             f"The crossover is set by the lines' elasticity: {rigid:.2f} m for an inextensible line, "
             f"{exact_value:.2f} m for the exact elastic catenary and {paper_stretch:.2f} m with the paper's own "
-            "approximate stretch. The paper's stretch moves ours toward its value"
-            + (
-                f"; the remaining {paper_value - paper_stretch:.1f} m is within what a statement in words "
-                f"('beyond {paper_value:g} m'), read off a plotted curve, resolves."
-                if paper_value is not None and paper_stretch is not None
-                else "."
-            )
+            f"approximate stretch.{_crossover_verdict(exact_value, paper_stretch, paper_value)}"
         ),
     }
+
+
+# The resolution of the paper's crossover, a statement in words ("beyond 12 m") read off a plotted
+# curve: whole metres, so a gap under this (m) is within what it resolves.
+CROSSOVER_RESOLUTION = 2.0
+
+
+def _crossover_verdict(exact: float | None, paper_stretch: float | None, paper_value: float | None) -> str:
+    """Whether the paper's stretch moves our crossover toward the paper's, and whether what remains
+    is within the resolution of a statement in words."""
+    if paper_value is None or exact is None or paper_stretch is None:
+        return ""
+    direction = "toward" if closer(paper_value, exact, paper_stretch) else "away from"
+    remaining = paper_value - paper_stretch
+    resolved = "within" if abs(remaining) < CROSSOVER_RESOLUTION else "beyond"
+    return (
+        f" The paper's stretch moves ours {direction} its value; the remaining {remaining:.1f} m is {resolved} what "
+        f"a statement in words ('beyond {paper_value:g} m'), read off a plotted curve, resolves (taken as "
+        f"{CROSSOVER_RESOLUTION:g} m)."
+    )

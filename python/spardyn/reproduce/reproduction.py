@@ -114,7 +114,7 @@ def reproduce(
         "fig7": fig7_rows,
     }
     report["demonstrations"] = demonstrations
-    report["choices"] = choices(runs)
+    report["choices"] = choices(runs, paper)
     report["settings"] = {
         "quick": quick,
         "overrides": list(overrides),

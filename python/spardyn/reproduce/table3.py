@@ -13,8 +13,9 @@ from spardyn.cases import Case
 from spardyn.dofs import DOFS
 from spardyn.errors import InputError
 from spardyn.reproduce.fig7 import h0_label
-from spardyn.reproduce.paper import TABLE3_CASES, table_row, variant_surge
+from spardyn.reproduce.paper import TABLE3_CASES, TOLERANCE_PERCENT, table_row, variant_surge
 from spardyn.reproduce.runs import ABRUPT, Runs, pose_at_peak
+from spardyn.reproduce.verdicts import SAME_PERCENT, agrees
 from spardyn.simulation import periods
 
 __all__ = ["table3"]
@@ -85,7 +86,11 @@ def table3(paper: Mapping[str, Any], runs: Runs) -> tuple[list[dict[str, Any]], 
             "at_mean": at_mean["diagonal"]["surge"],
             "lateral": added["lateral"],
             "keel_disk": added["keel_disk"],
+            "t0": initial["diagonal"]["surge"],
+            "paper_surge": float(paper["table3"]["steady"][label]["surge"]),
+            "paper_heave": float(paper["table3"]["steady"][label]["heave"]),
         }
+        verdict = _verdicts(steady[label])
         variant0 = f"t = 0, case {label} ({h0_label(case)})"
         variant1 = f"steady state, case {label} ({h0_label(case)})"
         for dof in DOFS:
@@ -111,13 +116,14 @@ def table3(paper: Mapping[str, Any], runs: Runs) -> tuple[list[dict[str, Any]], 
             if dof == "surge":
                 note += (
                     f"; about the paper's own maximum ({paper_surge:+.3f} m): {steady[label]['at_paper']:.2f} s; "
-                    f"about the true steady-state mean (ramped start): {steady[label]['at_mean']:.2f} s, no change "
-                    "from t = 0: the paper's steady-state surge period is the tangent stiffness at its start-up swing"
+                    f"about the true steady-state mean (ramped start): {steady[label]['at_mean']:.2f} s, "
+                    f"{verdict['mean']}: the paper's steady-state surge period {verdict['is_paper']} the tangent "
+                    "stiffness at its start-up swing"
                 )
                 demos = ["steady_periods"]
             if dof == "heave":
                 note += (
-                    f"; the paper's value is the period with the lateral added mass applied in heave "
+                    f"; the paper's value {verdict['is_lateral']} the period with the lateral added mass applied in heave "
                     f"(heave_added_mass = lateral: {steady[label]['lateral']:.2f} s; our keel-disk added mass gives "
                     f"{steady[label]['keel_disk']:.2f} s). The lateral added mass (Cm - 1) rho pi D^2/4 per length is "
                     "the fluid entrained by motion across the axis; axial motion entrains only the fluid at the keel, so "
@@ -136,19 +142,44 @@ def table3(paper: Mapping[str, Any], runs: Runs) -> tuple[list[dict[str, Any]], 
                 )
             )
     a, b = steady["A"], steady["B"]
+    both = _verdicts(a, b)
     demo = {
         "title": "Table 3 'steady state': periods about which pose, and with which heave added mass",
         "question": "What do the paper's steady-state surge and heave periods correspond to?",
         "rows": demo_rows,
         "heave_rows": heave_rows,
         "finding": (
-            "The surge period about the true steady-state mean is the t = 0 period (A "
-            f"{a['at_mean']:.2f} s, B {b['at_mean']:.2f} s): the wave-frequency motion leaves the mooring's "
-            "tangent stiffness unchanged. The paper's steady-state surge periods are those of the tangent "
-            f"stiffness about its own surge maxima (ours about them: A {a['at_paper']:.2f} s, B {b['at_paper']:.2f} s), "
-            "i.e. about the start-up swing, where both lines along the surge axis are softer (the one moved toward its "
-            "anchor slackens, the one moved away has lifted its clump). Its steady-state heave "
-            f"period is what the lateral added mass gives (A {a['lateral']:.2f} s)."
+            f"The surge period about the true steady-state mean {both['is_t0']} the t = 0 period (A "
+            f"{a['at_mean']:.2f} s against {a['t0']:.2f} s, B {b['at_mean']:.2f} s against {b['t0']:.2f} s; the same "
+            f"within {SAME_PERCENT:g} %): the wave-frequency motion leaves the mooring's tangent stiffness "
+            f"{'unchanged' if both['is_t0'] == 'is' else 'changed'}. The paper's steady-state surge periods "
+            f"(A {a['paper_surge']:.2f} s, B {b['paper_surge']:.2f} s) {both['are_paper']} those of the "
+            f"tangent stiffness about its own surge maxima (ours about them: A {a['at_paper']:.2f} s, B "
+            f"{b['at_paper']:.2f} s; within {TOLERANCE_PERCENT:g} %), i.e. about the start-up swing, where both lines "
+            "along the surge axis are softer (the one moved toward its anchor slackens, the one moved away has "
+            f"lifted its clump). Its steady-state heave period ({a['paper_heave']:.2f} s) "
+            f"{_verdicts(a)['is_lateral']} what the lateral added mass gives (A {a['lateral']:.2f} s; within "
+            f"{SAME_PERCENT:g} %)."
         ),
     }
     return rows, {"steady_periods": demo}
+
+
+def _verdicts(*cases: Mapping[str, float]) -> dict[str, str]:
+    """The verbs of the steady-state periods' notes, chosen from the numbers of ``cases`` (one
+    case's, or all of them for a statement about all): ``is_t0`` (the period about the steady mean
+    is the t = 0 period, within SAME_PERCENT), ``mean`` (that change in words), ``is_paper`` and
+    ``are_paper`` (the period about the paper's own maximum reproduces the paper's, within
+    TOLERANCE_PERCENT), ``is_lateral`` (the lateral heave added mass gives the paper's heave
+    period, within SAME_PERCENT)."""
+    at_mean = all(agrees(case["at_mean"], case["t0"], SAME_PERCENT) for case in cases)
+    at_paper = all(agrees(case["at_paper"], case["paper_surge"]) for case in cases)
+    lateral = all(agrees(case["lateral"], case["paper_heave"], SAME_PERCENT) for case in cases)
+    change = 100.0 * (cases[0]["at_mean"] / cases[0]["t0"] - 1.0)
+    return {
+        "is_t0": "is" if at_mean else "is not",
+        "mean": "no change from t = 0" if at_mean else f"{change:+.1f} % from t = 0",
+        "is_paper": "is" if at_paper else "is not",
+        "are_paper": "are" if at_paper else "are not",
+        "is_lateral": "is" if lateral else "is not",
+    }

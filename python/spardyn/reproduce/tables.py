@@ -17,7 +17,9 @@ from spardyn.reproduce.paper import (
     percent_change,
     table_row,
 )
+from spardyn.reproduce.demonstrations import drag_damps
 from spardyn.reproduce.runs import ABRUPT, Runs
+from spardyn.reproduce.verdicts import between
 
 __all__ = ["response_tables"]
 
@@ -38,8 +40,9 @@ def _response_note(
     if dof == "surge":
         if table == "table8":
             drag = facts["drag"]
+            damping = "its main damping" if drag_damps(drag) else "some damping, not its main"
             return (
-                base + f": without drag the slow mode's start-up swing loses its main damping (abrupt peak "
+                base + f": without drag the slow mode's start-up swing loses {damping} (abrupt peak "
                 f"{drag['abrupt_change']:+.1f} % against {drag['steady_change']:+.1f} % in the steady amplitude)",
                 ["surge_startup", "drag"],
             )
@@ -56,15 +59,21 @@ def _response_note(
             + f": not reproduced. Ours is a start-up transient about a steady heave of {heave['steady_mean']:+.4f} m "
             f"mean and {heave['steady_amplitude']:.4f} m amplitude; no tested reading (design start "
             f"{heave['design_peak']:+.2f} m from the design position, lateral heave added mass {heave['lateral_peak']:+.3f} m, spring mooring "
-            f"{heave['paper_model_peak']:+.3f} m) gives the paper's, and the mooring could supply at most "
+            f"{heave['paper_model_peak']:+.3f} m) gives the paper's within {TOLERANCE_PERCENT:g} %, and the mooring "
+            "could supply at most "
             f"{heave['mooring_heave']:+.4f} m of it",
             ["heave_offset"],
         )
+    lies = (
+        "lies between the two"
+        if between(abs(row["paper"]), estimate["pitch_estimate"], estimate["pitch_steady_amplitude"])
+        else "lies outside them"
+    )
     return (
         base
         + f": ours is the pitch mode's start-up swing (free-mode estimate {estimate['pitch_estimate']:.4f} rad from "
         f"its {estimate['pitch_period_s']:.1f} s period; steady amplitude {estimate['pitch_steady_amplitude']:.4f} rad). "
-        "The paper's value lies between the two; its pitch inertia is not given (ours: solid cylinder). Not explained",
+        f"The paper's value {lies}; its pitch inertia is not given (ours: solid cylinder). Not explained",
         ["startup_estimate"],
     )
 
@@ -77,22 +86,28 @@ def _trend_note(table: str, dof: str, paper_change: float, ours: float, facts: M
     text = "trend reproduced (same direction)" if same else "trend not reproduced (opposite direction)"
     if same and abs(ours - paper_change) <= max(TOLERANCE_PERCENT, 0.1 * abs(paper_change)):
         return text
+    periods_a, periods_b = (facts["estimate"][name]["surge_period_s"] for name in ("paper-A", "paper-B"))
+    mooring_heave = facts["heave"]["mooring_heave"]
     reasons = {
         ("table4", "surge"): (
-            "the lower H0 softens the mooring at small offsets (t = 0 surge period "
-            f"{facts['estimate']['paper-B']['surge_period_s']:.0f} s against {facts['estimate']['paper-A']['surge_period_s']:.0f} s "
-            "with added mass), so the start-up swing grows; the stiffening past the Fig. 7 crossover limits it "
+            f"the lower H0 {'softens' if periods_b > periods_a else 'stiffens'} the mooring at small offsets (t = 0 "
+            f"surge period {periods_b:.0f} s against {periods_a:.0f} s with added mass), so the start-up swing "
+            f"{'grows' if ours > 0 else 'shrinks'}; the stiffening past the Fig. 7 crossover limits it "
             "(demonstration startup_estimate)"
         ),
         ("table5", "heave"): (
-            "our heave is not driven by the stiffness coupling: the mooring's vertical pull barely changes with surge "
-            f"({facts['heave']['mooring_heave']:+.4f} m of heave at the paper's surge maximum; demonstration heave_offset)"
+            "our heave is not driven by the stiffness coupling: the mooring's vertical pull "
+            f"{'barely changes' if abs(mooring_heave) < 0.1 * abs(facts['heave']['abrupt_peak']) else 'changes'} "
+            f"with surge ({mooring_heave:+.4f} m of heave at the paper's surge maximum, against our "
+            f"{facts['heave']['abrupt_peak']:+.3f} m maximum; demonstration heave_offset)"
         ),
         ("table6", "surge"): (
-            "less damping gives a larger swing in our model; the paper's change is a fraction of a percent"
+            f"less damping gives a {'larger' if ours > 0 else 'smaller'} swing in our model; the paper's change is "
+            + (f"under {NO_TREND_PERCENT:g} %" if abs(paper_change) < NO_TREND_PERCENT else f"{paper_change:+.2f} %")
         ),
         ("table8", "surge"): (
-            "drag damps the slow surge mode in our relative-velocity Morison drag (demonstration drag)"
+            f"drag {'is the main damping of' if drag_damps(facts['drag']) else 'damps'} the slow surge mode in our "
+            "relative-velocity Morison drag (demonstration drag)"
         ),
     }
     reason = reasons.get((table, dof))
