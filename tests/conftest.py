@@ -53,7 +53,9 @@ def fake_curve(case: dict[str, Any], excursions: np.ndarray) -> dict[str, Any]:
 
 
 def fake_periods(case: dict[str, Any], about: Any = None) -> dict[str, list[float]]:
-    return {"diagonal": [215.43, 215.43, 28.04, 50.84, 50.84, 102.97], "eigen": [215.0, 215.0, 28.0, 50.0, 50.0, 103.0]}
+    """Periods shaped like ``spardyn._native.periods``'s, made-up numbers (the command's layout is
+    tested with them; tests/test_simulation.py runs the real ``spardyn periods``)."""
+    return {"diagonal": [111.11, 111.12, 22.22, 33.33, 33.34, 44.44], "eigen": [1.5, 2.5, 3.5, 4.5, 5.5, 6.5]}
 
 
 class FakeResult:

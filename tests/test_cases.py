@@ -97,9 +97,9 @@ def test_native_makes_the_derived_values_explicit() -> None:
         "inertia_coefficient": 2.0,
     }
     line, clump, anchor = native["mooring"]["segments"]
-    assert line["axial_stiffness"] == pytest.approx(2.0e11 * 0.0032, rel=1e-15)
+    # EA = E A_eff by hand: 2.0e11 Pa x 0.0032 m^2 = 6.4e8 N; 2.0e11 Pa x 0.8742 m^2 = 1.7484e11 N.
     assert line["axial_stiffness"] == pytest.approx(6.4e8, rel=1e-15)
-    assert clump["axial_stiffness"] == pytest.approx(2.0e11 * 0.8742, rel=1e-15)
+    assert clump["axial_stiffness"] == pytest.approx(1.7484e11, rel=1e-15)
     assert line["length"] is None
     assert (clump["length"], anchor["length"]) == (40.0, 800.0)
     assert line["maximum_tension"] is None
@@ -704,3 +704,13 @@ def test_case_format_doc_lists_every_key_in_its_table() -> None:
         if row not in sections.get(heading, ""):
             missing.append(key)
     assert not missing
+
+
+def test_the_rust_reference_case_file_is_what_paper_a_resolves_to() -> None:
+    # crates/spardyn-sim/tests/reference_case.rs compares the Rust reference case (the tests' and
+    # benches' paper-A, built in code) with this file; here the file is checked against the
+    # shipped TOML, so neither copy can drift. Regenerate: json.dumps(load_case("paper-A").native(),
+    # indent=2, sort_keys=True) + "\n" into tests/data/paper-A.native.json.
+    path = Path(__file__).parent / "data" / "paper-A.native.json"
+    expected = json.dumps(load_case("paper-A").native(), indent=2, sort_keys=True) + "\n"
+    assert path.read_text(encoding="utf-8") == expected, f"{path} is stale"

@@ -267,15 +267,15 @@ def test_periods_table_and_json(fake_core: Any, capsys: pytest.CaptureFixture[st
     assert cli.main(["periods"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert lines[1].split() == ["instant", "method", *DOFS]
-    assert lines[2].split() == ["t", "=", "0", "diagonal", "215.43", "215.43", "28.04", "50.84", "50.84", "102.97"]
+    assert lines[2].split() == ["t", "=", "0", "diagonal", "111.11", "111.12", "22.22", "33.33", "33.34", "44.44"]
     assert lines[5].startswith("steady state  eigen")
     assert len(fake_core.steady) == 1 and fake_core.steady[0] is not None  # the run is reused
 
     assert cli.main(["periods", "--json"]) == 0
     periods = json.loads(capsys.readouterr().out)
     assert set(periods) == {"t0", "steady"}
-    assert periods["t0"]["diagonal"] == dict(zip(DOFS, [215.43, 215.43, 28.04, 50.84, 50.84, 102.97], strict=True))
-    assert periods["steady"]["eigen"]["yaw"] == 103.0
+    assert periods["t0"]["diagonal"] == dict(zip(DOFS, [111.11, 111.12, 22.22, 33.33, 33.34, 44.44], strict=True))
+    assert periods["steady"]["eigen"]["yaw"] == 6.5
 
 
 # --- dispatch ------------------------------------------------------------------------------

@@ -5,6 +5,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from closed_forms import steady_amplitudes
+
 README = Path(__file__).resolve().parents[1] / "README.md"
 
 
@@ -13,5 +15,11 @@ def test_readme_python_example_runs():
     assert blocks, "README.md has no python example"
     namespace: dict[str, object] = {}
     exec(compile(blocks[0], str(README), "exec"), namespace)  # noqa: S102 - our own README
-    assert namespace["result"].summary["surge"]["amplitude"] > 0.0
+    # The example's 5 m wave against the rigid cylinder's closed forms (tests/closed_forms.py:
+    # surge 0.49 m, heave 3.5e-3 m): the model's pitch coupling, drag and keel terms put ours
+    # 6 % (surge) and 14 % (heave) below them; 25 % bounds both.
+    result = namespace["result"]
+    assert result.case.get("waves.height") == 5.0
+    for dof, expected in steady_amplitudes(result.case).items():
+        assert abs(result.summary[dof]["amplitude"] / expected - 1.0) < 0.25, dof
     assert namespace["ds"]["surge_amplitude"].shape == (3, 2)

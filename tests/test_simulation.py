@@ -5,7 +5,10 @@ from __future__ import annotations
 
 import copy
 import importlib.util
+import json
 import math
+import subprocess
+import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -17,6 +20,8 @@ import spardyn
 from spardyn import _native
 from spardyn.errors import CaseError, ConvergenceError, InputError
 from spardyn.spectra import target_spectrum, wave_components
+
+from closed_forms import steady_amplitudes
 
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 STATISTICS = {"max", "min", "mean", "amplitude", "record_max", "record_min", "record_peak"}
@@ -68,15 +73,18 @@ def test_dataset_dimensions_coordinates_and_units(short: spardyn.Result) -> None
     )
     # At rest the four lines pull alike, 2.72 MN (H0 = 2500 kN at 30 deg is 2887 kN at the design
     # height; the spar has sunk 2.8 m); in the head sea the side lines (90 and 270 deg) mirror
-    # each other at every instant. Measured within 4e-14 of the tension (round-off); the run
-    # spans 2.57-2.90 MN.
+    # each other at every instant (measured within 4e-14 of the tension, round-off), and the
+    # lines along the wave pull against each other: the one at 0 deg, its anchor downwave (+x),
+    # slackens as the spar surges toward it and the one at 180 deg tightens (their difference
+    # follows the surge, correlation -0.994 measured; -0.9 bounds it).
     tension = ds["fairlead_tension"].values
     np.testing.assert_allclose(tension[0], tension[0, 0], rtol=1e-12, atol=0)
     case = short.case
     h0, angle = case.get("mooring.initial_horizontal_force"), case.get("mooring.fairlead_angle")
     assert tension[0, 0] < h0 / math.cos(math.radians(angle))
     np.testing.assert_allclose(tension[:, 1], tension[:, 3], rtol=1e-12, atol=0)
-    assert tension.min() > 2.5e6 and tension.max() < 3.0e6
+    surge = ds["displacement"].sel(dof="surge").values
+    assert np.corrcoef(tension[:, 0] - tension[:, 2], surge)[0, 1] < -0.9
 
 
 def _closed_form_elevation(result: spardyn.Result) -> np.ndarray:
@@ -123,9 +131,39 @@ def test_equilibrium_is_the_solved_still_water_pose(short: spardyn.Result) -> No
     assert eq[2] == pytest.approx(-2.8006, abs=1e-4)
     assert np.abs(eq[[0, 1, 3, 4, 5]]).max() < 1e-12
     np.testing.assert_array_equal(short.dataset.attrs["equilibrium"], eq)
-    # The mean offset is the equilibrium plus the window means.
-    means = np.array([short.summary[dof]["mean"] for dof in DOFS])
-    np.testing.assert_allclose(short.mean_offset, eq + means, rtol=0, atol=1e-15)
+    # The mean offset is the mean pose from the design position over the output window (30 to
+    # 60 s), averaged here from the recorded histories, not from the summary.
+    t = short.dataset["time"].values
+    inside = (t >= 30.0 - 1e-9) & (t <= 60.0 + 1e-9)
+    pose = short.dataset["displacement"].values[inside] + short.dataset.attrs["equilibrium"]
+    np.testing.assert_allclose(short.mean_offset, pose.mean(axis=0), rtol=0, atol=1e-12)
+
+
+def test_steady_periods_and_the_periods_command_run_end_to_end(short: spardyn.Result) -> None:
+    # spardyn.steady_periods: the periods about the run's mean pose over its output window,
+    # that pose averaged here from the recorded histories.
+    t = short.dataset["time"].values
+    inside = (t >= 30.0 - 1e-9) & (t <= 60.0 + 1e-9)
+    pose = (short.dataset["displacement"].values[inside] + short.equilibrium).mean(axis=0)
+    steady = spardyn.steady_periods(short.case, result=short)
+    about = spardyn.periods(short.case, about=pose)
+    for kind in ("diagonal", "eigen"):
+        assert steady[kind] == pytest.approx(about[kind], rel=1e-9), kind
+    # The mean surge offset of this short run (0.53 m) is small: the symmetric lines' tangent
+    # changes with the square of the offset (the surge period 52 % longer about 10 m), so about
+    # it the period changes by (0.53 / 10)^2 x 52 % = 0.15 % (measured 0.03 %): 1 % bounds it.
+    at_rest = spardyn.periods(short.case)
+    assert abs(pose[0] - at_rest["equilibrium"]["surge"]) < 1.0
+    assert steady["diagonal"]["surge"] == pytest.approx(at_rest["diagonal"]["surge"], rel=0.01)
+    # `spardyn periods` on the real core: its JSON is those numbers (the run is deterministic), its
+    # table the same to its two decimals.
+    sets = [f"--set={key}={json.dumps(value)}" for key, value in SHORT.items()]
+    command = [sys.executable, "-m", "spardyn.cli", "periods", "--case", "paper-A", *sets]
+    printed = json.loads(subprocess.run([*command, "--json"], capture_output=True, text=True, check=True).stdout)
+    assert printed["t0"]["diagonal"] == at_rest["diagonal"]
+    assert printed["steady"]["eigen"] == steady["eigen"]
+    table = subprocess.run(command, capture_output=True, text=True, check=True).stdout.splitlines()
+    assert table[2].split()[4:] == [f"{at_rest['diagonal'][dof]:.2f}" for dof in DOFS]
 
 
 def test_summary_matches_the_time_histories(short: spardyn.Result) -> None:
@@ -143,9 +181,14 @@ def test_summary_matches_the_time_histories(short: spardyn.Result) -> None:
         assert stats["amplitude"] == pytest.approx((window.max() - window.min()) / 2, rel=1e-12, abs=1e-18), dof
         assert stats["record_max"] == x.max() and stats["record_min"] == x.min(), dof
         assert stats["record_peak"] == x[np.argmax(np.abs(x))], dof
-    # A head sea moves surge, heave and pitch only.
-    for dof in ("surge", "heave", "pitch"):
-        assert short.summary[dof]["amplitude"] > 1e-4, dof
+    # A head sea moves surge, heave and pitch only. Surge against the rigid cylinder's closed form
+    # (tests/closed_forms.py, 0.68 m): measured 2 % above it over this short window, 25 % bounds
+    # it. Heave: the closed form's forced 4.8e-3 m is a floor (the start's free heave, a 28 s
+    # mode, adds to it in a 60 s record: measured 0.030 m). Pitch: the wave's centiradians.
+    closed = steady_amplitudes(short.case)
+    assert abs(short.summary["surge"]["amplitude"] / closed["surge"] - 1.0) < 0.25
+    assert short.summary["heave"]["amplitude"] > closed["heave"]
+    assert short.summary["pitch"]["amplitude"] > 1e-3
     for dof in ("sway", "roll", "yaw"):
         assert abs(short.summary[dof]["record_peak"]) < 1e-9, dof
 
