@@ -6,6 +6,20 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+__all__ = [
+    "__version__",
+    "case_warnings",
+    "ensemble",
+    "instruction_set",
+    "line_profile",
+    "mooring_curve",
+    "periods",
+    "rao",
+    "simulate",
+    "wave_components",
+    "wave_spectrum",
+]
+
 __version__: str
 instruction_set: str
 """The build of the wave loops this process runs: ``"baseline"``, ``"avx2"`` or ``"avx512"``."""

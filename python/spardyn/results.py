@@ -197,7 +197,7 @@ def write_outputs(result: Any, out_dir: str | Path, rao_drag: str = "linearized"
     if window is not None:
         written["time_histories_window"] = out / "time_histories_window.png"
         plots.time_histories(result.dataset, written["time_histories_window"], window=window)
-        if case.get("waves.kind") != "regular":
+        if case is not None and case.get("waves.kind") != "regular":
             written.update(sea_state_figures(result, out, window, rao_drag))
     return written
 

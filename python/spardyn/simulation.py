@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 import xarray as xr
 
 from spardyn import _native
@@ -96,7 +97,9 @@ def simulate(
     return Result(case, summary, dataset, np.asarray(raw["equilibrium"], dtype=float))
 
 
-def periods(case: Case | str = "paper-A", about: Sequence[float] | None = None) -> dict[str, dict[str, float]]:
+def periods(
+    case: Case | str = "paper-A", about: Sequence[float] | npt.NDArray[np.float64] | None = None
+) -> dict[str, dict[str, float]]:
     """Natural periods (s) about the still-water equilibrium, or about the pose ``about``.
 
     ``diagonal`` is the paper's method (each DOF alone, dry mass and the diagonal of the tangent

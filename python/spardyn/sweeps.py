@@ -233,7 +233,9 @@ def _grid_plan(base: Case, grid: Any) -> _Plan:
     paths = list(axes)
     _check_member_count("grid", math.prod(len(values) for values in axes.values()))
     overrides = [dict(zip(paths, combination, strict=True)) for combination in itertools.product(*axes.values())]
-    coords = {path: ((path,), _column(values)) for path, values in axes.items()}
+    coords: dict[str, tuple[tuple[str, ...], np.ndarray]] = {
+        path: ((path,), _column(values)) for path, values in axes.items()
+    }
     shape = tuple(len(values) for values in axes.values())
     return _Plan("grid", overrides, tuple(paths), shape, coords)
 
@@ -978,7 +980,7 @@ def _flat(dataset: xr.Dataset, name: str) -> np.ndarray:
     return variable.values.reshape(-1, *variable.shape[members:])
 
 
-def _parameters_of(dataset: xr.Dataset, flat_members: Sequence[int]) -> list[dict[str, Any]]:
+def _parameters_of(dataset: xr.Dataset, flat_members: Sequence[int] | np.ndarray) -> list[dict[str, Any]]:
     """The swept parameter values of the members at ``flat_members`` (flat, C order)."""
     dims = _member_dims(dataset)
     shape = dataset["status"].shape

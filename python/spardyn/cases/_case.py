@@ -312,7 +312,7 @@ def _set_by(origin: tuple[int, str] | None) -> str:
     return {_OVERRIDE: "set by an override", _UNSET: "unset by an override"}.get(origin[1], f"set in {origin[1]}")
 
 
-def load_case(name_or_path: str | Path, overrides: Sequence[str] | Mapping[str, Any] = ()) -> Case:
+def load_case(name_or_path: str | os.PathLike[str], overrides: Sequence[str] | Mapping[str, Any] = ()) -> Case:
     """Read and validate a case.
 
     ``name_or_path``: a shipped case name (no ``.toml`` suffix, no path separator, e.g.

@@ -142,7 +142,7 @@ def _apply(table: dict[str, Any], path: _KeyPath, value: Any, source: str) -> No
             node = node[key]
 
 
-def _is_shipped_name(name: str | Path) -> bool:
+def _is_shipped_name(name: str | os.PathLike[str]) -> bool:
     return isinstance(name, str) and not name.endswith(".toml") and "/" not in name and os.sep not in name
 
 
@@ -167,7 +167,7 @@ class _File:
     stem: str
 
 
-def _read(name_or_path: str | Path, base: Traversable | Path | None, referrer: tuple[str, str] | None) -> _File:
+def _read(name_or_path: str | os.PathLike[str], base: Traversable | Path | None, referrer: tuple[str, str] | None) -> _File:
     """Read a shipped case or a file, a relative path being relative to ``base`` (as given when
     ``None``); ``referrer`` = (file, field) that named it, for errors."""
     if _is_shipped_name(name_or_path):
@@ -213,7 +213,7 @@ def _parse_toml(file: _File) -> dict[str, Any]:
     except RecursionError:
         table = None
     too_deep = _too_deep(table) if table is not None else f"nested more than the {MAXIMUM_NESTING} levels a case may have"
-    if too_deep:
+    if too_deep or table is None:
         raise CaseError(file.source, "", f"not a case: {too_deep}")
     return table
 
@@ -238,7 +238,7 @@ def _record(provenance: dict[_KeyPath, str], path: _KeyPath, source: str) -> Non
     provenance[path] = source
 
 
-def _merge(parent: dict[str, Any], child: Mapping[str, Any]) -> dict[str, Any]:
+def _merge(parent: Mapping[str, Any], child: Mapping[str, Any]) -> dict[str, Any]:
     """Tables merge key by key; any other value of the child replaces the parent's. A table that
     changes its ``kind`` (``[waves]``) replaces the parent's: the kinds have different keys."""
     out = dict(parent)
