@@ -17,11 +17,10 @@ from typing import Any
 import numpy as np
 import pytest
 import spardyn
+from closed_forms import steady_amplitudes
 from spardyn import _native
 from spardyn.errors import CaseError, ConvergenceError, InputError
 from spardyn.spectra import target_spectrum, wave_components
-
-from closed_forms import steady_amplitudes
 
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 STATISTICS = {"max", "min", "mean", "amplitude", "record_max", "record_min", "record_peak"}

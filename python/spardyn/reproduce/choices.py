@@ -248,7 +248,9 @@ def _fairlead_height(case: Case) -> float:
     """The fairleads' height above the seabed (m) at the design position:
     ``water_depth - (draft - cg_above_keel - fairlead_above_cg)``."""
     return float(case.get("site.water_depth")) - (
-        float(case.get("spar.draft")) - float(case.get("spar.cg_above_keel")) - float(case.get("mooring.fairlead_above_cg"))
+        float(case.get("spar.draft"))
+        - float(case.get("spar.cg_above_keel"))
+        - float(case.get("mooring.fairlead_above_cg"))
     )
 
 

@@ -17,9 +17,16 @@ import numpy as np
 from spardyn import _native
 from spardyn.errors import InputError, SpardynError
 from spardyn.reproduce.independent import waterplane_stiffness
-from spardyn.reproduce.paper import NO_TREND_PERCENT, TABLE3_CASES, TOLERANCE_PERCENT, percent_change, variant_cases, variant_surge
+from spardyn.reproduce.paper import (
+    NO_TREND_PERCENT,
+    TABLE3_CASES,
+    TOLERANCE_PERCENT,
+    percent_change,
+    variant_cases,
+    variant_surge,
+)
 from spardyn.reproduce.runs import ABRUPT, DESIGN_START, Runs, largest_excursion, response_series, wave_period
-from spardyn.reproduce.verdicts import MODEST_PERCENT, SAME_PERCENT, agrees, same_sign
+from spardyn.reproduce.verdicts import MODEST_PERCENT, agrees, same_sign
 from spardyn.simulation import Result, periods
 
 __all__ = [

@@ -8,6 +8,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from spardyn.reproduce.demonstrations import drag_damps
 from spardyn.reproduce.paper import (
     NO_TREND_PERCENT,
     RESPONSE_DOFS,
@@ -17,7 +18,6 @@ from spardyn.reproduce.paper import (
     percent_change,
     table_row,
 )
-from spardyn.reproduce.demonstrations import drag_damps
 from spardyn.reproduce.runs import ABRUPT, Runs
 from spardyn.reproduce.verdicts import between
 

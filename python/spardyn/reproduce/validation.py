@@ -86,8 +86,10 @@ def _gaps(report: Mapping[str, Any]) -> list[tuple[str, str, str]]:
     )
     options = (
         (
-            f"the mooring (its pull changes by {budget['vertical_pull_change_at_paper_surge_kN']:+.0f} kN at the "
-            "paper's surge maximum)",
+            (
+                f"the mooring (its pull changes by {budget['vertical_pull_change_at_paper_surge_kN']:+.0f} kN at the "
+                "paper's surge maximum)"
+            ),
             mooring_supplies,
         ),
         ("a start from the design position", design_supplies),
@@ -115,7 +117,10 @@ def _gaps(report: Mapping[str, Any]) -> list[tuple[str, str, str]]:
     else:
         trend_verdict = "are not reproduced, ours going the other way"
     larger = [key for key, row in trend_rows.items() if row["ours"] > 0.0]
-    why = {"table4": "for the softer mooring (longer surge period)", "table8": "for the slow mode left without drag damping"}
+    why = {
+        "table4": "for the softer mooring (longer surge period)",
+        "table8": "for the slow mode left without drag damping",
+    }
     swings = (
         "our maxima are start-up swings, larger " + " and ".join(why[key] for key in larger)
         if larger
