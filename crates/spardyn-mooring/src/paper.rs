@@ -1,5 +1,7 @@
 //! The mooring data of Agarwal & Jain (2003), Table 1, for tests, benches and examples.
-//! (The case file is the source of truth for runs; this mirrors `paper-A.toml`.)
+//! (The case file is the source of truth for runs; this mirrors `paper-A.toml` but for the
+//! fairlead height, Table 1's here, the geometry's in the case: see [`FAIRLEAD_HEIGHT`].
+//! `spardyn-sim`'s `tests/reference_case.rs` checks both.)
 
 use crate::error::MooringError;
 use crate::initial::{InitialConfiguration, initial_configuration};
@@ -8,7 +10,9 @@ use crate::segment::Segment;
 
 /// Water depth (m).
 pub const WATER_DEPTH: f64 = 914.4;
-/// Fairlead height above the seabed (m).
+/// Fairlead height above the seabed (m), as Table 1 gives it. The case derives it from Table 2's
+/// geometry, 914.4 - (198.14 - 92.4 - 0.2) = 808.86 m: the tables disagree by 6 cm
+/// (docs/validation.md, "Fairlead height").
 pub const FAIRLEAD_HEIGHT: f64 = 808.8;
 /// Line angle at the fairlead, from the horizontal (deg).
 pub const FAIRLEAD_ANGLE_DEGREES: f64 = 30.0;

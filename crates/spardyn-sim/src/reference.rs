@@ -1,7 +1,8 @@
 //! Reference cases shared by the tests and the benchmarks: the paper's case A, built in code
 //! with the values of `python/spardyn/cases/paper-A.toml`. The TOML is the source of truth for
-//! users and the Python tests run it; this copy is kept in step by hand (the core never reads
-//! files), so change both together.
+//! users and the Python tests run it; the core never reads files, so this is a copy, and
+//! `tests/reference_case.rs` fails when it differs from what the TOML resolves to
+//! (`tests/data/paper-A.native.json`, itself checked against the TOML by `tests/test_cases.py`).
 use crate::spec::{
     AngleReference, CaseSpec, CurrentSpec, DampingForm, DampingSpec, DiscretizationSpec,
     HeaveAddedMassSpec, HydrodynamicsSpec, Imbalance, InertiaSpec, InitialPosition, IterationSpec,
