@@ -57,14 +57,22 @@ fn paper_a_equilibrium_balances_weight_buoyancy_and_mooring_pull() {
         (pull / linear - 1.0).abs() < 0.01,
         "pull {pull} vs linear {linear}"
     );
-    // The paper's data do not balance at the design draft: weight + pull exceed the buoyancy
-    // by 36.6 MN, so the spar sinks about 2.8 m (docs/model.md section 9).
-    assert!(x[2] < -2.7 && x[2] > -2.9, "heave {}", x[2]);
+    // The paper's data do not balance at the design draft (docs/model.md section 9). By hand:
+    // W + 4 H0 tan 30 deg - rho g (pi D^2 / 4) d = 2600 + 5.774 - 2569.18 = 36.60 MN over the
+    // waterplane stiffness rho g pi D^2 / 4 = 12.966 MN/m is a sink of 2.8225 m; the lines' pull
+    // falls as the spar sinks (their vertical tangent, under 1 % of the waterplane's), which
+    // lowers it (measured 0.78 %): 2 % bounds it.
+    let waterplane = site.water_density * site.gravity * PI * diameter * diameter / 4.0;
+    let v0 = spec.mooring.initial_horizontal_force * spec.mooring.fairlead_angle.to_radians().tan();
+    let hand = (spec.spar.weight + 4.0 * v0 - waterplane * spec.spar.draft) / waterplane;
+    assert!((hand - 2.8225).abs() < 1e-4, "hand {hand}");
+    assert!((-x[2] / hand - 1.0).abs() < 0.02, "heave {} vs {hand}", x[2]);
 }
 
 #[test]
 fn paper_a_full_run_is_finite_converged_and_symmetric() {
-    let output = simulate(&paper_a(), Monitor::default()).expect("runs");
+    let spec = paper_a();
+    let output = simulate(&spec, Monitor::default()).expect("runs");
     let summary = &output.summary;
     assert_eq!(output.histories.time.len(), 72_001);
     for (name, dof) in DOF_NAMES.iter().zip(&summary.dofs) {
@@ -90,14 +98,31 @@ fn paper_a_full_run_is_finite_converged_and_symmetric() {
             DOF_NAMES[dof]
         );
     }
-    for dof in [0, 2, 4] {
+    // Surge and heave against the rigid cylinder's closed forms in deep water (k = w^2 / g,
+    // a = H / 2, A = pi D^2 / 4, draft d, dry mass m): surge, mass dominated (300 s against
+    // 12.5 s), x1 = Cm rho A a (1 - e^{-kd}) / k / (m + (Cm - 1) rho A d) = 0.68 m; heave, the
+    // Froude-Krylov pressure on the keel above the heave resonance (28 s), x3 = rho g a e^{-kd}
+    // A / |rho g A - (m + rho D^3 / 6) w^2| = 4.8e-3 m. Ours leave out neither the pitch coupling
+    // nor the keel's Morison terms: measured 6 % (surge) and 14 % (heave) below; 25 % bounds
+    // both. Pitch is the wave's centicradians (more than 1e-3 rad).
+    let (rho, g) = (spec.site.water_density, spec.site.gravity);
+    let diameter = spec.spar.sections[0].bottom_diameter;
+    let omega = 2.0 * PI / spec.waves.period;
+    let (k, a) = (omega * omega / g, spec.waves.height / 2.0);
+    let area = PI * diameter * diameter / 4.0;
+    let (m, d, cm) = (spec.spar.weight / g, spec.spar.draft, spec.hydrodynamics.inertia_coefficient);
+    let surge = cm * rho * area * a * (1.0 - (-k * d).exp()) / k / (m + (cm - 1.0) * rho * area * d);
+    let keel_added = rho * diameter.powi(3) / 6.0;
+    let heave = rho * g * a * (-k * d).exp() * area / (rho * g * area - (m + keel_added) * omega * omega).abs();
+    for (dof, closed_form) in [(0, surge), (2, heave)] {
+        let amplitude = summary.dofs[dof].amplitude;
         assert!(
-            summary.dofs[dof].amplitude > 1e-3,
-            "{}: {:?}",
-            DOF_NAMES[dof],
-            summary.dofs[dof]
+            (amplitude / closed_form - 1.0).abs() < 0.25,
+            "{}: {amplitude} vs {closed_form}",
+            DOF_NAMES[dof]
         );
     }
+    assert!(summary.dofs[4].amplitude > 1e-3, "{:?}", summary.dofs[4]);
     // 0.01 % per step: Newton needs one or two corrections; more would mean a wrong tangent.
     assert!(
         summary.mean_iterations >= 1.0 && summary.mean_iterations < 1.5,
