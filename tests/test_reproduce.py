@@ -461,3 +461,22 @@ def test_the_report_states_no_figure_the_run_did_not_compute(report: dict[str, A
     (tangent,) = [entry for entry in report["choices"] if entry["id"] == "tangent_interval"]
     # Quick mode: dt = 0.1 s, a0 = 4 / dt^2 = 400.
     assert "a0 M (400 times the mass at dt = 0.1 s" in tangent["reason"]
+
+
+def test_independent_waterplane_stiffness_beside_the_core() -> None:
+    from spardyn.reproduce.independent import waterplane_stiffness
+
+    case = load_case("paper-A")
+    # By hand: 1025 kg/m3 x 9.81 m/s2 x pi x 40.52^2 / 4 m2 = 10055.25 x 1289.53 = 12.9665e6 N/m.
+    assert waterplane_stiffness(case) == pytest.approx(12.9665e6, rel=1e-5)
+    # The core's heave stiffness from its dry heave period, K33 = m (2 pi / T3)^2, adds the lines'
+    # vertical tangent: above the waterplane's, by under 1 % (measured 0.8 %).
+    mass = case.get("spar.weight") / case.get("site.gravity")
+    core = mass * (2.0 * math.pi / periods(case)["diagonal"]["heave"]) ** 2
+    assert 1.0 < core / waterplane_stiffness(case) < 1.01
+    # A tapered hull: the diameter where the still water level cuts the section, interpolated.
+    tapered = case.with_overrides(
+        {"spar.sections": [{"length": 216.4, "bottom_diameter": 40.52, "top_diameter": 20.26}]}
+    )
+    # At the 198.14 m draft the diameter is 40.52 - 20.26 x 198.14 / 216.4 = 21.97 m.
+    assert waterplane_stiffness(tapered) == pytest.approx(1025 * 9.81 * math.pi / 4 * 21.9697**2, rel=1e-4)

@@ -26,7 +26,7 @@ from spardyn.reproduce.paper import (
     variant_surge,
 )
 from spardyn.reproduce.runs import ABRUPT, DESIGN_START, Runs, largest_excursion, response_series, wave_period
-from spardyn.reproduce.verdicts import MODEST_PERCENT, agrees, same_sign
+from spardyn.reproduce.verdicts import MODEST_PERCENT, SAME_PERCENT, agrees, same_sign
 from spardyn.simulation import Result, periods
 
 __all__ = [
@@ -216,16 +216,32 @@ def estimate_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[s
                 "response (estimate: steady amplitude x mode period / wave period)?"
             ),
             "rows": rows,
-            "finding": (
-                "The abrupt-start surge and pitch maxima follow the free-mode estimate within "
-                + f"{max(abs(abs(r['surge_abrupt_peak']) / r['surge_estimate'] - 1) for r in rows) * 100:.0f} % (surge) and "
-                + f"{max(abs(abs(r['pitch_abrupt_peak']) / r['pitch_estimate'] - 1) for r in rows) * 100:.0f} % (pitch): "
-                "a variant changes its maximum mainly through the period of the mode the start excites (H0 through "
-                "the mooring stiffness, Cm through the added mass), and through the damping of that mode's first "
-                "swing (drag), not through the wave force it carries."
-            ),
+            "finding": _estimate_finding(rows),
         },
         facts,
+    )
+
+
+def _estimate_finding(rows: list[dict[str, Any]]) -> str:
+    """The estimate demonstration's finding: whether every maximum follows its free-mode estimate
+    within STARTUP_ESTIMATE_PERCENT, and what follows from that."""
+    gaps = {
+        dof: 100.0 * max(abs(abs(row[f"{dof}_abrupt_peak"]) / row[f"{dof}_estimate"] - 1.0) for row in rows)
+        for dof in ("surge", "pitch")
+    }
+    follows = all(gap < STARTUP_ESTIMATE_PERCENT for gap in gaps.values())
+    numbers = f"{gaps['surge']:.0f} % (surge) and {gaps['pitch']:.0f} % (pitch)"
+    if follows:
+        return (
+            f"The abrupt-start surge and pitch maxima follow the free-mode estimate within {numbers}, inside "
+            f"{STARTUP_ESTIMATE_PERCENT:g} %: a variant changes its maximum mainly through the period of the mode the "
+            "start excites (H0 through the mooring stiffness, Cm through the added mass), and through the damping of "
+            "that mode's first swing (drag), not through the wave force it carries."
+        )
+    return (
+        f"The abrupt-start surge and pitch maxima depart from the free-mode estimate by up to {numbers}, beyond "
+        f"{STARTUP_ESTIMATE_PERCENT:g} % for at least one: the excited mode's period does not explain every "
+        "variant's maximum."
     )
 
 
@@ -296,6 +312,10 @@ def heave_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str,
     curve = _native.mooring_curve(case.native(), np.array([-abs(paper_surge), 0.0, abs(paper_surge)]))
     vertical = curve["vertical_force_N"]
     stiffness = waterplane_stiffness(case)
+    # The core's heave stiffness, from its dry heave period (hydrostatics and the lines'
+    # vertical tangent): K33 = m (2 pi / T3)^2, beside the waterplane written out independently.
+    mass = float(case.get("spar.weight")) / float(case.get("site.gravity"))
+    core_stiffness = mass * (2.0 * np.pi / periods(case)["diagonal"]["heave"]) ** 2
     mooring_change = float(vertical[0] + vertical[2] - 2.0 * vertical[1])
     needed = stiffness * abs(paper_heave)
     total_pull = float(len(case.get("mooring.headings")) * vertical[1])
@@ -313,6 +333,7 @@ def heave_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str,
         "mooring_change_kN": mooring_change / 1e3,
         "mooring_heave": -mooring_change / stiffness,
         "needed_MN": needed / 1e6,
+        "core_stiffness": core_stiffness,
         "total_pull_MN": total_pull / 1e6,
     }
     demo = {
@@ -324,6 +345,7 @@ def heave_demonstration(paper: Mapping[str, Any], runs: Runs) -> tuple[dict[str,
         "rows": rows,
         "force_budget": {
             "waterplane_stiffness_N_per_m": stiffness,
+            "core_heave_stiffness_N_per_m": core_stiffness,
             "paper_surge_m": paper_surge,
             "vertical_pull_change_at_paper_surge_kN": mooring_change / 1e3,
             "heave_from_that_change_m": -mooring_change / stiffness,
@@ -387,7 +409,11 @@ def _heave_finding(
         f"position ({facts['design_first']:+.2f} m within the first wave period); the lateral added mass in heave "
         f"gives {facts['lateral_peak']:+.3f} m, the paper's spring mooring {facts['paper_model_peak']:+.3f} m. The "
         f"mooring {'could' if supplies else 'cannot'} supply it: {abs(paper_heave):.3f} m of sink needs "
-        f"{facts['needed_MN']:.1f} MN more downward pull (waterplane stiffness {stiffness / 1e6:.2f} MN/m), while at "
+        f"{facts['needed_MN']:.1f} MN more downward pull (waterplane stiffness {stiffness / 1e6:.2f} MN/m, written out "
+        f"independently; the core's heave stiffness, from its dry heave period, is "
+        f"{facts['core_stiffness'] / 1e6:.2f} MN/m with the lines' vertical tangent, "
+        f"{'within' if agrees(facts['core_stiffness'], stiffness, SAME_PERCENT) else 'not within'} "
+        f"{SAME_PERCENT:g} %), while at "
         f"the paper's surge maximum the lines' total vertical pull changes by {facts['mooring_change_kN']:+.0f} kN (a "
         f"heave of {facts['mooring_heave']:+.4f} m) and is {facts['total_pull_MN']:.2f} MN at rest."
     )

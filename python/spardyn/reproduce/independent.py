@@ -8,7 +8,8 @@ cannot share a bug with the code it checks):
   segment formulas (paper eqs. 1-7) and the section 6 initial state, against the core's line made
   very stiff (Fig. 7's slack side, demonstration ``fig7_slack_side``);
 - :func:`waterplane_stiffness`: ``rho g A_wp`` of the section that pierces the still water level
-  (the heave force budget of demonstration ``heave_offset``);
+  (the heave force budget of demonstration ``heave_offset``, beside the core's heave stiffness
+  from its dry heave period);
 - :func:`cylinder_inertia`: a uniform cylinder's roll, pitch and yaw inertias, written out (the
   choice ``inertia``: the solid cylinder about the CG must repeat the core's default).
 
