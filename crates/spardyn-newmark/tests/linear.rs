@@ -21,6 +21,7 @@ fn free_vibration_is_the_exact_discrete_solution() {
     let time_step = 0.5;
     let mut solver = problem.integrator(config(time_step)).unwrap();
     let mut largest_phase_error = 0.0_f64;
+    let (mut previous, mut crossings) = (solver.state().displacement[0], Vec::new());
     for step in 1..=2000 {
         let info = solver.step().unwrap();
         // Linear: the first Newton correction solves the step, the second confirms it.
@@ -33,13 +34,22 @@ fn free_vibration_is_the_exact_discrete_solution() {
         );
         largest_phase_error =
             largest_phase_error.max((x - reference.displacement(solver.state().time)).abs());
+        if previous < 0.0 && x >= 0.0 {
+            // Upward zero crossing, interpolated linearly within the step.
+            crossings.push(solver.state().time - time_step * x / (x - previous));
+        }
+        previous = x;
     }
     // The discrete solution really is not the continuous one (the test above is not trivial).
     assert!(largest_phase_error > 0.5 * reference.amplitude);
-    // The period elongation of the average acceleration scheme.
-    let omega_dt = reference.natural_frequency * time_step;
-    let elongation = omega_dt / (2.0 * (omega_dt / 2.0).atan());
-    assert!((elongation - 1.0784).abs() < 1e-4, "{elongation}");
+    // Its period, measured over the 295 periods of the run, is the continuous one lengthened by
+    // the average acceleration scheme's elongation w dt / (2 atan(w dt / 2)), by hand 1 / (2 atan
+    // 0.5) = 1 / 0.9272952 = 1.0784052 at w dt = 1. The interpolation's error in a crossing (a
+    // fraction of dt) is divided by the number of periods: 1e-5 holds it (measured 2.4e-6).
+    let measured = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    let period = 2.0 * std::f64::consts::PI / reference.natural_frequency;
+    assert!((reference.natural_frequency * time_step - 1.0).abs() < 1e-12);
+    assert!((measured / period - 1.078_405_2).abs() < 1e-5, "{}", measured / period);
 }
 
 #[test]
@@ -89,9 +99,10 @@ fn error_is_second_order_in_the_time_step() {
 fn steady_state_amplitude_matches_the_closed_form() {
     let (problem, reference) = forced_oscillator();
     let frequency = problem.system.force_frequency;
-    let expected = reference.steady_state_amplitude();
-    // |F| / sqrt((k - m w^2)^2 + (c w)^2) with m = 1, c = 0.4, k = 4, w = 1.5, F = 1.
-    assert!((expected - 1.0 / (1.75_f64.powi(2) + 0.36).sqrt()).abs() < 1e-15);
+    // |F| / sqrt((k - m w^2)^2 + (c w)^2) with m = 1, c = 0.4, k = 4, w = 1.5, F = 1, by hand:
+    // 1 / sqrt(1.75^2 + 0.6^2) = 1 / sqrt(3.4225) = 1 / 1.85 = 20 / 37.
+    let expected = 20.0 / 37.0;
+    assert!((reference.steady_state_amplitude() - expected).abs() < 1e-15);
     let mut solver = problem.integrator(config(0.01)).unwrap();
     // The transient decays as exp(-0.2 t): below 1e-12 after 150 s.
     for _ in 0..15_000 {
