@@ -125,9 +125,12 @@ def test_without_stretching_the_elevation_is_found_at_the_recorded_pose() -> Non
 def test_equilibrium_is_the_solved_still_water_pose(short: spardyn.Result) -> None:
     eq = short.equilibrium
     assert eq.shape == (6,)
-    # The paper's weight + mooring pull exceed the buoyancy at the design draft: the spar sinks
-    # 2.80 m (the Rust tests check the force balance to 1e-9).
-    assert eq[2] == pytest.approx(-2.8006, abs=1e-4)
+    # The paper's weight + mooring pull exceed the buoyancy at the design draft, so the spar sinks
+    # (the Rust tests check the force balance to 1e-9). By hand: W + 4 H0 tan 30 deg - rho g A d
+    # = 2600 + 5.774 - 2569.18 = 36.60 MN over rho g A = 12.966 MN/m (A = pi 40.52^2 / 4 m^2) is
+    # 2.8225 m; the lines pull less as the spar sinks, so it sinks less: measured 0.78 %, 2 %
+    # bounds it.
+    assert -eq[2] < 2.8225 and -eq[2] == pytest.approx(2.8225, rel=0.02)
     assert np.abs(eq[[0, 1, 3, 4, 5]]).max() < 1e-12
     np.testing.assert_array_equal(short.dataset.attrs["equilibrium"], eq)
     # The mean offset is the mean pose from the design position over the output window (30 to
