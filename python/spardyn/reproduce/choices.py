@@ -3,7 +3,9 @@ why, and its effect on paper-A measured for each alternative reading.
 
 The choices' prose and readings are data (``spardyn/data/choices.toml``); this module holds what
 is computed: the metrics (:data:`METRICS`, a column heading, the kind of evaluation and its
-function) and the evaluation of every reading.
+function), the evaluation of every reading, and the figures the prose quotes (:func:`fill`
+replaces its ``{case.key}`` and ``{figure}`` placeholders, so the text is true for the run,
+``--set`` included).
 """
 
 from __future__ import annotations
