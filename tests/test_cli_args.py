@@ -284,12 +284,11 @@ def test_periods_table_and_json(fake_core: Any, capsys: pytest.CaptureFixture[st
 @pytest.mark.parametrize(
     ("argv", "module", "status"),
     [
-        (["reproduce", "--quick"], "spardyn.reproduce", None),
         (["sweep", "s.toml", "--threads", "2"], "spardyn.sweeps", 0),
         (["sweep", "s.toml"], "spardyn.sweeps", 3),
     ],
 )
-def test_reproduce_and_sweep_dispatch(
+def test_sweep_dispatch(
     argv: list[str], module: str, status: int | None, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     seen = []

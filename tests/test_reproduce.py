@@ -8,7 +8,6 @@ do not depend on the record at all.
 
 from __future__ import annotations
 
-import argparse
 import copy
 import csv
 import importlib
@@ -22,12 +21,12 @@ from typing import Any
 
 import numpy as np
 import pytest
-from spardyn import _native, reproduce
+from spardyn import _native, cli, reproduce
 from spardyn._format import jsonable
 from spardyn.cases import load_case
 from spardyn.dofs import DOFS
 from spardyn.errors import InputError
-from spardyn.reproduce import command, reproduction
+from spardyn.reproduce import reproduction
 from spardyn.simulation import periods
 
 RESPONSE = ("surge", "heave", "pitch")
@@ -316,32 +315,30 @@ def test_independent_inextensible_catenary_matches_the_core() -> None:
 # --- the command ------------------------------------------------------------------------------
 
 
-def _args(**values: Any) -> argparse.Namespace:
-    defaults = {"out": None, "json": False, "quick": True, "case": "paper-A", "set": []}
-    return argparse.Namespace(**{**defaults, **values})
-
-
-def test_main_prints_one_json_object(report: dict[str, Any], monkeypatch: pytest.MonkeyPatch, capsys: Any) -> None:
+def test_the_command_prints_one_json_object(
+    report: dict[str, Any], monkeypatch: pytest.MonkeyPatch, capsys: Any
+) -> None:
+    # `spardyn reproduce` (spardyn.cli) calls the library and prints; the library prints nothing.
     calls = []
 
     def fake(out: Any, quick: bool, progress: Any, overrides: Any) -> dict[str, Any]:
         calls.append((out, quick, overrides))
         return report
 
-    monkeypatch.setattr(command, "reproduce", fake)
-    assert reproduce.main(_args(json=True, set=["waves.height=6"])) == 0
+    monkeypatch.setattr(reproduce, "reproduce", fake)
+    assert cli.main(["reproduce", "--quick", "--json", "--set", "waves.height=6"]) == 0
     printed = json.loads(capsys.readouterr().out)
     assert set(printed) >= {*reproduce.TABLES, "fig7", "demonstrations"}
     # --set reaches every run.
     assert calls == [(None, True, ("waves.height=6",))]
-    assert reproduce.main(_args()) == 0
+    assert cli.main(["reproduce", "--quick"]) == 0
     text = capsys.readouterr().out
     assert "Table 3" in text and "Table 8" in text
 
 
-def test_main_rejects_another_case() -> None:
-    with pytest.raises(InputError, match="--case"):
-        reproduce.main(_args(case="paper-B"))
+def test_the_command_rejects_another_case(capsys: Any) -> None:
+    assert cli.main(["reproduce", "--case", "paper-B"]) == 2
+    assert "--case does not apply" in capsys.readouterr().err
 
 
 def test_terminal_tables_number_each_note_once(report: dict[str, Any]) -> None:

@@ -32,7 +32,7 @@ import numpy as np
 
 from spardyn._format import jsonable
 from spardyn.cases import Case, load_case, shipped_cases
-from spardyn.errors import CaseWarning, SpardynError
+from spardyn.errors import CaseWarning, InputError, SpardynError
 from spardyn.results import DOFS, summary_table, write_outputs
 from spardyn.spectra import DRAG_MODELS
 from spardyn.terminal import progress_callback
@@ -135,7 +135,7 @@ def build_parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--out", type=Path, metavar="DIR", help="write the comparison and figures here")
     reproduce.add_argument("--json", action="store_true", help="print the comparison as one JSON object")
     reproduce.add_argument("--quick", action="store_true", help="shorter runs, for a smoke test")
-    reproduce.set_defaults(handler=_dispatch("spardyn.reproduce"))
+    reproduce.set_defaults(handler=_reproduce)
 
     sweep = commands.add_parser("sweep", help="run a parameter sweep described by a TOML file")
     _common(sweep)
@@ -343,6 +343,27 @@ def _periods(args: argparse.Namespace) -> int:
         _print_json(periods)
     else:
         print(periods_table(case, periods))
+    return 0
+
+
+def _reproduce(args: argparse.Namespace) -> int:
+    """``spardyn reproduce``: the paper's section 11 beside ours (:mod:`spardyn.reproduce`, which
+    prints nothing); prints its tables (or ``--json``) and the files it wrote."""
+    if args.case not in (None, DEFAULT_CASE):
+        raise InputError(
+            "reproduce runs the paper's shipped cases; --case does not apply (use --set to change them all)"
+        )
+    from spardyn import reproduce
+
+    with progress_callback("reproducing Agarwal & Jain (2003)") as progress:
+        report = reproduce.reproduce(args.out, quick=args.quick, progress=progress, overrides=tuple(args.set or ()))
+    if args.json:
+        _print_json(report)
+    else:
+        print(reproduce.terminal_tables(report))
+    for written in report.get("files", {}).values():
+        for path in written if isinstance(written, list) else [written]:
+            print(f"wrote {path}", file=sys.stderr)
     return 0
 
 

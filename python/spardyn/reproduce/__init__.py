@@ -49,12 +49,13 @@ The modules, by concern:
 - :mod:`~spardyn.reproduce.report`, :mod:`~spardyn.reproduce.validation`,
   :mod:`~spardyn.reproduce.figures`: the renderings (terminal, Markdown, CSV, validation notes,
   figures);
-- :mod:`~spardyn.reproduce.reproduction`: the whole study and the files of ``--out``;
-- :mod:`~spardyn.reproduce.command`: the command's terminal layer (``main``).
+- :mod:`~spardyn.reproduce.reproduction`: the whole study and the files of ``--out``.
+
+The package prints nothing and writes only into ``out``: the command (:mod:`spardyn.cli`) draws
+the progress bar it is handed as a callback and prints the tables.
 """
 
 from spardyn.reproduce.choices import CHOICES, METRICS, Choice, case_name_of, choices
-from spardyn.reproduce.command import main
 from spardyn.reproduce.demonstrations import DAMPING_RATIOS, RAMPS
 from spardyn.reproduce.fig7 import FIG7_EXCURSIONS, FIG7_SAMPLES, INEXTENSIBLE_FACTOR, fig7
 from spardyn.reproduce.figures import RECORD_SAMPLES_PER_PERIOD
@@ -105,7 +106,6 @@ __all__ = [
     "cylinder_inertia",
     "fig7",
     "inextensible_curve",
-    "main",
     "paper_results",
     "report_markdown",
     "reproduce",
