@@ -15,6 +15,7 @@ import xarray as xr
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from spardyn.dofs import UNITS as _UNITS
 from spardyn.errors import InputError
 
 __all__ = [
@@ -26,7 +27,6 @@ __all__ = [
     "wave_elevation",
 ]
 
-_UNITS = {"surge": "m", "sway": "m", "heave": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
 _RESPONSE_DOFS = ("surge", "heave", "pitch")
 
 

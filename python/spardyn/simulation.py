@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from spardyn import _native
 from spardyn.cases import Case, load_case
@@ -129,7 +130,9 @@ def _response_statistics(raw: dict[str, Any]) -> dict[str, Any]:
     return {"tensions": tensions, "wave_elevation": _numbers(core["wave_elevation"])}
 
 
-def periods(case: Case | str = "paper-A", about: Sequence[float] | None = None) -> dict[str, dict[str, float]]:
+def periods(
+    case: Case | str = "paper-A", about: Sequence[float] | npt.NDArray[np.float64] | None = None
+) -> dict[str, dict[str, float]]:
     """Natural periods (s) about the still-water equilibrium, or about the pose ``about``.
 
     ``diagonal`` is the paper's method (each DOF alone, dry mass and the diagonal of the tangent
