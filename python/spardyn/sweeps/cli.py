@@ -102,7 +102,8 @@ def main(args: argparse.Namespace) -> int:
     extremes = None if spec.reduce is None else spec.reduce.apply(dataset, spec.base)
     if out is not None:
         write_netcdf(dataset if extremes is None else dataset.merge(extremes), out)
-        shutil.rmtree(journal, ignore_errors=True)
+        if journal is not None:
+            shutil.rmtree(journal, ignore_errors=True)
     _report_warnings(dataset)
     if args.json:
         summary = {**sweep_summary(dataset), "spec": str(spec.path), "out": out}

@@ -129,7 +129,7 @@ class Journal:
 
     def add(self, indices: np.ndarray, result: Mapping[str, Any]) -> None:
         """Keep the core's ``result`` for the members ``indices``, durably, before returning."""
-        arrays = {"indices": np.asarray(indices, dtype=np.int64)}
+        arrays: dict[str, np.ndarray] = {"indices": np.asarray(indices, dtype=np.int64)}
         for dof in DOFS:
             for stat in STATS:
                 arrays[f"{dof}.{stat}"] = np.asarray(result["summary"][dof][stat], dtype=np.float64)
@@ -137,13 +137,13 @@ class Journal:
         for table in STATISTICS_TABLES:
             for stat, values in result[table].items():
                 arrays[f"{table}.{stat}"] = np.asarray(values, dtype=np.float64)
-        text = {key: list(result[key]) for key in _TEXT}
+        text: dict[str, Any] = {key: list(result[key]) for key in _TEXT}
         text["threads"] = int(result["threads"])
         arrays["text"] = np.array(json.dumps(text))
         name = next(self._names)
         partial = self.path / f".{name}.partial"
         with partial.open("wb") as stream:
-            np.savez(stream, **arrays)
+            np.savez(stream, **arrays)  # type: ignore[arg-type]  # numpy's stub: allow_pickle
             stream.flush()
             os.fsync(stream.fileno())
         os.replace(partial, self.path / f"{name}.npz")
