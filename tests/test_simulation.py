@@ -502,3 +502,30 @@ def test_newtons_tangent_kept_between_steps_reaches_the_same_response() -> None:
     assert np.all(gap < 1e-9 * response), gap / response
     assert np.any(gap > 0.0)
     np.testing.assert_array_equal(kept["iterations"], every["iterations"])
+
+
+def test_record_interval_keeps_every_kth_step_and_says_so(tmp_path) -> None:
+    # 2,400 steps at dt = 0.05 s, kept every 7th: t = 0, 0.35, ..., 119.7 s (2400 // 7 + 1 rows),
+    # each row the full record's; the summary is over every step, so it is unchanged.
+    overrides = {"simulation.duration": 120.0}
+    full = spardyn.simulate("paper-A", overrides)
+    sparse = spardyn.simulate("paper-A", {**overrides, "simulation.record_interval": 7})
+    assert sparse.dataset.sizes["time"] == 2400 // 7 + 1
+    for name in ("displacement", "velocity", "wave_elevation", "fairlead_tension", "iterations", "time"):
+        np.testing.assert_array_equal(sparse.dataset[name].values, full.dataset[name].values[::7], err_msg=name)
+    assert sparse.summary == full.summary
+    assert sparse.dataset.attrs["record_interval"] == 7 and full.dataset.attrs["record_interval"] == 1
+    assert sparse.dataset.attrs["recorded_time_step"] == pytest.approx(0.35, rel=1e-15)
+    path = tmp_path / "sparse.nc"
+    sparse.dataset.to_netcdf(path, engine="scipy")
+    import xarray as xr
+
+    with xr.open_dataset(path) as back:  # stated in the file
+        assert back.attrs["record_interval"] == 7 and back.attrs["time_step"] == 0.05
+    # A sweep's histories take it too.
+    members = [{}, {"simulation.record_interval": 7}]
+    swept = spardyn.sweep(spardyn.load_case("paper-A", overrides), members=members, histories=True)
+    np.testing.assert_array_equal(swept["member_time"].values[1, : 2400 // 7 + 1], full.dataset["time"].values[::7])
+    for bad in (0, 2.5, 10**8):
+        with pytest.raises(CaseError, match="simulation.record_interval"):
+            spardyn.load_case("paper-A", {"simulation.record_interval": bad})

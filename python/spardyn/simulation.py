@@ -33,7 +33,9 @@ class Result:
         output window and ``record_max``, ``record_min``, ``record_peak`` over the whole record
         (m or rad, relative to the still-water equilibrium).
     dataset : the time histories (``displacement``, ``velocity``, ``wave_elevation``,
-        ``fairlead_tension``, ``iterations``) as an xarray Dataset.
+        ``fairlead_tension``, ``iterations``) as an xarray Dataset: every
+        ``simulation.record_interval``-th step from t = 0 (its attributes ``record_interval``
+        and ``recorded_time_step``, s); the summary is over every step.
     equilibrium : the still-water equilibrium pose from the design position (m, rad).
     """
 
@@ -76,6 +78,7 @@ def simulate(
     for warning in doubtful:
         warnings.warn(warning, stacklevel=2)
     raw = case.core(_native.simulate, progress=progress)
+    simulation = case.native()["simulation"]
     attrs = {
         "case": case.name,
         "source": str(case.source),
@@ -84,6 +87,10 @@ def simulate(
         "mean_iterations": float(raw["mean_iterations"]),
         "instruction_set": _native.instruction_set,
         "warnings": "\n".join(str(warning) for warning in doubtful),
+        # What the histories hold: every record_interval-th step from t = 0 (the summary: every step).
+        "time_step": float(simulation["time_step"]),
+        "record_interval": int(simulation["record_interval"]),
+        "recorded_time_step": float(simulation["time_step"]) * int(simulation["record_interval"]),
     }
     dataset = dataset_from_arrays(
         raw["time"],

@@ -221,6 +221,7 @@ _SCHEMA = _Table(
                 "output_window": _Field(
                     _numbers(_nonnegative, length=2, what="an array [t0, t1] of two times"), _ABSENT
                 ),
+                "record_interval": _Field(_integer(ge=1, le=10_000_000), 1),
             }
         ),
     }
