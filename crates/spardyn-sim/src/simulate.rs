@@ -537,7 +537,13 @@ mod tests {
         assert_eq!(kept.histories.time.len(), 2020 / 7 + 1);
         let rows: Vec<f64> = full.histories.time.iter().step_by(7).copied().collect();
         assert_eq!(kept.histories.time, rows);
-        let rows: Vec<[f64; 6]> = full.histories.displacements().iter().step_by(7).copied().collect();
+        let rows: Vec<[f64; 6]> = full
+            .histories
+            .displacements()
+            .iter()
+            .step_by(7)
+            .copied()
+            .collect();
         assert_eq!(kept.histories.displacements(), rows.as_slice());
         let lines = full.histories.lines;
         let rows: Vec<f64> = full
