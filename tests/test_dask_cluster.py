@@ -137,6 +137,17 @@ def test_the_command_by_address_equals_the_local_run(cluster, local, tmp_path):
         remote.load()
         assert remote.attrs["dask_scheduler"] == cluster.address and remote.attrs["dask_workers"] == 2
         assert_same(local, remote)
+    assert not (tmp_path / "sweep.nc.journal").exists()
+    # Resumed on the cluster from a journal that lost half its chunks: the same result again.
+    journal = tmp_path / "journal"
+    sweep(load_case("paper-A"), members=WAVES, dask=cluster.address, chunk_size=2, journal=journal)
+    chunks = sorted(journal.glob("chunk-*.npz"))
+    assert len(chunks) == 8
+    for lost in chunks[::2]:
+        lost.unlink()
+    resumed = sweep(load_case("paper-A"), members=WAVES, dask=cluster.address, journal=journal, resume=True)
+    assert len(list(journal.glob("chunk-*.npz"))) > 4  # the lost members computed, and kept
+    assert_same(local, resumed)
 
 
 def test_a_worker_killed_mid_sweep_changes_nothing(cluster, base, local):
