@@ -37,6 +37,7 @@ import contextlib
 import json
 import os
 import resource
+import statistics
 import subprocess
 import sys
 import time
@@ -257,7 +258,7 @@ def dask(options: argparse.Namespace) -> dict[str, Any]:
             pass
     ratio = min(local_s) / min(remote_s)
     pairs = sorted(local / remote for local, remote in zip(local_s, remote_s, strict=True))
-    paired = pairs[len(pairs) // 2]
+    paired = statistics.median(pairs)
     print(
         f"dask sweep ({len(members)} members of paper-A, first task {remote.attrs['chunk_size']}, alternately "
         f"{options.repeat} times): local {workers} threads {' '.join(f'{t:.2f}' for t in local_s)} s, "
