@@ -146,3 +146,18 @@ def test_resume_needs_out(tmp_path, capsys):
     spec.write_text(SPEC, encoding="utf-8")
     assert main(["sweep", str(spec), "--resume"]) == 2
     assert "--resume: needs --out FILE.nc" in capsys.readouterr().err
+
+
+def test_histories_and_failures_come_back_from_the_journal(tmp_path):
+    # The time histories, a member refused in Python and one refused by the core over a key
+    # (blamed on it, as a single run is) read back as they were computed.
+    base = load_case("paper-A", {"simulation.duration": 120.0})
+    members = [{"waves.height": 3.0}, {"waves.height": "tall"}, {"spar.mass": 1e12}, {"waves.period": 12.0}]
+    journal = tmp_path / "journal"
+    first = sweep(base, members=members, histories=True, chunk_size=1, journal=journal)
+    assert list(first["status"].values) == ["ok", "failed", "failed", "ok"]
+    for lost in chunks(journal)[:1]:
+        lost.unlink()
+    again = sweep(base, members=members, histories=True, chunk_size=1, journal=journal, resume=True)
+    assert_identical(first, again)
+    assert again["message"].values[2] == first["message"].values[2] != ""
