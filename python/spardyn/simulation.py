@@ -35,7 +35,9 @@ class Result:
         ``significant``, ``tz``, ``upcrossings``, ``mpm``) and ``amplitude`` (half the
         peak-to-peak), over the whole record ``record_max``, ``record_min``, ``record_peak``.
     dataset : the time histories (``displacement``, ``velocity``, ``wave_elevation``,
-        ``fairlead_tension``, ``iterations``) as an xarray Dataset.
+        ``fairlead_tension``, ``iterations``) as an xarray Dataset: every
+        ``simulation.record_interval``-th step from t = 0 (its attributes ``record_interval``
+        and ``recorded_time_step``, s); the summary is over every step.
     equilibrium : the still-water equilibrium pose from the design position (m, rad).
     statistics : ``tensions``: per line (keyed by its index, as the dataset's ``line``), the
         window statistics of the fairlead tension (N) with ``record_max`` and ``record_min``
@@ -85,6 +87,7 @@ def simulate(
     for warning in doubtful:
         warnings.warn(warning, stacklevel=2)
     raw = case.core(_native.simulate, progress=progress)
+    simulation = case.native()["simulation"]
     attrs = {
         "case": case.name,
         "source": str(case.source),
@@ -93,6 +96,10 @@ def simulate(
         "mean_iterations": float(raw["mean_iterations"]),
         "instruction_set": _native.instruction_set,
         "warnings": "\n".join(str(warning) for warning in doubtful),
+        # What the histories hold: every record_interval-th step from t = 0 (the summary: every step).
+        "time_step": float(simulation["time_step"]),
+        "record_interval": int(simulation["record_interval"]),
+        "recorded_time_step": float(simulation["time_step"]) * int(simulation["record_interval"]),
     }
     dataset = dataset_from_arrays(
         raw["time"],
