@@ -74,6 +74,7 @@
 //! upright one), viscous heave damping.
 #![allow(non_snake_case)]
 
+pub mod axial;
 pub mod current;
 pub mod error;
 pub mod fluid;
@@ -86,6 +87,7 @@ pub mod reference;
 pub mod spectrum;
 pub mod waves;
 
+pub use axial::End;
 pub use current::{Current, CurrentProfile, WithCurrent};
 pub use error::HydroError;
 pub use fluid::Fluid;
@@ -93,7 +95,8 @@ pub use geometry::{Hull, Section, circle_area};
 pub use hydrostatics::Hydrostatics;
 pub use irregular::IrregularSea;
 pub use mass::{
-    HeaveAddedMass, added_mass, keel_disk_added_mass, rigid_body_mass, solid_cylinder_inertia,
+    HeaveAddedMass, MassProperties, added_mass, keel_disk_added_mass, rigid_body_mass,
+    solid_cylinder_inertia,
 };
 pub use morison::{MorisonModel, MorisonOptions, Stretching, Waterline};
 pub use spardyn_isa::InstructionSet;

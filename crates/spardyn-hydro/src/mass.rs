@@ -10,15 +10,84 @@
 //! A11 = A22 = int a dz,   A15 = A51 = int a (z - z_G) dz,   A24 = A42 = -int a (z - z_G) dz,
 //! A44 = A55 = int a (z - z_G)^2 dz,   A33 from the heave model,   A66 = 0 (slender body).
 //! ```
+//!
+//! The structure is one or more rigid parts (the platform, lumped masses such as a tower, a
+//! rotor-nacelle assembly or ballast), each with its mass, CG and inertia tensor about its own
+//! CG; [`MassProperties::combined`] assembles the system by the parallel-axis theorem.
 
-use nalgebra::Matrix6;
+use nalgebra::{Matrix3, Matrix6, Vector3};
 
 use crate::error::{HydroError, positive};
 use crate::fluid::Fluid;
 use crate::geometry::{Hull, circle_area};
 
+/// Mass, centre of gravity and inertia tensor of a rigid body or a system of them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MassProperties {
+    /// Mass `m` (kg).
+    pub mass: f64,
+    /// Centre of gravity (m), in whatever frame the parts were given in.
+    pub centre: Vector3<f64>,
+    /// Inertia tensor about the centre of gravity (kg m^2), axes those of the frame.
+    pub inertia: Matrix3<f64>,
+}
+
+impl MassProperties {
+    /// A body of `mass` (kg) with its CG at `centre` (m) and its principal moments of inertia
+    /// `[roll, pitch, yaw]` (kg m^2) about its CG along the frame's x, y, z axes.
+    #[must_use]
+    pub fn principal(mass: f64, centre: Vector3<f64>, inertia: [f64; 3]) -> Self {
+        Self {
+            mass,
+            centre,
+            inertia: Matrix3::from_diagonal(&Vector3::from(inertia)),
+        }
+    }
+
+    /// The rigid system of `parts` (at least one; an empty slice gives a zero mass whose centre
+    /// is NaN):
+    ///
+    /// ```text
+    /// m = sum m_i,   c = sum m_i c_i / m,
+    /// I = sum [ I_i + m_i (|d_i|^2 1 - d_i d_i^T) ],   d_i = c_i - c   (parallel-axis theorem)
+    /// ```
+    #[must_use]
+    pub fn combined(parts: &[Self]) -> Self {
+        let mass: f64 = parts.iter().map(|p| p.mass).sum();
+        let centre = parts
+            .iter()
+            .map(|p| p.centre * p.mass)
+            .sum::<Vector3<f64>>()
+            / mass;
+        let inertia = parts
+            .iter()
+            .map(|p| {
+                let d = p.centre - centre;
+                p.inertia + (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * p.mass
+            })
+            .sum();
+        Self {
+            mass,
+            centre,
+            inertia,
+        }
+    }
+
+    /// The rigid-body mass matrix about the CG (kg, kg m^2): `diag(m, m, m)` and the inertia
+    /// tensor (products of inertia included), no translation-rotation coupling.
+    #[must_use]
+    pub fn matrix(&self) -> Matrix6<f64> {
+        let mut M = Matrix6::zeros();
+        for i in 0..3 {
+            M[(i, i)] = self.mass;
+        }
+        M.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.inertia);
+        M
+    }
+}
+
 /// How the heave added mass `A33` is modelled (the paper is silent: MODEL.md section 3).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum HeaveAddedMass {
     /// `rho D_keel^3 / 6`: half the added mass `rho D^3 / 3` of a disc in infinite fluid, since
     /// only the keel face of the closed-keel hull sees the fluid. The physically sound default.
@@ -30,6 +99,12 @@ pub enum HeaveAddedMass {
     /// does not entrain its lateral added mass in heave) but it is what the paper's Table 3
     /// steady-state heave period (28.04 s growing to 39.79 s) implies; kept to reproduce it.
     Lateral,
+    /// The axial added mass of every horizontal-facing end of the wetted hull (the keel, steps,
+    /// tapers) with the axial added-mass coefficient `Ca_ax` given here ([`crate::axial`]):
+    /// `Ca_ax rho (2/3) pi |r_1^3 - r_2^3|` each, a hemisphere of fluid per face (HydroDyn's
+    /// member-end form). `Ca_ax = 2 / pi` gives [`HeaveAddedMass::KeelDisk`] for a plain
+    /// cylinder.
+    Ends(f64),
 }
 
 /// Added mass `rho D^3 / 6` (kg) of a disc of `diameter` (m) with fluid on one face only.
@@ -104,6 +179,10 @@ pub fn added_mass(hull: &Hull, fluid: &Fluid, heave: HeaveAddedMass) -> Matrix6<
         HeaveAddedMass::KeelDisk => keel_disk_added_mass(fluid, hull.keel_diameter()),
         HeaveAddedMass::None => 0.0,
         HeaveAddedMass::Lateral => lateral,
+        HeaveAddedMass::Ends(coefficient) => crate::axial::ends(hull, hull.draft())
+            .iter()
+            .map(|end| end.added_mass(fluid, coefficient))
+            .sum(),
     };
     A
 }
@@ -124,6 +203,82 @@ mod tests {
             92.4,
         )
         .unwrap()
+    }
+
+    #[test]
+    fn two_point_masses_on_a_rod_have_the_reduced_mass_inertia() {
+        // m1 at z = 0 and m2 at z = L: the CG at m2 L / (m1 + m2), pitch and roll inertia
+        // m1 m2 L^2 / (m1 + m2) about it, none in yaw.
+        let (m1, m2, l) = (3.0, 5.0, 8.0);
+        let parts = [
+            MassProperties::principal(m1, Vector3::zeros(), [0.0; 3]),
+            MassProperties::principal(m2, Vector3::new(0.0, 0.0, l), [0.0; 3]),
+        ];
+        let system = MassProperties::combined(&parts);
+        assert_eq!(system.mass, 8.0);
+        assert_relative_eq!(system.centre, Vector3::new(0.0, 0.0, 5.0));
+        let reduced = m1 * m2 / (m1 + m2) * l * l;
+        assert_relative_eq!(
+            system.inertia,
+            Matrix3::from_diagonal(&Vector3::new(reduced, reduced, 0.0)),
+            epsilon = 1e-12
+        );
+    }
+
+    #[test]
+    fn an_off_axis_mass_gives_products_of_inertia() {
+        // A unit mass at (a, 0, c) with an equal one at (-a, 0, -c): the CG at the origin,
+        // I = 2 [c^2, a^2 + c^2, a^2] on the diagonal and Ixz = -2 a c.
+        let (a, c) = (2.0, 3.0);
+        let system = MassProperties::combined(&[
+            MassProperties::principal(1.0, Vector3::new(a, 0.0, c), [0.0; 3]),
+            MassProperties::principal(1.0, Vector3::new(-a, 0.0, -c), [0.0; 3]),
+        ]);
+        assert_relative_eq!(system.centre, Vector3::zeros());
+        let want = Matrix3::new(
+            2.0 * c * c,
+            0.0,
+            -2.0 * a * c,
+            0.0,
+            2.0 * (a * a + c * c),
+            0.0,
+            -2.0 * a * c,
+            0.0,
+            2.0 * a * a,
+        );
+        assert_relative_eq!(system.inertia, want, epsilon = 1e-12);
+        let M = system.matrix();
+        assert_eq!(M.fixed_view::<3, 3>(3, 3).into_owned(), system.inertia);
+        assert_eq!(M[(0, 0)], 2.0);
+        assert_eq!(M.fixed_view::<3, 3>(0, 3).into_owned(), Matrix3::zeros());
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn combining_in_groups_is_combining_at_once(
+            parts in proptest::collection::vec(
+                (0.1..1e6_f64, -100.0..100.0_f64, -100.0..100.0_f64, -100.0..100.0_f64,
+                 0.0..1e8_f64, 0.0..1e8_f64, 0.0..1e8_f64),
+                2..6,
+            ),
+        ) {
+            // The parallel-axis theorem is associative: a system of subsystems is the system of
+            // their parts. The inertia tensor is symmetric positive semi-definite.
+            let parts: Vec<MassProperties> = parts
+                .iter()
+                .map(|&(m, x, y, z, a, b, c)| MassProperties::principal(m, Vector3::new(x, y, z), [a, b, c]))
+                .collect();
+            let all = MassProperties::combined(&parts);
+            let (first, rest) = parts.split_at(1);
+            let grouped = MassProperties::combined(&[first[0], MassProperties::combined(rest)]);
+            let scale = all.inertia.amax();
+            proptest::prop_assert!((all.mass - grouped.mass).abs() <= 1e-12 * all.mass);
+            proptest::prop_assert!((all.centre - grouped.centre).norm() <= 1e-9);
+            proptest::prop_assert!((all.inertia - grouped.inertia).amax() <= 1e-10 * scale);
+            proptest::prop_assert!((all.inertia - all.inertia.transpose()).amax() <= 1e-12 * scale);
+            let lowest = all.inertia.symmetric_eigen().eigenvalues.min();
+            proptest::prop_assert!(lowest >= -1e-10 * scale, "{}", lowest);
+        }
     }
 
     #[test]

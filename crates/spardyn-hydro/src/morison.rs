@@ -19,10 +19,17 @@
 //! and the axial point loads, all along `e` on the axis:
 //!
 //! ```text
-//! keel:   (p A_keel + m_keel e . du/dt) e          m_keel = rho D_keel^3 / 6 (keel disc)
-//! step:   p (A_above - A_below) e                  (an upward-facing annulus pushes down)
+//! keel:   (p A_keel + m_keel e . du/dt + c_keel |w| w) e     m_keel = rho D_keel^3 / 6 (keel disc)
+//! step:   (p (A_above - A_below) + m_step e . du/dt + c_step |w| w) e   (an upward-facing
+//!                                                  annulus pushes down)
+//! taper:  (m_taper e . du/dt + c_taper |w| w) e    at the middle of its wetted part
 //! top:    -p A_top e                               only when the surface is above the top
 //! ```
+//!
+//! with the ends' axial added masses `m` and drag constants `c = 0.5 rho Cd_ax A` of
+//! [`crate::axial`] (`m_step = m_taper = 0` unless [`HeaveAddedMass::Ends`]; `c = 0` unless
+//! [`MorisonOptions::axial_drag_coefficient`] is positive) and `w = e . (u - v)` the axial
+//! velocity of the water relative to the hull.
 //!
 //! The generalized force is `Q = sum J(r)^T f` ([`spardyn_body::Kinematics`]). Every point lies
 //! on the axis, `r = lambda e_z` in body axes, so `J(r)^T f = [f; lambda (dR/d angle_k e_z) . f]`
@@ -66,8 +73,9 @@
 //! keel-disc added mass `rho D_keel^3 / 6` (the diffraction force matching
 //! [`HeaveAddedMass::KeelDisk`]; kept for [`HeaveAddedMass::Lateral`], which only changes the
 //! mass matrix, and dropped for [`HeaveAddedMass::None`]). These act at the keel point along the
-//! axis, through `J^T`: on a tilted hull they give a surge component. There is no axial drag,
-//! and the pressure's variation across the keel face (a moment of order `rho |du/dt| I_keel`,
+//! axis, through `J^T`: on a tilted hull they give a surge component. [`HeaveAddedMass::Ends`]
+//! puts an axial added mass on every end (the keel, steps, tapers) instead, and
+//! [`MorisonOptions::axial_drag_coefficient`] an axial drag on each (none by default); the pressure's variation across the keel face (a moment of order `rho |du/dt| I_keel`,
 //! about 1e-4 of the strips' pitch moment for the paper's spar) is neglected.
 
 use std::cell::RefCell;
@@ -76,6 +84,7 @@ use nalgebra::{Vector3, Vector6};
 use spardyn_body::Kinematics;
 use spardyn_isa::{LANE_OFFSETS, LANES, Lanes, MulAdd, lane_total, multiversion};
 
+use crate::axial::{End, end_added_mass_per_cube};
 use crate::error::HydroError;
 use crate::fluid::Fluid;
 use crate::geometry::{Hull, Section, Simpson, circle_area, section_intervals};
@@ -149,7 +158,7 @@ impl StretchMap {
 pub const MAXIMUM_STRIPS: usize = 10_000;
 
 /// Options of the Morison model.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MorisonOptions {
     /// Simpson intervals, shared among the sections in proportion to their lengths (at least
     /// one each, each share rounded up to an even number); each section spends its share on
@@ -157,8 +166,11 @@ pub struct MorisonOptions {
     pub strip_count: usize,
     /// How the kinematics reach the instantaneous surface.
     pub stretching: Stretching,
-    /// The heave added-mass model; it sets the keel disc's inertia term (module docs).
+    /// The heave added-mass model; it sets the ends' axial inertia terms (module docs).
     pub heave_added_mass: HeaveAddedMass,
+    /// Axial drag coefficient `Cd_ax` of every end (the keel, steps, tapers; [`crate::axial`]),
+    /// at least 0; 0 for none.
+    pub axial_drag_coefficient: f64,
 }
 
 impl Default for MorisonOptions {
@@ -168,6 +180,7 @@ impl Default for MorisonOptions {
             strip_count: 22,
             stretching: Stretching::Wheeler,
             heave_added_mass: HeaveAddedMass::KeelDisk,
+            axial_drag_coefficient: 0.0,
         }
     }
 }
@@ -197,6 +210,15 @@ struct SectionNodes {
     /// `rho (A_bottom - A_below)` of the step at the section's lower end (zero for the keel
     /// section, whose face is the keel).
     step_pressure_area: f64,
+    /// Axial added mass `m` (kg) of the section's lower end, the keel's or the step's
+    /// ([`crate::axial`]; the keel disc's for the keel section).
+    end_added_mass: f64,
+    /// Axial drag constant `0.5 rho Cd_ax A` (kg/m) of the section's lower end.
+    end_drag: f64,
+    /// `Ca_ax rho (2/3) pi` (kg/m^3) of a taper's face (zero unless [`HeaveAddedMass::Ends`]).
+    taper_added_mass_per_cube: f64,
+    /// `0.5 rho Cd_ax` (kg/m^3) of a taper's face.
+    taper_drag_per_area: f64,
 }
 
 impl SectionNodes {
@@ -282,6 +304,13 @@ struct AxisFrame {
 }
 
 impl AxisFrame {
+    /// `w = e . (ramp u - v)` (m/s): the axial velocity of the water at `u` (unramped) relative
+    /// to the axis, whose every point moves along it at the CG's axial velocity.
+    fn relative_axial_velocity(&self, ramp: f64, u: &Vector3<f64>) -> f64 {
+        let axis = &self.line.direction;
+        ramp * u.dot(axis) - self.velocity.dot(axis)
+    }
+
     fn new(cg_elevation: f64, x: &Vector6<f64>, v: &Vector6<f64>, kinematics: &Kinematics) -> Self {
         let lever_directions = kinematics.dR.map(|dR| dR.column(2).into_owned());
         Self {
@@ -590,8 +619,6 @@ pub struct MorisonModel {
     /// `rho A_keel`, `rho A_top` (kg/m).
     keel_pressure_area: f64,
     top_pressure_area: f64,
-    /// Keel disc inertia mass `m_keel` (kg).
-    keel_added_mass: f64,
 }
 
 impl MorisonModel {
@@ -616,6 +643,26 @@ impl MorisonModel {
                 sections: sections.len(),
             });
         }
+        if !(options.axial_drag_coefficient.is_finite() && options.axial_drag_coefficient >= 0.0) {
+            return Err(HydroError::BelowMinimum {
+                field: "axial_drag_coefficient".into(),
+                value: options.axial_drag_coefficient,
+                minimum: 0.0,
+            });
+        }
+        let ends_coefficient = match options.heave_added_mass {
+            HeaveAddedMass::Ends(coefficient) => {
+                if !(coefficient.is_finite() && coefficient >= 0.0) {
+                    return Err(HydroError::BelowMinimum {
+                        field: "axial_added_mass_coefficient".into(),
+                        value: coefficient,
+                        minimum: 0.0,
+                    });
+                }
+                Some(coefficient)
+            }
+            _ => None,
+        };
         if hull.draft() >= fluid.water_depth() {
             return Err(HydroError::KeelBelowSeabed {
                 draft: hull.draft(),
@@ -627,6 +674,7 @@ impl MorisonModel {
         let intervals = section_intervals(&lengths, options.strip_count);
         let quarter_circle = std::f64::consts::FRAC_PI_4;
         let mut area_below = 0.0;
+        let mut diameter_below = 0.0;
         let mut nodes = Vec::with_capacity(sections.len());
         for (index, ((section, &bottom), intervals)) in sections
             .iter()
@@ -655,8 +703,27 @@ impl MorisonModel {
                 } else {
                     density * (circle_area(section.bottom_diameter) - area_below)
                 },
+                end_added_mass: {
+                    let end = End::between(bottom, section.bottom_diameter, diameter_below);
+                    match (ends_coefficient, index) {
+                        (Some(coefficient), _) => end.added_mass(fluid, coefficient),
+                        (None, 0) => match options.heave_added_mass {
+                            HeaveAddedMass::None => 0.0,
+                            _ => keel_disk_added_mass(fluid, section.bottom_diameter),
+                        },
+                        (None, _) => 0.0,
+                    }
+                },
+                end_drag: End::between(bottom, section.bottom_diameter, diameter_below)
+                    .drag(fluid, options.axial_drag_coefficient),
+                taper_added_mass_per_cube: end_added_mass_per_cube(
+                    fluid,
+                    ends_coefficient.unwrap_or(0.0),
+                ),
+                taper_drag_per_area: 0.5 * density * options.axial_drag_coefficient,
             });
             area_below = circle_area(section.top_diameter);
+            diameter_below = section.top_diameter;
         }
         Ok(Self {
             sections: nodes,
@@ -668,12 +735,6 @@ impl MorisonModel {
             height: hull.height(),
             keel_pressure_area: density * circle_area(hull.keel_diameter()),
             top_pressure_area: density * area_below,
-            keel_added_mass: match options.heave_added_mass {
-                HeaveAddedMass::KeelDisk | HeaveAddedMass::Lateral => {
-                    keel_disk_added_mass(fluid, hull.keel_diameter())
-                }
-                HeaveAddedMass::None => 0.0,
-            },
         })
     }
 
@@ -800,17 +861,42 @@ impl MorisonModel {
             );
             // Finite kinematics for the padding's zero constants.
             samples.clear_padding(points);
+            let axis = &column.frame.line.direction;
             if done == 0 {
                 let bottom = samples.get(0);
                 let lever = group.bottom - cg;
-                let force = if index == 0 {
-                    self.keel_pressure_area * bottom.dynamic_pressure
-                        + self.keel_added_mass
-                            * bottom.acceleration.dot(&column.frame.line.direction)
+                let pressure_area = if index == 0 {
+                    self.keel_pressure_area
                 } else {
-                    group.step_pressure_area * bottom.dynamic_pressure
+                    group.step_pressure_area
                 };
+                let force = pressure_area * bottom.dynamic_pressure
+                    + group.end_added_mass * bottom.acceleration.dot(axis);
                 total.add_axial(lever, ramp * force);
+                if group.end_drag > 0.0 {
+                    let w = column.frame.relative_axial_velocity(ramp, &bottom.velocity);
+                    total.add_axial(lever, group.end_drag * w.abs() * w);
+                }
+            }
+            let middle = rule.intervals / 2;
+            if TAPERED && chunk.contains(&middle) {
+                // The taper's wetted face, lumped at the middle node ([`crate::axial`]).
+                let fluid = samples.get(middle - done);
+                let face = End::between(
+                    0.0,
+                    group.section.bottom_diameter,
+                    group
+                        .section
+                        .diameter_at(rule.position(rule.intervals) - group.bottom),
+                );
+                let lever = rule.position(middle) - cg;
+                let w = column.frame.relative_axial_velocity(ramp, &fluid.velocity);
+                let force = ramp
+                    * group.taper_added_mass_per_cube
+                    * face.cube
+                    * fluid.acceleration.dot(axis)
+                    + group.taper_drag_per_area * face.area * w.abs() * w;
+                total.add_axial(lever, force);
             }
             if last && top_submerged {
                 let pressure = samples.dynamic_pressure[points - 1];

@@ -396,6 +396,7 @@ fn linear_morison(spar: &Spar) -> Result<MorisonModel, SimError> {
             strip_count: spar.morison.strip_count(),
             stretching: Stretching::None,
             heave_added_mass: spar.heave_added_mass,
+            axial_drag_coefficient: 0.0,
         },
     )?)
 }

@@ -205,6 +205,7 @@ impl Spar {
                     StretchingSpec::Extrapolation => Stretching::Extrapolation,
                 },
                 heave_added_mass: heave,
+                axial_drag_coefficient: 0.0,
             },
         )?;
         let waves = &spec.waves;

@@ -48,6 +48,7 @@ fn model(
         strip_count,
         stretching,
         heave_added_mass: heave,
+        axial_drag_coefficient: 0.0,
     };
     MorisonModel::new(&spar.hull, &spar.fluid, &options).unwrap()
 }
@@ -806,6 +807,7 @@ fn loads_match_the_node_by_node_jacobian_sum() {
                 strip_count: 40,
                 stretching,
                 heave_added_mass: HeaveAddedMass::KeelDisk,
+                axial_drag_coefficient: 0.0,
             };
             let model = MorisonModel::new(&hull, &spar.fluid, &options).unwrap();
             for (x, v, t) in &poses {
@@ -878,6 +880,7 @@ proptest! {
             strip_count: 40,
             stretching,
             heave_added_mass: HeaveAddedMass::KeelDisk,
+            axial_drag_coefficient: 0.0,
         };
         let model = MorisonModel::new(&hull, &spar.fluid, &options).unwrap();
         // Offsets up to 10 m (heave 12 m) and 0.15 rad, velocities up to 2 m/s and 0.05 rad/s.
@@ -940,5 +943,173 @@ fn the_padding_of_the_last_block_adds_nothing_whatever_the_wave_left_there() {
         let padded = model.loads(&ScratchWriting(&spar.wave), 1.0, 3.1, &x, &v, &kinematics);
         assert!(clean.iter().all(|q| q.is_finite()));
         assert_eq!(clean, padded);
+    }
+}
+
+/// The OC3-like tapered hull of [`crate::axial`]'s tests: a 108 m cylinder of 9.4 m, an 8 m
+/// taper to 6.5 m and 14 m of 6.5 m, draft 120 m, CG 30 m above the keel.
+fn tapered_hull() -> Hull {
+    Hull::new(
+        vec![
+            Section::cylinder(108.0, 9.4, 0.6, 1.969954),
+            Section {
+                length: 8.0,
+                bottom_diameter: 9.4,
+                top_diameter: 6.5,
+                drag_coefficient: 0.6,
+                inertia_coefficient: 1.969954,
+            },
+            Section::cylinder(14.0, 6.5, 0.6, 1.969954),
+        ],
+        120.0,
+        30.0,
+    )
+    .unwrap()
+}
+
+fn tapered_model(
+    heave: HeaveAddedMass,
+    axial_drag_coefficient: f64,
+) -> (Hull, Fluid, MorisonModel) {
+    let hull = tapered_hull();
+    let fluid = Fluid::new(1025.0, 9.80665, 320.0).unwrap();
+    let options = MorisonOptions {
+        heave_added_mass: heave,
+        axial_drag_coefficient,
+        ..MorisonOptions::default()
+    };
+    let model = MorisonModel::new(&hull, &fluid, &options).unwrap();
+    (hull, fluid, model)
+}
+
+#[test]
+fn axial_drag_on_the_keel_and_the_taper_opposes_a_heave_velocity() {
+    // Still water (ramp 0), the upright hull rising at 0.5 m/s: only the ends' axial drag acts,
+    // -0.5 rho Cd_ax (A_keel + A_taper) |v| v with A_keel = pi 4.7^2, A_taper =
+    // pi (4.7^2 - 3.25^2); along the axis, so no moment.
+    let (_, _, model) = tapered_model(HeaveAddedMass::KeelDisk, 4.8);
+    let x = Vector6::zeros();
+    for v3 in [0.5, -0.3] {
+        let v = Vector6::new(0.0, 0.0, v3, 0.0, 0.0, 0.0);
+        let q = model.loads(
+            &current(Vector3::zeros()),
+            0.0,
+            0.0,
+            &x,
+            &v,
+            &Kinematics::new(&x),
+        );
+        let area = PI * (2.0 * 4.7 * 4.7 - 3.25 * 3.25);
+        assert_relative_eq!(
+            q[2],
+            -0.5 * 1025.0 * 4.8 * area * v3.abs() * v3,
+            max_relative = 1e-13
+        );
+        assert!(
+            q.fixed_rows::<2>(0).amax() < 1e-9 && q.fixed_rows::<3>(3).amax() < 1e-6,
+            "{q}"
+        );
+    }
+    // Without the coefficient (the default) there is none.
+    let (_, _, plain) = tapered_model(HeaveAddedMass::KeelDisk, 0.0);
+    let v = Vector6::new(0.0, 0.0, 0.5, 0.0, 0.0, 0.0);
+    let q = plain.loads(
+        &current(Vector3::zeros()),
+        0.0,
+        0.0,
+        &x,
+        &v,
+        &Kinematics::new(&x),
+    );
+    assert_eq!(q[2], 0.0);
+}
+
+#[test]
+fn axial_drag_follows_the_water_relative_to_the_tilted_axis() {
+    // A vertical current w_0 on a hull pitched by theta: the axial relative velocity is
+    // w_0 cos theta, the axial drag c |w| w along the axis e = (sin theta, 0, cos theta).
+    let (_, _, model) = tapered_model(HeaveAddedMass::KeelDisk, 1.0);
+    let (_, _, none) = tapered_model(HeaveAddedMass::KeelDisk, 0.0);
+    let theta: f64 = 0.05;
+    let x = Vector6::new(0.0, 0.0, 0.0, 0.0, theta, 0.0);
+    let still = Vector6::zeros();
+    let w0 = 0.8;
+    let field = current(Vector3::new(0.0, 0.0, w0));
+    let kinematics = Kinematics::new(&x);
+    let axial = model.loads(&field, 1.0, 0.0, &x, &still, &kinematics)
+        - none.loads(&field, 1.0, 0.0, &x, &still, &kinematics);
+    let c = 0.5 * 1025.0 * PI * (2.0 * 4.7 * 4.7 - 3.25 * 3.25);
+    let w = w0 * theta.cos();
+    assert_relative_eq!(axial[0], c * w * w * theta.sin(), max_relative = 1e-12);
+    assert_relative_eq!(axial[2], c * w * w * theta.cos(), max_relative = 1e-12);
+}
+
+#[test]
+fn the_ends_axial_inertia_is_their_added_mass_times_the_axial_acceleration() {
+    // A uniform vertical acceleration without pressure: the strips see no normal acceleration
+    // and the ends carry m_a a_z each, together A33 of the same model (`added_mass`).
+    let accelerated = Uniform {
+        elevation: 0.0,
+        kinematics: FluidKinematics {
+            acceleration: Vector3::new(0.0, 0.0, 0.7),
+            ..FluidKinematics::default()
+        },
+    };
+    for heave in [
+        HeaveAddedMass::Ends(1.0),
+        HeaveAddedMass::Ends(0.3),
+        HeaveAddedMass::KeelDisk,
+    ] {
+        let (hull, fluid, model) = tapered_model(heave, 0.0);
+        let q = at_rest(&model, &accelerated, 0.0);
+        let a33 = crate::mass::added_mass(&hull, &fluid, heave)[(2, 2)];
+        assert_relative_eq!(q[2], 0.7 * a33, max_relative = 1e-13);
+    }
+    // Ca_ax = 1: rho (2/3) pi (2 x 4.7^3 - 3.25^3) 0.7.
+    let (_, _, model) = tapered_model(HeaveAddedMass::Ends(1.0), 0.0);
+    let q = at_rest(&model, &accelerated, 0.0);
+    let want = 1025.0 * 2.0 / 3.0 * PI * (2.0 * 4.7_f64.powi(3) - 3.25_f64.powi(3)) * 0.7;
+    assert_relative_eq!(q[2], want, max_relative = 1e-13);
+}
+
+#[test]
+fn ends_with_two_over_pi_on_a_cylinder_are_the_keel_disc_bit_for_bit_in_a_wave() {
+    let spar = PaperSpar::new(1.0, 2.0).unwrap();
+    let disc = model(&spar, 22, Stretching::Wheeler, HeaveAddedMass::KeelDisk);
+    let ends = model(
+        &spar,
+        22,
+        Stretching::Wheeler,
+        HeaveAddedMass::Ends(std::f64::consts::FRAC_2_PI),
+    );
+    for t in [0.0, 3.1, 7.7] {
+        let (a, b) = (at_rest(&disc, &spar.wave, t), at_rest(&ends, &spar.wave, t));
+        assert_relative_eq!(a, b, max_relative = 1e-14);
+    }
+}
+
+#[test]
+fn negative_or_non_finite_axial_coefficients_are_named() {
+    let spar = PaperSpar::new(1.0, 2.0).unwrap();
+    for (options, field) in [
+        (
+            MorisonOptions {
+                axial_drag_coefficient: -1.0,
+                ..MorisonOptions::default()
+            },
+            "axial_drag_coefficient",
+        ),
+        (
+            MorisonOptions {
+                heave_added_mass: HeaveAddedMass::Ends(f64::NAN),
+                ..MorisonOptions::default()
+            },
+            "axial_added_mass_coefficient",
+        ),
+    ] {
+        assert!(matches!(
+            MorisonModel::new(&spar.hull, &spar.fluid, &options),
+            Err(HydroError::BelowMinimum { field: f, .. }) if f == field
+        ));
     }
 }
