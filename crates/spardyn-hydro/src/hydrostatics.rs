@@ -12,6 +12,19 @@
 //! second moment about a diameter. Moments are taken about the CG, where the weight acts, so the
 //! weight adds no moment and the form holds whether or not the weight equals the buoyancy (the
 //! mooring's vertical pull carries the difference and is modelled with the mooring).
+//!
+//! Codes that take the DOFs at the reference point O on the axis at the still-water level
+//! (FAST/OpenFAST, WAMIT's `.hst` plus the weight) write the same restoring about O, heights
+//! `z_B`, `z_G` measured from O (negative below it), with the weight's term:
+//!
+//! ```text
+//! C44 = C55 = rho g I_wp + rho g Vol z_B - m g z_G
+//! ```
+//!
+//! ([`Hydrostatics::stiffness_about_reference`]). With `m g = rho g Vol` it equals `K44` above;
+//! otherwise the two differ by `(rho g Vol - m g) z_G`, the moment arm of the mooring's
+//! vertical pull, which each frame's mooring stiffness carries in its own way (the whole
+//! system's stiffness, moorings included, is the same in both frames at an equilibrium).
 
 use nalgebra::Matrix6;
 
@@ -61,6 +74,30 @@ impl Hydrostatics {
     }
 }
 
+impl Hydrostatics {
+    /// The restoring about the reference point O (the still-water level on the axis) with the
+    /// weight's term (module docs): `C33 = rho g A_wp`,
+    /// `C44 = C55 = rho g (I_wp + Vol z_B) - weight z_G` (N/m, N m/rad), `z_B` and
+    /// `z_G = hull.cg_elevation()` below O negative. For comparison with codes that report it
+    /// so; the model's own is [`Hydrostatics::stiffness`], about the CG.
+    #[must_use]
+    pub fn stiffness_about_reference(
+        &self,
+        hull: &Hull,
+        fluid: &Fluid,
+        weight: f64,
+    ) -> Matrix6<f64> {
+        let z_b = self.centre_of_buoyancy_above_keel - hull.draft();
+        let tilt = fluid.weight_density() * (self.waterplane_inertia + self.displaced_volume * z_b)
+            - weight * hull.cg_elevation();
+        let mut stiffness = Matrix6::zeros();
+        stiffness[(2, 2)] = self.stiffness[(2, 2)];
+        stiffness[(3, 3)] = tilt;
+        stiffness[(4, 4)] = tilt;
+        stiffness
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -93,6 +130,31 @@ mod tests {
             rest[(i, i)] = 0.0;
         }
         assert_eq!(rest, Matrix6::zeros());
+    }
+
+    #[test]
+    fn the_reference_point_form_is_the_cg_form_when_the_weight_is_the_buoyancy() {
+        // C55 = rho g I_wp + rho g Vol z_B - m g z_G about the waterline equals
+        // rho g (Vol (z_B - z_G) + I_wp) about the CG when m g = rho g Vol; otherwise they
+        // differ by (rho g Vol - m g) z_G.
+        let hull = Hull::new(vec![Section::cylinder(70.0, 12.0, 1.0, 2.0)], 50.0, 20.0).unwrap();
+        let fluid = Fluid::new(1025.0, 9.81, 300.0).unwrap();
+        let h = Hydrostatics::new(&hull, &fluid);
+        let balanced = h.stiffness_about_reference(&hull, &fluid, h.buoyancy);
+        assert_relative_eq!(balanced, h.stiffness, max_relative = 1e-12);
+        let light = 0.9 * h.buoyancy;
+        let about = h.stiffness_about_reference(&hull, &fluid, light);
+        assert_relative_eq!(
+            about[(4, 4)] - h.stiffness[(4, 4)],
+            (h.buoyancy - light) * hull.cg_elevation(),
+            max_relative = 1e-9
+        );
+        // By hand: z_B = -25 m, z_G = -30 m, I_wp = pi 12^4 / 64.
+        let (area, i_wp) = (PI * 36.0, PI * 12.0_f64.powi(4) / 64.0);
+        let want = 1025.0 * 9.81 * (i_wp - area * 50.0 * 25.0) + light * 30.0;
+        assert_relative_eq!(about[(4, 4)], want, max_relative = 1e-13);
+        assert_eq!(about[(3, 3)], about[(4, 4)]);
+        assert_eq!(about[(2, 2)], h.stiffness[(2, 2)]);
     }
 
     #[test]

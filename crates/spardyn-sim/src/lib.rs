@@ -16,6 +16,7 @@ pub mod reference;
 pub mod sea;
 pub mod simulate;
 pub mod spec;
+mod structure;
 pub mod summary;
 
 pub use error::{ErrorKind, SimError};

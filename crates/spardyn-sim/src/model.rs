@@ -19,8 +19,8 @@
 use nalgebra::{Matrix6, Vector3, Vector6};
 use spardyn_body::Kinematics;
 use spardyn_hydro::{
-    AiryWave, Fluid, HeaveAddedMass, Hull, Hydrostatics, MorisonModel, MorisonOptions, Section,
-    Stretching, added_mass, rigid_body_mass, solid_cylinder_inertia,
+    AiryWave, Fluid, HeaveAddedMass, Hull, Hydrostatics, MassProperties, MorisonModel,
+    MorisonOptions, Section, Stretching, added_mass, rigid_body_mass,
 };
 use spardyn_mooring::{
     InitialConfiguration, LineEvaluation, MooringState, MooringSystem, Segment, StretchModel,
@@ -34,6 +34,9 @@ use crate::sea::{Sea, Waves, sea_of};
 use crate::spec::{
     AngleReference, CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec,
     LineEvaluationSpec, MooringModel, StretchSpec, StretchingSpec,
+};
+use crate::structure::{
+    INERTIA_INPUTS, additional_about_cg, inertia_key, lumped_masses, platform_inertia, system_of,
 };
 
 /// Natural periods (s) at one pose.
@@ -53,8 +56,12 @@ pub struct Spar {
     pub fluid: Fluid,
     pub hull: Hull,
     pub hydrostatics: Hydrostatics,
-    /// Weight carried in the model (N); differs from the case's with `imbalance = "ballast"`.
+    /// Weight carried in the model (N), the system's (platform and `spar.masses`); differs
+    /// from the case's with `imbalance = "ballast"`.
     pub weight: f64,
+    /// The structure's mass, CG (reference frame: the still-water level on the axis at the
+    /// zero pose) and inertia tensor about the CG ([`crate::structure`]).
+    pub mass_properties: MassProperties,
     pub structural_mass: Matrix6<f64>,
     pub added_mass: Matrix6<f64>,
     /// `M` = structural + added.
@@ -94,30 +101,6 @@ fn invalid(field: &str, value: impl Shown, reason: &str) -> SimError {
 /// is the others' rounding magnified. It catches a nearly zero inertia (the hull has no yaw
 /// added mass to hide it); a real spar's rotational entries are 1e-3 of its largest or more.
 const SMALLEST_RELATIVE_INERTIA: f64 = 1e-9;
-
-/// The keys the mass matrix is made from besides the inertias: the mass, the hull (the added
-/// mass, and the estimated inertias' shape), the water and the inertia coefficient.
-const INERTIA_INPUTS: &[&str] = &[
-    "spar.weight",
-    "site.gravity",
-    "spar.sections",
-    "site.water_density",
-    "hydrodynamics.inertia_coefficient",
-];
-
-/// The case key of rotational inertia `k` (roll, pitch, yaw): its own when `given`, else
-/// `spar.inertia` (the estimate's name).
-fn inertia_key(given: bool, k: usize) -> &'static str {
-    if given {
-        [
-            "spar.inertia.roll",
-            "spar.inertia.pitch",
-            "spar.inertia.yaw",
-        ][k]
-    } else {
-        "spar.inertia"
-    }
-}
 
 fn check_inertias(
     full_mass: &Matrix6<f64>,
@@ -181,18 +164,40 @@ fn matrix6(field: &str, rows: Option<&Vec<Vec<f64>>>) -> Result<Matrix6<f64>, Si
 }
 
 impl Spar {
+    /// The case's hull with its CG at the system's ([`crate::structure`]): what the strips,
+    /// the hydrostatics and the fairleads are placed from.
+    ///
+    /// # Errors
+    /// An input error naming the key (the hull, the lumped masses, the platform's inertia).
+    pub fn build_hull(spec: &CaseSpec) -> Result<Hull, SimError> {
+        Ok(structure_of(spec)?.0)
+    }
+
     /// Assembles the case and solves its still-water equilibrium.
     pub fn build(spec: &CaseSpec) -> Result<Self, SimError> {
         let site = &spec.site;
         let fluid = Fluid::new(site.water_density, site.gravity, site.water_depth)?;
-        let sections = spec.spar.sections.iter().map(section_of).collect();
-        let hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
+        if !spec.spar.masses.is_empty() && spec.spar.imbalance == Imbalance::Ballast {
+            return Err(SimError::invalid_input(
+                "spar.imbalance",
+                "ballast",
+                "cannot be used with spar.masses: give the platform's weight (the ballast is \
+                 the platform's, and the system's CG, which places the fairleads, would move \
+                 with it)",
+                &["spar.masses"],
+            ));
+        }
+        let (hull, system) = structure_of(spec)?;
         let hydrostatics = Hydrostatics::new(&hull, &fluid);
-        let heave = match spec.hydrodynamics.heave_added_mass {
-            HeaveAddedMassSpec::KeelDisk => HeaveAddedMass::KeelDisk,
-            HeaveAddedMassSpec::None => HeaveAddedMass::None,
-            HeaveAddedMassSpec::Lateral => HeaveAddedMass::Lateral,
-        };
+        let heave = heave_added_mass_of(spec)?;
+        let axial_drag = spec.hydrodynamics.axial_drag_coefficient;
+        if !(axial_drag.is_finite() && axial_drag >= 0.0) {
+            return Err(invalid(
+                "hydrodynamics.axial_drag_coefficient",
+                axial_drag,
+                "must be >= 0",
+            ));
+        }
         let added = added_mass(&hull, &fluid, heave);
         let morison = MorisonModel::new(
             &hull,
@@ -205,29 +210,33 @@ impl Spar {
                     StretchingSpec::Extrapolation => Stretching::Extrapolation,
                 },
                 heave_added_mass: heave,
-                axial_drag_coefficient: 0.0,
+                axial_drag_coefficient: axial_drag,
             },
         )?;
         let waves = &spec.waves;
         let sea = sea_of(spec)?;
         let (initial, mooring) = build_mooring(spec, &hull)?;
 
-        let mut weight = spec.spar.weight;
-        if !(weight.is_finite() && weight > 0.0) {
-            return Err(invalid(
-                "spar.weight",
-                weight,
-                "must be positive and finite",
-            ));
-        }
-        let additional_stiffness = matrix6(
-            "spar.additional_stiffness",
-            spec.spar.additional_stiffness.as_ref(),
-        )?;
-        let additional_damping = matrix6(
-            "spar.additional_damping",
-            spec.spar.additional_damping.as_ref(),
-        )?;
+        let mut weight = system
+            .as_ref()
+            .map_or(spec.spar.weight, |system| system.mass * site.gravity);
+        let about = spec.spar.additional_about;
+        let additional_stiffness = additional_about_cg(
+            &matrix6(
+                "spar.additional_stiffness",
+                spec.spar.additional_stiffness.as_ref(),
+            )?,
+            about,
+            hull.cg_elevation(),
+        );
+        let additional_damping = additional_about_cg(
+            &matrix6(
+                "spar.additional_damping",
+                spec.spar.additional_damping.as_ref(),
+            )?,
+            about,
+            hull.cg_elevation(),
+        );
         if spec.spar.imbalance == Imbalance::Ballast {
             let mut state = mooring.state();
             let pull = mooring.evaluate(&Vector6::zeros(), &mut state)?.force[2];
@@ -271,33 +280,26 @@ impl Spar {
                 ),
             });
         }
-        let mass = weight / site.gravity;
-        let inertia = match &spec.spar.inertia {
-            InertiaSpec::Named(name) if name == "solid_cylinder" => {
-                solid_cylinder_inertia(mass, &hull)?
+        let lumped = system.is_some();
+        let mass_properties = match system {
+            Some(system) => system,
+            None => {
+                let mass = weight / site.gravity;
+                MassProperties::principal(
+                    mass,
+                    Vector3::new(0.0, 0.0, hull.cg_elevation()),
+                    platform_inertia(spec, mass, &hull)?,
+                )
             }
-            InertiaSpec::Named(name) => {
-                return Err(invalid(
-                    "spar.inertia",
-                    name.as_str(),
-                    "must be \"solid_cylinder\" or a {roll, pitch, yaw} table",
-                ));
-            }
-            InertiaSpec::Given { roll, pitch, yaw } => [*roll, *pitch, *yaw],
         };
-        let given = matches!(spec.spar.inertia, InertiaSpec::Given { .. });
-        for (k, value) in inertia.iter().enumerate() {
-            if !(value.is_finite() && *value > 0.0) {
-                return Err(SimError::invalid_input(
-                    inertia_key(given, k),
-                    *value,
-                    "must be positive and finite",
-                    INERTIA_INPUTS,
-                ));
-            }
-        }
-        let structural_mass = rigid_body_mass(mass, inertia)?;
+        let inertia = [3, 4, 5].map(|k| mass_properties.matrix()[(k, k)]);
+        let structural_mass = if lumped {
+            mass_properties.matrix()
+        } else {
+            rigid_body_mass(mass_properties.mass, inertia)?
+        };
         let full_mass = structural_mass + added;
+        let given = matches!(spec.spar.inertia, InertiaSpec::Given { .. });
         check_inertias(&full_mass, inertia, given)?;
 
         let linear_stiffness = hydrostatics.stiffness + additional_stiffness;
@@ -306,6 +308,7 @@ impl Spar {
             hull,
             hydrostatics,
             weight,
+            mass_properties,
             structural_mass,
             added_mass: added,
             mass: full_mass,
@@ -538,9 +541,75 @@ impl Spar {
 pub fn build_mooring_of(
     spec: &CaseSpec,
 ) -> Result<(InitialConfiguration, MooringSystem), SimError> {
+    build_mooring(spec, &Spar::build_hull(spec)?)
+}
+
+/// The hull with its CG at the system's, and the system of the platform and `spar.masses`
+/// (`None` without lumped masses: the platform is the system, whose weight `imbalance` may
+/// still change).
+fn structure_of(spec: &CaseSpec) -> Result<(Hull, Option<MassProperties>), SimError> {
     let sections = spec.spar.sections.iter().map(section_of).collect();
-    let hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
-    build_mooring(spec, &hull)
+    let platform_hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
+    let weight = spec.spar.weight;
+    if !(weight.is_finite() && weight > 0.0) {
+        return Err(invalid(
+            "spar.weight",
+            weight,
+            "must be positive and finite",
+        ));
+    }
+    let masses = lumped_masses(spec)?;
+    if masses.is_empty() {
+        return Ok((platform_hull, None));
+    }
+    let mass = weight / spec.site.gravity;
+    let platform = MassProperties::principal(
+        mass,
+        Vector3::new(0.0, 0.0, platform_hull.cg_elevation()),
+        platform_inertia(spec, mass, &platform_hull)?,
+    );
+    let (system, above_keel) = system_of(platform, &masses, &platform_hull)?;
+    let hull = Hull::new(
+        platform_hull.sections().to_vec(),
+        spec.spar.draft,
+        above_keel,
+    )?;
+    Ok((hull, Some(system)))
+}
+
+/// The heave added-mass model of `[hydrodynamics]`: `"ends"` with
+/// `axial_added_mass_coefficient` (>= 0, required then and only then).
+fn heave_added_mass_of(spec: &CaseSpec) -> Result<HeaveAddedMass, SimError> {
+    let h = &spec.hydrodynamics;
+    let coefficient = h.axial_added_mass_coefficient;
+    Ok(match (h.heave_added_mass, coefficient) {
+        (HeaveAddedMassSpec::Ends, Some(c)) if c.is_finite() && c >= 0.0 => HeaveAddedMass::Ends(c),
+        (HeaveAddedMassSpec::Ends, Some(c)) => {
+            return Err(invalid(
+                "hydrodynamics.axial_added_mass_coefficient",
+                c,
+                "must be >= 0",
+            ));
+        }
+        (HeaveAddedMassSpec::Ends, None) => {
+            return Err(invalid(
+                "hydrodynamics.axial_added_mass_coefficient",
+                "missing",
+                "is required with heave_added_mass = \"ends\"",
+            ));
+        }
+        (_, Some(c)) => {
+            return Err(SimError::invalid_input(
+                "hydrodynamics.axial_added_mass_coefficient",
+                c,
+                "is used only with heave_added_mass = \"ends\": leave it out or set that",
+                &["hydrodynamics.heave_added_mass"],
+            ));
+        }
+        (HeaveAddedMassSpec::KeelDisk, None) => HeaveAddedMass::KeelDisk,
+        (HeaveAddedMassSpec::None, None) => HeaveAddedMass::None,
+        (HeaveAddedMassSpec::Lateral, None) => HeaveAddedMass::Lateral,
+    })
 }
 
 fn section_of(s: &crate::spec::SectionSpec) -> Section {

@@ -3,10 +3,11 @@
 //! users and the Python tests run it; this copy is kept in step by hand (the core never reads
 //! files), so change both together.
 use crate::spec::{
-    AngleReference, CaseSpec, CurrentSpec, DampingForm, DampingSpec, DiscretizationSpec,
-    HeaveAddedMassSpec, HydrodynamicsSpec, Imbalance, InertiaSpec, InitialPosition, IterationSpec,
-    LineEvaluationSpec, MooringModel, MooringSpec, SectionSpec, SegmentSpec, SimulationSpec,
-    SiteSpec, SparSpec, StartSpec, StiffnessSpec, StretchSpec, StretchingSpec, WaveKind, WavesSpec,
+    AdditionalPoint, AngleReference, CaseSpec, CurrentSpec, DampingForm, DampingSpec,
+    DiscretizationSpec, HeaveAddedMassSpec, HydrodynamicsSpec, Imbalance, InertiaSpec,
+    InitialPosition, IterationSpec, LineEvaluationSpec, MooringModel, MooringSpec, SectionSpec,
+    SegmentSpec, SimulationSpec, SiteSpec, SparSpec, StartSpec, StiffnessSpec, StretchSpec,
+    StretchingSpec, WaveKind, WavesSpec,
 };
 
 fn segment(
@@ -80,6 +81,8 @@ pub fn paper_a() -> CaseSpec {
             }],
             additional_stiffness: None,
             additional_damping: None,
+            additional_about: AdditionalPoint::Cg,
+            masses: Vec::new(),
         },
         mooring: MooringSpec {
             initial_horizontal_force: 2.5e6,
@@ -107,6 +110,8 @@ pub fn paper_a() -> CaseSpec {
             stretching: StretchingSpec::Wheeler,
             heave_added_mass: HeaveAddedMassSpec::KeelDisk,
             strip_count: 22,
+            axial_added_mass_coefficient: None,
+            axial_drag_coefficient: 0.0,
         },
         waves: WavesSpec {
             kind: WaveKind::Regular,

@@ -42,11 +42,11 @@ pub struct SiteSpec {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SparSpec {
-    /// Weight of the structure (N).
+    /// Weight of the platform (N): the whole structure but `masses`.
     pub weight: f64,
     /// Design draft (m): the keel sits at z = -draft when the pose is zero.
     pub draft: f64,
-    /// Height of the CG above the keel (m).
+    /// Height of the platform's CG above the keel (m).
     pub cg_above_keel: f64,
     pub inertia: InertiaSpec,
     pub imbalance: Imbalance,
@@ -58,6 +58,47 @@ pub struct SparSpec {
     /// Extra linear damping (6x6, SI).
     #[serde(default)]
     pub additional_damping: Option<Vec<Vec<f64>>>,
+    /// The point the additional matrices act about.
+    #[serde(default)]
+    pub additional_about: AdditionalPoint,
+    /// Lumped masses (tower, rotor-nacelle assembly, ballast) besides the platform.
+    #[serde(default)]
+    pub masses: Vec<PointMassSpec>,
+}
+
+/// The point `spar.additional_stiffness` and `spar.additional_damping` act about.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum AdditionalPoint {
+    /// The system's CG, where the DOFs are.
+    #[default]
+    Cg,
+    /// The reference point: the still-water level on the axis at the zero pose (FAST's
+    /// platform reference point).
+    ReferencePoint,
+}
+
+/// A lumped mass: its mass, CG and inertia about its own CG.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointMassSpec {
+    pub name: String,
+    /// Mass (kg).
+    pub mass: f64,
+    /// Its CG (m), body frame, from the still-water level on the axis at the zero pose.
+    pub position: [f64; 3],
+    /// Moments of inertia about its own CG along the body axes (kg m2); zero when absent.
+    #[serde(default)]
+    pub inertia: Option<PrincipalInertiaSpec>,
+}
+
+/// Roll, pitch and yaw moments of inertia (kg m2).
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PrincipalInertiaSpec {
+    pub roll: f64,
+    pub pitch: f64,
+    pub yaw: f64,
 }
 
 /// Roll, pitch and yaw inertias about the CG.
@@ -196,6 +237,12 @@ pub struct HydrodynamicsSpec {
     pub stretching: StretchingSpec,
     pub heave_added_mass: HeaveAddedMassSpec,
     pub strip_count: usize,
+    /// `Ca_ax` of every end with `heave_added_mass = "ends"`.
+    #[serde(default)]
+    pub axial_added_mass_coefficient: Option<f64>,
+    /// `Cd_ax` of every end (0: no axial drag).
+    #[serde(default)]
+    pub axial_drag_coefficient: f64,
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
@@ -212,6 +259,8 @@ pub enum HeaveAddedMassSpec {
     KeelDisk,
     None,
     Lateral,
+    /// Every end's axial added mass with `axial_added_mass_coefficient`.
+    Ends,
 }
 
 /// `[waves]`: the keys of every kind in one table; those a kind does not use keep their
