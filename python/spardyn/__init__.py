@@ -10,6 +10,7 @@ from spardyn.cases import Case, load_case, shipped_cases
 from spardyn.errors import CaseError, CatenaryError, ConvergenceError, InputError, SpardynError
 from spardyn.simulation import Result, periods, simulate, steady_periods
 from spardyn.spectra import rao
+from spardyn.structure import info, mass_properties
 from spardyn.sweeps import SweepSpec, load_sweep_spec, sweep
 
 __all__ = [
@@ -17,9 +18,11 @@ __all__ = [
     "CaseError",
     "CatenaryError",
     "ConvergenceError",
+    "info",
     "InputError",
     "load_case",
     "load_sweep_spec",
+    "mass_properties",
     "periods",
     "rao",
     "Result",

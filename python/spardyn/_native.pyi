@@ -24,6 +24,12 @@ def simulate(case: dict[str, Any], progress: Callable[[float], object] | None = 
 def periods(case: dict[str, Any], about: npt.NDArray[np.float64] | None = None) -> dict[str, list[float]]:
     """Natural periods (s) about the still-water equilibrium or the pose ``about``."""
 
+def mass_properties(case: dict[str, Any]) -> dict[str, Any]:
+    """The system's mass (kg), CG ([x, y, z] m) and inertia (3x3 kg m2 about the CG)."""
+
+def still_water(case: dict[str, Any]) -> dict[str, Any]:
+    """The model in still water: mass, hydrostatics, the lines undisplaced and at equilibrium."""
+
 def ensemble(
     cases: list[dict[str, Any]],
     threads: int | None = None,

@@ -5,11 +5,13 @@
     spardyn [run] [--case NAME|PATH] [--set DOTTED.PATH=VALUE]... [--out DIR] [--json]
     spardyn mooring [--excursions START:STOP:STEP] [--json] [--csv FILE] [--plot FILE]
     spardyn periods [--json]
+    spardyn info [--json]
+    spardyn validate oc3-hywind [--json]
     spardyn reproduce [--out DIR] [--json] [--quick]
     spardyn sweep SPEC.toml [--threads N] [--dask ADDRESS] [--out FILE.nc] [--json]
     spardyn import moordyn FILE.dat [--out CASE.toml]
 
-Every command but ``import`` takes ``--case`` (a shipped case name or a TOML file, default ``paper-A``) and
+Every command but ``import`` and ``validate`` takes ``--case`` (a shipped case name or a TOML file, default ``paper-A``) and
 repeatable ``--set`` overrides. A bad case or a failed solve prints ``spardyn: error: ...`` and
 exits with status 2.
 """
@@ -40,7 +42,7 @@ from spardyn.spectra import DRAG_MODELS
 __all__ = ["build_parser", "main", "parse_args", "parse_excursions", "progress_callback"]
 
 DEFAULT_CASE = "paper-A"
-COMMANDS = ("run", "mooring", "periods", "reproduce", "sweep", "import")
+COMMANDS = ("run", "mooring", "periods", "info", "validate", "reproduce", "sweep", "import")
 _MAXIMUM_POINTS = 1_000_001
 
 
@@ -129,6 +131,18 @@ def build_parser() -> argparse.ArgumentParser:
     _common(periods)
     periods.add_argument("--json", action="store_true", help="print the periods as one JSON object")
     periods.set_defaults(handler=_periods)
+
+    info = commands.add_parser(
+        "info", help="the system's mass, CG and inertia; the lines and periods in still water"
+    )
+    _common(info)
+    info.add_argument("--json", action="store_true", help="print it as one JSON object")
+    info.set_defaults(handler=_info)
+
+    validate = commands.add_parser("validate", help="a shipped case against published numbers (OC3-Hywind vs FAST)")
+    validate.add_argument("name", choices=("oc3-hywind",), help="the validation to run")
+    validate.add_argument("--json", action="store_true", help="print it as one JSON object")
+    validate.set_defaults(handler=_validate)
 
     reproduce = commands.add_parser("reproduce", help="run the paper's cases and compare with its tables")
     _common(reproduce)
@@ -371,6 +385,29 @@ def _periods(args: argparse.Namespace) -> int:
     else:
         print(periods_table(case, periods))
     return 0
+
+
+def _info(args: argparse.Namespace) -> int:
+    case = _load(args)
+    from spardyn.structure import info, info_text
+
+    state = info(case)
+    if args.json:
+        _print_json({"case": case.name, **state})
+    else:
+        print(info_text(case.name, state))
+    return 0
+
+
+def _validate(args: argparse.Namespace) -> int:
+    from spardyn import validation_oc3
+
+    result = validation_oc3.check()
+    if args.json:
+        _print_json(result.as_dict())
+    else:
+        print(validation_oc3.markdown(result), end="")
+    return 0 if result.passed else 1
 
 
 def _dispatch(module: str) -> Callable[[argparse.Namespace], int]:

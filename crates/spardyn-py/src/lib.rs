@@ -11,6 +11,7 @@ mod frequency;
 mod mooring;
 mod sea;
 mod simulation;
+mod structure;
 
 #[pymodule(gil_used = false)]
 mod _native {
@@ -26,6 +27,8 @@ mod _native {
     use super::sea::{wave_components, wave_spectrum};
     #[pymodule_export]
     use super::simulation::{periods, simulate};
+    #[pymodule_export]
+    use super::structure::{mass_properties, still_water};
 
     use super::*;
 

@@ -16,7 +16,8 @@ pub mod reference;
 pub mod sea;
 pub mod simulate;
 pub mod spec;
-mod structure;
+pub mod still_water;
+pub mod structure;
 pub mod summary;
 
 pub use error::{ErrorKind, SimError};

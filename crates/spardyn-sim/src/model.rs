@@ -36,7 +36,8 @@ use crate::spec::{
     LineEvaluationSpec, MooringModel, StretchSpec, StretchingSpec,
 };
 use crate::structure::{
-    INERTIA_INPUTS, additional_about_cg, inertia_key, lumped_masses, platform_inertia, system_of,
+    INERTIA_INPUTS, additional_about_cg, cg_on_the_axis, inertia_key, platform_inertia,
+    system_mass_properties,
 };
 
 /// Natural periods (s) at one pose.
@@ -548,27 +549,11 @@ pub fn build_mooring_of(
 /// (`None` without lumped masses: the platform is the system, whose weight `imbalance` may
 /// still change).
 fn structure_of(spec: &CaseSpec) -> Result<(Hull, Option<MassProperties>), SimError> {
-    let sections = spec.spar.sections.iter().map(section_of).collect();
-    let platform_hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
-    let weight = spec.spar.weight;
-    if !(weight.is_finite() && weight > 0.0) {
-        return Err(invalid(
-            "spar.weight",
-            weight,
-            "must be positive and finite",
-        ));
-    }
-    let masses = lumped_masses(spec)?;
-    if masses.is_empty() {
+    let (platform_hull, system) = system_mass_properties(spec)?;
+    if spec.spar.masses.is_empty() {
         return Ok((platform_hull, None));
     }
-    let mass = weight / spec.site.gravity;
-    let platform = MassProperties::principal(
-        mass,
-        Vector3::new(0.0, 0.0, platform_hull.cg_elevation()),
-        platform_inertia(spec, mass, &platform_hull)?,
-    );
-    let (system, above_keel) = system_of(platform, &masses, &platform_hull)?;
+    let above_keel = cg_on_the_axis(&system, &platform_hull)?;
     let hull = Hull::new(
         platform_hull.sections().to_vec(),
         spec.spar.draft,
@@ -612,7 +597,7 @@ fn heave_added_mass_of(spec: &CaseSpec) -> Result<HeaveAddedMass, SimError> {
     })
 }
 
-fn section_of(s: &crate::spec::SectionSpec) -> Section {
+pub(crate) fn section_of(s: &crate::spec::SectionSpec) -> Section {
     Section {
         length: s.length,
         bottom_diameter: s.bottom_diameter,

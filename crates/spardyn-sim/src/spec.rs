@@ -92,12 +92,15 @@ pub struct PointMassSpec {
     pub inertia: Option<PrincipalInertiaSpec>,
 }
 
-/// Roll, pitch and yaw moments of inertia (kg m2).
+/// Roll, pitch and yaw moments of inertia (kg m2), each zero when absent.
 #[derive(Clone, Copy, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PrincipalInertiaSpec {
+    #[serde(default)]
     pub roll: f64,
+    #[serde(default)]
     pub pitch: f64,
+    #[serde(default)]
     pub yaw: f64,
 }
 

@@ -15,6 +15,7 @@ use nalgebra::{Matrix6, Vector3};
 use spardyn_hydro::{Hull, MassProperties, solid_cylinder_inertia};
 
 use crate::error::{SimError, shown};
+use crate::model::section_of;
 use crate::spec::{AdditionalPoint, CaseSpec, InertiaSpec};
 
 /// The keys the platform's inertia estimate is judged with.
@@ -75,7 +76,7 @@ pub(crate) fn platform_inertia(
 
 /// The lumped masses of `spar.masses` as rigid parts, validated: mass positive and finite,
 /// position finite, inertias non-negative and finite, names unique and non-empty.
-pub(crate) fn lumped_masses(spec: &CaseSpec) -> Result<Vec<MassProperties>, SimError> {
+fn lumped_masses(spec: &CaseSpec) -> Result<Vec<MassProperties>, SimError> {
     let mut parts = Vec::with_capacity(spec.spar.masses.len());
     for (index, lumped) in spec.spar.masses.iter().enumerate() {
         let key = |field: &str| format!("spar.masses[{index}].{field}");
@@ -130,17 +131,39 @@ pub(crate) fn lumped_masses(spec: &CaseSpec) -> Result<Vec<MassProperties>, SimE
     Ok(parts)
 }
 
-/// The system of the platform (`platform`, its CG on the axis) and the lumped `masses`, with
-/// its CG's height above the keel; an error naming `spar.masses` if that CG is off the axis
-/// (beyond 1e-9 of the hull's height) or outside the hull's height.
-pub(crate) fn system_of(
-    platform: MassProperties,
-    masses: &[MassProperties],
-    hull: &Hull,
-) -> Result<(MassProperties, f64), SimError> {
-    let mut parts = vec![platform];
-    parts.extend_from_slice(masses);
+/// The case's structure: the platform's hull (its CG the platform's) and the system of the
+/// platform and `spar.masses` (the platform alone without them), its CG anywhere, off the axis
+/// too (reference frame, module docs).
+///
+/// # Errors
+/// An input error naming the key: the hull, `spar.weight`, the platform's inertia, a lumped
+/// mass's field.
+pub fn system_mass_properties(spec: &CaseSpec) -> Result<(Hull, MassProperties), SimError> {
+    let sections = spec.spar.sections.iter().map(section_of).collect();
+    let hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
+    let weight = spec.spar.weight;
+    if !(weight.is_finite() && weight > 0.0) {
+        return Err(SimError::invalid_input(
+            "spar.weight",
+            weight,
+            "must be positive and finite",
+            &[],
+        ));
+    }
+    let mass = weight / spec.site.gravity;
+    let mut parts = vec![MassProperties::principal(
+        mass,
+        Vector3::new(0.0, 0.0, hull.cg_elevation()),
+        platform_inertia(spec, mass, &hull)?,
+    )];
+    parts.extend(lumped_masses(spec)?);
     let system = MassProperties::combined(&parts);
+    Ok((hull, system))
+}
+
+/// The height above the keel (m) of the `system`'s CG, which must lie on the axis of `hull`
+/// (within 1e-9 of its height) and within its height: an error naming `spar.masses` otherwise.
+pub(crate) fn cg_on_the_axis(system: &MassProperties, hull: &Hull) -> Result<f64, SimError> {
     let centre = system.centre;
     let off_axis = centre.x.hypot(centre.y);
     if off_axis > 1e-9 * hull.height() {
@@ -179,7 +202,7 @@ pub(crate) fn system_of(
             ],
         ));
     }
-    Ok((system, above_keel))
+    Ok(above_keel)
 }
 
 /// The 6x6 matrix `given` (stiffness or damping) moved to the CG from the point it acts

@@ -62,6 +62,75 @@ def _check_spar(data: Mapping[str, Any]) -> None:
             f"must be less than the spar's length {total:.6g} m, got {spar['cg_above_keel']!r}",
             involves=[("spar", "sections")],
         )
+    _check_masses(data, total)
+    _check_axial(data)
+
+
+def _check_masses(data: Mapping[str, Any], height: float) -> None:
+    """``[[spar.masses]]``: unique names, not with ``imbalance = "ballast"``, and the system's CG
+    (the platform's and the masses', docs/model.md "The structure") on the hull's axis (the
+    DOFs are taken at it, the hull placed along the axis from it) and within the hull's
+    ``height`` (m)."""
+    spar = data["spar"]
+    masses = spar.get("masses", [])
+    if not masses:
+        return
+    seen: dict[str, int] = {}
+    for index, lumped in enumerate(masses):
+        name = lumped["name"]
+        if name in seen:
+            raise _FieldError(
+                ("spar", "masses", index, "name"), f'duplicate name "{name}": spar.masses[{seen[name]}] has it too'
+            )
+        seen[name] = index
+    if spar["imbalance"] == "ballast":
+        raise _FieldError(
+            ("spar", "imbalance"),
+            'cannot be "ballast" with spar.masses: give the platform\'s weight (the ballast is the '
+            "platform's, and the system's CG, which places the hull and fairleads, would move with it)",
+            involves=[("spar", "masses")],
+        )
+    platform = spar["weight"] / data["site"]["gravity"]
+    total = platform + sum(lumped["mass"] for lumped in masses)
+    moments = [sum(lumped["mass"] * lumped["position"][k] for lumped in masses) for k in range(3)]
+    moments[2] += platform * (spar["cg_above_keel"] - spar["draft"])
+    x, y, z = (moment / total for moment in moments)
+    if abs(complex(x, y)) > 1e-9 * height:
+        raise _FieldError(
+            ("spar", "masses"),
+            f"put the system's CG at [{x:.6g}, {y:.6g}, {z:.6g}] m, {abs(complex(x, y)):.6g} m off the hull's axis: "
+            "the DOFs are taken at the CG, with the hull placed along the axis from it, so masses off the "
+            "axis must balance about it",
+            involves=[("spar", "weight"), ("spar", "cg_above_keel")],
+        )
+    above_keel = z + spar["draft"]
+    if not 0.0 < above_keel < height:
+        raise _FieldError(
+            ("spar", "masses"),
+            f"put the system's CG {above_keel:.6g} m above the keel, outside the hull's height (0, {height:.6g}) m",
+            involves=[("spar", "weight"), ("spar", "cg_above_keel"), ("spar", "draft"), ("spar", "sections")],
+        )
+
+
+def _check_axial(data: Mapping[str, Any]) -> None:
+    """``hydrodynamics.axial_added_mass_coefficient`` is given with ``heave_added_mass = "ends"``
+    and only then."""
+    hydro = data["hydrodynamics"]
+    ends = hydro["heave_added_mass"] == "ends"
+    given = "axial_added_mass_coefficient" in hydro
+    if ends and not given:
+        raise _FieldError(
+            ("hydrodynamics", "axial_added_mass_coefficient"),
+            'required key missing (heave_added_mass = "ends" takes each end\'s added mass with it)',
+            involves=[("hydrodynamics", "heave_added_mass")],
+        )
+    if given and not ends:
+        raise _FieldError(
+            ("hydrodynamics", "axial_added_mass_coefficient"),
+            f'is used only with heave_added_mass = "ends" (got "{hydro["heave_added_mass"]}"): leave it out '
+            "or set that",
+            involves=[("hydrodynamics", "heave_added_mass")],
+        )
 
 
 def _check_mooring(data: Mapping[str, Any]) -> None:

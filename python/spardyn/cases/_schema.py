@@ -42,10 +42,12 @@ class _Table:
 
 @dataclass(frozen=True)
 class _Tables:
-    """An array of tables with at least ``min_length`` entries."""
+    """An array of tables with at least ``min_length`` entries; ``required=False``: it may be
+    left out (and is then absent from ``Case.data``)."""
 
     table: _Table
     min_length: int = 1
+    required: bool = True
 
 
 @dataclass(frozen=True)
@@ -90,6 +92,19 @@ _SEGMENT = _Table(
         "effective_area": _Field(_positive, _ABSENT),
         "axial_stiffness": _Field(_positive, _ABSENT),
         "maximum_tension": _Field(_positive, _ABSENT),
+    }
+)
+
+# A lumped mass ([[spar.masses]]): its CG in the body frame from the still-water level on the
+# axis at the zero pose, its inertia about its own CG.
+_MASS = _Table(
+    {
+        "name": _Field(_string(nonempty=True)),
+        "mass": _Field(_positive),
+        "position": _Field(_numbers(_finite, length=3, what="an array [x, y, z] of three coordinates (m)")),
+        "inertia": _Table(
+            {"roll": _Field(_nonnegative, 0.0), "pitch": _Field(_nonnegative, 0.0), "yaw": _Field(_nonnegative, 0.0)}
+        ),
     }
 )
 
@@ -158,7 +173,9 @@ _SCHEMA = _Table(
                 "imbalance": _Field(_choice("sink", "ballast"), "sink"),
                 "additional_stiffness": _Field(_matrix6, _ZEROS6),
                 "additional_damping": _Field(_matrix6, _ZEROS6),
+                "additional_about": _Field(_choice("cg", "reference_point"), "cg"),
                 "sections": _Tables(_SECTION),
+                "masses": _Tables(_MASS, required=False),
             }
         ),
         "mooring": _Table(
@@ -184,8 +201,10 @@ _SCHEMA = _Table(
                 "drag_coefficient": _Field(_nonnegative, 1.0),
                 "inertia_coefficient": _Field(_number(ge=1.0), 2.0),
                 "stretching": _Field(_choice("wheeler", "none", "extrapolation"), "wheeler"),
-                "heave_added_mass": _Field(_choice("keel_disk", "none", "lateral"), "keel_disk"),
+                "heave_added_mass": _Field(_choice("keel_disk", "none", "lateral", "ends"), "keel_disk"),
                 "strip_count": _Field(_integer(ge=1, le=10000), 22),
+                "axial_added_mass_coefficient": _Field(_nonnegative, _ABSENT),
+                "axial_drag_coefficient": _Field(_nonnegative, 0.0),
             }
         ),
         "waves": _Tagged("kind", "regular", _WAVE_KINDS),
@@ -265,7 +284,10 @@ def _validate_table(spec: _Table, raw: Any, path: _KeyPath) -> dict[str, Any]:
             out[key] = _validate_node(node, raw[key], here)
         elif isinstance(node, (_Table, _Tagged)):
             out[key] = _validate_node(node, {}, here)  # a missing table: its defaults, if it has them
-        elif isinstance(node, _Tables) or node.default is _REQUIRED:
+        elif isinstance(node, _Tables):
+            if node.required:
+                raise _FieldError(here, "required key missing")
+        elif node.default is _REQUIRED:
             raise _FieldError(here, "required key missing")
         elif node.default is not _ABSENT:
             out[key] = copy.deepcopy(node.default)
