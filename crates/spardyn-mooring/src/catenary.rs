@@ -14,6 +14,7 @@
 
 use nalgebra::Matrix2;
 
+use crate::line::Regime;
 use crate::segment::Segment;
 
 /// How a segment lies for a given fairlead vertical force.
@@ -25,6 +26,9 @@ pub(crate) enum Contact {
     Touchdown,
     /// Entirely on the seabed.
     Grounded,
+    /// Hanging over its whole length down to a clump (point mass) at its bottom that rests on
+    /// the seabed, carrying part of the clump's weight.
+    OnClump,
 }
 
 /// Vertical forces at the ends of a segment and its hanging (unstretched) length.
@@ -40,12 +44,18 @@ pub(crate) struct SegmentLoad {
 }
 
 /// Walks the segments from the fairlead down: the vertical force drops by each segment's
-/// weight; the segment in which it reaches zero touches down and everything below lies on
-/// the seabed. `V <= 0` puts the touchdown at the fairlead.
-pub(crate) fn segment_loads(segments: &[Segment], V: f64) -> impl Iterator<Item = SegmentLoad> {
+/// weight and by each point load `point_loads[i]` at the bottom of segment `i` (N, negative for
+/// a buoy); the segment in which it reaches zero touches down and everything below lies on
+/// the seabed. A clump reached with a vertical force below its weight rests on the seabed
+/// ([`Contact::OnClump`]). `V <= 0` puts the touchdown at the fairlead.
+pub(crate) fn segment_loads<'a>(
+    segments: &'a [Segment],
+    point_loads: &'a [f64],
+    V: f64,
+) -> impl Iterator<Item = SegmentLoad> + 'a {
     let mut remaining = V;
     let mut touched = false;
-    segments.iter().map(move |segment| {
+    segments.iter().zip(point_loads).map(move |(segment, &point)| {
         let weight = segment.weight();
         if touched {
             SegmentLoad {
@@ -67,10 +77,19 @@ pub(crate) fn segment_loads(segments: &[Segment], V: f64) -> impl Iterator<Item 
         } else {
             let top = remaining;
             remaining -= weight;
+            let bottom = remaining;
+            let contact = if point > 0.0 && remaining <= point {
+                // The clump rests on the seabed; the seabed carries `point - bottom`.
+                touched = true;
+                Contact::OnClump
+            } else {
+                remaining -= point;
+                Contact::Suspended
+            };
             SegmentLoad {
-                contact: Contact::Suspended,
+                contact,
                 top,
-                bottom: remaining,
+                bottom,
                 suspended: segment.length,
             }
         }
@@ -101,8 +120,8 @@ pub(crate) struct Closure {
     /// Complementary energy `sum of integral (T + T^2 / (2 EA)) ds` (J) with gradient
     /// `(x, z)`; only for [`Elasticity::Exact`] (zero otherwise).
     pub potential: f64,
-    /// Segment in which the line touches down (`None`: fully suspended).
-    pub touchdown: Option<usize>,
+    /// Where the line meets the seabed.
+    pub regime: Regime,
 }
 
 /// Inextensible catenary of one segment: projections, Jacobian entries, `s` at both ends.
@@ -159,7 +178,7 @@ fn piece(segment: &Segment, load: &SegmentLoad, H: f64, s_top: f64) -> Piece {
                 potential: H * H / (2.0 * w) * (a * s_top + asinh) + H * grounded,
             }
         }
-        Contact::Suspended => {
+        Contact::Suspended | Contact::OnClump => {
             let b = load.bottom / H;
             let s_bottom = b.mul_add(b, 1.0).sqrt();
             let delta = w * segment.length / H;
@@ -199,19 +218,29 @@ fn asinh(x: f64) -> f64 {
     value.copysign(x)
 }
 
-/// Evaluates the closure of the whole line for the fairlead forces `H > 0`, `V`.
-pub(crate) fn closure(segments: &[Segment], elasticity: Elasticity<'_>, H: f64, V: f64) -> Closure {
+/// Evaluates the closure of the whole line for the fairlead forces `H > 0`, `V`, with the net
+/// point loads `point_loads` (N, one per segment, at its bottom).
+pub(crate) fn closure(
+    segments: &[Segment],
+    point_loads: &[f64],
+    elasticity: Elasticity<'_>,
+    H: f64,
+    V: f64,
+) -> Closure {
     let mut x = 0.0;
     let mut z = 0.0;
     let mut J = Matrix2::zeros();
     let mut potential = 0.0;
-    let mut touchdown = None;
+    let mut regime = Regime::FullySuspended;
     let a0 = V.max(0.0) / H;
     // sqrt(1 + a^2) at the top of the next segment, shared with the bottom of the one above.
     let mut s_top = a0.mul_add(a0, 1.0).sqrt();
-    for (index, (segment, load)) in segments.iter().zip(segment_loads(segments, V)).enumerate() {
-        if load.contact == Contact::Touchdown {
-            touchdown = Some(index);
+    let loads = segment_loads(segments, point_loads, V);
+    for (index, (segment, load)) in segments.iter().zip(loads).enumerate() {
+        match load.contact {
+            Contact::Touchdown => regime = Regime::Touchdown { segment: index },
+            Contact::OnClump => regime = Regime::ClumpOnSeabed { segment: index },
+            Contact::Suspended | Contact::Grounded => {}
         }
         let c = piece(segment, &load, H, s_top);
         s_top = c.s_bottom;
@@ -255,7 +284,7 @@ pub(crate) fn closure(segments: &[Segment], elasticity: Elasticity<'_>, H: f64, 
         z,
         jacobian: J,
         potential,
-        touchdown,
+        regime,
     }
 }
 

@@ -4,13 +4,20 @@
 use crate::catenary::{Elasticity, closure, segment_loads};
 use crate::error::MooringError;
 use crate::line::{Line, LineGuess, LineSolution, StretchModel};
-use crate::root::bracketed_root;
 use crate::segment::Segment;
 
-/// Intervals of the scan that brackets the first-segment length before the root solve:
-/// the fairlead height need not be monotone in that length (a lighter segment below the
-/// first makes it decrease), so the scan finds the shortest first segment that works.
+mod solutions;
+
+use solutions::{HeightCurve, legacy_root, listed, trial_line};
+
+/// Intervals of the scan that brackets the first-segment length before the root solve (the
+/// paper's cases were solved from its first bracket, which the unique root is still solved
+/// from, to keep their bits).
 const SCAN_INTERVALS: usize = 64;
+/// Samples of the fairlead height and its slope on each regime's range of first-segment
+/// lengths, where every extremum of the height between them is then found (see
+/// [`HeightCurve::solutions`]).
+const REGIME_SAMPLES: usize = 64;
 
 /// The line's state at the start of the analysis.
 #[derive(Clone, Debug, PartialEq)]
@@ -109,79 +116,71 @@ pub fn initial_configuration(
         StretchModel::Paper => Elasticity::Rigid,
     };
     let mut trial = segments.to_vec();
+    let no_points = vec![0.0; segments.len()];
     let mut height_for = |length: f64| {
         trial[0].length = length;
-        closure(&trial, elasticity, H0, V0).z
+        closure(&trial, &no_points, elasticity, H0, V0).z
     };
-    let mut previous = (shortest, height_for(shortest) - fairlead_height);
-    let (mut lowest, mut highest) = (previous.1, previous.1);
-    let mut bracket = None;
-    for k in 1..=SCAN_INTERVALS {
-        let length = shortest + (longest - shortest) * k as f64 / SCAN_INTERVALS as f64;
-        let current = (length, height_for(length) - fairlead_height);
-        lowest = lowest.min(current.1);
-        highest = highest.max(current.1);
-        if previous.1 == 0.0 || (previous.1 < 0.0) != (current.1 < 0.0) {
-            bracket = Some((previous, current));
-            break;
-        }
-        previous = current;
+    let solutions = HeightCurve {
+        segments,
+        elasticity,
+        H0,
+        V0,
+        height: fairlead_height,
     }
-    let Some((lo, hi)) = bracket else {
-        return Err(MooringError::NoInitialConfiguration {
-            // V0 = H0 tan(angle) sets the suspended weight: too much of it lifts the line above
-            // the fairlead, too little leaves it short, whichever of the two is to blame.
-            reason: if lowest > 0.0 {
-                "the fairlead's vertical force H0 tan(angle) is too large for the line (the angle \
-                 too steep or H0 too high): it would hang higher than the fairlead"
-            } else {
-                "the fairlead's vertical force H0 tan(angle) is too small for the line (the angle \
-                 too flat or H0 too low): it cannot reach the fairlead height"
-            },
-            vertical_force: V0,
-            fairlead_height,
-            minimum_height: lowest + fairlead_height,
-            maximum_height: highest + fairlead_height,
-        });
-    };
-    let first_length = if lo.1 == 0.0 {
-        lo.0
-    } else {
-        let residual = |length: f64| height_for(length) - fairlead_height;
-        bracketed_root(
-            residual,
-            lo,
-            hi,
-            1e-13 * longest,
-            1e-11 * fairlead_height,
-            200,
-        )
+    .solutions(shortest, longest)?;
+    let first_length = match solutions.roots.as_slice() {
+        [] => {
+            return Err(MooringError::NoInitialConfiguration {
+                // V0 = H0 tan(angle) sets the suspended weight: too much of it lifts the line
+                // above the fairlead, too little leaves it short, whichever of the two is to
+                // blame.
+                reason: if solutions.lowest > fairlead_height {
+                    "the fairlead's vertical force H0 tan(angle) is too large for the line (the \
+                     angle too steep or H0 too high): it would hang higher than the fairlead"
+                } else {
+                    "the fairlead's vertical force H0 tan(angle) is too small for the line (the \
+                     angle too flat or H0 too low): it cannot reach the fairlead height"
+                },
+                vertical_force: V0,
+                fairlead_height,
+                minimum_height: solutions.lowest,
+                maximum_height: solutions.highest,
+            });
+        }
+        [root] => legacy_root(&mut height_for, shortest, longest, fairlead_height, root),
+        several => {
+            let mut solutions = Vec::with_capacity(several.len());
+            for root in several {
+                let line = trial_line(segments, root.length, stretch)?;
+                solutions.push(listed(&line, H0, V0, elasticity));
+            }
+            return Err(MooringError::AmbiguousInitialConfiguration {
+                segment: segments[0].name.clone(),
+                solutions,
+            });
+        }
     };
     let mut segments = segments.to_vec();
     segments[0].length = first_length;
     let mut line = Line::new(segments, stretch)?;
     if stretch == StretchModel::Paper {
-        let tensions = segment_loads(line.segments(), V0)
+        let tensions = segment_loads(line.segments(), line.point_loads(), V0)
             .map(|load| 0.5 * (H0.hypot(load.top) + H0.hypot(load.bottom)))
             .collect::<Vec<_>>();
         line = line.with_reference_tensions(tensions.into_iter())?;
     }
-    let span = closure(line.segments(), line.elasticity(), H0, V0).x;
+    let span = closure(line.segments(), line.point_loads(), line.elasticity(), H0, V0).x;
     let guess = LineGuess {
         horizontal_force: H0,
         vertical_force: V0,
     };
     let solution = line.solve(span, fairlead_height, Some(guess))?;
-    let touchdown_segment =
-        solution
-            .touchdown_segment
-            .ok_or(MooringError::NoInitialConfiguration {
-                reason: "the solved line is fully suspended",
-                vertical_force: V0,
-                fairlead_height,
-                minimum_height: lowest + fairlead_height,
-                maximum_height: highest + fairlead_height,
-            })?;
+    // A line with its first segment at the shortest length touches down at the anchor, whose
+    // solve may find it just lifted.
+    let touchdown_segment = solution
+        .touchdown_segment
+        .unwrap_or(line.segments().len() - 1);
     Ok(InitialConfiguration {
         horizontal_force: H0,
         vertical_force: V0,

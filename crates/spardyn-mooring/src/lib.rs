@@ -67,14 +67,16 @@ mod excursion;
 mod initial;
 mod line;
 pub mod paper;
+mod point;
 mod root;
 mod segment;
 mod system;
 mod table;
 
-pub use error::MooringError;
+pub use error::{InitialSolution, MooringError};
 pub use excursion::{ExcursionPoint, force_excursion};
 pub use initial::{InitialConfiguration, initial_configuration};
+pub use point::Point;
 pub use line::{Equilibrium, Line, LineGuess, LineSolution, Regime, StretchModel};
 pub use segment::Segment;
 pub use system::{

@@ -6,6 +6,7 @@ use nalgebra::{Matrix2, Vector2};
 use crate::STRAIN_LIMIT;
 use crate::catenary::{Contact, Elasticity, SegmentLoad, closure, segment_loads};
 use crate::error::MooringError;
+use crate::point::{Point, point_loads};
 use crate::root::bracketed_root;
 use crate::segment::Segment;
 
@@ -51,30 +52,37 @@ pub enum Regime {
     /// `V >=` total weight: the whole line hangs and the anchor carries an uplift
     /// `V - W_total`.
     FullySuspended,
+    /// Segment `segment` hangs over its whole length down to a clump (a point mass at its
+    /// bottom) that rests on the seabed, the seabed carrying part of the clump's weight; the
+    /// segments below lie on the seabed. Between the touchdown at the end of `segment`
+    /// (the clump's whole weight on the seabed) and the touchdown at the top of the next (the
+    /// clump just lifted), as the anchor's uplift lies between touchdown and full suspension.
+    ClumpOnSeabed {
+        /// Index of the segment above the resting clump, from the fairlead.
+        segment: usize,
+    },
 }
 
 impl Regime {
-    /// Stable short name: `"touchdown"` or `"fully suspended"` (see [`Line::regime_name`] for
-    /// the name including the segment).
+    /// Stable short name: `"touchdown"`, `"fully suspended"` or `"clump on the seabed"` (see
+    /// [`Line::regime_name`] for the name including the segment or the clump).
     #[must_use]
     pub fn name(&self) -> &'static str {
         match self {
             Self::Touchdown { .. } => "touchdown",
             Self::FullySuspended => "fully suspended",
+            Self::ClumpOnSeabed { .. } => "clump on the seabed",
         }
     }
 
-    /// The touchdown segment, if the line touches down.
+    /// The touchdown segment, if the line touches down within a segment (not at a resting
+    /// clump).
     #[must_use]
     pub fn touchdown_segment(&self) -> Option<usize> {
         match *self {
             Self::Touchdown { segment } => Some(segment),
-            Self::FullySuspended => None,
+            Self::FullySuspended | Self::ClumpOnSeabed { .. } => None,
         }
-    }
-
-    pub(crate) fn from_touchdown(touchdown: Option<usize>) -> Self {
-        touchdown.map_or(Self::FullySuspended, |segment| Self::Touchdown { segment })
     }
 }
 
@@ -161,7 +169,8 @@ pub struct LineSolution {
     pub vertical_force: f64,
     /// Horizontal force on the anchor (N), equal to H.
     pub anchor_horizontal_force: f64,
-    /// Vertical (uplift) force on the anchor, `V - W_total` when fully suspended, else 0 (N).
+    /// Vertical (uplift) force on the anchor, `V - W_total` when fully suspended, else 0 (N;
+    /// `W_total` includes the point loads).
     pub anchor_vertical_force: f64,
     /// Tension at the fairlead (N).
     pub fairlead_tension: f64,
@@ -175,6 +184,10 @@ pub struct LineSolution {
     pub touchdown_segment: Option<usize>,
     /// Unstretched length lying on the seabed (m).
     pub grounded_length: f64,
+    /// Part of each point's net weight the seabed carries (N, in the order of
+    /// [`Line::points`]): a resting clump's `P - V`, the whole `P` for a clump on the grounded
+    /// part, 0 for a lifted one (and for buoys, which are always lifted).
+    pub seabed_point_loads: Vec<f64>,
     /// Unstretched hanging length of each segment (m).
     pub suspended_lengths: Vec<f64>,
     /// Tension at the top and at the bottom (or touchdown-side end) of each segment (N).
@@ -198,11 +211,21 @@ impl LineSolution {
     }
 }
 
-/// A mooring line: segments ordered from the fairlead to the anchor, on a flat, rigid,
-/// frictionless seabed.
+/// A mooring line: segments ordered from the fairlead to the anchor, with point loads (clumps
+/// and buoys) at their connections, on a flat, rigid, frictionless seabed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Line {
     segments: Vec<Segment>,
+    points: Vec<Point>,
+    /// The points' net weight at the bottom of each segment (N), see [`point_loads`].
+    point_loads: Vec<f64>,
+    /// The lowest fairlead vertical force (N) that keeps every buoy in the suspended part:
+    /// the weight above the deepest-reaching buoy (0 without buoys); below it the vertical
+    /// force would reach zero above a buoy, which would then rest on the seabed or lift the
+    /// line into an arch the monotone catenary does not describe.
+    buoy_floor: f64,
+    /// The buoy that sets `buoy_floor` (index into `points`).
+    floor_buoy: Option<usize>,
     stretch: StretchModel,
     /// `T0` of each segment for [`StretchModel::Paper`] (N).
     reference_tensions: Vec<f64>,
@@ -227,6 +250,17 @@ impl Line {
     /// A line of `segments` (fairlead first). Every length, weight, axial stiffness and
     /// diameter must be finite and positive, and so must any maximum tension.
     pub fn new(segments: Vec<Segment>, stretch: StretchModel) -> Result<Self, MooringError> {
+        Self::with_points(segments, Vec::new(), stretch)
+    }
+
+    /// A line of `segments` (fairlead first) with point loads at their connections: clumps
+    /// and buoys (see [`Point`]). The line's net weight (segments and points) must be
+    /// positive: buoys that outweigh it would float it to the surface.
+    pub fn with_points(
+        segments: Vec<Segment>,
+        points: Vec<Point>,
+        stretch: StretchModel,
+    ) -> Result<Self, MooringError> {
         if segments.is_empty() {
             return Err(MooringError::InvalidInput {
                 field: "segments",
@@ -237,12 +271,38 @@ impl Line {
         for segment in &segments {
             segment.validate(true)?;
         }
+        for point in &points {
+            point.validate(&segments)?;
+        }
         let total_length = segments.iter().map(|s| s.length).sum();
-        let total_weight = segments.iter().map(Segment::weight).sum();
+        let segments_weight: f64 = segments.iter().map(Segment::weight).sum();
+        let total_weight = segments_weight + points.iter().map(|p| p.weight).sum::<f64>();
+        if !(total_weight > 0.0) {
+            return Err(MooringError::InvalidInput {
+                field: "points",
+                value: total_weight,
+                reason: "is the line's net submerged weight (N, segments and points): not \
+                         positive, the buoys would float the line to the surface",
+            });
+        }
+        let point_loads = point_loads(&segments, &points);
+        // The weight above each buoy, just above its connection.
+        let (mut buoy_floor, mut floor_buoy) = (0.0, None);
+        for (index, point) in points.iter().enumerate().filter(|(_, p)| p.is_buoy()) {
+            let above: f64 = segments[..=point.after].iter().map(Segment::weight).sum::<f64>()
+                + point_loads[..point.after].iter().sum::<f64>();
+            if above > buoy_floor {
+                (buoy_floor, floor_buoy) = (above, Some(index));
+            }
+        }
         let reference_tensions = vec![0.0; segments.len()];
         Ok(Self {
             tension_bound: tension_bound(&segments, STRAIN_LIMIT),
             segments,
+            points,
+            point_loads,
+            buoy_floor,
+            floor_buoy,
             stretch,
             reference_tensions,
             strain_limit: STRAIN_LIMIT,
@@ -343,10 +403,21 @@ impl Line {
         self.total_length
     }
 
-    /// Total submerged weight `W_total` (N).
+    /// Total submerged weight `W_total` (N), the point loads included.
     #[must_use]
     pub fn total_weight(&self) -> f64 {
         self.total_weight
+    }
+
+    /// The point loads (clumps and buoys) at the connections.
+    #[must_use]
+    pub fn points(&self) -> &[Point] {
+        &self.points
+    }
+
+    /// The points' net weight at the bottom of each segment (N; 0 where there is none).
+    pub(crate) fn point_loads(&self) -> &[f64] {
+        &self.point_loads
     }
 
     /// Name of a regime with the segment it touches down in, e.g. `"touchdown in clump"`,
@@ -359,6 +430,12 @@ impl Line {
                 None => format!("touchdown in segment {segment}"),
             },
             Regime::FullySuspended => regime.name().to_owned(),
+            Regime::ClumpOnSeabed { segment } => {
+                match self.points.iter().find(|p| p.after == segment && !p.is_buoy()) {
+                    Some(p) => format!("{} on the seabed", p.name),
+                    None => format!("clump below segment {segment} on the seabed"),
+                }
+            }
         }
     }
 
@@ -386,7 +463,7 @@ impl Line {
             g.horizontal_force.is_finite()
                 && g.vertical_force.is_finite()
                 && g.horizontal_force > 0.0
-                && g.vertical_force > 0.0
+                && g.vertical_force > self.buoy_floor
         });
         let cold = || {
             let (H, V) = self.cold_guess(span, height);
@@ -423,10 +500,28 @@ impl Line {
         let mut grounded_length = 0.0;
         let mut suspended_lengths = Vec::with_capacity(self.segments.len());
         let mut segment_tensions = Vec::with_capacity(self.segments.len());
-        for (segment, load) in self.segments.iter().zip(segment_loads(&self.segments, V)) {
+        let mut seabed_point_loads = vec![0.0; self.points.len()];
+        let loads = segment_loads(&self.segments, &self.point_loads, V);
+        for (index, (segment, load)) in self.segments.iter().zip(loads).enumerate() {
             grounded_length += segment.length - load.suspended;
             suspended_lengths.push(load.suspended);
             segment_tensions.push([H.hypot(load.top), H.hypot(load.bottom)]);
+            // What the seabed carries of the clumps at this segment's bottom.
+            let carried = match load.contact {
+                Contact::OnClump => Some(load.bottom),
+                Contact::Touchdown | Contact::Grounded => Some(0.0),
+                Contact::Suspended => None,
+            };
+            if let Some(lifted) = carried {
+                let mut lifted = lifted;
+                for (point, share) in self.points.iter().zip(&mut seabed_point_loads) {
+                    if point.after == index && !point.is_buoy() {
+                        let held = lifted.min(point.weight);
+                        *share = point.weight - held;
+                        lifted -= held;
+                    }
+                }
+            }
         }
         let anchor_vertical_force = (V - self.total_weight).max(0.0);
         LineSolution {
@@ -442,6 +537,7 @@ impl Line {
             regime_name: self.regime_name(equilibrium.regime),
             touchdown_segment: equilibrium.regime.touchdown_segment(),
             grounded_length,
+            seabed_point_loads,
             suspended_lengths,
             segment_tensions,
             stiffness: equilibrium.stiffness,
@@ -457,7 +553,8 @@ impl Line {
     pub fn profile(&self, solution: &LineSolution, points_per_segment: usize) -> Vec<(f64, f64)> {
         let n = points_per_segment.max(2);
         let H = solution.horizontal_force;
-        let loads: Vec<_> = segment_loads(&self.segments, solution.vertical_force).collect();
+        let loads: Vec<_> =
+            segment_loads(&self.segments, &self.point_loads, solution.vertical_force).collect();
         let mut points = vec![(0.0, 0.0)];
         let (mut x0, mut z0) = (0.0, 0.0);
         for (index, (segment, load)) in self.segments.iter().zip(&loads).enumerate().rev() {
@@ -493,10 +590,13 @@ impl Line {
         H: f64,
         V: f64,
     ) -> Result<(), MooringError> {
-        // Every segment's top tension is at most the fairlead's, sqrt(H^2 + max(V, 0)^2) (the
-        // vertical force only falls down the line): within the smallest limit, all pass.
+        // Without buoys every segment's top tension is at most the fairlead's,
+        // sqrt(H^2 + max(V, 0)^2) (the vertical force only falls down the line): within the
+        // smallest limit, all pass.
         let top = V.max(0.0);
-        if H * H + top * top <= self.tension_bound * self.tension_bound {
+        if self.floor_buoy.is_none()
+            && H * H + top * top <= self.tension_bound * self.tension_bound
+        {
             return Ok(());
         }
         self.check_segment_tensions(span, height, H, V)
@@ -512,7 +612,8 @@ impl Line {
         H: f64,
         V: f64,
     ) -> Result<(), MooringError> {
-        for (segment, load) in self.segments.iter().zip(segment_loads(&self.segments, V)) {
+        let loads = segment_loads(&self.segments, &self.point_loads, V);
+        for (segment, load) in self.segments.iter().zip(loads) {
             // A segment's largest tension is at its top; compare squares to skip the sqrt.
             let squared = H * H + load.top * load.top;
             let elastic = self.strain_limit * segment.axial_stiffness;
@@ -546,8 +647,10 @@ impl Line {
     /// `Phi(H, V) = Pi*(H, V) - H span - V height` (`Pi*` the complementary energy), so the
     /// Newton step is a descent direction of `Phi` and a backtracking line search on it
     /// converges from any positive start; for the paper's stretch, which has no such
-    /// potential, the merit is `|r|^2 / 2`. Each step keeps H and V within a factor 10 of their
-    /// current values (so both stay positive); H driven to its floor means a slack line.
+    /// potential, the merit is `|r|^2 / 2`. Each step keeps H within a factor 10 of its current
+    /// value and V's distance to its floor (0, or the weight above the deepest-reaching buoy)
+    /// within a factor 10 of the current one, so both stay in the closure's domain; H driven to
+    /// its floor means a slack line, V driven to the buoys' floor a buoy that cannot hang.
     fn newton(
         &self,
         span: f64,
@@ -561,8 +664,13 @@ impl Line {
         let tolerance = RESIDUAL_TOLERANCE * scale;
         let floor = SLACK_FORCE_FRACTION * self.total_weight;
         H = H.max(floor);
+        let buoy_floor = self.buoy_floor;
+        if V <= buoy_floor {
+            // Half the weight below the buoy off the floor: inside the closure's domain.
+            V = buoy_floor + 0.5 * (self.total_weight - buoy_floor).abs().max(floor);
+        }
         let evaluate = |H: f64, V: f64| {
-            let c = closure(&self.segments, elasticity, H, V);
+            let c = closure(&self.segments, &self.point_loads, elasticity, H, V);
             let r = Vector2::new(c.x - span, c.z - height);
             let merit = if exact {
                 c.potential - H * span - V * height
@@ -597,7 +705,7 @@ impl Line {
                     horizontal_force: H,
                     vertical_force: V,
                     stiffness,
-                    regime: Regime::from_touchdown(c.touchdown),
+                    regime: c.regime,
                     iterations,
                     residual,
                 });
@@ -617,9 +725,24 @@ impl Line {
                     horizontal_force: H,
                 });
             }
+            if let Some(buoy) = self.floor_buoy
+                && step.y < 0.0
+                && V - buoy_floor <= 1e-9 * buoy_floor
+            {
+                let point = &self.points[buoy];
+                return Err(MooringError::BuoyNotSuspended {
+                    point: point.name.clone(),
+                    net_buoyancy: -point.weight,
+                    weight_above: buoy_floor,
+                    span,
+                    height,
+                });
+            }
             let mut t = 1.0_f64;
-            for (value, change, lowest) in [(H, step.x, floor), (V, step.y, 0.0)] {
-                let lower = (0.1 * value).max(lowest);
+            // H within a factor 10 of itself and of its floor; V's distance to its floor
+            // (above which the closure is defined) within a factor 10 of the current one.
+            let lower = [(0.1 * H).max(floor), buoy_floor + 0.1 * (V - buoy_floor)];
+            for ((value, change), lower) in [(H, step.x), (V, step.y)].into_iter().zip(lower) {
                 if value + change < lower {
                     t = t.min((value - lower) / -change);
                 }
@@ -743,7 +866,7 @@ impl SegmentShape {
                 (false, 1.0 + (mean - reference[index]) / EA)
             }
         };
-        let bottom = if load.contact == Contact::Suspended {
+        let bottom = if matches!(load.contact, Contact::Suspended | Contact::OnClump) {
             load.bottom
         } else {
             0.0

@@ -362,8 +362,14 @@ impl Patch {
         if forces.x.is_nan() || forces.x <= 0.0 {
             return false;
         }
-        let c = closure(line.segments(), line.elasticity(), forces.x, forces.y);
-        let regime = Regime::from_touchdown(c.touchdown);
+        let c = closure(
+            line.segments(),
+            line.point_loads(),
+            line.elasticity(),
+            forces.x,
+            forces.y,
+        );
+        let regime = c.regime;
         let position_error = (c.x - span).abs().max((c.z - height).abs());
         let exact = c.jacobian.try_inverse();
         regime == self.regime

@@ -6,6 +6,11 @@ use super::*;
 use crate::line::StretchModel;
 use crate::test_lines::{paper_a, segment};
 
+/// The closure of a line without point loads.
+fn closure_of(segments: &[Segment], e: Elasticity<'_>, H: f64, V: f64) -> Closure {
+    closure(segments, &vec![0.0; segments.len()], e, H, V)
+}
+
 fn paper_segments() -> Vec<Segment> {
     paper_a(StretchModel::Exact).0.segments().to_vec()
 }
@@ -21,11 +26,11 @@ fn numerical_jacobian(
     // The catenary varies on the scale of H in both forces; steps of 1e-5 of it keep the
     // truncation (1e-10) and the rounding of x (kilometres) small.
     let (hH, hV) = (1e-5 * H, 1e-5 * V.min(H));
-    let dH = |s: f64| closure(segments, e, H + s * hH, V);
-    let dV = |s: f64| closure(segments, e, H, V + s * hV);
+    let dH = |s: f64| closure_of(segments, e, H + s * hH, V);
+    let dV = |s: f64| closure_of(segments, e, H, V + s * hV);
     let (hp, hm, vp, vm) = (dH(1.0), dH(-1.0), dV(1.0), dV(-1.0));
-    let centre = closure(segments, e, H, V).touchdown;
-    if [hp, hm, vp, vm].iter().any(|c| c.touchdown != centre) {
+    let centre = closure_of(segments, e, H, V).regime;
+    if [hp, hm, vp, vm].iter().any(|c| c.regime != centre) {
         return None;
     }
     Some(Matrix2::new(
@@ -49,7 +54,7 @@ fn uniform_segment_matches_the_textbook_catenary() {
     // A single inextensible chain with touchdown, written out by hand:
     // x = (H/w) asinh(V/H) + L - V/w, z = (H/w)(sqrt(1 + (V/H)^2) - 1).
     let (L, w, H, V): (f64, f64, f64, f64) = (1000.0, 800.0, 2.0e5, 4.0e5);
-    let c = closure(&[segment("s", L, w, 1.0)], Elasticity::Rigid, H, V);
+    let c = closure_of(&[segment("s", L, w, 1.0)], Elasticity::Rigid, H, V);
     assert_relative_eq!(
         c.x,
         H / w * (V / H).asinh() + L - V / w,
@@ -60,15 +65,15 @@ fn uniform_segment_matches_the_textbook_catenary() {
         H / w * ((1.0 + (V / H).powi(2)).sqrt() - 1.0),
         max_relative = 1e-14
     );
-    assert_eq!(c.touchdown, Some(0));
+    assert_eq!(c.regime, Regime::Touchdown { segment: 0 });
     // Fully suspended: the two-point catenary between Vt = V and Vb = V - wL.
     let V = 1.2e6;
-    let c = closure(&[segment("s", L, w, 1.0)], Elasticity::Rigid, H, V);
+    let c = closure_of(&[segment("s", L, w, 1.0)], Elasticity::Rigid, H, V);
     let (a, b) = (V / H, (V - w * L) / H);
     assert_relative_eq!(c.x, H / w * (a.asinh() - b.asinh()), max_relative = 1e-13);
     let z = H / w * ((1.0 + a * a).sqrt() - (1.0 + b * b).sqrt());
     assert_relative_eq!(c.z, z, max_relative = 1e-13);
-    assert_eq!(c.touchdown, None);
+    assert_eq!(c.regime, Regime::FullySuspended);
 }
 
 #[test]
@@ -77,8 +82,8 @@ fn elastic_terms_match_the_integrated_strain() {
     let (L, w, EA, H, V) = (500.0, 300.0, 1e8, 1e5, 2e5);
     let s = [segment("s", L, w, EA)];
     let (exact, rigid) = (
-        closure(&s, Elasticity::Exact, H, V),
-        closure(&s, Elasticity::Rigid, H, V),
+        closure_of(&s, Elasticity::Exact, H, V),
+        closure_of(&s, Elasticity::Rigid, H, V),
     );
     assert_relative_eq!(exact.x - rigid.x, H * L / EA, max_relative = 1e-9);
     let vb = V - w * L;
@@ -90,8 +95,8 @@ fn elastic_terms_match_the_integrated_strain() {
     // Touchdown: the hanging part (V/w long) and the grounded rest both stretch.
     let V = 0.5 * w * L;
     let (exact, rigid) = (
-        closure(&s, Elasticity::Exact, H, V),
-        closure(&s, Elasticity::Rigid, H, V),
+        closure_of(&s, Elasticity::Exact, H, V),
+        closure_of(&s, Elasticity::Rigid, H, V),
     );
     assert_relative_eq!(exact.x - rigid.x, H * L / EA, max_relative = 1e-9);
     assert_relative_eq!(
@@ -109,8 +114,8 @@ fn paper_stretch_scales_each_segment_by_its_mean_tension() {
     let s = [segment("a", 100.0, w, EA), segment("b", L, w, EA)];
     let T0 = [0.0, 2e6];
     let V = 0.5 * w * 100.0;
-    let paper = closure(&s, Elasticity::Paper(&T0), H, V);
-    let rigid = closure(&s, Elasticity::Rigid, H, V);
+    let paper = closure_of(&s, Elasticity::Paper(&T0), H, V);
+    let rigid = closure_of(&s, Elasticity::Rigid, H, V);
     let hanging = rigid.x - L;
     let top = H.hypot(V);
     let lambda = 1.0 + (0.5 * (top + H) - T0[0]) / EA;
@@ -130,9 +135,9 @@ fn regime_boundaries_are_c1() {
     for segment in &segments {
         boundary += segment.weight();
         for e in [Elasticity::Exact, Elasticity::Rigid, Elasticity::Paper(&T0)] {
-            let below = closure(&segments, e, H, boundary * (1.0 - 1e-12));
-            let above = closure(&segments, e, H, boundary * (1.0 + 1e-12));
-            assert_ne!(below.touchdown, above.touchdown);
+            let below = closure_of(&segments, e, H, boundary * (1.0 - 1e-12));
+            let above = closure_of(&segments, e, H, boundary * (1.0 + 1e-12));
+            assert_ne!(below.regime, above.regime);
             assert_relative_eq!(below.x, above.x, max_relative = 1e-9);
             assert_relative_eq!(below.z, above.z, max_relative = 1e-9);
             assert!((below.jacobian - above.jacobian).norm() < 1e-7 * below.jacobian.norm());
@@ -151,7 +156,7 @@ proptest! {
         let total: f64 = segments.iter().map(Segment::weight).sum();
         let V = fraction * total;
         for e in [Elasticity::Exact, Elasticity::Rigid, Elasticity::Paper(&reference)] {
-            let c = closure(&segments, e, H, V);
+            let c = closure_of(&segments, e, H, V);
             let numeric = numerical_jacobian(&segments, e, H, V);
             prop_assume!(numeric.is_some(), "steps cross a regime boundary");
             if let Some(numeric) = numeric {
@@ -168,9 +173,9 @@ proptest! {
         let segments = paper_segments();
         let total: f64 = segments.iter().map(Segment::weight).sum();
         let V = fraction * total;
-        let c = closure(&segments, Elasticity::Exact, H, V);
+        let c = closure_of(&segments, Elasticity::Exact, H, V);
         let (hH, hV) = (1e-5 * H, 1e-5 * V);
-        let p = |H, V| closure(&segments, Elasticity::Exact, H, V).potential;
+        let p = |H, V| closure_of(&segments, Elasticity::Exact, H, V).potential;
         let dH = (p(H + hH, V) - p(H - hH, V)) / (2.0 * hH);
         let dV = (p(H, V + hV) - p(H, V - hV)) / (2.0 * hV);
         let scale = c.x.abs() + c.z.abs();
