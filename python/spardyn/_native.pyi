@@ -10,11 +10,11 @@ __version__: str
 instruction_set: str
 """The build of the wave loops this process runs: ``"baseline"``, ``"avx2"`` or ``"avx512"``."""
 
-def mooring_curve(case: dict[str, Any], excursions: npt.NDArray[np.float64]) -> dict[str, Any]:
-    """Force-excursion curve of one line of ``case`` (paper section 7, Fig. 7)."""
+def mooring_curve(case: dict[str, Any], excursions: npt.NDArray[np.float64], line: int = 0) -> dict[str, Any]:
+    """Force-excursion curve of line ``line`` of ``case`` (paper section 7, Fig. 7)."""
 
 def line_profile(
-    case: dict[str, Any], excursion: float = 0.0, points_per_segment: int = 50
+    case: dict[str, Any], excursion: float = 0.0, points_per_segment: int = 50, line: int = 0
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     """Points along one line: horizontal distance from the anchor and height above the seabed (m)."""
 

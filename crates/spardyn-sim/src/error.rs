@@ -98,13 +98,17 @@ fn mooring_kind(error: &spardyn_mooring::MooringError) -> ErrorKind {
     use spardyn_mooring::MooringError as E;
     match error {
         E::InvalidSegment { .. }
+        | E::InvalidPoint { .. }
         | E::InvalidInput { .. }
         | E::FairleadBelowSeabed { .. }
         | E::FairleadAboveWater { .. } => ErrorKind::Input,
         E::Slack { .. }
         | E::Overstretched { .. }
         | E::TensionLimit { .. }
-        | E::NoInitialConfiguration { .. } => ErrorKind::Catenary,
+        | E::NoInitialConfiguration { .. }
+        | E::AmbiguousInitialConfiguration { .. }
+        | E::DegenerateInitialConfiguration { .. }
+        | E::BuoyNotSuspended { .. } => ErrorKind::Catenary,
         E::NotConverged { .. } => ErrorKind::Convergence,
         E::InLine { source, .. } => mooring_kind(source),
     }

@@ -9,6 +9,7 @@ pub mod error;
 pub mod frequency;
 mod huge_pages;
 pub mod modal;
+pub mod mooring;
 pub mod model;
 pub mod parallel;
 pub mod plausibility;

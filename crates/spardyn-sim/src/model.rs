@@ -22,18 +22,15 @@ use spardyn_hydro::{
     AiryWave, Fluid, HeaveAddedMass, Hull, Hydrostatics, MorisonModel, MorisonOptions, Section,
     Stretching, added_mass, rigid_body_mass, solid_cylinder_inertia,
 };
-use spardyn_mooring::{
-    InitialConfiguration, LineEvaluation, MooringState, MooringSystem, Segment, StretchModel,
-    SystemForm, TableSettings, initial_configuration,
-};
+use spardyn_mooring::{MooringState, MooringSystem};
 
 use crate::damping::{modal_damping, rayleigh_damping};
 use crate::error::{Shown, SimError, shown};
 use crate::modal::{Modes, diagonal_periods, modes};
+use crate::mooring::{LineSetup, build_mooring};
 use crate::sea::{Sea, Waves, sea_of};
 use crate::spec::{
-    AngleReference, CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec,
-    LineEvaluationSpec, MooringModel, StretchSpec, StretchingSpec,
+    CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec, StretchingSpec,
 };
 
 /// Natural periods (s) at one pose.
@@ -59,7 +56,8 @@ pub struct Spar {
     pub added_mass: Matrix6<f64>,
     /// `M` = structural + added.
     pub mass: Matrix6<f64>,
-    pub initial: InitialConfiguration,
+    /// Each line at the zero pose (the paper's initial configuration where it was given so).
+    pub lines: Vec<LineSetup>,
     pub mooring: MooringSystem,
     pub morison: MorisonModel,
     /// The heave added-mass model `morison` was built with (the keel disc's inertia).
@@ -209,7 +207,7 @@ impl Spar {
         )?;
         let waves = &spec.waves;
         let sea = sea_of(spec)?;
-        let (initial, mooring) = build_mooring(spec, &hull)?;
+        let (lines, mooring) = build_mooring(spec, &hull)?;
 
         let mut weight = spec.spar.weight;
         if !(weight.is_finite() && weight > 0.0) {
@@ -308,7 +306,7 @@ impl Spar {
             structural_mass,
             added_mass: added,
             mass: full_mass,
-            initial,
+            lines,
             mooring,
             morison,
             heave_added_mass: heave,
@@ -533,10 +531,8 @@ impl Spar {
     }
 }
 
-/// The case's initial line configuration and mooring system, without the rest of the model.
-pub fn build_mooring_of(
-    spec: &CaseSpec,
-) -> Result<(InitialConfiguration, MooringSystem), SimError> {
+/// The case's lines at the zero pose and mooring system, without the rest of the model.
+pub fn build_mooring_of(spec: &CaseSpec) -> Result<(Vec<LineSetup>, MooringSystem), SimError> {
     let sections = spec.spar.sections.iter().map(section_of).collect();
     let hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
     build_mooring(spec, &hull)
@@ -550,93 +546,6 @@ fn section_of(s: &crate::spec::SectionSpec) -> Section {
         drag_coefficient: s.drag_coefficient,
         inertia_coefficient: s.inertia_coefficient,
     }
-}
-
-/// The paper's initial configuration (section 6) and the line system built on it.
-fn build_mooring(
-    spec: &CaseSpec,
-    hull: &Hull,
-) -> Result<(InitialConfiguration, MooringSystem), SimError> {
-    let m = &spec.mooring;
-    if let Some(length) = m.segments.first().and_then(|s| s.length) {
-        return Err(invalid(
-            "mooring.segments[0].length",
-            length,
-            "is derived from the initial configuration (initial_horizontal_force and \
-             fairlead_angle, paper section 6): leave it out",
-        ));
-    }
-    let segments: Vec<Segment> = m
-        .segments
-        .iter()
-        .enumerate()
-        .map(|(index, s)| Segment {
-            name: s.name.clone(),
-            // The first segment's length is the unknown of the initial configuration (a
-            // placeholder here, checked absent above).
-            length: s.length.unwrap_or(if index == 0 { 1.0 } else { f64::NAN }),
-            weight_per_length: s.weight_per_length,
-            axial_stiffness: s.axial_stiffness,
-            diameter: s.diameter,
-            maximum_tension: s.maximum_tension,
-        })
-        .collect();
-    if let Some(index) = m.segments.iter().skip(1).position(|s| s.length.is_none()) {
-        return Err(invalid(
-            &format!("mooring.segments[{}].length", index + 1),
-            "missing",
-            "only the first segment's length is derived",
-        ));
-    }
-    let angle = match m.fairlead_angle_from {
-        AngleReference::Horizontal => m.fairlead_angle,
-        AngleReference::Vertical => 90.0 - m.fairlead_angle,
-    };
-    let cg_depth = -hull.cg_elevation();
-    let fairlead_depth = cg_depth - m.fairlead_above_cg;
-    let water_depth = spec.site.water_depth;
-    if !(fairlead_depth > 0.0 && fairlead_depth < water_depth) {
-        return Err(invalid(
-            "mooring.fairlead_above_cg",
-            m.fairlead_above_cg,
-            "puts the fairlead above the water or below the seabed",
-        ));
-    }
-    let stretch = match m.stretch {
-        StretchSpec::Exact => StretchModel::Exact,
-        StretchSpec::Paper => StretchModel::Paper,
-    };
-    let mut initial = initial_configuration(
-        &segments,
-        m.initial_horizontal_force,
-        angle.to_radians(),
-        water_depth - fairlead_depth,
-        stretch,
-    )?;
-    initial.line = initial.line.with_strain_limit(m.maximum_strain)?;
-    let headings: Vec<f64> = m.headings.iter().map(|h| h.to_radians()).collect();
-    let form = match m.model {
-        MooringModel::Exact => SystemForm::Exact,
-        MooringModel::Paper => SystemForm::PaperSprings,
-    };
-    let system = MooringSystem::from_headings(
-        &initial.line,
-        &headings,
-        m.fairlead_radius,
-        m.fairlead_above_cg,
-        initial.span,
-        -(water_depth - cg_depth),
-        water_depth,
-        form,
-    )?
-    .with_evaluation(match m.evaluation {
-        LineEvaluationSpec::Solve => LineEvaluation::Solve,
-        LineEvaluationSpec::Table => LineEvaluation::Table(TableSettings {
-            spacing: m.table_spacing,
-            tolerance: m.table_tolerance,
-        }),
-    })?;
-    Ok((initial, system))
 }
 
 #[cfg(test)]
@@ -653,7 +562,7 @@ mod tests {
         assert!(q.norm() <= 1e-9 * spar.weight, "residual {q}");
         // Weight 2.6e9 N + 4 x 1443 kN of line pull against 2.569e9 N of buoyancy: the spar sinks
         // by (W + 4 V0 - B) / (rho g A_wp) = 2.80 m to first order.
-        let sink = (spar.weight + 4.0 * spar.initial.vertical_force - spar.hydrostatics.buoyancy)
+        let sink = (spar.weight + 4.0 * spar.lines[0].forces().1 - spar.hydrostatics.buoyancy)
             / spar.hydrostatics.stiffness[(2, 2)];
         assert!(
             (spar.equilibrium[2] + sink).abs() < 0.02 * sink,
@@ -666,7 +575,7 @@ mod tests {
     fn a_yaw_without_restoring_still_has_an_equilibrium() {
         // Fairleads on the axis give no yaw stiffness: the step must not need K to be invertible.
         let mut spec = paper_a();
-        spec.mooring.fairlead_radius = 0.0;
+        spec.mooring.fairlead_radius = Some(0.0);
         let spar = Spar::build(&spec).unwrap();
         assert!(spar.equilibrium[5].abs() < 1e-12);
         assert!(spar.modes.periods()[5].is_infinite());
@@ -834,7 +743,7 @@ mod tests {
     fn a_given_first_segment_length_is_an_error_not_ignored() {
         // The initial configuration derives it; a given value would silently change nothing.
         let mut spec = paper_a();
-        spec.mooring.segments[0].length = Some(1500.0);
+        spec.mooring.segments.as_mut().unwrap()[0].length = Some(1500.0);
         assert!(matches!(
             Spar::build(&spec),
             Err(SimError::InvalidInput { field, .. }) if field == "mooring.segments[0].length"
@@ -848,7 +757,7 @@ mod tests {
         let spar = Spar::build(&spec).unwrap();
         assert!(spar.equilibrium.amax() < 1e-9, "{}", spar.equilibrium);
         assert!(
-            (spar.weight - (spar.hydrostatics.buoyancy - 4.0 * spar.initial.vertical_force)).abs()
+            (spar.weight - (spar.hydrostatics.buoyancy - 4.0 * spar.lines[0].forces().1)).abs()
                 < 1e-6 * spar.weight
         );
     }

@@ -93,20 +93,37 @@ pub struct SectionSpec {
     pub inertia_coefficient: f64,
 }
 
+/// `[mooring]`: the lines' common definition (see docs/case-format.md). A line is given either
+/// the paper's way (`initial_horizontal_force` and `fairlead_angle`, the first segment's length
+/// derived) or MoorDyn's (every segment's length and the anchor); `lines` may give each line
+/// its own keys, which override these. The core checks which combinations are valid.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MooringSpec {
     /// H0 of every line in the initial configuration (N).
-    pub initial_horizontal_force: f64,
+    #[serde(default)]
+    pub initial_horizontal_force: Option<f64>,
     /// Line angle at the fairlead in the initial configuration (deg).
-    pub fairlead_angle: f64,
-    pub fairlead_angle_from: AngleReference,
-    /// Direction from the spar to each anchor (deg from +X, counter-clockwise).
-    pub headings: Vec<f64>,
+    #[serde(default)]
+    pub fairlead_angle: Option<f64>,
+    #[serde(default)]
+    pub fairlead_angle_from: Option<AngleReference>,
+    /// Direction from the spar to each anchor (deg from +X, counter-clockwise); one line each
+    /// (absent when `lines` is given).
+    #[serde(default)]
+    pub headings: Option<Vec<f64>>,
     /// Radius of the fairleads from the spar axis (m).
-    pub fairlead_radius: f64,
+    #[serde(default)]
+    pub fairlead_radius: Option<f64>,
     /// Height of the fairleads above the CG (m).
-    pub fairlead_above_cg: f64,
+    #[serde(default)]
+    pub fairlead_above_cg: Option<f64>,
+    /// Depth of the fairleads below the still-water level at the zero pose (m).
+    #[serde(default)]
+    pub fairlead_depth: Option<f64>,
+    /// Horizontal distance from the spar axis to each anchor at the zero pose (m).
+    #[serde(default)]
+    pub anchor_radius: Option<f64>,
     /// Young's modulus used for segments given by effective area (Pa).
     pub youngs_modulus: f64,
     /// Largest mean strain `T/EA` a segment may take before it counts as overstretched.
@@ -123,7 +140,63 @@ pub struct MooringSpec {
     #[serde(default = "default_table_tolerance")]
     pub table_tolerance: f64,
     /// Segments from the fairlead to the anchor.
-    pub segments: Vec<SegmentSpec>,
+    #[serde(default)]
+    pub segments: Option<Vec<SegmentSpec>>,
+    /// Point masses and buoys at connections between segments.
+    #[serde(default)]
+    pub points: Option<Vec<PointSpec>>,
+    /// One entry per line, each with its own keys (a heterogeneous system).
+    #[serde(default)]
+    pub lines: Vec<LineSpec>,
+}
+
+/// `[[mooring.points]]`: a point mass or buoy at the connection below segment `after`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointSpec {
+    pub name: String,
+    /// The name of the segment just above the connection (fairlead side).
+    pub after: String,
+    /// Mass (kg).
+    #[serde(default)]
+    pub mass: f64,
+    /// Displaced volume (m3).
+    #[serde(default)]
+    pub volume: f64,
+}
+
+/// `[[mooring.lines]]`: one line's own keys; whatever it leaves out comes from `[mooring]`.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LineSpec {
+    /// Direction from the spar to the anchor (deg from +X, counter-clockwise).
+    #[serde(default)]
+    pub heading: Option<f64>,
+    /// Anchor position (m, global, from the undisplaced axis), on the seabed.
+    #[serde(default)]
+    pub anchor: Option<[f64; 2]>,
+    /// Fairlead position (m, body frame, from the still-water level on the axis at the zero
+    /// pose).
+    #[serde(default)]
+    pub fairlead: Option<[f64; 3]>,
+    #[serde(default)]
+    pub anchor_radius: Option<f64>,
+    #[serde(default)]
+    pub fairlead_radius: Option<f64>,
+    #[serde(default)]
+    pub fairlead_above_cg: Option<f64>,
+    #[serde(default)]
+    pub fairlead_depth: Option<f64>,
+    #[serde(default)]
+    pub initial_horizontal_force: Option<f64>,
+    #[serde(default)]
+    pub fairlead_angle: Option<f64>,
+    #[serde(default)]
+    pub fairlead_angle_from: Option<AngleReference>,
+    #[serde(default)]
+    pub segments: Option<Vec<SegmentSpec>>,
+    #[serde(default)]
+    pub points: Option<Vec<PointSpec>>,
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]

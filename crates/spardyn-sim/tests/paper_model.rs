@@ -45,7 +45,7 @@ fn paper_a_equilibrium_balances_weight_buoyancy_and_mooring_pull() {
         .mooring
         .evaluate(&nalgebra::Vector6::zeros(), &mut state)
         .expect("mooring");
-    let initial = 4.0 * spar.initial.vertical_force;
+    let initial = 4.0 * spar.lines[0].forces().1;
     assert!(
         (-design.force[2] / initial - 1.0).abs() < 1e-9,
         "{} vs {initial}",
