@@ -324,7 +324,7 @@ def _mooring(args: argparse.Namespace) -> int:
     if args.plot is not None:
         from spardyn import plots
 
-        force = case.data["mooring"]["initial_horizontal_force"]
+        force = curve["initial"]["horizontal_force_N"]
         plots.force_excursion({f"H0 = {force / 1e3:g} kN": curve}, args.plot)
         print(f"wrote {args.plot}", file=sys.stderr)
     return 0

@@ -68,7 +68,7 @@ import numpy as np
 import xarray as xr
 
 from spardyn._format import jsonable
-from spardyn.cases import Case, load_case, parse_override
+from spardyn.cases import Case, line_count, load_case, parse_override
 from spardyn.errors import CaseError, InputError
 
 if TYPE_CHECKING:
@@ -759,7 +759,7 @@ def _execute(
     extra_attrs: Mapping[str, Any],
 ) -> xr.Dataset:
     count = len(plan.overrides)
-    results = _Results(count, len(base.data["mooring"]["headings"]), histories)
+    results = _Results(count, line_count(base.data), histories)
     bar = _Progress(progress, count, f"sweep of {base.name}")
     try:
         if dask is None:

@@ -233,7 +233,8 @@ pub(crate) fn closure(
     let mut potential = 0.0;
     let mut regime = Regime::FullySuspended;
     let a0 = V.max(0.0) / H;
-    // sqrt(1 + a^2) at the top of the next segment, shared with the bottom of the one above.
+    // sqrt(1 + a^2) at the top of the next segment, shared with the bottom of the one above
+    // where no point load sits between them (a point changes the vertical force there).
     let mut s_top = a0.mul_add(a0, 1.0).sqrt();
     let loads = segment_loads(segments, point_loads, V);
     for (index, (segment, load)) in segments.iter().zip(loads).enumerate() {
@@ -241,6 +242,10 @@ pub(crate) fn closure(
             Contact::Touchdown => regime = Regime::Touchdown { segment: index },
             Contact::OnClump => regime = Regime::ClumpOnSeabed { segment: index },
             Contact::Suspended | Contact::Grounded => {}
+        }
+        if index > 0 && point_loads[index - 1] != 0.0 {
+            let a = load.top / H;
+            s_top = a.mul_add(a, 1.0).sqrt();
         }
         let c = piece(segment, &load, H, s_top);
         s_top = c.s_bottom;

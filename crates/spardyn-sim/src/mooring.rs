@@ -101,6 +101,17 @@ impl<'a> LineKeys<'a> {
     }
 }
 
+/// The paper's key given at one level (H0 before the angle), if any.
+fn paper_key(force: Option<f64>, angle: Option<f64>) -> Option<&'static str> {
+    if force.is_some() {
+        Some("initial_horizontal_force")
+    } else if angle.is_some() {
+        Some("fairlead_angle")
+    } else {
+        None
+    }
+}
+
 /// The finite, positive value of a key.
 fn positive(keyed: &Keyed<f64>) -> Result<f64, SimError> {
     if keyed.value.is_finite() && keyed.value > 0.0 {
@@ -166,6 +177,25 @@ pub(crate) fn build_mooring(
         },
     )?;
     Ok((setups, system))
+}
+
+/// How a line is given (see [`LineKeys::way`]).
+enum Way {
+    /// The paper's: H0 and the fairlead angle.
+    Paper {
+        force: Keyed<f64>,
+        angle: Keyed<f64>,
+    },
+    /// Every segment's length and the anchor.
+    Anchored(AnchorGiven),
+}
+
+/// Where an anchor is given.
+enum AnchorGiven {
+    /// `anchor_radius` along the line's heading.
+    Radius(Keyed<f64>),
+    /// `mooring.lines[i].anchor = [x, y]`.
+    Coordinates([f64; 2]),
 }
 
 /// Where a line's fairlead is (body frame, from the CG) and the key that set its depth.
@@ -415,6 +445,98 @@ impl LineKeys<'_> {
         Ok((built, Some(points.key)))
     }
 
+    /// How the line is given. A line's own keys decide before `[mooring]`'s: a line giving its
+    /// anchor (`anchor` or `anchor_radius`) is anchored even where `[mooring]` has H0 and the
+    /// angle, and one giving H0 or the angle takes the paper's way; at one level, both ways at
+    /// once are an error.
+    fn way(&self) -> Result<Way, SimError> {
+        let m = self.m();
+        let here = format!("mooring.lines[{}]", self.index);
+        let levels = [
+            self.own.map(|l| {
+                (
+                    l.anchor.map(|xy| (AnchorGiven::Coordinates(xy), format!("{here}.anchor"))),
+                    l.anchor_radius,
+                    paper_key(l.initial_horizontal_force, l.fairlead_angle),
+                    here.clone(),
+                )
+            }),
+            Some((
+                None,
+                m.anchor_radius,
+                paper_key(m.initial_horizontal_force, m.fairlead_angle),
+                "mooring".to_owned(),
+            )),
+        ];
+        for (coordinates, radius, paper, prefix) in levels.into_iter().flatten() {
+            let radius = radius.map(|value| {
+                let key = format!("{prefix}.anchor_radius");
+                (
+                    AnchorGiven::Radius(Keyed {
+                        key: key.clone(),
+                        value,
+                    }),
+                    key,
+                )
+            });
+            let anchor = match (coordinates, radius) {
+                (Some((_, key)), Some((_, radius_key))) => {
+                    return Err(invalid(
+                        &radius_key,
+                        "given",
+                        format!("{key} gives the anchor already: give one of them"),
+                    ));
+                }
+                (one, other) => one.or(other),
+            };
+            match (anchor, paper) {
+                (Some((_, key)), Some(paper_key)) => {
+                    return Err(invalid(
+                        &format!("{prefix}.{paper_key}"),
+                        "given",
+                        format!(
+                            "the anchor is given too ({key}): a line is given either by every \
+                             segment's length and its anchor, or the paper's way by \
+                             initial_horizontal_force and fairlead_angle, not both"
+                        ),
+                    ));
+                }
+                (Some((given, _)), None) => return Ok(Way::Anchored(given)),
+                (None, Some(_)) => {
+                    let force = self.pick(
+                        "initial_horizontal_force",
+                        |l| &l.initial_horizontal_force,
+                        &m.initial_horizontal_force,
+                    );
+                    let angle =
+                        self.pick("fairlead_angle", |l| &l.fairlead_angle, &m.fairlead_angle);
+                    return match (force, angle) {
+                        (Some(force), Some(angle)) => Ok(Way::Paper { force, angle }),
+                        (None, _) => Err(invalid(
+                            "mooring.initial_horizontal_force",
+                            "missing",
+                            "goes with fairlead_angle (the paper's initial configuration)",
+                        )),
+                        (_, None) => Err(invalid(
+                            "mooring.fairlead_angle",
+                            "missing",
+                            "goes with initial_horizontal_force (the paper's initial \
+                             configuration)",
+                        )),
+                    };
+                }
+                (None, None) => {}
+            }
+        }
+        Err(invalid(
+            "mooring.anchor_radius",
+            "missing",
+            "give the anchor (mooring.anchor_radius, or a line's anchor or anchor_radius) with \
+             every segment's length, or mooring.initial_horizontal_force and \
+             mooring.fairlead_angle (the paper's way)",
+        ))
+    }
+
     fn build(&self, cg_depth: f64, seabed_z: f64) -> Result<(LineSetup, MooredLine), SimError> {
         let m = self.m();
         let water_depth = self.spec.site.water_depth;
@@ -438,14 +560,7 @@ impl LineKeys<'_> {
             ));
         }
         let height = water_depth - fairlead.depth;
-        let force = self.pick(
-            "initial_horizontal_force",
-            |l| &l.initial_horizontal_force,
-            &m.initial_horizontal_force,
-        );
-        let angle = self.pick("fairlead_angle", |l| &l.fairlead_angle, &m.fairlead_angle);
-        let anchor_radius = self.pick("anchor_radius", |l| &l.anchor_radius, &m.anchor_radius);
-        let anchor_xy = self.own.and_then(|l| l.anchor);
+        let way = self.way()?;
         let (specs, segments_key) = self.segments()?;
         let stretch = match m.stretch {
             StretchSpec::Exact => StretchModel::Exact,
@@ -454,44 +569,25 @@ impl LineKeys<'_> {
         let (sin, cos) = heading.sin_cos();
         let radial = Vector3::new(cos, sin, 0.0);
         let horizontal = Vector3::new(fairlead.position.x, fairlead.position.y, 0.0);
-        let anchored = anchor_radius.is_some() || anchor_xy.is_some();
-        if anchored && let Some(paper) = force.as_ref().or(angle.as_ref()) {
-            let anchor_key = anchor_radius.as_ref().map_or_else(
-                || format!("mooring.lines[{}].anchor", self.index),
-                |k| k.key.clone(),
-            );
-            return Err(invalid(
-                &paper.key,
-                paper.value,
-                format!(
-                    "the anchor is given ({anchor_key}): a line given by its lengths and anchor \
-                     takes neither initial_horizontal_force nor fairlead_angle"
-                ),
-            ));
-        }
-        let (line, span, anchor, initial, anchor_radius) = if anchored {
+        let (line, span, anchor, initial, anchor_radius) = if let Way::Anchored(given) = way {
             let segments = self.line_segments(&specs, &segments_key, false)?;
             let (points, _) = self.points(&segments)?;
-            let (anchor, anchor_key, radius) = match (&anchor_radius, anchor_xy) {
-                (Some(_), Some(_)) => {
-                    return Err(invalid(
-                        &format!("mooring.lines[{}].anchor", self.index),
-                        "given",
-                        "give either the anchor's coordinates or anchor_radius, not both",
-                    ));
+            let (anchor, anchor_key, radius) = match given {
+                AnchorGiven::Radius(r) => {
+                    let radius = positive(&r)?;
+                    (radial * radius, r.key, radius)
                 }
-                (Some(r), None) => {
-                    let radius = positive(r)?;
-                    (radial * radius, r.key.clone(), radius)
-                }
-                (None, Some([x, y])) => {
+                AnchorGiven::Coordinates([x, y]) => {
                     let key = format!("mooring.lines[{}].anchor", self.index);
                     if !(x.is_finite() && y.is_finite()) {
-                        return Err(invalid(&key, x.hypot(y), "must be finite"));
+                        return Err(invalid(
+                            &key,
+                            format!("[{}, {}]", shown(x), shown(y)).as_str(),
+                            "must be finite",
+                        ));
                     }
                     (Vector3::new(x, y, 0.0), key, x.hypot(y))
                 }
-                (None, None) => unreachable!("anchored"),
             };
             let fairlead_radius = horizontal.norm();
             if radius <= fairlead_radius {
@@ -517,14 +613,8 @@ impl LineKeys<'_> {
             self.check_reach(&line, span, height, &anchor_key, &segments_key)?;
             (line, span, anchor + Vector3::z() * seabed_z, None, radius)
         } else {
-            let (Some(force), Some(angle)) = (force, angle) else {
-                return Err(invalid(
-                    "mooring.anchor_radius",
-                    "missing",
-                    "give the anchor (mooring.anchor_radius, or a line's anchor) with every \
-                     segment's length, or mooring.initial_horizontal_force and \
-                     mooring.fairlead_angle (the paper's way)",
-                ));
+            let Way::Paper { force, angle } = way else {
+                unreachable!("the other way is handled above")
             };
             if let (_, Some(key)) = self.points(&[])? {
                 return Err(invalid(
@@ -552,7 +642,8 @@ impl LineKeys<'_> {
                 degrees.to_radians(),
                 height,
                 stretch,
-            )?;
+            )
+            .map_err(|e| self.line_error(e, &segments_key))?;
             initial.line = initial.line.with_strain_limit(m.maximum_strain)?;
             let span = initial.span;
             let anchor = match &fairlead.radius {
@@ -626,7 +717,9 @@ impl LineKeys<'_> {
                 &["mooring.maximum_strain", "site.water_depth"],
             ));
         }
-        if length >= span + height {
+        // Without buoys (which may lift a part of the line into an arch) a line no shorter
+        // than the span plus the height has no taut equilibrium on a frictionless seabed.
+        if length >= span + height && line.points().iter().all(|p| !p.is_buoy()) {
             return Err(SimError::invalid_input(
                 segments_key,
                 length,
@@ -669,6 +762,8 @@ impl LineKeys<'_> {
                     .unwrap_or_else(|| "mooring.points".to_owned());
                 SimError::invalid_input(key, "see below", error.to_string(), &[])
             }
+            // Identical lines (`headings`) fail together; a line of its own is named.
+            other if self.own.is_none() => SimError::from(other),
             other => SimError::from(MooringError::InLine {
                 line: self.index,
                 source: Box::new(other),
@@ -739,3 +834,6 @@ fn point(
         weight,
     })
 }
+
+#[cfg(test)]
+mod tests;

@@ -19,8 +19,9 @@ explicit (section diameters and coefficients, segment axial stiffness, the outpu
 """
 
 from spardyn.cases._case import Case, load_case
+from spardyn.cases._checks import line_count
 from spardyn.cases._reading import parse_override, shipped_cases
 from spardyn.cases._schema import schema_keys
 from spardyn.dofs import DOFS
 
-__all__ = ["DOFS", "Case", "load_case", "parse_override", "schema_keys", "shipped_cases"]
+__all__ = ["DOFS", "Case", "line_count", "load_case", "parse_override", "schema_keys", "shipped_cases"]

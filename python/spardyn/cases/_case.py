@@ -155,9 +155,10 @@ class Case:
         The validated data with, besides every default: each section's ``bottom_diameter``,
         ``top_diameter``, ``drag_coefficient`` and ``inertia_coefficient`` explicit (the
         ``diameter`` shorthand expanded, the coefficients defaulting to ``[hydrodynamics]``);
-        each segment's ``axial_stiffness`` explicit (``youngs_modulus * effective_area`` when not
-        given) and its optional keys present as ``None`` when absent (the first segment's
-        ``length`` is ``None`` when it is derived from the initial configuration);
+        each segment's (of ``[mooring]`` and of every ``[[mooring.lines]]``) ``axial_stiffness``
+        explicit (``youngs_modulus * effective_area`` when not given) and its optional keys
+        present as ``None`` when absent (the first segment's ``length`` is ``None`` when it is
+        derived from the initial configuration); the mooring's optional keys left out when absent;
         ``damping.rayleigh_periods`` ``None`` when absent; ``simulation.ramp_duration``
         400 s, or a third of the duration when that is shorter, when absent;
         ``simulation.output_window`` a 2-list (the last third of the duration when absent). Angles stay in degrees.
@@ -177,12 +178,14 @@ class Case:
                 }
             )
         data["spar"]["sections"] = sections
-        modulus = data["mooring"]["youngs_modulus"]
-        for segment in data["mooring"]["segments"]:
-            for key in ("length", "effective_area", "maximum_tension"):
-                segment.setdefault(key, None)
-            if segment.get("axial_stiffness") is None:
-                segment["axial_stiffness"] = modulus * segment["effective_area"]
+        mooring = data["mooring"]
+        modulus = mooring["youngs_modulus"]
+        for table in (mooring, *mooring.get("lines", ())):
+            for segment in table.get("segments", ()):
+                for key in ("length", "effective_area", "maximum_tension"):
+                    segment.setdefault(key, None)
+                if segment.get("axial_stiffness") is None:
+                    segment["axial_stiffness"] = modulus * segment["effective_area"]
         if data["waves"]["kind"] != "regular":
             for key in ("frequency_min", "frequency_max", "spreading_exponent"):
                 data["waves"].setdefault(key, None)

@@ -42,10 +42,12 @@ class _Table:
 
 @dataclass(frozen=True)
 class _Tables:
-    """An array of tables with at least ``min_length`` entries."""
+    """An array of tables with at least ``min_length`` entries; ``required=False``: it may be
+    left out (and is then absent from ``Case.data``)."""
 
     table: _Table
     min_length: int = 1
+    required: bool = True
 
 
 @dataclass(frozen=True)
@@ -90,6 +92,36 @@ _SEGMENT = _Table(
         "effective_area": _Field(_positive, _ABSENT),
         "axial_stiffness": _Field(_positive, _ABSENT),
         "maximum_tension": _Field(_positive, _ABSENT),
+    }
+)
+
+_POINT = _Table(
+    {
+        "name": _Field(_string(nonempty=True)),
+        "after": _Field(_string(nonempty=True)),
+        "mass": _Field(_nonnegative, 0.0),
+        "volume": _Field(_nonnegative, 0.0),
+    }
+)
+
+_FAIRLEAD_ANGLE = _number(gt=0.0, lt=90.0)
+_ANGLE_FROM = _choice("horizontal", "vertical")
+
+# A line's own keys ([[mooring.lines]]): each overrides [mooring]'s (docs/case-format.md).
+_LINE = _Table(
+    {
+        "heading": _Field(_finite, _ABSENT),
+        "anchor": _Field(_numbers(_finite, length=2, what="an array [x, y] of two coordinates (m)"), _ABSENT),
+        "fairlead": _Field(_numbers(_finite, length=3, what="an array [x, y, z] of three coordinates (m)"), _ABSENT),
+        "anchor_radius": _Field(_positive, _ABSENT),
+        "fairlead_radius": _Field(_nonnegative, _ABSENT),
+        "fairlead_above_cg": _Field(_finite, _ABSENT),
+        "fairlead_depth": _Field(_finite, _ABSENT),
+        "initial_horizontal_force": _Field(_positive, _ABSENT),
+        "fairlead_angle": _Field(_FAIRLEAD_ANGLE, _ABSENT),
+        "fairlead_angle_from": _Field(_ANGLE_FROM, _ABSENT),
+        "segments": _Tables(_SEGMENT, required=False),
+        "points": _Tables(_POINT, required=False),
     }
 )
 
@@ -163,12 +195,14 @@ _SCHEMA = _Table(
         ),
         "mooring": _Table(
             {
-                "initial_horizontal_force": _Field(_positive),
-                "fairlead_angle": _Field(_number(gt=0.0, lt=90.0)),
-                "fairlead_angle_from": _Field(_choice("horizontal", "vertical"), "horizontal"),
-                "headings": _Field(_numbers(_finite, min_length=1, what="a non-empty array of numbers")),
-                "fairlead_radius": _Field(_nonnegative),
-                "fairlead_above_cg": _Field(_finite),
+                "initial_horizontal_force": _Field(_positive, _ABSENT),
+                "fairlead_angle": _Field(_FAIRLEAD_ANGLE, _ABSENT),
+                "fairlead_angle_from": _Field(_ANGLE_FROM, "horizontal"),
+                "headings": _Field(_numbers(_finite, min_length=1, what="a non-empty array of numbers"), _ABSENT),
+                "fairlead_radius": _Field(_nonnegative, _ABSENT),
+                "fairlead_above_cg": _Field(_finite, _ABSENT),
+                "fairlead_depth": _Field(_finite, _ABSENT),
+                "anchor_radius": _Field(_positive, _ABSENT),
                 "youngs_modulus": _Field(_positive, 2.0e11),
                 "maximum_strain": _Field(_number(gt=0.0, le=0.2), 0.02),
                 "model": _Field(_choice("exact", "paper"), "exact"),
@@ -176,7 +210,9 @@ _SCHEMA = _Table(
                 "evaluation": _Field(_choice("table", "solve"), "table"),
                 "table_spacing": _Field(_number(gt=0.0, le=100.0), 0.5),
                 "table_tolerance": _Field(_number(gt=0.0, le=1.0), 1e-6),
-                "segments": _Tables(_SEGMENT),
+                "segments": _Tables(_SEGMENT, required=False),
+                "points": _Tables(_POINT, required=False),
+                "lines": _Tables(_LINE, required=False),
             }
         ),
         "hydrodynamics": _Table(
@@ -265,7 +301,10 @@ def _validate_table(spec: _Table, raw: Any, path: _KeyPath) -> dict[str, Any]:
             out[key] = _validate_node(node, raw[key], here)
         elif isinstance(node, (_Table, _Tagged)):
             out[key] = _validate_node(node, {}, here)  # a missing table: its defaults, if it has them
-        elif isinstance(node, _Tables) or node.default is _REQUIRED:
+        elif isinstance(node, _Tables):
+            if node.required:
+                raise _FieldError(here, "required key missing")
+        elif node.default is _REQUIRED:
             raise _FieldError(here, "required key missing")
         elif node.default is not _ABSENT:
             out[key] = copy.deepcopy(node.default)

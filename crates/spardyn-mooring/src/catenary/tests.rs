@@ -188,6 +188,37 @@ proptest! {
     }
 }
 
+/// A suspended line with a point load at its connection is its two segments solved apart: the
+/// upper one with the fairlead's forces, the lower one with V less the upper one's weight and
+/// the point's, the projections and the complementary energy adding up.
+#[test]
+fn a_point_load_splits_the_line_into_independent_catenaries() {
+    let upper = segment("upper", 238.5, 100.0, 2e8);
+    let lower = segment("lower", 238.5, 300.0, 5e8);
+    let (H, V) = (1.2e5, 1.6e5);
+    for point in [17e3, -9e3] {
+        let both = closure(
+            &[upper.clone(), lower.clone()],
+            &[point, 0.0],
+            Elasticity::Exact,
+            H,
+            V,
+        );
+        let top = closure_of(std::slice::from_ref(&upper), Elasticity::Exact, H, V);
+        let below = V - upper.weight() - point;
+        let bottom = closure_of(std::slice::from_ref(&lower), Elasticity::Exact, H, below);
+        assert_eq!(both.regime, Regime::FullySuspended);
+        assert_relative_eq!(both.x, top.x + bottom.x, max_relative = 1e-13);
+        assert_relative_eq!(both.z, top.z + bottom.z, max_relative = 1e-13);
+        assert_relative_eq!(
+            both.potential,
+            top.potential + bottom.potential,
+            max_relative = 1e-13
+        );
+        assert!((both.jacobian - top.jacobian - bottom.jacobian).norm() < 1e-13 * both.jacobian.norm());
+    }
+}
+
 #[test]
 fn asinh_matches_the_standard_library() {
     for &x in &[
