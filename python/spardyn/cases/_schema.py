@@ -108,6 +108,36 @@ _MASS = _Table(
     }
 )
 
+_POINT = _Table(
+    {
+        "name": _Field(_string(nonempty=True)),
+        "after": _Field(_string(nonempty=True)),
+        "mass": _Field(_nonnegative, 0.0),
+        "volume": _Field(_nonnegative, 0.0),
+    }
+)
+
+_FAIRLEAD_ANGLE = _number(gt=0.0, lt=90.0)
+_ANGLE_FROM = _choice("horizontal", "vertical")
+
+# A line's own keys ([[mooring.lines]]): each overrides [mooring]'s (docs/case-format.md).
+_LINE = _Table(
+    {
+        "heading": _Field(_finite, _ABSENT),
+        "anchor": _Field(_numbers(_finite, length=2, what="an array [x, y] of two coordinates (m)"), _ABSENT),
+        "fairlead": _Field(_numbers(_finite, length=3, what="an array [x, y, z] of three coordinates (m)"), _ABSENT),
+        "anchor_radius": _Field(_positive, _ABSENT),
+        "fairlead_radius": _Field(_nonnegative, _ABSENT),
+        "fairlead_above_cg": _Field(_finite, _ABSENT),
+        "fairlead_depth": _Field(_finite, _ABSENT),
+        "initial_horizontal_force": _Field(_positive, _ABSENT),
+        "fairlead_angle": _Field(_FAIRLEAD_ANGLE, _ABSENT),
+        "fairlead_angle_from": _Field(_ANGLE_FROM, _ABSENT),
+        "segments": _Tables(_SEGMENT, required=False),
+        "points": _Tables(_POINT, required=False),
+    }
+)
+
 _ZEROS6 = [[0.0] * 6 for _ in range(6)]
 
 # Wave kinds: each is a table of its own keys besides ``kind``. Adding a kind is adding an entry
@@ -180,12 +210,14 @@ _SCHEMA = _Table(
         ),
         "mooring": _Table(
             {
-                "initial_horizontal_force": _Field(_positive),
-                "fairlead_angle": _Field(_number(gt=0.0, lt=90.0)),
-                "fairlead_angle_from": _Field(_choice("horizontal", "vertical"), "horizontal"),
-                "headings": _Field(_numbers(_finite, min_length=1, what="a non-empty array of numbers")),
-                "fairlead_radius": _Field(_nonnegative),
-                "fairlead_above_cg": _Field(_finite),
+                "initial_horizontal_force": _Field(_positive, _ABSENT),
+                "fairlead_angle": _Field(_FAIRLEAD_ANGLE, _ABSENT),
+                "fairlead_angle_from": _Field(_ANGLE_FROM, "horizontal"),
+                "headings": _Field(_numbers(_finite, min_length=1, what="a non-empty array of numbers"), _ABSENT),
+                "fairlead_radius": _Field(_nonnegative, _ABSENT),
+                "fairlead_above_cg": _Field(_finite, _ABSENT),
+                "fairlead_depth": _Field(_finite, _ABSENT),
+                "anchor_radius": _Field(_positive, _ABSENT),
                 "youngs_modulus": _Field(_positive, 2.0e11),
                 "maximum_strain": _Field(_number(gt=0.0, le=0.2), 0.02),
                 "model": _Field(_choice("exact", "paper"), "exact"),
@@ -193,7 +225,9 @@ _SCHEMA = _Table(
                 "evaluation": _Field(_choice("table", "solve"), "table"),
                 "table_spacing": _Field(_number(gt=0.0, le=100.0), 0.5),
                 "table_tolerance": _Field(_number(gt=0.0, le=1.0), 1e-6),
-                "segments": _Tables(_SEGMENT),
+                "segments": _Tables(_SEGMENT, required=False),
+                "points": _Tables(_POINT, required=False),
+                "lines": _Tables(_LINE, required=False),
             }
         ),
         "hydrodynamics": _Table(
