@@ -135,8 +135,8 @@ def check(case: Case | str = CASE) -> Check:
     )
 
 
-def _figure(value: float) -> str:
-    return f"{value:,.4g}" if abs(value) < 1e5 else f"{value:,.0f}"
+def _figure(value: float, unit: str) -> str:
+    return f"{value:.2f}" if unit == "s" else f"{value:,.0f}"
 
 
 def markdown(result: Check) -> str:
@@ -155,7 +155,7 @@ def markdown(result: Check) -> str:
     for row in result.rows:
         mark = "pass" if row.passed else "**outside**"
         lines.append(
-            f"| {row.name} | {row.unit} | {_figure(row.model)} | {_figure(row.published)} | "
+            f"| {row.name} | {row.unit} | {_figure(row.model, row.unit)} | {_figure(row.published, row.unit)} | "
             f"{100 * row.error:+.2f} % | {100 * row.tolerance:g} % | {mark} |"
         )
     pose = result.equilibrium
@@ -164,7 +164,7 @@ def markdown(result: Check) -> str:
     lines += [
         "",
         f"System: {result.mass:,.0f} kg, CG at z = {result.cg[2]:.3f} m (from the still-water level, up).",
-        f"Still-water equilibrium from the undisplaced position: surge {pose[0]:.3g} m, heave {pose[2]:.3g} m, "
-        f"pitch {np.degrees(pose[4]):.3g} deg. Fairlead tensions: {tensions} kN there, {undisplaced} kN undisplaced.",
+        f"Still-water equilibrium from the undisplaced position: surge {pose[0]:.3f} m, heave {pose[2]:.4f} m, "
+        f"pitch {np.degrees(pose[4]):.3f} deg. Fairlead tensions: {tensions} kN there, {undisplaced} kN undisplaced.",
     ]
     return "\n".join(lines) + "\n"
