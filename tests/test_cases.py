@@ -692,6 +692,9 @@ def test_case_format_doc_lists_every_key_in_its_table() -> None:
             sections[heading] = sections.get(heading, "") + line + "\n"
     missing = []
     for key in schema_keys():
+        # A line's own segments and points are [mooring]'s, documented once.
+        key = key.replace("mooring.lines[].segments[]", "mooring.segments[]")
+        key = key.replace("mooring.lines[].points[]", "mooring.points[]")
         if "[]." in key:
             table, token = key.split("[].")
             heading = f"[[{table}]]"

@@ -94,7 +94,9 @@ def test_bad_numbers_reaching_the_core_are_input_errors():
     with pytest.raises(InputError, match=r"excursions = NaN: must be finite"):
         _native.mooring_curve(case, np.array([np.nan]))
     case["mooring"]["segments"][1]["weight_per_length"] = -1.0
-    with pytest.raises(InputError, match=r"segment `clump`: weight_per_length = -1: must be positive"):
+    with pytest.raises(
+        InputError, match=r"mooring\.segments\[1\]\.weight_per_length: must be finite and positive \(got -1\)"
+    ):
         _native.mooring_curve(case, np.array([0.0]))
     with pytest.raises(InputError, match=r"unknown field `not`"):
         _native.mooring_curve({"not": "a case"}, np.array([0.0]))

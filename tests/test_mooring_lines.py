@@ -169,12 +169,12 @@ BAD = {
     "fairlead above the water": (
         _with(fairlead_depth=-3.0),
         "mooring.fairlead_depth",
-        "puts the fairlead at or above the still water: its depth below the still water at the zero pose is -3 m",
+        "puts the fairlead at or above the water: its depth below the still water at the zero pose, -3 m, must be",
     ),
     "fairlead below the seabed": (
         _with(fairlead_depth=321.0),
         "mooring.fairlead_depth",
-        "at or below the seabed: its depth below the still water at the zero pose is 321 m",
+        "at or below the seabed: its depth below the still water at the zero pose, 321 m, must be",
     ),
     "zero length": (_with(segments=[dict(CHAIN, length=0.0)]), "mooring.segments[0].length", "must be > 0, got 0.0"),
     "negative weight": (

@@ -110,11 +110,22 @@ class _MooringLine:
         fairlead, depth, depth_path = self._fairlead(heading)
         depth_of_water = self.data["site"]["water_depth"]
         if not 0.0 < depth < depth_of_water:
-            where = "at or above the still water" if depth <= 0.0 else "at or below the seabed"
+            where = "at or above the water" if depth <= 0.0 else "at or below the seabed"
+            spar = self.data["spar"]
+            if depth_path[-1] == "fairlead_above_cg":
+                above = self.own.get("fairlead_above_cg", self.mooring.get("fairlead_above_cg"))
+                detail = (
+                    f"spar.draft - spar.cg_above_keel - {_format_path(depth_path)} = {spar['draft']!r} - "
+                    f"{spar['cg_above_keel']!r} - {above!r} = {_show(depth)} m"
+                )
+            elif depth_path[-1] == "fairlead":
+                detail = f"minus its z = {_show(depth)} m"
+            else:
+                detail = f"{_show(depth)} m"
             raise _FieldError(
                 depth_path,
-                f"puts the fairlead {where}: its depth below the still water at the zero pose is {_show(depth)} m, "
-                f"which must be between 0 and site.water_depth = {depth_of_water!r} m",
+                f"puts the fairlead {where}: its depth below the still water at the zero pose, {detail}, must be "
+                f"between 0 and site.water_depth = {depth_of_water!r} m",
                 involves=[("spar", "draft"), ("spar", "cg_above_keel"), ("site", "water_depth")],
             )
         segments_path, segments = self._segments()
@@ -250,8 +261,8 @@ class _MooringLine:
         if len(segments) < 2:
             raise _FieldError(
                 path,
-                f"needs at least 2 segments with the paper's initial configuration, got {len(segments)} (it touches "
-                "down in a segment after the first; or give every length and the anchor)",
+                f"needs at least 2 segments, got {len(segments)} (the paper's initial configuration touches down in a "
+                "segment after the first; or give every length and the anchor)",
             )
         for index, segment in enumerate(segments):
             if index == 0 and "length" in segment:
