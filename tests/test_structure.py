@@ -218,3 +218,19 @@ def test_the_info_command_prints_json(capsys: pytest.CaptureFixture[str]) -> Non
     assert cli.main(["info"]) == 0
     text = capsys.readouterr().out
     assert "fairlead tensions (kN)" in text and "CG [" in text
+
+
+def test_the_fairleads_hang_from_the_systems_cg() -> None:
+    # mooring.fairlead_above_cg is measured from the system's CG: a heavy deck mass raises it,
+    # and the fairleads with it; past the still water the error says so with the system's CG.
+    mass, z_g, _ = _platform()
+    lumped, height = 2.0e9, 17.0
+    centre = (mass * z_g + lumped * height) / (mass + lumped)
+    deck = f'[[spar.masses]]\nname = "deck"\nmass = {lumped}\nposition = [0.0, 0.0, {height}]\n'
+    with pytest.raises(CaseError) as error:
+        _paper_a(deck)
+    assert error.value.field == "mooring.fairlead_above_cg"
+    assert f"the depth of the system's CG (the platform's and spar.masses') - mooring.fairlead_above_cg = {-centre:.6g}" in (
+        error.value.reason
+    )
+    assert "at or above the water" in error.value.reason

@@ -194,7 +194,13 @@ class _MooringLine:
         if not 0.0 < depth < depth_of_water:
             where = "at or above the water" if depth <= 0.0 else "at or below the seabed"
             spar = self.data["spar"]
-            if depth_path[-1] == "fairlead_above_cg":
+            if depth_path[-1] == "fairlead_above_cg" and spar.get("masses"):
+                above = self.own.get("fairlead_above_cg", self.mooring.get("fairlead_above_cg"))
+                detail = (
+                    f"the depth of the system's CG (the platform's and spar.masses') - {_format_path(depth_path)} = "
+                    f"{_show(-system_centre(self.data)[2])} - {above!r} = {_show(depth)} m"
+                )
+            elif depth_path[-1] == "fairlead_above_cg":
                 above = self.own.get("fairlead_above_cg", self.mooring.get("fairlead_above_cg"))
                 detail = (
                     f"spar.draft - spar.cg_above_keel - {_format_path(depth_path)} = {spar['draft']!r} - "
