@@ -158,6 +158,14 @@ def markdown(result: Check) -> str:
             f"| {row.name} | {row.unit} | {_figure(row.model, row.unit)} | {_figure(row.published, row.unit)} | "
             f"{100 * row.error:+.2f} % | {100 * row.tolerance:g} % | {mark} |"
         )
+    pitch = next(row for row in result.rows if row.name == "T pitch")
+    lines += [
+        "",
+        f"Pitch (and roll) is where the Morison-only model differs most, {100 * pitch.error:+.1f} %: FAST takes the",
+        "hull's added mass from WAMIT's potential flow, which falls off toward the keel and the free",
+        "surface, where the strips keep Ca = 0.969954 over the whole draft; the deep strips carry most of",
+        "the pitch added inertia about the CG.",
+    ]
     pose = result.equilibrium
     tensions = ", ".join(f"{value / 1e3:,.1f}" for value in result.fairlead_tensions)
     undisplaced = ", ".join(f"{value / 1e3:,.1f}" for value in result.fairlead_tensions_undisplaced)
