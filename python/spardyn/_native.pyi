@@ -24,11 +24,11 @@ __version__: str
 instruction_set: str
 """The build of the wave loops this process runs: ``"baseline"``, ``"avx2"`` or ``"avx512"``."""
 
-def mooring_curve(case: dict[str, Any], excursions: npt.NDArray[np.float64]) -> dict[str, Any]:
-    """Force-excursion curve of one line of ``case`` (paper section 7, Fig. 7)."""
+def mooring_curve(case: dict[str, Any], excursions: npt.NDArray[np.float64], line: int = 0) -> dict[str, Any]:
+    """Force-excursion curve of line ``line`` of ``case`` (paper section 7, Fig. 7)."""
 
 def line_profile(
-    case: dict[str, Any], excursion: float = 0.0, points_per_segment: int = 50
+    case: dict[str, Any], excursion: float = 0.0, points_per_segment: int = 50, line: int = 0
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     """Points along one line: horizontal distance from the anchor and height above the seabed (m)."""
 
@@ -38,6 +38,12 @@ def simulate(case: dict[str, Any], progress: Callable[[float], object] | None = 
 
 def periods(case: dict[str, Any], about: npt.NDArray[np.float64] | None = None) -> dict[str, list[float]]:
     """Natural periods (s) about the still-water equilibrium or the pose ``about``."""
+
+def mass_properties(case: dict[str, Any]) -> dict[str, Any]:
+    """The system's mass (kg), CG ([x, y, z] m) and inertia (3x3 kg m2 about the CG)."""
+
+def still_water(case: dict[str, Any]) -> dict[str, Any]:
+    """The model in still water: mass, hydrostatics, the lines undisplaced and at equilibrium."""
 
 def ensemble(
     cases: list[dict[str, Any]],

@@ -9,6 +9,7 @@ pub mod error;
 pub mod frequency;
 mod huge_pages;
 pub mod modal;
+pub mod mooring;
 pub mod model;
 pub mod parallel;
 mod peak_period;
@@ -18,6 +19,8 @@ pub mod sea;
 pub mod simulate;
 pub mod spec;
 mod statistics;
+pub mod still_water;
+pub mod structure;
 pub mod summary;
 
 pub use error::{ErrorKind, SimError};

@@ -19,21 +19,22 @@
 use nalgebra::{Matrix6, Vector3, Vector6};
 use spardyn_body::Kinematics;
 use spardyn_hydro::{
-    AiryWave, Fluid, HeaveAddedMass, Hull, Hydrostatics, MorisonModel, MorisonOptions, Section,
-    Stretching, added_mass, rigid_body_mass, solid_cylinder_inertia,
+    AiryWave, Fluid, HeaveAddedMass, Hull, Hydrostatics, MassProperties, MorisonModel,
+    MorisonOptions, Section, Stretching, added_mass, rigid_body_mass,
 };
-use spardyn_mooring::{
-    InitialConfiguration, LineEvaluation, MooringState, MooringSystem, Segment, StretchModel,
-    SystemForm, TableSettings, initial_configuration,
-};
+use spardyn_mooring::{MooringState, MooringSystem};
 
 use crate::damping::{modal_damping, rayleigh_damping};
 use crate::error::{Shown, SimError, shown};
 use crate::modal::{Modes, diagonal_periods, modes};
+use crate::mooring::{LineSetup, build_mooring};
 use crate::sea::{Sea, Waves, sea_of};
 use crate::spec::{
-    AngleReference, CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec,
-    LineEvaluationSpec, MooringModel, StretchSpec, StretchingSpec,
+    CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec, StretchingSpec,
+};
+use crate::structure::{
+    INERTIA_INPUTS, additional_about_cg, cg_on_the_axis, inertia_key, platform_inertia,
+    system_mass_properties,
 };
 
 /// Natural periods (s) at one pose.
@@ -53,13 +54,18 @@ pub struct Spar {
     pub fluid: Fluid,
     pub hull: Hull,
     pub hydrostatics: Hydrostatics,
-    /// Weight carried in the model (N); differs from the case's with `imbalance = "ballast"`.
+    /// Weight carried in the model (N), the system's (platform and `spar.masses`); differs
+    /// from the case's with `imbalance = "ballast"`.
     pub weight: f64,
+    /// The structure's mass, CG (reference frame: the still-water level on the axis at the
+    /// zero pose) and inertia tensor about the CG ([`crate::structure`]).
+    pub mass_properties: MassProperties,
     pub structural_mass: Matrix6<f64>,
     pub added_mass: Matrix6<f64>,
     /// `M` = structural + added.
     pub mass: Matrix6<f64>,
-    pub initial: InitialConfiguration,
+    /// Each line at the zero pose (the paper's initial configuration where it was given so).
+    pub lines: Vec<LineSetup>,
     pub mooring: MooringSystem,
     pub morison: MorisonModel,
     /// The heave added-mass model `morison` was built with (the keel disc's inertia).
@@ -94,30 +100,6 @@ fn invalid(field: &str, value: impl Shown, reason: &str) -> SimError {
 /// is the others' rounding magnified. It catches a nearly zero inertia (the hull has no yaw
 /// added mass to hide it); a real spar's rotational entries are 1e-3 of its largest or more.
 const SMALLEST_RELATIVE_INERTIA: f64 = 1e-9;
-
-/// The keys the mass matrix is made from besides the inertias: the mass, the hull (the added
-/// mass, and the estimated inertias' shape), the water and the inertia coefficient.
-const INERTIA_INPUTS: &[&str] = &[
-    "spar.weight",
-    "site.gravity",
-    "spar.sections",
-    "site.water_density",
-    "hydrodynamics.inertia_coefficient",
-];
-
-/// The case key of rotational inertia `k` (roll, pitch, yaw): its own when `given`, else
-/// `spar.inertia` (the estimate's name).
-fn inertia_key(given: bool, k: usize) -> &'static str {
-    if given {
-        [
-            "spar.inertia.roll",
-            "spar.inertia.pitch",
-            "spar.inertia.yaw",
-        ][k]
-    } else {
-        "spar.inertia"
-    }
-}
 
 fn check_inertias(
     full_mass: &Matrix6<f64>,
@@ -181,18 +163,40 @@ fn matrix6(field: &str, rows: Option<&Vec<Vec<f64>>>) -> Result<Matrix6<f64>, Si
 }
 
 impl Spar {
+    /// The case's hull with its CG at the system's ([`crate::structure`]): what the strips,
+    /// the hydrostatics and the fairleads are placed from.
+    ///
+    /// # Errors
+    /// An input error naming the key (the hull, the lumped masses, the platform's inertia).
+    pub fn build_hull(spec: &CaseSpec) -> Result<Hull, SimError> {
+        Ok(structure_of(spec)?.0)
+    }
+
     /// Assembles the case and solves its still-water equilibrium.
     pub fn build(spec: &CaseSpec) -> Result<Self, SimError> {
         let site = &spec.site;
         let fluid = Fluid::new(site.water_density, site.gravity, site.water_depth)?;
-        let sections = spec.spar.sections.iter().map(section_of).collect();
-        let hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
+        if !spec.spar.masses.is_empty() && spec.spar.imbalance == Imbalance::Ballast {
+            return Err(SimError::invalid_input(
+                "spar.imbalance",
+                "ballast",
+                "cannot be used with spar.masses: give the platform's weight (the ballast is \
+                 the platform's, and the system's CG, which places the fairleads, would move \
+                 with it)",
+                &["spar.masses"],
+            ));
+        }
+        let (hull, system) = structure_of(spec)?;
         let hydrostatics = Hydrostatics::new(&hull, &fluid);
-        let heave = match spec.hydrodynamics.heave_added_mass {
-            HeaveAddedMassSpec::KeelDisk => HeaveAddedMass::KeelDisk,
-            HeaveAddedMassSpec::None => HeaveAddedMass::None,
-            HeaveAddedMassSpec::Lateral => HeaveAddedMass::Lateral,
-        };
+        let heave = heave_added_mass_of(spec)?;
+        let axial_drag = spec.hydrodynamics.axial_drag_coefficient;
+        if !(axial_drag.is_finite() && axial_drag >= 0.0) {
+            return Err(invalid(
+                "hydrodynamics.axial_drag_coefficient",
+                axial_drag,
+                "must be >= 0",
+            ));
+        }
         let added = added_mass(&hull, &fluid, heave);
         let morison = MorisonModel::new(
             &hull,
@@ -205,28 +209,33 @@ impl Spar {
                     StretchingSpec::Extrapolation => Stretching::Extrapolation,
                 },
                 heave_added_mass: heave,
+                axial_drag_coefficient: axial_drag,
             },
         )?;
         let waves = &spec.waves;
         let sea = sea_of(spec)?;
-        let (initial, mooring) = build_mooring(spec, &hull)?;
+        let (lines, mooring) = build_mooring(spec, &hull)?;
 
-        let mut weight = spec.spar.weight;
-        if !(weight.is_finite() && weight > 0.0) {
-            return Err(invalid(
-                "spar.weight",
-                weight,
-                "must be positive and finite",
-            ));
-        }
-        let additional_stiffness = matrix6(
-            "spar.additional_stiffness",
-            spec.spar.additional_stiffness.as_ref(),
-        )?;
-        let additional_damping = matrix6(
-            "spar.additional_damping",
-            spec.spar.additional_damping.as_ref(),
-        )?;
+        let mut weight = system
+            .as_ref()
+            .map_or(spec.spar.weight, |system| system.mass * site.gravity);
+        let about = spec.spar.additional_about;
+        let additional_stiffness = additional_about_cg(
+            &matrix6(
+                "spar.additional_stiffness",
+                spec.spar.additional_stiffness.as_ref(),
+            )?,
+            about,
+            hull.cg_elevation(),
+        );
+        let additional_damping = additional_about_cg(
+            &matrix6(
+                "spar.additional_damping",
+                spec.spar.additional_damping.as_ref(),
+            )?,
+            about,
+            hull.cg_elevation(),
+        );
         if spec.spar.imbalance == Imbalance::Ballast {
             let mut state = mooring.state();
             let pull = mooring.evaluate(&Vector6::zeros(), &mut state)?.force[2];
@@ -270,33 +279,26 @@ impl Spar {
                 ),
             });
         }
-        let mass = weight / site.gravity;
-        let inertia = match &spec.spar.inertia {
-            InertiaSpec::Named(name) if name == "solid_cylinder" => {
-                solid_cylinder_inertia(mass, &hull)?
+        let lumped = system.is_some();
+        let mass_properties = match system {
+            Some(system) => system,
+            None => {
+                let mass = weight / site.gravity;
+                MassProperties::principal(
+                    mass,
+                    Vector3::new(0.0, 0.0, hull.cg_elevation()),
+                    platform_inertia(spec, mass, &hull)?,
+                )
             }
-            InertiaSpec::Named(name) => {
-                return Err(invalid(
-                    "spar.inertia",
-                    name.as_str(),
-                    "must be \"solid_cylinder\" or a {roll, pitch, yaw} table",
-                ));
-            }
-            InertiaSpec::Given { roll, pitch, yaw } => [*roll, *pitch, *yaw],
         };
-        let given = matches!(spec.spar.inertia, InertiaSpec::Given { .. });
-        for (k, value) in inertia.iter().enumerate() {
-            if !(value.is_finite() && *value > 0.0) {
-                return Err(SimError::invalid_input(
-                    inertia_key(given, k),
-                    *value,
-                    "must be positive and finite",
-                    INERTIA_INPUTS,
-                ));
-            }
-        }
-        let structural_mass = rigid_body_mass(mass, inertia)?;
+        let inertia = [3, 4, 5].map(|k| mass_properties.matrix()[(k, k)]);
+        let structural_mass = if lumped {
+            mass_properties.matrix()
+        } else {
+            rigid_body_mass(mass_properties.mass, inertia)?
+        };
         let full_mass = structural_mass + added;
+        let given = matches!(spec.spar.inertia, InertiaSpec::Given { .. });
         check_inertias(&full_mass, inertia, given)?;
 
         let linear_stiffness = hydrostatics.stiffness + additional_stiffness;
@@ -305,10 +307,11 @@ impl Spar {
             hull,
             hydrostatics,
             weight,
+            mass_properties,
             structural_mass,
             added_mass: added,
             mass: full_mass,
-            initial,
+            lines,
             mooring,
             morison,
             heave_added_mass: heave,
@@ -533,16 +536,64 @@ impl Spar {
     }
 }
 
-/// The case's initial line configuration and mooring system, without the rest of the model.
-pub fn build_mooring_of(
-    spec: &CaseSpec,
-) -> Result<(InitialConfiguration, MooringSystem), SimError> {
-    let sections = spec.spar.sections.iter().map(section_of).collect();
-    let hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
-    build_mooring(spec, &hull)
+/// The case's lines at the zero pose and mooring system, without the rest of the model.
+pub fn build_mooring_of(spec: &CaseSpec) -> Result<(Vec<LineSetup>, MooringSystem), SimError> {
+    build_mooring(spec, &Spar::build_hull(spec)?)
 }
 
-fn section_of(s: &crate::spec::SectionSpec) -> Section {
+/// The hull with its CG at the system's, and the system of the platform and `spar.masses`
+/// (`None` without lumped masses: the platform is the system, whose weight `imbalance` may
+/// still change).
+fn structure_of(spec: &CaseSpec) -> Result<(Hull, Option<MassProperties>), SimError> {
+    let (platform_hull, system) = system_mass_properties(spec)?;
+    if spec.spar.masses.is_empty() {
+        return Ok((platform_hull, None));
+    }
+    let above_keel = cg_on_the_axis(&system, &platform_hull)?;
+    let hull = Hull::new(
+        platform_hull.sections().to_vec(),
+        spec.spar.draft,
+        above_keel,
+    )?;
+    Ok((hull, Some(system)))
+}
+
+/// The heave added-mass model of `[hydrodynamics]`: `"ends"` with
+/// `axial_added_mass_coefficient` (>= 0, required then and only then).
+fn heave_added_mass_of(spec: &CaseSpec) -> Result<HeaveAddedMass, SimError> {
+    let h = &spec.hydrodynamics;
+    let coefficient = h.axial_added_mass_coefficient;
+    Ok(match (h.heave_added_mass, coefficient) {
+        (HeaveAddedMassSpec::Ends, Some(c)) if c.is_finite() && c >= 0.0 => HeaveAddedMass::Ends(c),
+        (HeaveAddedMassSpec::Ends, Some(c)) => {
+            return Err(invalid(
+                "hydrodynamics.axial_added_mass_coefficient",
+                c,
+                "must be >= 0",
+            ));
+        }
+        (HeaveAddedMassSpec::Ends, None) => {
+            return Err(invalid(
+                "hydrodynamics.axial_added_mass_coefficient",
+                "missing",
+                "is required with heave_added_mass = \"ends\"",
+            ));
+        }
+        (_, Some(c)) => {
+            return Err(SimError::invalid_input(
+                "hydrodynamics.axial_added_mass_coefficient",
+                c,
+                "is used only with heave_added_mass = \"ends\": leave it out or set that",
+                &["hydrodynamics.heave_added_mass"],
+            ));
+        }
+        (HeaveAddedMassSpec::KeelDisk, None) => HeaveAddedMass::KeelDisk,
+        (HeaveAddedMassSpec::None, None) => HeaveAddedMass::None,
+        (HeaveAddedMassSpec::Lateral, None) => HeaveAddedMass::Lateral,
+    })
+}
+
+pub(crate) fn section_of(s: &crate::spec::SectionSpec) -> Section {
     Section {
         length: s.length,
         bottom_diameter: s.bottom_diameter,
@@ -550,93 +601,6 @@ fn section_of(s: &crate::spec::SectionSpec) -> Section {
         drag_coefficient: s.drag_coefficient,
         inertia_coefficient: s.inertia_coefficient,
     }
-}
-
-/// The paper's initial configuration (section 6) and the line system built on it.
-fn build_mooring(
-    spec: &CaseSpec,
-    hull: &Hull,
-) -> Result<(InitialConfiguration, MooringSystem), SimError> {
-    let m = &spec.mooring;
-    if let Some(length) = m.segments.first().and_then(|s| s.length) {
-        return Err(invalid(
-            "mooring.segments[0].length",
-            length,
-            "is derived from the initial configuration (initial_horizontal_force and \
-             fairlead_angle, paper section 6): leave it out",
-        ));
-    }
-    let segments: Vec<Segment> = m
-        .segments
-        .iter()
-        .enumerate()
-        .map(|(index, s)| Segment {
-            name: s.name.clone(),
-            // The first segment's length is the unknown of the initial configuration (a
-            // placeholder here, checked absent above).
-            length: s.length.unwrap_or(if index == 0 { 1.0 } else { f64::NAN }),
-            weight_per_length: s.weight_per_length,
-            axial_stiffness: s.axial_stiffness,
-            diameter: s.diameter,
-            maximum_tension: s.maximum_tension,
-        })
-        .collect();
-    if let Some(index) = m.segments.iter().skip(1).position(|s| s.length.is_none()) {
-        return Err(invalid(
-            &format!("mooring.segments[{}].length", index + 1),
-            "missing",
-            "only the first segment's length is derived",
-        ));
-    }
-    let angle = match m.fairlead_angle_from {
-        AngleReference::Horizontal => m.fairlead_angle,
-        AngleReference::Vertical => 90.0 - m.fairlead_angle,
-    };
-    let cg_depth = -hull.cg_elevation();
-    let fairlead_depth = cg_depth - m.fairlead_above_cg;
-    let water_depth = spec.site.water_depth;
-    if !(fairlead_depth > 0.0 && fairlead_depth < water_depth) {
-        return Err(invalid(
-            "mooring.fairlead_above_cg",
-            m.fairlead_above_cg,
-            "puts the fairlead above the water or below the seabed",
-        ));
-    }
-    let stretch = match m.stretch {
-        StretchSpec::Exact => StretchModel::Exact,
-        StretchSpec::Paper => StretchModel::Paper,
-    };
-    let mut initial = initial_configuration(
-        &segments,
-        m.initial_horizontal_force,
-        angle.to_radians(),
-        water_depth - fairlead_depth,
-        stretch,
-    )?;
-    initial.line = initial.line.with_strain_limit(m.maximum_strain)?;
-    let headings: Vec<f64> = m.headings.iter().map(|h| h.to_radians()).collect();
-    let form = match m.model {
-        MooringModel::Exact => SystemForm::Exact,
-        MooringModel::Paper => SystemForm::PaperSprings,
-    };
-    let system = MooringSystem::from_headings(
-        &initial.line,
-        &headings,
-        m.fairlead_radius,
-        m.fairlead_above_cg,
-        initial.span,
-        -(water_depth - cg_depth),
-        water_depth,
-        form,
-    )?
-    .with_evaluation(match m.evaluation {
-        LineEvaluationSpec::Solve => LineEvaluation::Solve,
-        LineEvaluationSpec::Table => LineEvaluation::Table(TableSettings {
-            spacing: m.table_spacing,
-            tolerance: m.table_tolerance,
-        }),
-    })?;
-    Ok((initial, system))
 }
 
 #[cfg(test)]
@@ -653,7 +617,7 @@ mod tests {
         assert!(q.norm() <= 1e-9 * spar.weight, "residual {q}");
         // Weight 2.6e9 N + 4 x 1443 kN of line pull against 2.569e9 N of buoyancy: the spar sinks
         // by (W + 4 V0 - B) / (rho g A_wp) = 2.80 m to first order.
-        let sink = (spar.weight + 4.0 * spar.initial.vertical_force - spar.hydrostatics.buoyancy)
+        let sink = (spar.weight + 4.0 * spar.lines[0].forces().1 - spar.hydrostatics.buoyancy)
             / spar.hydrostatics.stiffness[(2, 2)];
         assert!(
             (spar.equilibrium[2] + sink).abs() < 0.02 * sink,
@@ -666,7 +630,7 @@ mod tests {
     fn a_yaw_without_restoring_still_has_an_equilibrium() {
         // Fairleads on the axis give no yaw stiffness: the step must not need K to be invertible.
         let mut spec = paper_a();
-        spec.mooring.fairlead_radius = 0.0;
+        spec.mooring.fairlead_radius = Some(0.0);
         let spar = Spar::build(&spec).unwrap();
         assert!(spar.equilibrium[5].abs() < 1e-12);
         assert!(spar.modes.periods()[5].is_infinite());
@@ -834,7 +798,7 @@ mod tests {
     fn a_given_first_segment_length_is_an_error_not_ignored() {
         // The initial configuration derives it; a given value would silently change nothing.
         let mut spec = paper_a();
-        spec.mooring.segments[0].length = Some(1500.0);
+        spec.mooring.segments.as_mut().unwrap()[0].length = Some(1500.0);
         assert!(matches!(
             Spar::build(&spec),
             Err(SimError::InvalidInput { field, .. }) if field == "mooring.segments[0].length"
@@ -848,7 +812,7 @@ mod tests {
         let spar = Spar::build(&spec).unwrap();
         assert!(spar.equilibrium.amax() < 1e-9, "{}", spar.equilibrium);
         assert!(
-            (spar.weight - (spar.hydrostatics.buoyancy - 4.0 * spar.initial.vertical_force)).abs()
+            (spar.weight - (spar.hydrostatics.buoyancy - 4.0 * spar.lines[0].forces().1)).abs()
                 < 1e-6 * spar.weight
         );
     }

@@ -4,10 +4,11 @@
 //! `tests/reference_case.rs` fails when it differs from what the TOML resolves to
 //! (`tests/data/paper-A.native.json`, itself checked against the TOML by `tests/test_cases.py`).
 use crate::spec::{
-    AngleReference, CaseSpec, CurrentSpec, DampingForm, DampingSpec, DiscretizationSpec,
-    HeaveAddedMassSpec, HydrodynamicsSpec, Imbalance, InertiaSpec, InitialPosition, IterationSpec,
-    LineEvaluationSpec, MooringModel, MooringSpec, SectionSpec, SegmentSpec, SimulationSpec,
-    SiteSpec, SparSpec, StartSpec, StiffnessSpec, StretchSpec, StretchingSpec, WaveKind, WavesSpec,
+    AdditionalPoint, AngleReference, CaseSpec, CurrentSpec, DampingForm, DampingSpec,
+    DiscretizationSpec, HeaveAddedMassSpec, HydrodynamicsSpec, Imbalance, InertiaSpec,
+    InitialPosition, IterationSpec, LineEvaluationSpec, MooringModel, MooringSpec, SectionSpec,
+    SegmentSpec, SimulationSpec, SiteSpec, SparSpec, StartSpec, StiffnessSpec, StretchSpec,
+    StretchingSpec, WaveKind, WavesSpec,
 };
 
 fn segment(
@@ -81,14 +82,18 @@ pub fn paper_a() -> CaseSpec {
             }],
             additional_stiffness: None,
             additional_damping: None,
+            additional_about: AdditionalPoint::Cg,
+            masses: Vec::new(),
         },
         mooring: MooringSpec {
-            initial_horizontal_force: 2.5e6,
-            fairlead_angle: 30.0,
-            fairlead_angle_from: AngleReference::Horizontal,
-            headings: vec![0.0, 90.0, 180.0, 270.0],
-            fairlead_radius: 20.26,
-            fairlead_above_cg: 0.2,
+            initial_horizontal_force: Some(2.5e6),
+            fairlead_angle: Some(30.0),
+            fairlead_angle_from: Some(AngleReference::Horizontal),
+            headings: Some(vec![0.0, 90.0, 180.0, 270.0]),
+            fairlead_radius: Some(20.26),
+            fairlead_above_cg: Some(0.2),
+            fairlead_depth: None,
+            anchor_radius: None,
             youngs_modulus: 2.0e11,
             maximum_strain: 0.02,
             model: MooringModel::Exact,
@@ -96,11 +101,13 @@ pub fn paper_a() -> CaseSpec {
             evaluation: LineEvaluationSpec::Table,
             table_spacing: 0.5,
             table_tolerance: 1e-6,
-            segments: vec![
+            segments: Some(vec![
                 segment("mooring_line", None, 293.2, 0.0889, 0.0032),
                 segment("clump", Some(40.0), 25000.0, 1.055, 0.8742),
                 segment("anchor_line", Some(800.0), 293.2, 0.0889, 0.0032),
-            ],
+            ]),
+            points: None,
+            lines: Vec::new(),
         },
         hydrodynamics: HydrodynamicsSpec {
             drag_coefficient: 1.0,
@@ -108,6 +115,8 @@ pub fn paper_a() -> CaseSpec {
             stretching: StretchingSpec::Wheeler,
             heave_added_mass: HeaveAddedMassSpec::KeelDisk,
             strip_count: 22,
+            axial_added_mass_coefficient: None,
+            axial_drag_coefficient: 0.0,
         },
         waves: WavesSpec {
             kind: WaveKind::Regular,

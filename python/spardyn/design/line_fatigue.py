@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from spardyn.cases import Case, load_case
+from spardyn.cases import Case, line_count, load_case
 from spardyn.design.fatigue import SECONDS_PER_YEAR, FatigueSpec, fatigue_spec
 from spardyn.design.line_tensions import window_tension
 from spardyn.design.sea_states import run_members
@@ -30,7 +30,7 @@ def scatter_fatigue(base: Case | str, spec: FatigueSpec, threads: int | None = N
     :class:`~spardyn.errors.InputError` naming ``fatigue.scatter[k]``."""
     case = base if isinstance(base, Case) else load_case(base)
     runs = run_members(case, spec.members, threads)
-    lines = len(case.data["mooring"]["headings"])
+    lines = line_count(case.data)
     records = [window_tension(run.result) if run.result else None for run in runs]
     durations = []
     for run in runs:

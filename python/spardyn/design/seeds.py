@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from spardyn.cases import Case, load_case
+from spardyn.cases import Case, line_count, load_case
 from spardyn.design.extremes import MINIMUM_SEEDS, reduce_over
 from spardyn.design.line_tensions import MEAN_TENSION, STATISTICS, tension_statistics
 from spardyn.design.sea_states import run_members
@@ -63,7 +63,7 @@ def seed_study(
     if len(seeds) < MINIMUM_SEEDS or len(set(seeds)) != len(seeds):
         raise InputError(f"seeds: a Gumbel fit needs at least {MINIMUM_SEEDS} distinct seeds, got {seeds!r}")
     runs = run_members(case, [{SEED: seed} for seed in seeds], threads)
-    lines = len(case.data["mooring"]["headings"])
+    lines = line_count(case.data)
     data: dict[str, Any] = {}
     for dof in DOFS:
         for stat in ("max", "min"):

@@ -171,14 +171,17 @@ def segment_uls(
     and ``passes`` over the extremes' dimensions and ``segment``, and the
     ``governing_segment`` (the largest utilisation). A segment without a breaking load is not
     checked (NaN, ``passes`` false); a case with none is a :class:`CaseError` naming
-    ``mooring.segments[0].minimum_breaking_load``."""
+    ``mooring.segments[0].minimum_breaking_load``. A case of ``[[mooring.lines]]`` is checked
+    with the segments of its first line, and every line must have the same segments (names and
+    breaking loads): a heterogeneous system is a :class:`CaseError` naming the first line that
+    differs."""
     factors = partial_factors(consequence_class, gamma_mean, gamma_dyn)
-    segments = case.data["mooring"]["segments"]
+    segments, field = _checked_segments(case)
     loads = np.array([segment.get("minimum_breaking_load", math.nan) for segment in segments], dtype=float)
     if np.isnan(loads).all():
         raise CaseError(
             str(case.source),
-            "mooring.segments[0].minimum_breaking_load",
+            f"{field}[0].minimum_breaking_load",
             "no segment has a minimum breaking load (N): the ULS check needs one",
         )
     for name in ("tension_max_mpm", "fairlead_tension_mean_average"):
@@ -214,3 +217,26 @@ def segment_uls(
     )
     out.attrs.update(gamma_mean=factors.gamma_mean, gamma_dyn=factors.gamma_dyn)
     return out
+
+
+def _checked_segments(case: Case) -> tuple[list[dict[str, Any]], str]:
+    """The segments every line shares and the field naming them: ``mooring.segments``, or for
+    ``[[mooring.lines]]`` the first line's (a line without ``segments`` takes ``[mooring]``'s)."""
+    mooring = case.data["mooring"]
+    if "lines" not in mooring:
+        return list(mooring["segments"]), "mooring.segments"
+
+    def key(segments: Sequence[dict[str, Any]]) -> list[tuple[Any, Any]]:
+        return [(segment["name"], segment.get("minimum_breaking_load")) for segment in segments]
+
+    lines = [line.get("segments", mooring.get("segments", [])) for line in mooring["lines"]]
+    field = "mooring.lines[0].segments" if "segments" in mooring["lines"][0] else "mooring.segments"
+    for index, segments in enumerate(lines[1:], start=1):
+        if key(segments) != key(lines[0]):
+            raise CaseError(
+                str(case.source),
+                f"mooring.lines[{index}].segments",
+                "the ULS check takes one set of segments for every line; this line's names or "
+                "minimum breaking loads differ from line 0's",
+            )
+    return list(lines[0]), field

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from spardyn.cases import Case, load_case
+from spardyn.cases import Case, line_count, load_case
 from spardyn.cases._fields import _kind
 from spardyn.errors import CaseError, InputError
 from spardyn.sweeps._values import _Cluster, _positive, _SpecError
@@ -184,7 +184,7 @@ def _execute(
     from spardyn import _native
 
     count = len(plan.overrides)
-    results = _Results(count, len(base.data["mooring"]["headings"]), histories)
+    results = _Results(count, line_count(base.data), histories)
     todo = np.arange(count, dtype=np.intp)
     if journal is not None:
         kept = _opened_journal(journal, resume, base, plan, histories)
