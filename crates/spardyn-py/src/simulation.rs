@@ -130,7 +130,9 @@ pub fn simulate<'py>(
 /// -------
 /// dict
 ///     ``diagonal`` (the paper's way, dry mass), ``diagonal_added_mass`` and ``eigen`` (the
-///     generalized eigenproblem with added mass), each a list of six periods; ``equilibrium``.
+///     generalized eigenproblem with added mass), each a list of six periods; ``modes``, the
+///     eigenproblem's mode shapes, six lists (the mode of each DOF) of six components (m, rad)
+///     scaled so that the mode's own DOF's component is 1; ``equilibrium``.
 #[pyfunction]
 #[pyo3(signature = (case, about=None))]
 pub fn periods<'py>(
@@ -165,6 +167,12 @@ pub fn periods<'py>(
         periods.diagonal_added_mass.as_slice().to_vec(),
     )?;
     out.set_item("eigen", periods.eigen.as_slice().to_vec())?;
+    let modes: Vec<Vec<f64>> = periods
+        .modes
+        .column_iter()
+        .map(|shape| shape.iter().copied().collect())
+        .collect();
+    out.set_item("modes", modes)?;
     out.set_item("equilibrium", equilibrium.as_slice().to_vec())?;
     Ok(out)
 }

@@ -23,6 +23,29 @@ pub struct Modes {
 }
 
 impl Modes {
+    /// The shapes scaled for output: column i, the mode assigned to DOF i, divided by its own
+    /// DOF's component, so that component is 1 (1 m of surge in the surge mode, 1 rad of pitch
+    /// in the pitch mode) and the others are in m or rad per unit of it. A mode whose own
+    /// component is zero (not met: a mode is assigned to the DOF with the largest share of its
+    /// energy) is scaled by its largest component instead.
+    #[must_use]
+    pub fn normalised_shapes(&self) -> Matrix6<f64> {
+        let mut shapes = self.shapes;
+        for (dof, mut column) in shapes.column_iter_mut().enumerate() {
+            let own = column[dof];
+            let scale = if own == 0.0 {
+                column
+                    .iter()
+                    .copied()
+                    .fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a })
+            } else {
+                own
+            };
+            column /= scale;
+        }
+        shapes
+    }
+
     /// Natural periods `2 pi / omega` (s); infinite where a DOF has no restoring.
     #[must_use]
     pub fn periods(&self) -> Vector6<f64> {
@@ -164,6 +187,26 @@ pub(crate) mod tests {
         let w2_high = (-b + disc.sqrt()) / (2.0 * a);
         assert_relative_eq!(m.omega[0].powi(2), w2_low, epsilon = 1e-12);
         assert_relative_eq!(m.omega[4].powi(2), w2_high, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn normalised_shapes_are_eigenvectors_with_a_unit_own_component() {
+        let (M, K) = coupled_pair();
+        let m = modes(&M, &K).unwrap();
+        let shapes = m.normalised_shapes();
+        for dof in 0..6 {
+            let phi = shapes.column(dof);
+            assert_eq!(phi[dof], 1.0, "mode {dof}");
+            let residual = K * phi - m.omega[dof].powi(2) * (M * phi);
+            assert!(
+                residual.norm() < 1e-12 * (K * phi).norm(),
+                "mode {dof}: {residual}"
+            );
+        }
+        // The surge-pitch pair's low mode, by hand: (K - w2 M) phi = 0 on its surge row,
+        // (8 - 2 w2) + 2 phi_pitch = 0.
+        let w2 = m.omega[0].powi(2);
+        assert_relative_eq!(shapes[(4, 0)], -(8.0 - 2.0 * w2) / 2.0, epsilon = 1e-12);
     }
 
     #[test]

@@ -45,6 +45,8 @@ pub struct Periods {
     pub diagonal_added_mass: Vector6<f64>,
     /// The generalized eigenproblem with the full mass (added mass included) and stiffness.
     pub eigen: Vector6<f64>,
+    /// Its mode shapes, column i the mode of `eigen[i]` ([`Modes::normalised_shapes`]).
+    pub modes: Matrix6<f64>,
 }
 
 /// One case, assembled.
@@ -519,10 +521,12 @@ impl Spar {
         } else {
             Matrix6::from_diagonal(&tangent.diagonal())
         };
+        let eigen = modes(&self.mass, &K)?;
         Ok(Periods {
             diagonal: diagonal_periods(&self.structural_mass, &K),
             diagonal_added_mass: diagonal_periods(&self.mass, &K),
-            eigen: modes(&self.mass, &K)?.periods(),
+            eigen: eigen.periods(),
+            modes: eigen.normalised_shapes(),
         })
     }
 

@@ -132,6 +132,8 @@ pub fn paper_a() -> CaseSpec {
             iteration: IterationSpec::Newton,
             tangent_interval: 20,
             initial_position: InitialPosition::Equilibrium,
+            initial_displacement: [0.0; 6],
+            initial_velocity: [0.0; 6],
             output_window: [2400.0, 3600.0],
         },
     }

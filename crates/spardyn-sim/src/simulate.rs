@@ -1,5 +1,6 @@
 //! The time-domain run: the assembled spar advanced by the iterative Newmark integrator from its
-//! still-water equilibrium at rest, under the wave ramped in smoothly or applied abruptly.
+//! still-water equilibrium (at rest, or displaced and moving as the case says), under the wave
+//! ramped in smoothly or applied abruptly.
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use nalgebra::{Matrix6, Vector6};
@@ -241,11 +242,76 @@ fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
             "must span at least one time step",
         ));
     }
+    validate_initial_state(s)
+}
+
+/// The initial offset and velocity: finite, and a roll or pitch offset short of the axis lying
+/// flat (90 deg), where the spar is no longer a spar.
+fn validate_initial_state(s: &SimulationSpec) -> Result<(), SimError> {
+    let wrong = |key: &str, dof: usize, value: f64, unit: &str, rule: &str| {
+        let reason = format!("the {} ({unit}) {rule}", crate::DOF_NAMES[dof]);
+        SimError::invalid_input(format!("simulation.{key}[{dof}]"), value, reason, &[])
+    };
+    for (key, values, units) in [
+        (
+            "initial_displacement",
+            &s.initial_displacement,
+            ["m", "deg"],
+        ),
+        ("initial_velocity", &s.initial_velocity, ["m/s", "deg/s"]),
+    ] {
+        if let Some(dof) = values.iter().position(|v| !v.is_finite()) {
+            return Err(wrong(
+                key,
+                dof,
+                values[dof],
+                units[dof / 3],
+                "must be finite",
+            ));
+        }
+    }
+    // Roll and pitch.
+    if let Some(dof) = (3..5).find(|&dof| s.initial_displacement[dof].abs() >= 90.0) {
+        let value = s.initial_displacement[dof];
+        return Err(wrong(
+            "initial_displacement",
+            dof,
+            value,
+            "deg",
+            "must be within (-90, 90)",
+        ));
+    }
     Ok(())
 }
 
-/// The Newmark integrator of the assembled `spar` for `simulation`, at rest at t = 0 where the
-/// case puts it: what [`run`] steps (benchmarks step it alone).
+/// `values` of a case (translations in m or m/s, rotations in deg or deg/s) in the core's
+/// units (m, rad).
+fn in_radians(values: &[f64; 6]) -> Vector6<f64> {
+    Vector6::from_fn(|dof, _| {
+        if dof < 3 {
+            values[dof]
+        } else {
+            values[dof].to_radians()
+        }
+    })
+}
+
+/// The pose and velocity at t = 0: `simulation.initial_displacement` from the pose
+/// `initial_position` gives (`at_rest`), and `simulation.initial_velocity`, in m and rad. A
+/// zero offset leaves its DOF's pose as it is, the sign of a zero included, so that a case
+/// without an initial state starts bit for bit where it did before these keys.
+fn initial_state(
+    at_rest: &Vector6<f64>,
+    simulation: &SimulationSpec,
+) -> (Vector6<f64>, Vector6<f64>) {
+    let offset = in_radians(&simulation.initial_displacement);
+    let pose = at_rest.zip_map(&offset, |x, d| if d == 0.0 { x } else { x + d });
+    (pose, in_radians(&simulation.initial_velocity))
+}
+
+/// The Newmark integrator of the assembled `spar` for `simulation`, at t = 0 where the case puts
+/// it (`initial_position`, offset by `initial_displacement`, moving at `initial_velocity`):
+/// what [`run`] steps (benchmarks step it alone).
 pub fn integrator<'a>(
     spar: &'a Spar,
     simulation: &SimulationSpec,
@@ -275,11 +341,12 @@ pub fn integrator<'a>(
         ramp,
         waterline: None,
     };
-    let start = match simulation.initial_position {
+    let at_rest = match simulation.initial_position {
         InitialPosition::Equilibrium => spar.equilibrium,
         InitialPosition::Design => Vector6::zeros(),
     };
-    Newmark::new(system, config, 0.0, start, Vector6::zeros())
+    let (pose, velocity) = initial_state(&at_rest, simulation);
+    Newmark::new(system, config, 0.0, pose, velocity)
         .map_err(|e| integration_error(e, 0.0, simulation.tolerance))
 }
 
@@ -488,6 +555,44 @@ mod tests {
         let mut spec = paper_a();
         spec.simulation.time_step = 1e-9;
         assert_eq!(rejected_field(&spec), "simulation.duration");
+    }
+
+    #[test]
+    fn bad_initial_states_name_the_key_and_the_dof() {
+        let mut spec = paper_a();
+        spec.simulation.initial_velocity[1] = f64::NAN;
+        assert_eq!(rejected_field(&spec), "simulation.initial_velocity[1]");
+        let mut spec = paper_a();
+        spec.simulation.initial_displacement[2] = f64::INFINITY;
+        assert_eq!(rejected_field(&spec), "simulation.initial_displacement[2]");
+        let mut spec = paper_a();
+        spec.simulation.initial_displacement[4] = -90.0;
+        let error = simulate(&spec, Monitor::default()).unwrap_err().to_string();
+        assert_eq!(
+            error,
+            "simulation.initial_displacement[4]: the pitch (deg) must be within (-90, 90) (got -90)"
+        );
+    }
+
+    #[test]
+    fn the_run_starts_from_the_initial_state_in_radians() {
+        let mut spec = paper_a();
+        spec.simulation.duration = 1.0;
+        spec.simulation.output_window = [0.0, 1.0];
+        spec.simulation.initial_displacement = [2.0, 0.0, -0.5, 0.0, 3.0, 0.0];
+        spec.simulation.initial_velocity = [0.0, 0.1, 0.0, 0.0, 0.0, -1.5];
+        let run = simulate(&spec, Monitor::default()).unwrap();
+        let first = run.histories.displacements()[0];
+        let expected = [2.0, 0.0, -0.5, 0.0, 3.0_f64.to_radians(), 0.0];
+        for (x, e) in first.iter().zip(expected) {
+            // From the equilibrium: (x_eq + d) - x_eq, within its rounding.
+            assert!(
+                (x - e).abs() <= 1e-15 * (1.0 + run.equilibrium.amax()),
+                "{first:?}"
+            );
+        }
+        let velocity = run.histories.velocities()[0];
+        assert_eq!(velocity, [0.0, 0.1, 0.0, 0.0, 0.0, (-1.5_f64).to_radians()]);
     }
 
     #[test]

@@ -378,6 +378,13 @@ pub struct SimulationSpec {
     pub tangent_interval: usize,
     /// Where the platform is at rest at t = 0.
     pub initial_position: InitialPosition,
+    /// Offset of the pose at t = 0 from the one `initial_position` gives: surge, sway, heave
+    /// (m), roll, pitch, yaw (deg, as every angle of a case).
+    #[serde(default)]
+    pub initial_displacement: [f64; 6],
+    /// Velocity at t = 0: surge, sway, heave (m/s), roll, pitch, yaw (deg/s).
+    #[serde(default)]
+    pub initial_velocity: [f64; 6],
     /// Time window of the steady-state statistics (s).
     pub output_window: [f64; 2],
 }
