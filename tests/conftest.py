@@ -52,8 +52,12 @@ def fake_curve(case: dict[str, Any], excursions: np.ndarray) -> dict[str, Any]:
     }
 
 
-def fake_periods(case: dict[str, Any], about: Any = None) -> dict[str, list[float]]:
-    return {"diagonal": [215.43, 215.43, 28.04, 50.84, 50.84, 102.97], "eigen": [215.0, 215.0, 28.0, 50.0, 50.0, 103.0]}
+def fake_periods(case: dict[str, Any], about: Any = None) -> dict[str, Any]:
+    return {
+        "diagonal": [215.43, 215.43, 28.04, 50.84, 50.84, 102.97],
+        "eigen": [215.0, 215.0, 28.0, 50.0, 50.0, 103.0],
+        "modes": np.eye(6).tolist(),
+    }
 
 
 class FakeResult:
@@ -107,7 +111,8 @@ def fake_core(monkeypatch: pytest.MonkeyPatch) -> types.SimpleNamespace:
     def steady_periods(case: Any, result: Any = None) -> dict[str, dict[str, float]]:
         # The simulation layer labels the periods by degree of freedom.
         calls.steady.append(result)
-        return {kind: dict(zip(DOFS, values, strict=True)) for kind, values in fake_periods(case.native()).items()}
+        periods = fake_periods(case.native())
+        return {kind: dict(zip(DOFS, periods[kind], strict=True)) for kind in ("diagonal", "eigen")}
 
     simulation.steady_periods = steady_periods  # type: ignore[attr-defined]
     monkeypatch.setattr(spardyn._native, "mooring_curve", mooring_curve, raising=False)

@@ -273,7 +273,8 @@ def test_periods_table_and_json(fake_core: Any, capsys: pytest.CaptureFixture[st
 
     assert cli.main(["periods", "--json"]) == 0
     periods = json.loads(capsys.readouterr().out)
-    assert set(periods) == {"t0", "steady"}
+    assert set(periods) == {"t0", "steady", "modes"}
+    assert periods["modes"]["pitch"] == {dof: float(dof == "pitch") for dof in DOFS}
     assert periods["t0"]["diagonal"] == dict(zip(DOFS, [215.43, 215.43, 28.04, 50.84, 50.84, 102.97], strict=True))
     assert periods["steady"]["eigen"]["yaw"] == 103.0
 

@@ -7,6 +7,7 @@ curves, parametric sweeps (locally on all cores, or on a Dask cluster) and plots
 
 from spardyn._native import __version__, instruction_set
 from spardyn.cases import Case, load_case, shipped_cases
+from spardyn.decay import Decay, decay
 from spardyn.errors import CaseError, CatenaryError, ConvergenceError, InputError, SpardynError
 from spardyn.simulation import Result, periods, simulate, steady_periods
 from spardyn.spectra import rao
@@ -17,6 +18,8 @@ __all__ = [
     "CaseError",
     "CatenaryError",
     "ConvergenceError",
+    "Decay",
+    "decay",
     "InputError",
     "load_case",
     "load_sweep_spec",

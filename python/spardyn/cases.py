@@ -411,6 +411,8 @@ _SCHEMA = _Table(
                 "iteration": _Field(_choice("newton", "paper"), "newton"),
                 "tangent_interval": _Field(_integer(ge=1, le=10_000_000), 20),
                 "initial_position": _Field(_choice("equilibrium", "design"), "equilibrium"),
+                "initial_displacement": _Field(_numbers(_finite, length=6, what="an array of six numbers"), [0.0] * 6),
+                "initial_velocity": _Field(_numbers(_finite, length=6, what="an array of six numbers"), [0.0] * 6),
                 "output_window": _Field(
                     _numbers(_nonnegative, length=2, what="an array [t0, t1] of two times"), _ABSENT
                 ),

@@ -5,6 +5,7 @@
     spardyn [run] [--case NAME|PATH] [--set DOTTED.PATH=VALUE]... [--out DIR] [--json]
     spardyn mooring [--excursions START:STOP:STEP] [--json] [--csv FILE] [--plot FILE]
     spardyn periods [--json]
+    spardyn decay --dof DOF [--amplitude A] [--json] [--plot FILE]
     spardyn reproduce [--out DIR] [--json] [--quick]
     spardyn sweep SPEC.toml [--threads N] [--dask ADDRESS] [--out FILE.nc] [--json]
 
@@ -32,6 +33,7 @@ import numpy as np
 
 from spardyn._format import jsonable
 from spardyn.cases import Case, load_case, shipped_cases
+from spardyn.decay import DEFAULT_AMPLITUDES, Decay
 from spardyn.errors import CaseWarning, SpardynError
 from spardyn.results import DOFS, summary_table, write_outputs
 from spardyn.spectra import DRAG_MODELS
@@ -39,7 +41,7 @@ from spardyn.spectra import DRAG_MODELS
 __all__ = ["build_parser", "main", "parse_args", "parse_excursions", "progress_callback"]
 
 DEFAULT_CASE = "paper-A"
-COMMANDS = ("run", "mooring", "periods", "reproduce", "sweep")
+COMMANDS = ("run", "mooring", "periods", "decay", "reproduce", "sweep")
 _MAXIMUM_POINTS = 1_000_001
 
 
@@ -128,6 +130,23 @@ def build_parser() -> argparse.ArgumentParser:
     _common(periods)
     periods.add_argument("--json", action="store_true", help="print the periods as one JSON object")
     periods.set_defaults(handler=_periods)
+
+    decay = commands.add_parser(
+        "decay", help="free decay in still water: period and damping ratio cycle by cycle (OC3 load case 1.4)"
+    )
+    _common(decay)
+    decay.add_argument("--dof", required=True, choices=DOFS, help="the degree of freedom displaced and read")
+    decay.add_argument(
+        "--amplitude",
+        type=float,
+        metavar="A",
+        help="initial displacement from the equilibrium, m or deg (default: "
+        + ", ".join(f"{dof} {value:g}" for dof, value in DEFAULT_AMPLITUDES.items())
+        + ")",
+    )
+    decay.add_argument("--json", action="store_true", help="print the cycles as one JSON object")
+    decay.add_argument("--plot", type=Path, metavar="FILE", help="draw the record and its cycles into an image file")
+    decay.set_defaults(handler=_decay)
 
     reproduce = commands.add_parser("reproduce", help="run the paper's cases and compare with its tables")
     _common(reproduce)
@@ -338,14 +357,50 @@ def _periods(args: argparse.Namespace) -> int:
     from spardyn import _native
     from spardyn.simulation import simulate, steady_periods
 
-    initial = _periods_by_dof(case.core(_native.periods, about=None))
+    at_equilibrium = case.core(_native.periods, about=None)
+    initial = _periods_by_dof(at_equilibrium)
     with progress_callback(f"simulating {case.name} to its steady state") as progress:
         result = simulate(case, progress=progress)
     periods = {"t0": initial, "steady": _periods_by_dof(steady_periods(case, result=result))}
     if args.json:
-        _print_json(periods)
+        # The eigenproblem's mode shapes at t = 0 (about the still-water equilibrium), {mode:
+        # {dof: component}} in m and rad, each scaled so that its own DOF's component is 1.
+        modes = {mode: dict(zip(DOFS, map(float, shape), strict=True)) for mode, shape in zip(DOFS, at_equilibrium["modes"], strict=True)}
+        _print_json({**periods, "modes": modes})
     else:
         print(periods_table(case, periods))
+    return 0
+
+
+def decay_table(result: Decay) -> str:
+    """The text the ``decay`` command prints: each cycle's period and damping ratio, then the
+    means."""
+    unit = result.summary()["unit"]
+    lines = [
+        f"case {result.case.name}: {result.dof} decay from {result.amplitude:g} {unit} "
+        f"(natural period {result.natural_period:.6g} s)",
+        f"{'cycle':>5}  {'start (s)':>10}  {'peak (' + unit + ')':>12}  {'period (s)':>10}  {'damping ratio':>13}",
+    ]
+    for cycle, (start, peak, period, ratio) in enumerate(
+        zip(result.peak_times, result.peaks, result.periods, result.damping_ratios), start=1
+    ):
+        lines.append(f"{cycle:5d}  {start:10.2f}  {peak:12.6g}  {period:10.4f}  {ratio:13.5f}")
+    lines.append(f"mean: period {result.period:.4f} s, damping ratio {result.damping_ratio:.5f}")
+    return "\n".join(lines)
+
+
+def _decay(args: argparse.Namespace) -> int:
+    case = _load(args)
+    from spardyn.decay import decay, decay_figure
+
+    result = decay(case, args.dof, args.amplitude)
+    if args.json:
+        _print_json(result.summary())
+    else:
+        print(decay_table(result))
+    if args.plot is not None:
+        decay_figure(result, args.plot)
+        print(f"wrote {args.plot}", file=sys.stderr)
     return 0
 
 

@@ -97,18 +97,27 @@ def simulate(
     return Result(case, summary, dataset, np.asarray(raw["equilibrium"], dtype=float))
 
 
-def periods(case: Case | str = "paper-A", about: Sequence[float] | None = None) -> dict[str, dict[str, float]]:
+def periods(case: Case | str = "paper-A", about: Sequence[float] | None = None) -> dict[str, dict[str, Any]]:
     """Natural periods (s) about the still-water equilibrium, or about the pose ``about``.
 
     ``diagonal`` is the paper's method (each DOF alone, dry mass and the diagonal of the tangent
     stiffness); ``diagonal_added_mass`` the same with the added mass on the diagonal; ``eigen``
     the generalized eigenproblem with the full mass (added mass included) and the full tangent
-    stiffness, the physical answer.
+    stiffness, the physical answer. ``modes`` holds that eigenproblem's mode shapes, ``{mode:
+    {dof: component}}`` (m, rad), each mode (named by the DOF it is the period of) scaled so
+    that its own DOF's component is 1.
     """
     case = _as_case(case, ())
     pose = None if about is None else np.ascontiguousarray(about, dtype=float)
     raw = case.core(_native.periods, about=pose)
-    return {kind: dict(zip(DOFS, map(float, values), strict=True)) for kind, values in raw.items()}
+    shapes = raw.pop("modes")
+    labelled: dict[str, Any] = {kind: _by_dof(values) for kind, values in raw.items()}
+    labelled["modes"] = {mode: _by_dof(shape) for mode, shape in zip(DOFS, shapes, strict=True)}
+    return labelled
+
+
+def _by_dof(values: Sequence[float]) -> dict[str, float]:
+    return dict(zip(DOFS, map(float, values), strict=True))
 
 
 def steady_periods(case: Case | str = "paper-A", result: Result | None = None) -> dict[str, dict[str, float]]:

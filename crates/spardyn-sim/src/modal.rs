@@ -210,6 +210,42 @@ pub(crate) mod tests {
     }
 
     #[test]
+    fn paper_a_modes_solve_k_phi_equal_omega2_m_phi_with_k_by_differences() {
+        // K by central differences of the still-water restoring force about the equilibrium
+        // (its symmetric part, as the eigenproblem takes it), apart from the analytic tangent
+        // the modes were found with: each normalised mode leaves a residual
+        // |K phi - omega^2 M phi| within 1e-6 of |K phi| (measured below 1e-8: the differences'
+        // truncation and the line table's interpolation).
+        use spardyn_body::Kinematics;
+        let spar = crate::model::Spar::build(&crate::reference::paper_a()).unwrap();
+        let eq = spar.equilibrium;
+        let periods = spar.periods(&eq).unwrap();
+        let mut states = spar.mooring_states();
+        let mut force = |x: &Vector6<f64>| {
+            spar.restoring_force(x, &Kinematics::new(x), &mut states)
+                .unwrap()
+        };
+        let steps = [1e-3, 1e-3, 1e-3, 1e-5, 1e-5, 1e-5];
+        let mut K = Matrix6::zeros();
+        for j in 0..6 {
+            let mut up = eq;
+            let mut down = eq;
+            up[j] += steps[j];
+            down[j] -= steps[j];
+            K.set_column(j, &(-(force(&up) - force(&down)) / (2.0 * steps[j])));
+        }
+        let K = 0.5 * (K + K.transpose());
+        for dof in 0..6 {
+            let phi = periods.modes.column(dof);
+            assert_eq!(phi[dof], 1.0);
+            let omega = std::f64::consts::TAU / periods.eigen[dof];
+            let residual = K * phi - omega.powi(2) * (spar.mass * phi);
+            let relative = residual.norm() / (K * phi).norm();
+            assert!(relative < 1e-6, "mode {dof}: relative residual {relative:e}");
+        }
+    }
+
+    #[test]
     fn a_dof_without_restoring_has_an_infinite_period() {
         let M = Matrix6::identity();
         let mut K = Matrix6::identity();
