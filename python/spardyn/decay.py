@@ -34,7 +34,7 @@ import numpy as np
 
 from spardyn.cases import Case, load_case
 from spardyn.errors import InputError
-from spardyn.results import DOFS
+from spardyn.dofs import DOFS, TRANSLATIONS
 
 __all__ = [
     "CYCLES",
@@ -50,7 +50,7 @@ DEFAULT_AMPLITUDES = {"surge": 5.0, "sway": 5.0, "heave": 1.0, "roll": 2.0, "pit
 deg for roll, pitch, yaw (small enough to stay near the linear range of a spar's mooring and
 hydrostatics, large enough to stand well above the integrator's tolerance)."""
 
-UNITS = {"surge": "m", "sway": "m", "heave": "m", "roll": "deg", "pitch": "deg", "yaw": "deg"}
+UNITS = {dof: "m" if dof in TRANSLATIONS else "deg" for dof in DOFS}
 """The units of a decay's amplitude and peaks (angles in degrees, as a case gives them)."""
 
 CYCLES = 12
