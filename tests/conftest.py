@@ -89,16 +89,23 @@ class FakeResult:
 
 @pytest.fixture
 def fake_core(monkeypatch: pytest.MonkeyPatch) -> types.SimpleNamespace:
-    """Install stand-ins for ``_native.mooring_curve``/``periods`` and the ``spardyn.simulation``
+    """Install stand-ins for ``_native.mooring_curve``/``mooring_line_curve``/``periods`` and the ``spardyn.simulation``
     module; returns a namespace recording the calls."""
     import spardyn._native
 
-    calls = types.SimpleNamespace(mooring=[], simulate=[], progress=[], steady=[])
+    calls = types.SimpleNamespace(mooring=[], curve=[], simulate=[], progress=[], steady=[])
 
     def mooring_curve(case: dict[str, Any], excursions: np.ndarray) -> dict[str, Any]:
         assert isinstance(excursions, np.ndarray) and excursions.dtype == np.float64
         calls.mooring.append((case, excursions))
         return fake_curve(case, excursions)
+
+    def mooring_line_curve(case: dict[str, Any], excursions: list[float], line: int = 0) -> dict[str, Any]:
+        assert isinstance(excursions, list) and isinstance(line, int)
+        calls.curve.append((case, excursions, line))
+        curve = fake_curve(case, np.asarray(excursions, dtype=float))
+        del curve["initial"]
+        return curve
 
     def simulate(case: Any, progress: Any = None) -> FakeResult:
         calls.simulate.append(case)
@@ -116,6 +123,7 @@ def fake_core(monkeypatch: pytest.MonkeyPatch) -> types.SimpleNamespace:
 
     simulation.steady_periods = steady_periods  # type: ignore[attr-defined]
     monkeypatch.setattr(spardyn._native, "mooring_curve", mooring_curve, raising=False)
+    monkeypatch.setattr(spardyn._native, "mooring_line_curve", mooring_line_curve, raising=False)
     monkeypatch.setattr(spardyn._native, "periods", fake_periods, raising=False)
     monkeypatch.setitem(sys.modules, "spardyn.simulation", simulation)
     return calls

@@ -84,6 +84,8 @@ def test_every_command_takes_case_and_set() -> None:
     for command in ("run", "mooring", "periods", "reproduce"):
         args = cli.parse_args([command, "--case", "x.toml", "--set", "a=1", "--set", "b.c=[1, 2]"])
         assert (args.command, args.case, args.set) == (command, "x.toml", ["a=1", "b.c=[1, 2]"])
+    args = cli.parse_args(["decay", "--dof", "heave", "--case", "x.toml", "--set", "a=1"])
+    assert (args.dof, args.case, args.set, args.amplitude) == ("heave", "x.toml", ["a=1"], None)
     args = cli.parse_args(["sweep", "spec.toml", "--case", "paper-B", "--set", "a=1"])
     assert (args.case, args.set) == ("paper-B", ["a=1"])
 
@@ -95,6 +97,9 @@ def test_mooring_arguments(tmp_path: Path) -> None:
         np.testing.assert_array_equal(cli.parse_args(argv).excursions, [-10.0, -5.0, 0.0, 5.0, 10.0])
     args = cli.parse_args(["mooring", "--json", "--csv", str(tmp_path / "c.csv"), "--plot", "f.png"])
     assert args.json and args.csv == tmp_path / "c.csv" and args.plot == Path("f.png")
+    assert args.line == 0 and args.profile is None
+    args = cli.parse_args(["mooring", "--line", "3", "--profile", "lines.png"])
+    assert args.line == 3 and args.profile == Path("lines.png")
 
 
 def test_reproduce_and_sweep_arguments() -> None:
@@ -120,6 +125,9 @@ def test_reproduce_and_sweep_arguments() -> None:
     [
         (["mooring", "--excursions", "1:2"], "START:STOP:STEP"),
         (["mooring", "--excursions", "-1:-2:1"], "STOP must not be less than START"),
+        (["mooring", "--line", "-1"], "must be a line index 0, 1, ..., got '-1'"),
+        (["mooring", "--line", "first"], "must be a line index 0, 1, ..., got 'first'"),
+        (["decay"], "the following arguments are required: --dof"),
         (["sweep", "s.toml", "--threads", "0"], "must be at least 1"),
         (["sweep", "s.toml", "--threads", "two"], "whole number"),
         (["sweep"], "SPEC.toml"),
@@ -193,11 +201,14 @@ def test_mooring_prints_the_initial_configuration_and_the_curve(
     fake_core: Any, capsys: pytest.CaptureFixture[str]
 ) -> None:
     assert cli.main(["mooring", "--excursions", "-20:20:10", "--set", "mooring.initial_horizontal_force=2e6"]) == 0
-    ((native, excursions),) = fake_core.mooring
+    ((native, excursions, line),) = fake_core.curve
     assert native == load_case("paper-A", ["mooring.initial_horizontal_force=2e6"]).native()
-    np.testing.assert_array_equal(excursions, [-20.0, -10.0, 0.0, 10.0, 20.0])
+    assert excursions == [-20.0, -10.0, 0.0, 10.0, 20.0] and line == 0
+    ((initial_of, none),) = fake_core.mooring
+    assert initial_of == native and none.size == 0
     out = capsys.readouterr().out
     assert out.startswith("case paper-A (shipped:paper-A)\ninitial configuration of one line:\n")
+    assert "force-excursion curve of line 0:" in out
     assert "horizontal force              2000 kN" in out
     assert "hanging clump                 12.5 m" in out
     lines = out.splitlines()
@@ -215,7 +226,10 @@ def test_mooring_json_is_one_object(fake_core: Any, capsys: pytest.CaptureFixtur
     assert len(curve["horizontal_force_N"]) == len(curve["vertical_force_N"]) == 3
     assert curve["initial"]["horizontal_force_N"] == 2.5e6
     assert curve["touchdown_segment"] == ["clump"] * 3
-    assert curve["case"] == "paper-A"
+    assert curve["case"] == "paper-A" and curve["line"] == 0
+    assert cli.main(["mooring", "--json", "--excursions", "0:2:1", "--line", "2"]) == 0
+    assert json.loads(capsys.readouterr().out)["line"] == 2
+    assert fake_core.curve[-1][2] == 2
 
 
 def test_mooring_csv_and_plot(fake_core: Any, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

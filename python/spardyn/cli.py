@@ -3,7 +3,7 @@
 ::
 
     spardyn [run] [--case NAME|PATH] [--set DOTTED.PATH=VALUE]... [--out DIR] [--json]
-    spardyn mooring [--excursions START:STOP:STEP] [--json] [--csv FILE] [--plot FILE]
+    spardyn mooring [--line N] [--excursions START:STOP:STEP] [--json] [--csv FILE] [--plot FILE] [--profile FILE]
     spardyn periods [--json]
     spardyn decay --dof DOF [--amplitude A] [--json] [--plot FILE]
     spardyn reproduce [--out DIR] [--json] [--quick]
@@ -125,6 +125,12 @@ def build_parser() -> argparse.ArgumentParser:
     mooring.add_argument("--json", action="store_true", help="print the curve as one JSON object")
     mooring.add_argument("--csv", type=Path, metavar="FILE", help="write the curve as CSV")
     mooring.add_argument("--plot", type=Path, metavar="FILE", help="draw the curve (Fig. 7) into an image file")
+    mooring.add_argument(
+        "--line", type=_line_index, default=0, metavar="N", help="the line (0, 1, ...: the case's order) whose curve (default 0)"
+    )
+    mooring.add_argument(
+        "--profile", type=Path, metavar="FILE", help="draw every line's shape at the still-water equilibrium into an image file"
+    )
     mooring.set_defaults(handler=_mooring)
 
     periods = commands.add_parser("periods", help="natural periods at t = 0 and in the steady state (Table 3)")
@@ -299,6 +305,8 @@ def _format_initial(initial: dict[str, Any]) -> list[str]:
 def mooring_table(case: Case, curve: dict[str, Any]) -> str:
     """The text the ``mooring`` command prints: the initial configuration, then the curve."""
     lines = [f"case {case.name} ({case.source})", *_format_initial(curve["initial"]), ""]
+    if "line" in curve:
+        lines.append(f"force-excursion curve of line {curve['line']}:")
     lines.append(f"{'excursion (m)':>13}  {'H (kN)':>12}  {'V (kN)':>12}  regime")
     for excursion, horizontal, vertical, regime in zip(
         curve["excursion_m"], curve["horizontal_force_N"], curve["vertical_force_N"], curve["regime"], strict=True
@@ -328,11 +336,23 @@ def write_curve_csv(curve: dict[str, Any], path: Path) -> None:
             writer.writerow(["" if value is None else value for value in row])
 
 
+def _line_index(text: str) -> int:
+    """``--line``: a line index, 0 or more."""
+    try:
+        index = int(text)
+    except ValueError:
+        index = -1
+    if index < 0:
+        raise argparse.ArgumentTypeError(f"must be a line index 0, 1, ..., got {text!r}")
+    return index
+
+
 def _mooring(args: argparse.Namespace) -> int:
     case = _load(args)
-    from spardyn import _native
+    from spardyn import _native, mooring
 
-    curve = case.core(_native.mooring_curve, np.ascontiguousarray(args.excursions, dtype=np.float64))
+    initial = case.core(_native.mooring_curve, np.empty(0))["initial"]
+    curve = {"line": args.line, **mooring.curve(case, args.excursions, args.line), "initial": initial}
     if args.json:
         _print_json({"case": case.name, **curve})
     else:
@@ -346,6 +366,9 @@ def _mooring(args: argparse.Namespace) -> int:
         force = case.data["mooring"]["initial_horizontal_force"]
         plots.force_excursion({f"H0 = {force / 1e3:g} kN": curve}, args.plot)
         print(f"wrote {args.plot}", file=sys.stderr)
+    if args.profile is not None:
+        mooring.profile_figure(case, path=args.profile)
+        print(f"wrote {args.profile}", file=sys.stderr)
     return 0
 
 

@@ -78,7 +78,7 @@ pub use initial::{InitialConfiguration, initial_configuration};
 pub use line::{Equilibrium, Line, LineGuess, LineSolution, Regime, StretchModel};
 pub use segment::Segment;
 pub use system::{
-    LineEvaluation, MooredLine, MooringLoad, MooringState, MooringSystem, SystemForm,
+    LineEvaluation, LineGeometry, MooredLine, MooringLoad, MooringState, MooringSystem, SystemForm,
 };
 pub use table::{LineTable, TableSettings};
 

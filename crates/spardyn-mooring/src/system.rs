@@ -448,6 +448,38 @@ impl MooringSystem {
     }
 }
 
+impl MooringSystem {
+    /// Each line's span and height (m) and the horizontal unit vector from its fairlead toward
+    /// its anchor at the pose of `kinematics`: what [`MooringSystem::evaluate_at`] solves the
+    /// line for (for [`SystemForm::PaperSprings`] the initial height and heading).
+    #[must_use]
+    pub fn line_geometry(&self, kinematics: &Kinematics) -> Vec<LineGeometry> {
+        self.lines
+            .iter()
+            .zip(&self.references)
+            .map(|(moored, reference)| {
+                let way = self.way(kinematics, moored, reference);
+                LineGeometry {
+                    span: way.span,
+                    height: way.height,
+                    direction: way.direction,
+                }
+            })
+            .collect()
+    }
+}
+
+/// A line's geometry at a pose ([`MooringSystem::line_geometry`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineGeometry {
+    /// Horizontal fairlead-anchor distance (m).
+    pub span: f64,
+    /// Fairlead height above the seabed (m).
+    pub height: f64,
+    /// The horizontal unit vector from the fairlead toward the anchor.
+    pub direction: Vector3<f64>,
+}
+
 /// A line's way to its anchor at a pose: the span and height its solution is for, and the
 /// direction of its pull.
 #[derive(Clone, Copy, Debug)]

@@ -9,6 +9,7 @@ mod ensemble;
 mod errors;
 mod frequency;
 mod mooring;
+mod mooring_at;
 mod sea;
 mod simulation;
 
@@ -22,6 +23,8 @@ mod _native {
     use super::frequency::rao;
     #[pymodule_export]
     use super::mooring::{line_profile, mooring_curve};
+    #[pymodule_export]
+    use super::mooring_at::{mooring_at, mooring_line_curve, mooring_line_profile};
     #[pymodule_export]
     use super::sea::{wave_components, wave_spectrum};
     #[pymodule_export]

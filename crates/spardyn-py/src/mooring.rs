@@ -1,5 +1,6 @@
 //! `mooring_curve` and `line_profile`: one line of a case (paper sections 6-7).
 use numpy::{PyArray1, PyReadonlyArray1};
+use spardyn_mooring::{ExcursionPoint, Line};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -33,57 +34,9 @@ pub fn mooring_curve<'py>(
     let curve = py
         .detach(|| spardyn_sim::curve::mooring_curve(&spec, &excursions))
         .map_err(PyCoreErr)?;
-    let names: Vec<&str> = spec
-        .mooring
-        .segments
-        .iter()
-        .map(|s| s.name.as_str())
-        .collect();
-    let column = |f: fn(&spardyn_mooring::ExcursionPoint) -> f64| {
-        curve.points.iter().map(f).collect::<Vec<_>>()
-    };
-    let out = PyDict::new(py);
-    out.set_item(
-        "excursion_m",
-        PyArray1::from_vec(py, column(|p| p.excursion)),
-    )?;
-    out.set_item(
-        "horizontal_force_N",
-        PyArray1::from_vec(py, column(|p| p.horizontal_force)),
-    )?;
-    out.set_item(
-        "vertical_force_N",
-        PyArray1::from_vec(py, column(|p| p.vertical_force)),
-    )?;
-    out.set_item(
-        "horizontal_stiffness_N_per_m",
-        PyArray1::from_vec(py, column(|p| p.horizontal_stiffness)),
-    )?;
-    out.set_item(
-        "vertical_stiffness_N_per_m",
-        PyArray1::from_vec(py, column(|p| p.vertical_stiffness)),
-    )?;
-    out.set_item(
-        "fairlead_tension_N",
-        PyArray1::from_vec(py, column(|p| p.fairlead_tension)),
-    )?;
     let line = &curve.initial.line;
-    out.set_item(
-        "regime",
-        curve
-            .points
-            .iter()
-            .map(|p| line.regime_name(p.regime))
-            .collect::<Vec<_>>(),
-    )?;
-    out.set_item(
-        "touchdown_segment",
-        curve
-            .points
-            .iter()
-            .map(|p| p.touchdown_segment.map(|i| names[i]))
-            .collect::<Vec<_>>(),
-    )?;
+    let out = excursion_columns(py, &curve.points, line)?;
+    let names: Vec<&str> = line.segments().iter().map(|s| s.name.as_str()).collect();
     let initial = PyDict::new(py);
     let i = &curve.initial;
     initial.set_item("horizontal_force_N", i.horizontal_force)?;
@@ -121,4 +74,53 @@ pub fn line_profile<'py>(
         .map_err(PyCoreErr)?;
     let (x, z): (Vec<f64>, Vec<f64>) = points.into_iter().unzip();
     Ok((PyArray1::from_vec(py, x), PyArray1::from_vec(py, z)))
+}
+
+/// The columns of a force-excursion curve of `line`: ``excursion_m``, ``horizontal_force_N``,
+/// ``vertical_force_N``, ``horizontal_stiffness_N_per_m``, ``vertical_stiffness_N_per_m``,
+/// ``fairlead_tension_N`` (arrays), ``regime`` and ``touchdown_segment`` (lists of names).
+pub fn excursion_columns<'py>(
+    py: Python<'py>,
+    points: &[ExcursionPoint],
+    line: &Line,
+) -> PyResult<Bound<'py, PyDict>> {
+    let names: Vec<&str> = line.segments().iter().map(|s| s.name.as_str()).collect();
+    let column = |f: fn(&ExcursionPoint) -> f64| points.iter().map(f).collect::<Vec<_>>();
+    let out = PyDict::new(py);
+    out.set_item("excursion_m", PyArray1::from_vec(py, column(|p| p.excursion)))?;
+    out.set_item(
+        "horizontal_force_N",
+        PyArray1::from_vec(py, column(|p| p.horizontal_force)),
+    )?;
+    out.set_item(
+        "vertical_force_N",
+        PyArray1::from_vec(py, column(|p| p.vertical_force)),
+    )?;
+    out.set_item(
+        "horizontal_stiffness_N_per_m",
+        PyArray1::from_vec(py, column(|p| p.horizontal_stiffness)),
+    )?;
+    out.set_item(
+        "vertical_stiffness_N_per_m",
+        PyArray1::from_vec(py, column(|p| p.vertical_stiffness)),
+    )?;
+    out.set_item(
+        "fairlead_tension_N",
+        PyArray1::from_vec(py, column(|p| p.fairlead_tension)),
+    )?;
+    out.set_item(
+        "regime",
+        points
+            .iter()
+            .map(|p| line.regime_name(p.regime))
+            .collect::<Vec<_>>(),
+    )?;
+    out.set_item(
+        "touchdown_segment",
+        points
+            .iter()
+            .map(|p| p.touchdown_segment.map(|i| names[i]))
+            .collect::<Vec<_>>(),
+    )?;
+    Ok(out)
 }

@@ -10,6 +10,7 @@ pub mod frequency;
 mod huge_pages;
 pub mod modal;
 pub mod model;
+pub mod mooring_at;
 pub mod parallel;
 pub mod plausibility;
 pub mod reference;
