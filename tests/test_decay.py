@@ -19,7 +19,6 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import spardyn
-from spardyn import _native
 from spardyn.cases import load_case
 from spardyn.decay import NOISE_FLOOR, log_decrement
 from spardyn.errors import CaseError, InputError
@@ -46,14 +45,18 @@ def damped_cosine(zeta: float, period: float, amplitude: float, step: float, cyc
 def test_log_decrement_of_an_exact_damped_sinusoid(zeta: float, period: float, amplitude: float) -> None:
     # Successive maxima of a damped cosine are exactly T_d apart with the ratio
     # exp(zeta omega T_d), so delta = 2 pi zeta / sqrt(1 - zeta^2) and the routine's zeta is
-    # exact but for the parabola through three samples: at 100 samples a period its peak
-    # value and time are within about (2 pi / 100)^4 / 24 = 6e-7 of the maximum's, which the
-    # tolerances (1e-5) bound with margin.
+    # exact but for the parabola through three samples h apart. Its vertex is off the maximum
+    # by the cubic term, x''' h^2 / (6 x'') = (zeta omega / 3) h^2 at most (x''' = 2 zeta
+    # omega^3 x at a maximum), so a period (two vertices) is within zeta (omega h)^2 / (3 pi)
+    # of T_d, plus 1e-6 for the quartic term; at 100 samples a period, measured at most 0.36
+    # of that over zeta in [0.005, 0.3] and 12 sampling phases, and each ratio within 9.9e-6
+    # of zeta (tolerance 3e-5).
     time, record, damped_period = damped_cosine(zeta, period, amplitude, period / 100.0, 12)
     periods, ratios, peak_times, peaks = log_decrement(time, record, period, amplitude)
     assert len(periods) >= 1 and len(ratios) == len(periods) == len(peaks) - 1
-    np.testing.assert_allclose(periods, damped_period, rtol=1e-5)
-    np.testing.assert_allclose(ratios, zeta, rtol=1e-5)
+    vertex = zeta * (2.0 * math.pi / 100.0) ** 2 / (3.0 * math.pi)
+    np.testing.assert_allclose(periods, damped_period, rtol=1e-6 + vertex)
+    np.testing.assert_allclose(ratios, zeta, rtol=3e-5)
     assert np.all(peaks > NOISE_FLOOR * amplitude)
     np.testing.assert_allclose(np.diff(peak_times), periods)
 
@@ -72,8 +75,10 @@ def test_a_record_without_a_cycle_is_an_error_not_nan() -> None:
     time = np.arange(0.0, 100.0, 0.1)
     with pytest.raises(InputError, match=r"no cycle to measure"):
         log_decrement(time, 2.0 * np.exp(-time / 5.0), 20.0, 2.0)  # overdamped: no peak at all
+    time, record, _ = damped_cosine(0.05, 60.0, 1.0, 0.1, 2)
+    shorter = time < 90.0  # one and a half periods: one maximum (near 59.6 s)
     with pytest.raises(InputError, match=r"1 peak\(s\)"):
-        log_decrement(*damped_cosine(0.05, 60.0, 1.0, 0.1, 2)[:2], 60.0, 1.0)  # one peak only
+        log_decrement(time[shorter], record[shorter], 60.0, 1.0)
 
 
 # --- decays of the model -------------------------------------------------------------------
@@ -200,6 +205,7 @@ def test_the_run_starts_displaced_and_moving_in_the_case_units() -> None:
         "paper-A",
         {
             "simulation.duration": 1.0,
+            "simulation.ramp_duration": 0.0,
             "simulation.output_window": [0.0, 1.0],
             "simulation.initial_displacement": [3.0, 0.0, 0.0, 0.0, 2.0, 0.0],
             "simulation.initial_velocity": [0.0, 0.5, 0.0, 0.0, 0.0, 1.0],
@@ -214,19 +220,23 @@ def test_the_run_starts_displaced_and_moving_in_the_case_units() -> None:
 
 
 @pytest.mark.parametrize("name", ["paper-A", "paper-B"])
-def test_modes_solve_the_generalized_eigenproblem(name: str) -> None:
-    # K phi = omega^2 M phi with M and K found apart from the eigensolver: K by central
-    # differences of the still-water restoring force... is not exposed, so the residual is
-    # taken against the defining property instead: in the basis of the modes, the 6x6 system
-    # is diagonal. Here, with the periods, each mode's Rayleigh quotient must give its own
-    # omega^2 and the shapes must be unit in their own DOF.
-    raw = load_case(name).core(_native.periods)
-    modes = np.array(raw["modes"])  # row i: the mode of DOF i
-    for dof in range(6):
-        assert modes[dof, dof] == 1.0
-    labelled = spardyn.periods(name)["modes"]
-    assert list(labelled) == list(DOFS)
-    assert labelled["pitch"]["pitch"] == 1.0 and labelled["surge"]["pitch"] == modes[0, 4]
+def test_modes_follow_the_platforms_symmetry(name: str) -> None:
+    # The paper's spar is axisymmetric with four lines 90 deg apart, so heave and yaw are
+    # modes of their own, surge couples only with pitch, and the sway mode is the surge mode
+    # turned by 90 deg about z (surge -> sway, pitch -> -roll). That the shapes solve
+    # K phi = omega^2 M phi is checked in the core against K by finite differences
+    # (modal.rs). Each mode is unit in its own DOF.
+    modes = spardyn.periods(name)["modes"]
+    assert list(modes) == list(DOFS) and all(list(modes[mode]) == list(DOFS) for mode in DOFS)
+    for mode in DOFS:
+        assert modes[mode][mode] == 1.0
+    for mode in ("heave", "yaw"):
+        np.testing.assert_allclose([modes[mode][dof] for dof in DOFS if dof != mode], 0.0, atol=1e-9)
+    surge, sway = modes["surge"], modes["sway"]
+    np.testing.assert_allclose([surge[dof] for dof in ("sway", "heave", "roll", "yaw")], 0.0, atol=1e-9)
+    assert surge["pitch"] != 0.0
+    np.testing.assert_allclose(sway["roll"], -surge["pitch"], rtol=1e-6)
+    np.testing.assert_allclose(modes["roll"]["sway"], -modes["pitch"]["surge"], rtol=1e-6)
 
 
 def test_periods_json_gains_modes(tmp_path: Path) -> None:
@@ -252,14 +262,15 @@ def test_periods_json_gains_modes(tmp_path: Path) -> None:
 def test_decay_json_end_to_end(tmp_path: Path) -> None:
     plot = tmp_path / "decay.png"
     done = subprocess.run(
-        [sys.executable, "-m", "spardyn.cli", "decay", "--case", "paper-A", "--dof", "heave", "--json", "--plot", str(plot)],
+        [sys.executable, "-m", "spardyn.cli", "decay", "--case", "paper-A", "--dof", "heave", "--json"]
+        + ["--plot", str(plot)],
         capture_output=True,
         text=True,
         timeout=300,
         check=True,
     )
     out = json.loads(done.stdout)
-    assert {"dof", "periods", "damping_ratios", "period", "damping_ratio"} <= set(out)
+    assert set(out) == {"dof", "periods", "damping_ratios", "period", "damping_ratio"}
     assert out["dof"] == "heave" and len(out["periods"]) == len(out["damping_ratios"]) >= 8
     assert out["period"] == pytest.approx(np.mean(out["periods"]), rel=1e-12)
     assert out["damping_ratio"] == pytest.approx(0.05, rel=2e-3)

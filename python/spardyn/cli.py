@@ -35,6 +35,7 @@ import numpy as np
 from spardyn._format import jsonable
 from spardyn.cases import Case, load_case, shipped_cases
 from spardyn.decay import DEFAULT_AMPLITUDES, Decay
+from spardyn.decay import UNITS as DECAY_UNITS
 from spardyn.errors import CaseWarning, SpardynError
 from spardyn.results import DOFS, summary_table, write_outputs
 from spardyn.spectra import DRAG_MODELS
@@ -126,10 +127,10 @@ def build_parser() -> argparse.ArgumentParser:
     mooring.add_argument("--csv", type=Path, metavar="FILE", help="write the curve as CSV")
     mooring.add_argument("--plot", type=Path, metavar="FILE", help="draw the curve (Fig. 7) into an image file")
     mooring.add_argument(
-        "--line", type=_line_index, default=0, metavar="N", help="the line (0, 1, ...: the case's order) whose curve (default 0)"
+        "--line", type=_line_index, default=0, metavar="N", help="the line whose curve: 0, 1, ... in the case's order (default 0)"
     )
     mooring.add_argument(
-        "--profile", type=Path, metavar="FILE", help="draw every line's shape at the still-water equilibrium into an image file"
+        "--profile", type=Path, metavar="FILE", help="draw the lines' shapes at the still-water equilibrium into an image file"
     )
     mooring.set_defaults(handler=_mooring)
 
@@ -412,7 +413,8 @@ def _periods(args: argparse.Namespace) -> int:
     if args.json:
         # The eigenproblem's mode shapes at t = 0 (about the still-water equilibrium), {mode:
         # {dof: component}} in m and rad, each scaled so that its own DOF's component is 1.
-        modes = {mode: dict(zip(DOFS, map(float, shape), strict=True)) for mode, shape in zip(DOFS, at_equilibrium["modes"], strict=True)}
+        shapes = zip(DOFS, at_equilibrium["modes"], strict=True)
+        modes = {mode: dict(zip(DOFS, map(float, shape), strict=True)) for mode, shape in shapes}
         _print_json({**periods, "modes": modes})
     else:
         print(periods_table(case, periods))
@@ -422,7 +424,7 @@ def _periods(args: argparse.Namespace) -> int:
 def decay_table(result: Decay) -> str:
     """The text the ``decay`` command prints: each cycle's period and damping ratio, then the
     means."""
-    unit = result.summary()["unit"]
+    unit = DECAY_UNITS[result.dof]
     lines = [
         f"case {result.case.name}: {result.dof} decay from {result.amplitude:g} {unit} "
         f"(natural period {result.natural_period:.6g} s)",

@@ -106,25 +106,14 @@ class Decay:
         return float(np.mean(self.damping_ratios))
 
     def summary(self) -> dict[str, Any]:
-        """What ``spardyn decay --json`` prints: ``dof``, ``periods``, ``damping_ratios``,
-        ``period``, ``damping_ratio`` (the means over the cycles), and ``case``,
-        ``amplitude``, ``unit``, ``natural_period``, ``peak_times``, ``peaks``, ``time_step``,
-        ``duration``."""
-        simulation = self.case.data["simulation"]
+        """What ``spardyn decay --json`` prints: ``dof``, ``periods`` and ``damping_ratios``
+        (one a cycle), ``period`` and ``damping_ratio`` (their means over the cycles)."""
         return {
             "dof": self.dof,
             "periods": self.periods.tolist(),
             "damping_ratios": self.damping_ratios.tolist(),
             "period": self.period,
             "damping_ratio": self.damping_ratio,
-            "case": self.case.name,
-            "amplitude": self.amplitude,
-            "unit": UNITS[self.dof],
-            "natural_period": self.natural_period,
-            "peak_times": self.peak_times.tolist(),
-            "peaks": self.peaks.tolist(),
-            "time_step": simulation["time_step"],
-            "duration": simulation["duration"],
         }
 
 

@@ -92,7 +92,9 @@ def curve(case: Case | str, excursions: Sequence[float] | np.ndarray, line: int 
     return _case(case).core(_native.mooring_line_curve, values, line)
 
 
-def profile_figure(case: Case | str = "paper-A", pose: Sequence[float] | None = None, path: str | Path | None = None) -> Any:
+def profile_figure(
+    case: Case | str = "paper-A", pose: Sequence[float] | None = None, path: str | Path | None = None
+) -> Any:
     """Every line's shape at ``pose``: in elevation (each line in its own vertical plane,
     horizontal distance from the platform's axis against ``z``) and in plan; a matplotlib
     ``Figure``, saved to ``path`` when given."""

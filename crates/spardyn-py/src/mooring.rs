@@ -1,8 +1,8 @@
 //! `mooring_curve` and `line_profile`: one line of a case (paper sections 6-7).
 use numpy::{PyArray1, PyReadonlyArray1};
-use spardyn_mooring::{ExcursionPoint, Line};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use spardyn_mooring::{ExcursionPoint, Line};
 
 use crate::case::extract_case;
 use crate::errors::PyCoreErr;
@@ -87,7 +87,10 @@ pub fn excursion_columns<'py>(
     let names: Vec<&str> = line.segments().iter().map(|s| s.name.as_str()).collect();
     let column = |f: fn(&ExcursionPoint) -> f64| points.iter().map(f).collect::<Vec<_>>();
     let out = PyDict::new(py);
-    out.set_item("excursion_m", PyArray1::from_vec(py, column(|p| p.excursion)))?;
+    out.set_item(
+        "excursion_m",
+        PyArray1::from_vec(py, column(|p| p.excursion)),
+    )?;
     out.set_item(
         "horizontal_force_N",
         PyArray1::from_vec(py, column(|p| p.horizontal_force)),

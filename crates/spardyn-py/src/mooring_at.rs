@@ -47,8 +47,14 @@ pub fn mooring_at<'py>(
     out.set_item("stiffness", rows)?;
     let lines = &at.lines;
     let point = |p: &nalgebra::Vector3<f64>| vec![p.x, p.y, p.z];
-    out.set_item("fairlead", lines.iter().map(|l| point(&l.fairlead)).collect::<Vec<_>>())?;
-    out.set_item("anchor", lines.iter().map(|l| point(&l.anchor)).collect::<Vec<_>>())?;
+    out.set_item(
+        "fairlead",
+        lines.iter().map(|l| point(&l.fairlead)).collect::<Vec<_>>(),
+    )?;
+    out.set_item(
+        "anchor",
+        lines.iter().map(|l| point(&l.anchor)).collect::<Vec<_>>(),
+    )?;
     let column = |f: fn(&spardyn_mooring::LineSolution) -> f64| {
         lines.iter().map(|l| f(&l.solution)).collect::<Vec<_>>()
     };

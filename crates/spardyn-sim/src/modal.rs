@@ -241,7 +241,10 @@ pub(crate) mod tests {
             let omega = std::f64::consts::TAU / periods.eigen[dof];
             let residual = K * phi - omega.powi(2) * (spar.mass * phi);
             let relative = residual.norm() / (K * phi).norm();
-            assert!(relative < 1e-6, "mode {dof}: relative residual {relative:e}");
+            assert!(
+                relative < 1e-6,
+                "mode {dof}: relative residual {relative:e}"
+            );
         }
     }
 

@@ -79,7 +79,7 @@ impl CaseMooring {
             }
             Some(values) => Err(SimError::invalid_input(
                 "pose",
-                format!("{values:?}"),
+                format!("{values:?}").as_str(),
                 "must be six finite numbers [surge, sway, heave, roll, pitch, yaw] (m, rad)",
                 &[],
             )),
@@ -188,7 +188,9 @@ impl CaseMooring {
     /// As [`CaseMooring::line`]; the line's own where it cannot be solved.
     pub fn curve(&self, index: usize, excursions: &[f64]) -> Result<Vec<ExcursionPoint>, SimError> {
         let moored = self.line(index)?;
-        let design = self.system.line_geometry(&Kinematics::new(&Vector6::zeros()))[index];
+        let design = self
+            .system
+            .line_geometry(&Kinematics::new(&Vector6::zeros()))[index];
         Ok(force_excursion(
             &moored.line,
             design.span,
@@ -239,7 +241,9 @@ mod tests {
         let lines = mooring.line_count();
         let error = mooring.curve(lines, &[0.0]).unwrap_err();
         assert!(
-            error.to_string().contains(&format!("below the case's {lines} lines")),
+            error
+                .to_string()
+                .contains(&format!("below the case's {lines} lines")),
             "{error}"
         );
     }
