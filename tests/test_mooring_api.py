@@ -16,10 +16,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 import spardyn
-import spardyn.mooring as mooring
-from spardyn import _native
+from spardyn import _native, mooring
 from spardyn.cases import load_case
 from spardyn.errors import CaseError, InputError
 
@@ -142,7 +140,8 @@ def test_the_fairlead_of_an_exact_line_follows_the_body() -> None:
     # At a pure surge x the exact form's fairleads are the undisplaced ones moved by x.
     case = load_case("paper-A")
     rest, moved = mooring.state(case, np.zeros(6)), mooring.state(case, [7.0, 0, 0, 0, 0, 0])
-    np.testing.assert_allclose(moved["fairlead"] - rest["fairlead"], [[7.0, 0.0, 0.0]] * len(rest["fairlead"]), atol=1e-9)
+    shift = [[7.0, 0.0, 0.0]] * len(rest["fairlead"])
+    np.testing.assert_allclose(moved["fairlead"] - rest["fairlead"], shift, atol=1e-9)
 
 
 def test_curve_of_each_line_is_the_shared_curve_of_the_paper() -> None:

@@ -127,10 +127,17 @@ def build_parser() -> argparse.ArgumentParser:
     mooring.add_argument("--csv", type=Path, metavar="FILE", help="write the curve as CSV")
     mooring.add_argument("--plot", type=Path, metavar="FILE", help="draw the curve (Fig. 7) into an image file")
     mooring.add_argument(
-        "--line", type=_line_index, default=0, metavar="N", help="the line whose curve: 0, 1, ... in the case's order (default 0)"
+        "--line",
+        type=_line_index,
+        default=0,
+        metavar="N",
+        help="the line whose curve: 0, 1, ... in the case's order (default 0)",
     )
     mooring.add_argument(
-        "--profile", type=Path, metavar="FILE", help="draw the lines' shapes at the still-water equilibrium into an image file"
+        "--profile",
+        type=Path,
+        metavar="FILE",
+        help="draw the lines' shapes at the still-water equilibrium into an image file",
     )
     mooring.set_defaults(handler=_mooring)
 

@@ -33,8 +33,8 @@ from typing import Any
 import numpy as np
 
 from spardyn.cases import Case, load_case
-from spardyn.errors import InputError
 from spardyn.dofs import DOFS, TRANSLATIONS
+from spardyn.errors import InputError
 
 __all__ = [
     "CYCLES",
