@@ -18,6 +18,21 @@ def line_profile(
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     """Points along one line: horizontal distance from the anchor and height above the seabed (m)."""
 
+def mooring_at(case: dict[str, Any], pose: list[float] | None = None) -> dict[str, Any]:
+    """The case's lines at ``pose`` (m, rad from the design position; the still-water
+    equilibrium for ``None``): ``pose``, ``equilibrium``, ``force``, ``stiffness`` (6 rows), and
+    per line ``fairlead``, ``anchor`` ([x, y, z] m), ``fairlead_tension``, ``anchor_tension``,
+    ``horizontal_force``, ``vertical_force`` (N), ``span``, ``height``, ``grounded_length`` (m),
+    ``regime``."""
+
+def mooring_line_profile(
+    case: dict[str, Any], pose: list[float] | None = None, line: int = 0, points_per_segment: int = 50
+) -> list[list[float]]:
+    """Points [x, y, z] (m) along line ``line`` at ``pose``, from its anchor to its fairlead."""
+
+def mooring_line_curve(case: dict[str, Any], excursions: list[float], line: int = 0) -> dict[str, Any]:
+    """The force-excursion curve of line ``line``: ``mooring_curve``'s columns without ``initial``."""
+
 def simulate(case: dict[str, Any], progress: Callable[[float], object] | None = None) -> dict[str, Any]:
     """Runs ``case`` in the time domain with the GIL released."""
 
