@@ -1,10 +1,12 @@
 """spardyn: moored offshore spar platforms in waves.
 
 A Rust core (``spardyn._native``) with a Python front: validated TOML case files, the
-time-domain simulation of Agarwal & Jain (2003), natural periods, mooring force-excursion
-curves, parametric sweeps (locally on all cores, or on a Dask cluster) and plots.
+time-domain simulation of Agarwal & Jain (2003), natural periods and mode shapes, free decays,
+the mooring on its own (``spardyn.mooring``: force-excursion curves, tensions, stiffness,
+profiles), parametric sweeps (locally on all cores, or on a Dask cluster) and plots.
 """
 
+from spardyn import mooring
 from spardyn._native import __version__, instruction_set
 from spardyn.cases import Case, load_case, shipped_cases
 from spardyn.decay import Decay, decay
@@ -23,6 +25,7 @@ __all__ = [
     "InputError",
     "load_case",
     "load_sweep_spec",
+    "mooring",
     "periods",
     "rao",
     "Result",
