@@ -346,7 +346,8 @@ def test_progress_errors_stop_the_run() -> None:
 
 def test_periods_keys_and_values() -> None:
     periods = spardyn.periods("paper-A")
-    assert set(periods) == {"diagonal", "diagonal_added_mass", "eigen", "equilibrium"}
+    assert set(periods) == {"diagonal", "diagonal_added_mass", "eigen", "equilibrium", "modes"}
+    assert tuple(periods["modes"]) == DOFS and all(tuple(periods["modes"][mode]) == DOFS for mode in DOFS)
     for kind in ("diagonal", "diagonal_added_mass", "eigen"):
         assert tuple(periods[kind]) == DOFS, kind
         assert all(value > 0 and math.isfinite(value) for value in periods[kind].values()), kind
