@@ -6,6 +6,20 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+__all__ = [
+    "__version__",
+    "case_warnings",
+    "ensemble",
+    "instruction_set",
+    "line_profile",
+    "mooring_curve",
+    "periods",
+    "rao",
+    "simulate",
+    "wave_components",
+    "wave_spectrum",
+]
+
 __version__: str
 instruction_set: str
 """The build of the wave loops this process runs: ``"baseline"``, ``"avx2"`` or ``"avx512"``."""
@@ -36,8 +50,10 @@ def mooring_line_curve(case: dict[str, Any], excursions: list[float], line: int 
 def simulate(case: dict[str, Any], progress: Callable[[float], object] | None = None) -> dict[str, Any]:
     """Runs ``case`` in the time domain with the GIL released."""
 
-def periods(case: dict[str, Any], about: npt.NDArray[np.float64] | None = None) -> dict[str, list[float]]:
-    """Natural periods (s) about the still-water equilibrium or the pose ``about``."""
+def periods(case: dict[str, Any], about: npt.NDArray[np.float64] | None = None) -> dict[str, Any]:
+    """Natural periods (s) about the still-water equilibrium or the pose ``about``: ``diagonal``,
+    ``diagonal_added_mass``, ``eigen``, ``equilibrium`` (six numbers each) and ``modes`` (six
+    mode shapes of six components)."""
 
 def ensemble(
     cases: list[dict[str, Any]],

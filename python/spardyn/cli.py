@@ -18,7 +18,6 @@ exits with status 2.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import csv
 import importlib
 import json
@@ -26,7 +25,7 @@ import math
 import os
 import sys
 import warnings
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -36,9 +35,10 @@ from spardyn._format import jsonable
 from spardyn.cases import Case, load_case, shipped_cases
 from spardyn.decay import DEFAULT_AMPLITUDES, Decay
 from spardyn.decay import UNITS as DECAY_UNITS
-from spardyn.errors import CaseWarning, SpardynError
+from spardyn.errors import CaseWarning, InputError, SpardynError
 from spardyn.results import DOFS, summary_table, write_outputs
 from spardyn.spectra import DRAG_MODELS
+from spardyn.terminal import progress_callback
 
 __all__ = ["build_parser", "main", "parse_args", "parse_excursions", "progress_callback"]
 
@@ -168,7 +168,7 @@ def build_parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--out", type=Path, metavar="DIR", help="write the comparison and figures here")
     reproduce.add_argument("--json", action="store_true", help="print the comparison as one JSON object")
     reproduce.add_argument("--quick", action="store_true", help="shorter runs, for a smoke test")
-    reproduce.set_defaults(handler=_dispatch("spardyn.reproduce"))
+    reproduce.set_defaults(handler=_reproduce)
 
     sweep = commands.add_parser("sweep", help="run a parameter sweep described by a TOML file")
     _common(sweep)
@@ -231,33 +231,6 @@ def _with_default_command(argv: list[str]) -> list[str]:
 def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     """Parse the command line (``sys.argv[1:]`` when ``argv`` is ``None``); exits on bad syntax."""
     return build_parser().parse_args(_with_default_command(list(sys.argv[1:] if argv is None else argv)))
-
-
-@contextlib.contextmanager
-def progress_callback(description: str, stream: TextIO | None = None) -> Iterator[Callable[[float], None] | None]:
-    """A ``progress(fraction)`` callable drawing a tqdm bar on ``stream`` (stderr) when it is a
-    terminal, else ``None``; the bar closes when the ``with`` block ends."""
-    stream = sys.stderr if stream is None else stream
-    if not (hasattr(stream, "isatty") and stream.isatty()):
-        yield None
-        return
-    from tqdm import tqdm
-
-    steps = 1000
-    with tqdm(
-        total=steps,
-        desc=description,
-        file=stream,
-        leave=False,
-        bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}",
-    ) as bar:
-
-        def update(fraction: float) -> None:
-            done = int(min(max(float(fraction), 0.0), 1.0) * steps)
-            if done > bar.n:
-                bar.update(done - bar.n)
-
-        yield update
 
 
 def _load(args: argparse.Namespace) -> Case:
@@ -457,6 +430,27 @@ def _decay(args: argparse.Namespace) -> int:
     if args.plot is not None:
         decay_figure(result, args.plot)
         print(f"wrote {args.plot}", file=sys.stderr)
+    return 0
+
+
+def _reproduce(args: argparse.Namespace) -> int:
+    """``spardyn reproduce``: the paper's section 11 beside ours (:mod:`spardyn.reproduce`, which
+    prints nothing); prints its tables (or ``--json``) and the files it wrote."""
+    if args.case not in (None, DEFAULT_CASE):
+        raise InputError(
+            "reproduce runs the paper's shipped cases; --case does not apply (use --set to change them all)"
+        )
+    from spardyn import reproduce
+
+    with progress_callback("reproducing Agarwal & Jain (2003)") as progress:
+        report = reproduce.reproduce(args.out, quick=args.quick, progress=progress, overrides=tuple(args.set or ()))
+    if args.json:
+        _print_json(report)
+    else:
+        print(reproduce.terminal_tables(report))
+    for written in report.get("files", {}).values():
+        for path in written if isinstance(written, list) else [written]:
+            print(f"wrote {path}", file=sys.stderr)
     return 0
 
 

@@ -17,14 +17,12 @@ import numpy as np
 import xarray as xr
 
 from spardyn._format import jsonable
+from spardyn.dofs import DOFS, UNITS
 from spardyn.errors import InputError
 
 __all__ = ["DOFS", "dataset_from_arrays", "sea_state_figures", "summary_table", "write_outputs"]
 
-DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
-"""The six degrees of freedom, in the order of every 6-vector."""
-
-_UNITS = ("m", "m", "m", "rad", "rad", "rad")
+_UNITS = tuple(UNITS[dof] for dof in DOFS)
 _SUMMARY_COLUMNS = (
     ("max", "max"),
     ("min", "min"),
@@ -158,9 +156,8 @@ def summary_table(summary: Mapping[str, Mapping[str, Any]]) -> str:
     for statistics in summary.values():  # any further statistics, after the usual ones
         columns += [(key, key.replace("_", " ")) for key in statistics if key not in dict(columns)]
     header = ["dof", "unit", *(title for _, title in columns)]
-    units = dict(zip(DOFS, _UNITS, strict=True))
     order = [dof for dof in DOFS if dof in summary] + [dof for dof in summary if dof not in DOFS]
-    rows = [[dof, units.get(dof, ""), *(_number(summary[dof].get(key)) for key, _ in columns)] for dof in order]
+    rows = [[dof, UNITS.get(dof, ""), *(_number(summary[dof].get(key)) for key, _ in columns)] for dof in order]
     widths = [max(len(row[column]) for row in [header, *rows]) for column in range(len(header))]
     lines = []
     for row in [header, *rows]:
@@ -200,7 +197,7 @@ def write_outputs(result: Any, out_dir: str | Path, rao_drag: str = "linearized"
     if window is not None:
         written["time_histories_window"] = out / "time_histories_window.png"
         plots.time_histories(result.dataset, written["time_histories_window"], window=window)
-        if case.get("waves.kind") != "regular":
+        if case is not None and case.get("waves.kind") != "regular":
             written.update(sea_state_figures(result, out, window, rao_drag))
     return written
 
@@ -214,24 +211,19 @@ def sea_state_figures(result: Any, out_dir: Path, window: Any, rao_drag: str = "
     - ``rao.png``: the run's H1 transfer function against the frequency-domain RAO with the drag
       ``rao_drag``.
 
-    Welch segments are a quarter of the window, at most 1200 s (at least four averages); the
-    frequencies are those the sea's components span.
+    The spectra are computed by :func:`spardyn.spectra.sea_state_spectra` (Welch segments a
+    quarter of the window, at most 1200 s; the frequencies those the sea's components span) and
+    drawn by :mod:`spardyn.plots`.
     """
     from spardyn import plots, spectra
 
     case = result.case
     start, end = float(window[0]), float(window[1])
-    segment = min(1200.0, (end - start) / 4.0)
-    welch = spectra.response_spectra(result.dataset, window=(start, end), segment=segment)
-    measured = spectra.transfer_function(result.dataset, window=(start, end), segment=segment, spectra=welch)
-    components = spectra.wave_components(case)["frequency"]
-    frequency = welch["frequency"].values
-    band = frequency[(frequency >= components.min()) & (frequency <= components.max())]
-    target = xr.DataArray(spectra.target_spectrum(case, band), coords={"frequency": band}, dims="frequency")
-    rao = spectra.rao(case, band, drag=rao_drag)
-    predicted = np.abs(rao) ** 2 * target
+    computed = spectra.sea_state_spectra(result.dataset, case, (start, end), rao_drag)
     written = {name: out_dir / f"{name}.png" for name in ("wave_elevation", "response_spectra", "rao")}
     plots.wave_elevation(result.dataset, written["wave_elevation"], window=(start, end))
-    plots.response_spectra(welch, target, written["response_spectra"], predicted=predicted, title=case.name)
-    plots.transfer_functions(measured, rao, written["rao"], title=case.name)
+    plots.response_spectra(
+        computed.welch, computed.target, written["response_spectra"], predicted=computed.predicted, title=case.name
+    )
+    plots.transfer_functions(computed.transfer_function, computed.rao, written["rao"], title=case.name)
     return written
