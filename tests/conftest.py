@@ -52,10 +52,14 @@ def fake_curve(case: dict[str, Any], excursions: np.ndarray) -> dict[str, Any]:
     }
 
 
-def fake_periods(case: dict[str, Any], about: Any = None) -> dict[str, list[float]]:
+def fake_periods(case: dict[str, Any], about: Any = None) -> dict[str, Any]:
     """Periods shaped like ``spardyn._native.periods``'s, made-up numbers (the command's layout is
     tested with them; tests/test_simulation.py runs the real ``spardyn periods``)."""
-    return {"diagonal": [111.11, 111.12, 22.22, 33.33, 33.34, 44.44], "eigen": [1.5, 2.5, 3.5, 4.5, 5.5, 6.5]}
+    return {
+        "diagonal": [111.11, 111.12, 22.22, 33.33, 33.34, 44.44],
+        "eigen": [1.5, 2.5, 3.5, 4.5, 5.5, 6.5],
+        "modes": np.eye(6).tolist(),
+    }
 
 
 class FakeResult:
@@ -93,9 +97,9 @@ def fake_core(monkeypatch: pytest.MonkeyPatch) -> types.SimpleNamespace:
 
     calls = types.SimpleNamespace(mooring=[], simulate=[], progress=[], steady=[])
 
-    def mooring_curve(case: dict[str, Any], excursions: np.ndarray) -> dict[str, Any]:
-        assert isinstance(excursions, np.ndarray) and excursions.dtype == np.float64
-        calls.mooring.append((case, excursions))
+    def mooring_curve(case: dict[str, Any], excursions: np.ndarray, line: int = 0) -> dict[str, Any]:
+        assert isinstance(excursions, np.ndarray) and excursions.dtype == np.float64 and isinstance(line, int)
+        calls.mooring.append((case, excursions, line))
         return fake_curve(case, excursions)
 
     def simulate(case: Any, progress: Any = None) -> FakeResult:
@@ -109,7 +113,8 @@ def fake_core(monkeypatch: pytest.MonkeyPatch) -> types.SimpleNamespace:
     def steady_periods(case: Any, result: Any = None) -> dict[str, dict[str, float]]:
         # The simulation layer labels the periods by degree of freedom.
         calls.steady.append(result)
-        return {kind: dict(zip(DOFS, values, strict=True)) for kind, values in fake_periods(case.native()).items()}
+        periods = fake_periods(case.native())
+        return {kind: dict(zip(DOFS, periods[kind], strict=True)) for kind in ("diagonal", "eigen")}
 
     simulation.steady_periods = steady_periods  # type: ignore[attr-defined]
     monkeypatch.setattr(spardyn._native, "mooring_curve", mooring_curve, raising=False)

@@ -23,3 +23,6 @@ def test_readme_python_example_runs():
     for dof, expected in steady_amplitudes(result.case).items():
         assert abs(result.summary[dof]["amplitude"] / expected - 1.0) < 0.25, dof
     assert namespace["ds"]["surge_amplitude"].shape == (3, 2)
+    assert abs(namespace["decay"].damping_ratio - 0.05) < 1e-3  # paper-A's heave: the modal 5 %
+    assert namespace["K"].shape == (6, 6) and len(namespace["T"]["fairlead"]) == 4
+    assert namespace["points"].shape[1] == 3

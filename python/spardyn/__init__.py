@@ -1,12 +1,15 @@
 """spardyn: moored offshore spar platforms in waves.
 
 A Rust core (``spardyn._native``) with a Python front: validated TOML case files, the
-time-domain simulation of Agarwal & Jain (2003), natural periods, mooring force-excursion
-curves, parametric sweeps (locally on all cores, or on a Dask cluster) and plots.
+time-domain simulation of Agarwal & Jain (2003), natural periods and mode shapes, free decays,
+the mooring on its own (``spardyn.mooring``: force-excursion curves, tensions, stiffness,
+profiles), parametric sweeps (locally on all cores, or on a Dask cluster) and plots.
 """
 
+from spardyn import mooring
 from spardyn._native import __version__, instruction_set
 from spardyn.cases import Case, load_case, shipped_cases
+from spardyn.decay import Decay, decay
 from spardyn.errors import CaseError, CatenaryError, ConvergenceError, InputError, SpardynError
 from spardyn.simulation import Result, periods, simulate, steady_periods
 from spardyn.spectra import rao
@@ -18,11 +21,14 @@ __all__ = [
     "CaseError",
     "CatenaryError",
     "ConvergenceError",
+    "Decay",
+    "decay",
     "info",
     "InputError",
     "load_case",
     "load_sweep_spec",
     "mass_properties",
+    "mooring",
     "periods",
     "rao",
     "Result",

@@ -3,10 +3,11 @@
 ::
 
     spardyn [run] [--case NAME|PATH] [--set DOTTED.PATH=VALUE]... [--out DIR] [--json]
-    spardyn mooring [--excursions START:STOP:STEP] [--json] [--csv FILE] [--plot FILE]
+    spardyn mooring [--line N] [--excursions START:STOP:STEP] [--json] [--csv FILE] [--plot FILE] [--profile FILE]
     spardyn periods [--json]
     spardyn info [--json]
     spardyn validate oc3-hywind [--json]
+    spardyn decay --dof DOF [--amplitude A] [--json] [--plot FILE]
     spardyn reproduce [--out DIR] [--json] [--quick]
     spardyn sweep SPEC.toml [--threads N] [--dask ADDRESS] [--out FILE.nc [--resume]] [--json]
     spardyn sensitivity SPEC.toml [--method sobol|morris] [--threads N] [--dask ADDRESS|local]
@@ -36,6 +37,8 @@ import numpy as np
 
 from spardyn._format import jsonable
 from spardyn.cases import Case, load_case, shipped_cases
+from spardyn.decay import DEFAULT_AMPLITUDES, Decay
+from spardyn.decay import UNITS as DECAY_UNITS
 from spardyn.errors import CaseWarning, InputError, SpardynError
 from spardyn.results import DOFS, run_summary, summary_table, tension_table, write_outputs
 from spardyn.spectra import DRAG_MODELS
@@ -44,7 +47,7 @@ from spardyn.terminal import progress_callback
 __all__ = ["build_parser", "main", "parse_args", "parse_excursions", "progress_callback"]
 
 DEFAULT_CASE = "paper-A"
-COMMANDS = ("run", "mooring", "periods", "info", "validate", "reproduce", "sweep", "sensitivity", "import")
+COMMANDS = ("run", "mooring", "periods", "info", "validate", "decay", "reproduce", "sweep", "sensitivity", "import")
 _MAXIMUM_POINTS = 1_000_001
 
 
@@ -137,6 +140,19 @@ def build_parser() -> argparse.ArgumentParser:
     mooring.add_argument("--json", action="store_true", help="print the curve as one JSON object")
     mooring.add_argument("--csv", type=Path, metavar="FILE", help="write the curve as CSV")
     mooring.add_argument("--plot", type=Path, metavar="FILE", help="draw the curve (Fig. 7) into an image file")
+    mooring.add_argument(
+        "--line",
+        type=_line_index,
+        default=0,
+        metavar="N",
+        help="the line whose curve: 0, 1, ... in the case's order (default 0)",
+    )
+    mooring.add_argument(
+        "--profile",
+        type=Path,
+        metavar="FILE",
+        help="draw the lines' shapes at the still-water equilibrium into an image file",
+    )
     mooring.set_defaults(handler=_mooring)
 
     periods = commands.add_parser("periods", help="natural periods at t = 0 and in the steady state (Table 3)")
@@ -155,6 +171,23 @@ def build_parser() -> argparse.ArgumentParser:
     validate.add_argument("name", choices=("oc3-hywind",), help="the validation to run")
     validate.add_argument("--json", action="store_true", help="print it as one JSON object")
     validate.set_defaults(handler=_validate)
+
+    decay = commands.add_parser(
+        "decay", help="free decay in still water: period and damping ratio cycle by cycle (OC3 load case 1.4)"
+    )
+    _common(decay)
+    decay.add_argument("--dof", required=True, choices=DOFS, help="the degree of freedom displaced and read")
+    decay.add_argument(
+        "--amplitude",
+        type=float,
+        metavar="A",
+        help="initial displacement from the equilibrium, m or deg (default: "
+        + ", ".join(f"{dof} {value:g}" for dof, value in DEFAULT_AMPLITUDES.items())
+        + ")",
+    )
+    decay.add_argument("--json", action="store_true", help="print the cycles as one JSON object")
+    decay.add_argument("--plot", type=Path, metavar="FILE", help="draw the record and its cycles into an image file")
+    decay.set_defaults(handler=_decay)
 
     reproduce = commands.add_parser("reproduce", help="run the paper's cases and compare with its tables")
     _common(reproduce)
@@ -315,6 +348,8 @@ def _format_initial(initial: dict[str, Any]) -> list[str]:
 def mooring_table(case: Case, curve: dict[str, Any]) -> str:
     """The text the ``mooring`` command prints: the initial configuration, then the curve."""
     lines = [f"case {case.name} ({case.source})", *_format_initial(curve["initial"]), ""]
+    if "line" in curve:
+        lines.append(f"force-excursion curve of line {curve['line']}:")
     lines.append(f"{'excursion (m)':>13}  {'H (kN)':>12}  {'V (kN)':>12}  regime")
     for excursion, horizontal, vertical, regime in zip(
         curve["excursion_m"], curve["horizontal_force_N"], curve["vertical_force_N"], curve["regime"], strict=True
@@ -344,6 +379,17 @@ def write_curve_csv(curve: dict[str, Any], path: Path) -> None:
             writer.writerow(["" if value is None else value for value in row])
 
 
+def _line_index(text: str) -> int:
+    """``--line``: a line index, 0 or more."""
+    try:
+        index = int(text)
+    except ValueError:
+        index = -1
+    if index < 0:
+        raise argparse.ArgumentTypeError(f"must be a line index 0, 1, ..., got {text!r}")
+    return index
+
+
 def _mooring(args: argparse.Namespace) -> int:
     case = _load(args)
     from spardyn.outputs import check_file
@@ -355,9 +401,9 @@ def _mooring(args: argparse.Namespace) -> int:
 
         plots.check_image_path(args.plot, "--plot")
         check_file(args.plot, "--plot")
-    from spardyn import _native
+    from spardyn import mooring
 
-    curve = case.core(_native.mooring_curve, np.ascontiguousarray(args.excursions, dtype=np.float64))
+    curve = {"line": args.line, **mooring.curve(case, args.excursions, args.line)}
     if args.json:
         _print_json({"case": case.name, **curve})
     else:
@@ -373,6 +419,9 @@ def _mooring(args: argparse.Namespace) -> int:
         with replacing(args.plot) as partial:
             plots.force_excursion({f"H0 = {force / 1e3:g} kN": curve}, partial)
         print(f"wrote {args.plot}", file=sys.stderr)
+    if args.profile is not None:
+        mooring.profile_figure(case, path=args.profile)
+        print(f"wrote {args.profile}", file=sys.stderr)
     return 0
 
 
@@ -408,14 +457,51 @@ def _periods(args: argparse.Namespace) -> int:
     from spardyn import _native
     from spardyn.simulation import simulate, steady_periods
 
-    initial = _periods_by_dof(case.core(_native.periods, about=None))
+    at_equilibrium = case.core(_native.periods, about=None)
+    initial = _periods_by_dof(at_equilibrium)
     with progress_callback(f"simulating {case.name} to its steady state") as progress:
         result = simulate(case, progress=progress)
     periods = {"t0": initial, "steady": _periods_by_dof(steady_periods(case, result=result))}
     if args.json:
-        _print_json(periods)
+        # The eigenproblem's mode shapes at t = 0 (about the still-water equilibrium), {mode:
+        # {dof: component}} in m and rad, each scaled so that its own DOF's component is 1.
+        shapes = zip(DOFS, at_equilibrium["modes"], strict=True)
+        modes = {mode: dict(zip(DOFS, map(float, shape), strict=True)) for mode, shape in shapes}
+        _print_json({**periods, "modes": modes})
     else:
         print(periods_table(case, periods))
+    return 0
+
+
+def decay_table(result: Decay) -> str:
+    """The text the ``decay`` command prints: each cycle's period and damping ratio, then the
+    means."""
+    unit = DECAY_UNITS[result.dof]
+    lines = [
+        f"case {result.case.name}: {result.dof} decay from {result.amplitude:g} {unit} "
+        f"(natural period {result.natural_period:.6g} s)",
+        f"{'cycle':>5}  {'start (s)':>10}  {'peak (' + unit + ')':>12}  {'period (s)':>10}  {'damping ratio':>13}",
+    ]
+    for cycle, (start, peak, period, ratio) in enumerate(
+        zip(result.peak_times, result.peaks, result.periods, result.damping_ratios), start=1
+    ):
+        lines.append(f"{cycle:5d}  {start:10.2f}  {peak:12.6g}  {period:10.4f}  {ratio:13.5f}")
+    lines.append(f"mean: period {result.period:.4f} s, damping ratio {result.damping_ratio:.5f}")
+    return "\n".join(lines)
+
+
+def _decay(args: argparse.Namespace) -> int:
+    case = _load(args)
+    from spardyn.decay import decay, decay_figure
+
+    result = decay(case, args.dof, args.amplitude)
+    if args.json:
+        _print_json(result.summary())
+    else:
+        print(decay_table(result))
+    if args.plot is not None:
+        decay_figure(result, args.plot)
+        print(f"wrote {args.plot}", file=sys.stderr)
     return 0
 
 

@@ -11,6 +11,7 @@ mod huge_pages;
 pub mod modal;
 pub mod mooring;
 pub mod model;
+pub mod mooring_at;
 pub mod parallel;
 mod peak_period;
 pub mod plausibility;

@@ -23,6 +23,29 @@ pub struct Modes {
 }
 
 impl Modes {
+    /// The shapes scaled for output: column i, the mode assigned to DOF i, divided by its own
+    /// DOF's component, so that component is 1 (1 m of surge in the surge mode, 1 rad of pitch
+    /// in the pitch mode) and the others are in m or rad per unit of it. A mode whose own
+    /// component is zero (not met: a mode is assigned to the DOF with the largest share of its
+    /// energy) is scaled by its largest component instead.
+    #[must_use]
+    pub fn normalised_shapes(&self) -> Matrix6<f64> {
+        let mut shapes = self.shapes;
+        for (dof, mut column) in shapes.column_iter_mut().enumerate() {
+            let own = column[dof];
+            let scale = if own == 0.0 {
+                column
+                    .iter()
+                    .copied()
+                    .fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a })
+            } else {
+                own
+            };
+            column /= scale;
+        }
+        shapes
+    }
+
     /// Natural periods `2 pi / omega` (s); infinite where a DOF has no restoring.
     #[must_use]
     pub fn periods(&self) -> Vector6<f64> {
@@ -164,6 +187,65 @@ pub(crate) mod tests {
         let w2_high = (-b + disc.sqrt()) / (2.0 * a);
         assert_relative_eq!(m.omega[0].powi(2), w2_low, epsilon = 1e-12);
         assert_relative_eq!(m.omega[4].powi(2), w2_high, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn normalised_shapes_are_eigenvectors_with_a_unit_own_component() {
+        let (M, K) = coupled_pair();
+        let m = modes(&M, &K).unwrap();
+        let shapes = m.normalised_shapes();
+        for dof in 0..6 {
+            let phi = shapes.column(dof);
+            assert_eq!(phi[dof], 1.0, "mode {dof}");
+            let residual = K * phi - m.omega[dof].powi(2) * (M * phi);
+            assert!(
+                residual.norm() < 1e-12 * (K * phi).norm(),
+                "mode {dof}: {residual}"
+            );
+        }
+        // The surge-pitch pair's low mode, by hand: (K - w2 M) phi = 0 on its surge row,
+        // (8 - 2 w2) + 2 phi_pitch = 0.
+        let w2 = m.omega[0].powi(2);
+        assert_relative_eq!(shapes[(4, 0)], -(8.0 - 2.0 * w2) / 2.0, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn paper_a_modes_solve_k_phi_equal_omega2_m_phi_with_k_by_differences() {
+        // K by central differences of the still-water restoring force about the equilibrium
+        // (its symmetric part, as the eigenproblem takes it), apart from the analytic tangent
+        // the modes were found with: each normalised mode leaves a residual
+        // |K phi - omega^2 M phi| within 1e-6 of |K phi| (measured below 1e-8: the differences'
+        // truncation and the line table's interpolation).
+        use spardyn_body::Kinematics;
+        let spar = crate::model::Spar::build(&crate::reference::paper_a()).unwrap();
+        let eq = spar.equilibrium;
+        let periods = spar.periods(&eq).unwrap();
+        let mut states = spar.mooring_states();
+        let mut force = |x: &Vector6<f64>| {
+            spar.restoring_force(x, &Kinematics::new(x), &mut states)
+                .unwrap()
+        };
+        let steps = [1e-3, 1e-3, 1e-3, 1e-5, 1e-5, 1e-5];
+        let mut K = Matrix6::zeros();
+        for j in 0..6 {
+            let mut up = eq;
+            let mut down = eq;
+            up[j] += steps[j];
+            down[j] -= steps[j];
+            K.set_column(j, &(-(force(&up) - force(&down)) / (2.0 * steps[j])));
+        }
+        let K = 0.5 * (K + K.transpose());
+        for dof in 0..6 {
+            let phi = periods.modes.column(dof);
+            assert_eq!(phi[dof], 1.0);
+            let omega = std::f64::consts::TAU / periods.eigen[dof];
+            let residual = K * phi - omega.powi(2) * (spar.mass * phi);
+            let relative = residual.norm() / (K * phi).norm();
+            assert!(
+                relative < 1e-6,
+                "mode {dof}: relative residual {relative:e}"
+            );
+        }
     }
 
     #[test]
