@@ -4,6 +4,7 @@ and the case layer can be tested on their own."""
 from __future__ import annotations
 
 import contextlib
+import math
 import sys
 import types
 import warnings
@@ -86,6 +87,11 @@ class FakeResult:
         self.summary = {
             dof: {"max": -1.0, "min": -2.0, "mean": -1.5, "amplitude": 0.5, "record_max": 0.0, "record_min": -2.5}
             for dof in DOFS
+        }
+        line = {"mean": 2.9e6, "std": 0.0, "max": 2.9e6, "min": 2.9e6, "mpm": math.nan, "tz": math.nan}
+        self.statistics = {
+            "tensions": {str(k): {**line, "upcrossings": 0, "anchor": dict(line)} for k in range(4)},
+            "wave_elevation": {"mean": 0.0, "std": 0.7, "max": 1.0, "min": -1.0, "hs": 2.83, "tp": 12.5, "tz": 12.5},
         }
 
 

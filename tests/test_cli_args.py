@@ -253,14 +253,19 @@ def test_run_prints_the_summary(fake_core: Any, capsys: pytest.CaptureFixture[st
     out = capsys.readouterr().out.splitlines()
     assert out[0] == "case paper-B (shipped:paper-B): response over t = 2400 to 3600 s"
     assert out[1].split()[:4] == ["dof", "unit", "max", "min"]
-    assert [line.split()[0] for line in out[2:]] == list(DOFS)
+    assert [line.split()[0] for line in out[2:8]] == list(DOFS)
+    # Then each line's fairlead and anchor tension, and the wave elevation's Hs and Tp.
+    assert out[9] == "line tensions (kN; tz in s)"
+    assert [line.split()[:2] for line in out[11:19]] == [[str(k), end] for k in range(4) for end in ("fairlead", "anchor")]
+    assert out[20].startswith("wave elevation at the spar: Hs 2.83 m (4 sigma), Tp 12.5 s")
 
 
 def test_run_json_and_outputs(fake_core: Any, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "run"
     assert cli.main(["run", "--json", "--out", str(out)]) == 0
     summary = json.loads(capsys.readouterr().out)
-    assert set(summary) == set(DOFS) and summary["surge"]["amplitude"] == 0.5
+    assert set(summary) == {*DOFS, "tensions", "wave_elevation"} and summary["surge"]["amplitude"] == 0.5
+    assert summary["tensions"]["0"]["anchor"]["mean"] == 2.9e6 and summary["wave_elevation"]["hs"] == 2.83
     assert json.loads((out / "summary.json").read_text()) == summary
     with xr.open_dataset(out / "timeseries.nc", engine="scipy") as dataset:
         assert list(dataset["dof"].values) == list(DOFS)

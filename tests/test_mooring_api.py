@@ -159,10 +159,10 @@ def test_curve_of_each_line_is_the_shared_curve_of_the_paper() -> None:
 
 def test_bad_input_names_the_argument() -> None:
     lines = len(load_case("paper-A").data["mooring"]["headings"])
-    below = rf"line: must be a line index below the case's {lines} lines \(got {lines}\)"
+    below = rf"line: must be a line of the case, 0 to {lines - 1} \(got {lines}\)"
     with pytest.raises(InputError, match=below):
         mooring.curve("paper-A", [0.0], line=lines)
-    with pytest.raises(InputError, match=r"line: must be a line index below"):
+    with pytest.raises(InputError, match=r"line: must be a line of the case, 0 to"):
         mooring.profile("paper-A", line=lines)
     with pytest.raises(InputError, match=r"pose: must be six finite numbers"):
         mooring.force("paper-A", [0.0, 1.0])

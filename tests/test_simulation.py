@@ -23,7 +23,10 @@ from spardyn.errors import CaseError, ConvergenceError, InputError
 from spardyn.spectra import target_spectrum, wave_components
 
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
-STATISTICS = {"max", "min", "mean", "amplitude", "record_max", "record_min", "record_peak"}
+STATISTICS = {
+    "max", "min", "mean", "amplitude", "record_max", "record_min", "record_peak",
+    "std", "significant", "tz", "upcrossings", "mpm",
+}
 
 # 60 s at dt = 0.1 s with a 20 s ramp: 601 instants, the statistics over the last 30 s.
 SHORT = {
@@ -183,6 +186,9 @@ def test_summary_matches_the_time_histories(short: spardyn.Result) -> None:
         assert stats["amplitude"] == pytest.approx((window.max() - window.min()) / 2, rel=1e-12, abs=1e-18), dof
         assert stats["record_max"] == x.max() and stats["record_min"] == x.min(), dof
         assert stats["record_peak"] == x[np.argmax(np.abs(x))], dof
+        # Welford's update against numpy's two-pass deviation; 4 sigma.
+        assert stats["std"] == pytest.approx(window.std(), rel=1e-9, abs=1e-18), dof
+        assert stats["significant"] == 4.0 * stats["std"], dof
     # A head sea moves surge, heave and pitch only. Surge against the rigid cylinder's closed form
     # (tests/closed_forms.py, 0.68 m): measured 2 % above it over this short window, 25 % bounds
     # it. Heave: the closed form's forced 4.8e-3 m is a floor (the start's free heave, a 28 s
@@ -217,6 +223,7 @@ def test_native_simulate_returns_what_the_dataset_holds(short: spardyn.Result) -
         "summary",
         "tension_max",
         "tension_min",
+        "statistics",
         "mean_iterations",
         "steps_completed",
     }
@@ -559,7 +566,7 @@ def test_record_interval_keeps_every_kth_step_and_says_so(tmp_path) -> None:
     assert sparse.dataset.sizes["time"] == 2400 // 7 + 1
     for name in ("displacement", "velocity", "wave_elevation", "fairlead_tension", "iterations", "time"):
         np.testing.assert_array_equal(sparse.dataset[name].values, full.dataset[name].values[::7], err_msg=name)
-    assert sparse.summary == full.summary
+    assert repr(sparse.summary) == repr(full.summary)  # bit for bit, the NaN of a still DOF's tz too
     assert sparse.dataset.attrs["record_interval"] == 7 and full.dataset.attrs["record_interval"] == 1
     assert sparse.dataset.attrs["recorded_time_step"] == pytest.approx(0.35, rel=1e-15)
     path = tmp_path / "sparse.nc"

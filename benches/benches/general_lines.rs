@@ -78,7 +78,7 @@ fn heterogeneous() -> CaseSpec {
         line(
             180.0,
             vec![chain("top", 300.0), wire(1300.0), chain("bottom", 250.0)],
-            point("buoy", "top", 0.0, 40.0),
+            point("buoy", "top", 0.0, 10.0),
         ),
         line(270.0, vec![chain("chain", 1780.0)], None),
     ];

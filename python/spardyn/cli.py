@@ -546,7 +546,7 @@ def _validate(args: argparse.Namespace) -> int:
     if args.json:
         _print_json(result.as_dict())
     else:
-        print(validation_oc3.markdown(result), end="")
+        print(validation_oc3.markdown(result.as_dict()), end="")
     return 0 if result.passed else 1
 
 

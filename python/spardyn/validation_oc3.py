@@ -7,13 +7,14 @@ verification table: surge 124.3 s, heave 30.8 s, roll and pitch 29.2 s, yaw 8.26
 against the definition's (its eq. 5-3: K11 = 41,180 N/m, K33 = 11,940 N/m, K66 = 11.56e6
 N m/rad), within 1 %. The still-water equilibrium and the fairlead tensions are reported beside.
 
-``spardyn validate oc3-hywind [--json]`` prints it; :func:`markdown` is the section for
-docs/validation.md.
+``spardyn validate oc3-hywind [--json]`` prints it; :func:`markdown` is its section of
+docs/validation.md (``spardyn reproduce`` writes it there).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -139,10 +140,11 @@ def _figure(value: float, unit: str) -> str:
     return f"{value:.2f}" if unit == "s" else f"{value:,.0f}"
 
 
-def markdown(result: Check) -> str:
-    """The comparison as a docs/validation.md section."""
+def markdown(result: Mapping[str, Any], level: int = 2) -> str:
+    """The comparison (:meth:`Check.as_dict`) as a Markdown section headed at ``level``."""
+    rows = result["rows"]
     lines = [
-        "## OC3-Hywind against FAST",
+        "#" * level + " OC3-Hywind against FAST",
         "",
         "The shipped case `oc3-hywind` (J. Jonkman, NREL/TP-500-47535, 2010: the NREL 5-MW turbine on",
         "the OC3 spar, rigid, three catenary chains; `spardyn validate oc3-hywind`). Natural periods:",
@@ -152,26 +154,26 @@ def markdown(result: Check) -> str:
         "| quantity | unit | spardyn | published | error | tolerance | |",
         "|---|---|---|---|---|---|---|",
     ]
-    for row in result.rows:
-        mark = "pass" if row.passed else "**outside**"
+    for row in rows:
+        mark = "pass" if row["passed"] else "**outside**"
         lines.append(
-            f"| {row.name} | {row.unit} | {_figure(row.model, row.unit)} | {_figure(row.published, row.unit)} | "
-            f"{100 * row.error:+.2f} % | {100 * row.tolerance:g} % | {mark} |"
+            f"| {row['name']} | {row['unit']} | {_figure(row['model'], row['unit'])} | "
+            f"{_figure(row['published'], row['unit'])} | {100 * row['error']:+.2f} % | {100 * row['tolerance']:g} % | {mark} |"
         )
-    pitch = next(row for row in result.rows if row.name == "T pitch")
+    worst = max((row for row in rows if row["unit"] == "s"), key=lambda row: abs(row["error"]))
+    lines += ["", f"The largest gap in the periods is {worst['name']}'s, {100 * worst['error']:+.1f} %."]
+    if worst["name"] in ("T roll", "T pitch"):
+        lines += [
+            "FAST takes the hull's added mass from WAMIT's potential flow, which falls off toward the keel and",
+            "the free surface, where the Morison strips keep one Ca over the whole draft; the deep strips",
+            "carry most of the pitch added inertia about the CG.",
+        ]
+    pose = [result["equilibrium"][dof] for dof in DOFS]
+    tensions = ", ".join(f"{value / 1e3:,.1f}" for value in result["fairlead_tensions"])
+    undisplaced = ", ".join(f"{value / 1e3:,.1f}" for value in result["fairlead_tensions_undisplaced"])
     lines += [
         "",
-        f"Pitch (and roll) is where the Morison-only model differs most, {100 * pitch.error:+.1f} %: FAST takes the",
-        "hull's added mass from WAMIT's potential flow, which falls off toward the keel and the free",
-        "surface, where the strips keep Ca = 0.969954 over the whole draft; the deep strips carry most of",
-        "the pitch added inertia about the CG.",
-    ]
-    pose = result.equilibrium
-    tensions = ", ".join(f"{value / 1e3:,.1f}" for value in result.fairlead_tensions)
-    undisplaced = ", ".join(f"{value / 1e3:,.1f}" for value in result.fairlead_tensions_undisplaced)
-    lines += [
-        "",
-        f"System: {result.mass:,.0f} kg, CG at z = {result.cg[2]:.3f} m (from the still-water level, up).",
+        f"System: {result['mass']:,.0f} kg, CG at z = {result['cg'][2]:.3f} m (from the still-water level, up).",
         f"Still-water equilibrium from the undisplaced position: surge {pose[0]:.3f} m, heave {pose[2]:.4f} m, "
         f"pitch {np.degrees(pose[4]):.3f} deg. Fairlead tensions: {tensions} kN there, {undisplaced} kN undisplaced.",
     ]

@@ -21,16 +21,20 @@ pub struct MooringCurve {
 /// Line `line` (0-based) of the case, or an error naming the index and the line count.
 fn line_of(spec: &CaseSpec, line: usize) -> Result<LineSetup, SimError> {
     let (mut lines, _) = build_mooring_of(spec)?;
-    let count = lines.len();
-    if line >= count {
-        return Err(SimError::invalid_input(
-            "line",
-            line,
-            format!("must be a line of the case, 0 to {}", count - 1),
-            &[],
-        ));
+    if line >= lines.len() {
+        return Err(no_such_line(line, lines.len()));
     }
     Ok(lines.swap_remove(line))
+}
+
+/// The error for line `line` of a case of `count` lines that has no such line.
+pub(crate) fn no_such_line(line: usize, count: usize) -> SimError {
+    SimError::invalid_input(
+        "line",
+        line,
+        format!("must be a line of the case, 0 to {}", count.saturating_sub(1)),
+        &[],
+    )
 }
 
 /// H and V of line `line` of the case for fairlead excursions `excursions` (m, positive away

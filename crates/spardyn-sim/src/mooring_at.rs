@@ -91,17 +91,10 @@ impl CaseMooring {
     /// # Errors
     /// [`SimError::InvalidInput`] naming `line` when the case has no such line.
     pub fn line(&self, index: usize) -> Result<&MooredLine, SimError> {
-        self.system.lines().get(index).ok_or_else(|| {
-            SimError::invalid_input(
-                "line",
-                index,
-                format!(
-                    "must be a line index below the case's {} lines",
-                    self.line_count()
-                ),
-                &[],
-            )
-        })
+        self.system
+            .lines()
+            .get(index)
+            .ok_or_else(|| crate::curve::no_such_line(index, self.line_count()))
     }
 
     /// Every line, its force and stiffness on the body, at `pose`.
@@ -196,17 +189,16 @@ mod tests {
         let spec = paper_a();
         let mooring = CaseMooring::build(&spec).unwrap();
         let at = mooring.at(&Vector6::zeros()).unwrap();
-        let (initial, _) = crate::model::build_mooring_of(&spec).unwrap();
-        let h0 = spec.mooring.initial_horizontal_force;
-        for line in &at.lines {
+        let (setups, _) = crate::model::build_mooring_of(&spec).unwrap();
+        let h0 = spec.mooring.initial_horizontal_force.expect("paper-A gives H0");
+        assert_eq!(at.lines.len(), setups.len());
+        for (line, setup) in at.lines.iter().zip(&setups) {
             assert_relative_eq!(line.solution.horizontal_force, h0, max_relative = 1e-9);
             assert_relative_eq!(line.anchor.z, -spec.site.water_depth, max_relative = 1e-12);
             let radius = (line.anchor.x.powi(2) + line.anchor.y.powi(2)).sqrt();
-            assert_relative_eq!(
-                radius,
-                spec.mooring.fairlead_radius + initial.span,
-                max_relative = 1e-12
-            );
+            assert_relative_eq!(radius, setup.anchor_radius, max_relative = 1e-12);
+            let fairlead_radius = spec.mooring.fairlead_radius.expect("paper-A gives it");
+            assert_relative_eq!(radius, fairlead_radius + setup.span, max_relative = 1e-12);
         }
     }
 
@@ -224,7 +216,7 @@ mod tests {
         assert!(
             error
                 .to_string()
-                .contains(&format!("below the case's {lines} lines")),
+                .contains(&format!("must be a line of the case, 0 to {}", lines - 1)),
             "{error}"
         );
     }

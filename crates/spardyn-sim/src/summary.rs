@@ -244,7 +244,9 @@ mod tests {
         assert_relative_eq!(s.fairlead_tension[0].std, 10.0 * d.window.std, max_relative = 1e-12);
         assert_relative_eq!(s.anchor_tension[0].max, 5.0 * d.window.max, max_relative = 1e-12);
         assert_relative_eq!(s.wave_elevation.tz, 5.0, max_relative = 1e-9);
-        assert_relative_eq!(s.peak_period, 5.0, max_relative = 1e-9);
+        // The window's 1001 samples are one segment of their own: the periodogram's bins are
+        // k / (N dt) and the sine's falls in k* = 2, so Tp = N dt / k* = 10.01 s / 2.
+        assert_relative_eq!(s.peak_period, 1001.0 * 0.01 / 2.0, max_relative = 1e-12);
     }
 
     #[test]

@@ -63,7 +63,11 @@ fn paper_a_equilibrium_balances_weight_buoyancy_and_mooring_pull() {
     // falls as the spar sinks (their vertical tangent, under 1 % of the waterplane's), which
     // lowers it (measured 0.78 %): 2 % bounds it.
     let waterplane = site.water_density * site.gravity * PI * diameter * diameter / 4.0;
-    let v0 = spec.mooring.initial_horizontal_force * spec.mooring.fairlead_angle.to_radians().tan();
+    let (h0, angle) = (
+        spec.mooring.initial_horizontal_force.expect("paper-A gives H0"),
+        spec.mooring.fairlead_angle.expect("paper-A gives the fairlead angle"),
+    );
+    let v0 = h0 * angle.to_radians().tan();
     let hand = (spec.spar.weight + 4.0 * v0 - waterplane * spec.spar.draft) / waterplane;
     assert!((hand - 2.8225).abs() < 1e-4, "hand {hand}");
     assert!((-x[2] / hand - 1.0).abs() < 0.02, "heave {} vs {hand}", x[2]);

@@ -30,12 +30,16 @@ fn the_mooring_crates_table_1_is_the_reference_cases_mooring() {
     use spardyn_mooring::paper;
     let spec = paper_a();
     assert_eq!(paper::WATER_DEPTH, spec.site.water_depth);
-    assert_eq!(paper::FAIRLEAD_ANGLE_DEGREES, spec.mooring.fairlead_angle);
+    assert_eq!(Some(paper::FAIRLEAD_ANGLE_DEGREES), spec.mooring.fairlead_angle);
     assert_eq!(paper::YOUNGS_MODULUS, spec.mooring.youngs_modulus);
-    assert_eq!(paper::CASE_A_HORIZONTAL_FORCE, spec.mooring.initial_horizontal_force);
+    assert_eq!(
+        Some(paper::CASE_A_HORIZONTAL_FORCE),
+        spec.mooring.initial_horizontal_force
+    );
     let segments = paper::segments(paper::YOUNGS_MODULUS);
-    assert_eq!(segments.len(), spec.mooring.segments.len());
-    for (table_1, case) in segments.iter().zip(&spec.mooring.segments) {
+    let case_segments = spec.mooring.segments.as_ref().expect("paper-A gives [mooring] segments");
+    assert_eq!(segments.len(), case_segments.len());
+    for (table_1, case) in segments.iter().zip(case_segments) {
         assert_eq!(table_1.name, case.name);
         assert_eq!(table_1.weight_per_length, case.weight_per_length, "{}", case.name);
         assert_eq!(table_1.diameter, case.diameter, "{}", case.name);
@@ -54,7 +58,9 @@ fn table_1_fairlead_height_and_the_case_geometry_differ_by_the_documented_6_cm()
     // 92.4 - 0.2) = 808.86 m (docs/validation.md, "Fairlead height").
     let spec = paper_a();
     let geometry = spec.site.water_depth
-        - (spec.spar.draft - spec.spar.cg_above_keel - spec.mooring.fairlead_above_cg);
+        - (spec.spar.draft
+            - spec.spar.cg_above_keel
+            - spec.mooring.fairlead_above_cg.expect("paper-A gives it"));
     assert!((geometry - 808.86).abs() < 1e-9, "{geometry}");
     let table_1 = spardyn_mooring::paper::FAIRLEAD_HEIGHT;
     assert!((geometry - table_1 - 0.06).abs() < 1e-9, "{table_1}");

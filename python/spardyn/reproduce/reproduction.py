@@ -8,6 +8,7 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from spardyn import validation_oc3
 from spardyn.errors import InputError
 from spardyn.reproduce.choices import choices, plan_choices
 from spardyn.reproduce.demonstrations import (
@@ -64,7 +65,9 @@ def reproduce(
     paper: Mapping[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Run the paper's section 11 and compare; returns ``{"table3": rows, ..., "table8": rows,
-    "fig7": rows, "demonstrations": {...}, "choices": [...], "settings": {...}}``.
+    "fig7": rows, "demonstrations": {...}, "choices": [...], "oc3_hywind": {...}, "settings": {...}}``
+    (``oc3_hywind``: the second validation, :func:`spardyn.validation_oc3.check` of the shipped
+    case as it is, whatever ``overrides`` and ``quick``).
 
     ``out``: a directory for ``report.md``, ``reproduction.csv``, ``validation.md`` and
     ``figures/`` (nothing is written elsewhere). ``quick``: coarse time step and short record (a
@@ -115,6 +118,7 @@ def reproduce(
     }
     report["demonstrations"] = demonstrations
     report["choices"] = choices(runs, paper)
+    report["oc3_hywind"] = validation_oc3.check().as_dict()
     report["settings"] = {
         "quick": quick,
         "overrides": list(overrides),

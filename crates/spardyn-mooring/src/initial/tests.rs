@@ -229,3 +229,55 @@ fn touchdown_can_fall_in_any_later_segment() {
     }
     assert_eq!(found.into_iter().collect::<Vec<_>>(), [1, 2, 3]);
 }
+
+/// A line whose fairlead height first rises then falls with the first segment's length (a
+/// light chain over a lighter link and a heavy anchor piece, H0 = 58 kN, V0 = 400 kN): a
+/// height between the end of the range and its maximum is reached by two lines. Written out
+/// as inextensible catenaries (`z = (H/w)[sqrt(1 + (Vt/H)^2) - sqrt(1 + (Vb/H)^2)]` per
+/// piece, EA here 1e15 N) the height 631.224 m is met at first lengths 669.17 m and 709.91 m
+/// (found on a 20,000-point grid): both are listed, none is picked.
+#[test]
+fn two_lines_with_the_same_forces_and_height_are_refused_with_both_listed() {
+    use crate::test_lines::segment;
+    let segments = [
+        segment("chain", 1.0, 550.0, 1e15),
+        segment("link", 36.0, 240.0, 1e15),
+        segment("anchor", 34.0, 3500.0, 1e15),
+    ];
+    let (H0, V0) = (58e3, 400e3);
+    match initial_configuration(
+        &segments,
+        H0,
+        (V0 / H0).atan(),
+        631.2241397056762,
+        StretchModel::Exact,
+    ) {
+        Err(MooringError::AmbiguousInitialConfiguration { segment, solutions }) => {
+            assert_eq!(segment, "chain");
+            let lengths: Vec<f64> = solutions.iter().map(|s| s.first_length).collect();
+            assert_eq!(lengths.len(), 2, "{lengths:?}");
+            // The grid's spacing is 0.036 m.
+            assert!((lengths[0] - 669.17).abs() < 0.05, "{lengths:?}");
+            assert!((lengths[1] - 709.91).abs() < 0.05, "{lengths:?}");
+            let message = MooringError::AmbiguousInitialConfiguration {
+                segment,
+                solutions,
+            }
+            .to_string();
+            assert!(message.contains("with 2 lengths of segment `chain`"), "{message}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // Above the maximum there is none, and the refusal says how far above.
+    match initial_configuration(&segments, H0, (V0 / H0).atan(), 640.0, StretchModel::Exact) {
+        Err(MooringError::NoInitialConfiguration {
+            maximum_height,
+            fairlead_height,
+            ..
+        }) => {
+            assert!((maximum_height - 633.024).abs() < 0.01, "{maximum_height}");
+            assert_eq!(fairlead_height, 640.0);
+        }
+        other => panic!("{other:?}"),
+    }
+}

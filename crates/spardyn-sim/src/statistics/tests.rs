@@ -12,26 +12,30 @@ fn accumulate(times: impl Iterator<Item = f64>, signal: impl Fn(f64) -> f64) -> 
 
 #[test]
 fn a_sine_over_whole_periods() {
-    // 0.5 + 2 sin(2 pi t / 5) over 20 periods of 5 s, 200 samples a period.
+    // 0.5 - 2 cos(2 pi t / 5) over 20 periods of 5 s, 200 samples a period, from a trough and
+    // without the closing sample: each period holds one rising run through the mean, none
+    // starts or ends on it, and the samples' mean is the offset (a cosine sums to zero over
+    // whole periods).
     let (offset, amplitude, period, periods) = (0.5, 2.0, 5.0, 20);
     let n = 200 * periods;
-    let times = (0..=n).map(|k| period * periods as f64 * k as f64 / n as f64);
-    let s = accumulate(times, |t| {
-        offset + amplitude * (std::f64::consts::TAU * t / period).sin()
+    let time = |k: usize| period * periods as f64 * k as f64 / n as f64;
+    let s = accumulate((0..n).map(time), |t| {
+        offset - amplitude * (std::f64::consts::TAU * t / period).cos()
     });
     assert_relative_eq!(s.mean, offset, epsilon = 1e-12);
-    assert_relative_eq!(s.std, amplitude / 2.0_f64.sqrt(), max_relative = 1e-3);
+    assert_relative_eq!(s.std, amplitude / 2.0_f64.sqrt(), max_relative = 1e-12);
     assert_relative_eq!(s.significant, 4.0 * s.std);
     assert_eq!(s.upcrossings, periods);
-    assert_relative_eq!(s.tz, period, max_relative = 1e-12);
+    // T = t_n - t_1, one sample short of the 20 periods.
+    assert_relative_eq!(s.tz, time(n - 1) / periods as f64, max_relative = 1e-12);
     // mean + std sqrt(2 ln N) = 0.5 + sqrt(2) sqrt(2 ln 20) = 0.5 + 2 sqrt(ln 20).
     assert_relative_eq!(
         s.mpm,
         offset + amplitude * (periods as f64).ln().sqrt(),
-        max_relative = 1e-3
+        max_relative = 1e-12
     );
-    assert_relative_eq!(s.max, offset + amplitude, max_relative = 1e-6);
-    assert_relative_eq!(s.min, offset - amplitude, max_relative = 1e-6);
+    assert_relative_eq!(s.max, offset + amplitude, max_relative = 1e-12);
+    assert_relative_eq!(s.min, offset - amplitude, max_relative = 1e-12);
 }
 
 #[test]
