@@ -318,7 +318,7 @@ class _MooringLine:
                     involves=[anchor],
                 )
             if anchor is not None:
-                return anchor, table[anchor[-1]]
+                return anchor, table[str(anchor[-1])]
             if paper is not None:
                 for key, partner in (
                     ("initial_horizontal_force", "fairlead_angle"),
