@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -268,10 +268,17 @@ class ReduceSpec:
         )
         return reduced
 
-    def check(self, sizes: Mapping[str, int], source: str) -> None:
+    def check(self, sizes: Mapping[str, int], source: str, names: Collection[str] | None = None) -> None:
         """Before a sweep runs: ``over`` must be one of its dimensions (``sizes``: each
-        dimension's length) with at least :data:`MINIMUM_SEEDS` entries; a :class:`CaseError`
-        naming ``source`` and ``reduce.over``."""
+        dimension's length) with at least :data:`MINIMUM_SEEDS` entries, and each of the
+        ``variables`` a maximum or minimum among ``names`` (the sweep's numeric variables, when
+        given); a :class:`CaseError` naming ``source`` and ``reduce.over`` or
+        ``reduce.variables[k]``."""
+        for index, name in enumerate((self.variables or ()) if names is not None else ()):
+            if name not in (names or ()):
+                raise CaseError(source, f"reduce.variables[{index}]", f"no variable {name!r} in a sweep's dataset")
+            if _extreme_kind(name) is None:
+                raise CaseError(source, f"reduce.variables[{index}]", f"{name!r} is not a maximum or minimum")
         if self.over not in sizes:
             raise CaseError(
                 source,

@@ -33,6 +33,7 @@ A sweep spec is a TOML file (:func:`load_sweep_spec`)::
     base = "paper-A"            # a shipped case name, or a path relative to this file
 
     [grid]                      # or [random] / [[members]], exactly one of the three
+                            # (or a [fatigue] scatter diagram: docs/design.md)
     "waves.height" = [3.0, 5.0, 7.0]
     "waves.period" = [10.0, 12.5]
 

@@ -9,6 +9,7 @@ import json
 import shutil
 import sys
 from collections.abc import Callable, Iterator
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from spardyn._format import jsonable
@@ -17,7 +18,7 @@ from spardyn.errors import InputError
 from spardyn.outputs import check_file
 from spardyn.sweeps.journal import journal_path, kept_members
 from spardyn.sweeps.netcdf import write_netcdf
-from spardyn.sweeps.spec import load_sweep_spec
+from spardyn.sweeps.spec import SweepSpec, load_sweep_spec
 from spardyn.sweeps.table import _warned, sweep_summary, sweep_table
 
 if TYPE_CHECKING:
@@ -52,6 +53,24 @@ def _report_warnings(dataset: xr.Dataset) -> None:
         )
 
 
+def _fatigue(spec: SweepSpec, threads: int | None, out: Path | None, as_json: bool) -> int:
+    """A ``[fatigue]`` spec: each sea state run once, every line's damage and life; the table
+    (or ``--json``: ``spec``, ``out`` and ``fatigue``) on stdout, the dataset into ``out``."""
+    from spardyn.design.line_fatigue import fatigue_summary, fatigue_table
+
+    fatigue = spec.run(threads=threads)
+    if out is not None:
+        write_netcdf(fatigue, out)
+    if as_json:
+        summary = {"spec": str(spec.path), "out": out, "fatigue": fatigue_summary(fatigue)}
+        print(json.dumps(jsonable(summary), allow_nan=False))
+    else:
+        print(fatigue_table(fatigue))
+    if out is not None:
+        print(f"wrote {out}", file=sys.stderr)
+    return 0
+
+
 def main(args: argparse.Namespace) -> int:
     """``spardyn sweep SPEC.toml [--case NAME|PATH] [--set ...] [--threads N] [--dask ADDRESS]
     [--out FILE.nc [--resume]] [--json]``.
@@ -63,7 +82,8 @@ def main(args: argparse.Namespace) -> int:
     sweep goes (:mod:`spardyn.sweeps.journal`), removed once ``out`` is written; ``resume``
     takes what an interrupted run of the same sweep kept there and computes the rest. Returns
     the exit status: 0 when the sweep ran (failed members are reported, not fatal), 2 on a bad
-    spec, 130 when interrupted.
+    spec, 130 when interrupted. A ``[fatigue]`` spec runs its sea states on local threads and
+    prints each line's fatigue (:func:`_fatigue`); ``--dask`` and ``--resume`` do not apply.
     """
     out = getattr(args, "out", None)
     resume = bool(getattr(args, "resume", False))
@@ -77,11 +97,17 @@ def main(args: argparse.Namespace) -> int:
             spec = spec.with_base(load_case(case, overrides))
         elif overrides:
             spec = spec.with_base(spec.base.with_overrides(overrides))
+        if spec.fatigue is not None:
+            for flag, given in (("--dask", args.dask is not None), ("--resume", resume)):
+                if given:
+                    raise InputError(f"{flag}: does not apply to a [fatigue] spec (it runs on local threads)")
         if out is not None:  # before the run, not after it
             check_file(out, "--out")
     except InputError as error:
         print(f"spardyn: error: {error}", file=sys.stderr)
         return 2
+    if spec.fatigue is not None:
+        return _fatigue(spec, args.threads, out, args.json)
     journal = None if out is None else journal_path(out)
     if resume and journal is not None and journal.is_dir():
         print(f"spardyn: resuming from {journal}: {kept_members(journal)} members kept", file=sys.stderr)

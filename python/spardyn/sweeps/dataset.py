@@ -26,6 +26,17 @@ STATISTICS_TABLES = ("fairlead_tension_statistics", "anchor_tension_statistics",
 """The core's tables of the lines' (``{stat: (members, lines)}``) and the elevation's
 (``{stat: (members,)}``) window statistics."""
 
+NUMERIC_VARIABLES = (
+    *(f"{dof}_{stat}" for dof in DOFS for stat in STATS),
+    "tension_max",
+    "tension_min",
+    *(f"{end}_tension_{stat}" for end in ("fairlead", "anchor") for stat in WINDOW_STATS),
+    *(f"wave_elevation_{stat}" for stat in (*WINDOW_STATS, "hs", "tp")),
+    "mean_iterations",
+)
+"""The numbers of each member in every sweep's dataset: what a spec may name (``[reduce]``
+``variables``) before the sweep runs."""
+
 _STAT_NAMES = {
     "max": "maximum over the output window",
     "min": "minimum over the output window",

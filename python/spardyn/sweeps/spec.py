@@ -13,8 +13,9 @@ from typing import TYPE_CHECKING, Any
 from spardyn.cases import Case, load_case
 from spardyn.cases._fields import _kind
 from spardyn.cases._reading import _parse_toml, _read
-from spardyn.errors import CaseError
+from spardyn.errors import CaseError, InputError
 from spardyn.sweeps._values import _MAXIMA, _Cluster, _is_integer, _is_real, _positive, _quoted, _SpecError
+from spardyn.sweeps.dataset import NUMERIC_VARIABLES
 from spardyn.sweeps.plan import _KINDS, _plan
 from spardyn.sweeps.run import _execute
 
@@ -37,6 +38,8 @@ class SweepSpec:
         (``None``/``False`` when absent).
     text: the file's text.
     reduce: the ``[reduce]`` table (:class:`spardyn.design.ReduceSpec`), or ``None``.
+    fatigue: the ``[fatigue]`` table (:class:`spardyn.design.FatigueSpec`), or ``None``: its
+        scatter diagram's sea states are then the members, in place of grid, members or random.
     """
 
     path: Path
@@ -51,9 +54,12 @@ class SweepSpec:
     reduce: Any = None
     connect_timeout: float | None = None
     worker_timeout: float | None = None
+    fatigue: Any = None
 
     @property
     def kind(self) -> str:
+        if self.fatigue is not None:
+            return "fatigue"
         return "grid" if self.grid is not None else "members" if self.members is not None else "random"
 
     def with_base(self, base: Case) -> SweepSpec:
@@ -73,9 +79,16 @@ class SweepSpec:
         journal: str | os.PathLike[str] | None = None,
         resume: bool = False,
     ) -> xr.Dataset:
-        """:func:`sweep` of this spec; arguments given here win over the ``[options]``."""
+        """:func:`sweep` of this spec; arguments given here win over the ``[options]``.
+
+        A ``[fatigue]`` spec runs each sea state once on local threads and returns
+        :func:`spardyn.design.line_fatigue.scatter_fatigue`'s dataset (``sea_state``, ``line``);
+        ``dask``, ``histories``, ``journal`` and ``resume`` do not apply to it and are refused."""
         start = time.perf_counter()
         threads = _positive("threads", threads if threads is not None else self.threads)
+        if self.fatigue is not None:
+            refused = (("dask", dask is not None), ("histories", bool(histories)), ("journal", journal is not None))
+            return self._fatigue(threads, [name for name, given in (*refused, ("resume", resume)) if given], start)
         chunk_size = _positive("chunk_size", chunk_size if chunk_size is not None else self.chunk_size)
         cluster = _Cluster.of(
             dask,
@@ -89,6 +102,19 @@ class SweepSpec:
         keep = self.histories if histories is None else bool(histories)
         extra = {"spec": str(self.path), "spec_toml": self.text}
         return _execute(self.base, plan, threads, keep, cluster, chunk_size, progress, start, extra, journal, resume)
+
+    def _fatigue(self, threads: int | None, refused: list[str], start: float) -> xr.Dataset:
+        """The ``[fatigue]`` spec's run: :func:`~spardyn.design.line_fatigue.scatter_fatigue`."""
+        if refused:
+            raise InputError(
+                f"{refused[0]}: does not apply to a [fatigue] spec (its sea states run on local threads, "
+                "with the tension records in memory)"
+            )
+        from spardyn.design.line_fatigue import scatter_fatigue
+
+        fatigue = scatter_fatigue(self.base, self.fatigue, threads)
+        fatigue.attrs.update(spec=str(self.path), wall_seconds=time.perf_counter() - start)
+        return fatigue
 
 
 def _flatten(table: Mapping[str, Any], section: str, prefix: str = "", out: dict[str, Any] | None = None) -> dict[str, Any]:
@@ -108,7 +134,7 @@ def _flatten(table: Mapping[str, Any], section: str, prefix: str = "", out: dict
     return out
 
 
-_SPEC_KEYS = ("base", *_KINDS, "options", "reduce")
+_SPEC_KEYS = ("base", *_KINDS, "options", "reduce", "fatigue")
 _OPTIONS = {
     "threads": f"an integer in [1, {_MAXIMA['threads']}]",
     "histories": "true or false",
@@ -139,6 +165,41 @@ def _spec_options(raw: Any) -> dict[str, Any]:
     return options
 
 
+# The overrides of each row of a scatter diagram (spardyn.design.fatigue.scatter_members).
+_SEA_STATE_KEYS = ("waves.significant_height", "waves.peak_period")
+
+
+def _fatigue_spec(
+    path: Path, base: Case, table: Mapping[str, Any], options: Mapping[str, Any], text: str
+) -> SweepSpec:
+    """A spec whose ``[fatigue]`` scatter diagram gives the members, one run a sea state: no
+    other member description, no ``[reduce]``, and of the ``[options]`` only ``threads`` (the
+    sea states run on local threads with their tension records, not through the ensemble)."""
+    from spardyn.design.fatigue import fatigue_spec
+
+    source = str(path)
+    for key in (*_KINDS, "reduce"):
+        if key in table:
+            raise CaseError(source, key, "not with [fatigue]: its scatter diagram gives the members, one a sea state")
+    for key in options:
+        if key != "threads":
+            raise CaseError(
+                source, f"options.{key}", "does not apply to a [fatigue] spec (of [options], only threads does)"
+            )
+    fatigue = fatigue_spec(table["fatigue"], source)
+    for key in _SEA_STATE_KEYS:
+        try:
+            base.get(key)
+        except KeyError:
+            raise CaseError(
+                source,
+                "fatigue.scatter",
+                f"its sea states set {key}, which case {base.name} does not have "
+                '(an irregular sea: waves.kind = "jonswap" or "pierson_moskowitz")',
+            ) from None
+    return SweepSpec(path=path, base=base, threads=options.get("threads"), text=text, fatigue=fatigue)
+
+
 def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
     """Read and check a sweep spec (TOML; see the module documentation).
 
@@ -146,7 +207,8 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
     one of ``[grid]``, ``[random]`` or ``[[members]]``; parameter paths may be quoted
     (``"waves.height" = [...]``) or plain dotted keys. Each grid or random parameter must name a
     value of the base case, and the grid and random values are checked here; the members'
-    overrides are checked member by member when the sweep runs.
+    overrides are checked member by member when the sweep runs. A ``[fatigue]`` table
+    (docs/design.md) stands in their place: its scatter diagram's rows are the members.
 
     Raises :class:`~spardyn.errors.CaseError` naming the spec file and the key (or the base
     case file, when that is what does not validate).
@@ -186,6 +248,8 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
         if error.field:  # a value of the base case: its own file and field say it best
             raise
         raise CaseError(source, "base", f"{error.file}: {error.reason}") from None
+    if "fatigue" in table:
+        return _fatigue_spec(path, base, table, options, text)
     try:
         plan = _plan(base, grid, members, random)  # checks the description now, not at run time
     except _SpecError as error:
@@ -195,7 +259,7 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
         from spardyn.design.extremes import reduce_spec
 
         reduce = reduce_spec(table["reduce"], source)
-        reduce.check(dict(zip(plan.dims, plan.shape, strict=True)), source)
+        reduce.check(dict(zip(plan.dims, plan.shape, strict=True)), source, NUMERIC_VARIABLES)
     return SweepSpec(
         path=path,
         base=base,
