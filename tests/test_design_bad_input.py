@@ -79,7 +79,11 @@ def seed_spec(tmp_path: Path, seeds: list[int], reduce: str) -> Path:
 @pytest.mark.parametrize(
     ("seeds", "reduce", "expected"),
     [
-        ([1, 2], "", "seeds.toml: reduce.over: a Gumbel fit needs at least 3 seeds, the sweep has 2 along 'waves.seed'"),
+        (
+            [1, 2],
+            "",
+            "seeds.toml: reduce.over: a Gumbel fit needs at least 3 seeds, the sweep has 2 along 'waves.seed'",
+        ),
         ([1], "", "seeds.toml: reduce.over: a Gumbel fit needs at least 3 seeds, the sweep has 1"),
         (
             [1, 2, 3],
@@ -100,9 +104,8 @@ def test_a_bad_reduction_is_refused_before_the_sweep_runs(
     with pytest.raises(CaseError) as raised:
         spardyn.load_sweep_spec(spec)
     assert str(raised.value).startswith(f"{spec}: {expected.removeprefix('seeds.toml: ')}")
-    done = subprocess.run(
-        [sys.executable, "-m", "spardyn.cli", "sweep", str(spec)], check=False, capture_output=True, text=True, timeout=120
-    )
+    command = [sys.executable, "-m", "spardyn.cli", "sweep", str(spec)]
+    done = subprocess.run(command, check=False, capture_output=True, text=True, timeout=120)
     assert done.returncode == 2 and expected in done.stderr and "Traceback" not in done.stderr
 
 

@@ -515,12 +515,33 @@ def test_command_json(spec_with_a_failure, tmp_path, capsys):
     assert sweep_summary(sweep(load_case("paper-A", SHORT), grid={"waves.height": [3.0]}))["failed"] == 0
 
 
-def test_command_table_and_set(spec_with_a_failure, capsys):
-    status = main(arguments(spec_with_a_failure, set=["damping.ratio=0.04"]))
+def assert_ran_with(out: Path, case, overrides: dict) -> None:
+    """The sweep written to ``out`` ran its ``waves.height = 3`` member on ``case`` with the
+    ``overrides``: its statistics are those of that case simulated on its own (to round-off: the
+    same core, the ensemble or one run), and not those of the case without them."""
+    member = {"waves.height": 3.0}
+    given = simulate(case.with_overrides({**member, **overrides})).summary
+    without = simulate(case.with_overrides(member)).summary
+    with xr.open_dataset(out) as back:
+        swept = back.sel(member)
+        for dof in ("surge", "heave", "pitch"):
+            assert float(swept[f"{dof}_amplitude"]) == pytest.approx(given[dof]["amplitude"], rel=1e-12), dof
+        assert any(
+            float(swept[f"{dof}_amplitude"]) != pytest.approx(without[dof]["amplitude"], rel=1e-9)
+            for dof in ("surge", "heave", "pitch")
+        )
+
+
+def test_command_table_and_set(spec_with_a_failure, tmp_path, capsys):
+    out = tmp_path / "set.nc"
+    status = main(arguments(spec_with_a_failure, set=["damping.ratio=0.04"], out=out))
     assert status == 0
     printed = capsys.readouterr().out
     assert printed.startswith("sweep of paper-A-short (grid: waves.height x2): 2 members, 1 ok, 1 failed")
     assert "failed members:" in printed and "must be >= 0" in printed
+    # The --set reached the member (paper-A's own ratio is 0.05).
+    assert load_case("paper-A").get("damping.ratio") == 0.05
+    assert_ran_with(out, load_case(spec_with_a_failure.parent / "short.toml"), {"damping.ratio": 0.04})
 
 
 def test_command_bad_spec_exits_2(tmp_path, capsys):
@@ -533,10 +554,12 @@ def test_command_bad_spec_exits_2(tmp_path, capsys):
 def test_case_replaces_the_specs_base(spec_with_a_failure, tmp_path, capsys):
     # --case was ignored (exit 0, the spec's base run all the same).
     other = write(tmp_path / "other.toml", SHORT_TOML.replace('name = "paper-A-short"', 'name = "other"'))
-    status = main(arguments(spec_with_a_failure, json=True, case=str(other), set=["damping.ratio=0.04"]))
+    out = tmp_path / "other.nc"
+    status = main(arguments(spec_with_a_failure, json=True, case=str(other), set=["damping.ratio=0.04"], out=out))
     assert status == 0
     facts = json.loads(capsys.readouterr().out)
     assert facts["base"] == "other" and facts["members"] == 2
+    assert_ran_with(out, load_case(other), {"damping.ratio": 0.04})  # --set applies to --case's base
     from spardyn.cli import parse_args
 
     assert parse_args(["sweep", "s.toml"]).case is None  # no --case: the spec's base
