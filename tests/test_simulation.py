@@ -17,13 +17,16 @@ from typing import Any
 import numpy as np
 import pytest
 import spardyn
-from closed_forms import steady_amplitudes
+from closed_forms import steady_amplitudes, steady_pitch_amplitude
 from spardyn import _native
 from spardyn.errors import CaseError, ConvergenceError, InputError
 from spardyn.spectra import target_spectrum, wave_components
 
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
-STATISTICS = {"max", "min", "mean", "amplitude", "record_max", "record_min", "record_peak"}
+STATISTICS = {
+    *("max", "min", "mean", "std", "significant", "tz", "upcrossings", "mpm"),  # over the window
+    *("amplitude", "record_max", "record_min", "record_peak"),
+}
 
 # 60 s at dt = 0.1 s with a 20 s ramp: 601 instants, the statistics over the last 30 s.
 SHORT = {
@@ -183,14 +186,27 @@ def test_summary_matches_the_time_histories(short: spardyn.Result) -> None:
         assert stats["amplitude"] == pytest.approx((window.max() - window.min()) / 2, rel=1e-12, abs=1e-18), dof
         assert stats["record_max"] == x.max() and stats["record_min"] == x.min(), dof
         assert stats["record_peak"] == x[np.argmax(np.abs(x))], dof
+        # docs/model.md 10.5: the population std, 4 std, the up-crossings of the mean, T / N and
+        # the Rayleigh MPM mean + std sqrt(2 ln N).
+        std = window.std()
+        assert stats["std"] == pytest.approx(std, rel=1e-9, abs=1e-15), dof
+        assert stats["significant"] == pytest.approx(4.0 * std, rel=1e-9, abs=1e-15), dof
+        crossings = int(np.count_nonzero((window[:-1] < window.mean()) & (window[1:] >= window.mean())))
+        if dof in ("surge", "heave", "pitch"):  # the others rest at round-off: their counts are noise
+            assert stats["upcrossings"] == crossings, dof
+            assert stats["tz"] == pytest.approx(30.0 / crossings, rel=1e-9), dof
+            expected_mpm = window.mean() + std * math.sqrt(2.0 * math.log(crossings))
+            assert stats["mpm"] == pytest.approx(expected_mpm, rel=1e-9), dof
     # A head sea moves surge, heave and pitch only. Surge against the rigid cylinder's closed form
     # (tests/closed_forms.py, 0.68 m): measured 2 % above it over this short window, 25 % bounds
     # it. Heave: the closed form's forced 4.8e-3 m is a floor (the start's free heave, a 28 s
-    # mode, adds to it in a 60 s record: measured 0.030 m). Pitch: the wave's centiradians.
+    # mode, adds to it in a 60 s record: measured 0.030 m). Pitch against the surge-pitch closed
+    # form (0.01215 rad): measured 10 % above it here (the free pitch mode, excited by the start,
+    # adds), 3.5 % in the steady state of a 1200 s run; 25 % bounds it.
     closed = steady_amplitudes(short.case)
     assert abs(short.summary["surge"]["amplitude"] / closed["surge"] - 1.0) < 0.25
     assert short.summary["heave"]["amplitude"] > closed["heave"]
-    assert short.summary["pitch"]["amplitude"] > 1e-3
+    assert abs(short.summary["pitch"]["amplitude"] / steady_pitch_amplitude(short.case) - 1.0) < 0.25
     for dof in ("sway", "roll", "yaw"):
         assert abs(short.summary[dof]["record_peak"]) < 1e-9, dof
 
@@ -215,6 +231,7 @@ def test_native_simulate_returns_what_the_dataset_holds(short: spardyn.Result) -
         "iterations",
         "equilibrium",
         "summary",
+        "statistics",
         "tension_max",
         "tension_min",
         "mean_iterations",
@@ -227,6 +244,14 @@ def test_native_simulate_returns_what_the_dataset_holds(short: spardyn.Result) -
     np.testing.assert_array_equal(raw["tension_max"], raw["fairlead_tension"].max(axis=0))
     np.testing.assert_array_equal(raw["tension_min"], raw["fairlead_tension"].min(axis=0))
     assert raw["mean_iterations"] == pytest.approx(raw["iterations"][1:].mean(), rel=1e-12)
+    # The window statistics of each line's fairlead tension (the record's window, 30 to 60 s).
+    fairlead = raw["statistics"]["fairlead"]
+    inside = (raw["time"] >= 30.0 - 1e-9) & (raw["time"] <= 60.0 + 1e-9)
+    assert len(fairlead) == 4 and set(raw["statistics"]) == {"fairlead", "anchor", "wave_elevation"}
+    for line, stats in enumerate(fairlead):
+        record = raw["fairlead_tension"][inside, line]
+        assert stats["max"] == record.max() and stats["min"] == record.min(), line
+        assert stats["std"] == pytest.approx(record.std(), rel=1e-9), line
 
 
 @pytest.mark.parametrize(
@@ -559,7 +584,8 @@ def test_record_interval_keeps_every_kth_step_and_says_so(tmp_path) -> None:
     assert sparse.dataset.sizes["time"] == 2400 // 7 + 1
     for name in ("displacement", "velocity", "wave_elevation", "fairlead_tension", "iterations", "time"):
         np.testing.assert_array_equal(sparse.dataset[name].values, full.dataset[name].values[::7], err_msg=name)
-    assert sparse.summary == full.summary
+    # (as text: a DOF at rest has no up-crossing, and its NaN tz is unequal to itself)
+    assert json.dumps(sparse.summary, sort_keys=True) == json.dumps(full.summary, sort_keys=True)
     assert sparse.dataset.attrs["record_interval"] == 7 and full.dataset.attrs["record_interval"] == 1
     assert sparse.dataset.attrs["recorded_time_step"] == pytest.approx(0.35, rel=1e-15)
     path = tmp_path / "sparse.nc"
