@@ -15,7 +15,7 @@ import pytest
 
 import spardyn
 from spardyn.cases import Case, load_case
-from spardyn.errors import CaseError, InputError
+from spardyn.errors import CaseError, CatenaryError, InputError
 
 DEEP = "[" * 3000 + "]" * 3000
 
@@ -93,6 +93,8 @@ def test_a_file_larger_than_a_case_is_refused(tmp_path: Path) -> None:
         (lambda: load_case("paper-A", 5), "got 5 (int)"),  # type: ignore[arg-type]
         (lambda: Case(5), "got 5 (int)"),  # type: ignore[arg-type]
         (lambda: spardyn.simulate(None), "got nothing"),  # type: ignore[arg-type]
+        (lambda: spardyn.rao("paper-A", "x"), "frequencies: must be numbers (Hz), got 'x'"),  # type: ignore[arg-type]
+        (lambda: spardyn.rao("paper-A", [0.1, 10**400]), "frequencies: must be numbers (Hz)"),
     ],
 )
 def test_python_api_misuse_raises_spardyns_errors(call, words: str) -> None:
@@ -132,3 +134,27 @@ def test_paper_a_keeps_its_window_and_ramp() -> None:
     case = load_case("paper-A")
     assert case.get("simulation.output_window") == [2400.0, 3600.0]
     assert case.get("simulation.ramp_duration") == 400.0
+
+
+@pytest.mark.xfail(
+    strict=True,
+    raises=CatenaryError,
+    reason="the core's catenary errors of a line's initial configuration carry no case key yet "
+    "(spardyn-sim mooring.rs line_error: Overstretched and NoInitialConfiguration as input errors "
+    "naming the segment's axial_stiffness and the line's initial_horizontal_force)",
+)
+@pytest.mark.parametrize(
+    ("override", "field"),
+    [
+        ("mooring.segments[0].axial_stiffness=1e7", "mooring.segments[0].axial_stiffness"),
+        (f"mooring.initial_horizontal_force={2**64}", "mooring.initial_horizontal_force"),
+    ],
+)
+def test_a_line_without_an_initial_configuration_names_the_key(override: str, field: str) -> None:
+    # EA = 1e7 N stretches paper-A's wire past its strain limit under H0 (2.9 MN > 0.02 EA); an
+    # H0 of 2**64 N asks a vertical force of 1e19 N the line's weight cannot give.
+    case = load_case("paper-A", [override])
+    with pytest.raises(CaseError) as info:
+        spardyn.simulate(case)
+    assert (info.value.file, info.value.field) == ("shipped:paper-A", field)
+    assert "set by an override" in info.value.reason

@@ -57,7 +57,10 @@ def _frequencies(frequencies: Sequence[float] | np.ndarray | float, *, positive:
     """``frequencies`` (Hz) as the core takes them: a contiguous 1-D array of finite floats (a
     scalar is one), each above zero if ``positive``; else an InputError naming the first bad one
     in Hz (the core, given angular frequencies, would name it in rad/s)."""
-    values = np.ascontiguousarray(np.atleast_1d(np.asarray(frequencies, dtype=float)))
+    try:
+        values = np.ascontiguousarray(np.atleast_1d(np.asarray(frequencies, dtype=float)))
+    except (TypeError, ValueError, OverflowError):  # "x", None, 10**400: not frequencies
+        raise InputError(f"frequencies: must be numbers (Hz), got {frequencies!r:.60}") from None
     if values.ndim != 1:
         raise InputError(f"frequencies: must be a 1-D array, got shape {values.shape}")
     bad = ~np.isfinite(values) | ((values <= 0.0) if positive else False)
