@@ -15,7 +15,7 @@ import pytest
 
 import spardyn
 from spardyn.cases import Case, load_case
-from spardyn.errors import CaseError, CatenaryError, InputError
+from spardyn.errors import CaseError, InputError
 
 DEEP = "[" * 3000 + "]" * 3000
 
@@ -136,13 +136,6 @@ def test_paper_a_keeps_its_window_and_ramp() -> None:
     assert case.get("simulation.ramp_duration") == 400.0
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=CatenaryError,
-    reason="the core's catenary errors of a line's initial configuration carry no case key yet "
-    "(spardyn-sim mooring.rs line_error: Overstretched and NoInitialConfiguration as input errors "
-    "naming the segment's axial_stiffness and the line's initial_horizontal_force)",
-)
 @pytest.mark.parametrize(
     ("override", "field"),
     [

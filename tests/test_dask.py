@@ -82,7 +82,7 @@ def test_members_with_histories_on_dask_by_address(client, base):
         {"waves.height": 4.0},
         {"waves.period": "long"},
         {"mooring.headings": [0.0, 120.0, 240.0]},
-        {"mooring.initial_horizontal_force": 1.0},
+        {"waves.height": 200.0},  # the core fails mid-run (a line overstretched)
         {},
     ]
     local = sweep(base, members=members, histories=True)

@@ -138,22 +138,24 @@ def test_a_member_the_core_refuses_over_a_key_is_blamed_like_a_single_run(base):
     assert message.startswith("shipped:paper-A: spar.weight: ") and "set by an override" in message
 
 
-# A member the core cannot run: no initial mooring configuration with a 1 N pretension.
+# A member the core refuses to build: no initial mooring configuration with a 1 N pretension,
+# an input error the core names by its key (a CaseError blaming the override).
 NO_MOORING = {"mooring.initial_horizontal_force": 1.0}
 
 
 def test_failed_members_fail_alone(base):
     members = [
         {"waves.height": 4.0},
-        NO_MOORING,  # fails in the core
+        NO_MOORING,  # fails in the core, at its input
         {"waves.height": -1.0},  # fails validation: never reaches the core
         {"waves.hieght": 5.0},
         {"damping.ratio": 0.02},
     ]
     ds = sweep(base, members=members)
     assert ds["status"].values.tolist() == ["ok", "failed", "failed", "failed", "ok"]
-    assert ds["error_kind"].values.tolist() == ["", "CatenaryError", "CaseError", "CaseError", ""]
-    assert "no initial configuration" in ds["message"].values[1]
+    assert ds["error_kind"].values.tolist() == ["", "CaseError", "CaseError", "CaseError", ""]
+    message = ds["message"].values[1]
+    assert message.startswith("shipped:paper-A: mooring.initial_horizontal_force: ") and "no initial configuration" in message
     assert "waves.height" in ds["message"].values[2] and "must be >= 0" in ds["message"].values[2]
     assert "waves.hieght" in ds["message"].values[3] and "unknown key" in ds["message"].values[3]
     for name in [*SUMMARY_VARIABLES, "mean_iterations", "tension_max", "tension_min"]:

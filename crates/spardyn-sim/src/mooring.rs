@@ -644,7 +644,10 @@ impl LineKeys<'_> {
                 stretch,
             )
             .map_err(|e| self.line_error(e, &segments_key))?;
-            initial.line = initial.line.with_strain_limit(m.maximum_strain)?;
+            initial.line = initial
+                .line
+                .with_strain_limit(m.maximum_strain)
+                .map_err(|e| self.line_error(e, &segments_key))?;
             let span = initial.span;
             let anchor = match &fairlead.radius {
                 // As the paper's cases were built (their bits).
@@ -761,6 +764,41 @@ impl LineKeys<'_> {
                     })
                     .unwrap_or_else(|| "mooring.points".to_owned());
                 SimError::invalid_input(key, "see below", error.to_string(), &[])
+            }
+            // A segment that the paper's H0 (or the anchor's distance) stretches past the strain
+            // limit: its axial stiffness is too low for the line's tension.
+            MooringError::Overstretched { ref segment, .. } => {
+                let found = self
+                    .pick("segments", |l| &l.segments, &self.m().segments)
+                    .and_then(|k| {
+                        let index = k.value.iter().position(|s| &s.name == segment)?;
+                        Some((index, k.value[index].axial_stiffness))
+                    });
+                match found {
+                    Some((index, stiffness)) => SimError::invalid_input(
+                        format!("{segments_key}[{index}].axial_stiffness"),
+                        stiffness,
+                        error.to_string(),
+                        &["mooring.maximum_strain"],
+                    ),
+                    None => SimError::from(error),
+                }
+            }
+            // H0 and the fairlead angle that no line of these segments reaches the fairlead with.
+            MooringError::NoInitialConfiguration { .. } => {
+                match self.pick(
+                    "initial_horizontal_force",
+                    |l| &l.initial_horizontal_force,
+                    &self.m().initial_horizontal_force,
+                ) {
+                    Some(force) => SimError::invalid_input(
+                        force.key,
+                        force.value,
+                        error.to_string(),
+                        &["mooring.fairlead_angle", "mooring.fairlead_angle_from"],
+                    ),
+                    None => SimError::from(error),
+                }
             }
             // Identical lines (`headings`) fail together; a line of its own is named.
             other if self.own.is_none() => SimError::from(other),
