@@ -87,6 +87,12 @@ class FakeResult:
             dof: {"max": -1.0, "min": -2.0, "mean": -1.5, "amplitude": 0.5, "record_max": 0.0, "record_min": -2.5}
             for dof in DOFS
         }
+        # Shaped like ``Result.statistics`` (made-up numbers): the commands print and write them.
+        tension = {"mean": 2.9e6, "std": 1.0e4, "max": 2.95e6, "min": 2.85e6, "mpm": 2.96e6, "tz": 12.5, "upcrossings": 96}
+        self.statistics = {
+            "tensions": {str(line): {**tension, "anchor": dict(tension)} for line in range(4)},
+            "wave_elevation": {"hs": 4.0, "tp": 12.5, "tz": 12.5, "max": 3.5},
+        }
 
 
 @pytest.fixture

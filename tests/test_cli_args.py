@@ -253,22 +253,22 @@ def test_run_prints_the_summary(fake_core: Any, capsys: pytest.CaptureFixture[st
     out = capsys.readouterr().out.splitlines()
     assert out[0] == "case paper-B (shipped:paper-B): response over t = 2400 to 3600 s"
     assert out[1].split()[:4] == ["dof", "unit", "max", "min"]
-    assert [line.split()[0] for line in out[2:]] == list(DOFS)
+    assert [line.split()[0] for line in out[2:8]] == list(DOFS) and out[8] == ""
 
 
 def test_run_json_and_outputs(fake_core: Any, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "run"
     assert cli.main(["run", "--json", "--out", str(out)]) == 0
     summary = json.loads(capsys.readouterr().out)
-    assert set(summary) == set(DOFS) and summary["surge"]["amplitude"] == 0.5
+    assert set(summary) == {*DOFS, "tensions", "wave_elevation"} and summary["surge"]["amplitude"] == 0.5
     assert json.loads((out / "summary.json").read_text()) == summary
-    with xr.open_dataset(out / "timeseries.nc", engine="scipy") as dataset:
+    with xr.open_dataset(out / "timeseries.nc", engine="h5netcdf") as dataset:  # netCDF4 by default
         assert list(dataset["dof"].values) == list(DOFS)
         assert dataset["displacement"].dims == ("time", "dof")
         assert dataset.attrs["case"] == "paper-A"
         assert dataset["time"].attrs["units"] == "s"
     assert load_case(out / "case.toml") == load_case("paper-A")
-    for name in ("time_histories.png", "time_histories_window.png"):
+    for name in ("time_histories.png", "time_histories_window.png", "tension_histories.png"):
         assert (out / name).read_bytes()[:4] == b"\x89PNG"
 
 

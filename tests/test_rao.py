@@ -155,15 +155,17 @@ def test_run_writes_the_sea_state_figures_of_an_irregular_case(tmp_path) -> None
     ]
     argv = ["run", "--case", "paper-jonswap", "--out", str(out), "--json"]
     assert cli.main([*argv, *(item for o in overrides for item in ("--set", o))]) == 0
-    # Pixel sizes from plots.py: every figure 8 in wide, saved at 150 dpi (1200 px); heights
-    # 2.2 n + 0.8 in for the n = 3 response DOFs (time histories, RAO: 7.4 in, 1110 px),
-    # 2.0 n + 2.8 in with the elevation's panel (response spectra: 8.8 in, 1320 px), 3 in for the
-    # elevation alone (450 px). Measured equal.
+    # Pixel sizes from plots.py, saved at 150 dpi: 8 in wide (1200 px) but the steady-state
+    # figure's two columns, 11 in (1650 px); heights 2.2 n + 0.8 in for the n = 3 response DOFs
+    # (time histories, steady state, RAO: 7.4 in, 1110 px), 2.0 n + 3.2 in with the elevation's
+    # panel and the period axis (response spectra: 9.2 in, 1380 px), 3 in for the elevation
+    # alone (450 px), 3.5 in for the tensions (525 px). Measured equal.
     expected = {
         "time_histories": (1110, 1200),
-        "time_histories_window": (1110, 1200),
+        "time_histories_window": (1110, 1650),
+        "tension_histories": (525, 1200),
         "wave_elevation": (450, 1200),
-        "response_spectra": (1320, 1200),
+        "response_spectra": (1380, 1200),
         "rao": (1110, 1200),
     }
     for name, size in expected.items():

@@ -38,13 +38,13 @@ chunk_size = 1
 
 def assert_identical(first: xr.Dataset, second: xr.Dataset) -> None:
     """Every variable, coordinate and attribute equal, bit for bit (NaN equal to NaN), but the
-    run's own ``wall_seconds``."""
+    run's own ``wall_seconds`` and ``history``."""
     assert set(first.variables) == set(second.variables)
     for name in first.variables:
         a, b = first[name], second[name]
         assert a.dims == b.dims and a.attrs == b.attrs, name
         assert np.array_equal(a.values, b.values, equal_nan=a.dtype.kind == "f"), name
-    skip = {"wall_seconds"}
+    skip = {"wall_seconds", "history"}  # history: the command that wrote the file, stamped
     assert {k: v for k, v in first.attrs.items() if k not in skip} == {
         k: v for k, v in second.attrs.items() if k not in skip
     }

@@ -1,7 +1,10 @@
 """Figures of the paper, drawn from results (never from solver objects).
 
 Every function builds a matplotlib ``Figure`` on the Agg canvas (no pyplot, so importing this
-module changes no global backend), saves it when given a path, and returns it.
+module changes no global backend), saves it when given a path, and returns it. The figures
+share one look for a report: titles ``"CASE: what"``, axes labelled with their unit (SI, rad,
+tensions in kN), and each series of a comparison in its own colour and line style, so one
+hidden under another still shows.
 """
 
 from __future__ import annotations
@@ -19,9 +22,12 @@ from spardyn.dofs import UNITS as _UNITS
 from spardyn.errors import InputError
 
 __all__ = [
+    "LINE_STYLES",
     "check_image_path",
     "force_excursion",
     "response_spectra",
+    "steady_state",
+    "tension_histories",
     "time_histories",
     "transfer_functions",
     "wave_elevation",
@@ -29,12 +35,20 @@ __all__ = [
 
 _RESPONSE_DOFS = ("surge", "heave", "pitch")
 
+LINE_STYLES = ("-", "--", "-.", ":", (0, (5, 1, 1, 1, 1, 1)), (0, (1, 3)))
+"""The line style of each series of a comparison, in order (with colours C0, C1, ...)."""
 
-def _figure(rows: int = 1, *, height: float = 4.0) -> tuple[Figure, list[Any]]:
-    figure = Figure(figsize=(8.0, height), layout="constrained")
+
+def _style(index: int) -> dict[str, Any]:
+    """The colour and line style of the ``index``-th series."""
+    return {"color": f"C{index % 10}", "linestyle": LINE_STYLES[index % len(LINE_STYLES)]}
+
+
+def _figure(rows: int = 1, *, height: float = 4.0, columns: int = 1, width: float = 8.0) -> tuple[Figure, list[Any]]:
+    figure = Figure(figsize=(width, height), layout="constrained")
     FigureCanvasAgg(figure)
-    axes = figure.subplots(rows, 1, sharex=True, squeeze=False)[:, 0]
-    return figure, list(axes)
+    axes = figure.subplots(rows, columns, sharex="col", squeeze=False)
+    return figure, list(axes[:, 0]) if columns == 1 else [list(row) for row in axes]
 
 
 def _joined(prefix: str, text: str, separator: str = ": ") -> str:
@@ -129,27 +143,79 @@ def time_histories(
 
     ``dataset``: as made by :func:`spardyn.results.dataset_from_arrays`. ``window``: ``(t0, t1)``
     in s to show only that part. ``compare``: variants to overlay, as ``(dataset, label)`` pairs
-    (one pair, a list of them, or a ``{label: dataset}`` mapping). ``label`` names ``dataset`` in
-    the legend (default: its ``case`` attribute).
+    (one pair, a list of them, or a ``{label: dataset}`` mapping), each in its own colour and
+    line style (:data:`LINE_STYLES`). ``label`` names ``dataset`` in the legend (default: its
+    ``case`` attribute).
     """
     _check_dofs("time_histories", dataset, dofs)
     series = [(dataset, label or str(dataset.attrs.get("case", "response"))), *_comparisons(compare)]
     figure, axes = _figure(len(dofs), height=2.2 * len(dofs) + 0.8)
     for panel, dof in zip(axes, dofs, strict=True):
-        for data, name in series:
+        for index, (data, name) in enumerate(series):
             response = data["displacement"].sel(dof=dof)
             if window is not None:
                 response = response.sel(time=slice(float(window[0]), float(window[1])))
-            panel.plot(response["time"].values, response.values, label=name, linewidth=1.0)
+            panel.plot(response["time"].values, response.values, label=name, linewidth=1.0, **_style(index))
         panel.set_ylabel(f"{dof} ({_UNITS.get(dof, '')})")
         panel.grid(True, alpha=0.3)
     axes[-1].set_xlabel("time (s)")
     if len(series) > 1:
         axes[0].legend(fontsize="small")
-    title = str(dataset.attrs.get("case", ""))
+    what = "displacement" if window is None else f"displacement, t = {float(window[0]):g} to {float(window[1]):g} s"
+    axes[0].set_title(_joined(str(dataset.attrs.get("case", "")), what))
+    _save(figure, path)
+    return figure
+
+
+def steady_state(
+    dataset: xr.Dataset,
+    window: Sequence[float],
+    period: float,
+    path: str | Path | None = None,
+    dofs: Sequence[str] = _RESPONSE_DOFS,
+    periods: float = 4.0,
+) -> Figure:
+    """Each DOF over the output ``window = (t0, t1)`` s (left) beside its last ``periods`` wave
+    periods of ``period`` s (right, the steady state cycle by cycle), one row a DOF."""
+    _check_dofs("steady_state", dataset, dofs)
+    start, end = float(window[0]), float(window[1])
+    zoom = (max(start, end - periods * float(period)), end)
+    figure, rows = _figure(len(dofs), height=2.2 * len(dofs) + 0.8, columns=2, width=11.0)
+    for row, dof in zip(rows, dofs, strict=True):
+        response = dataset["displacement"].sel(dof=dof)
+        for panel, (t0, t1) in zip(row, ((start, end), zoom), strict=True):
+            part = response.sel(time=slice(t0, t1))
+            panel.plot(part["time"].values, part.values, linewidth=0.8 if panel is row[0] else 1.2, **_style(0))
+            panel.grid(True, alpha=0.3)
+        row[0].set_ylabel(f"{dof} ({_UNITS.get(dof, '')})")
+        row[0].axvspan(*zoom, color="0.85", zorder=0)
+    for panel in rows[-1]:
+        panel.set_xlabel("time (s)")
+    case = str(dataset.attrs.get("case", ""))
+    rows[0][0].set_title(_joined(case, f"output window, t = {start:g} to {end:g} s"))
+    rows[0][1].set_title(f"last {periods:g} periods of {float(period):g} s (shaded left)")
+    _save(figure, path)
+    return figure
+
+
+def tension_histories(
+    dataset: xr.Dataset, path: str | Path | None = None, window: Sequence[float] | None = None
+) -> Figure:
+    """Each line's fairlead tension (kN) against time (s), one colour and line style a line,
+    over ``window = (t0, t1)`` s when given."""
+    tension = dataset["fairlead_tension"]
     if window is not None:
-        title = _joined(title, f"t = {float(window[0]):g} to {float(window[1]):g} s", ", ")
-    axes[0].set_title(title)
+        tension = tension.sel(time=slice(float(window[0]), float(window[1])))
+    figure, (axes,) = _figure(height=3.5)
+    for index, line in enumerate(tension["line"].values):
+        series = tension.sel(line=line)
+        axes.plot(series["time"].values, series.values / 1e3, label=f"line {int(line)}", linewidth=1.0, **_style(index))
+    axes.set_xlabel("time (s)")
+    axes.set_ylabel("fairlead tension (kN)")
+    axes.grid(True, alpha=0.3)
+    axes.legend(fontsize="small", ncol=min(4, max(1, tension.sizes["line"])))
+    what = "fairlead tensions" if window is None else f"fairlead tensions, t = {float(window[0]):g} to {float(window[1]):g} s"
+    axes.set_title(_joined(str(dataset.attrs.get("case", "")), what))
     _save(figure, path)
     return figure
 
@@ -161,13 +227,32 @@ def wave_elevation(dataset: xr.Dataset, path: str | Path | None = None, window: 
     if window is not None:
         elevation = elevation.sel(time=slice(float(window[0]), float(window[1])))
     figure, (axes,) = _figure(height=3.0)
-    axes.plot(elevation["time"].values, elevation.values, linewidth=0.8)
+    axes.plot(elevation["time"].values, elevation.values, linewidth=0.8, **_style(0))
     axes.set_xlabel("time (s)")
     axes.set_ylabel("wave elevation (m)")
     axes.set_title(_joined(str(dataset.attrs.get("case", "")), "wave elevation at the spar"))
     axes.grid(True, alpha=0.3)
     _save(figure, path)
     return figure
+
+
+def _period_axis(axes: Any) -> None:
+    """A secondary x axis on top of a frequency axis (Hz): the period 1/f in s."""
+
+    def flip(values: Any) -> Any:
+        values = np.asarray(values, dtype=float)
+        with np.errstate(divide="ignore"):
+            return np.where(values > 0.0, 1.0 / np.where(values > 0.0, values, 1.0), np.inf)
+
+    top = axes.secondary_xaxis("top", functions=(flip, flip))
+    top.set_xlabel("period (s)")
+
+
+def _positive(data: xr.DataArray, band: slice) -> xr.DataArray:
+    """``data`` over ``band`` of frequency, without f = 0 and without values <= 0 (log axes)."""
+    part = data.sel(frequency=band)
+    part = part.where(part["frequency"] > 0.0, drop=True)
+    return part.where(part > 0.0)
 
 
 def response_spectra(
@@ -178,35 +263,40 @@ def response_spectra(
     dofs: Sequence[str] = _RESPONSE_DOFS,
     title: str = "",
 ) -> Figure:
-    """Spectral densities against frequency (Hz): the simulated elevation's against the target
-    wave spectrum (m2/Hz) in the first panel, then one panel per DOF (m2/Hz or rad2/Hz).
+    """Spectral densities against frequency (Hz, log; the period in s on top), log scale: the
+    simulated elevation's against the target wave spectrum (m^2/Hz) in the first panel, then one
+    panel per DOF (m^2/Hz or rad^2/Hz), so the wave band and a slow surge peak show side by side.
 
     ``spectra``: as made by :func:`spardyn.spectra.response_spectra`. ``target``: S(f) over a
-    ``frequency`` coordinate, which also sets the frequency axis. ``predicted``: optionally the
-    frequency-domain response spectra ``|RAO|^2 S`` (frequency, dof) to overlay.
+    ``frequency`` coordinate, which also sets the upper frequency (1.2 times its last).
+    ``predicted``: optionally the frequency-domain response spectra ``|RAO|^2 S`` (frequency,
+    dof) to overlay.
     """
     _check_dofs("response_spectra", spectra, dofs)
     band = slice(0.0, 1.2 * float(target["frequency"].max()))
-    figure, axes = _figure(len(dofs) + 1, height=2.0 * len(dofs) + 2.8)
-    elevation = spectra["wave_elevation"].sel(frequency=band)
-    axes[0].plot(elevation["frequency"].values, elevation.values, label="simulated (Welch)", linewidth=1.0)
-    axes[0].plot(target["frequency"].values, target.values, label="target", linestyle="--", linewidth=1.0)
-    axes[0].set_ylabel("wave (m2/Hz)")
+    figure, axes = _figure(len(dofs) + 1, height=2.0 * len(dofs) + 3.2)
+    elevation = _positive(spectra["wave_elevation"], band)
+    axes[0].plot(elevation["frequency"].values, elevation.values, label="simulated (Welch)", linewidth=1.0, **_style(0))
+    wave = _positive(target, band)
+    axes[0].plot(wave["frequency"].values, wave.values, label="target", linewidth=1.0, **_style(1))
+    axes[0].set_ylabel("wave (m^2/Hz)")
     axes[0].legend(fontsize="small")
     for panel, dof in zip(axes[1:], dofs, strict=True):
-        response = spectra["displacement"].sel(dof=dof, frequency=band)
-        panel.plot(response["frequency"].values, response.values, label="simulated (Welch)", linewidth=1.0)
+        response = _positive(spectra["displacement"].sel(dof=dof), band)
+        panel.plot(response["frequency"].values, response.values, label="simulated (Welch)", linewidth=1.0, **_style(0))
         if predicted is not None:
-            line = predicted.sel(dof=dof)
-            panel.plot(line["frequency"].values, line.values, label="|RAO|^2 S", linestyle="--", linewidth=1.0)
-        unit = _UNITS.get(dof, "")
-        panel.set_ylabel(f"{dof} ({unit}2/Hz)")
+            line = _positive(predicted.sel(dof=dof), band)
+            panel.plot(line["frequency"].values, line.values, label="|RAO|^2 S", linewidth=1.0, **_style(1))
+        panel.set_ylabel(f"{dof} ({_UNITS.get(dof, '')}^2/Hz)")
     for panel in axes:
-        panel.grid(True, alpha=0.3)
+        panel.set_xscale("log")
+        panel.set_yscale("log")
+        panel.grid(True, which="both", alpha=0.3)
     if predicted is not None:
         axes[1].legend(fontsize="small")
     axes[-1].set_xlabel("frequency (Hz)")
-    axes[0].set_title(_joined(title, "spectra"))
+    _period_axis(axes[0])
+    axes[0].set_title(_joined(title, "spectral densities"))
     _save(figure, path)
     return figure
 
@@ -228,13 +318,16 @@ def transfer_functions(
     drag = rao.attrs.get("drag")
     for panel, dof in zip(axes, dofs, strict=True):
         simulated = measured.sel(dof=dof, frequency=band)
-        panel.plot(simulated["frequency"].values, np.abs(simulated.values), ".", markersize=3, label="time domain (H1)")
+        panel.plot(
+            simulated["frequency"].values, np.abs(simulated.values), ".", markersize=3, label="time domain (H1)", color="C0"
+        )
         label = "frequency domain" + (f" (drag: {drag})" if drag else "")
-        panel.plot(frequency, np.abs(rao.sel(dof=dof).values), label=label, linewidth=1.0)
+        panel.plot(frequency, np.abs(rao.sel(dof=dof).values), label=label, linewidth=1.0, **_style(1))
         panel.set_ylabel(f"|{dof}| ({_UNITS.get(dof, '')}/m)")
         panel.grid(True, alpha=0.3)
     axes[0].legend(fontsize="small")
     axes[-1].set_xlabel("frequency (Hz)")
-    axes[0].set_title(_joined(title, "RAO"))
+    _period_axis(axes[0])
+    axes[0].set_title(_joined(title, "RAO per metre of wave amplitude"))
     _save(figure, path)
     return figure

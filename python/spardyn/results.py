@@ -1,8 +1,8 @@
 """Simulation results as labelled data, their summary table, and the files a run writes.
 
 A run's time series is one ``xarray.Dataset`` with dimensions ``(time, dof)`` and
-``(time, line)``; :func:`write_outputs` saves it as netCDF (the scipy engine, netCDF 3) next to
-``summary.json`` and PNG figures.
+``(time, line)``, with CF-1.10 metadata (docs/outputs.md); :func:`write_outputs` saves it as
+netCDF4 (:func:`spardyn.netcdf.write`) next to ``summary.json`` and PNG figures.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ import numpy as np
 from spardyn._format import jsonable
 from spardyn.dofs import DOFS, UNITS
 from spardyn.errors import InputError
+from spardyn.units import dof_units
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -34,7 +35,6 @@ __all__ = [
     "write_outputs",
 ]
 
-_UNITS = tuple(UNITS[dof] for dof in DOFS)
 _SUMMARY_COLUMNS = (
     ("max", "max"),
     ("min", "min"),
@@ -53,19 +53,6 @@ def _array(name: str, value: Any, shape: tuple[int | None, ...]) -> np.ndarray:
         expected = "(" + ", ".join("any" if want is None else str(want) for want in shape) + ")"
         raise InputError(f"dataset_from_arrays: {name} must have shape {expected}, got {array.shape}")
     return array
-
-
-def _attribute(value: Any) -> Any:
-    """An attribute netCDF 3 can store: strings, numbers, 1-D numeric arrays."""
-    if isinstance(value, (bool, np.bool_)):
-        return "true" if value else "false"
-    if isinstance(value, (str, int, float, np.number)):
-        return value
-    if isinstance(value, (list, tuple, np.ndarray)) and all(
-        isinstance(item, (int, float, np.number)) and not isinstance(item, bool) for item in value
-    ):
-        return np.asarray(value)
-    return json.dumps(jsonable(value))
 
 
 def dataset_from_arrays(
@@ -90,6 +77,14 @@ def dataset_from_arrays(
     attrs: global attributes. ``case`` may be a :class:`spardyn.cases.Case`: it becomes the
         attributes ``case`` (its name), ``case_source`` and ``case_toml`` (its full text).
         Booleans become ``"true"``/``"false"``, tables JSON text (netCDF 3 stores neither).
+        The CF-1.10 attributes of :func:`spardyn.netcdf.provenance` (``Conventions``,
+        ``source`` with the spardyn version, ``history``, ``references``, ``instruction_set``)
+        are added, unless ``attrs`` gives them.
+
+    CF-1.10 metadata (docs/outputs.md): every variable has a ``long_name`` and UDUNITS
+    ``units``; ``displacement`` and ``velocity`` have a unit a DOF instead, in the coordinates
+    ``dof_unit`` (m, rad) and ``dof_velocity_unit`` (m/s, rad/s) along ``dof``
+    (:func:`spardyn.netcdf.by_dof` gives one variable a DOF, each with its unit).
 
     The core reads the elevation (with stretching) and a coupled run's tensions off each step's
     last load evaluation, at the pose before the step's last correction: within the iteration
@@ -107,14 +102,21 @@ def dataset_from_arrays(
     if iterations.shape != (n,):
         raise InputError(f"dataset_from_arrays: iterations must have shape ({n},), got {iterations.shape}")
 
-    attributes: dict[str, Any] = {}
+    from spardyn.netcdf import attributes_of, provenance
+
+    given: dict[str, Any] = {}
     for key, value in (attrs or {}).items():
         if key == "case" and hasattr(value, "to_toml"):
-            attributes.update(case=value.name, case_source=value.source, case_toml=value.to_toml())
-        elif value is not None:
-            attributes[key] = _attribute(value)
+            given.update(case=value.name, case_source=value.source, case_toml=value.to_toml())
+        else:
+            given[key] = value
+    case_name = str(given.get("case", "a run"))
+    attributes = {
+        "title": f"spardyn time histories of {case_name}",
+        **provenance(f"simulate({case_name})"),
+        **attributes_of(given),
+    }
 
-    translation = "m (surge, sway, heave), rad (roll, pitch, yaw)"
     import xarray as xr  # here, not at the top: the CLI starts without xarray
 
     return xr.Dataset(
@@ -122,14 +124,18 @@ def dataset_from_arrays(
             "displacement": (
                 ("time", "dof"),
                 displacement,
-                {"long_name": "displacement of the centre of gravity", "units": translation},
+                {
+                    "long_name": "displacement of the centre of gravity",
+                    "comment": "units by DOF in the coordinate dof_unit: m (surge, sway, heave), rad (roll, pitch, yaw)",
+                },
             ),
             "velocity": (
                 ("time", "dof"),
                 velocity,
                 {
                     "long_name": "velocity of the centre of gravity",
-                    "units": "m/s (surge, sway, heave), rad/s (roll, pitch, yaw)",
+                    "comment": "units by DOF in the coordinate dof_velocity_unit: m/s (surge, sway, heave), "
+                    "rad/s (roll, pitch, yaw)",
                 },
             ),
             "wave_elevation": (("time",), wave_elevation, {"long_name": "wave elevation", "units": "m"}),
@@ -146,9 +152,10 @@ def dataset_from_arrays(
             ),
         },
         coords={
-            "time": ("time", time, {"long_name": "time", "units": "s"}),
-            "dof": ("dof", list(DOFS), {"long_name": "degree of freedom"}),
-            "dof_unit": ("dof", list(_UNITS), {"long_name": "unit of the displacement"}),
+            "time": ("time", time, {"standard_name": "time", "long_name": "time from the start", "units": "s", "axis": "T"}),
+            "dof": ("dof", list(DOFS), {"long_name": "degree of freedom at the centre of gravity"}),
+            "dof_unit": ("dof", dof_units(), {"long_name": "UDUNITS unit of the displacement of each DOF"}),
+            "dof_velocity_unit": ("dof", dof_units("s"), {"long_name": "UDUNITS unit of the velocity of each DOF"}),
             "line": ("line", np.arange(fairlead_tension.shape[1], dtype=np.int32), {"long_name": "mooring line index"}),
         },
         attrs=attributes,
@@ -162,16 +169,31 @@ def _number(value: Any) -> str:
     return "-" if math.isnan(number) else f"{number:.5g}"
 
 
-def summary_table(summary: Mapping[str, Mapping[str, Any]]) -> str:
-    """A text table of a run's summary: one row a degree of freedom (m or rad), columns max, min,
-    mean, amplitude over the output window, max, min over the whole record, then any other
-    statistic the summary has."""
+_ANGLE_FREE = ("tz", "upcrossings")  # statistics that are not in the response's unit
+
+
+def summary_table(summary: Mapping[str, Mapping[str, Any]], *, degrees: bool = False) -> str:
+    """A text table of a run's summary: one row a degree of freedom (m or rad; the rotations in
+    degrees with ``degrees``), columns max, min, mean, amplitude over the output window, max,
+    min over the whole record, then any other statistic the summary has (``tz`` in s,
+    ``upcrossings`` a count)."""
     columns = list(_SUMMARY_COLUMNS)
     for statistics in summary.values():  # any further statistics, after the usual ones
         columns += [(key, key.replace("_", " ")) for key in statistics if key not in dict(columns)]
     header = ["dof", "unit", *(title for _, title in columns)]
     order = [dof for dof in DOFS if dof in summary] + [dof for dof in summary if dof not in DOFS]
-    rows = [[dof, UNITS.get(dof, ""), *(_number(summary[dof].get(key)) for key, _ in columns)] for dof in order]
+    rows = []
+    for dof in order:
+        unit = UNITS.get(dof, "")
+        scale = 1.0
+        if degrees and unit == "rad":
+            unit, scale = "deg", 180.0 / math.pi
+        cells = []
+        for key, _ in columns:
+            value = summary[dof].get(key)
+            factor = 1.0 if key in _ANGLE_FREE or value is None else scale
+            cells.append(_number(None if value is None else float(value) * factor))
+        rows.append([dof, unit, *cells])
     widths = [max(len(row[column]) for row in [header, *rows]) for column in range(len(header))]
     lines = []
     for row in [header, *rows]:
@@ -216,6 +238,7 @@ OUTPUT_FILES = (
     "case.toml",
     "time_histories.png",
     "time_histories_window.png",
+    "tension_histories.png",
     "wave_elevation.png",
     "response_spectra.png",
     "rao.png",
@@ -227,21 +250,45 @@ def output_files(case: Any) -> list[str]:
     """The files :func:`write_outputs` writes for a run of ``case`` (a :class:`Case`, or
     ``None`` for a result without one), known before the run."""
     if case is None or not hasattr(case, "native"):
-        return ["timeseries.nc", "summary.json", "time_histories.png"]
-    names = list(OUTPUT_FILES[:5])
+        return ["timeseries.nc", "summary.json", "time_histories.png", "tension_histories.png"]
+    names = list(OUTPUT_FILES[:6])
     if case.get("waves.kind") != "regular":
-        names += OUTPUT_FILES[5:]
+        names += OUTPUT_FILES[6:]
     return names
 
 
-def write_outputs(result: Any, out_dir: str | Path, rao_drag: str = "linearized") -> dict[str, Path]:
+def wave_period(case: Any) -> float:
+    """The sea's period (s): a regular wave's ``waves.period``, an irregular sea's
+    ``waves.peak_period``, a table's period at its largest density."""
+    kind = case.get("waves.kind")
+    if kind == "regular":
+        return float(case.get("waves.period"))
+    if kind == "table":
+        frequencies, densities = np.asarray(case.get("waves.frequencies")), np.asarray(case.get("waves.densities"))
+        return float(1.0 / frequencies[int(np.argmax(densities))])
+    return float(case.get("waves.peak_period"))
+
+
+def write_outputs(
+    result: Any,
+    out_dir: str | Path,
+    rao_drag: str = "linearized",
+    *,
+    netcdf_format: str = "NETCDF4",
+    history: str | None = None,
+) -> dict[str, Path]:
     """Write a run's files into ``out_dir`` (created if needed) and return them by kind.
 
-    - ``timeseries.nc``: ``result.dataset`` as netCDF 3 (scipy engine);
+    - ``timeseries.nc``: ``result.dataset`` as ``netcdf_format`` (:func:`spardyn.netcdf.write`:
+      netCDF4 compressed, or ``"NETCDF3_64BIT"``), ``history`` (the command line) added to its
+      ``history`` attribute;
     - ``summary.json``: :func:`run_summary` (what ``run --json`` prints);
     - ``case.toml``: the case, when ``result.case`` is one;
-    - ``time_histories.png``: surge, heave and pitch over the whole record, and
-      ``time_histories_window.png`` over the output window (when the case gives it);
+    - ``time_histories.png``: surge, heave and pitch over the whole record;
+      ``tension_histories.png``: each line's fairlead tension over the whole record;
+    - ``time_histories_window.png`` (when the case gives the output window): surge, heave and
+      pitch over the output window beside its last four wave periods
+      (:func:`spardyn.plots.steady_state`);
     - for an irregular sea, over the output window (:func:`sea_state_figures`):
       ``wave_elevation.png``, ``response_spectra.png`` and ``rao.png``, the frequency-domain RAO
       with the drag ``rao_drag`` (``"linearized"`` or ``"none"``).
@@ -254,8 +301,9 @@ def write_outputs(result: Any, out_dir: str | Path, rao_drag: str = "linearized"
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written = {"timeseries": out / "timeseries.nc", "summary": out / "summary.json"}
-    with replacing(written["timeseries"]) as partial:
-        result.dataset.to_netcdf(partial, engine="scipy")
+    from spardyn import netcdf
+
+    netcdf.write(result.dataset, written["timeseries"], format=netcdf_format, history=history)
     with replacing(written["summary"]) as partial:
         partial.write_text(json.dumps(jsonable(run_summary(result)), indent=2) + "\n", encoding="utf-8")
 
@@ -271,10 +319,13 @@ def write_outputs(result: Any, out_dir: str | Path, rao_drag: str = "linearized"
     written["time_histories"] = out / "time_histories.png"
     with replacing(written["time_histories"]) as partial:
         plots.time_histories(result.dataset, partial)
+    written["tension_histories"] = out / "tension_histories.png"
+    with replacing(written["tension_histories"]) as partial:
+        plots.tension_histories(result.dataset, partial)
     if window is not None:
         written["time_histories_window"] = out / "time_histories_window.png"
         with replacing(written["time_histories_window"]) as partial:
-            plots.time_histories(result.dataset, partial, window=window)
+            plots.steady_state(result.dataset, window, wave_period(case), partial)
         if case is not None and case.get("waves.kind") != "regular":
             written.update(sea_state_figures(result, out, window, rao_drag))
     return written

@@ -90,7 +90,7 @@ def simulate(
     simulation = case.native()["simulation"]
     attrs = {
         "case": case.name,
-        "source": str(case.source),
+        "case_source": str(case.source),
         "case_toml": case.to_toml(),
         "equilibrium": np.asarray(raw["equilibrium"], dtype=float),
         "mean_iterations": float(raw["mean_iterations"]),

@@ -32,6 +32,7 @@ from spardyn import _native
 from spardyn.cases import Case, load_case
 from spardyn.dofs import DOFS
 from spardyn.errors import InputError
+from spardyn.units import dof_units
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -138,10 +139,30 @@ def response_spectra(
 
     return xr.Dataset(
         {
-            "wave_elevation": (("frequency",), eta, {"units": "m2/Hz"}),
-            "displacement": (("frequency", "dof"), x, {"units": "m2/Hz (translations), rad2/Hz (rotations)"}),
+            "wave_elevation": (
+                ("frequency",),
+                eta,
+                {
+                    "long_name": "variance spectral density of the wave elevation at the spar (Welch)",
+                    "standard_name": "sea_surface_wave_variance_spectral_density",
+                    "units": "m^2/Hz",
+                },
+            ),
+            "displacement": (
+                ("frequency", "dof"),
+                x,
+                {
+                    "long_name": "variance spectral density of the displacement (Welch)",
+                    "comment": "units by DOF in the coordinate dof_unit: m^2/Hz (translations), rad^2/Hz (rotations)",
+                },
+            ),
         },
-        coords={"frequency": ("frequency", frequency, {"units": "Hz"}), "dof": list(DOFS)},
+        coords={
+            "frequency": ("frequency", frequency, {"long_name": "frequency", "units": "Hz"}),
+            "dof": list(DOFS),
+            "dof_unit": ("dof", dof_units("Hz", 2), {"long_name": "UDUNITS unit of the spectral density of each DOF"}),
+        },
+        attrs={"Conventions": "CF-1.10"},
     )
 
 
@@ -200,6 +221,10 @@ def rao(
     ``r`` in the case's sea state, iterated to a fixed point; ``"none"`` leaves the drag out
     (the RAO of ``Cd = 0``); any other value raises :class:`spardyn.errors.InputError` (the
     core's check, naming ``drag``). See docs/case-format.md.
+
+    netCDF has no complex numbers: :func:`spardyn.rao_files.save_rao` writes it (real and
+    imaginary parts, amplitude and phase, CF-1.10) and :func:`spardyn.rao_files.load_rao` reads
+    it back (docs/outputs.md).
     """
     frequency = _frequencies(frequencies, positive=True)
     values = _case(case).core(_native.rao, 2.0 * np.pi * frequency, drag)
@@ -208,9 +233,13 @@ def rao(
     return xr.DataArray(
         values,
         dims=("frequency", "dof"),
-        coords={"frequency": ("frequency", frequency, {"units": "Hz"}), "dof": list(DOFS)},
+        coords={
+            "frequency": ("frequency", frequency, {"long_name": "wave frequency", "units": "Hz"}),
+            "dof": list(DOFS),
+            "dof_unit": ("dof", dof_units("m"), {"long_name": "UDUNITS unit of the RAO of each DOF"}),
+        },
         name="rao",
-        attrs={"drag": drag},
+        attrs={"drag": drag, "long_name": "response amplitude operator per metre of wave amplitude"},
     )
 
 
@@ -255,5 +284,5 @@ def sea_state_spectra(
 
     target = xr.DataArray(target_spectrum(case, band), coords={"frequency": band}, dims="frequency")
     response = rao(case, band, drag=rao_drag)
-    predicted = np.abs(response) ** 2 * target
+    predicted = (np.abs(response) ** 2 * target).drop_vars("dof_unit")  # m^2/Hz or rad^2/Hz
     return SeaStateSpectra(welch, measured, target, response, predicted)

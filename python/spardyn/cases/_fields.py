@@ -12,6 +12,18 @@ from typing import Any
 _KeyPath = tuple[str | int, ...]
 
 
+JSON_SCHEMAS: dict[Callable[[Any], Any], dict[str, Any]] = {}
+"""Each field check's JSON Schema (draft 2020-12), the same rule as the check applies, for
+:mod:`spardyn.cases.json_schema`."""
+
+
+def _described(check: Callable[[Any], Any], **schema: Any) -> Any:
+    """``check``, its JSON Schema recorded in :data:`JSON_SCHEMAS` (bounds left out when
+    ``None``)."""
+    JSON_SCHEMAS[check] = {key: value for key, value in schema.items() if value is not None}
+    return check
+
+
 class _Invalid(Exception):
     """A value that fails its check; ``at`` is the offending part below the checked field."""
 
@@ -86,7 +98,7 @@ def _number(
                 raise _Invalid(f"must be {symbol} {bound:g}, got {number!r}")
         return number
 
-    return check
+    return _described(check, type="number", exclusiveMinimum=gt, minimum=ge, exclusiveMaximum=lt, maximum=le)
 
 
 def _integer(*, ge: int | None = None, le: int | None = None) -> Callable[[Any], int]:
@@ -100,7 +112,7 @@ def _integer(*, ge: int | None = None, le: int | None = None) -> Callable[[Any],
             raise _Invalid(f"must be <= {le}, got {number}")
         return number
 
-    return check
+    return _described(check, type="integer", minimum=ge, maximum=le)
 
 
 def _boolean(value: Any) -> bool:
@@ -118,7 +130,7 @@ def _string(*, nonempty: bool = False) -> Callable[[Any], str]:
             raise _Invalid("must not be empty")
         return value
 
-    return check
+    return _described(check, type="string", pattern=r"\S" if nonempty else None)
 
 
 def _choice(*options: str) -> Callable[[Any], str]:
@@ -129,7 +141,7 @@ def _choice(*options: str) -> Callable[[Any], str]:
             raise _Invalid(f"must be one of {listed}, got {_kind(value)}")
         return value
 
-    return check
+    return _described(check, enum=list(options))
 
 
 def _as_list(value: Any, what: str) -> list[Any]:
@@ -161,7 +173,17 @@ def _numbers(
                 raise _Invalid(error.reason, (index,)) from None
         return out
 
-    return check
+    return _described(
+        check,
+        type="array",
+        items=JSON_SCHEMAS[element],
+        minItems=length if length is not None else (min_length or None),
+        maxItems=length,
+        description=what,
+    )
+
+
+_described(_boolean, type="boolean")
 
 
 def _matrix6(value: Any) -> list[list[float]]:
@@ -176,6 +198,10 @@ def _matrix6(value: Any) -> list[list[float]]:
         except _Invalid as error:
             raise _Invalid(error.reason, (index, *error.at)) from None
     return out
+
+
+_ROW6 = {"type": "array", "items": {"type": "number"}, "minItems": 6, "maxItems": 6}
+_described(_matrix6, type="array", items=_ROW6, minItems=6, maxItems=6, description="a 6x6 array of numbers")
 
 
 def _join(path: _KeyPath, key: str | int) -> _KeyPath:

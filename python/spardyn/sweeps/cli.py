@@ -101,7 +101,12 @@ def main(args: argparse.Namespace) -> int:
         return 130
     extremes = None if spec.reduce is None else spec.reduce.apply(dataset, spec.base)
     if out is not None:
-        write_netcdf(dataset if extremes is None else dataset.merge(extremes), out)
+        write_netcdf(
+            dataset if extremes is None else dataset.merge(extremes),
+            out,
+            format="NETCDF3_64BIT" if getattr(args, "netcdf3", False) else "NETCDF4",
+            history=getattr(args, "command_line", None),
+        )
         if journal is not None:
             shutil.rmtree(journal, ignore_errors=True)
     _report_warnings(dataset)
@@ -113,7 +118,7 @@ def main(args: argparse.Namespace) -> int:
             summary["extremes"] = extremes_summary(extremes)
         print(json.dumps(jsonable(summary), allow_nan=False))
     else:
-        print(sweep_table(dataset))
+        print(sweep_table(dataset, degrees=bool(getattr(args, "degrees", False))))
         if extremes is not None:
             from spardyn.design.extremes import extremes_table
 

@@ -183,7 +183,7 @@ class _Results:
                 shaped(displacement),
                 {
                     "long_name": "displacement of the centre of gravity from the still-water equilibrium",
-                    "units": "m (surge, sway, heave), rad (roll, pitch, yaw)",
+                    "comment": "units by DOF in the coordinate dof_unit: m (surge, sway, heave), rad (roll, pitch, yaw)",
                 },
             )
             ok = self.status == "ok"
@@ -194,6 +194,12 @@ class _Results:
                 data["member_time"] = ((*dims, "time"), shaped(times), {"long_name": "time", "units": "s"})
             coords["dof"] = ("dof", list(DOFS), {"long_name": "degree of freedom"})
             coords["dof_unit"] = ("dof", [UNITS[dof] for dof in DOFS], {"long_name": "unit of the displacement"})
+        from spardyn.netcdf import describe_parameter, provenance
+
+        for name in plan.parameters:  # CF attributes of the swept case keys (units, standard_name)
+            dims_of, values = coords[name]
+            coords[name] = (dims_of, values, describe_parameter(name))
         import xarray as xr
 
-        return xr.Dataset(data, coords=coords, attrs=dict(attrs))
+        title = f"spardyn sweep of {attrs.get('base_case', '')}"
+        return xr.Dataset(data, coords=coords, attrs={"title": title, **provenance(title), **attrs})

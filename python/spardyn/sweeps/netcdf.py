@@ -6,16 +6,16 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from spardyn.outputs import replacing
+from spardyn import netcdf
 
 if TYPE_CHECKING:
     import xarray as xr
 
 
-def write_netcdf(dataset: xr.Dataset, path: str | os.PathLike[str]) -> Path:
-    """Write a sweep's dataset as netCDF 3 (scipy engine), atomically: the file appears complete
-    or not at all. ``xr.open_dataset(path)`` reads it back equal."""
-    path = Path(path)
-    with replacing(path) as partial:
-        dataset.to_netcdf(partial, engine="scipy")
-    return path
+def write_netcdf(
+    dataset: xr.Dataset, path: str | os.PathLike[str], *, format: str = "NETCDF4", history: str | None = None
+) -> Path:
+    """Write a sweep's dataset as netCDF4 (or ``format="NETCDF3_64BIT"``), atomically: the file
+    appears complete or not at all (:func:`spardyn.netcdf.write`). ``xr.open_dataset(path)``
+    reads it back equal."""
+    return netcdf.write(dataset, path, format=format, history=history)

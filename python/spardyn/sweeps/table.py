@@ -103,10 +103,11 @@ def _peak_tension(dataset: xr.Dataset) -> np.ndarray:
     return np.where(np.isneginf(peak), np.nan, peak) / 1e3
 
 
-def sweep_table(dataset: xr.Dataset) -> str:
+def sweep_table(dataset: xr.Dataset, *, degrees: bool = False) -> str:
     """The text ``spardyn sweep`` prints: a header line; one row a member (the swept values,
     surge, heave and pitch amplitudes, the largest fairlead tension, the status) for up to 20
-    members, else the range of those over the members; then the failed members' messages."""
+    members, else the range of those over the members; then the failed members' messages.
+    SI with the pitch in rad, as ``spardyn run`` prints it; in degrees with ``degrees``."""
     facts = sweep_summary(dataset)
     dims = ", ".join(f"{dim} x{size}" for dim, size in facts["dimensions"].items())
     header_line = (
@@ -117,7 +118,9 @@ def sweep_table(dataset: xr.Dataset) -> str:
     columns = {
         "surge amp (m)": _flat(dataset, "surge_amplitude"),
         "heave amp (m)": _flat(dataset, "heave_amplitude"),
-        "pitch amp (deg)": np.degrees(_flat(dataset, "pitch_amplitude")),
+        f"pitch amp ({'deg' if degrees else 'rad'})": (np.degrees if degrees else np.asarray)(
+            _flat(dataset, "pitch_amplitude")
+        ),
         "max tension (kN)": _peak_tension(dataset),
     }
     status = _flat(dataset, "status")

@@ -1,0 +1,23 @@
+"""``spardyn import``: another program's input file as case tables."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from spardyn.commands._common import dispatch, positive_float
+
+
+def register(commands: Any) -> None:
+    imports = commands.add_parser("import", help="turn another program's input file into case tables")
+    formats = imports.add_subparsers(dest="format", metavar="FORMAT", required=True)
+    moordyn = formats.add_parser("moordyn", help="a MoorDyn input file's lines as [mooring] (docs/moordyn.md)")
+    moordyn.add_argument("file", type=Path, metavar="FILE.dat", help="the MoorDyn input file (v2; v1 tolerated)")
+    moordyn.add_argument("--out", type=Path, metavar="CASE.toml", help="write the table here (default: stdout)")
+    for flag, unit, default in (
+        ("--water-density", "kg/m^3", "the file's OPTIONS rho, else 1025"),
+        ("--gravity", "m/s^2", "the file's OPTIONS g, else 9.80665"),
+        ("--water-depth", "m", "the file's OPTIONS WtrDpth, else the deepest fixed point's"),
+    ):
+        moordyn.add_argument(flag, type=positive_float, metavar=unit, help=f"default: {default}")
+    moordyn.set_defaults(handler=dispatch("spardyn.moordyn"))
