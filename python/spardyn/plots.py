@@ -245,7 +245,22 @@ def _period_axis(axes: Any) -> None:
             return np.where(values > 0.0, 1.0 / np.where(values > 0.0, values, 1.0), np.inf)
 
     top = axes.secondary_xaxis("top", functions=(flip, flip))
+    top.set_xticks(_PERIOD_TICKS, labels=[f"{period:g}" for period in _PERIOD_TICKS])
     top.set_xlabel("period (s)")
+
+
+_PERIOD_TICKS = (2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0)
+_DECADES = 8.0  # a log axis spans at most this many decades below its largest value
+
+
+def _clip_decades(axes: Any) -> None:
+    """Limit a log axis to :data:`_DECADES` below its largest value, so a predicted spectrum
+    falling to 1e-40 beyond its band does not flatten the rest."""
+    values = [np.asarray(line.get_ydata(), dtype=float) for line in axes.get_lines()]
+    finite = np.concatenate([value[np.isfinite(value) & (value > 0.0)] for value in values] or [np.array([])])
+    if finite.size:
+        top = float(finite.max())
+        axes.set_ylim(max(float(finite.min()), top * 10.0 ** -_DECADES) / 2.0, top * 2.0)
 
 
 def _positive(data: xr.DataArray, band: slice) -> xr.DataArray:
@@ -291,7 +306,8 @@ def response_spectra(
     for panel in axes:
         panel.set_xscale("log")
         panel.set_yscale("log")
-        panel.grid(True, which="both", alpha=0.3)
+        _clip_decades(panel)
+        panel.grid(True, which="major", alpha=0.3)
     if predicted is not None:
         axes[1].legend(fontsize="small")
     axes[-1].set_xlabel("frequency (Hz)")
