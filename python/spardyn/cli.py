@@ -13,6 +13,7 @@
     spardyn sensitivity SPEC.toml [--method sobol|morris] [--threads N] [--dask ADDRESS|local]
                         [--out FILE.nc] [--json] [--plot FILE]
     spardyn import moordyn FILE.dat [--out CASE.toml]
+    spardyn import raft DESIGN.yaml [--case-index N] [--out CASE.toml]
     spardyn rao [--periods P1,P2,...|START:STOP:COUNT] [--drag linearized|none] [--out FILE [--csv]]
                 [--wamit FILE.4] [--json] [--degrees]
     spardyn docs

@@ -21,6 +21,7 @@ PAGES = {
     "sweeps.md": "parametric sweeps, their specs and datasets, resuming",
     "design.md": "design answers: extremes, the ULS check, fatigue, sensitivity",
     "moordyn.md": "importing MoorDyn input files",
+    "raft.md": "importing RAFT YAML designs",
     "validation.md": "our numbers beside the paper's, every gap explained",
 }
 

@@ -1,7 +1,8 @@
-"""``spardyn import``: another program's input file as case tables."""
+"""``spardyn import``: another program's input file as case tables (MoorDyn) or a case (RAFT)."""
 
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 from typing import Any
 
@@ -21,3 +22,24 @@ def register(commands: Any) -> None:
     ):
         moordyn.add_argument(flag, type=positive_float, metavar=unit, help=f"default: {default}")
     moordyn.set_defaults(handler=dispatch("spardyn.moordyn"))
+    raft = formats.add_parser("raft", help="a RAFT YAML design as a whole case, for the subset spardyn models (docs/raft.md)")
+    raft.add_argument("file", type=Path, metavar="FILE.yaml", help="the RAFT design file")
+    raft.add_argument("--out", type=Path, metavar="CASE.toml", help="write the case here (default: stdout)")
+    raft.add_argument(
+        "--case-index",
+        type=_index,
+        default=0,
+        metavar="N",
+        help="which row of the design's cases gives the sea state (default 0, the first)",
+    )
+    raft.set_defaults(handler=dispatch("spardyn.raft"))
+
+
+def _index(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be a row index 0, 1, ..., got {text!r}")
+    return value
