@@ -25,8 +25,10 @@ heave, roll, pitch, yaw; m or rad from the still-water equilibrium) and statisti
 ``min``, ``mean``, ``amplitude`` over the output window; ``record_max``, ``record_min``,
 ``record_peak`` over the record), ``tension_max`` and ``tension_min`` (N, with a ``line``
 dimension), ``mean_iterations``, ``status``, ``error_kind`` and ``message`` (strings), and, with
-``histories=True``, ``displacement`` (..., ``time``, ``dof``). It writes to netCDF with the scipy
-engine and reads back equal (``xr.open_dataset``).
+``histories=True``, ``displacement`` (..., ``time``, ``dof``), with CF-1.10 metadata (units on
+the swept coordinates, docs/outputs.md). :func:`write_netcdf` writes it as netCDF4 (h5netcdf)
+and it reads back equal (``xr.open_dataset``; ``spardyn.open_dataset`` adds plain names for
+``ds.sel(waves_height=...)``).
 
 A sweep spec is a TOML file (:func:`load_sweep_spec`)::
 

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 
 from spardyn._format import jsonable
 from spardyn.cases import load_case
+from spardyn.commands._common import netcdf_format
 from spardyn.errors import InputError
 from spardyn.outputs import check_file
 from spardyn.sweeps.journal import journal_path, kept_members
@@ -104,7 +105,7 @@ def main(args: argparse.Namespace) -> int:
         write_netcdf(
             dataset if extremes is None else dataset.merge(extremes),
             out,
-            format="NETCDF3_64BIT" if getattr(args, "netcdf3", False) else "NETCDF4",
+            format=netcdf_format(args),
             history=getattr(args, "command_line", None),
         )
         if journal is not None:
