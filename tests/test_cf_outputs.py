@@ -104,6 +104,7 @@ def test_sweep_coordinates_have_units_and_plain_names_for_sel(outputs: dict[str,
     by_name = opened.sel({"waves.height": 5.0, "waves.period": 12.5})
     assert float(by_keyword["surge_amplitude"]) == float(by_name["surge_amplitude"])
     assert opened.pint.quantify()["waves.height"].pint.units == "meter"
+    assert opened.cf["sea_surface_wave_significant_height"].name == "wave_elevation_hs"
 
 
 @pytest.mark.parametrize(

@@ -44,6 +44,14 @@ _STAT_NAMES = {
 }
 
 
+_WAVE_STANDARD_NAMES = {
+    "hs": "sea_surface_wave_significant_height",
+    "tp": "sea_surface_wave_period_at_variance_spectral_density_maximum",
+    "tz": "sea_surface_wave_zero_upcrossing_period",
+}
+"""The CF standard names of the elevation's statistics that have one."""
+
+
 def _unit(stat: str, unit: str) -> str:
     """The unit of ``stat`` of a response in ``unit``."""
     return {"tz": "s", "tp": "s", "upcrossings": "1"}.get(stat, unit)
@@ -155,11 +163,10 @@ class _Results:
                 {"long_name": f"{end} tension {_STAT_NAMES[stat]}", "units": _unit(stat, "N")},
             )
         for stat, values in self.elevation.items():
-            data[f"wave_elevation_{stat}"] = (
-                dims,
-                shaped(values),
-                {"long_name": f"wave elevation at the spar, {_STAT_NAMES[stat]}", "units": _unit(stat, "m")},
-            )
+            attributes = {"long_name": f"wave elevation at the spar, {_STAT_NAMES[stat]}", "units": _unit(stat, "m")}
+            if stat in _WAVE_STANDARD_NAMES:
+                attributes["standard_name"] = _WAVE_STANDARD_NAMES[stat]
+            data[f"wave_elevation_{stat}"] = (dims, shaped(values), attributes)
         data["mean_iterations"] = (
             dims,
             shaped(self.mean_iterations),
