@@ -32,7 +32,7 @@ def test_run_prints_rad_and_degrees_on_request(fake_core, capsys: pytest.Capture
     assert rad[1].split()[:3] == ["surge", "m", "2"] and deg[1].split()[:3] == ["surge", "m", "2"]
     assert rad[2].split()[:4] == ["pitch", "rad", "0.01", "-0.02"]
     # 0.01 rad = 0.572958 deg (180/pi); tz (s) and the count do not change.
-    assert deg[2].split()[:4] == ["pitch", "deg", f"{math.degrees(0.01):.5g}", f"{math.degrees(-0.02):.5g}"]
+    assert deg[2].split()[:4] == ["pitch", "deg", f"{math.degrees(0.01):.6g}", f"{math.degrees(-0.02):.6g}"]
     assert deg[2].split()[-2:] == rad[2].split()[-2:] == ["12.5", "7"]
     assert cli.main(["run", "--degrees"]) == 0
     rows = {line.split()[0]: line.split()[1] for line in capsys.readouterr().out.splitlines()[2:8]}

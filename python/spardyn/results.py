@@ -166,7 +166,7 @@ def _number(value: Any) -> str:
     if value is None:
         return "-"
     number = float(value)
-    return "-" if math.isnan(number) else f"{number:.5g}"
+    return "-" if math.isnan(number) else f"{number:.6g}"  # six significant digits, as every message
 
 
 _ANGLE_FREE = ("tz", "upcrossings")  # statistics that are not in the response's unit
