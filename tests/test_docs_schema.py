@@ -105,7 +105,8 @@ def test_docs_prints_where_the_documentation_is(capsys: pytest.CaptureFixture[st
 def test_docs_keys_and_schema(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert cli.main(["docs", "keys"]) == 0
     rows = {line.split()[0]: line for line in capsys.readouterr().out.splitlines()}
-    assert rows["site.water_depth"].split()[1:] == ["number", "-", ">", "0;", "unit:", "m"]
+    assert rows["site.water_depth"].split()[1:] == ["number", "required", ">", "0;", "unit:", "m"]
+    assert rows["site.water_density"].split()[1:3] == ["number", "1025.0"]
     assert "one of regular, jonswap, pierson_moskowitz, table" in rows["waves.kind"]
     assert "mooring.segments[].weight_per_length" in rows and "waves.significant_height" in rows
     assert cli.main(["docs", "schema"]) == 0

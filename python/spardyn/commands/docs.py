@@ -78,12 +78,14 @@ def where_text() -> str:
 
 
 def keys_text() -> str:
-    """Every case key as the JSON Schema describes it: ``key  type  default  unit/range``."""
+    """Every case key as the JSON Schema describes it: ``key  type  default  range; unit``; the
+    default column says ``required`` for a key a file without ``extends`` must give, ``-`` for
+    an optional key without a default."""
     from spardyn.cases.json_schema import case_json_schema
 
     rows: list[tuple[str, str, str, str]] = []
 
-    def walk(schema: dict[str, Any], prefix: str) -> None:
+    def walk(schema: dict[str, Any], prefix: str, required: bool = False) -> None:
         if "oneOf" in schema:  # [waves]: its kind, then every kind's keys once
             rows.append((f"{prefix}.kind", "string", "regular", _choices(schema)))
             seen: set[str] = {"kind"}
@@ -91,11 +93,11 @@ def keys_text() -> str:
                 for key, child in variant["properties"].items():
                     if key not in seen:
                         seen.add(key)
-                        walk(child, f"{prefix}.{key}")
+                        walk(child, f"{prefix}.{key}", key in variant.get("required", ()))
             return
         if schema.get("type") == "object" and "properties" in schema:
             for key, child in schema["properties"].items():
-                walk(child, f"{prefix}.{key}" if prefix else key)
+                walk(child, f"{prefix}.{key}" if prefix else key, key in schema.get("required", ()))
             return
         if schema.get("type") == "array" and isinstance(schema.get("items"), dict) and "properties" in schema["items"]:
             walk(schema["items"], f"{prefix}[]")
@@ -104,7 +106,7 @@ def keys_text() -> str:
             rows.append((prefix, "string or table", repr(schema["anyOf"][0]["enum"][0]), ""))
             walk(schema["anyOf"][1], prefix)
             return
-        rows.append((prefix, _kind(schema), _default(schema), _detail(schema)))
+        rows.append((prefix, _kind(schema), "required" if required else _default(schema), _detail(schema)))
 
     walk(case_json_schema()["else"], "")
     widths = [max(len(row[column]) for row in rows) for column in range(3)]
@@ -130,6 +132,8 @@ def _default(schema: dict[str, Any]) -> str:
     value = schema["default"]
     if isinstance(value, list) and value and isinstance(value[0], list):
         return "zeros"
+    if value == "":
+        return '""'
     return str(value).lower() if isinstance(value, bool) else str(value)
 
 

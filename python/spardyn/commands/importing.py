@@ -10,7 +10,7 @@ from spardyn.commands._common import dispatch, positive_float
 
 
 def register(commands: Any) -> None:
-    imports = commands.add_parser("import", help="turn another program's input file into case tables")
+    imports = commands.add_parser("import", help="another program's input as case tables (MoorDyn) or a whole case (RAFT)")
     formats = imports.add_subparsers(dest="format", metavar="FORMAT", required=True)
     moordyn = formats.add_parser("moordyn", help="a MoorDyn input file's lines as [mooring] (docs/moordyn.md)")
     moordyn.add_argument("file", type=Path, metavar="FILE.dat", help="the MoorDyn input file (v2; v1 tolerated)")
