@@ -126,7 +126,7 @@ def plain_names(dataset: xr.Dataset) -> xr.Dataset:
     aliases = {}
     for name in dataset.dims:
         alias = plain_name(str(name))
-        if alias != name and name in dataset.coords and alias not in dataset.variables:
+        if alias != name and name in dataset.coords and alias not in dataset.variables and alias not in aliases:
             aliases[alias] = (name, dataset[name].values, dict(dataset[name].attrs))
     if not aliases:
         return dataset
