@@ -155,7 +155,9 @@ def time_histories(
             response = data["displacement"].sel(dof=dof)
             if window is not None:
                 response = response.sel(time=slice(float(window[0]), float(window[1])))
-            panel.plot(response["time"].values, response.values, label=name, linewidth=1.0, **_style(index))
+            # The first series wider: one that coincides with it still shows under the dashes.
+            width = 1.8 if index == 0 and len(series) > 1 else 1.0
+            panel.plot(response["time"].values, response.values, label=name, linewidth=width, **_style(index))
         panel.set_ylabel(f"{dof} ({_UNITS.get(dof, '')})")
         panel.grid(True, alpha=0.3)
     axes[-1].set_xlabel("time (s)")
