@@ -4,6 +4,7 @@ and the case layer can be tested on their own."""
 from __future__ import annotations
 
 import contextlib
+import math
 import sys
 import types
 import warnings
@@ -87,11 +88,10 @@ class FakeResult:
             dof: {"max": -1.0, "min": -2.0, "mean": -1.5, "amplitude": 0.5, "record_max": 0.0, "record_min": -2.5}
             for dof in DOFS
         }
-        # Shaped like ``Result.statistics`` (made-up numbers): the commands print and write them.
-        tension = {"mean": 2.9e6, "std": 1.0e4, "max": 2.95e6, "min": 2.85e6, "mpm": 2.96e6, "tz": 12.5, "upcrossings": 96}
+        line = {"mean": 2.9e6, "std": 0.0, "max": 2.9e6, "min": 2.9e6, "mpm": math.nan, "tz": math.nan}
         self.statistics = {
-            "tensions": {str(line): {**tension, "anchor": dict(tension)} for line in range(4)},
-            "wave_elevation": {"hs": 4.0, "tp": 12.5, "tz": 12.5, "max": 3.5},
+            "tensions": {str(k): {**line, "upcrossings": 0, "anchor": dict(line)} for k in range(4)},
+            "wave_elevation": {"mean": 0.0, "std": 0.7, "max": 1.0, "min": -1.0, "hs": 2.83, "tp": 12.5, "tz": 12.5},
         }
 
 
