@@ -267,13 +267,13 @@ def test_run_json_and_outputs(fake_core: Any, tmp_path: Path, capsys: pytest.Cap
     assert set(summary) == {*DOFS, "tensions", "wave_elevation"} and summary["surge"]["amplitude"] == 0.5
     assert summary["tensions"]["0"]["anchor"]["mean"] == 2.9e6 and summary["wave_elevation"]["hs"] == 2.83
     assert json.loads((out / "summary.json").read_text()) == summary
-    with xr.open_dataset(out / "timeseries.nc", engine="scipy") as dataset:
+    with xr.open_dataset(out / "timeseries.nc", engine="h5netcdf") as dataset:  # netCDF4 by default
         assert list(dataset["dof"].values) == list(DOFS)
         assert dataset["displacement"].dims == ("time", "dof")
         assert dataset.attrs["case"] == "paper-A"
         assert dataset["time"].attrs["units"] == "s"
     assert load_case(out / "case.toml") == load_case("paper-A")
-    for name in ("time_histories.png", "time_histories_window.png"):
+    for name in ("time_histories.png", "time_histories_window.png", "tension_histories.png"):
         assert (out / name).read_bytes()[:4] == b"\x89PNG"
 
 

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 
 from spardyn._format import jsonable
 from spardyn.cases import load_case
+from spardyn.commands._common import netcdf_format
 from spardyn.errors import InputError
 from spardyn.outputs import check_file
 from spardyn.sweeps.journal import journal_path, kept_members
@@ -127,7 +128,12 @@ def main(args: argparse.Namespace) -> int:
         return 130
     extremes = None if spec.reduce is None else spec.reduce.apply(dataset, spec.base)
     if out is not None:
-        write_netcdf(dataset if extremes is None else dataset.merge(extremes), out)
+        write_netcdf(
+            dataset if extremes is None else dataset.merge(extremes),
+            out,
+            format=netcdf_format(args),
+            history=getattr(args, "command_line", None),
+        )
         if journal is not None:
             shutil.rmtree(journal, ignore_errors=True)
     _report_warnings(dataset)
@@ -139,7 +145,7 @@ def main(args: argparse.Namespace) -> int:
             summary["extremes"] = extremes_summary(extremes)
         print(json.dumps(jsonable(summary), allow_nan=False))
     else:
-        print(sweep_table(dataset))
+        print(sweep_table(dataset, degrees=bool(getattr(args, "degrees", False))))
         if extremes is not None:
             from spardyn.design.extremes import extremes_table
 

@@ -55,6 +55,14 @@ _STAT_NAMES = {
 }
 
 
+_WAVE_STANDARD_NAMES = {
+    "hs": "sea_surface_wave_significant_height",
+    "tp": "sea_surface_wave_period_at_variance_spectral_density_maximum",
+    "tz": "sea_surface_wave_zero_upcrossing_period",
+}
+"""The CF standard names of the elevation's statistics that have one."""
+
+
 def _unit(stat: str, unit: str) -> str:
     """The unit of ``stat`` of a response in ``unit``."""
     return {"tz": "s", "tp": "s", "upcrossings": "1"}.get(stat, unit)
@@ -166,11 +174,10 @@ class _Results:
                 {"long_name": f"{end} tension {_STAT_NAMES[stat]}", "units": _unit(stat, "N")},
             )
         for stat, values in self.elevation.items():
-            data[f"wave_elevation_{stat}"] = (
-                dims,
-                shaped(values),
-                {"long_name": f"wave elevation at the spar, {_STAT_NAMES[stat]}", "units": _unit(stat, "m")},
-            )
+            attributes = {"long_name": f"wave elevation at the spar, {_STAT_NAMES[stat]}", "units": _unit(stat, "m")}
+            if stat in _WAVE_STANDARD_NAMES:
+                attributes["standard_name"] = _WAVE_STANDARD_NAMES[stat]
+            data[f"wave_elevation_{stat}"] = (dims, shaped(values), attributes)
         data["mean_iterations"] = (
             dims,
             shaped(self.mean_iterations),
@@ -194,7 +201,7 @@ class _Results:
                 shaped(displacement),
                 {
                     "long_name": "displacement of the centre of gravity from the still-water equilibrium",
-                    "units": "m (surge, sway, heave), rad (roll, pitch, yaw)",
+                    "comment": "units by DOF in the coordinate dof_unit: m (surge, sway, heave), rad (roll, pitch, yaw)",
                 },
             )
             ok = self.status == "ok"
@@ -205,6 +212,12 @@ class _Results:
                 data["member_time"] = ((*dims, "time"), shaped(times), {"long_name": "time", "units": "s"})
             coords["dof"] = ("dof", list(DOFS), {"long_name": "degree of freedom"})
             coords["dof_unit"] = ("dof", [UNITS[dof] for dof in DOFS], {"long_name": "unit of the displacement"})
+        from spardyn.netcdf import describe_parameter, provenance
+
+        for name in plan.parameters:  # CF attributes of the swept case keys (units, standard_name)
+            dims_of, values = coords[name]
+            coords[name] = (dims_of, values, describe_parameter(name))
         import xarray as xr
 
-        return xr.Dataset(data, coords=coords, attrs=dict(attrs))
+        title = f"spardyn sweep of {attrs.get('base_case', '')}"
+        return xr.Dataset(data, coords=coords, attrs={"title": title, **provenance(title), **attrs})
