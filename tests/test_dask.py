@@ -27,7 +27,11 @@ SHORT = {
     "simulation.ramp_duration": 20.0,
 }
 # The attributes that describe where and from what file a sweep ran, not what it computed.
-RUN_ATTRIBUTES = {"threads", "wall_seconds", "dask_scheduler", "dask_workers", "chunk_size", "spec", "spec_toml"}
+# How and when a sweep ran, not what it computed (history: the command line, time-stamped).
+RUN_ATTRIBUTES = {
+    *("threads", "wall_seconds", "dask_scheduler", "dask_workers", "chunk_size"),
+    *("spec", "spec_toml", "history"),
+}
 
 
 @pytest.fixture(scope="module")
