@@ -34,6 +34,7 @@ environmental cases.
 from __future__ import annotations
 
 import argparse
+import itertools
 import math
 import sys
 from collections.abc import Mapping, Sequence
@@ -45,6 +46,7 @@ import numpy as np
 
 from spardyn._format import toml_dumps
 from spardyn.errors import InputError
+from spardyn.terminal import emit_text
 
 __all__ = ["MassProperties", "RaftImport", "main", "member_mass", "parse_raft", "read_raft"]
 
@@ -369,7 +371,7 @@ def parse_raft(design: Mapping[str, Any], source: str = "", case_index: int = 0)
     if not axial:
         raise InputError(f"{source}: platform.members: no circular member on the vertical axis (x = y = 0) to make the hull of")
     members = sorted((_axial_member(raw, f"platform.members[{index}]") for index, raw in axial), key=lambda m: m.z[0])
-    for below, above in zip(members, members[1:], strict=False):
+    for below, above in itertools.pairwise(members):
         if not math.isclose(below.z[-1], above.z[0], abs_tol=1e-6):
             raise InputError(
                 f"{source}: platform.members {below.name} and {above.name}: the hull's members must follow one "
@@ -447,14 +449,5 @@ def main(args: argparse.Namespace) -> int:
     imported = read_raft(args.file, case_index=args.case_index)
     for item in imported.not_carried:
         print(f"spardyn: warning: not carried over: {item}", file=sys.stderr)
-    text = imported.to_toml()
-    if args.out is None:
-        sys.stdout.write(text)
-    else:
-        from spardyn.outputs import check_file, replacing
-
-        check_file(args.out, "--out")
-        with replacing(args.out) as partial:
-            partial.write_text(text, encoding="utf-8")
-        print(f"wrote {args.out}", file=sys.stderr)
+    emit_text(imported.to_toml(), args.out)
     return 0

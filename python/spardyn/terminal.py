@@ -1,5 +1,5 @@
 """What the command line draws on the terminal: a progress bar fed by the library's
-``progress(fraction)`` callbacks. Only the command layer (:mod:`spardyn.cli` and the commands'
+``progress(fraction)`` callbacks, and a command's text output on stdout or into ``--out``. Only the command layer (:mod:`spardyn.cli` and the commands'
 ``main``) uses it; the library takes callbacks and never writes to the terminal."""
 
 from __future__ import annotations
@@ -7,9 +7,24 @@ from __future__ import annotations
 import contextlib
 import sys
 from collections.abc import Callable, Iterator
+from pathlib import Path
 from typing import TextIO
 
-__all__ = ["progress_callback"]
+__all__ = ["emit_text", "progress_callback"]
+
+
+def emit_text(text: str, out: Path | None, flag: str = "--out") -> None:
+    """``text`` on stdout, or into ``out`` (checked first, then written under a temporary name
+    and renamed, :func:`spardyn.outputs.replacing`) with ``wrote OUT`` on stderr."""
+    if out is None:
+        sys.stdout.write(text)
+        return
+    from spardyn.outputs import check_file, replacing
+
+    check_file(out, flag)
+    with replacing(out) as partial:
+        partial.write_text(text, encoding="utf-8")
+    print(f"wrote {out}", file=sys.stderr)
 
 
 @contextlib.contextmanager

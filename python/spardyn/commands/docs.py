@@ -10,9 +10,10 @@ shipped as ``spardyn/data/case.schema.json``) for editors that validate TOML as 
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 from typing import Any
+
+from spardyn.terminal import emit_text
 
 PAGES = {
     "model.md": "the model: equations, frames, units, every choice where the paper is silent",
@@ -157,14 +158,5 @@ def handle(args: argparse.Namespace) -> int:
     else:
         from spardyn.cases.json_schema import case_json_schema_text
 
-        text = case_json_schema_text()
-        if args.out is None:
-            sys.stdout.write(text)
-        else:
-            from spardyn.outputs import check_file, replacing
-
-            check_file(args.out, "--out")
-            with replacing(args.out) as partial:
-                partial.write_text(text, encoding="utf-8")
-            print(f"wrote {args.out}", file=sys.stderr)
+        emit_text(case_json_schema_text(), args.out)
     return 0

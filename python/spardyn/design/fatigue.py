@@ -46,6 +46,7 @@ from typing import Any
 
 import numpy as np
 
+from spardyn.design._numbers import positive
 from spardyn.design.cycle_counting import rainflow_cycles
 from spardyn.errors import CaseError, InputError
 
@@ -95,16 +96,6 @@ TN_CURVES = {
 """DNV-OS-E301's T-N curves for chain and steel wire rope."""
 
 
-def _positive(value: Any, name: str) -> float:
-    if (
-        isinstance(value, bool)
-        or not isinstance(value, (int, float, np.floating))
-        or not (math.isfinite(value) and value > 0.0)
-    ):
-        raise InputError(f"{name}: must be a finite number > 0, got {value!r}")
-    return float(value)
-
-
 def tn_curve(preset: str | None = None, a_d: float | None = None, m: float | None = None) -> TNCurve:
     """A preset of :data:`TN_CURVES` by name, or the curve of ``a_d`` and ``m`` given."""
     if preset is not None:
@@ -115,12 +106,12 @@ def tn_curve(preset: str | None = None, a_d: float | None = None, m: float | Non
         return TN_CURVES[preset]
     if a_d is None or m is None:
         raise InputError("tn_curve: give a preset name, or both a_d and m")
-    return TNCurve(_positive(a_d, "a_d"), _positive(m, "m"))
+    return TNCurve(positive(a_d, "a_d"), positive(m, "m"))
 
 
 def chain_area(diameter: float) -> float:
     """The nominal area of a chain link's two bars, ``2 pi d^2 / 4`` (m^2, ``d`` in m)."""
-    d = _positive(diameter, "diameter")
+    d = positive(diameter, "diameter")
     return 2.0 * math.pi * d * d / 4.0
 
 
@@ -138,15 +129,15 @@ def _cycles(ranges: Any, counts: Any) -> tuple[np.ndarray, np.ndarray]:
 def miner_damage(tension_ranges: Any, counts: Any, area: float, curve: TNCurve) -> float:
     """Miner's sum of tension cycles (ranges in N, counts) on a line of nominal ``area`` (m^2)."""
     s, n = _cycles(tension_ranges, counts)
-    stress = 1e-6 * s / _positive(area, "area")  # MPa
+    stress = 1e-6 * s / positive(area, "area")  # MPa
     return float(np.sum(n / curve.cycles_to_failure(stress)))
 
 
 def damage_equivalent_load(ranges: Any, counts: Any, m: float, reference_cycles: float) -> float:
     """``(sum n_i S_i^m / N_ref)^(1/m)``, in the units of the ranges."""
     s, n = _cycles(ranges, counts)
-    m = _positive(m, "m")
-    reference = _positive(reference_cycles, "reference_cycles")
+    m = positive(m, "m")
+    reference = positive(reference_cycles, "reference_cycles")
     return float((np.sum(n * s**m) / reference) ** (1.0 / m))
 
 
@@ -191,7 +182,7 @@ def design_life_damage(
         raise InputError(
             f"{field}[{missing[0]}]: no damage (a failed member?) for a sea state of probability {p[missing[0]]:g}"
         )
-    life = _positive(design_life, "design_life")
+    life = positive(design_life, "design_life")
     return float(life * np.sum(p[used] * d[used] / t[used]))
 
 
@@ -208,8 +199,8 @@ def scatter_members(
             raise InputError(f"{field}[{index}]: must be a table of exactly hs, tp and probability, got {row!r}")
         members.append(
             {
-                "waves.significant_height": _positive(row["hs"], f"{field}[{index}].hs"),
-                "waves.peak_period": _positive(row["tp"], f"{field}[{index}].tp"),
+                "waves.significant_height": positive(row["hs"], f"{field}[{index}].hs"),
+                "waves.peak_period": positive(row["tp"], f"{field}[{index}].tp"),
             }
         )
         probabilities.append(row["probability"])
@@ -274,9 +265,9 @@ def fatigue_spec(table: Any, source: str) -> FatigueSpec:
         raise CaseError(source, "fatigue.area", "give the nominal area (m^2) or a chain's diameter (m), one of the two")
     try:
         curve = tn_curve(table.get("curve"), table.get("a_d"), table.get("m"))
-        area = _positive(table["area"], "area") if "area" in table else chain_area(table["diameter"])
-        life = _positive(table["design_life"], "design_life") * SECONDS_PER_YEAR
-        reference = _positive(table.get("reference_cycles", 1e7), "reference_cycles")
+        area = positive(table["area"], "area") if "area" in table else chain_area(table["diameter"])
+        life = positive(table["design_life"], "design_life") * SECONDS_PER_YEAR
+        reference = positive(table.get("reference_cycles", 1e7), "reference_cycles")
         members, probabilities = scatter_members(table["scatter"], "scatter")
     except InputError as error:
         key, _, reason = str(error).partition(": ")

@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import xarray as xr
 
+from spardyn.design._numbers import positive
 from spardyn.errors import CaseError, InputError
 
 if TYPE_CHECKING:
@@ -78,16 +79,6 @@ class UlsCheck:
         return np.asarray(self.utilisation) <= 1.0
 
 
-def _positive_factor(value: Any, name: str) -> float:
-    if (
-        isinstance(value, bool)
-        or not isinstance(value, (int, float, np.floating))
-        or not (math.isfinite(value) and value > 0.0)
-    ):
-        raise InputError(f"{name}: must be a finite number > 0, got {value!r}")
-    return float(value)
-
-
 def partial_factors(
     consequence_class: int | None = 1, gamma_mean: float | None = None, gamma_dyn: float | None = None
 ) -> PartialFactors:
@@ -102,8 +93,8 @@ def partial_factors(
     else:
         raise InputError(f"consequence_class: must be 1 or 2 (DNV-OS-E301), got {consequence_class!r}")
     return PartialFactors(
-        _positive_factor(default.gamma_mean if gamma_mean is None else gamma_mean, "gamma_mean"),
-        _positive_factor(default.gamma_dyn if gamma_dyn is None else gamma_dyn, "gamma_dyn"),
+        positive(default.gamma_mean if gamma_mean is None else gamma_mean, "gamma_mean"),
+        positive(default.gamma_dyn if gamma_dyn is None else gamma_dyn, "gamma_dyn"),
     )
 
 

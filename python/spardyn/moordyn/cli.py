@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
 from spardyn.moordyn.translation import read_moordyn
+from spardyn.terminal import emit_text
 
 
 def main(args: argparse.Namespace) -> int:
@@ -17,10 +17,5 @@ def main(args: argparse.Namespace) -> int:
     )
     for item in imported.not_carried:
         print(f"spardyn: warning: not carried over: {item}", file=sys.stderr)
-    text = imported.to_toml()
-    if args.out is None:
-        sys.stdout.write(text)
-    else:
-        Path(args.out).write_text(text, encoding="utf-8")
-        print(f"wrote {args.out}", file=sys.stderr)
+    emit_text(imported.to_toml(), args.out)
     return 0
