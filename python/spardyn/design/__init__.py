@@ -12,8 +12,9 @@ global sensitivity (docs/design.md).
   or over a scatter diagram's sea states (:mod:`~spardyn.design.sea_states`), each line's
   tension read in one place (:mod:`~spardyn.design.line_tensions`): extremes, the ULS check of
   every segment, every line's fatigue.
-- :mod:`~spardyn.design.parameter_distributions` and :mod:`~spardyn.design.sensitivity`: Sobol
-  and Morris studies with SALib, run as one sweep.
+- :mod:`~spardyn.design.sensitivity`: Sobol and Morris studies with SALib, run as one sweep, of
+  parameters with ranges or distributions (:mod:`spardyn.parameter_distributions`, shared with
+  random sweeps; :mod:`~spardyn.design.parameter_distributions` is its first name).
 """
 
 from spardyn.design.cycle_counting import rainflow_cycles

@@ -1,7 +1,7 @@
 """Global sensitivity of a case's responses to its parameters, with SALib.
 
 A study varies ``D`` case keys over ranges or distributions
-(:mod:`spardyn.design.parameter_distributions`) and asks which matter for each output (a
+(:mod:`spardyn.parameter_distributions`) and asks which matter for each output (a
 statistic of the sweep dataset, e.g. ``surge_amplitude``, or ``tension_max[0]`` for one line):
 
 - **Sobol** (``method = "sobol"``): variance-based indices. ``S1_i = V[E(Y|X_i)] / V(Y)``, the
@@ -48,7 +48,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from spardyn.cases import Case, load_case
-from spardyn.design.parameter_distributions import BOUNDED, parameter_distribution
+from spardyn.parameter_distributions import BOUNDED, parameter_distribution
 from spardyn.errors import CaseError, InputError
 
 if TYPE_CHECKING:
@@ -150,7 +150,7 @@ def sensitivity_spec(
     source: str = "sensitivity_spec()",
 ) -> SensitivitySpec:
     """A checked study: ``parameters`` maps case keys to their tables (see
-    :mod:`spardyn.design.parameter_distributions`), ``outputs`` names dataset statistics.
+    :mod:`spardyn.parameter_distributions`), ``outputs`` names dataset statistics.
     A :class:`CaseError` naming ``source`` and the key for anything invalid."""
     base = base if isinstance(base, Case) else load_case(base if isinstance(base, str) else Path(base))
     if method not in METHODS:

@@ -7,12 +7,15 @@ import dataclasses
 import math
 import numbers
 from collections.abc import Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from spardyn.cases._fields import _kind
 from spardyn.errors import InputError
+
+if TYPE_CHECKING:
+    from spardyn.cases import Case
 
 _MAXIMUM_MEMBERS = 1_000_000  # a larger study is several sweeps: its result would not fit in memory
 _MAXIMUM_THREADS = 1024  # far past any machine's cores; more only slows the run down
@@ -30,6 +33,21 @@ class _SpecError(Exception):
         super().__init__(reason)
         self.field = field
         self.reason = reason
+
+
+def _check_parameter(base: Case, path: str, field_name: str) -> None:
+    """A swept path must name a value of the base case (a typo would fail every member)."""
+    try:
+        base.get(path)
+    except KeyError:
+        raise _SpecError(
+            field_name, f"is not a parameter of case {base.name} (no such key; see docs/case-format.md)"
+        ) from None
+
+
+def _check_member_count(field_name: str, count: int) -> None:
+    if count > _MAXIMUM_MEMBERS:
+        raise _SpecError(field_name, f"{count} members: at most {_MAXIMUM_MEMBERS} in one sweep (split the study)")
 
 
 def _quoted(section: str, path: str) -> str:

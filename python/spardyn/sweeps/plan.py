@@ -18,8 +18,8 @@ from spardyn.cases import Case, parse_override
 from spardyn.cases._fields import _kind
 from spardyn.errors import CaseError
 from spardyn.sweeps._values import (
-    _MAXIMUM_MEMBERS,
-    _finite,
+    _check_member_count,
+    _check_parameter,
     _is_integer,
     _is_real,
     _plain,
@@ -27,6 +27,7 @@ from spardyn.sweeps._values import (
     _SpecError,
     _value_problem,
 )
+from spardyn.sweeps.sampling import _random_sample
 
 _KINDS = ("grid", "members", "random")
 
@@ -45,16 +46,6 @@ class _Plan:
     @property
     def parameters(self) -> list[str]:
         return [name for name in self.coords if name != "member"]
-
-
-def _check_parameter(base: Case, path: str, field_name: str) -> None:
-    """A swept path must name a value of the base case (a typo would fail every member)."""
-    try:
-        base.get(path)
-    except KeyError:
-        raise _SpecError(
-            field_name, f"is not a parameter of case {base.name} (no such key; see docs/case-format.md)"
-        ) from None
 
 
 def _values(raw: Any, field_name: str) -> list[Any]:
@@ -97,11 +88,6 @@ def _column(values: Sequence[Any]) -> np.ndarray:
     if present and all(isinstance(value, str) for value in present):
         return np.array(["" if value is None else value for value in values], dtype=object)
     return np.array([json.dumps(jsonable(value)) for value in values], dtype=object)
-
-
-def _check_member_count(field_name: str, count: int) -> None:
-    if count > _MAXIMUM_MEMBERS:
-        raise _SpecError(field_name, f"{count} members: at most {_MAXIMUM_MEMBERS} in one sweep (split the study)")
 
 
 def _grid_plan(base: Case, grid: Any) -> _Plan:
@@ -168,47 +154,12 @@ def _members_plan(base: Case, members: Any) -> _Plan:
 
 
 def _random_plan(base: Case, random: Any) -> _Plan:
-    if not isinstance(random, Mapping):
-        raise _SpecError("random", f"must be a table with count, seed and parameters, got {_kind(random)}")
-    for key in random:
-        if key not in ("count", "seed", "parameters"):
-            raise _SpecError(f"random.{key}", "unknown key; valid keys of [random]: count, seed, parameters")
-    for key in ("count", "seed", "parameters"):
-        if key not in random:
-            raise _SpecError(f"random.{key}", "required key missing")
-    count, seed, parameters = random["count"], random["seed"], random["parameters"]
-    if not _is_integer(count) or count < 1:
-        raise _SpecError("random.count", f"must be an integer >= 1, got {_kind(count)}")
-    _check_member_count("random.count", count)
-    if not _is_integer(seed) or seed < 0:
-        raise _SpecError("random.seed", f"must be an integer >= 0, got {_kind(seed)}")
-    if not isinstance(parameters, Mapping) or not parameters:
-        raise _SpecError(
-            "random.parameters", f"must be a non-empty table of parameter = [low, high], got {_kind(parameters)}"
-        )
-    bounds = []
-    for path, raw in parameters.items():
-        field_name = _quoted("random.parameters", str(path))
-        pair = _plain(raw)
-        if not (isinstance(pair, list) and len(pair) == 2 and all(_is_real(value) for value in pair)):
-            raise _SpecError(field_name, f"must be [low, high], two numbers, got {_kind(pair)}")
-        low, high = (_finite(value) for value in pair)
-        if low is None or high is None or not low < high:
-            raise _SpecError(field_name, f"must be [low, high] with finite low < high, got {_kind(pair)}")
-        if not math.isfinite(high - low):  # low + (high - low) u would be infinite
-            raise _SpecError(field_name, f"high - low must be a finite number (at most about 1.8e308), got {_kind(pair)}")
-        _check_parameter(base, str(path), field_name)
-        bounds.append((low, high))
-    count = int(count)
-    low, high = np.array(bounds).T
-    samples = low + (high - low) * np.random.Generator(np.random.PCG64(int(seed))).random((count, len(bounds)))
-    paths = list(parameters)
-    overrides = [dict(zip(paths, (float(value) for value in row), strict=True)) for row in samples]
+    sample = _random_sample(base, random)
+    count = len(sample.values)
+    overrides = [dict(zip(sample.paths, (float(value) for value in row), strict=True)) for row in sample.values]
     coords: dict[str, tuple[tuple[str, ...], np.ndarray]] = {"member": (("member",), np.arange(count, dtype=np.int64))}
-    coords.update({path: (("member",), samples[:, column].copy()) for column, path in enumerate(paths)})
-    # netCDF 3 attributes hold 32-bit integers: a larger seed is kept as its decimal text.
-    seed_attribute: int | str = int(seed) if seed < 2**31 else str(seed)
-    return _Plan("random", overrides, ("member",), (count,), coords, {"seed": seed_attribute})
+    coords.update({path: (("member",), sample.values[:, column].copy()) for column, path in enumerate(sample.paths)})
+    return _Plan("random", overrides, ("member",), (count,), coords, sample.attrs)
 
 
 def _plan(base: Case, grid: Any, members: Any, random: Any) -> _Plan:

@@ -117,16 +117,28 @@ class SweepSpec:
         return fatigue
 
 
-def _flatten(table: Mapping[str, Any], section: str, prefix: str = "", out: dict[str, Any] | None = None) -> dict[str, Any]:
+# The keys of a random parameter's own table (spardyn.parameter_distributions): no case key ends
+# in one of them, so a table holding one is a parameter's value, not a level of a dotted key.
+_DISTRIBUTION_KEYS = frozenset({"distribution", "range", "mean", "std"})
+
+
+def _flatten(
+    table: Mapping[str, Any],
+    section: str,
+    prefix: str = "",
+    out: dict[str, Any] | None = None,
+    distributions: bool = False,
+) -> dict[str, Any]:
     """``{"waves": {"height": v}}`` (an unquoted dotted key) -> ``{"waves.height": v}``, in the
     file's order. A path given twice (``"waves.height"`` quoted and ``waves.height`` plain) is a
-    :class:`_SpecError` against ``section``: one of the two would be dropped. (The spec's nesting
-    is bounded when it is read.)"""
+    :class:`_SpecError` against ``section``: one of the two would be dropped. With
+    ``distributions``, a table with a key of a distribution (``range``, ``distribution``, ...)
+    is a value. (The spec's nesting is bounded when it is read.)"""
     out = {} if out is None else out
     for key, value in table.items():
         path = f"{prefix}.{key}" if prefix else key
-        if isinstance(value, Mapping):
-            _flatten(value, section, path, out)
+        if isinstance(value, Mapping) and not (distributions and _DISTRIBUTION_KEYS & set(value)):
+            _flatten(value, section, path, out, distributions)
         elif path in out:
             raise _SpecError(_quoted(section, path), "is given twice (quoted and as a dotted key): give it once")
         else:
@@ -237,7 +249,7 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
             ]
         random = table.get("random")
         if isinstance(random, Mapping) and isinstance(random.get("parameters"), Mapping):
-            random = {**random, "parameters": _flatten(random["parameters"], "random.parameters")}
+            random = {**random, "parameters": _flatten(random["parameters"], "random.parameters", distributions=True)}
     except _SpecError as error:
         raise CaseError(source, error.field, error.reason) from None
 
