@@ -48,12 +48,20 @@ def _warned(dataset: xr.Dataset) -> tuple[np.ndarray, np.ndarray]:
     return warning, np.flatnonzero(warning != "")
 
 
+def _sampling(dataset: xr.Dataset) -> dict[str, Any] | None:
+    """A random sweep's method and seed (a seed past 2^31 is an attribute's text: as a number)."""
+    if dataset.attrs.get("sweep_kind") != "random":
+        return None
+    seed = dataset.attrs.get("seed")
+    return {"method": dataset.attrs.get("sampling_method", "uniform"), "seed": None if seed is None else int(seed)}
+
+
 def sweep_summary(dataset: xr.Dataset) -> dict[str, Any]:
     """What ``spardyn sweep --json`` prints of a sweep's dataset: ``members``, ``ok``,
     ``failed`` (counts), ``wall_seconds``, ``threads``, the member ``dimensions``, and
     ``failures``: each failed member's flat index (C order), parameters, error kind and message;
     ``warned`` and ``warnings``: the same of the members with physically doubtful input
-    (their ``warning``)."""
+    (their ``warning``); ``sampling``: a random sweep's ``{"method", "seed"}``, else ``None``."""
     status = _flat(dataset, "status")
     failed = np.flatnonzero(status != "ok")
     warning, warned = _warned(dataset)
@@ -69,6 +77,7 @@ def sweep_summary(dataset: xr.Dataset) -> dict[str, Any]:
         "wall_seconds": float(dataset.attrs["wall_seconds"]),
         "threads": int(dataset.attrs["threads"]),
         "dask": dataset.attrs.get("dask_scheduler"),
+        "sampling": _sampling(dataset),
         "failures": [
             {
                 "index": int(member),
