@@ -34,12 +34,9 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import scipy.stats
-from scipy.stats import qmc
 
 from spardyn.cases._fields import _kind
 from spardyn.errors import CaseError
-from spardyn.parameter_distributions import parameter_distribution
 from spardyn.sweeps._values import (
     _check_member_count,
     _check_parameter,
@@ -82,6 +79,8 @@ def _pair_distribution(pair: Any, field_name: str) -> Any:
         raise _SpecError(field_name, f"must be [low, high] with finite low < high, got {_kind(pair)}")
     if not np.isfinite(high - low):  # low + (high - low) u would be infinite
         raise _SpecError(field_name, f"high - low must be a finite number (at most about 1.8e308), got {_kind(pair)}")
+    import scipy.stats  # here: the command line starts without scipy
+
     return scipy.stats.uniform(loc=low, scale=high - low)
 
 
@@ -90,6 +89,8 @@ def _distribution(raw: Any, field_name: str) -> Any:
     entry = _plain(raw)
     if not isinstance(entry, Mapping):
         return _pair_distribution(entry, field_name)
+    from spardyn.parameter_distributions import parameter_distribution  # scipy.stats
+
     try:
         return parameter_distribution(entry, "", field_name)[1]
     except CaseError as error:
@@ -112,6 +113,8 @@ def unit_sample(method: str, count: int, dimensions: int, seed: int) -> np.ndarr
     generator = np.random.Generator(np.random.PCG64(seed))
     if method == "uniform":
         return generator.random((count, dimensions))
+    from scipy.stats import qmc
+
     if method == "lhs":
         return qmc.LatinHypercube(dimensions, rng=generator).random(count)
     points = qmc.Sobol(dimensions, scramble=True, bits=_SOBOL_BITS, rng=generator).random(count)
