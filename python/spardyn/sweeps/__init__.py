@@ -12,6 +12,9 @@ A sweep is a base case and a set of members, each member the base case with some
 - ``random={"count": 1000, "seed": 7, "parameters": {"waves.height": [3.0, 7.0]}}``: uniform
   samples from ``numpy.random.Generator(PCG64(seed))``, along ``member``. Row ``i`` of the sample
   matrix is member ``i``, so a larger ``count`` with the same seed extends the sample.
+  ``"method": "lhs"`` or ``"sobol"`` draws a Latin hypercube or a scrambled Sobol sequence
+  instead, and a parameter may be a distribution table
+  (``{"distribution": "normal", "mean": 5.0, "std": 0.5}``): :mod:`spardyn.sweeps.sampling`.
 
 Every member is validated in Python first (:meth:`spardyn.cases.Case.with_overrides`); one that
 does not validate is a *failed member* (status ``"failed"``, error kind ``"CaseError"``, NaN
@@ -52,8 +55,9 @@ With ``journal=DIR`` (``spardyn sweep --out FILE`` uses ``FILE.journal``) each f
 kept on disk as it comes back, and ``resume=True`` computes only the members the journal lacks
 (:mod:`spardyn.sweeps.journal`).
 
-with ``[random]`` as ``count = 1000``, ``seed = 7`` and ``[random.parameters]``
-``"waves.height" = [3.0, 7.0]`` (low, high); or ``[[members]]`` tables of overrides.
+with ``[random]`` as ``count = 1000``, ``seed = 7``, optionally ``method = "lhs"`` and
+``[random.parameters]`` ``"waves.height" = [3.0, 7.0]`` (low, high) or a distribution table;
+or ``[[members]]`` tables of overrides.
 """
 
 from spardyn.dofs import DOFS

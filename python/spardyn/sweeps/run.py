@@ -64,7 +64,8 @@ def sweep(
         Exactly one: ``{path: [values]}`` (full factorial, one dimension per parameter), a list
         of override mappings (or of ``"path=VALUE"`` lists) along ``member``, or
         ``{"count": n, "seed": s, "parameters": {path: [low, high]}}`` (uniform samples along
-        ``member``). See the module documentation.
+        ``member``; ``"method": "lhs"`` or ``"sobol"`` and distribution tables as parameters:
+        :mod:`spardyn.sweeps.sampling`). See the module documentation.
     threads:
         Locally, the rayon threads (``None``: all cores). On Dask, the ensemble threads of each
         task (``None``: 1, as each worker thread runs a task).
