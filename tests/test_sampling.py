@@ -91,7 +91,10 @@ def test_an_existing_spec_keeps_its_members_bit_for_bit(tmp_path, paper_a):
     as_tables = {
         **spec.random,
         "method": "uniform",
-        "parameters": {"waves.height": {"range": [3.0, 6.0]}, "waves.period": {"distribution": "uniform", "range": [10.0, 14.0]}},
+        "parameters": {
+            "waves.height": {"range": [3.0, 6.0]},
+            "waves.period": {"distribution": "uniform", "range": [10.0, 14.0]},
+        },
     }
     assert np.array_equal(members(paper_a, as_tables), sample)
 
@@ -124,7 +127,9 @@ def test_lhs_members_are_stratified_in_each_parameters_quantiles(paper_a):
     }
     sample = members(paper_a, random)
     # Each of 40 equal-probability bins of each parameter holds exactly one member.
-    for column, distribution in zip(sample.T, (scipy.stats.uniform(3.0, 4.0), scipy.stats.norm(12.0, 1.0)), strict=True):
+    for column, distribution in zip(
+        sample.T, (scipy.stats.uniform(3.0, 4.0), scipy.stats.norm(12.0, 1.0)), strict=True
+    ):
         edges = distribution.ppf(np.linspace(0.0, 1.0, 41))
         counts, _ = np.histogram(column, bins=edges)
         assert counts.tolist() == [1] * 40
@@ -211,7 +216,10 @@ def test_a_python_sweep_takes_the_same_description_and_is_reproducible(paper_a):
     assert np.array_equal(one["waves.height"].values, members(base, random)[:, 0])
     assert one.attrs["sampling_method"] == "sobol" and one.attrs["seed"] == 21
     assert json.loads(one.attrs["sampling_distributions"]) == random["parameters"]
-    assert one.attrs["sweep_kind"] == "random" and json.loads(one.attrs["parameters"]) == ["waves.height", "waves.period"]
+    assert one.attrs["sweep_kind"] == "random" and json.loads(one.attrs["parameters"]) == [
+        "waves.height",
+        "waves.period",
+    ]
 
 
 def test_the_sweep_command_runs_a_sampled_spec(tmp_path, capsys):
@@ -263,13 +271,30 @@ RANGE = {"waves.height": [3.0, 6.0]}
 @pytest.mark.parametrize(
     ("random", "field", "reason"),
     [
-        ({"count": 4, "seed": 1, "method": "halton", "parameters": RANGE}, "random.method", "one of uniform, lhs, sobol"),
+        (
+            {"count": 4, "seed": 1, "method": "halton", "parameters": RANGE},
+            "random.method",
+            "one of uniform, lhs, sobol",
+        ),
         ({"count": 4, "seed": 1, "method": 2, "parameters": RANGE}, "random.method", "one of uniform, lhs, sobol"),
-        ({"count": 4, "seed": 1, "methods": "lhs", "parameters": RANGE}, "random.methods", "count, seed, parameters, method"),
+        (
+            {"count": 4, "seed": 1, "methods": "lhs", "parameters": RANGE},
+            "random.methods",
+            "count, seed, parameters, method",
+        ),
         ({"count": 100, "seed": 1, "method": "sobol", "parameters": RANGE}, "random.count", "take 64 or 128"),
         ({"count": 3, "seed": 1, "method": "sobol", "parameters": RANGE}, "random.count", "power of 2"),
         (
-            {"count": 4, "seed": 1, "parameters": {"waves.height": {"distribution": "normal", "mean": 5.0, "std": 0.0}}},
+            {"count": 4, "seed": 1, "method": "sobol", "parameters": {f"p{i}": [0.0, 1.0] for i in range(21202)}},
+            "random.parameters",
+            "at most 21201 parameters",
+        ),
+        (
+            {
+                "count": 4,
+                "seed": 1,
+                "parameters": {"waves.height": {"distribution": "normal", "mean": 5.0, "std": 0.0}},
+            },
             'random.parameters."waves.height".std',
             "must be > 0",
         ),
@@ -279,7 +304,11 @@ RANGE = {"waves.height": [3.0, 6.0]}
             "must be one of uniform, normal, lognormal, truncated_normal",
         ),
         (
-            {"count": 4, "seed": 1, "parameters": {"waves.height": {"distribution": "lognormal", "mean": -1.0, "std": 1.0}}},
+            {
+                "count": 4,
+                "seed": 1,
+                "parameters": {"waves.height": {"distribution": "lognormal", "mean": -1.0, "std": 1.0}},
+            },
             'random.parameters."waves.height".mean',
             "must be > 0 for a lognormal",
         ),
@@ -289,7 +318,11 @@ RANGE = {"waves.height": [3.0, 6.0]}
             "required key missing",
         ),
         (
-            {"count": 4, "seed": 1, "parameters": {"waves.height": {"distribution": "normal", "mean": 5.0, "std": 1.0, "range": [1, 2]}}},
+            {
+                "count": 4,
+                "seed": 1,
+                "parameters": {"waves.height": {"distribution": "normal", "mean": 5.0, "std": 1.0, "range": [1, 2]}},
+            },
             'random.parameters."waves.height".range',
             "unknown key for a normal parameter",
         ),
@@ -297,20 +330,34 @@ RANGE = {"waves.height": [3.0, 6.0]}
             {
                 "count": 4,
                 "seed": 1,
-                "parameters": {"waves.height": {"distribution": "truncated_normal", "mean": 5.0, "std": 1.0, "range": [6, 4]}},
+                "parameters": {
+                    "waves.height": {"distribution": "truncated_normal", "mean": 5.0, "std": 1.0, "range": [6, 4]}
+                },
             },
             'random.parameters."waves.height".range',
             "low < high",
         ),
-        ({"count": 4, "seed": 1, "parameters": {"waves.height": {"range": [2.0, 2.0]}}}, 'random.parameters."waves.height".range', "low < high"),
+        (
+            {"count": 4, "seed": 1, "parameters": {"waves.height": {"range": [2.0, 2.0]}}},
+            'random.parameters."waves.height".range',
+            "low < high",
+        ),
         (
             {"count": 4, "seed": 1, "parameters": {"waves.height": {"range": [-1.7e308, 1.7e308]}}},
             'random.parameters."waves.height".range',
             "high - low must be a finite number",
         ),
-        ({"count": 4, "seed": 1, "parameters": {"waves.height": "3 to 6"}}, 'random.parameters."waves.height"', "a distribution table"),
         (
-            {"count": 4, "seed": 1, "parameters": {"waves.hieght": {"distribution": "normal", "mean": 5.0, "std": 1.0}}},
+            {"count": 4, "seed": 1, "parameters": {"waves.height": "3 to 6"}},
+            'random.parameters."waves.height"',
+            "a distribution table",
+        ),
+        (
+            {
+                "count": 4,
+                "seed": 1,
+                "parameters": {"waves.hieght": {"distribution": "normal", "mean": 5.0, "std": 1.0}},
+            },
             'random.parameters."waves.hieght"',
             "not a parameter of case paper-A",
         ),

@@ -48,8 +48,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from spardyn.cases import Case, load_case
-from spardyn.parameter_distributions import BOUNDED, parameter_distribution
 from spardyn.errors import CaseError, InputError
+from spardyn.parameter_distributions import BOUNDED, parameter_distribution
 
 if TYPE_CHECKING:
     import xarray as xr

@@ -55,6 +55,7 @@ METHODS = ("uniform", "lhs", "sobol")
 _KEYS = ("count", "seed", "parameters", "method")
 _REQUIRED = ("count", "seed", "parameters")
 _SOBOL_BITS = 30  # scipy's default: the points are multiples of 2^-30
+_SOBOL_DIMENSIONS = 21201  # the direction numbers scipy's Sobol engine has (Joe and Kuo)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -146,6 +147,10 @@ def _random_sample(base: Case, random: Any) -> _Sample:
         raise _SpecError(
             "random.parameters",
             f"must be a non-empty table of parameter = [low, high] or a distribution table, got {_kind(parameters)}",
+        )
+    if method == "sobol" and len(parameters) > _SOBOL_DIMENSIONS:
+        raise _SpecError(
+            "random.parameters", f'at most {_SOBOL_DIMENSIONS} parameters with method = "sobol", got {len(parameters)}'
         )
     distributions = []
     for path, raw in parameters.items():
