@@ -8,6 +8,9 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import subprocess
+import sys
 import textwrap
 from pathlib import Path
 
@@ -22,6 +25,7 @@ from spardyn.sweeps import load_sweep_spec, sweep
 from spardyn.sweeps.plan import _plan
 from spardyn.sweeps.sampling import unit_sample
 
+PYTHON = Path(__file__).resolve().parents[1] / "python"
 SHORT = {
     "simulation.duration": 60.0,
     "simulation.time_step": 0.2,
@@ -220,6 +224,39 @@ def test_a_python_sweep_takes_the_same_description_and_is_reproducible(paper_a):
         "waves.height",
         "waves.period",
     ]
+
+
+def test_the_same_description_draws_the_same_members_in_another_process(paper_a):
+    random = {
+        "count": 16,
+        "seed": 6,
+        "parameters": {
+            "waves.height": {"distribution": "lognormal", "mean": 5.0, "std": 1.0},
+            "waves.period": [10.0, 14.0],
+        },
+    }
+    code = (
+        "import json, sys\n"
+        "from spardyn.cases import load_case\n"
+        "from spardyn.sweeps.plan import _plan\n"
+        "random = json.loads(sys.argv[1])\n"
+        "for method in ('uniform', 'lhs', 'sobol'):\n"
+        "    plan = _plan(load_case('paper-A'), None, None, {**random, 'method': method})\n"
+        "    print(json.dumps([[repr(v) for v in member.values()] for member in plan.overrides]))\n"
+    )
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(filter(None, [str(PYTHON), os.environ.get("PYTHONPATH")]))}
+    done = subprocess.run(
+        [sys.executable, "-c", code, json.dumps(random)],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr
+    for method, line in zip(("uniform", "lhs", "sobol"), done.stdout.splitlines(), strict=True):
+        here = members(paper_a, {**random, "method": method})
+        assert json.loads(line) == [[repr(float(v)) for v in row] for row in here], method
 
 
 def test_the_sweep_command_runs_a_sampled_spec(tmp_path, capsys):
