@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
@@ -78,7 +79,7 @@ def _pair_distribution(pair: Any, field_name: str) -> Any:
     low, high = (_finite(value) for value in pair)
     if low is None or high is None or not low < high:
         raise _SpecError(field_name, f"must be [low, high] with finite low < high, got {_kind(pair)}")
-    if not np.isfinite(high - low):  # low + (high - low) u would be infinite
+    if not math.isfinite(high - low):  # low + (high - low) u would be infinite
         raise _SpecError(field_name, f"high - low must be a finite number (at most about 1.8e308), got {_kind(pair)}")
     import scipy.stats  # here: the command line starts without scipy
 
