@@ -339,7 +339,7 @@ BAD_FILES = {
     "section not an array": (_set("spar.sections", {"length": 1.0}), "spar.sections", "must be an array of tables"),
     "waves not a table": (_set("waves", 3), "waves", "must be a table"),
     # ranges
-    "damping ratio 1": (_set("damping.ratio", 1.0), "damping.ratio", "must be < 1, got 1.0"),
+    "damping ratio 1": (_set("damping.ratio", 1.0), "damping.ratio", "must be in [0, 1) (got 1)"),
     "fairlead angle 90": (_set("mooring.fairlead_angle", 90), "mooring.fairlead_angle", "must be < 90, got 90.0"),
     "tolerance too big": (_set("simulation.tolerance", 0.2), "simulation.tolerance", "must be <= 0.1"),
     "no strips": (_set("hydrodynamics.strip_count", 0), "hydrodynamics.strip_count", "must be >= 1, got 0"),
@@ -534,7 +534,7 @@ def test_a_case_without_name_needs_one_from_a_dict() -> None:
         (
                 ["simulation.output_window=[2400.0, 3600.0]", "simulation.duration=1800"],
                 "simulation.output_window",
-                "must end by simulation.duration = 1800.0",
+                "must end by simulation.duration = 1800 s",
             ),
     ],
 )
@@ -650,7 +650,7 @@ def test_checks_across_fields_blame_the_last_setter_and_say_where_each_came_from
     assert error.reason.endswith(f"(waves.direction_count is the default; waves.spreading_exponent set in {own})")
     error = case_error(lambda: load_case(tmp_path / "both.toml"))
     assert (error.file, error.field) == (str(tmp_path / "both.toml"), "simulation.ramp_duration")
-    assert error.reason == "must be at most simulation.duration = 100.0 s, got 400.0"
+    assert error.reason == "must be at most simulation.duration = 100 s (got 400)"
 
 
 def test_an_array_entry_override_leaves_the_other_entries_blamed_on_their_file(tmp_path: Path) -> None:

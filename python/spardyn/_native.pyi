@@ -9,6 +9,7 @@ import numpy.typing as npt
 __all__ = [
     "__version__",
     "case_warnings",
+    "check_case",
     "ensemble",
     "instruction_set",
     "line_profile",
@@ -92,3 +93,8 @@ def rao(
 def case_warnings(case: dict[str, Any]) -> list[tuple[str, str, list[str]]]:
     """The physically doubtful inputs of ``case``: ``(field, reason, involves)`` triples,
     ``involves`` the other keys each was judged with."""
+
+def check_case(case: dict[str, Any]) -> None:
+    """Checks ``case`` against the core's rules of single values and across fields; raises the
+    first broken one as an :class:`~spardyn.errors.InputError` with ``field``, ``reason`` and
+    ``involves``."""

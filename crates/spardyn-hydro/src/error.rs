@@ -92,6 +92,8 @@ pub enum HydroError {
         value: String,
         /// What is wrong with it.
         reason: String,
+        /// The other case keys it was judged with (`waves.frequencies` for the densities).
+        involves: Vec<&'static str>,
     },
     /// The dispersion relation `x tanh x = omega^2 h / g` has no wave number a double holds:
     /// `omega^2 h / g`, or `k = x / h` itself, overflows, underflows or is not finite.
@@ -135,10 +137,31 @@ impl HydroError {
         value: impl Shown,
         reason: impl Into<String>,
     ) -> Self {
+        Self::invalid_sea_judged(field, value, reason, &[])
+    }
+
+    /// [`HydroError::invalid_sea`] judged with the other case keys `involves`.
+    pub(crate) fn invalid_sea_judged(
+        field: impl Into<String>,
+        value: impl Shown,
+        reason: impl Into<String>,
+        involves: &[&'static str],
+    ) -> Self {
         Self::InvalidSea {
             field: field.into(),
             value: value.shown(),
             reason: reason.into(),
+            involves: involves.to_vec(),
+        }
+    }
+
+    /// The other case keys an input error was judged with (none but for a sea's rules across
+    /// its keys).
+    #[must_use]
+    pub fn involves(&self) -> &[&'static str] {
+        match self {
+            Self::InvalidSea { involves, .. } => involves,
+            _ => &[],
         }
     }
 
@@ -280,6 +303,7 @@ mod tests {
             field: "waves.frequency_min".into(),
             value: "0.5".into(),
             reason: "the spectrum has no energy".into(),
+            involves: vec![],
         };
         assert_eq!(
             sea.field_and_reason(),

@@ -291,13 +291,14 @@ impl Spectrum {
             ));
         }
         if densities.len() != frequencies.len() {
-            return Err(HydroError::invalid_sea(
+            return Err(HydroError::invalid_sea_judged(
                 "waves.densities",
                 densities.len(),
                 format!(
                     "must have as many entries as waves.frequencies ({})",
                     frequencies.len()
                 ),
+                &["waves.frequencies"],
             ));
         }
         for (i, f) in frequencies.iter().enumerate() {
@@ -312,7 +313,10 @@ impl Spectrum {
                 return Err(HydroError::invalid_sea(
                     format!("waves.frequencies[{i}]"),
                     f,
-                    "frequencies must be strictly increasing",
+                    format!(
+                        "frequencies must be strictly increasing: it follows {} Hz",
+                        shown(frequencies[i - 1])
+                    ),
                 ));
             }
             if *f > 0.0 && !dispersion_representable(*f) {
@@ -335,7 +339,7 @@ impl Spectrum {
         if densities.iter().all(|s| *s == 0.0) {
             return Err(HydroError::invalid_sea(
                 "waves.densities",
-                0_usize,
+                "all zero",
                 "the spectrum has no energy",
             ));
         }
@@ -467,13 +471,14 @@ impl Spectrum {
             ));
         }
         if !(hi.is_finite() && hi > lo) {
-            return Err(HydroError::invalid_sea(
+            return Err(HydroError::invalid_sea_judged(
                 "waves.frequency_max",
                 hi,
                 format!(
-                    "must be finite and above waves.frequency_min = {}",
+                    "must be finite and above waves.frequency_min = {} Hz",
                     shown(lo)
                 ),
+                &["waves.frequency_min"],
             ));
         }
         // The peak period's and a table's own range are checked where they are made; given
@@ -562,10 +567,11 @@ fn directional_weights(
     };
     positive("waves.spreading_exponent", exponent)?;
     if !(2..=360).contains(&direction_count) {
-        return Err(HydroError::invalid_sea(
+        return Err(HydroError::invalid_sea_judged(
             "waves.direction_count",
             direction_count,
-            "must be between 2 and 360 with a spreading",
+            "must be between 2 and 360 with waves.spreading_exponent",
+            &["waves.spreading_exponent"],
         ));
     }
     let width = TAU / direction_count as f64;

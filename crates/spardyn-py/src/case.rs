@@ -2,7 +2,7 @@
 use pyo3::prelude::*;
 use spardyn_sim::spec::CaseSpec;
 
-use crate::errors::case_shape_error;
+use crate::errors::{PyCoreErr, case_shape_error};
 
 /// The core specification of a validated case dict.
 pub fn extract_case(case: &Bound<'_, PyAny>) -> PyResult<CaseSpec> {
@@ -21,4 +21,13 @@ pub fn case_warnings(
         .into_iter()
         .map(|warning| (warning.field, warning.reason, warning.involves))
         .collect())
+}
+
+/// Checks `case` (``Case.native()``) against the core's rules of single values and across
+/// fields (`spardyn_sim::rules`); raises the first broken one as an ``InputError`` with its
+/// ``field``, ``reason`` and ``involves`` (microseconds of work: the GIL is kept).
+#[pyfunction]
+pub fn check_case(case: &Bound<'_, PyAny>) -> PyResult<()> {
+    let spec = extract_case(case)?;
+    spardyn_sim::rules::check(&spec).map_err(|error| PyCoreErr(error).into())
 }

@@ -17,7 +17,7 @@ mod structure;
 #[pymodule(gil_used = false)]
 mod _native {
     #[pymodule_export]
-    use super::case::case_warnings;
+    use super::case::{case_warnings, check_case};
     #[pymodule_export]
     use super::ensemble::ensemble;
     #[pymodule_export]

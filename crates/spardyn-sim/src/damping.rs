@@ -8,7 +8,37 @@
 
 use nalgebra::Matrix6;
 
+use crate::error::{SimError, shown};
 use crate::modal::Modes;
+use crate::spec::DampingSpec;
+
+/// `[damping]`'s rules: `ratio` in `[0, 1)`, and `rayleigh_periods`, where given (whatever the
+/// form), `[T1, T2]` with `0 < T1 < T2` finite (s); returns those periods.
+///
+/// # Errors
+/// [`SimError::InvalidInput`] naming `damping.ratio` or `damping.rayleigh_periods`.
+pub fn rules(damping: &DampingSpec) -> Result<Option<[f64; 2]>, SimError> {
+    let ratio = damping.ratio;
+    if !(ratio.is_finite() && (0.0..1.0).contains(&ratio)) {
+        return Err(SimError::invalid_input(
+            "damping.ratio",
+            ratio,
+            "must be in [0, 1)",
+            &[],
+        ));
+    }
+    match damping.rayleigh_periods {
+        Some([t1, t2]) if !(t1 > 0.0 && t2 > t1 && t2.is_finite()) => {
+            Err(SimError::invalid_input(
+                "damping.rayleigh_periods",
+                format!("[{}, {}]", shown(t1), shown(t2)).as_str(),
+                "must be [T1, T2] with 0 < T1 < T2",
+                &[],
+            ))
+        }
+        periods => Ok(periods),
+    }
+}
 
 /// `C = M Phi diag(2 xi omega_i) Phi^T M` (N s/m, N m s/rad).
 #[must_use]

@@ -149,7 +149,7 @@ impl SimError {
             Self::Hydro(error) => error.field_and_reason().map(|(field, reason)| FieldError {
                 field: field.to_owned(),
                 reason,
-                involves: Vec::new(),
+                involves: error.involves().to_vec(),
             }),
             _ => None,
         }

@@ -16,6 +16,7 @@ pub mod parallel;
 mod peak_period;
 pub mod plausibility;
 pub mod reference;
+pub mod rules;
 pub mod sea;
 pub mod simulate;
 pub mod spec;

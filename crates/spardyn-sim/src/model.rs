@@ -24,7 +24,7 @@ use spardyn_hydro::{
 };
 use spardyn_mooring::{MooringState, MooringSystem};
 
-use crate::damping::{modal_damping, rayleigh_damping};
+use crate::damping::{modal_damping, rayleigh_damping, rules as damping_rules};
 use crate::error::{Shown, SimError, shown};
 use crate::modal::{Modes, diagonal_periods, modes};
 use crate::mooring::{LineSetup, build_mooring};
@@ -338,22 +338,13 @@ impl Spar {
             Matrix6::from_diagonal(&tangent.diagonal())
         };
         spar.modes = modes(&spar.mass, &spar.initial_stiffness)?;
+        let periods = damping_rules(&spec.damping)?;
         let ratio = spec.damping.ratio;
-        if !(ratio.is_finite() && (0.0..1.0).contains(&ratio)) {
-            return Err(invalid("damping.ratio", ratio, "must be in [0, 1)"));
-        }
         let structural_damping = match spec.damping.form {
             DampingForm::Modal => modal_damping(&spar.mass, &spar.modes, ratio),
             DampingForm::Rayleigh => {
-                let (w1, w2) = match spec.damping.rayleigh_periods {
+                let (w1, w2) = match periods {
                     Some([t1, t2]) => {
-                        if !(t1 > 0.0 && t2 > t1 && t2.is_finite()) {
-                            return Err(invalid(
-                                "damping.rayleigh_periods",
-                                format!("[{}, {}]", shown(t1), shown(t2)).as_str(),
-                                "need 0 < T1 < T2",
-                            ));
-                        }
                         (std::f64::consts::TAU / t2, std::f64::consts::TAU / t1)
                     }
                     None => {

@@ -11,7 +11,7 @@ use spardyn_newmark::{
     IterationScheme, Load, Newmark, NewmarkConfig, NewmarkError, StructuralSystem,
 };
 
-use crate::error::SimError;
+use crate::error::{Shown, SimError, shown};
 use crate::huge_pages::history_buffer;
 use crate::model::Spar;
 use crate::spec::{CaseSpec, InitialPosition, IterationSpec, SimulationSpec, StartSpec};
@@ -204,61 +204,113 @@ fn step_count(simulation: &SimulationSpec) -> usize {
     }
 }
 
+/// The rules of `[simulation]` a run needs ([`validate_length`], [`validate_record`]); each
+/// error names the key and the others it was judged with.
 fn validate(simulation: &SimulationSpec) -> Result<(), SimError> {
-    let judged = |field: &str, value: f64, reason: &str, involves: &[&'static str]| {
-        SimError::invalid_input(format!("simulation.{field}"), value, reason, involves)
-    };
-    let bad = |field: &str, value: f64, reason: &str| judged(field, value, reason, &[]);
-    let s = simulation;
+    validate_length(simulation)?;
+    validate_record(simulation)
+}
+
+/// `simulation.{field}`'s `value` is wrong for `reason`, judged with `involves`.
+fn judged(field: &str, value: &dyn Shown, reason: &str, involves: &[&'static str]) -> SimError {
+    SimError::invalid_input(format!("simulation.{field}"), value, reason, involves)
+}
+
+/// A positive step shorter than the run, and at most [`MAXIMUM_STEPS`] of them.
+pub(crate) fn validate_length(s: &SimulationSpec) -> Result<(), SimError> {
     if !(s.time_step.is_finite() && s.time_step > 0.0) {
-        return Err(bad("time_step", s.time_step, "must be positive and finite"));
+        return Err(judged("time_step", &s.time_step, "must be positive and finite", &[]));
     }
-    if !(s.duration.is_finite() && s.duration >= s.time_step) {
-        return Err(bad(
-            "duration",
-            s.duration,
-            "must be finite and at least one time step",
+    if !(s.duration.is_finite() && s.duration > 0.0) {
+        return Err(judged("duration", &s.duration, "must be positive and finite", &[]));
+    }
+    if !(s.time_step < s.duration) {
+        let reason = format!(
+            "must be less than simulation.duration = {} s",
+            shown(s.duration)
+        );
+        return Err(judged(
+            "time_step",
+            &s.time_step,
+            &reason,
+            &["simulation.duration"],
         ));
     }
     if step_count(s) > MAXIMUM_STEPS {
         return Err(judged(
             "duration",
-            s.duration,
+            &s.duration,
             "more than 1e7 time steps (duration / time_step)",
             &["simulation.time_step"],
         ));
     }
+    Ok(())
+}
+
+/// A non-negative ramp, a record interval in `[1, 1e7]` steps, an output window `[t0, t1]`
+/// with `0 <= t0 < t1 <= duration` spanning at least one step (so that its statistics have a
+/// sample), and the initial state's rules ([`validate_initial_state`]).
+pub(crate) fn validate_record(s: &SimulationSpec) -> Result<(), SimError> {
     if !(s.ramp_duration.is_finite() && s.ramp_duration >= 0.0) {
-        return Err(bad(
+        return Err(judged(
             "ramp_duration",
-            s.ramp_duration,
+            &s.ramp_duration,
             "must be finite and non-negative",
+            &[],
         ));
     }
     if !(1..=MAXIMUM_STEPS).contains(&s.record_interval) {
-        return Err(SimError::invalid_input(
-            "simulation.record_interval",
-            s.record_interval.to_string().as_str(),
+        return Err(judged(
+            "record_interval",
+            &s.record_interval,
             "must be a whole number of steps in [1, 1e7]",
             &[],
         ));
     }
     let [t0, t1] = s.output_window;
-    if !(t0.is_finite() && t1.is_finite() && t0 < t1) {
-        return Err(bad("output_window", t0, "must be [t0, t1] with t0 < t1"));
+    for (end, t) in s.output_window.iter().enumerate() {
+        if !(t.is_finite() && *t >= 0.0) {
+            return Err(judged(
+                &format!("output_window[{end}]"),
+                t,
+                "must be finite and >= 0",
+                &[],
+            ));
+        }
     }
-    // As the case files check it: a window past the record, or shorter than a step, could
-    // leave its statistics without a sample.
+    let window = format!("[{}, {}]", shown(t0), shown(t1));
+    let window = window.as_str();
+    if !(t0 < t1) {
+        return Err(judged(
+            "output_window",
+            &window,
+            "must be [t0, t1] with t0 < t1",
+            &[],
+        ));
+    }
+    // A window past the record, or shorter than a step, could leave its statistics without a
+    // sample.
     if t1 > s.duration {
-        return Err(bad("output_window", t1, "must end by simulation.duration"));
+        let reason = format!("must end by simulation.duration = {} s", shown(s.duration));
+        return Err(judged(
+            "output_window",
+            &window,
+            &reason,
+            &["simulation.duration"],
+        ));
     }
     // Within the rounding the summary allows at the window's ends, so that [59.95, 60] spans
     // a step of 0.05 s.
     if t1 - t0 < s.time_step - 1e-9 * t1.abs().max(1.0) {
-        return Err(bad(
+        let reason = format!(
+            "must span at least one time step (simulation.time_step = {} s)",
+            shown(s.time_step)
+        );
+        return Err(judged(
             "output_window",
-            t1 - t0,
-            "must span at least one time step",
+            &window,
+            &reason,
+            &["simulation.time_step"],
         ));
     }
     validate_initial_state(s)

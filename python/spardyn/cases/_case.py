@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from spardyn._format import toml_dumps
-from spardyn.cases._checks import _cross_check, default_ramp_duration
+from spardyn.cases._checks import _cross_check
 from spardyn.cases._fields import _FieldError, _format_path, _KeyPath, _kind
 from spardyn.cases._reading import (
     _OVERRIDE,
@@ -28,6 +28,16 @@ from spardyn.cases._schema import _SCHEMA, _validate_node
 from spardyn.errors import CaseError, CaseWarning, InputError
 
 _T = TypeVar("_T")
+
+# The ramp when a case gives none: about two surge periods of a deep-water spar, and never more
+# than a third of the run, so that the default output window (the last third) starts after it.
+DEFAULT_RAMP_SECONDS = 400.0
+
+
+def default_ramp_duration(duration: float) -> float:
+    """``simulation.ramp_duration``'s default (s): 400 s, or a third of ``duration`` if shorter."""
+    return min(DEFAULT_RAMP_SECONDS, duration / 3.0)
+
 
 class Case:
     """A validated case.
@@ -108,6 +118,20 @@ class Case:
         self.source = source
         self._raw = raw
         self._provenance = provenance
+        self._check()
+
+    def _check(self) -> None:
+        """The core's rules of single values and across fields (``spardyn._native.check_case``),
+        the first one broken raised as a :class:`~spardyn.errors.CaseError` against the file or
+        override that set its key (:meth:`core`)."""
+        from spardyn import _native
+
+        try:
+            self.core(_native.check_case)
+        except CaseError:
+            raise
+        except InputError as error:  # about no key of the case: its own file
+            raise CaseError(self.source, error.field or "", error.reason or str(error)) from None
 
     @property
     def name(self) -> str:

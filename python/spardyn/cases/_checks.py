@@ -1,4 +1,7 @@
-"""Checks across the fields of a validated case table."""
+"""Checks across the fields of a validated case table: of the hull and the mooring. Those of
+``[waves]``, ``[damping]`` and ``[simulation]`` are the core's (``spardyn._native.check_case``,
+called by :class:`~spardyn.cases.Case`), with the ranges of ``[damping]``'s and
+``[simulation]``'s values."""
 
 from __future__ import annotations
 
@@ -10,7 +13,7 @@ from spardyn.cases._fields import _FieldError, _format_path, _KeyPath
 
 
 def _cross_check(data: Mapping[str, Any]) -> None:
-    for check in (_check_spar, _check_mooring, _check_waves, _check_damping, _check_simulation):
+    for check in (_check_spar, _check_mooring):
         check(data)
 
 
@@ -466,101 +469,3 @@ class _MooringLine:
                 involves=[path, ("site", "water_density")],
             )
         return buoys
-
-
-def _check_waves(data: Mapping[str, Any]) -> None:
-    waves = data["waves"]
-    if waves["kind"] == "regular":
-        return
-    if waves["kind"] == "table":
-        frequencies, densities = waves["frequencies"], waves["densities"]
-        if len(densities) != len(frequencies):
-            raise _FieldError(
-                ("waves", "densities"),
-                f"must have as many entries as waves.frequencies ({len(frequencies)}), got {len(densities)}",
-                involves=[("waves", "frequencies")],
-            )
-        for index in range(1, len(frequencies)):
-            if not frequencies[index] > frequencies[index - 1]:
-                raise _FieldError(
-                    ("waves", "frequencies", index),
-                    f"frequencies must be strictly increasing, got {frequencies[index]!r} after "
-                    f"{frequencies[index - 1]!r}",
-                )
-        if not any(density > 0.0 for density in densities):
-            raise _FieldError(("waves", "densities"), "the spectrum has no energy (all densities are zero)")
-    if "frequency_min" in waves and "frequency_max" in waves and not waves["frequency_min"] < waves["frequency_max"]:
-        raise _FieldError(
-            ("waves", "frequency_max"),
-            f"must be above waves.frequency_min = {waves['frequency_min']!r} Hz, got {waves['frequency_max']!r}",
-            involves=[("waves", "frequency_min")],
-        )
-    if "spreading_exponent" in waves and waves["direction_count"] < 2:
-        raise _FieldError(
-            ("waves", "direction_count"),
-            f"must be at least 2 with waves.spreading_exponent, got {waves['direction_count']}",
-            involves=[("waves", "spreading_exponent")],
-        )
-
-
-def _check_damping(data: Mapping[str, Any]) -> None:
-    damping = data["damping"]
-    if "rayleigh_periods" in damping:
-        first, second = damping["rayleigh_periods"]
-        if not first < second:
-            raise _FieldError(
-                ("damping", "rayleigh_periods"), f"must be [T1, T2] with T1 < T2, got [{first!r}, {second!r}]"
-            )
-
-
-# The ramp when a case gives none: about two surge periods of a deep-water spar, and never more
-# than a third of the run, so that the default output window (the last third) starts after it.
-DEFAULT_RAMP_SECONDS = 400.0
-
-
-def default_ramp_duration(duration: float) -> float:
-    """``simulation.ramp_duration``'s default (s): 400 s, or a third of ``duration`` if shorter."""
-    return min(DEFAULT_RAMP_SECONDS, duration / 3.0)
-
-
-def window_slack(end: float) -> float:
-    """The rounding a window's length may carry (s): the core takes a sample as inside the window
-    within ``1e-9 max(|t1|, 1)`` of its ends, so ``[59.95, 60]`` spans a step of 0.05 s."""
-    return 1e-9 * max(abs(end), 1.0)
-
-
-def _check_simulation(data: Mapping[str, Any]) -> None:
-    simulation = data["simulation"]
-    step, duration = simulation["time_step"], simulation["duration"]
-    if not step < duration:
-        raise _FieldError(
-            ("simulation", "time_step"),
-            f"must be less than simulation.duration = {duration!r} s, got {step!r}",
-            involves=[("simulation", "duration")],
-        )
-    ramp = simulation.get("ramp_duration", default_ramp_duration(duration))
-    if not ramp <= duration:
-        raise _FieldError(
-            ("simulation", "ramp_duration"),
-            f"must be at most simulation.duration = {duration!r} s, got {ramp!r}",
-            involves=[("simulation", "duration")],
-        )
-    if "output_window" in simulation:
-        start, end = simulation["output_window"]
-        if not start < end:
-            raise _FieldError(
-                ("simulation", "output_window"), f"must be [t0, t1] with t0 < t1, got [{start!r}, {end!r}]"
-            )
-        if not end <= duration:
-            raise _FieldError(
-                ("simulation", "output_window"),
-                f"must end by simulation.duration = {duration!r} s, got [{start!r}, {end!r}]",
-                involves=[("simulation", "duration")],
-            )
-        if end - start < step - window_slack(end):
-            raise _FieldError(
-                ("simulation", "output_window"),
-                f"must span at least one time step (simulation.time_step = {step!r} s), got [{start!r}, {end!r}]",
-                involves=[("simulation", "time_step")],
-            )
-

@@ -1,5 +1,7 @@
 """The case file's schema: tables of fields, in file order, and the validation of a table
-against it (types, ranges of single values, required and unknown keys)."""
+against it (types, ranges of single values, required and unknown keys). The ranges of
+``[damping]``'s and ``[simulation]``'s values and of a wave table's entries are the core's
+(``spardyn._native.check_case``): their fields here check the type alone."""
 
 from __future__ import annotations
 
@@ -71,6 +73,9 @@ class _Tagged:
 _positive = _number(gt=0.0)
 _nonnegative = _number(ge=0.0)
 _finite = _number()
+# A whole number the core holds unsigned (64 bits): its range, where it has one of its own, is
+# the core's (``spardyn._native.check_case``).
+_COUNT = _integer(ge=0, le=2**64 - 1)
 
 _SECTION = _Table(
     {
@@ -175,8 +180,8 @@ _WAVE_KINDS = {
     "pierson_moskowitz": _irregular(_PARAMETRIC),
     "table": _irregular(
         {
-            "frequencies": _Field(_numbers(_nonnegative, min_length=2, what="an array of at least two frequencies")),
-            "densities": _Field(_numbers(_nonnegative, min_length=2, what="an array of at least two densities")),
+            "frequencies": _Field(_numbers(_finite, min_length=2, what="an array of at least two frequencies")),
+            "densities": _Field(_numbers(_finite, min_length=2, what="an array of at least two densities")),
         }
     ),
 }
@@ -254,20 +259,20 @@ _SCHEMA = _Table(
         ),
         "damping": _Table(
             {
-                "ratio": _Field(_number(ge=0.0, lt=1.0), 0.05),
+                "ratio": _Field(_finite, 0.05),
                 "form": _Field(_choice("modal", "rayleigh"), "modal"),
                 "rayleigh_periods": _Field(
-                    _numbers(_positive, length=2, what="an array [T1, T2] of two periods"), _ABSENT
+                    _numbers(_finite, length=2, what="an array [T1, T2] of two periods"), _ABSENT
                 ),
             }
         ),
         "stiffness": _Table({"coupled": _Field(_boolean, True)}),
         "simulation": _Table(
             {
-                "time_step": _Field(_positive),
-                "duration": _Field(_positive),
+                "time_step": _Field(_finite),
+                "duration": _Field(_finite),
                 "start": _Field(_choice("ramp", "abrupt"), "ramp"),
-                "ramp_duration": _Field(_nonnegative, _ABSENT),
+                "ramp_duration": _Field(_finite, _ABSENT),
                 "tolerance": _Field(_number(gt=0.0, le=0.1), 1.0e-4),
                 "maximum_iterations": _Field(_integer(ge=1, le=10_000), 30),
                 "iteration": _Field(_choice("newton", "paper"), "newton"),
@@ -275,10 +280,8 @@ _SCHEMA = _Table(
                 "initial_position": _Field(_choice("equilibrium", "design"), "equilibrium"),
                 "initial_displacement": _Field(_numbers(_finite, length=6, what="an array of six numbers"), [0.0] * 6),
                 "initial_velocity": _Field(_numbers(_finite, length=6, what="an array of six numbers"), [0.0] * 6),
-                "output_window": _Field(
-                    _numbers(_nonnegative, length=2, what="an array [t0, t1] of two times"), _ABSENT
-                ),
-                "record_interval": _Field(_integer(ge=1, le=10_000_000), 1),
+                "output_window": _Field(_numbers(_finite, length=2, what="an array [t0, t1] of two times"), _ABSENT),
+                "record_interval": _Field(_COUNT, 1),
             }
         ),
     }

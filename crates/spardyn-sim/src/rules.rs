@@ -1,0 +1,131 @@
+//! The rules a case's values keep, alone and across fields, that can be judged before anything
+//! is built (no hull, sea or mooring line): the one place they are written. A front end checks
+//! a case file against them when it loads it (`spardyn._native.check_case`, whose input error
+//! `spardyn.cases` blames on the file or override that set the key); the run checks the rules
+//! it needs again ([`crate::simulate`]), for a specification that never was a case file.
+use crate::damping;
+use crate::error::{SimError, shown};
+use crate::sea::components_of;
+use crate::simulate::{validate_length, validate_record};
+use crate::spec::{CaseSpec, SimulationSpec};
+
+/// The first rule `spec` breaks, as an input error naming the key, the reason with the value,
+/// and the other keys it was judged with; in file order: `[waves]`, `[damping]`, then
+/// `[simulation]`
+/// (the run's length before its ramp, the ramp before the record).
+///
+/// # Errors
+/// [`SimError::InvalidInput`] for the first broken rule.
+pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
+    // The spectrum's and its discretization's rules: a table's, the frequency limits', the
+    // spreading's (a regular wave has none across its keys).
+    components_of(&spec.waves)?;
+    damping::rules(&spec.damping)?;
+    validate_length(&spec.simulation)?;
+    ramp_within_the_run(&spec.simulation)?;
+    validate_record(&spec.simulation)
+}
+
+/// `simulation.ramp_duration <= simulation.duration`: a case whose wave never reaches its full
+/// height is a mistake in the file (its default, 400 s or a third of a shorter run, keeps
+/// it). The run itself takes any ramp: a study of the start-up may stop inside it.
+fn ramp_within_the_run(simulation: &SimulationSpec) -> Result<(), SimError> {
+    if simulation.ramp_duration <= simulation.duration {
+        return Ok(());
+    }
+    Err(SimError::invalid_input(
+        "simulation.ramp_duration",
+        simulation.ramp_duration,
+        format!(
+            "must be at most simulation.duration = {} s",
+            shown(simulation.duration)
+        ),
+        &["simulation.duration"],
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference::paper_a;
+
+    /// The field, the message and the other keys of the first rule `spec` breaks.
+    fn broken(spec: &CaseSpec) -> (String, String, Vec<&'static str>) {
+        let error = check(spec).expect_err("a broken rule");
+        let message = error.to_string();
+        let named = error.field_error().expect("an input error naming its key");
+        (named.field, message, named.involves)
+    }
+
+    #[test]
+    fn the_paper_case_keeps_every_rule() {
+        check(&paper_a()).unwrap();
+    }
+
+    #[test]
+    fn each_rule_across_fields_names_the_key_the_bound_and_the_other_key() {
+        let mut spec = paper_a();
+        spec.simulation.time_step = 3600.0;
+        assert_eq!(
+            broken(&spec),
+            (
+                "simulation.time_step".into(),
+                "simulation.time_step: must be less than simulation.duration = 3600 s (got 3600)"
+                    .into(),
+                vec!["simulation.duration"]
+            )
+        );
+        let mut spec = paper_a();
+        spec.simulation.ramp_duration = 4000.0;
+        assert_eq!(
+            broken(&spec),
+            (
+                "simulation.ramp_duration".into(),
+                "simulation.ramp_duration: must be at most simulation.duration = 3600 s (got 4000)"
+                    .into(),
+                vec!["simulation.duration"]
+            )
+        );
+        let mut spec = paper_a();
+        spec.simulation.output_window = [2400.0, 3700.0];
+        assert_eq!(
+            broken(&spec),
+            (
+                "simulation.output_window".into(),
+                "simulation.output_window: must end by simulation.duration = 3600 s \
+                 (got [2400, 3700])"
+                    .into(),
+                vec!["simulation.duration"]
+            )
+        );
+        let mut spec = paper_a();
+        spec.simulation.output_window = [3599.99, 3600.0];
+        let (field, message, involves) = broken(&spec);
+        assert_eq!(field, "simulation.output_window");
+        assert!(message.contains("at least one time step (simulation.time_step = 0.05 s)"));
+        assert_eq!(involves, ["simulation.time_step"]);
+    }
+
+    #[test]
+    fn each_range_rule_names_the_entry() {
+        let mut spec = paper_a();
+        spec.simulation.output_window = [-1.0, 2400.0];
+        assert_eq!(broken(&spec).0, "simulation.output_window[0]");
+        let mut spec = paper_a();
+        spec.simulation.output_window = [3000.0, 2400.0];
+        let (field, message, _) = broken(&spec);
+        assert_eq!(field, "simulation.output_window");
+        assert!(message.ends_with("t0 < t1 (got [3000, 2400])"), "{message}");
+        let mut spec = paper_a();
+        spec.simulation.duration = -1.0;
+        assert_eq!(broken(&spec).0, "simulation.duration");
+        let mut spec = paper_a();
+        spec.simulation.initial_displacement[3] = 90.0;
+        assert_eq!(broken(&spec).0, "simulation.initial_displacement[3]");
+        let mut spec = paper_a();
+        spec.damping.rayleigh_periods = Some([100.0, 10.0]);
+        let (field, message, _) = broken(&spec);
+        assert_eq!(field, "damping.rayleigh_periods");
+        assert!(message.ends_with("0 < T1 < T2 (got [100, 10])"), "{message}");
+    }
+}
