@@ -547,7 +547,7 @@ def test_the_core_checks_what_the_case_files_check() -> None:
     # record gave NaN statistics with status "ok", a runaway strip count aborted the process.
     short = spardyn.load_case("paper-A", {"simulation.duration": 600.0, "simulation.output_window": [0.0, 600.0]}).native()
     short["simulation"]["output_window"] = [5000.0, 6000.0]
-    with pytest.raises(InputError, match=r"simulation\.output_window: must end by simulation\.duration \(got 6000\)"):
+    with pytest.raises(InputError, match=r"simulation\.output_window: must end by simulation\.duration = 600 s \(got \[5000, 6000\]\)"):
         _native.simulate(short)
     short["simulation"]["output_window"] = [0.0, 600.0]
     short["hydrodynamics"]["strip_count"] = 10**9
