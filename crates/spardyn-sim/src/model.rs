@@ -190,15 +190,7 @@ impl Spar {
         }
         let (hull, system) = structure_of(spec)?;
         let hydrostatics = Hydrostatics::new(&hull, &fluid);
-        let heave = heave_added_mass_of(spec)?;
-        let axial_drag = spec.hydrodynamics.axial_drag_coefficient;
-        if !(axial_drag.is_finite() && axial_drag >= 0.0) {
-            return Err(invalid(
-                "hydrodynamics.axial_drag_coefficient",
-                axial_drag,
-                "must be >= 0",
-            ));
-        }
+        let (heave, axial_drag) = axial_models(spec)?;
         let added = added_mass(&hull, &fluid, heave);
         let morison = MorisonModel::new(
             &hull,
@@ -553,12 +545,17 @@ fn structure_of(spec: &CaseSpec) -> Result<(Hull, Option<MassProperties>), SimEr
     Ok((hull, Some(system)))
 }
 
-/// The heave added-mass model of `[hydrodynamics]`: `"ends"` with
-/// `axial_added_mass_coefficient` (>= 0, required then and only then).
-fn heave_added_mass_of(spec: &CaseSpec) -> Result<HeaveAddedMass, SimError> {
+/// The axial models of `[hydrodynamics]`: the heave added mass, `"ends"` with
+/// `axial_added_mass_coefficient` (>= 0, required then and only then), and the axial drag
+/// coefficient (>= 0).
+///
+/// # Errors
+/// [`SimError::InvalidInput`] naming the coefficient.
+pub(crate) fn axial_models(spec: &CaseSpec) -> Result<(HeaveAddedMass, f64), SimError> {
     let h = &spec.hydrodynamics;
     let coefficient = h.axial_added_mass_coefficient;
-    Ok(match (h.heave_added_mass, coefficient) {
+    let with_the_model = &["hydrodynamics.heave_added_mass"];
+    let heave = match (h.heave_added_mass, coefficient) {
         (HeaveAddedMassSpec::Ends, Some(c)) if c.is_finite() && c >= 0.0 => HeaveAddedMass::Ends(c),
         (HeaveAddedMassSpec::Ends, Some(c)) => {
             return Err(invalid(
@@ -568,24 +565,39 @@ fn heave_added_mass_of(spec: &CaseSpec) -> Result<HeaveAddedMass, SimError> {
             ));
         }
         (HeaveAddedMassSpec::Ends, None) => {
-            return Err(invalid(
+            return Err(SimError::invalid_input(
                 "hydrodynamics.axial_added_mass_coefficient",
                 "missing",
-                "is required with heave_added_mass = \"ends\"",
+                "is required with heave_added_mass = \"ends\", which takes each end's added \
+                 mass with it",
+                with_the_model,
             ));
         }
-        (_, Some(c)) => {
+        (model, Some(c)) => {
             return Err(SimError::invalid_input(
                 "hydrodynamics.axial_added_mass_coefficient",
                 c,
-                "is used only with heave_added_mass = \"ends\": leave it out or set that",
-                &["hydrodynamics.heave_added_mass"],
+                format!(
+                    "is used only with heave_added_mass = \"ends\", not \"{}\": leave it out \
+                     or set that",
+                    model.name()
+                ),
+                with_the_model,
             ));
         }
         (HeaveAddedMassSpec::KeelDisk, None) => HeaveAddedMass::KeelDisk,
         (HeaveAddedMassSpec::None, None) => HeaveAddedMass::None,
         (HeaveAddedMassSpec::Lateral, None) => HeaveAddedMass::Lateral,
-    })
+    };
+    let axial_drag = h.axial_drag_coefficient;
+    if !(axial_drag.is_finite() && axial_drag >= 0.0) {
+        return Err(invalid(
+            "hydrodynamics.axial_drag_coefficient",
+            axial_drag,
+            "must be >= 0",
+        ));
+    }
+    Ok((heave, axial_drag))
 }
 
 pub(crate) fn section_of(s: &crate::spec::SectionSpec) -> Section {

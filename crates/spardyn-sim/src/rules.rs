@@ -1,22 +1,25 @@
 //! The rules a case's values keep, alone and across fields, that can be judged before anything
-//! is built (no hull, sea or mooring line): the one place they are written. A front end checks
+//! is built (no hull, sea or mooring line), gathered: each is written once, beside the model it
+//! keeps sound (the axial models', the spectrum's, the damping's, the run's). A front end checks
 //! a case file against them when it loads it (`spardyn._native.check_case`, whose input error
-//! `spardyn.cases` blames on the file or override that set the key); the run checks the rules
-//! it needs again ([`crate::simulate`]), for a specification that never was a case file.
+//! `spardyn.cases` blames on the file or override that set the key); building and running a
+//! case checks them again, for a specification that never was a case file.
 use crate::damping;
 use crate::error::{SimError, shown};
+use crate::model::axial_models;
 use crate::sea::components_of;
 use crate::simulate::{validate_length, validate_record};
 use crate::spec::{CaseSpec, SimulationSpec};
 
 /// The first rule `spec` breaks, as an input error naming the key, the reason with the value,
-/// and the other keys it was judged with; in file order: `[waves]`, `[damping]`, then
-/// `[simulation]`
-/// (the run's length before its ramp, the ramp before the record).
+/// and the other keys it was judged with; in file order: `[hydrodynamics]`' axial models,
+/// `[waves]`, `[damping]`, then `[simulation]` (the run's length before its ramp, the ramp
+/// before the record).
 ///
 /// # Errors
 /// [`SimError::InvalidInput`] for the first broken rule.
 pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
+    axial_models(spec)?;
     // The spectrum's and its discretization's rules: a table's, the frequency limits', the
     // spreading's (a regular wave has none across its keys).
     components_of(&spec.waves)?;
@@ -122,6 +125,12 @@ mod tests {
         let mut spec = paper_a();
         spec.simulation.initial_displacement[3] = 90.0;
         assert_eq!(broken(&spec).0, "simulation.initial_displacement[3]");
+        let mut spec = paper_a();
+        spec.hydrodynamics.axial_added_mass_coefficient = Some(0.6);
+        let (field, message, involves) = broken(&spec);
+        assert_eq!(field, "hydrodynamics.axial_added_mass_coefficient");
+        assert!(message.contains("not \"keel_disk\""), "{message}");
+        assert_eq!(involves, ["hydrodynamics.heave_added_mass"]);
         let mut spec = paper_a();
         spec.damping.rayleigh_periods = Some([100.0, 10.0]);
         let (field, message, _) = broken(&spec);

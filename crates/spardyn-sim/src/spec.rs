@@ -339,6 +339,19 @@ pub enum HeaveAddedMassSpec {
     Ends,
 }
 
+impl HeaveAddedMassSpec {
+    /// Its name in a case file.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::KeelDisk => "keel_disk",
+            Self::None => "none",
+            Self::Lateral => "lateral",
+            Self::Ends => "ends",
+        }
+    }
+}
+
 /// `[waves]`: the keys of every kind in one table; those a kind does not use keep their
 /// defaults (Python validates which keys a kind accepts).
 #[derive(Clone, Debug, Deserialize)]

@@ -1,7 +1,7 @@
 """Checks across the fields of a validated case table: of the hull and the mooring. Those of
-``[waves]``, ``[damping]`` and ``[simulation]`` are the core's (``spardyn._native.check_case``,
-called by :class:`~spardyn.cases.Case`), with the ranges of ``[damping]``'s and
-``[simulation]``'s values."""
+the axial models of ``[hydrodynamics]``, of ``[waves]``, ``[damping]`` and ``[simulation]`` are
+the core's (``spardyn._native.check_case``, called by :class:`~spardyn.cases.Case`), with the
+ranges of those tables' values the core checks."""
 
 from __future__ import annotations
 
@@ -61,7 +61,6 @@ def _check_spar(data: Mapping[str, Any]) -> None:
             involves=[("spar", "sections")],
         )
     _check_masses(data, total)
-    _check_axial(data)
 
 
 def system_centre(data: Mapping[str, Any]) -> tuple[float, float, float]:
@@ -120,27 +119,6 @@ def _check_masses(data: Mapping[str, Any], height: float) -> None:
             ("spar", "masses"),
             f"put the system's CG {above_keel:.6g} m above the keel, outside the hull's height (0, {height:.6g}) m",
             involves=[("spar", "weight"), ("spar", "cg_above_keel"), ("spar", "draft"), ("spar", "sections")],
-        )
-
-
-def _check_axial(data: Mapping[str, Any]) -> None:
-    """``hydrodynamics.axial_added_mass_coefficient`` is given with ``heave_added_mass = "ends"``
-    and only then."""
-    hydro = data["hydrodynamics"]
-    ends = hydro["heave_added_mass"] == "ends"
-    given = "axial_added_mass_coefficient" in hydro
-    if ends and not given:
-        raise _FieldError(
-            ("hydrodynamics", "axial_added_mass_coefficient"),
-            'required key missing (heave_added_mass = "ends" takes each end\'s added mass with it)',
-            involves=[("hydrodynamics", "heave_added_mass")],
-        )
-    if given and not ends:
-        raise _FieldError(
-            ("hydrodynamics", "axial_added_mass_coefficient"),
-            f'is used only with heave_added_mass = "ends" (got "{hydro["heave_added_mass"]}"): leave it out '
-            "or set that",
-            involves=[("hydrodynamics", "heave_added_mass")],
         )
 
 

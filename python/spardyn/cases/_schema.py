@@ -1,7 +1,8 @@
 """The case file's schema: tables of fields, in file order, and the validation of a table
 against it (types, ranges of single values, required and unknown keys). The ranges of
-``[damping]``'s and ``[simulation]``'s values and of a wave table's entries are the core's
-(``spardyn._native.check_case``): their fields here check the type alone."""
+``[damping]``'s and ``[simulation]``'s values, of the axial coefficients and of a wave table's
+entries are the core's (``spardyn._native.check_case``): their fields here check the type
+alone."""
 
 from __future__ import annotations
 
@@ -244,8 +245,8 @@ _SCHEMA = _Table(
                 "stretching": _Field(_choice("wheeler", "none", "extrapolation"), "wheeler"),
                 "heave_added_mass": _Field(_choice("keel_disk", "none", "lateral", "ends"), "keel_disk"),
                 "strip_count": _Field(_integer(ge=1, le=10000), 22),
-                "axial_added_mass_coefficient": _Field(_nonnegative, _ABSENT),
-                "axial_drag_coefficient": _Field(_nonnegative, 0.0),
+                "axial_added_mass_coefficient": _Field(_finite, _ABSENT),
+                "axial_drag_coefficient": _Field(_finite, 0.0),
             }
         ),
         "waves": _Tagged("kind", "regular", _WAVE_KINDS),
