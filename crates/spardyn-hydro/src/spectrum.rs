@@ -442,15 +442,14 @@ impl Spectrum {
         }
     }
 
-    /// The components of the sea state (module docs), in order of increasing frequency.
+    /// The rules of `options` that need no integral of the spectrum: the component count, the
+    /// heading, the frequency limits (finite, ordered, within the dispersion relation's range)
+    /// and the spreading; returns the frequency range `(lo, hi)` (Hz).
     ///
     /// # Errors
-    /// [`HydroError::InvalidSea`] for no components, bad frequency limits, a range without
-    /// energy, a spreading with fewer than two directions or a non-positive exponent.
-    pub fn discretize(
-        &self,
-        options: &DiscretizationOptions,
-    ) -> Result<Vec<Component>, HydroError> {
+    /// [`HydroError::InvalidSea`] for no components, bad frequency limits, a spreading with
+    /// fewer than two directions or a non-positive exponent.
+    pub fn check(&self, options: &DiscretizationOptions) -> Result<(f64, f64), HydroError> {
         let n = options.component_count;
         if n == 0 || n > 100_000 {
             return Err(HydroError::invalid_sea(
@@ -490,7 +489,24 @@ impl Spectrum {
                 }
             }
         }
-        let directions = directional_weights(options.heading, options.spreading)?;
+        if let Some(spreading) = options.spreading {
+            check_spreading(spreading)?;
+        }
+        Ok((lo, hi))
+    }
+
+    /// The components of the sea state (module docs), in order of increasing frequency.
+    ///
+    /// # Errors
+    /// [`HydroError::InvalidSea`] for a broken rule of [`Spectrum::check`] or a range without
+    /// energy.
+    pub fn discretize(
+        &self,
+        options: &DiscretizationOptions,
+    ) -> Result<Vec<Component>, HydroError> {
+        let n = options.component_count;
+        let (lo, hi) = self.check(options)?;
+        let directions = directional_weights(options.heading, options.spreading);
         let table = Cumulative::new(self, lo, hi, n);
         let total = table.total();
         if total.is_nan() || total <= 0.0 {
@@ -553,27 +569,30 @@ impl Spectrum {
     }
 }
 
-/// `(heading, weight)` of each direction bin, the weights summing to 1.
-fn directional_weights(
-    heading: f64,
-    spreading: Option<Spreading>,
-) -> Result<Vec<(f64, f64)>, HydroError> {
+/// A spreading's exponent is positive and finite, its direction count in `[2, 360]`.
+fn check_spreading(spreading: Spreading) -> Result<(), HydroError> {
+    positive("waves.spreading_exponent", spreading.exponent)?;
+    if !(2..=360).contains(&spreading.direction_count) {
+        return Err(HydroError::invalid_sea_judged(
+            "waves.direction_count",
+            spreading.direction_count,
+            "must be between 2 and 360 with waves.spreading_exponent",
+            &["waves.spreading_exponent"],
+        ));
+    }
+    Ok(())
+}
+
+/// `(heading, weight)` of each direction bin of a spreading that keeps its rules
+/// ([`check_spreading`]), the weights summing to 1.
+fn directional_weights(heading: f64, spreading: Option<Spreading>) -> Vec<(f64, f64)> {
     let Some(Spreading {
         exponent,
         direction_count,
     }) = spreading
     else {
-        return Ok(vec![(heading, 1.0)]);
+        return vec![(heading, 1.0)];
     };
-    positive("waves.spreading_exponent", exponent)?;
-    if !(2..=360).contains(&direction_count) {
-        return Err(HydroError::invalid_sea_judged(
-            "waves.direction_count",
-            direction_count,
-            "must be between 2 and 360 with waves.spreading_exponent",
-            &["waves.spreading_exponent"],
-        ));
-    }
     let width = TAU / direction_count as f64;
     let density = |theta: f64| (0.5 * theta).cos().abs().powf(2.0 * exponent);
     // Bins symmetric about the mean heading (an odd count has one on it).
@@ -588,7 +607,7 @@ fn directional_weights(
     for bin in &mut bins {
         bin.1 /= sum;
     }
-    Ok(bins)
+    bins
 }
 
 /// The cumulative variance on a fine grid over `[lo, hi]`, for the bins' energies and the

@@ -28,14 +28,12 @@ pub fn rules(damping: &DampingSpec) -> Result<Option<[f64; 2]>, SimError> {
         ));
     }
     match damping.rayleigh_periods {
-        Some([t1, t2]) if !(t1 > 0.0 && t2 > t1 && t2.is_finite()) => {
-            Err(SimError::invalid_input(
-                "damping.rayleigh_periods",
-                format!("[{}, {}]", shown(t1), shown(t2)).as_str(),
-                "must be [T1, T2] with 0 < T1 < T2",
-                &[],
-            ))
-        }
+        Some([t1, t2]) if !(t1 > 0.0 && t2 > t1 && t2.is_finite()) => Err(SimError::invalid_input(
+            "damping.rayleigh_periods",
+            format!("[{}, {}]", shown(t1), shown(t2)).as_str(),
+            "must be [T1, T2] with 0 < T1 < T2",
+            &[],
+        )),
         periods => Ok(periods),
     }
 }

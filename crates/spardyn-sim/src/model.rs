@@ -336,9 +336,7 @@ impl Spar {
             DampingForm::Modal => modal_damping(&spar.mass, &spar.modes, ratio),
             DampingForm::Rayleigh => {
                 let (w1, w2) = match periods {
-                    Some([t1, t2]) => {
-                        (std::f64::consts::TAU / t2, std::f64::consts::TAU / t1)
-                    }
+                    Some([t1, t2]) => (std::f64::consts::TAU / t2, std::f64::consts::TAU / t1),
                     None => {
                         let positive = spar.modes.omega.iter().copied().filter(|w| *w > 0.0);
                         let low = positive.clone().fold(f64::INFINITY, f64::min);

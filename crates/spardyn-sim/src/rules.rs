@@ -7,7 +7,7 @@
 use crate::damping;
 use crate::error::{SimError, shown};
 use crate::model::axial_models;
-use crate::sea::components_of;
+use crate::sea::check_waves;
 use crate::simulate::{validate_length, validate_record};
 use crate::spec::{CaseSpec, SimulationSpec};
 
@@ -20,9 +20,7 @@ use crate::spec::{CaseSpec, SimulationSpec};
 /// [`SimError::InvalidInput`] for the first broken rule.
 pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
     axial_models(spec)?;
-    // The spectrum's and its discretization's rules: a table's, the frequency limits', the
-    // spreading's (a regular wave has none across its keys).
-    components_of(&spec.waves)?;
+    check_waves(&spec.waves)?;
     damping::rules(&spec.damping)?;
     validate_length(&spec.simulation)?;
     ramp_within_the_run(&spec.simulation)?;
@@ -50,7 +48,8 @@ fn ramp_within_the_run(simulation: &SimulationSpec) -> Result<(), SimError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::reference::paper_a;
+    use crate::reference::{paper_a, paper_jonswap};
+    use crate::spec::WaveKind;
 
     /// The field, the message and the other keys of the first rule `spec` breaks.
     fn broken(spec: &CaseSpec) -> (String, String, Vec<&'static str>) {
@@ -110,6 +109,30 @@ mod tests {
     }
 
     #[test]
+    fn the_seas_rules_name_the_keys_they_were_judged_with() {
+        let mut spec = paper_jonswap();
+        spec.waves.spreading_exponent = Some(2.0);
+        let (field, _, involves) = broken(&spec);
+        assert_eq!(field, "waves.direction_count");
+        assert_eq!(involves, ["waves.spreading_exponent"]);
+        let mut spec = paper_jonswap();
+        (spec.waves.frequency_min, spec.waves.frequency_max) = (Some(0.2), Some(0.1));
+        let (field, message, involves) = broken(&spec);
+        assert_eq!(field, "waves.frequency_max");
+        assert!(
+            message.contains("waves.frequency_min = 0.2 Hz"),
+            "{message}"
+        );
+        assert_eq!(involves, ["waves.frequency_min"]);
+        let mut spec = paper_jonswap();
+        spec.waves.kind = WaveKind::Table;
+        (spec.waves.frequencies, spec.waves.densities) = (vec![0.1, 0.2, 0.3], vec![1.0, 1.0]);
+        let (field, _, involves) = broken(&spec);
+        assert_eq!(field, "waves.densities");
+        assert_eq!(involves, ["waves.frequencies"]);
+    }
+
+    #[test]
     fn each_range_rule_names_the_entry() {
         let mut spec = paper_a();
         spec.simulation.output_window = [-1.0, 2400.0];
@@ -135,6 +158,9 @@ mod tests {
         spec.damping.rayleigh_periods = Some([100.0, 10.0]);
         let (field, message, _) = broken(&spec);
         assert_eq!(field, "damping.rayleigh_periods");
-        assert!(message.ends_with("0 < T1 < T2 (got [100, 10])"), "{message}");
+        assert!(
+            message.ends_with("0 < T1 < T2 (got [100, 10])"),
+            "{message}"
+        );
     }
 }

@@ -90,6 +90,31 @@ pub fn spectrum_of(waves: &WavesSpec) -> Result<Option<Spectrum>, SimError> {
 /// # Errors
 /// [`SimError::Hydro`] for invalid spectrum or discretization parameters.
 pub fn components_of(waves: &WavesSpec) -> Result<Option<Vec<Component>>, SimError> {
+    let Some((spectrum, options)) = discretization_of(waves)? else {
+        return Ok(None);
+    };
+    Ok(Some(spectrum.discretize(&options)?))
+}
+
+/// The rules of an irregular `[waves]` table that need no integral of its spectrum: the
+/// spectrum's parameters, the frequency limits (against each other and the spectrum's
+/// default), the component count and the spreading ([`Spectrum::check`]). The energy within
+/// the range is checked by the discretization itself.
+///
+/// # Errors
+/// [`SimError::Hydro`] or [`SimError::InvalidInput`] naming the key.
+pub fn check_waves(waves: &WavesSpec) -> Result<(), SimError> {
+    if let Some((spectrum, options)) = discretization_of(waves)? {
+        spectrum.check(&options)?;
+    }
+    Ok(())
+}
+
+/// The spectrum of an irregular `[waves]` table and its discretization's options; `None` for
+/// regular waves.
+fn discretization_of(
+    waves: &WavesSpec,
+) -> Result<Option<(Spectrum, DiscretizationOptions)>, SimError> {
     let Some(spectrum) = spectrum_of(waves)? else {
         return Ok(None);
     };
@@ -146,7 +171,7 @@ pub fn components_of(waves: &WavesSpec) -> Result<Option<Vec<Component>>, SimErr
         spreading,
         seed: waves.seed,
     };
-    Ok(Some(spectrum.discretize(&options)?))
+    Ok(Some((spectrum, options)))
 }
 
 /// The case's sea: its waves and current.

@@ -219,12 +219,22 @@ fn judged(field: &str, value: &dyn Shown, reason: &str, involves: &[&'static str
 /// A positive step shorter than the run, and at most [`MAXIMUM_STEPS`] of them.
 pub(crate) fn validate_length(s: &SimulationSpec) -> Result<(), SimError> {
     if !(s.time_step.is_finite() && s.time_step > 0.0) {
-        return Err(judged("time_step", &s.time_step, "must be positive and finite", &[]));
+        return Err(judged(
+            "time_step",
+            &s.time_step,
+            "must be positive and finite",
+            &[],
+        ));
     }
     if !(s.duration.is_finite() && s.duration > 0.0) {
-        return Err(judged("duration", &s.duration, "must be positive and finite", &[]));
+        return Err(judged(
+            "duration",
+            &s.duration,
+            "must be positive and finite",
+            &[],
+        ));
     }
-    if !(s.time_step < s.duration) {
+    if s.time_step >= s.duration {
         let reason = format!(
             "must be less than simulation.duration = {} s",
             shown(s.duration)
@@ -280,7 +290,7 @@ pub(crate) fn validate_record(s: &SimulationSpec) -> Result<(), SimError> {
     }
     let window = format!("[{}, {}]", shown(t0), shown(t1));
     let window = window.as_str();
-    if !(t0 < t1) {
+    if t0 >= t1 {
         return Err(judged(
             "output_window",
             &window,
