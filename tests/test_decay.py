@@ -177,9 +177,9 @@ def test_a_dof_without_restoring_is_an_error() -> None:
 
 
 def test_an_initial_pitch_past_90_degrees_names_the_key() -> None:
-    case = load_case("paper-A", {"simulation.initial_displacement": [0.0, 0.0, 0.0, 0.0, 95.0, 0.0]})
+    # The core's rule, checked on load (spardyn._native.check_case), before any run.
     with pytest.raises(CaseError, match=r"simulation\.initial_displacement\[4\]: the pitch \(deg\) must be within"):
-        spardyn.simulate(case)
+        load_case("paper-A", {"simulation.initial_displacement": [0.0, 0.0, 0.0, 0.0, 95.0, 0.0]})
 
 
 def test_an_initial_state_needs_six_numbers() -> None:
