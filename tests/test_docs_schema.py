@@ -51,7 +51,7 @@ def _paper_a() -> dict:
     [
         ("site", "water_depth", -1.0, "less than or equal to the minimum of 0.0"),
         ("site", "depth", 900.0, "Additional properties are not allowed ('depth' was unexpected)"),
-        ("damping", "ratio", 1.0, "greater than or equal to the maximum of 1.0"),
+        ("damping", "ratio", "4 %", "is not of type 'number'"),
         ("simulation", "start", "sudden", "is not one of ['ramp', 'abrupt']"),
         ("simulation", "record_interval", 2.5, "is not of type 'integer'"),
         ("stiffness", "coupled", 1, "is not of type 'boolean'"),
