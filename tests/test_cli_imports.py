@@ -6,14 +6,12 @@ interpreter, not by timing."""
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
+from subprocesses import python_env
 
-PYTHON = Path(__file__).resolve().parents[1] / "python"
 HEAVY = ("xarray", "pandas", "matplotlib", "scipy", "dask", "distributed", "tqdm")
 
 
@@ -25,7 +23,7 @@ def imported_after(code: str) -> list[str]:
         f"with contextlib.redirect_stdout(sys.stderr):\n    exec({code!r})\n"
         f"print(json.dumps(sorted({{name.split('.')[0] for name in sys.modules}} & set({list(HEAVY)!r}))))\n"
     )
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(filter(None, [str(PYTHON), os.environ.get("PYTHONPATH")]))}
+    env = python_env()
     done = subprocess.run(
         [sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120, check=False
     )

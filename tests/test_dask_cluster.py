@@ -15,19 +15,18 @@ import subprocess
 import sys
 import time
 from collections.abc import Iterator
-from pathlib import Path
 
 import pytest
 from spardyn.cases import load_case
 from spardyn.errors import ClusterError, InputError
 from spardyn.sweeps import sweep
+from subprocesses import python_env
 from test_dask import assert_same  # the same comparison as on a LocalCluster
 
 distributed = pytest.importorskip("distributed")
 
 pytestmark = pytest.mark.timeout(240)
 
-PYTHON = Path(__file__).resolve().parents[1] / "python"
 # Waves of paper-A's own 3,600 s records (0.3 s a member on this machine): long enough that a
 # worker is killed while tasks are still queued.
 WAVES = [{"waves.height": 3.0 + 0.25 * index, "waves.period": 10.0 + 0.3 * index} for index in range(16)]
@@ -38,13 +37,6 @@ def free_port() -> int:
     with socket.socket() as probe:
         probe.bind(("127.0.0.1", 0))
         return int(probe.getsockname()[1])
-
-
-def environment() -> dict[str, str]:
-    """This checkout's spardyn on the workers' path, as a user's installation would be."""
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(PYTHON), env.get("PYTHONPATH")]))
-    return env
 
 
 class Cluster:
@@ -65,7 +57,7 @@ class Cluster:
     def _start(self, *command: str) -> subprocess.Popen[bytes]:
         process = subprocess.Popen(
             [sys.executable, "-m", "dask", *command],
-            env=environment(),
+            env=python_env(),
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
             start_new_session=True,
@@ -130,7 +122,7 @@ def test_the_command_by_address_equals_the_local_run(cluster, local, tmp_path):
     spec.write_text('base = "paper-A"\nmembers = [\n' + ",\n".join(lines) + ",\n]\n", encoding="utf-8")
     out = tmp_path / "sweep.nc"
     command = [sys.executable, "-m", "spardyn.cli", "sweep", str(spec), "--dask", cluster.address, "--out", str(out)]
-    finished = subprocess.run(command, env=environment(), capture_output=True, text=True, check=False, timeout=180)
+    finished = subprocess.run(command, env=python_env(), capture_output=True, text=True, check=False, timeout=180)
     assert finished.returncode == 0, finished.stderr
     assert "on 2 threads" in finished.stdout
     with xr.open_dataset(out) as remote:
@@ -189,7 +181,7 @@ def test_a_scheduler_without_workers_fails_after_the_worker_timeout(tmp_path):
         command = [sys.executable, "-m", "spardyn.cli", "sweep", str(spec), "--dask", empty.address]
         finished = subprocess.run(
             [*command, "--worker-timeout", "1.5"],
-            env=environment(),
+            env=python_env(),
             capture_output=True,
             text=True,
             timeout=120,
@@ -238,7 +230,7 @@ def test_an_address_without_a_scheduler_fails_and_the_command_exits(tmp_path, ad
     spec.write_text('base = "paper-A"\n[grid]\n"waves.height" = [3.0]\n', encoding="utf-8")
     command = [sys.executable, "-m", "spardyn.cli", "sweep", str(spec), "--dask", address]
     start = time.monotonic()
-    finished = subprocess.run(command, env=environment(), capture_output=True, text=True, check=False, timeout=60)
+    finished = subprocess.run(command, env=python_env(), capture_output=True, text=True, check=False, timeout=60)
     assert finished.returncode == 2, finished.stderr
     assert finished.stderr.startswith(f"spardyn: error: sweep: no Dask scheduler at '{address}'")
     assert message in finished.stderr and "Traceback" not in finished.stderr
@@ -268,7 +260,7 @@ def test_the_timeouts_from_the_spec_and_the_command_line(tmp_path, base):
     command = [sys.executable, "-m", "spardyn.cli", "sweep", str(spec), "--dask", f"tcp://127.0.0.1:{port}"]
     finished = subprocess.run(
         [*command, "--connect-timeout", "0.5"],
-        env=environment(),
+        env=python_env(),
         capture_output=True,
         text=True,
         check=False,

@@ -91,11 +91,14 @@ def test_units_are_in_the_descriptions() -> None:
 
 
 def test_docs_prints_where_the_documentation_is(capsys: pytest.CaptureFixture[str], monkeypatch) -> None:
+    # Run from a checkout (an editable install): its docs/ beside python/spardyn.
+    checkout = Path(__file__).resolve().parents[1]
+    monkeypatch.setattr(docs, "package_directory", lambda: checkout / "python" / "spardyn")
     assert cli.main(["docs"]) == 0
     out = capsys.readouterr().out
-    checkout = Path(__file__).resolve().parents[1] / "docs"
-    assert f"documentation: {checkout}" in out and "case-format.md" in out and "outputs.md" in out
-    assert str(SHIPPED) in out
+    assert f"documentation: {checkout / 'docs'}" in out and "case-format.md" in out and "outputs.md" in out
+    assert str(checkout / "python" / "spardyn" / "data" / "case.schema.json") in out
+    monkeypatch.undo()
     monkeypatch.setattr(docs, "docs_directory", lambda: None)  # an installed wheel
     assert cli.main(["docs"]) == 0
     out = capsys.readouterr().out

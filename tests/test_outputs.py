@@ -17,8 +17,7 @@ import xarray as xr
 from spardyn import cli
 from spardyn.errors import InputError
 from spardyn.outputs import check_directory, check_file, replacing
-
-PYTHON = Path(__file__).resolve().parents[1] / "python"
+from subprocesses import python_env
 
 
 def test_replacing_leaves_the_earlier_file_when_the_writer_fails(tmp_path):
@@ -146,8 +145,7 @@ def test_run_out_killed_mid_write_leaves_no_truncated_file(tmp_path):
     simulate("paper-A", overrides).dataset.to_netcdf(out / "timeseries.nc", engine="scipy")
     with xr.open_dataset(out / "timeseries.nc") as dataset:
         complete = dict(dataset.load().sizes)
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(PYTHON), env.get("PYTHONPATH")]))
+    env = python_env()
     command = [sys.executable, "-m", "spardyn.cli", "run", "--set", overrides[0], "--out", str(out), "--force"]
     running = subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     # Killed as soon as it begins to write into the directory (its temporary file appears).

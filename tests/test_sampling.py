@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import subprocess
 import sys
 import textwrap
@@ -18,14 +17,13 @@ import numpy as np
 import pytest
 import scipy.stats
 from scipy.stats import qmc
-
 from spardyn.cases import load_case
 from spardyn.errors import CaseError
 from spardyn.sweeps import load_sweep_spec, sweep
 from spardyn.sweeps.plan import _plan
 from spardyn.sweeps.sampling import unit_sample
+from subprocesses import python_env
 
-PYTHON = Path(__file__).resolve().parents[1] / "python"
 SHORT = {
     "simulation.duration": 60.0,
     "simulation.time_step": 0.2,
@@ -244,7 +242,7 @@ def test_the_same_description_draws_the_same_members_in_another_process(paper_a)
         "    plan = _plan(load_case('paper-A'), None, None, {**random, 'method': method})\n"
         "    print(json.dumps([[repr(v) for v in member.values()] for member in plan.overrides]))\n"
     )
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(filter(None, [str(PYTHON), os.environ.get("PYTHONPATH")]))}
+    env = python_env()
     done = subprocess.run(
         [sys.executable, "-c", code, json.dumps(random)],
         env=env,

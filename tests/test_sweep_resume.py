@@ -19,10 +19,10 @@ from spardyn.cases import load_case
 from spardyn.errors import InputError
 from spardyn.sweeps import load_sweep_spec, sweep
 from spardyn.sweeps.journal import journal_path, kept_members
+from subprocesses import python_env
 
 pytestmark = pytest.mark.timeout(300)
 
-PYTHON = Path(__file__).resolve().parents[1] / "python"
 # 600 s records of paper-A: about 0.05 s a member, so a sweep of 24 is killed well before its end.
 DURATION = "simulation.duration=600"
 SPEC = """\
@@ -51,8 +51,7 @@ def assert_identical(first: xr.Dataset, second: xr.Dataset) -> None:
 
 
 def spardyn(*arguments: str) -> subprocess.Popen[str]:
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(PYTHON), env.get("PYTHONPATH")]))
+    env = python_env()
     command = [sys.executable, "-m", "spardyn.cli", *arguments]
     return subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
