@@ -5,7 +5,8 @@
 //! `RUNS`). With `--histories` each run is
 //! `simulate::simulate` instead, which builds the model and records every instant's histories
 //! as `spardyn._native.simulate` does. `--tangent-interval N` runs with Newton's tangent every
-//! `N` steps instead of the case's (1: every iteration).
+//! `N` steps instead of the case's (1: every iteration). `SPARDYN_ISA` (`baseline`, `avx2` or
+//! `avx512`) names the instruction set of the hot loops, the best the processor has without it.
 //!
 //! ```text
 //! cargo build --release -p spardyn-benches --bin paper-a
@@ -28,6 +29,7 @@
 use std::process::ExitCode;
 use std::time::Instant;
 
+use spardyn_sim::instruction_set::{InstructionSet, named, within};
 use spardyn_sim::model::Spar;
 use spardyn_sim::reference::paper_a;
 use spardyn_sim::simulate::{Monitor, run, simulate};
@@ -56,17 +58,27 @@ fn main() -> ExitCode {
             },
         }
     }
-    let spar = Spar::build(&spec).expect("the paper's case builds");
+    let instruction_set = match std::env::var("SPARDYN_ISA") {
+        Ok(name) => match named("SPARDYN_ISA", &name) {
+            Ok(isa) => isa,
+            Err(error) => return usage(&error.to_string()),
+        },
+        Err(_) => InstructionSet::default(),
+    };
+    let spar = within(instruction_set, || Spar::build(&spec)).expect("the paper's case builds");
     let mut times = Vec::with_capacity(runs);
     let mut last = None;
     for _ in 0..runs {
         let start = Instant::now();
         let result = if histories {
-            simulate(&spec, Monitor::default())
+            simulate(&spec, instruction_set, Monitor::default())
                 .expect("the paper's case runs")
                 .summary
         } else {
-            run(&spar, &spec.simulation, Monitor::default(), |_| {}).expect("the paper's case runs")
+            within(instruction_set, || {
+                run(&spar, &spec.simulation, Monitor::default(), |_| {})
+            })
+            .expect("the paper's case runs")
         };
         times.push(start.elapsed().as_secs_f64() * 1e3);
         last = Some(result);

@@ -3,16 +3,19 @@
 //! A stock build targets baseline x86-64: SSE2, two doubles a register, no fused multiply-add.
 //! A function defined through [`multiversion!`] is compiled three times: for the build's target,
 //! for AVX2 with FMA (four doubles a register, `a b + c` in one instruction) and for AVX-512F
-//! (eight), and runs the best the processor has ([`InstructionSet::current`], chosen once per
-//! process). Its body is generic over the [`MulAdd`] it may fuse with.
+//! (eight), and runs the build of the calling thread ([`InstructionSet::current`]): the one a
+//! caller chose for the work it scopes with [`InstructionSet::run`], else the best the processor
+//! has. This crate reads no setting of its own: a front end that takes a choice (an argument, an
+//! environment variable) passes it down, and the simulation applies it on each thread it runs
+//! on. Its body is generic over the [`MulAdd`] it may fuse with.
 //!
 //! The builds compute the same formulas in the same order, lane for lane (the irregular sea
 //! lays its components out in blocks of [`LANES`], the Morison strips and the mooring lines
 //! are taken likewise, whatever the build); the AVX2 and AVX-512 ones
 //! give the same bits, and differ from the baseline in the rounding of the fused
 //! multiply-adds only (one rounding instead of two, a relative 1e-16 per operation). A given
-//! machine always takes the same build, so its results do not depend on the thread count or
-//! the call.
+//! machine and choice always take the same build, so its results do not depend on the thread
+//! count.
 //!
 //! [`fastmath`] has the `exp`, `sin_cos` and `cos` such loops call: libm's are calls, which
 //! keep a loop scalar.
@@ -20,6 +23,7 @@
 pub mod fastmath;
 
 use std::cell::Cell;
+use std::fmt;
 use std::sync::OnceLock;
 
 /// Doubles per block of a `multiversion!` loop: one AVX-512 register, two AVX2 or four SSE2
@@ -106,15 +110,25 @@ impl InstructionSet {
     /// The builds from the slowest to the fastest.
     pub const ALL: [Self; 3] = [Self::Baseline, Self::Avx2, Self::Avx512];
 
-    /// The build the calls on this thread run: the one [`InstructionSet::run`] set, else the
-    /// process's: the best the processor supports, or the one named by the environment
-    /// variable `SPARDYN_ISA` (`baseline` or `avx2`) if the processor supports it, a
-    /// diagnostic knob to compare the builds or reproduce a less capable machine's rounding
-    /// (any other value leaves the best).
+    /// The build the calls on this thread run: the one [`InstructionSet::run`] set, else
+    /// [`InstructionSet::best`].
     #[must_use]
     #[inline]
     pub fn current() -> Self {
-        CHOSEN.with(Cell::get).unwrap_or_else(Self::process)
+        CHOSEN.with(Cell::get).unwrap_or_else(Self::best)
+    }
+
+    /// The fastest build the processor has (detected once per process).
+    #[must_use]
+    pub fn best() -> Self {
+        static BEST: OnceLock<InstructionSet> = OnceLock::new();
+        *BEST.get_or_init(Self::detect)
+    }
+
+    /// The build called `name` ([`InstructionSet::name`]), if there is one.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|isa| isa.name() == name)
     }
 
     /// `"baseline"`, `"avx2"` or `"avx512"`.
@@ -130,7 +144,7 @@ impl InstructionSet {
     /// Whether the processor has this build's instructions.
     #[must_use]
     pub fn is_supported(self) -> bool {
-        self <= Self::detect()
+        self <= Self::best()
     }
 
     /// `f()` with this build on this thread (the previous one restored after, even if `f`
@@ -150,18 +164,6 @@ impl InstructionSet {
         Some(f())
     }
 
-    fn process() -> Self {
-        static PROCESS: OnceLock<InstructionSet> = OnceLock::new();
-        *PROCESS.get_or_init(|| {
-            let best = Self::detect();
-            match std::env::var("SPARDYN_ISA").as_deref() {
-                Ok("baseline") => Self::Baseline,
-                Ok("avx2") if best >= Self::Avx2 => Self::Avx2,
-                _ => best,
-            }
-        })
-    }
-
     fn detect() -> Self {
         #[cfg(target_arch = "x86_64")]
         {
@@ -174,6 +176,19 @@ impl InstructionSet {
             }
         }
         Self::Baseline
+    }
+}
+
+/// The best build the processor has.
+impl Default for InstructionSet {
+    fn default() -> Self {
+        Self::best()
+    }
+}
+
+impl fmt::Display for InstructionSet {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
     }
 }
 
@@ -225,8 +240,8 @@ macro_rules! multiversion {
             }
 
             match $crate::InstructionSet::current() {
-                // SAFETY: `current` chooses a build only if the processor has its features
-                // (`detect`).
+                // SAFETY: `current` is a build the processor has its features for (`best`, or
+                // one `run` accepted after `is_supported`).
                 #[cfg(target_arch = "x86_64")]
                 #[allow(unsafe_code)]
                 $crate::InstructionSet::Avx512 => unsafe { avx512::<$($C),*>($($argument),*) },
@@ -275,6 +290,23 @@ mod tests {
         assert!(InstructionSet::Baseline.is_supported());
         let names = InstructionSet::ALL.map(InstructionSet::name);
         assert_eq!(names, ["baseline", "avx2", "avx512"]);
+        for isa in InstructionSet::ALL {
+            assert_eq!(InstructionSet::from_name(isa.name()), Some(isa));
+            assert_eq!(isa.to_string(), isa.name());
+        }
+        assert_eq!(InstructionSet::from_name("AVX2"), None);
+    }
+
+    #[test]
+    fn the_default_is_the_best_build_and_a_run_scopes_a_choice_to_its_thread() {
+        assert!(InstructionSet::best().is_supported());
+        assert_eq!(InstructionSet::default(), InstructionSet::best());
+        assert_eq!(InstructionSet::current(), InstructionSet::best());
+        InstructionSet::Baseline.run(|| {
+            assert_eq!(InstructionSet::current(), InstructionSet::Baseline);
+            let elsewhere = std::thread::spawn(InstructionSet::current).join().unwrap();
+            assert_eq!(elsewhere, InstructionSet::best());
+        });
     }
 
     #[test]

@@ -6,6 +6,7 @@
 //! histories written into one preallocated `members x samples x 6` block (NaN-padded where a
 //! member has fewer samples or failed).
 use crate::error::{FieldError, SimError};
+use crate::instruction_set::InstructionSet;
 use crate::model::Spar;
 use crate::parallel::Parallelism;
 use crate::simulate::{Monitor, recorded_count, run};
@@ -62,6 +63,8 @@ pub struct EnsembleOutput {
     pub members: Vec<MemberOutcome>,
     pub histories: Option<EnsembleHistories>,
     pub threads: usize,
+    /// The build of the hot loops every member ran.
+    pub instruction_set: InstructionSet,
 }
 
 fn failed(error: &SimError) -> MemberOutcome {
@@ -80,7 +83,8 @@ fn failed(error: &SimError) -> MemberOutcome {
 }
 
 /// Runs every member of `specs` (members whose case could not even be read are given as
-/// `Err(error)` and reported failed) with `parallelism`.
+/// `Err(error)` and reported failed) with `parallelism`: its threads and its instruction set (an
+/// input error if the processor does not have it).
 pub fn run_ensemble(
     specs: &[Result<CaseSpec, SimError>],
     parallelism: &Parallelism,
@@ -172,5 +176,6 @@ pub fn run_ensemble(
             displacement,
         }),
         threads: parallelism.thread_count(),
+        instruction_set: parallelism.instruction_set,
     })
 }

@@ -8,6 +8,7 @@ pub mod ensemble;
 pub mod error;
 pub mod frequency;
 mod huge_pages;
+pub mod instruction_set;
 pub mod modal;
 pub mod mooring;
 pub mod model;

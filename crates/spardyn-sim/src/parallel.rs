@@ -3,17 +3,22 @@
 //! Results come back in input order whatever the thread count, so a sweep gives the same numbers
 //! on 1 or N threads. A member's failure is its own result; the others go on. Progress and
 //! cancellation are shared atomics, so a front end can poll them without touching the workers.
+//! Every member runs with the same instruction set, set on the worker thread that runs it.
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
 use crate::error::SimError;
+use crate::instruction_set::{InstructionSet, supported, within};
 
-/// How many threads, and the flags shared with whoever watches the run.
+/// How many threads, with which instruction set, and the flags shared with whoever watches the
+/// run.
 #[derive(Debug, Default)]
 pub struct Parallelism {
     /// Worker threads; `None` = all cores.
     pub threads: Option<usize>,
+    /// The build of the hot loops every member runs (default: the best the processor has).
+    pub instruction_set: InstructionSet,
     /// Members finished so far.
     pub completed: AtomicUsize,
     /// Set to stop: members not yet started return [`SimError::Cancelled`], running ones stop at
@@ -35,8 +40,19 @@ impl Parallelism {
         self.cancel.load(Ordering::Relaxed)
     }
 
+    /// This setting with the hot loops built for `instruction_set`.
+    #[must_use]
+    pub fn with_instruction_set(self, instruction_set: InstructionSet) -> Self {
+        Self {
+            instruction_set,
+            ..self
+        }
+    }
+
     /// Maps `run` over `inputs` (with each member's mutable output slot) on a pool of
-    /// `self.threads` threads, in input order.
+    /// `self.threads` threads, in input order, each call inside
+    /// `self.instruction_set.run` on the worker that makes it; an input error if the processor
+    /// does not have that set.
     pub fn map<I, O, R, F>(
         &self,
         inputs: &[I],
@@ -57,6 +73,7 @@ impl Parallelism {
                 &[],
             ));
         }
+        supported("instruction_set", self.instruction_set)?;
         let mut builder = rayon::ThreadPoolBuilder::new();
         if let Some(threads) = self.threads {
             if threads == 0 {
@@ -85,7 +102,7 @@ impl Parallelism {
                     let result = if self.cancelled() {
                         Err(SimError::Cancelled)
                     } else {
-                        run(input, output)
+                        within(self.instruction_set, || run(input, output))
                     };
                     self.completed.fetch_add(1, Ordering::Relaxed);
                     result
@@ -149,6 +166,29 @@ mod tests {
                 .iter()
                 .all(|r| matches!(r, Err(SimError::Cancelled)))
         );
+    }
+
+    #[test]
+    fn every_worker_runs_the_chosen_instruction_set() {
+        let par = Parallelism::with_threads(Some(2)).with_instruction_set(InstructionSet::Baseline);
+        let inputs: Vec<usize> = (0..64).collect();
+        let mut out = vec![(); 64];
+        let results = par
+            .map(&inputs, &mut out, |_, ()| Ok(InstructionSet::current()))
+            .unwrap();
+        assert!(
+            results
+                .iter()
+                .all(|r| matches!(r, Ok(InstructionSet::Baseline)))
+        );
+        for isa in InstructionSet::ALL
+            .into_iter()
+            .filter(|isa| !isa.is_supported())
+        {
+            let par = Parallelism::with_threads(Some(2)).with_instruction_set(isa);
+            let error = par.map(&[1], &mut [()], |_, ()| Ok(())).unwrap_err();
+            assert!(error.to_string().starts_with("instruction_set:"), "{error}");
+        }
     }
 
     #[test]

@@ -13,6 +13,7 @@ use spardyn_newmark::{
 
 use crate::error::{Shown, SimError, shown};
 use crate::huge_pages::history_buffer;
+use crate::instruction_set::{InstructionSet, within};
 use crate::model::Spar;
 use crate::spec::{CaseSpec, InitialPosition, IterationSpec, SimulationSpec, StartSpec};
 use crate::summary::{Responses, Summary, SummaryAccumulator};
@@ -610,25 +611,35 @@ pub struct RunOutput {
     pub histories: Histories,
     /// Still-water equilibrium from the design position (m, rad).
     pub equilibrium: Vector6<f64>,
+    /// The build of the hot loops the run took.
+    pub instruction_set: InstructionSet,
 }
 
-/// Builds and runs a case, keeping its time histories.
-pub fn simulate(spec: &CaseSpec, monitor: Monitor<'_>) -> Result<RunOutput, SimError> {
+/// Builds and runs a case with the hot loops built for `instruction_set` (an input error if the
+/// processor does not have it), keeping its time histories.
+pub fn simulate(
+    spec: &CaseSpec,
+    instruction_set: InstructionSet,
+    monitor: Monitor<'_>,
+) -> Result<RunOutput, SimError> {
     // Before the histories are allocated: a runaway step count is an error, not an abort.
     validate(&spec.simulation)?;
-    let spar = Spar::build(spec)?;
-    let mut histories =
-        Histories::with_capacity(recorded_count(&spec.simulation), spar.mooring.lines().len());
-    let interval = spec.simulation.record_interval;
-    let summary = run(&spar, &spec.simulation, monitor, |sample| {
-        if sample.index % interval == 0 {
-            histories.push(sample);
-        }
-    })?;
-    Ok(RunOutput {
-        summary,
-        histories,
-        equilibrium: spar.equilibrium,
+    within(instruction_set, || {
+        let spar = Spar::build(spec)?;
+        let mut histories =
+            Histories::with_capacity(recorded_count(&spec.simulation), spar.mooring.lines().len());
+        let interval = spec.simulation.record_interval;
+        let summary = run(&spar, &spec.simulation, monitor, |sample| {
+            if sample.index % interval == 0 {
+                histories.push(sample);
+            }
+        })?;
+        Ok(RunOutput {
+            summary,
+            histories,
+            equilibrium: spar.equilibrium,
+            instruction_set,
+        })
     })
 }
 
@@ -638,7 +649,7 @@ mod tests {
     use crate::reference::paper_a;
 
     fn rejected_field(spec: &CaseSpec) -> String {
-        match simulate(spec, Monitor::default()) {
+        match simulate(spec, InstructionSet::default(), Monitor::default()) {
             Err(SimError::InvalidInput { field, .. }) => field,
             other => panic!("expected an input error, got {other:?}"),
         }
@@ -666,7 +677,9 @@ mod tests {
         assert_eq!(rejected_field(&spec), "simulation.initial_displacement[2]");
         let mut spec = paper_a();
         spec.simulation.initial_displacement[4] = -90.0;
-        let error = simulate(&spec, Monitor::default()).unwrap_err().to_string();
+        let error = simulate(&spec, InstructionSet::default(), Monitor::default())
+            .unwrap_err()
+            .to_string();
         assert_eq!(
             error,
             "simulation.initial_displacement[4]: the pitch (deg) must be within (-90, 90) (got -90)"
@@ -680,7 +693,7 @@ mod tests {
         spec.simulation.output_window = [0.0, 1.0];
         spec.simulation.initial_displacement = [2.0, 0.0, -0.5, 0.0, 3.0, 0.0];
         spec.simulation.initial_velocity = [0.0, 0.1, 0.0, 0.0, 0.0, -1.5];
-        let run = simulate(&spec, Monitor::default()).unwrap();
+        let run = simulate(&spec, InstructionSet::default(), Monitor::default()).unwrap();
         let first = run.histories.displacements()[0];
         let expected = [2.0, 0.0, -0.5, 0.0, 3.0_f64.to_radians(), 0.0];
         for (x, e) in first.iter().zip(expected) {
@@ -715,8 +728,8 @@ mod tests {
         every.simulation.output_window = [50.0, 101.0];
         let mut sparse = every.clone();
         sparse.simulation.record_interval = 7;
-        let full = simulate(&every, Monitor::default()).unwrap();
-        let kept = simulate(&sparse, Monitor::default()).unwrap();
+        let full = simulate(&every, InstructionSet::default(), Monitor::default()).unwrap();
+        let kept = simulate(&sparse, InstructionSet::default(), Monitor::default()).unwrap();
         assert_eq!(recorded_count(&sparse.simulation), 2020 / 7 + 1);
         assert_eq!(kept.histories.time.len(), 2020 / 7 + 1);
         let rows: Vec<f64> = full.histories.time.iter().step_by(7).copied().collect();

@@ -5,6 +5,7 @@ use std::f64::consts::PI;
 
 use spardyn_body::axis_direction;
 use spardyn_sim::DOF_NAMES;
+use spardyn_sim::instruction_set::InstructionSet;
 use spardyn_sim::model::Spar;
 use spardyn_sim::reference::paper_a;
 use spardyn_sim::simulate::{Monitor, Ramp, simulate};
@@ -76,7 +77,8 @@ fn paper_a_equilibrium_balances_weight_buoyancy_and_mooring_pull() {
 #[test]
 fn paper_a_full_run_is_finite_converged_and_symmetric() {
     let spec = paper_a();
-    let output = simulate(&spec, Monitor::default()).expect("runs");
+    let output =
+        simulate(&spec, InstructionSet::default(), Monitor::default()).expect("runs");
     let summary = &output.summary;
     assert_eq!(output.histories.time.len(), 72_001);
     for (name, dof) in DOF_NAMES.iter().zip(&summary.dofs) {
@@ -200,10 +202,12 @@ fn paper_a_kept_tangent_changes_nothing_that_matters() {
     assert!(default.simulation.tangent_interval > 1);
     let mut newton = paper_a();
     newton.simulation.tangent_interval = 1;
-    let kept = simulate(&default, Monitor::default())
+    let kept = simulate(&default, InstructionSet::default(), Monitor::default())
         .expect("runs")
         .summary;
-    let every = simulate(&newton, Monitor::default()).expect("runs").summary;
+    let every = simulate(&newton, InstructionSet::default(), Monitor::default())
+        .expect("runs")
+        .summary;
     assert_eq!(kept.mean_iterations, every.mean_iterations);
     let mut largest = 0.0_f64;
     for dof in [0, 2, 4] {

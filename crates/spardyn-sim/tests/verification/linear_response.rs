@@ -15,6 +15,7 @@ use spardyn_sim::frequency::{Drag, rao};
 use spardyn_sim::model::Spar;
 use spardyn_sim::spec::{CaseSpec, StretchingSpec};
 
+use spardyn_sim::instruction_set::InstructionSet;
 use spardyn_sim::simulate::{Histories, Monitor, simulate};
 use spardyn_sim::summary::Summary;
 
@@ -189,7 +190,7 @@ fn steady_state_matches_the_frequency_domain_solution() {
 }
 
 fn simulate_linear(spec: &CaseSpec) -> (Histories, Summary) {
-    let output = simulate(spec, Monitor::default()).expect("runs");
+    let output = simulate(spec, InstructionSet::default(), Monitor::default()).expect("runs");
     (output.histories, output.summary)
 }
 

@@ -5,6 +5,7 @@ use spardyn_body::Kinematics;
 use spardyn_mooring::MooringState;
 use spardyn_newmark::{Load, Newmark, NewmarkConfig, NewmarkState, StructuralSystem};
 use spardyn_sim::SimError;
+use spardyn_sim::instruction_set::InstructionSet;
 use spardyn_sim::model::Spar;
 use spardyn_sim::reference::paper_a;
 use spardyn_sim::simulate::{Histories, Monitor, simulate};
@@ -25,7 +26,7 @@ pub fn undamped_still_water(spec: &mut CaseSpec) {
 
 /// Runs a case through the core (`simulate`) and returns its histories.
 pub fn histories(spec: &CaseSpec) -> Histories {
-    simulate(spec, Monitor::default())
+    simulate(spec, InstructionSet::default(), Monitor::default())
         .expect("the case runs")
         .histories
 }
