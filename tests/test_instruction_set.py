@@ -1,8 +1,9 @@
 """The builds of the hot loops (spardyn_isa) give the same response.
 
 Every build sums the same terms in the same order; the vector ones fuse their multiply-adds
-(one rounding instead of two). `SPARDYN_ISA=baseline` makes a process run the baseline build,
-so a run in a subprocess compares the two on this machine.
+(one rounding instead of two). `SPARDYN_ISA=baseline` makes the baseline build a process's
+default, so a run in a subprocess compares the two on this machine; the `instruction_set=`
+argument chooses the build of one call.
 """
 
 import json
@@ -14,6 +15,8 @@ import numpy as np
 import pytest
 
 import spardyn
+from spardyn import _native
+from spardyn.errors import InputError
 
 # 600 s of paper-jonswap's sea (200 components, the irregular sum is the hot path) and of
 # paper-A's regular wave (the Morison strips and the lines' sums are).
@@ -24,6 +27,7 @@ RUN = """
 import json, sys, spardyn
 result = spardyn.simulate(sys.argv[2], json.loads(sys.argv[1]))
 print(json.dumps({"isa": spardyn.instruction_set,
+                  "ran": result.dataset.attrs["instruction_set"],
                   "surge": result.dataset["displacement"].values[:, 0].tolist(),
                   "pitch": result.dataset["displacement"].values[:, 4].tolist()}))
 """
@@ -40,11 +44,51 @@ def run_with(isa: str | None, case: str = "paper-jonswap") -> dict:
     return json.loads(out.stdout)
 
 
-def test_the_process_reports_its_build() -> None:
+def test_the_process_reports_its_default_build() -> None:
     assert spardyn.instruction_set in ("baseline", "avx2", "avx512")
-    assert run_with("baseline")["isa"] == "baseline"
-    # An unknown name leaves the best build.
-    assert run_with("fastest-please")["isa"] == run_with(None)["isa"]
+    baseline = run_with("baseline")
+    assert baseline["isa"] == baseline["ran"] == "baseline"
+    best = run_with(None)
+    assert best["isa"] == best["ran"] == spardyn.instruction_set
+
+
+def test_an_unknown_name_is_an_input_error_naming_it() -> None:
+    with pytest.raises(InputError, match=r"^instruction_set: must be one of baseline, avx2, avx512 \(got avx3\)$"):
+        spardyn.simulate("paper-A", instruction_set="avx3")
+    # From the environment: the module still loads (its default left at the best) and each
+    # call names the variable.
+    env = dict(os.environ, SPARDYN_ISA="fastest-please")
+    script = (
+        "import spardyn\n"
+        "try:\n    spardyn.simulate('paper-A', ['simulation.duration=10.0', 'simulation.output_window=[0.0, 10.0]'])\n"
+        "except spardyn.errors.InputError as error:\n    print(spardyn.instruction_set, error)"
+    )
+    out = subprocess.run([sys.executable, "-c", script], env=env, check=True, capture_output=True, text=True)
+    assert out.stdout.strip() == (
+        f"{run_with(None)['isa']} SPARDYN_ISA: must be one of baseline, avx2, avx512 (got fastest-please)"
+    )
+
+
+# OVERRIDES with the window after the ramp (no CaseWarning in this process): the same histories.
+AFTER_RAMP = [*OVERRIDES[:2], "simulation.output_window=[100.0, 600.0]"]
+
+
+def test_the_argument_chooses_the_build_of_one_call_and_an_ensemble() -> None:
+    # The same bits as the baseline process, in this one, whatever its default.
+    expected = run_with("baseline")
+    result = spardyn.simulate("paper-jonswap", AFTER_RAMP, instruction_set="baseline")
+    assert result.dataset.attrs["instruction_set"] == "baseline"
+    surge = result.dataset["displacement"].values[:, 0]
+    assert surge.tolist() == expected["surge"]
+    # Each member of an ensemble on two threads, on whichever worker runs it.
+    case = spardyn.load_case("paper-jonswap", AFTER_RAMP)
+    seeds = [case.with_overrides([f"waves.seed={seed}"]).native() for seed in (1, 2, 3)]
+    raw = _native.ensemble(seeds, threads=2, histories=True, instruction_set="baseline")
+    assert raw["instruction_set"] == "baseline"
+    np.testing.assert_array_equal(raw["displacement"][0, :, 0], surge)
+    for member, seed in zip(raw["displacement"], (1, 2, 3), strict=True):
+        one = spardyn.simulate("paper-jonswap", [*AFTER_RAMP, f"waves.seed={seed}"], instruction_set="baseline")
+        np.testing.assert_array_equal(member, one.dataset["displacement"].values)
 
 
 @pytest.mark.parametrize("case", CASES)

@@ -27,7 +27,9 @@ __all__ = [
 
 __version__: str
 instruction_set: str
-"""The build of the wave loops this process runs: ``"baseline"``, ``"avx2"`` or ``"avx512"``."""
+"""The default build of the hot loops, ``"baseline"``, ``"avx2"`` or ``"avx512"``: the one the
+environment variable ``SPARDYN_ISA`` names (read when the module is loaded), else the best the
+processor has. ``simulate`` and ``ensemble`` take another as their ``instruction_set``."""
 
 def mooring_curve(case: dict[str, Any], excursions: npt.NDArray[np.float64], line: int = 0) -> dict[str, Any]:
     """Force-excursion curve of line ``line`` of ``case`` (paper section 7, Fig. 7)."""
@@ -49,9 +51,13 @@ def mooring_line_profile(
 ) -> list[list[float]]:
     """Points [x, y, z] (m) along line ``line`` at ``pose``, from its anchor to its fairlead."""
 
-def simulate(case: dict[str, Any], progress: Callable[[float], object] | None = None) -> dict[str, Any]:
+def simulate(
+    case: dict[str, Any], progress: Callable[[float], object] | None = None, instruction_set: str | None = None
+) -> dict[str, Any]:
     """Runs ``case`` in the time domain with the GIL released: the histories, ``summary`` (per
-    DOF), ``statistics`` (per line at both ends, the elevation), the tensions' extremes."""
+    DOF), ``statistics`` (per line at both ends, the elevation), the tensions' extremes and
+    ``instruction_set``, the build of the hot loops that ran (the argument, else the default:
+    an unknown name, or one the processor lacks, raises ``InputError``)."""
 
 def periods(case: dict[str, Any], about: npt.NDArray[np.float64] | None = None) -> dict[str, Any]:
     """Natural periods (s) about the still-water equilibrium or the pose ``about``: ``diagonal``,
@@ -69,6 +75,7 @@ def ensemble(
     threads: int | None = None,
     histories: bool = False,
     progress: Callable[[int], object] | None = None,
+    instruction_set: str | None = None,
 ) -> dict[str, Any]:
     """Runs every case in parallel; results in input order, identical on 1 or N threads.
 
@@ -78,7 +85,9 @@ def ensemble(
     the window statistics of the lines (``fairlead_tension_statistics`` and
     ``anchor_tension_statistics``, ``{stat: (members, lines)}``) and of the elevation
     (``wave_elevation_statistics``, with ``hs`` and ``tp``) and, with ``histories``, the time and
-    displacement histories."""
+    displacement histories. Every member runs the hot loops' build ``instruction_set`` (as
+    ``simulate``'s) on whichever worker thread takes it; the result's ``instruction_set`` names
+    it."""
 
 def wave_components(case: dict[str, Any]) -> dict[str, npt.NDArray[np.float64]]:
     """The components of the case's irregular sea, in frequency order: ``frequency`` (Hz),

@@ -70,6 +70,7 @@ def simulate(
     overrides: Sequence[str] | dict[str, Any] = (),
     *,
     progress: Callable[[float], None] | None = None,
+    instruction_set: str | None = None,
 ) -> Result:
     """Runs a case in the time domain.
 
@@ -78,6 +79,11 @@ def simulate(
     case : a :class:`Case`, a shipped case name or a TOML path.
     overrides : ``"dotted.path=value"`` strings or a ``{path: value}`` mapping applied first.
     progress : called now and then with the fraction done (0 to 1), from the calling thread.
+    instruction_set : the build of the hot loops, ``"baseline"``, ``"avx2"`` or ``"avx512"``;
+        ``None`` for the default, :data:`spardyn.instruction_set` (the environment variable
+        ``SPARDYN_ISA`` read at import, else the best the processor has). A name of no build,
+        or of one the processor lacks, raises :class:`~spardyn.errors.InputError`. The dataset's
+        ``instruction_set`` attribute records the build that ran.
 
     Physically doubtful input (:attr:`Case.warnings`) is warned of first, with
     :class:`~spardyn.errors.CaseWarning`; the case runs all the same.
@@ -86,7 +92,7 @@ def simulate(
     doubtful = case.warnings
     for warning in doubtful:
         warnings.warn(warning, stacklevel=2)
-    raw = case.core(_native.simulate, progress=progress)
+    raw = case.core(_native.simulate, progress=progress, instruction_set=instruction_set)
     simulation = case.native()["simulation"]
     attrs = {
         "case": case.name,
@@ -94,7 +100,7 @@ def simulate(
         "case_toml": case.to_toml(),
         "equilibrium": np.asarray(raw["equilibrium"], dtype=float),
         "mean_iterations": float(raw["mean_iterations"]),
-        "instruction_set": _native.instruction_set,
+        "instruction_set": str(raw["instruction_set"]),
         "warnings": "\n".join(str(warning) for warning in doubtful),
         # What the histories hold: every record_interval-th step from t = 0 (the summary: every step).
         "time_step": float(simulation["time_step"]),

@@ -47,7 +47,8 @@
 //! horizontal sums once; one fewer where the caller needs no pressure, [`Pressure`]). The components are laid out in blocks of `LANES` = 8, one array per
 //! quantity, so that the compiler vectorizes across components. The loops over components
 //! (the set-up, the sums, the elevation) are each compiled for the baseline, for AVX2 with FMA
-//! and for AVX-512, and run the best the processor has ([`crate::InstructionSet`]); with
+//! and for AVX-512, and run the calling thread's ([`crate::InstructionSet::current`]: the
+//! caller's choice, else the best the processor has); with
 //! AVX-512, whose 32 registers hold the sums of four points (two in a spread sea), the sums
 //! take that many points a pass, so that each component's state is loaded and stored once for
 //! them. The set-up's `exp` and `sin_cos`, and the elevation's `cos`, are the branch-free

@@ -24,6 +24,7 @@ use crate::case::extract_case;
 use crate::simulation::FLOAT_STATISTICS;
 use crate::detached::run_detached;
 use crate::errors::PyCoreErr;
+use crate::instruction_set::chosen;
 
 fn shape_error(error: impl std::fmt::Display) -> PyErr {
     pyo3::exceptions::PyRuntimeError::new_err(error.to_string())
@@ -43,15 +44,20 @@ fn shape_error(error: impl std::fmt::Display) -> PyErr {
 ///     Also return the displacement histories, ``(members, samples, 6)``, NaN-padded.
 /// progress : callable, optional
 ///     Called from this thread a few times a second with the number of finished members.
+/// instruction_set : str, optional
+///     The build of the hot loops every member runs, on every worker thread (as ``simulate``'s;
+///     the result's ``instruction_set`` names it).
 #[pyfunction]
-#[pyo3(signature = (cases, threads=None, histories=false, progress=None))]
+#[pyo3(signature = (cases, threads=None, histories=false, progress=None, instruction_set=None))]
 pub fn ensemble<'py>(
     py: Python<'py>,
     cases: &Bound<'py, PyList>,
     threads: Option<usize>,
     histories: bool,
     progress: Option<Py<PyAny>>,
+    instruction_set: Option<&str>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let instruction_set = chosen(instruction_set).map_err(PyCoreErr)?;
     let specs: Vec<_> = cases
         .iter()
         .map(|case| {
@@ -60,7 +66,7 @@ pub fn ensemble<'py>(
             })
         })
         .collect();
-    let parallelism = Parallelism::with_threads(threads);
+    let parallelism = Parallelism::with_threads(threads).with_instruction_set(instruction_set);
     let output = run_detached(
         py,
         &parallelism.completed,
@@ -179,6 +185,7 @@ pub fn ensemble<'py>(
             .into_pyarray(py),
     )?;
     out.set_item("threads", output.threads)?;
+    out.set_item("instruction_set", output.instruction_set.name())?;
     if let Some(h) = output.histories {
         out.set_item(
             "time",

@@ -7,6 +7,7 @@ use spardyn_sim::model::Spar;
 
 use crate::case::extract_case;
 use crate::errors::PyCoreErr;
+use crate::instruction_set::by_default;
 
 /// The complex RAO of `case` at the angular frequencies `omegas` (rad/s), about the
 /// still-water equilibrium, per unit wave amplitude (m/m for surge, sway, heave; rad/m for
@@ -31,8 +32,10 @@ pub fn rao<'py>(
     let drag: Drag = drag.parse().map_err(PyCoreErr)?;
     let rows = py
         .detach(|| {
-            let spar = Spar::build(&spec)?;
-            spardyn_sim::frequency::rao(&spar, &omegas, drag)
+            by_default(|| {
+                let spar = Spar::build(&spec)?;
+                spardyn_sim::frequency::rao(&spar, &omegas, drag)
+            })
         })
         .map_err(PyCoreErr)?;
     let out = Array2::from_shape_fn((rows.len(), 6), |(i, j)| rows[i][j]);

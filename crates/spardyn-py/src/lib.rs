@@ -8,6 +8,7 @@ mod detached;
 mod ensemble;
 mod errors;
 mod frequency;
+mod instruction_set;
 mod mooring;
 mod mooring_at;
 mod sea;
@@ -38,9 +39,10 @@ mod _native {
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
         m.add("__version__", env!("CARGO_PKG_VERSION"))?;
-        m.add(
-            "instruction_set",
-            spardyn_hydro::InstructionSet::current().name(),
-        )
+        // The default's name; a `SPARDYN_ISA` naming no set the processor has is an error of
+        // each call, and leaves the best here.
+        let default = instruction_set::process_default()
+            .unwrap_or_else(|_| spardyn_sim::instruction_set::InstructionSet::best());
+        m.add("instruction_set", default.name())
     }
 }

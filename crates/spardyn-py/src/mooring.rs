@@ -6,6 +6,7 @@ use spardyn_mooring::{ExcursionPoint, Line};
 
 use crate::case::extract_case;
 use crate::errors::PyCoreErr;
+use crate::instruction_set::by_default;
 
 /// Force-excursion curve of one line of `case` (paper section 7, Fig. 7).
 ///
@@ -36,7 +37,7 @@ pub fn mooring_curve<'py>(
     let spec = extract_case(case)?;
     let excursions = excursions.as_slice()?.to_vec();
     let curve = py
-        .detach(|| spardyn_sim::curve::mooring_curve(&spec, line, &excursions))
+        .detach(|| by_default(|| spardyn_sim::curve::mooring_curve(&spec, line, &excursions)))
         .map_err(PyCoreErr)?;
     let line = &curve.setup.line;
     let out = excursion_columns(py, &curve.points, line)?;

@@ -5,6 +5,7 @@ use spardyn_sim::mooring_at::CaseMooring;
 
 use crate::case::extract_case;
 use crate::errors::PyCoreErr;
+use crate::instruction_set::by_default;
 
 /// The lines of `case` at `pose` (m, rad, from the design position; the still-water
 /// equilibrium when `None`).
@@ -26,11 +27,13 @@ pub fn mooring_at<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = extract_case(case)?;
     let (mooring, at) = py
-        .detach(|| -> Result<_, spardyn_sim::SimError> {
-            let mooring = CaseMooring::build(&spec)?;
-            let pose = mooring.pose(pose.as_deref())?;
-            let at = mooring.at(&pose)?;
-            Ok((mooring, at))
+        .detach(|| {
+            by_default(|| -> Result<_, spardyn_sim::SimError> {
+                let mooring = CaseMooring::build(&spec)?;
+                let pose = mooring.pose(pose.as_deref())?;
+                let at = mooring.at(&pose)?;
+                Ok((mooring, at))
+            })
         })
         .map_err(PyCoreErr)?;
     let out = PyDict::new(py);
@@ -86,10 +89,12 @@ pub fn mooring_line_profile(
 ) -> PyResult<Vec<[f64; 3]>> {
     let spec = extract_case(case)?;
     let points = py
-        .detach(|| -> Result<_, spardyn_sim::SimError> {
-            let mooring = CaseMooring::build(&spec)?;
-            let pose = mooring.pose(pose.as_deref())?;
-            mooring.profile(&pose, line, points_per_segment)
+        .detach(|| {
+            by_default(|| -> Result<_, spardyn_sim::SimError> {
+                let mooring = CaseMooring::build(&spec)?;
+                let pose = mooring.pose(pose.as_deref())?;
+                mooring.profile(&pose, line, points_per_segment)
+            })
         })
         .map_err(PyCoreErr)?;
     Ok(points.iter().map(|p| [p.x, p.y, p.z]).collect())

@@ -11,6 +11,7 @@ use spardyn_sim::{DOF_NAMES, simulate::Monitor};
 use crate::case::extract_case;
 use crate::detached::run_detached;
 use crate::errors::{InputError, PyCoreErr};
+use crate::instruction_set::{by_default, chosen};
 
 /// The window statistics of one response with a float value, by the keys Python reads them
 /// by (`upcrossings`, a count, is apart).
@@ -90,6 +91,10 @@ fn shape_error(error: impl std::fmt::Display) -> PyErr {
 ///     A validated case (``Case.native()``).
 /// progress : callable, optional
 ///     Called from this thread a few times a second with the fraction done (0 to 1).
+/// instruction_set : str, optional
+///     The build of the hot loops, ``"baseline"``, ``"avx2"`` or ``"avx512"``; None means the
+///     environment variable ``SPARDYN_ISA`` (read when the module is loaded), else the best the
+///     processor has. A name of no build, or of one the processor lacks, raises ``InputError``.
 ///
 /// Returns
 /// -------
@@ -97,15 +102,18 @@ fn shape_error(error: impl std::fmt::Display) -> PyErr {
 ///     ``time`` (n,), ``displacement`` and ``velocity`` (n, 6) from the still-water equilibrium,
 ///     ``wave_elevation`` (n,), ``fairlead_tension`` (n, lines), ``iterations`` (n,),
 ///     ``equilibrium`` (6,), ``summary``, ``statistics`` (the lines' tensions and the wave
-///     elevation over the window), ``tension_max``, ``tension_min``, ``mean_iterations``.
+///     elevation over the window), ``tension_max``, ``tension_min``, ``mean_iterations``,
+///     ``instruction_set`` (the build that ran).
 #[pyfunction]
-#[pyo3(signature = (case, progress=None))]
+#[pyo3(signature = (case, progress=None, instruction_set=None))]
 pub fn simulate<'py>(
     py: Python<'py>,
     case: &Bound<'py, PyAny>,
     progress: Option<Py<PyAny>>,
+    instruction_set: Option<&str>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = extract_case(case)?;
+    let instruction_set = chosen(instruction_set).map_err(PyCoreErr)?;
     let total = spardyn_sim::simulate::sample_count(&spec.simulation)
         .saturating_sub(1)
         .max(1) as f64;
@@ -120,6 +128,7 @@ pub fn simulate<'py>(
     let output = run_detached(py, &done, &cancel, fraction.as_ref(), || {
         spardyn_sim::simulate::simulate(
             &spec,
+            instruction_set,
             Monitor {
                 steps: Some(&done),
                 cancel: Some(&cancel),
@@ -170,6 +179,7 @@ pub fn simulate<'py>(
     )?;
     out.set_item("mean_iterations", output.summary.mean_iterations)?;
     out.set_item("steps_completed", done.load(Ordering::Relaxed))?;
+    out.set_item("instruction_set", output.instruction_set.name())?;
     Ok(out)
 }
 
@@ -204,10 +214,12 @@ pub fn periods<'py>(
         None => None,
     };
     let (periods, equilibrium) = py
-        .detach(|| -> Result<_, spardyn_sim::SimError> {
-            let spar = spardyn_sim::model::Spar::build(&spec)?;
-            let pose = about.unwrap_or(spar.equilibrium);
-            Ok((spar.periods(&pose)?, spar.equilibrium))
+        .detach(|| {
+            by_default(|| {
+                let spar = spardyn_sim::model::Spar::build(&spec)?;
+                let pose = about.unwrap_or(spar.equilibrium);
+                Ok((spar.periods(&pose)?, spar.equilibrium))
+            })
         })
         .map_err(PyCoreErr)?;
     let out = PyDict::new(py);

@@ -6,6 +6,7 @@ use spardyn_sim::still_water::LinesAt;
 
 use crate::case::extract_case;
 use crate::errors::PyCoreErr;
+use crate::instruction_set::by_default;
 
 fn rows3(m: &Matrix3<f64>) -> Vec<Vec<f64>> {
     (0..3).map(|i| m.row(i).iter().copied().collect()).collect()
@@ -65,11 +66,13 @@ fn lines_dict<'py>(py: Python<'py>, lines: &LinesAt) -> PyResult<Bound<'py, PyDi
 pub fn still_water<'py>(py: Python<'py>, case: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
     let spec = extract_case(case)?;
     let (spar, state, periods) = py
-        .detach(|| -> Result<_, spardyn_sim::SimError> {
-            let spar = spardyn_sim::model::Spar::build(&spec)?;
-            let state = spar.still_water()?;
-            let periods = spar.periods(&spar.equilibrium)?;
-            Ok((spar, state, periods))
+        .detach(|| {
+            by_default(|| -> Result<_, spardyn_sim::SimError> {
+                let spar = spardyn_sim::model::Spar::build(&spec)?;
+                let state = spar.still_water()?;
+                let periods = spar.periods(&spar.equilibrium)?;
+                Ok((spar, state, periods))
+            })
         })
         .map_err(PyCoreErr)?;
     let out = PyDict::new(py);
