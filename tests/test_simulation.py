@@ -236,8 +236,10 @@ def test_native_simulate_returns_what_the_dataset_holds(short: spardyn.Result) -
         "tension_min",
         "mean_iterations",
         "steps_completed",
+        "instruction_set",
     }
     assert set(raw) == expected
+    assert raw["instruction_set"] == spardyn.instruction_set == short.dataset.attrs["instruction_set"]
     assert raw["displacement"].shape == (601, 6) and raw["fairlead_tension"].shape == (601, 4)
     assert raw["steps_completed"] == 600
     np.testing.assert_array_equal(raw["displacement"], short.dataset["displacement"].values)
