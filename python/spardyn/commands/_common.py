@@ -63,6 +63,21 @@ def command_line(argv: Sequence[str]) -> str:
     return shlex.join(["spardyn", *argv])
 
 
+def index_argument(what: str) -> Callable[[str], int]:
+    """An argparse type: an index 0, 1, ... of a ``what`` (a line, a row)."""
+
+    def parse(text: str) -> int:
+        try:
+            index = int(text)
+        except ValueError:
+            index = -1
+        if index < 0:
+            raise argparse.ArgumentTypeError(f"must be a {what} index 0, 1, ..., got {text!r}")
+        return index
+
+    return parse
+
+
 def positive_int(text: str) -> int:
     try:
         value = int(text)

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 from typing import Any
 
-from spardyn.commands._common import dispatch, positive_float
+from spardyn.commands._common import dispatch, index_argument, positive_float
 
 
 def register(commands: Any) -> None:
@@ -27,19 +26,9 @@ def register(commands: Any) -> None:
     raft.add_argument("--out", type=Path, metavar="CASE.toml", help="write the case here (default: stdout)")
     raft.add_argument(
         "--case-index",
-        type=_index,
+        type=index_argument("row"),
         default=0,
         metavar="N",
         help="which row of the design's cases gives the sea state (default 0, the first)",
     )
     raft.set_defaults(handler=dispatch("spardyn.raft"))
-
-
-def _index(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = -1
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be a row index 0, 1, ..., got {text!r}")
-    return value

@@ -14,7 +14,7 @@ import numpy as np
 
 from spardyn._format import jsonable
 from spardyn.cases import Case
-from spardyn.commands._common import add_case_options, load, print_json
+from spardyn.commands._common import add_case_options, index_argument, load, print_json
 
 _MAXIMUM_POINTS = 1_000_001
 
@@ -60,7 +60,7 @@ def register(commands: Any) -> None:
     mooring.add_argument("--plot", type=Path, metavar="FILE", help="draw the curve (Fig. 7) into an image file")
     mooring.add_argument(
         "--line",
-        type=line_index,
+        type=index_argument("line"),
         default=0,
         metavar="N",
         help="the line whose curve: 0, 1, ... in the case's order (default 0)",
@@ -130,17 +130,6 @@ def write_curve_csv(curve: dict[str, Any], path: Path) -> None:
         writer.writerow(columns)
         for row in zip(*(jsonable(curve[column]) for column in columns), strict=True):
             writer.writerow(["" if value is None else value for value in row])
-
-
-def line_index(text: str) -> int:
-    """``--line``: a line index, 0 or more."""
-    try:
-        index = int(text)
-    except ValueError:
-        index = -1
-    if index < 0:
-        raise argparse.ArgumentTypeError(f"must be a line index 0, 1, ..., got {text!r}")
-    return index
 
 
 def handle(args: argparse.Namespace) -> int:
