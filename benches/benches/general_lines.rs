@@ -52,12 +52,13 @@ fn heterogeneous() -> CaseSpec {
     m.headings = None;
     m.segments = None;
     m.anchor_radius = Some(1500.0);
-    let line = |heading: f64, segments: Vec<SegmentSpec>, points: Option<Vec<PointSpec>>| LineSpec {
-        heading: Some(heading),
-        segments: Some(segments),
-        points,
-        ..LineSpec::default()
-    };
+    let line =
+        |heading: f64, segments: Vec<SegmentSpec>, points: Option<Vec<PointSpec>>| LineSpec {
+            heading: Some(heading),
+            segments: Some(segments),
+            points,
+            ..LineSpec::default()
+        };
     let chain = |name: &str, length| segment(name, length, 1500.0, 1.5e9);
     let wire = |length| segment("wire", length, 300.0, 8e8);
     let point = |name: &str, after: &str, mass: f64, volume: f64| {

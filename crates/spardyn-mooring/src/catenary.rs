@@ -55,45 +55,48 @@ pub(crate) fn segment_loads<'a>(
 ) -> impl Iterator<Item = SegmentLoad> + 'a {
     let mut remaining = V;
     let mut touched = false;
-    segments.iter().zip(point_loads).map(move |(segment, &point)| {
-        let weight = segment.weight();
-        if touched {
-            SegmentLoad {
-                contact: Contact::Grounded,
-                top: 0.0,
-                bottom: 0.0,
-                suspended: 0.0,
-            }
-        } else if remaining <= weight {
-            touched = true;
-            let top = remaining.max(0.0);
-            remaining = 0.0;
-            SegmentLoad {
-                contact: Contact::Touchdown,
-                top,
-                bottom: 0.0,
-                suspended: top / segment.weight_per_length,
-            }
-        } else {
-            let top = remaining;
-            remaining -= weight;
-            let bottom = remaining;
-            let contact = if point > 0.0 && remaining <= point {
-                // The clump rests on the seabed; the seabed carries `point - bottom`.
+    segments
+        .iter()
+        .zip(point_loads)
+        .map(move |(segment, &point)| {
+            let weight = segment.weight();
+            if touched {
+                SegmentLoad {
+                    contact: Contact::Grounded,
+                    top: 0.0,
+                    bottom: 0.0,
+                    suspended: 0.0,
+                }
+            } else if remaining <= weight {
                 touched = true;
-                Contact::OnClump
+                let top = remaining.max(0.0);
+                remaining = 0.0;
+                SegmentLoad {
+                    contact: Contact::Touchdown,
+                    top,
+                    bottom: 0.0,
+                    suspended: top / segment.weight_per_length,
+                }
             } else {
-                remaining -= point;
-                Contact::Suspended
-            };
-            SegmentLoad {
-                contact,
-                top,
-                bottom,
-                suspended: segment.length,
+                let top = remaining;
+                remaining -= weight;
+                let bottom = remaining;
+                let contact = if point > 0.0 && remaining <= point {
+                    // The clump rests on the seabed; the seabed carries `point - bottom`.
+                    touched = true;
+                    Contact::OnClump
+                } else {
+                    remaining -= point;
+                    Contact::Suspended
+                };
+                SegmentLoad {
+                    contact,
+                    top,
+                    bottom,
+                    suspended: segment.length,
+                }
             }
-        }
-    })
+        })
 }
 
 /// The stretch model the closure is evaluated with.

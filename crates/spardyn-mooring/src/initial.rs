@@ -170,7 +170,14 @@ pub fn initial_configuration(
             .collect::<Vec<_>>();
         line = line.with_reference_tensions(tensions.into_iter())?;
     }
-    let span = closure(line.segments(), line.point_loads(), line.elasticity(), H0, V0).x;
+    let span = closure(
+        line.segments(),
+        line.point_loads(),
+        line.elasticity(),
+        H0,
+        V0,
+    )
+    .x;
     let guess = LineGuess {
         horizontal_force: H0,
         vertical_force: V0,

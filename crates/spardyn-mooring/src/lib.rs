@@ -76,8 +76,8 @@ mod table;
 pub use error::{InitialSolution, MooringError};
 pub use excursion::{ExcursionPoint, force_excursion};
 pub use initial::{InitialConfiguration, initial_configuration};
-pub use point::Point;
 pub use line::{Equilibrium, Line, LineGuess, LineSolution, Regime, StretchModel};
+pub use point::Point;
 pub use segment::Segment;
 pub use system::{
     LineEvaluation, LineGeometry, MooredLine, MooringLoad, MooringState, MooringSystem, SystemForm,

@@ -289,7 +289,10 @@ impl Line {
         // The weight above each buoy, just above its connection.
         let (mut buoy_floor, mut floor_buoy) = (0.0, None);
         for (index, point) in points.iter().enumerate().filter(|(_, p)| p.is_buoy()) {
-            let above: f64 = segments[..=point.after].iter().map(Segment::weight).sum::<f64>()
+            let above: f64 = segments[..=point.after]
+                .iter()
+                .map(Segment::weight)
+                .sum::<f64>()
                 + point_loads[..point.after].iter().sum::<f64>();
             if above > buoy_floor {
                 (buoy_floor, floor_buoy) = (above, Some(index));
@@ -447,7 +450,11 @@ impl Line {
             },
             Regime::FullySuspended => regime.name().to_owned(),
             Regime::ClumpOnSeabed { segment } => {
-                match self.points.iter().find(|p| p.after == segment && !p.is_buoy()) {
+                match self
+                    .points
+                    .iter()
+                    .find(|p| p.after == segment && !p.is_buoy())
+                {
                     Some(p) => format!("{} on the seabed", p.name),
                     None => format!("clump below segment {segment} on the seabed"),
                 }
@@ -610,8 +617,7 @@ impl Line {
         // sqrt(H^2 + max(V, 0)^2) (the vertical force only falls down the line): within the
         // smallest limit, all pass.
         let top = V.max(0.0);
-        if self.floor_buoy.is_none()
-            && H * H + top * top <= self.tension_bound * self.tension_bound
+        if self.floor_buoy.is_none() && H * H + top * top <= self.tension_bound * self.tension_bound
         {
             return Ok(());
         }

@@ -49,7 +49,11 @@ fn free_vibration_is_the_exact_discrete_solution() {
     let measured = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
     let period = 2.0 * std::f64::consts::PI / reference.natural_frequency;
     assert!((reference.natural_frequency * time_step - 1.0).abs() < 1e-12);
-    assert!((measured / period - 1.078_405_2).abs() < 1e-5, "{}", measured / period);
+    assert!(
+        (measured / period - 1.078_405_2).abs() < 1e-5,
+        "{}",
+        measured / period
+    );
 }
 
 #[test]

@@ -21,10 +21,10 @@ fn upcrossings(s: &Statistics) -> f64 {
 }
 
 use crate::case::extract_case;
-use crate::simulation::FLOAT_STATISTICS;
 use crate::detached::run_detached;
 use crate::errors::PyCoreErr;
 use crate::instruction_set::chosen;
+use crate::simulation::FLOAT_STATISTICS;
 
 fn shape_error(error: impl std::fmt::Display) -> PyErr {
     pyo3::exceptions::PyRuntimeError::new_err(error.to_string())
@@ -149,7 +149,10 @@ pub fn ensemble<'py>(
     out.set_item("tension_min", tensions(|s| &s.tension_min))?;
     // Each line's window statistics, `{stat: (members, lines)}`, and the elevation's.
     for (key, of) in [
-        ("fairlead_tension_statistics", (|s| &s.fairlead_tension) as LineStatistics),
+        (
+            "fairlead_tension_statistics",
+            (|s| &s.fairlead_tension) as LineStatistics,
+        ),
         ("anchor_tension_statistics", |s| &s.anchor_tension),
     ] {
         let table = PyDict::new(py);
@@ -172,10 +175,7 @@ pub fn ensemble<'py>(
     for (stat, value) in FLOAT_STATISTICS {
         elevation.set_item(stat, member(&|s| value(&s.wave_elevation)))?;
     }
-    elevation.set_item(
-        "upcrossings",
-        member(&|s| upcrossings(&s.wave_elevation)),
-    )?;
+    elevation.set_item("upcrossings", member(&|s| upcrossings(&s.wave_elevation)))?;
     elevation.set_item("hs", member(&|s| s.wave_elevation.significant))?;
     elevation.set_item("tp", member(&|s| s.peak_period))?;
     out.set_item("wave_elevation_statistics", elevation)?;

@@ -46,7 +46,11 @@ pub fn mooring_curve<'py>(
     let setup = &curve.setup;
     let (horizontal, vertical) = setup.forces();
     let (suspended, grounded, touchdown) = match &setup.initial {
-        Some(i) => (&i.suspended_lengths, i.grounded_length, Some(i.touchdown_segment)),
+        Some(i) => (
+            &i.suspended_lengths,
+            i.grounded_length,
+            Some(i.touchdown_segment),
+        ),
         None => (
             &setup.solution.suspended_lengths,
             setup.solution.grounded_length,

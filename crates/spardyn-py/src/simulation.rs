@@ -165,10 +165,7 @@ pub fn simulate<'py>(
         PyArray1::from_slice(py, output.equilibrium.as_slice()),
     )?;
     out.set_item("summary", summary_dict(py, &output.summary)?)?;
-    out.set_item(
-        "statistics",
-        response_statistics_dict(py, &output.summary)?,
-    )?;
+    out.set_item("statistics", response_statistics_dict(py, &output.summary)?)?;
     out.set_item(
         "tension_max",
         PyArray1::from_vec(py, output.summary.tension_max.clone()),

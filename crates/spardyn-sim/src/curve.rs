@@ -32,7 +32,10 @@ pub(crate) fn no_such_line(line: usize, count: usize) -> SimError {
     SimError::invalid_input(
         "line",
         line,
-        format!("must be a line of the case, 0 to {}", count.saturating_sub(1)),
+        format!(
+            "must be a line of the case, 0 to {}",
+            count.saturating_sub(1)
+        ),
         &[],
     )
 }

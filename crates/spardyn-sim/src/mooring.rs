@@ -53,10 +53,7 @@ impl LineSetup {
     pub fn forces(&self) -> (f64, f64) {
         match &self.initial {
             Some(i) => (i.horizontal_force, i.vertical_force),
-            None => (
-                self.solution.horizontal_force,
-                self.solution.vertical_force,
-            ),
+            None => (self.solution.horizontal_force, self.solution.vertical_force),
         }
     }
 }
@@ -117,7 +114,11 @@ fn positive(keyed: &Keyed<f64>) -> Result<f64, SimError> {
     if keyed.value.is_finite() && keyed.value > 0.0 {
         Ok(keyed.value)
     } else {
-        Err(invalid(&keyed.key, keyed.value, "must be finite and positive"))
+        Err(invalid(
+            &keyed.key,
+            keyed.value,
+            "must be finite and positive",
+        ))
     }
 }
 
@@ -292,7 +293,11 @@ impl LineKeys<'_> {
             });
         }
         let radius = self
-            .pick("fairlead_radius", |l| &l.fairlead_radius, &m.fairlead_radius)
+            .pick(
+                "fairlead_radius",
+                |l| &l.fairlead_radius,
+                &m.fairlead_radius,
+            )
             .ok_or_else(|| {
                 invalid(
                     "mooring.fairlead_radius",
@@ -320,11 +325,17 @@ impl LineKeys<'_> {
                     return Err(invalid(
                         &format!("{prefix}.fairlead_depth"),
                         depth.unwrap_or_default(),
-                        format!("give either {prefix}.fairlead_above_cg or {prefix}.fairlead_depth, not both"),
+                        format!(
+                            "give either {prefix}.fairlead_above_cg or {prefix}.fairlead_depth, not both"
+                        ),
                     ));
                 }
                 (Some(above), None) => {
-                    vertical = Some((above, cg_depth - above, format!("{prefix}.fairlead_above_cg")));
+                    vertical = Some((
+                        above,
+                        cg_depth - above,
+                        format!("{prefix}.fairlead_above_cg"),
+                    ));
                 }
                 (None, Some(depth)) => {
                     vertical = Some((cg_depth - depth, depth, format!("{prefix}.fairlead_depth")));
@@ -455,7 +466,8 @@ impl LineKeys<'_> {
         let levels = [
             self.own.map(|l| {
                 (
-                    l.anchor.map(|xy| (AnchorGiven::Coordinates(xy), format!("{here}.anchor"))),
+                    l.anchor
+                        .map(|xy| (AnchorGiven::Coordinates(xy), format!("{here}.anchor"))),
                     l.anchor_radius,
                     paper_key(l.initial_horizontal_force, l.fairlead_angle),
                     here.clone(),
@@ -742,7 +754,11 @@ impl LineKeys<'_> {
     /// A mooring error of this line with the case keys it concerns.
     fn line_error(&self, error: MooringError, segments_key: &str) -> SimError {
         match error {
-            MooringError::InvalidInput { field: "points", value, reason } => {
+            MooringError::InvalidInput {
+                field: "points",
+                value,
+                reason,
+            } => {
                 let key = self
                     .pick("points", |l| &l.points, &self.m().points)
                     .map_or_else(|| "mooring.points".to_owned(), |k| k.key);

@@ -9,9 +9,7 @@
 //! whichever lines the case has.
 use nalgebra::{Matrix6, Vector3, Vector6};
 use spardyn_body::Kinematics;
-use spardyn_mooring::{
-    LineEvaluation, LineSolution, MooredLine, MooringSystem,
-};
+use spardyn_mooring::{LineEvaluation, LineSolution, MooredLine, MooringSystem};
 
 use crate::error::SimError;
 use crate::model::Spar;
@@ -190,7 +188,10 @@ mod tests {
         let mooring = CaseMooring::build(&spec).unwrap();
         let at = mooring.at(&Vector6::zeros()).unwrap();
         let (setups, _) = crate::model::build_mooring_of(&spec).unwrap();
-        let h0 = spec.mooring.initial_horizontal_force.expect("paper-A gives H0");
+        let h0 = spec
+            .mooring
+            .initial_horizontal_force
+            .expect("paper-A gives H0");
         assert_eq!(at.lines.len(), setups.len());
         for (line, setup) in at.lines.iter().zip(&setups) {
             assert_relative_eq!(line.solution.horizontal_force, h0, max_relative = 1e-9);

@@ -136,15 +136,27 @@ mod tests {
     #[test]
     fn a_sine_on_a_bin_peaks_at_its_period() {
         // 12.5 s in 1200 s segments: bin 96 exactly; several overlapping segments.
-        assert_relative_eq!(peak_of(12.5, 80_000, 24_000, 0.05), 12.5, max_relative = 1e-12);
+        assert_relative_eq!(
+            peak_of(12.5, 80_000, 24_000, 0.05),
+            12.5,
+            max_relative = 1e-12
+        );
         // A record shorter than the segment is one segment of its own length.
-        assert_relative_eq!(peak_of(12.5, 20_000, 24_000, 0.05), 12.5, max_relative = 1e-12);
+        assert_relative_eq!(
+            peak_of(12.5, 20_000, 24_000, 0.05),
+            12.5,
+            max_relative = 1e-12
+        );
     }
 
     #[test]
     fn a_sine_between_bins_peaks_at_the_nearest_bin() {
         // 11 s in 1000 s segments: bins at 1000/91 = 10.99 s and 1000/90 = 11.11 s.
-        assert_relative_eq!(peak_of(11.0, 40_000, 10_000, 0.1), 1000.0 / 91.0, max_relative = 1e-12);
+        assert_relative_eq!(
+            peak_of(11.0, 40_000, 10_000, 0.1),
+            1000.0 / 91.0,
+            max_relative = 1e-12
+        );
     }
 
     #[test]

@@ -113,7 +113,9 @@ impl SummaryAccumulator {
     pub fn new(window: [f64; 2], lines: usize, time_step: f64) -> Self {
         let inf = Vector6::repeat(f64::INFINITY);
         let window_samples = ((window[1] - window[0]) / time_step + 1e-9).floor() + 1.0;
-        let segment = (PEAK_PERIOD_SEGMENT / time_step).round().min(window_samples);
+        let segment = (PEAK_PERIOD_SEGMENT / time_step)
+            .round()
+            .min(window_samples);
         Self {
             window,
             lines,
@@ -241,8 +243,16 @@ mod tests {
         assert_relative_eq!(s.tension_min[0], -70.0);
         // Two periods in the window: each channel its own scale of the same signal.
         assert_eq!(d.window.upcrossings, 2);
-        assert_relative_eq!(s.fairlead_tension[0].std, 10.0 * d.window.std, max_relative = 1e-12);
-        assert_relative_eq!(s.anchor_tension[0].max, 5.0 * d.window.max, max_relative = 1e-12);
+        assert_relative_eq!(
+            s.fairlead_tension[0].std,
+            10.0 * d.window.std,
+            max_relative = 1e-12
+        );
+        assert_relative_eq!(
+            s.anchor_tension[0].max,
+            5.0 * d.window.max,
+            max_relative = 1e-12
+        );
         assert_relative_eq!(s.wave_elevation.tz, 5.0, max_relative = 1e-9);
         // The window's 1001 samples are one segment of their own: the periodogram's bins are
         // k / (N dt) and the sine's falls in k* = 2, so Tp = N dt / k* = 10.01 s / 2.

@@ -65,20 +65,27 @@ fn paper_a_equilibrium_balances_weight_buoyancy_and_mooring_pull() {
     // lowers it (measured 0.78 %): 2 % bounds it.
     let waterplane = site.water_density * site.gravity * PI * diameter * diameter / 4.0;
     let (h0, angle) = (
-        spec.mooring.initial_horizontal_force.expect("paper-A gives H0"),
-        spec.mooring.fairlead_angle.expect("paper-A gives the fairlead angle"),
+        spec.mooring
+            .initial_horizontal_force
+            .expect("paper-A gives H0"),
+        spec.mooring
+            .fairlead_angle
+            .expect("paper-A gives the fairlead angle"),
     );
     let v0 = h0 * angle.to_radians().tan();
     let hand = (spec.spar.weight + 4.0 * v0 - waterplane * spec.spar.draft) / waterplane;
     assert!((hand - 2.8225).abs() < 1e-4, "hand {hand}");
-    assert!((-x[2] / hand - 1.0).abs() < 0.02, "heave {} vs {hand}", x[2]);
+    assert!(
+        (-x[2] / hand - 1.0).abs() < 0.02,
+        "heave {} vs {hand}",
+        x[2]
+    );
 }
 
 #[test]
 fn paper_a_full_run_is_finite_converged_and_symmetric() {
     let spec = paper_a();
-    let output =
-        simulate(&spec, InstructionSet::default(), Monitor::default()).expect("runs");
+    let output = simulate(&spec, InstructionSet::default(), Monitor::default()).expect("runs");
     let summary = &output.summary;
     assert_eq!(output.histories.time.len(), 72_001);
     for (name, dof) in DOF_NAMES.iter().zip(&summary.dofs) {
@@ -117,10 +124,16 @@ fn paper_a_full_run_is_finite_converged_and_symmetric() {
     let omega = 2.0 * PI / spec.waves.period;
     let (k, a) = (omega * omega / g, spec.waves.height / 2.0);
     let area = PI * diameter * diameter / 4.0;
-    let (m, d, cm) = (spec.spar.weight / g, spec.spar.draft, spec.hydrodynamics.inertia_coefficient);
-    let surge = cm * rho * area * a * (1.0 - (-k * d).exp()) / k / (m + (cm - 1.0) * rho * area * d);
+    let (m, d, cm) = (
+        spec.spar.weight / g,
+        spec.spar.draft,
+        spec.hydrodynamics.inertia_coefficient,
+    );
+    let surge =
+        cm * rho * area * a * (1.0 - (-k * d).exp()) / k / (m + (cm - 1.0) * rho * area * d);
     let keel_added = rho * diameter.powi(3) / 6.0;
-    let heave = rho * g * a * (-k * d).exp() * area / (rho * g * area - (m + keel_added) * omega * omega).abs();
+    let heave = rho * g * a * (-k * d).exp() * area
+        / (rho * g * area - (m + keel_added) * omega * omega).abs();
     for (dof, closed_form) in [(0, surge), (2, heave)] {
         let amplitude = summary.dofs[dof].amplitude;
         assert!(

@@ -16,7 +16,10 @@ fn the_reference_case_is_the_shipped_paper_a() {
     // reads an absent matrix as zeros). Everything else must agree value for value.
     reference.description.clone_from(&shipped.description);
     let zeros = Some(vec![vec![0.0; 6]; 6]);
-    for matrix in [&mut shipped.spar.additional_stiffness, &mut shipped.spar.additional_damping] {
+    for matrix in [
+        &mut shipped.spar.additional_stiffness,
+        &mut shipped.spar.additional_damping,
+    ] {
         assert_eq!(*matrix, zeros);
         *matrix = None;
     }
@@ -30,23 +33,42 @@ fn the_mooring_crates_table_1_is_the_reference_cases_mooring() {
     use spardyn_mooring::paper;
     let spec = paper_a();
     assert_eq!(paper::WATER_DEPTH, spec.site.water_depth);
-    assert_eq!(Some(paper::FAIRLEAD_ANGLE_DEGREES), spec.mooring.fairlead_angle);
+    assert_eq!(
+        Some(paper::FAIRLEAD_ANGLE_DEGREES),
+        spec.mooring.fairlead_angle
+    );
     assert_eq!(paper::YOUNGS_MODULUS, spec.mooring.youngs_modulus);
     assert_eq!(
         Some(paper::CASE_A_HORIZONTAL_FORCE),
         spec.mooring.initial_horizontal_force
     );
     let segments = paper::segments(paper::YOUNGS_MODULUS);
-    let case_segments = spec.mooring.segments.as_ref().expect("paper-A gives [mooring] segments");
+    let case_segments = spec
+        .mooring
+        .segments
+        .as_ref()
+        .expect("paper-A gives [mooring] segments");
     assert_eq!(segments.len(), case_segments.len());
     for (table_1, case) in segments.iter().zip(case_segments) {
         assert_eq!(table_1.name, case.name);
-        assert_eq!(table_1.weight_per_length, case.weight_per_length, "{}", case.name);
+        assert_eq!(
+            table_1.weight_per_length, case.weight_per_length,
+            "{}",
+            case.name
+        );
         assert_eq!(table_1.diameter, case.diameter, "{}", case.name);
-        assert_eq!(table_1.axial_stiffness, case.axial_stiffness, "{}", case.name);
+        assert_eq!(
+            table_1.axial_stiffness, case.axial_stiffness,
+            "{}",
+            case.name
+        );
         match case.length {
             Some(length) => assert_eq!(table_1.length, length, "{}", case.name),
-            None => assert!(table_1.length.is_nan(), "{}: derived from the initial state", case.name),
+            None => assert!(
+                table_1.length.is_nan(),
+                "{}: derived from the initial state",
+                case.name
+            ),
         }
     }
 }

@@ -215,7 +215,9 @@ fn a_point_load_splits_the_line_into_independent_catenaries() {
             top.potential + bottom.potential,
             max_relative = 1e-13
         );
-        assert!((both.jacobian - top.jacobian - bottom.jacobian).norm() < 1e-13 * both.jacobian.norm());
+        assert!(
+            (both.jacobian - top.jacobian - bottom.jacobian).norm() < 1e-13 * both.jacobian.norm()
+        );
     }
 }
 

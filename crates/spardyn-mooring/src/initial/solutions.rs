@@ -109,7 +109,11 @@ impl HeightCurve<'_> {
             let samples: Vec<(f64, f64, f64)> = (0..=REGIME_SAMPLES)
                 .map(|k| {
                     let length = at(k);
-                    (length, self.residual(&mut trial, length), self.slope(length))
+                    (
+                        length,
+                        self.residual(&mut trial, length),
+                        self.slope(length),
+                    )
                 })
                 .collect();
             let steepest = samples.iter().map(|s| s.2.abs()).fold(0.0, f64::max);
@@ -149,7 +153,10 @@ impl HeightCurve<'_> {
                 extremum: false,
             });
         }
-        let lowest = points.iter().map(|p| p.residual).fold(f64::INFINITY, f64::min);
+        let lowest = points
+            .iter()
+            .map(|p| p.residual)
+            .fold(f64::INFINITY, f64::min);
         let highest = points
             .iter()
             .map(|p| p.residual)

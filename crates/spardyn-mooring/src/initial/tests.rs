@@ -259,12 +259,12 @@ fn two_lines_with_the_same_forces_and_height_are_refused_with_both_listed() {
             // The grid's spacing is 0.036 m.
             assert!((lengths[0] - 669.17).abs() < 0.05, "{lengths:?}");
             assert!((lengths[1] - 709.91).abs() < 0.05, "{lengths:?}");
-            let message = MooringError::AmbiguousInitialConfiguration {
-                segment,
-                solutions,
-            }
-            .to_string();
-            assert!(message.contains("with 2 lengths of segment `chain`"), "{message}");
+            let message =
+                MooringError::AmbiguousInitialConfiguration { segment, solutions }.to_string();
+            assert!(
+                message.contains("with 2 lengths of segment `chain`"),
+                "{message}"
+            );
         }
         other => panic!("{other:?}"),
     }

@@ -80,8 +80,16 @@ fn assert_closed_form(length: f64, w: f64, ea: f64, H: f64, V: f64, regime: Regi
     for line in &lines {
         let s = &line.solution;
         assert_eq!(s.regime, regime);
-        assert!((s.horizontal_force / H - 1.0).abs() < 1e-9, "H {} vs {H}", s.horizontal_force);
-        assert!((s.vertical_force / V - 1.0).abs() < 1e-9, "V {} vs {V}", s.vertical_force);
+        assert!(
+            (s.horizontal_force / H - 1.0).abs() < 1e-9,
+            "H {} vs {H}",
+            s.horizontal_force
+        );
+        assert!(
+            (s.vertical_force / V - 1.0).abs() < 1e-9,
+            "V {} vs {V}",
+            s.vertical_force
+        );
         assert!((line.anchor_radius - (FAIRLEAD_RADIUS + span)).abs() < 1e-9 * span);
         assert!((line.span - span).abs() < 1e-9 * span);
         assert!((line.height - height).abs() < 1e-9 * height);
@@ -90,7 +98,11 @@ fn assert_closed_form(length: f64, w: f64, ea: f64, H: f64, V: f64, regime: Regi
     let load = system
         .evaluate(&Vector6::zeros(), &mut system.state())
         .expect("evaluates");
-    assert!((load.force[2] / (-3.0 * V) - 1.0).abs() < 1e-9, "{}", load.force);
+    assert!(
+        (load.force[2] / (-3.0 * V) - 1.0).abs() < 1e-9,
+        "{}",
+        load.force
+    );
     assert!(load.force.fixed_rows::<2>(0).norm() < 1e-9 * V);
 }
 
@@ -124,14 +136,7 @@ fn one_segment_just_suspended_is_the_closed_form() {
 fn one_taut_segment_is_the_closed_form() {
     // A polyester-like taut line: light, 4 MN of tension, 8.7 % of its weight on the anchor
     // side's uplift.
-    assert_closed_form(
-        600.0,
-        50.0,
-        2.0e9,
-        3.0e6,
-        3.0e6,
-        Regime::FullySuspended,
-    );
+    assert_closed_form(600.0, 50.0, 2.0e9, 3.0e6, 3.0e6, Regime::FullySuspended);
 }
 
 #[test]
@@ -146,7 +151,11 @@ fn oc3_all_lengths_given_matches_its_published_pretension() {
     );
     let (lines, _) = build_mooring_of(&spec).expect("builds");
     let s = &lines[0].solution;
-    assert!((s.horizontal_force / 736.94e3 - 1.0).abs() < 2e-3, "H {}", s.horizontal_force);
+    assert!(
+        (s.horizontal_force / 736.94e3 - 1.0).abs() < 2e-3,
+        "H {}",
+        s.horizontal_force
+    );
     assert!(matches!(s.regime, Regime::Touchdown { segment: 0 }));
     assert!(lines[0].initial.is_none());
 }
@@ -183,7 +192,10 @@ fn the_paper_way_with_identical_segments_is_refused_not_guessed() {
         "{error}"
     );
     let message = error.to_string();
-    assert!(message.contains("`chain`") && message.contains("`lower_chain`"), "{message}");
+    assert!(
+        message.contains("`chain`") && message.contains("`lower_chain`"),
+        "{message}"
+    );
 }
 
 /// Whatever error `spec` gives must name `key`.
@@ -218,7 +230,11 @@ fn bad_lines_are_refused_naming_the_key_and_the_numbers() {
     // The anchor inside the fairlead radius.
     let mut spec = oc3();
     spec.mooring.anchor_radius = Some(3.0);
-    assert_refused(&spec, "mooring.anchor_radius", "inside the fairlead's radius 5.2 m");
+    assert_refused(
+        &spec,
+        "mooring.anchor_radius",
+        "inside the fairlead's radius 5.2 m",
+    );
     // Fairleads above the water, below the seabed.
     let mut spec = oc3();
     spec.mooring.fairlead_depth = Some(-5.0);
@@ -260,7 +276,11 @@ fn bad_lines_are_refused_naming_the_key_and_the_numbers() {
     // Both ways at once.
     let mut spec = oc3();
     spec.mooring.initial_horizontal_force = Some(7e5);
-    assert_refused(&spec, "mooring.initial_horizontal_force", "the anchor is given too");
+    assert_refused(
+        &spec,
+        "mooring.initial_horizontal_force",
+        "the anchor is given too",
+    );
 }
 
 #[test]
@@ -283,12 +303,7 @@ fn a_line_of_its_own_overrides_the_common_keys() {
         LineSpec {
             anchor: Some([853.87 * cos, 853.87 * sin]),
             fairlead: Some([5.2 * cos, 5.2 * sin, -70.0]),
-            segments: Some(vec![segment(
-                "chain",
-                880.0,
-                CHAIN_WEIGHT,
-                CHAIN_STIFFNESS,
-            )]),
+            segments: Some(vec![segment("chain", 880.0, CHAIN_WEIGHT, CHAIN_STIFFNESS)]),
             ..LineSpec::default()
         },
     ];
@@ -296,7 +311,11 @@ fn a_line_of_its_own_overrides_the_common_keys() {
     // Lines 0 and 1 are OC3's; line 2, shorter on the same anchor, pulls harder.
     let (h0, _) = lines[0].forces();
     assert!((lines[1].forces().0 - h0).abs() < 1e-6 * h0);
-    assert!(lines[2].forces().0 > 1.2 * h0, "{} vs {h0}", lines[2].forces().0);
+    assert!(
+        lines[2].forces().0 > 1.2 * h0,
+        "{} vs {h0}",
+        lines[2].forces().0
+    );
     assert!((lines[2].span - lines[0].span).abs() < 1e-9 * lines[0].span);
     // The unbalanced system pulls the platform toward line 2's anchor.
     let load = system
