@@ -106,27 +106,6 @@ mod tests {
         Fluid::new(1025.0, 9.80665, 320.0).unwrap()
     }
 
-    /// A 108 m cylinder of 9.4 m, an 8 m taper to 6.5 m, a 14 m cylinder of 6.5 m; draft
-    /// 120 m (the top 10 m above the water).
-    fn tapered_hull() -> Hull {
-        Hull::new(
-            vec![
-                Section::cylinder(108.0, 9.4, 0.6, 1.969954),
-                Section {
-                    length: 8.0,
-                    bottom_diameter: 9.4,
-                    top_diameter: 6.5,
-                    drag_coefficient: 0.6,
-                    inertia_coefficient: 1.969954,
-                },
-                Section::cylinder(14.0, 6.5, 0.6, 1.969954),
-            ],
-            120.0,
-            30.0,
-        )
-        .unwrap()
-    }
-
     #[test]
     fn the_keel_disc_is_the_end_with_two_over_pi() {
         let hull = Hull::new(vec![Section::cylinder(50.0, 12.0, 1.0, 2.0)], 40.0, 20.0).unwrap();
@@ -145,7 +124,7 @@ mod tests {
 
     #[test]
     fn a_tapered_hull_has_its_keel_and_its_taper_face() {
-        let hull = tapered_hull();
+        let hull = crate::reference::tapered_hull();
         let ends = ends(&hull, hull.draft());
         // The keel (r = 4.7 m) and the taper's annulus 4.7 m to 3.25 m at its middle, 112 m up;
         // no step (the diameters agree at the joints).
@@ -173,7 +152,7 @@ mod tests {
     #[test]
     fn a_cut_taper_and_a_step_count_their_wetted_faces() {
         // Draft 114 m: the taper is wetted over 6 m of its 8 (up to D = 7.225 m), lumped at 111 m.
-        let hull = tapered_hull();
+        let hull = crate::reference::tapered_hull();
         let cut = ends(&hull, 114.0);
         assert_eq!(cut.len(), 2);
         assert_relative_eq!(cut[1].height, 111.0);

@@ -60,3 +60,26 @@ impl PaperSpar {
         })
     }
 }
+
+/// An OC3-like tapered hull for the tests of the axial (end) loads: a 108 m cylinder of 9.4 m,
+/// an 8 m taper to 6.5 m and 14 m of 6.5 m (Cd 0.6, Cm 1.969954), draft 120 m (the top 10 m
+/// above the water), CG 30 m above the keel.
+#[cfg(test)]
+pub(crate) fn tapered_hull() -> Hull {
+    Hull::new(
+        vec![
+            Section::cylinder(108.0, 9.4, 0.6, 1.969954),
+            Section {
+                length: 8.0,
+                bottom_diameter: 9.4,
+                top_diameter: 6.5,
+                drag_coefficient: 0.6,
+                inertia_coefficient: 1.969954,
+            },
+            Section::cylinder(14.0, 6.5, 0.6, 1.969954),
+        ],
+        120.0,
+        30.0,
+    )
+    .unwrap()
+}

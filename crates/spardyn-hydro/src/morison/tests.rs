@@ -946,32 +946,11 @@ fn the_padding_of_the_last_block_adds_nothing_whatever_the_wave_left_there() {
     }
 }
 
-/// The OC3-like tapered hull of [`crate::axial`]'s tests: a 108 m cylinder of 9.4 m, an 8 m
-/// taper to 6.5 m and 14 m of 6.5 m, draft 120 m, CG 30 m above the keel.
-fn tapered_hull() -> Hull {
-    Hull::new(
-        vec![
-            Section::cylinder(108.0, 9.4, 0.6, 1.969954),
-            Section {
-                length: 8.0,
-                bottom_diameter: 9.4,
-                top_diameter: 6.5,
-                drag_coefficient: 0.6,
-                inertia_coefficient: 1.969954,
-            },
-            Section::cylinder(14.0, 6.5, 0.6, 1.969954),
-        ],
-        120.0,
-        30.0,
-    )
-    .unwrap()
-}
-
 fn tapered_model(
     heave: HeaveAddedMass,
     axial_drag_coefficient: f64,
 ) -> (Hull, Fluid, MorisonModel) {
-    let hull = tapered_hull();
+    let hull = crate::reference::tapered_hull();
     let fluid = Fluid::new(1025.0, 9.80665, 320.0).unwrap();
     let options = MorisonOptions {
         heave_added_mass: heave,
