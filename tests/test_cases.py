@@ -429,7 +429,7 @@ BAD_FILES = {
             _set("hydrodynamics.strip_count", 1)(t),
         ),
         "hydrodynamics.strip_count",
-        "must be at least the number of hull sections (2: one interval each), got 1",
+        "must be at least the number of hull sections (2: one interval each) (got 1)",
     ),
     "first length given": (
         _set("mooring.segments[0].length", 1500.0),

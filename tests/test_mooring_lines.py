@@ -15,7 +15,7 @@ import pytest
 from spardyn import _native
 from spardyn._format import toml_dumps
 from spardyn.cases import line_count, load_case, schema_keys
-from spardyn.errors import CaseError
+from spardyn.errors import CaseError, InputError
 
 # OC3-Hywind (Jonkman 2010): three 902.2 m chains from 70 m deep, 5.2 m off the axis, to anchors
 # at 853.87 m in 320 m of water; 698.094 N/m in water, EA 384.243 MN.
@@ -218,7 +218,7 @@ BAD = {
             points=[{"name": "float", "after": "upper", "volume": 700.0}],
         ),
         "mooring.points",
-        "the buoys outweigh the line: its net weight in water, segments and points, is -6.40645e+06 N",
+        "the buoys outweigh the line: its net weight in water, segments and points, is -6.40645e6 N",
     ),
     "a point after an unknown segment": (
         _with(points=[{"name": "clump", "after": "wire", "mass": 1e3}]),
@@ -236,7 +236,7 @@ BAD = {
             points=[{"name": "nothing", "after": "upper", "mass": 1025.0, "volume": 1.0}],
         ),
         "mooring.points[0].mass",
-        "equals site.water_density x volume (1.0 m3)",
+        "equals site.water_density x volume (1 m3)",
     ),
 }
 
@@ -249,6 +249,26 @@ def test_bad_lines_name_the_key_and_the_numbers(label: str, tmp_path: Path) -> N
     error = _refused(data, tmp_path)
     assert error.field == field, error
     assert words in error.reason, error
+
+
+# The rules a single value keeps, which the case file's schema checks.
+_SCHEMA_RULES = {"zero length", "negative weight", "zero EA"}
+
+
+@pytest.mark.parametrize("label", sorted(set(BAD) - _SCHEMA_RULES))
+def test_a_hand_made_case_meets_the_same_rules_in_the_core(label: str, tmp_path: Path) -> None:
+    # A case dict straight to the core (as ensembles of hand-made dicts are): the rules across
+    # fields are the core's alone, so it is refused for the same key and in the same words.
+    change, field, words = BAD[label]
+    native = _load(_oc3(), tmp_path).native()
+    change(native)
+    for point in native["mooring"].get("points", ()):
+        point.setdefault("mass", 0.0)
+        point.setdefault("volume", 0.0)
+    with pytest.raises(InputError) as caught:
+        _native.check_case(native)
+    assert caught.value.field == field, caught.value
+    assert words in caught.value.reason, caught.value
 
 
 def test_a_line_of_its_own_is_named_in_its_errors(tmp_path: Path) -> None:

@@ -6,13 +6,14 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 pub enum SimError {
     /// A case field with a value the core cannot use, alone or with the other fields it was
-    /// judged with (`involves`: the hull and the water for a spar too heavy to float).
-    #[error("{field}: {reason} (got {value})")]
+    /// judged with (`involves`: the hull and the water for a spar too heavy to float); a key
+    /// that is missing has no value (`value` empty).
+    #[error("{field}: {reason}{}", got(value))]
     InvalidInput {
         field: String,
         value: String,
         reason: String,
-        involves: Vec<&'static str>,
+        involves: Vec<String>,
     },
     #[error("the mass matrix is not positive definite")]
     MassNotPositiveDefinite,
@@ -60,6 +61,15 @@ pub enum SimError {
     SingularEffectiveStiffness { time: f64 },
 }
 
+/// ` (got VALUE)` after an input error's reason; nothing for a missing key (no value).
+fn got(value: &str) -> String {
+    if value.is_empty() {
+        String::new()
+    } else {
+        format!(" (got {value})")
+    }
+}
+
 /// An input error's key ([`SimError::field_error`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct FieldError {
@@ -68,7 +78,7 @@ pub struct FieldError {
     /// What is wrong with its value, the value included.
     pub reason: String,
     /// The other keys it was judged with.
-    pub involves: Vec<&'static str>,
+    pub involves: Vec<String>,
 }
 
 /// What kind of failure an error is, for front ends: bad input, a mooring line that cannot be
@@ -121,13 +131,43 @@ impl SimError {
         field: impl Into<String>,
         value: impl Shown,
         reason: impl Into<String>,
-        involves: &[&'static str],
+        involves: &[&str],
+    ) -> Self {
+        Self::invalid_keys(
+            field,
+            value,
+            reason,
+            involves.iter().map(|&key| key.to_owned()).collect(),
+        )
+    }
+
+    /// [`SimError::invalid_input`] judged with keys made at run time (`mooring.lines[2].anchor`).
+    pub fn invalid_keys(
+        field: impl Into<String>,
+        value: impl Shown,
+        reason: impl Into<String>,
+        involves: Vec<String>,
     ) -> Self {
         Self::InvalidInput {
             field: field.into(),
             value: value.shown(),
             reason: reason.into(),
-            involves: involves.to_vec(),
+            involves,
+        }
+    }
+
+    /// An input error whose `reason` states the value itself, or says that the key is missing
+    /// (and what may replace it), judged with `involves`.
+    pub fn stated(
+        field: impl Into<String>,
+        reason: impl Into<String>,
+        involves: Vec<String>,
+    ) -> Self {
+        Self::InvalidInput {
+            field: field.into(),
+            value: String::new(),
+            reason: reason.into(),
+            involves,
         }
     }
 
@@ -143,13 +183,13 @@ impl SimError {
                 involves,
             } => Some(FieldError {
                 field: field.clone(),
-                reason: format!("{reason} (got {value})"),
+                reason: format!("{reason}{}", got(value)),
                 involves: involves.clone(),
             }),
             Self::Hydro(error) => error.field_and_reason().map(|(field, reason)| FieldError {
                 field: field.to_owned(),
                 reason,
-                involves: error.involves().to_vec(),
+                involves: error.involves().iter().map(|&key| key.to_owned()).collect(),
             }),
             _ => None,
         }

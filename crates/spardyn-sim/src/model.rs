@@ -33,8 +33,7 @@ use crate::spec::{
     CaseSpec, DampingForm, HeaveAddedMassSpec, Imbalance, InertiaSpec, StretchingSpec,
 };
 use crate::structure::{
-    INERTIA_INPUTS, additional_about_cg, cg_on_the_axis, inertia_key, platform_inertia,
-    system_mass_properties,
+    INERTIA_INPUTS, additional_about_cg, inertia_key, platform_inertia, structure_of,
 };
 
 /// Natural periods (s) at one pose.
@@ -178,18 +177,9 @@ impl Spar {
     pub fn build(spec: &CaseSpec) -> Result<Self, SimError> {
         let site = &spec.site;
         let fluid = Fluid::new(site.water_density, site.gravity, site.water_depth)?;
-        if !spec.spar.masses.is_empty() && spec.spar.imbalance == Imbalance::Ballast {
-            return Err(SimError::invalid_input(
-                "spar.imbalance",
-                "ballast",
-                "cannot be used with spar.masses: give the platform's weight (the ballast is \
-                 the platform's, and the system's CG, which places the fairleads, would move \
-                 with it)",
-                &["spar.masses"],
-            ));
-        }
         let (hull, system) = structure_of(spec)?;
         let hydrostatics = Hydrostatics::new(&hull, &fluid);
+        strip_count_rule(spec)?;
         let (heave, axial_drag) = axial_models(spec)?;
         let added = added_mass(&hull, &fluid, heave);
         let morison = MorisonModel::new(
@@ -526,21 +516,21 @@ pub fn build_mooring_of(spec: &CaseSpec) -> Result<(Vec<LineSetup>, MooringSyste
     build_mooring(spec, &Spar::build_hull(spec)?)
 }
 
-/// The hull with its CG at the system's, and the system of the platform and `spar.masses`
-/// (`None` without lumped masses: the platform is the system, whose weight `imbalance` may
-/// still change).
-fn structure_of(spec: &CaseSpec) -> Result<(Hull, Option<MassProperties>), SimError> {
-    let (platform_hull, system) = system_mass_properties(spec)?;
-    if spec.spar.masses.is_empty() {
-        return Ok((platform_hull, None));
+/// `hydrodynamics.strip_count` against the hull: at least one Morison interval a section.
+///
+/// # Errors
+/// [`SimError::InvalidInput`] naming the strip count.
+pub(crate) fn strip_count_rule(spec: &CaseSpec) -> Result<(), SimError> {
+    let (strips, sections) = (spec.hydrodynamics.strip_count, spec.spar.sections.len());
+    if strips >= sections {
+        return Ok(());
     }
-    let above_keel = cg_on_the_axis(&system, &platform_hull)?;
-    let hull = Hull::new(
-        platform_hull.sections().to_vec(),
-        spec.spar.draft,
-        above_keel,
-    )?;
-    Ok((hull, Some(system)))
+    Err(SimError::invalid_input(
+        "hydrodynamics.strip_count",
+        strips,
+        format!("must be at least the number of hull sections ({sections}: one interval each)"),
+        &["spar.sections"],
+    ))
 }
 
 /// The axial models of `[hydrodynamics]`: the heave added mass, `"ends"` with
@@ -684,7 +674,7 @@ mod tests {
             Spar::build(spec),
             Err(SimError::InvalidInput { field: f, reason, involves, .. })
                 if f == field && reason.contains(says)
-                    && involving.iter().all(|key| involves.contains(key))
+                    && involving.iter().all(|key| involves.iter().any(|k| k == key))
         )
     }
 

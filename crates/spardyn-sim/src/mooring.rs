@@ -122,33 +122,61 @@ fn positive(keyed: &Keyed<f64>) -> Result<f64, SimError> {
     }
 }
 
+/// The dotted keys `names`, owned (the keys an input error was judged with).
+fn keys(names: &[&str]) -> Vec<String> {
+    names.iter().map(|&name| name.to_owned()).collect()
+}
+
+/// How many lines the case has: one a `[[mooring.lines]]` table, else one a heading.
+fn line_count(spec: &CaseSpec) -> Result<usize, SimError> {
+    let m = &spec.mooring;
+    match (&m.headings, m.lines.is_empty()) {
+        (Some(_), false) => Err(SimError::stated(
+            "mooring.headings",
+            "give either mooring.headings (identical lines at these headings) or \
+             [[mooring.lines]] (one table a line), not both",
+            keys(&["mooring.lines"]),
+        )),
+        (Some(headings), true) if headings.is_empty() => {
+            Err(invalid("mooring.headings", 0, "needs at least one line"))
+        }
+        (Some(headings), true) => Ok(headings.len()),
+        (None, false) => Ok(m.lines.len()),
+        (None, true) => Err(SimError::stated(
+            "mooring.headings",
+            "required key missing (or give [[mooring.lines]], one table a line)",
+            Vec::new(),
+        )),
+    }
+}
+
+/// The rules of the case's lines on `hull` (the system's, [`crate::structure`]), each line's
+/// keys resolved and checked as far as they go without solving it: its heading, fairlead (in
+/// the water), segments and points, how it is given and, given by its anchor, that its length
+/// reaches the anchor without piling up beyond it.
+///
+/// # Errors
+/// The first broken rule, as an input error naming the key.
+pub(crate) fn check_lines(spec: &CaseSpec, hull: &Hull) -> Result<(), SimError> {
+    let cg_depth = -hull.cg_elevation();
+    for index in 0..line_count(spec)? {
+        let keys = LineKeys {
+            index,
+            own: spec.mooring.lines.get(index),
+            spec,
+        };
+        keys.resolve(cg_depth)?;
+    }
+    Ok(())
+}
+
 /// The case's lines at the zero pose and the mooring system built on them.
 pub(crate) fn build_mooring(
     spec: &CaseSpec,
     hull: &Hull,
 ) -> Result<(Vec<LineSetup>, MooringSystem), SimError> {
     let m = &spec.mooring;
-    let count = match (&m.headings, m.lines.is_empty()) {
-        (Some(_), false) => {
-            return Err(invalid(
-                "mooring.headings",
-                m.headings.as_ref().map_or(0, Vec::len),
-                "give either mooring.headings or [[mooring.lines]], not both",
-            ));
-        }
-        (Some(headings), true) => headings.len(),
-        (None, false) => m.lines.len(),
-        (None, true) => {
-            return Err(invalid(
-                "mooring.headings",
-                "missing",
-                "required unless [[mooring.lines]] is given",
-            ));
-        }
-    };
-    if count == 0 {
-        return Err(invalid("mooring.headings", 0, "needs at least one line"));
-    }
+    let count = line_count(spec)?;
     let cg_depth = -hull.cg_elevation();
     let water_depth = spec.site.water_depth;
     let seabed_z = -(water_depth - cg_depth);
@@ -196,7 +224,16 @@ enum AnchorGiven {
     /// `anchor_radius` along the line's heading.
     Radius(Keyed<f64>),
     /// `mooring.lines[i].anchor = [x, y]`.
-    Coordinates([f64; 2]),
+    Coordinates(Keyed<[f64; 2]>),
+}
+
+impl AnchorGiven {
+    fn key(&self) -> &str {
+        match self {
+            Self::Radius(keyed) => &keyed.key,
+            Self::Coordinates(keyed) => &keyed.key,
+        }
+    }
 }
 
 /// Where a line's fairlead is (body frame, from the CG) and the key that set its depth.
@@ -206,13 +243,56 @@ struct Fairlead {
     depth: f64,
     /// The key its depth came from.
     key: String,
+    /// `fairlead_above_cg` (m), when that key set the depth.
+    above_cg: Option<f64>,
     /// Its radius from the axis, when given as one (with its key).
     radius: Option<Keyed<f64>>,
+}
+
+/// A line's keys resolved and checked, everything but its solve at the zero pose.
+struct Resolved {
+    fairlead: Fairlead,
+    /// Fairlead height above the seabed at the zero pose (m).
+    height: f64,
+    /// The unit vector along the line's heading.
+    radial: Vector3<f64>,
+    /// The key of the line's segments.
+    segments_key: String,
+    given: Given,
+}
+
+/// A resolved line, as it is given.
+enum Given {
+    /// Every length and the anchor: the line and where its anchor is.
+    Anchored {
+        line: Line,
+        /// Horizontal fairlead-anchor distance at the zero pose (m).
+        span: f64,
+        /// The anchor's horizontal position (m, from the undisplaced axis).
+        anchor: Vector3<f64>,
+        /// Its distance from the axis (m).
+        radius: f64,
+    },
+    /// The paper's: the segments (the first length a placeholder), H0 and the fairlead angle
+    /// from the horizontal (deg).
+    Paper {
+        segments: Vec<Segment>,
+        force: Keyed<f64>,
+        degrees: f64,
+    },
 }
 
 impl LineKeys<'_> {
     fn m(&self) -> &crate::spec::MooringSpec {
         &self.spec.mooring
+    }
+
+    /// `mooring.lines[i]` for a line of its own, `mooring` for one of `mooring.headings`.
+    fn here(&self) -> String {
+        match self.own {
+            Some(_) => format!("mooring.lines[{}]", self.index),
+            None => "mooring".to_owned(),
+        }
     }
 
     /// The line's heading (rad).
@@ -226,13 +306,16 @@ impl LineKeys<'_> {
                 }
             }
             Some(line) => {
-                let here = format!("mooring.lines[{}]", self.index);
+                let here = self.here();
                 match (line.heading, line.anchor) {
                     (Some(_), Some(_)) => {
-                        return Err(invalid(
-                            &format!("{here}.heading"),
-                            line.heading.unwrap_or_default(),
-                            format!("give either {here}.heading or {here}.anchor, not both"),
+                        return Err(SimError::stated(
+                            format!("{here}.heading"),
+                            format!(
+                                "give either {here}.heading or its anchor = [x, y], not both \
+                                 (the anchor fixes the heading)"
+                            ),
+                            vec![format!("{here}.anchor")],
                         ));
                     }
                     (Some(heading), None) => Keyed {
@@ -243,10 +326,10 @@ impl LineKeys<'_> {
                         return Ok(y.atan2(x));
                     }
                     (None, None) => {
-                        return Err(invalid(
-                            &format!("{here}.heading"),
-                            "missing",
-                            format!("each line needs a heading or an anchor ({here}.anchor)"),
+                        return Err(SimError::stated(
+                            format!("{here}.heading"),
+                            "required key missing (or give the line's anchor = [x, y])",
+                            Vec::new(),
                         ));
                     }
                 }
@@ -260,21 +343,23 @@ impl LineKeys<'_> {
 
     fn fairlead(&self, heading: f64, cg_depth: f64) -> Result<Fairlead, SimError> {
         let m = self.m();
-        let here = format!("mooring.lines[{}]", self.index);
-        if let Some([x, y, z]) = self.own.and_then(|l| l.fairlead) {
-            let own = self.own.into_iter();
-            for (name, given) in own.flat_map(|l| {
-                [
-                    ("fairlead_radius", l.fairlead_radius.is_some()),
-                    ("fairlead_above_cg", l.fairlead_above_cg.is_some()),
-                    ("fairlead_depth", l.fairlead_depth.is_some()),
-                ]
-            }) {
+        let here = self.here();
+        if let Some(line) = self.own
+            && let Some([x, y, z]) = line.fairlead
+        {
+            for (name, given) in [
+                ("fairlead_radius", line.fairlead_radius.is_some()),
+                ("fairlead_above_cg", line.fairlead_above_cg.is_some()),
+                ("fairlead_depth", line.fairlead_depth.is_some()),
+            ] {
                 if given {
-                    return Err(invalid(
-                        &format!("{here}.{name}"),
-                        "given",
-                        format!("{here}.fairlead gives the fairlead already: leave it out"),
+                    return Err(SimError::stated(
+                        format!("{here}.{name}"),
+                        format!(
+                            "{here}.fairlead = [x, y, z] gives the fairlead already: leave \
+                             this out"
+                        ),
+                        vec![format!("{here}.fairlead")],
                     ));
                 }
             }
@@ -289,6 +374,7 @@ impl LineKeys<'_> {
                 position: Vector3::new(x, y, z + cg_depth),
                 depth: -z,
                 key: format!("{here}.fairlead"),
+                above_cg: None,
                 radius: None,
             });
         }
@@ -299,10 +385,10 @@ impl LineKeys<'_> {
                 &m.fairlead_radius,
             )
             .ok_or_else(|| {
-                invalid(
+                SimError::stated(
                     "mooring.fairlead_radius",
-                    "missing",
-                    "required (or a line's own fairlead = [x, y, z])",
+                    "required key missing (or give a line's fairlead = [x, y, z])",
+                    Vec::new(),
                 )
             })?;
         if !(radius.value.is_finite() && radius.value >= 0.0) {
@@ -322,12 +408,13 @@ impl LineKeys<'_> {
         for (above, depth, prefix) in levels.into_iter().flatten() {
             match (above, depth) {
                 (Some(_), Some(_)) => {
-                    return Err(invalid(
-                        &format!("{prefix}.fairlead_depth"),
-                        depth.unwrap_or_default(),
+                    return Err(SimError::stated(
+                        format!("{prefix}.fairlead_depth"),
                         format!(
-                            "give either {prefix}.fairlead_above_cg or {prefix}.fairlead_depth, not both"
+                            "give either {prefix}.fairlead_above_cg or {prefix}.fairlead_depth, \
+                             not both"
                         ),
+                        vec![format!("{prefix}.fairlead_above_cg")],
                     ));
                 }
                 (Some(above), None) => {
@@ -335,20 +422,26 @@ impl LineKeys<'_> {
                         above,
                         cg_depth - above,
                         format!("{prefix}.fairlead_above_cg"),
+                        Some(above),
                     ));
                 }
                 (None, Some(depth)) => {
-                    vertical = Some((cg_depth - depth, depth, format!("{prefix}.fairlead_depth")));
+                    vertical = Some((
+                        cg_depth - depth,
+                        depth,
+                        format!("{prefix}.fairlead_depth"),
+                        None,
+                    ));
                 }
                 (None, None) => continue,
             }
             break;
         }
-        let Some((above_cg, depth, key)) = vertical else {
-            return Err(invalid(
+        let Some((above_cg, depth, key, given_above)) = vertical else {
+            return Err(SimError::stated(
                 "mooring.fairlead_above_cg",
-                "missing",
-                "give mooring.fairlead_above_cg or mooring.fairlead_depth",
+                "required key missing (or give mooring.fairlead_depth)",
+                Vec::new(),
             ));
         };
         if !above_cg.is_finite() {
@@ -360,70 +453,142 @@ impl LineKeys<'_> {
             position: radial * radius.value + Vector3::z() * above_cg,
             depth,
             key,
+            above_cg: given_above,
             radius: Some(radius),
         })
     }
 
-    fn segments(&self) -> Result<(Vec<SegmentSpec>, String), SimError> {
-        self.pick("segments", |l| &l.segments, &self.m().segments)
-            .map(|k| (k.value, k.key))
-            .filter(|(segments, _)| !segments.is_empty())
-            .ok_or_else(|| {
-                invalid(
-                    "mooring.segments",
-                    "missing",
-                    "a line needs at least one segment ([[mooring.segments]])",
-                )
-            })
+    /// The fairlead below the still water and above the seabed at the zero pose, the error
+    /// saying how its depth came about (`cg_depth`: the system's CG below the still water, m).
+    fn fairlead_in_the_water(&self, fairlead: &Fairlead, cg_depth: f64) -> Result<(), SimError> {
+        let water_depth = self.spec.site.water_depth;
+        if fairlead.depth > 0.0 && fairlead.depth < water_depth {
+            return Ok(());
+        }
+        let where_ = if fairlead.depth <= 0.0 {
+            "at or above the water"
+        } else {
+            "at or below the seabed"
+        };
+        let (key, depth, spar) = (&fairlead.key, shown(fairlead.depth), &self.spec.spar);
+        let detail = match fairlead.above_cg {
+            Some(above) if !spar.masses.is_empty() => format!(
+                "the depth of the system's CG (the platform's and spar.masses') - {key} = {} - \
+                 {} = {depth} m",
+                shown(cg_depth),
+                shown(above)
+            ),
+            Some(above) => format!(
+                "spar.draft - spar.cg_above_keel - {key} = {} - {} - {} = {depth} m",
+                shown(spar.draft),
+                shown(spar.cg_above_keel),
+                shown(above)
+            ),
+            None if fairlead.radius.is_none() => format!("minus its z = {depth} m"),
+            None => format!("{depth} m"),
+        };
+        Err(SimError::stated(
+            key.as_str(),
+            format!(
+                "puts the fairlead {where_}: its depth below the still water at the zero pose, \
+                 {detail}, must be between 0 and site.water_depth = {} m",
+                shown(water_depth)
+            ),
+            keys(&["spar.draft", "spar.cg_above_keel", "site.water_depth"]),
+        ))
     }
 
-    /// The line's segments with the keys checked; `derived_first`: the paper's way, whose
-    /// first length is left out.
+    /// The line's segments and their key: at least one, names unique, each with its axial
+    /// stiffness (or the effective area it comes from).
+    fn segments(&self) -> Result<(Vec<SegmentSpec>, String), SimError> {
+        let Some(picked) = self
+            .pick("segments", |l| &l.segments, &self.m().segments)
+            .filter(|picked| !picked.value.is_empty())
+        else {
+            return Err(SimError::stated(
+                "mooring.segments",
+                "required key missing (a line needs at least one segment)",
+                Vec::new(),
+            ));
+        };
+        for (index, s) in picked.value.iter().enumerate() {
+            let here = format!("{}[{index}]", picked.key);
+            if let Some(earlier) = picked.value[..index].iter().position(|e| e.name == s.name) {
+                return Err(SimError::stated(
+                    format!("{here}.name"),
+                    format!(
+                        "duplicate name \"{}\": {}[{earlier}] has it too",
+                        s.name, picked.key
+                    ),
+                    Vec::new(),
+                ));
+            }
+            if s.axial_stiffness.is_none() {
+                return Err(match s.effective_area {
+                    None => SimError::stated(
+                        format!("{here}.effective_area"),
+                        "required key missing (or give axial_stiffness)",
+                        Vec::new(),
+                    ),
+                    Some(_) => SimError::stated(
+                        format!("{here}.axial_stiffness"),
+                        "required key missing (a case file derives it as youngs_modulus x \
+                         effective_area)",
+                        Vec::new(),
+                    ),
+                });
+            }
+        }
+        Ok((picked.value, picked.key))
+    }
+
+    /// The line's segments with their values checked; `derived_first`: the paper's way, whose
+    /// first length is left out; else every length is given, where `anchor_key` is.
     fn line_segments(
         &self,
         specs: &[SegmentSpec],
         key: &str,
         derived_first: bool,
+        anchor_key: &str,
     ) -> Result<Vec<Segment>, SimError> {
         let mut segments = Vec::with_capacity(specs.len());
         for (index, s) in specs.iter().enumerate() {
             let here = format!("{key}[{index}]");
-            if let Some(earlier) = specs[..index].iter().position(|e| e.name == s.name) {
-                return Err(invalid(
-                    &format!("{here}.name"),
-                    s.name.as_str(),
-                    format!("is the name of {key}[{earlier}] too: segment names must be unique"),
-                ));
-            }
             let length = match (s.length, derived_first && index == 0) {
                 (Some(length), true) => {
                     return Err(invalid(
                         &format!("{here}.length"),
                         length,
                         "is derived from the initial configuration (initial_horizontal_force and \
-                         fairlead_angle, paper section 6): leave it out, or give the anchor \
-                         (mooring.anchor_radius) instead of H0 and the angle",
+                         fairlead_angle, paper section 6), not given: leave it out, or give the \
+                         anchor (mooring.anchor_radius) instead of H0 and the angle",
                     ));
                 }
                 // The unknown of the initial configuration (a placeholder).
                 (None, true) => 1.0,
                 (Some(length), false) => length,
+                (None, false) if derived_first => {
+                    return Err(SimError::stated(
+                        format!("{here}.length"),
+                        "required key missing (only the first segment's length is left out: it \
+                         is derived from the initial configuration)",
+                        Vec::new(),
+                    ));
+                }
                 (None, false) => {
-                    return Err(invalid(
-                        &format!("{here}.length"),
-                        "missing",
-                        if derived_first {
-                            "only the first segment's length is derived"
-                        } else {
-                            "every segment's length is needed where the anchor is given"
-                        },
+                    return Err(SimError::stated(
+                        format!("{here}.length"),
+                        "required key missing (every segment's length is given where the line's \
+                         anchor is)",
+                        vec![anchor_key.to_owned()],
                     ));
                 }
             };
+            let axial_stiffness = s.axial_stiffness.unwrap_or(f64::NAN);
             for (name, value) in [
                 ("length", length),
                 ("weight_per_length", s.weight_per_length),
-                ("axial_stiffness", s.axial_stiffness),
+                ("axial_stiffness", axial_stiffness),
             ] {
                 positive(&Keyed {
                     key: format!("{here}.{name}"),
@@ -434,7 +599,7 @@ impl LineKeys<'_> {
                 name: s.name.clone(),
                 length,
                 weight_per_length: s.weight_per_length,
-                axial_stiffness: s.axial_stiffness,
+                axial_stiffness,
                 diameter: s.diameter,
                 maximum_tension: s.maximum_tension,
             });
@@ -442,18 +607,25 @@ impl LineKeys<'_> {
         Ok(segments)
     }
 
-    /// The line's points, their net weights `(m - rho v) g` (N).
-    fn points(&self, segments: &[Segment]) -> Result<(Vec<Point>, Option<String>), SimError> {
+    /// The line's points, their net weights `(m - rho v) g` (N), checked against its segments
+    /// (of `segments_key`).
+    fn points(&self, segments: &[Segment], segments_key: &str) -> Result<Vec<Point>, SimError> {
         let Some(points) = self.pick("points", |l| &l.points, &self.m().points) else {
-            return Ok((Vec::new(), None));
+            return Ok(Vec::new());
         };
         let site = &self.spec.site;
         let mut built = Vec::with_capacity(points.value.len());
         for (index, p) in points.value.iter().enumerate() {
             let here = format!("{}[{index}]", points.key);
-            built.push(point(p, &here, &points.value[..index], segments, site)?);
+            built.push(point(
+                p,
+                &here,
+                &points.value[..index],
+                (segments, segments_key),
+                site,
+            )?);
         }
-        Ok((built, Some(points.key)))
+        Ok(built)
     }
 
     /// How the line is given. A line's own keys decide before `[mooring]`'s: a line giving its
@@ -462,12 +634,14 @@ impl LineKeys<'_> {
     /// once are an error.
     fn way(&self) -> Result<Way, SimError> {
         let m = self.m();
-        let here = format!("mooring.lines[{}]", self.index);
+        let here = self.here();
         let levels = [
             self.own.map(|l| {
                 (
-                    l.anchor
-                        .map(|xy| (AnchorGiven::Coordinates(xy), format!("{here}.anchor"))),
+                    l.anchor.map(|value| Keyed {
+                        key: format!("{here}.anchor"),
+                        value,
+                    }),
                     l.anchor_radius,
                     paper_key(l.initial_horizontal_force, l.fairlead_angle),
                     here.clone(),
@@ -481,39 +655,38 @@ impl LineKeys<'_> {
             )),
         ];
         for (coordinates, radius, paper, prefix) in levels.into_iter().flatten() {
-            let radius = radius.map(|value| {
-                let key = format!("{prefix}.anchor_radius");
-                (
-                    AnchorGiven::Radius(Keyed {
-                        key: key.clone(),
-                        value,
-                    }),
-                    key,
-                )
+            let radius = radius.map(|value| Keyed {
+                key: format!("{prefix}.anchor_radius"),
+                value,
             });
             let anchor = match (coordinates, radius) {
-                (Some((_, key)), Some((_, radius_key))) => {
-                    return Err(invalid(
-                        &radius_key,
-                        "given",
-                        format!("{key} gives the anchor already: give one of them"),
+                (Some(coordinates), Some(radius)) => {
+                    return Err(SimError::stated(
+                        radius.key,
+                        format!(
+                            "{} gives the anchor already: give one of them",
+                            coordinates.key
+                        ),
+                        vec![coordinates.key],
                     ));
                 }
-                (one, other) => one.or(other),
+                (Some(coordinates), None) => Some(AnchorGiven::Coordinates(coordinates)),
+                (None, radius) => radius.map(AnchorGiven::Radius),
             };
             match (anchor, paper) {
-                (Some((_, key)), Some(paper_key)) => {
-                    return Err(invalid(
-                        &format!("{prefix}.{paper_key}"),
-                        "given",
+                (Some(anchor), Some(paper_key)) => {
+                    return Err(SimError::stated(
+                        format!("{prefix}.{paper_key}"),
                         format!(
-                            "the anchor is given too ({key}): a line is given either by every \
+                            "the anchor is given too ({}): a line is given either by every \
                              segment's length and its anchor, or the paper's way by \
-                             initial_horizontal_force and fairlead_angle, not both"
+                             initial_horizontal_force and fairlead_angle, not both",
+                            anchor.key()
                         ),
+                        vec![anchor.key().to_owned()],
                     ));
                 }
-                (Some((given, _)), None) => return Ok(Way::Anchored(given)),
+                (Some(anchor), None) => return Ok(Way::Anchored(anchor)),
                 (None, Some(_)) => {
                     let force = self.pick(
                         "initial_horizontal_force",
@@ -524,166 +697,209 @@ impl LineKeys<'_> {
                         self.pick("fairlead_angle", |l| &l.fairlead_angle, &m.fairlead_angle);
                     return match (force, angle) {
                         (Some(force), Some(angle)) => Ok(Way::Paper { force, angle }),
-                        (None, _) => Err(invalid(
+                        (None, _) => Err(SimError::stated(
                             "mooring.initial_horizontal_force",
-                            "missing",
-                            "goes with fairlead_angle (the paper's initial configuration)",
+                            "required key missing (it goes with fairlead_angle: the paper's \
+                             initial configuration)",
+                            Vec::new(),
                         )),
-                        (_, None) => Err(invalid(
+                        (_, None) => Err(SimError::stated(
                             "mooring.fairlead_angle",
-                            "missing",
-                            "goes with initial_horizontal_force (the paper's initial \
-                             configuration)",
+                            "required key missing (it goes with initial_horizontal_force: the \
+                             paper's initial configuration)",
+                            Vec::new(),
                         )),
                     };
                 }
                 (None, None) => {}
             }
         }
-        Err(invalid(
+        Err(SimError::stated(
             "mooring.anchor_radius",
-            "missing",
-            "give the anchor (mooring.anchor_radius, or a line's anchor or anchor_radius) with \
-             every segment's length, or mooring.initial_horizontal_force and \
-             mooring.fairlead_angle (the paper's way)",
+            "required key missing: give the anchor (mooring.anchor_radius, or a line's anchor or \
+             anchor_radius) with every segment's length, or mooring.initial_horizontal_force \
+             and mooring.fairlead_angle (the paper's way)",
+            Vec::new(),
         ))
     }
 
-    fn build(&self, cg_depth: f64, seabed_z: f64) -> Result<(LineSetup, MooredLine), SimError> {
+    /// The line's keys resolved and checked, in the order a reader meets them: its heading,
+    /// its fairlead (in the water), its segments, how it is given and then, given by its
+    /// anchor, the anchor beyond the fairlead, the points and a length that reaches the anchor
+    /// without piling up beyond it; given the paper's way, no points and at least two
+    /// segments.
+    fn resolve(&self, cg_depth: f64) -> Result<Resolved, SimError> {
         let m = self.m();
-        let water_depth = self.spec.site.water_depth;
         let heading = self.heading()?;
         let fairlead = self.fairlead(heading, cg_depth)?;
-        if !(fairlead.depth > 0.0 && fairlead.depth < water_depth) {
-            let where_ = if fairlead.depth <= 0.0 {
-                "at or above the water"
-            } else {
-                "at or below the seabed"
-            };
-            return Err(SimError::invalid_input(
-                fairlead.key.as_str(),
-                fairlead.depth,
-                format!(
-                    "puts the fairlead {where_}: its depth below the still water must be \
-                     between 0 and site.water_depth = {} m (the value shown is the depth)",
-                    shown(water_depth)
-                ),
-                &["site.water_depth", "spar.draft", "spar.cg_above_keel"],
-            ));
-        }
-        let height = water_depth - fairlead.depth;
-        let way = self.way()?;
+        self.fairlead_in_the_water(&fairlead, cg_depth)?;
+        let height = self.spec.site.water_depth - fairlead.depth;
         let (specs, segments_key) = self.segments()?;
-        let stretch = match m.stretch {
-            StretchSpec::Exact => StretchModel::Exact,
-            StretchSpec::Paper => StretchModel::Paper,
-        };
+        let way = self.way()?;
+        let stretch = self.stretch();
         let (sin, cos) = heading.sin_cos();
         let radial = Vector3::new(cos, sin, 0.0);
         let horizontal = Vector3::new(fairlead.position.x, fairlead.position.y, 0.0);
-        let (line, span, anchor, initial, anchor_radius) = if let Way::Anchored(given) = way {
-            let segments = self.line_segments(&specs, &segments_key, false)?;
-            let (points, _) = self.points(&segments)?;
-            let (anchor, anchor_key, radius) = match given {
-                AnchorGiven::Radius(r) => {
-                    let radius = positive(&r)?;
-                    (radial * radius, r.key, radius)
-                }
-                AnchorGiven::Coordinates([x, y]) => {
-                    let key = format!("mooring.lines[{}].anchor", self.index);
-                    if !(x.is_finite() && y.is_finite()) {
-                        return Err(invalid(
-                            &key,
-                            format!("[{}, {}]", shown(x), shown(y)).as_str(),
-                            "must be finite",
-                        ));
+        let given = match way {
+            Way::Anchored(given) => {
+                let segments = self.line_segments(&specs, &segments_key, false, given.key())?;
+                let (anchor, radius) = match &given {
+                    AnchorGiven::Radius(r) => {
+                        let radius = positive(r)?;
+                        (radial * radius, radius)
                     }
-                    (Vector3::new(x, y, 0.0), key, x.hypot(y))
+                    AnchorGiven::Coordinates(keyed) => {
+                        let [x, y] = keyed.value;
+                        if !(x.is_finite() && y.is_finite()) {
+                            return Err(invalid(
+                                &keyed.key,
+                                format!("[{}, {}]", shown(x), shown(y)).as_str(),
+                                "must be finite",
+                            ));
+                        }
+                        (Vector3::new(x, y, 0.0), x.hypot(y))
+                    }
+                };
+                let fairlead_radius = horizontal.norm();
+                if radius <= fairlead_radius {
+                    let fairlead_key = fairlead
+                        .radius
+                        .as_ref()
+                        .map_or(fairlead.key.clone(), |k| k.key.clone());
+                    return Err(SimError::stated(
+                        given.key(),
+                        format!(
+                            "puts the anchor {} m from the axis, inside the fairlead's radius {} \
+                             m: the anchor must lie beyond the fairlead",
+                            shown(radius),
+                            shown(fairlead_radius)
+                        ),
+                        vec![fairlead_key],
+                    ));
                 }
-            };
-            let fairlead_radius = horizontal.norm();
-            if radius <= fairlead_radius {
-                let fairlead_key = fairlead
-                    .radius
-                    .as_ref()
-                    .map_or(fairlead.key.clone(), |k| k.key.clone());
-                return Err(invalid(
-                    &anchor_key,
+                let points = self.points(&segments, &segments_key)?;
+                let span = (anchor - horizontal).norm();
+                let line = Line::with_points(segments, points, stretch)
+                    .and_then(|line| line.with_strain_limit(m.maximum_strain))
+                    .map_err(|e| self.line_error(e, &segments_key))?;
+                self.check_reach(&line, span, height, given.key(), &segments_key)?;
+                Given::Anchored {
+                    line,
+                    span,
+                    anchor,
                     radius,
-                    format!(
-                        "puts the anchor {} m from the axis, inside the fairlead's radius {} m \
-                         ({fairlead_key}): the anchor must lie beyond the fairlead",
-                        shown(radius),
-                        shown(fairlead_radius)
-                    ),
-                ));
+                }
             }
-            let span = (anchor - horizontal).norm();
-            let line = Line::with_points(segments, points, stretch)
-                .and_then(|line| line.with_strain_limit(m.maximum_strain))
-                .map_err(|e| self.line_error(e, &segments_key))?;
-            self.check_reach(&line, span, height, &anchor_key, &segments_key)?;
-            (line, span, anchor + Vector3::z() * seabed_z, None, radius)
-        } else {
-            let Way::Paper { force, angle } = way else {
-                unreachable!("the other way is handled above")
-            };
-            if let (_, Some(key)) = self.points(&[])? {
-                return Err(invalid(
-                    &key,
-                    "given",
-                    "points need every segment's length and the anchor (mooring.anchor_radius), \
-                     not the paper's initial configuration",
-                ));
+            Way::Paper { force, angle } => {
+                if let Some(points) = self.pick("points", |l| &l.points, &m.points) {
+                    return Err(SimError::stated(
+                        points.key,
+                        "points need every segment's length and the anchor \
+                         (mooring.anchor_radius), not the paper's initial configuration \
+                         (mooring.initial_horizontal_force)",
+                        Vec::new(),
+                    ));
+                }
+                if specs.len() < 2 {
+                    return Err(SimError::stated(
+                        segments_key.as_str(),
+                        format!(
+                            "needs at least 2 segments, got {} (the paper's initial \
+                             configuration touches down in a segment after the first; or give \
+                             every length and the anchor)",
+                            specs.len()
+                        ),
+                        Vec::new(),
+                    ));
+                }
+                let segments = self.line_segments(&specs, &segments_key, true, "")?;
+                let from = self
+                    .pick(
+                        "fairlead_angle_from",
+                        |l| &l.fairlead_angle_from,
+                        &m.fairlead_angle_from,
+                    )
+                    .map_or(AngleReference::Horizontal, |k| k.value);
+                let degrees = match from {
+                    AngleReference::Horizontal => angle.value,
+                    AngleReference::Vertical => 90.0 - angle.value,
+                };
+                Given::Paper {
+                    segments,
+                    force,
+                    degrees,
+                }
             }
-            let segments = self.line_segments(&specs, &segments_key, true)?;
-            let from = self
-                .pick(
-                    "fairlead_angle_from",
-                    |l| &l.fairlead_angle_from,
-                    &m.fairlead_angle_from,
-                )
-                .map_or(AngleReference::Horizontal, |k| k.value);
-            let degrees = match from {
-                AngleReference::Horizontal => angle.value,
-                AngleReference::Vertical => 90.0 - angle.value,
-            };
-            let mut initial = initial_configuration(
-                &segments,
-                force.value,
-                degrees.to_radians(),
-                height,
-                stretch,
-            )
-            .map_err(|e| self.line_error(e, &segments_key))?;
-            initial.line = initial
-                .line
-                .with_strain_limit(m.maximum_strain)
-                .map_err(|e| self.line_error(e, &segments_key))?;
-            let span = initial.span;
-            let anchor = match &fairlead.radius {
-                // As the paper's cases were built (their bits).
-                Some(radius) => radial * (radius.value + span),
-                None => horizontal + radial * span,
-            };
-            let radius = match &fairlead.radius {
-                Some(r) => r.value + span,
-                None => anchor.norm(),
-            };
-            let line = initial.line.clone();
-            (
+        };
+        Ok(Resolved {
+            fairlead,
+            height,
+            radial,
+            segments_key,
+            given,
+        })
+    }
+
+    fn build(&self, cg_depth: f64, seabed_z: f64) -> Result<(LineSetup, MooredLine), SimError> {
+        let Resolved {
+            fairlead,
+            height,
+            radial,
+            segments_key,
+            given,
+        } = self.resolve(cg_depth)?;
+        let on_the_seabed = Vector3::z() * seabed_z;
+        let (line, span, anchor, initial, anchor_radius, solution) = match given {
+            Given::Anchored {
                 line,
                 span,
-                anchor + Vector3::z() * seabed_z,
-                Some(initial),
+                anchor,
                 radius,
-            )
-        };
-        let solution = match &initial {
-            Some(i) => i.solution.clone(),
-            None => line
-                .solve(span, height, None)
-                .map_err(|e| self.line_error(e, &segments_key))?,
+            } => {
+                let solution = line
+                    .solve(span, height, None)
+                    .map_err(|e| self.line_error(e, &segments_key))?;
+                (line, span, anchor + on_the_seabed, None, radius, solution)
+            }
+            Given::Paper {
+                segments,
+                force,
+                degrees,
+            } => {
+                let mut initial = initial_configuration(
+                    &segments,
+                    force.value,
+                    degrees.to_radians(),
+                    height,
+                    self.stretch(),
+                )
+                .map_err(|e| self.line_error(e, &segments_key))?;
+                initial.line = initial
+                    .line
+                    .with_strain_limit(self.m().maximum_strain)
+                    .map_err(|e| self.line_error(e, &segments_key))?;
+                let span = initial.span;
+                let horizontal = Vector3::new(fairlead.position.x, fairlead.position.y, 0.0);
+                let anchor = match &fairlead.radius {
+                    // As the paper's cases were built (their bits).
+                    Some(radius) => radial * (radius.value + span),
+                    None => horizontal + radial * span,
+                };
+                let radius = match &fairlead.radius {
+                    Some(r) => r.value + span,
+                    None => anchor.norm(),
+                };
+                let line = initial.line.clone();
+                let solution = initial.solution.clone();
+                (
+                    line,
+                    span,
+                    anchor + on_the_seabed,
+                    Some(initial),
+                    radius,
+                    solution,
+                )
+            }
         };
         let moored = MooredLine {
             line: line.clone(),
@@ -703,6 +919,14 @@ impl LineKeys<'_> {
         ))
     }
 
+    /// The model of the segments' stretch (`mooring.stretch`).
+    fn stretch(&self) -> StretchModel {
+        match self.m().stretch {
+            StretchSpec::Exact => StretchModel::Exact,
+            StretchSpec::Paper => StretchModel::Paper,
+        }
+    }
+
     /// A line too short for its anchor (even stretched to the strain limit) or so long that it
     /// would pile up on the seabed beyond it (slack).
     fn check_reach(
@@ -717,35 +941,39 @@ impl LineKeys<'_> {
         let chord = span.hypot(height);
         let reach = length * (1.0 + line.strain_limit());
         if reach <= chord {
-            return Err(SimError::invalid_input(
+            return Err(SimError::stated(
                 segments_key,
-                length,
                 format!(
-                    "is the line's length (m): too short to reach its anchor ({anchor_key}), {} m away \
-                     ({} m horizontally, {} m down), even stretched to the strain limit \
+                    "the line's length {} m is too short to reach its anchor ({anchor_key}), {} m \
+                     away ({} m horizontally, {} m down), even stretched to the strain limit \
                      (mooring.maximum_strain = {})",
+                    shown(length),
                     shown(chord),
                     shown(span),
                     shown(height),
                     shown(line.strain_limit())
                 ),
-                &["mooring.maximum_strain", "site.water_depth"],
+                vec![
+                    anchor_key.to_owned(),
+                    "mooring.maximum_strain".to_owned(),
+                    "site.water_depth".to_owned(),
+                ],
             ));
         }
         // Without buoys (which may lift a part of the line into an arch) a line no shorter
         // than the span plus the height has no taut equilibrium on a frictionless seabed.
         if length >= span + height && line.points().iter().all(|p| !p.is_buoy()) {
-            return Err(SimError::invalid_input(
+            return Err(SimError::stated(
                 segments_key,
-                length,
                 format!(
-                    "is the line's length (m): at least the span {} m plus the fairlead height \
-                     {} m, so it would pile up on the seabed beyond its anchor with no \
-                     horizontal force (slack); shorten it or move the anchor out ({anchor_key})",
+                    "the line's length {} m is at least the span {} m plus the fairlead height {} \
+                     m: it would pile up on the seabed beyond its anchor with no horizontal force \
+                     (slack); shorten it or move the anchor ({anchor_key}) out",
+                    shown(length),
                     shown(span),
                     shown(height)
                 ),
-                &["site.water_depth"],
+                vec![anchor_key.to_owned(), "site.water_depth".to_owned()],
             ));
         }
         Ok(())
@@ -754,19 +982,23 @@ impl LineKeys<'_> {
     /// A mooring error of this line with the case keys it concerns.
     fn line_error(&self, error: MooringError, segments_key: &str) -> SimError {
         match error {
+            // The line's net weight (the only input error about its points as a whole).
             MooringError::InvalidInput {
                 field: "points",
                 value,
-                reason,
+                ..
             } => {
                 let key = self
                     .pick("points", |l| &l.points, &self.m().points)
                     .map_or_else(|| "mooring.points".to_owned(), |k| k.key);
-                SimError::invalid_input(
+                SimError::stated(
                     key,
-                    value,
-                    format!("{reason} (with the segments of {segments_key})"),
-                    &[],
+                    format!(
+                        "the buoys outweigh the line: its net weight in water, segments and \
+                         points, is {} N, so it would float to the surface",
+                        shown(value)
+                    ),
+                    vec![segments_key.to_owned(), "site.water_density".to_owned()],
                 )
             }
             MooringError::BuoyNotSuspended { ref point, .. } => {
@@ -788,7 +1020,7 @@ impl LineKeys<'_> {
                     .pick("segments", |l| &l.segments, &self.m().segments)
                     .and_then(|k| {
                         let index = k.value.iter().position(|s| &s.name == segment)?;
-                        Some((index, k.value[index].axial_stiffness))
+                        Some((index, k.value[index].axial_stiffness?))
                     });
                 match found {
                     Some((index, stiffness)) => SimError::invalid_input(
@@ -827,36 +1059,49 @@ impl LineKeys<'_> {
 }
 
 /// One point of `[[mooring.points]]` (`here` its key), after checking it against the points
-/// before it (`earlier`) and the line's segments.
+/// before it (`earlier`) and the line's segments (with their key).
 fn point(
     p: &PointSpec,
     here: &str,
     earlier: &[PointSpec],
-    segments: &[Segment],
+    (segments, segments_key): (&[Segment], &str),
     site: &crate::spec::SiteSpec,
 ) -> Result<Point, SimError> {
-    if earlier.iter().any(|e| e.name == p.name) {
-        return Err(invalid(
-            &format!("{here}.name"),
-            p.name.as_str(),
-            "is another point's name too: point names must be unique",
+    if let Some(other) = earlier.iter().position(|e| e.name == p.name) {
+        let points_key = here.rsplit_once('[').map_or(here, |(key, _)| key);
+        return Err(SimError::stated(
+            format!("{here}.name"),
+            format!(
+                "duplicate name \"{}\": {points_key}[{other}] has it too",
+                p.name
+            ),
+            Vec::new(),
         ));
     }
     let after = segments.iter().position(|s| s.name == p.after);
     let after = match after {
         Some(after) if after + 1 < segments.len() => after,
         Some(_) => {
-            return Err(invalid(
-                &format!("{here}.after"),
-                p.after.as_str(),
-                "is the last segment: a point sits at a connection between two segments",
+            return Err(SimError::stated(
+                format!("{here}.after"),
+                format!(
+                    "\"{}\" is the line's last segment: a point sits at a connection between two \
+                     segments",
+                    p.after
+                ),
+                vec![segments_key.to_owned()],
             ));
         }
         None => {
-            return Err(invalid(
-                &format!("{here}.after"),
-                p.after.as_str(),
-                "is not the name of one of the line's segments",
+            let names: Vec<&str> = segments.iter().map(|s| s.name.as_str()).collect();
+            return Err(SimError::stated(
+                format!("{here}.after"),
+                format!(
+                    "\"{}\" is not one of the line's segments ({segments_key}: {})",
+                    p.after,
+                    names.join(", ")
+                ),
+                vec![segments_key.to_owned()],
             ));
         }
     };
@@ -871,15 +1116,14 @@ fn point(
     }
     let weight = (p.mass - site.water_density * p.volume) * site.gravity;
     if weight == 0.0 {
-        return Err(SimError::invalid_input(
+        return Err(SimError::stated(
             format!("{here}.mass"),
-            p.mass,
             format!(
-                "equals the water density x the volume ({} m3): the point has no net weight, \
+                "equals site.water_density x volume ({} m3): the point has no net weight, \
                  neither a clump nor a buoy",
                 shown(p.volume)
             ),
-            &["site.water_density"],
+            vec![format!("{here}.volume"), "site.water_density".to_owned()],
         ));
     }
     Ok(Point {

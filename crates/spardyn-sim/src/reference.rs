@@ -24,7 +24,7 @@ fn segment(
         weight_per_length,
         diameter,
         effective_area: Some(area),
-        axial_stiffness: 2.0e11 * area,
+        axial_stiffness: Some(2.0e11 * area),
         maximum_tension: None,
     }
 }

@@ -1,24 +1,32 @@
-//! The rules a case's values keep, alone and across fields, that can be judged before anything
-//! is built (no hull, sea or mooring line), gathered: each is written once, beside the model it
-//! keeps sound (the axial models', the spectrum's, the damping's, the run's). A front end checks
+//! The rules a case's values keep, alone and across fields, that can be judged before it is
+//! built (the hull and its masses are placed, no sea is made and no mooring line solved),
+//! gathered: each is written once, beside the model it keeps sound (the hull's, the
+//! mooring lines', the axial models', the spectrum's, the damping's, the run's). A front end checks
 //! a case file against them when it loads it (`spardyn._native.check_case`, whose input error
 //! `spardyn.cases` blames on the file or override that set the key); building and running a
 //! case checks them again, for a specification that never was a case file.
 use crate::damping;
 use crate::error::{SimError, shown};
-use crate::model::axial_models;
+use crate::model::{axial_models, strip_count_rule};
+use crate::mooring::check_lines;
 use crate::sea::check_waves;
 use crate::simulate::{validate_length, validate_record};
 use crate::spec::{CaseSpec, SimulationSpec};
+use crate::structure::structure_of;
 
 /// The first rule `spec` breaks, as an input error naming the key, the reason with the value,
-/// and the other keys it was judged with; in file order: `[hydrodynamics]`' axial models,
-/// `[waves]`, `[damping]`, then `[simulation]` (the run's length before its ramp, the ramp
-/// before the record).
+/// and the other keys it was judged with; in file order: `[spar]` (the hull's fields, the
+/// lumped masses and the system's CG), `[mooring]` (each line's keys, checked without solving
+/// it), `[hydrodynamics]` (the strip count against the hull, the axial models), `[waves]`,
+/// `[damping]`, then `[simulation]` (the run's length before its ramp, the ramp before the
+/// record).
 ///
 /// # Errors
-/// [`SimError::InvalidInput`] for the first broken rule.
+/// [`SimError::InvalidInput`] (or an input error of the hull) for the first broken rule.
 pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
+    let (hull, _) = structure_of(spec)?;
+    check_lines(spec, &hull)?;
+    strip_count_rule(spec)?;
     axial_models(spec)?;
     check_waves(&spec.waves)?;
     damping::rules(&spec.damping)?;
@@ -52,7 +60,7 @@ mod tests {
     use crate::spec::WaveKind;
 
     /// The field, the message and the other keys of the first rule `spec` breaks.
-    fn broken(spec: &CaseSpec) -> (String, String, Vec<&'static str>) {
+    fn broken(spec: &CaseSpec) -> (String, String, Vec<String>) {
         let error = check(spec).expect_err("a broken rule");
         let message = error.to_string();
         let named = error.field_error().expect("an input error naming its key");
@@ -65,6 +73,76 @@ mod tests {
     }
 
     #[test]
+    fn the_hulls_rules_name_the_key_the_bound_and_the_keys_judged_with() {
+        let mut spec = paper_a();
+        spec.spar.draft = 216.4;
+        let (field, message, involves) = broken(&spec);
+        assert_eq!(field, "spar.draft");
+        assert!(
+            message.contains("less than the spar's length 216.4 m"),
+            "{message}"
+        );
+        assert_eq!(involves, ["spar.sections"]);
+        let mut spec = paper_a();
+        spec.site.water_depth = 150.0;
+        let (field, message, involves) = broken(&spec);
+        assert_eq!(field, "spar.draft");
+        assert!(message.contains("site.water_depth = 150 m"), "{message}");
+        assert_eq!(involves, ["site.water_depth"]);
+        let mut spec = paper_a();
+        spec.spar.cg_above_keel = 300.0;
+        assert_eq!(broken(&spec).0, "spar.cg_above_keel");
+        let mut spec = paper_a();
+        spec.hydrodynamics.strip_count = 0;
+        let (field, message, involves) = broken(&spec);
+        assert_eq!(field, "hydrodynamics.strip_count");
+        assert!(message.contains("number of hull sections (1: one interval each) (got 0)"));
+        assert_eq!(involves, ["spar.sections"]);
+    }
+
+    #[test]
+    fn the_lines_rules_are_judged_without_solving_and_name_the_key() {
+        // The fairlead 0.2 m above the CG, raised above the water: the message says how the
+        // depth came about, from the keys that set it.
+        let mut spec = paper_a();
+        spec.mooring.fairlead_above_cg = Some(110.0);
+        let (field, message, involves) = broken(&spec);
+        assert_eq!(field, "mooring.fairlead_above_cg");
+        assert!(
+            message.contains(
+                "at or above the water: its depth below the still water at the zero pose, \
+                 spar.draft - spar.cg_above_keel - mooring.fairlead_above_cg = 198.14 - 92.4 - \
+                 110 = -4.26 m"
+            ),
+            "{message}"
+        );
+        assert_eq!(
+            involves,
+            ["spar.draft", "spar.cg_above_keel", "site.water_depth"]
+        );
+        // The paper's way needs a segment to touch down in after the first.
+        let mut spec = paper_a();
+        spec.mooring.segments.as_mut().unwrap().truncate(1);
+        let (field, message, _) = broken(&spec);
+        assert_eq!(field, "mooring.segments");
+        assert!(
+            message.contains("needs at least 2 segments, got 1"),
+            "{message}"
+        );
+        let mut spec = paper_a();
+        spec.mooring.segments.as_mut().unwrap()[2].name = "clump".into();
+        let (field, message, _) = broken(&spec);
+        assert_eq!(field, "mooring.segments[2].name");
+        assert!(message.ends_with("duplicate name \"clump\": mooring.segments[1] has it too"));
+        // An H0 no line of these segments reaches the fairlead with is the solve's to find:
+        // the rules pass it, building the case refuses it.
+        let mut spec = paper_a();
+        spec.mooring.initial_horizontal_force = Some(1.0);
+        check(&spec).unwrap();
+        assert!(crate::model::build_mooring_of(&spec).is_err());
+    }
+
+    #[test]
     fn each_rule_across_fields_names_the_key_the_bound_and_the_other_key() {
         let mut spec = paper_a();
         spec.simulation.time_step = 3600.0;
@@ -74,7 +152,7 @@ mod tests {
                 "simulation.time_step".into(),
                 "simulation.time_step: must be less than simulation.duration = 3600 s (got 3600)"
                     .into(),
-                vec!["simulation.duration"]
+                vec!["simulation.duration".to_owned()]
             )
         );
         let mut spec = paper_a();
@@ -85,7 +163,7 @@ mod tests {
                 "simulation.ramp_duration".into(),
                 "simulation.ramp_duration: must be at most simulation.duration = 3600 s (got 4000)"
                     .into(),
-                vec!["simulation.duration"]
+                vec!["simulation.duration".to_owned()]
             )
         );
         let mut spec = paper_a();
@@ -97,7 +175,7 @@ mod tests {
                 "simulation.output_window: must end by simulation.duration = 3600 s \
                  (got [2400, 3700])"
                     .into(),
-                vec!["simulation.duration"]
+                vec!["simulation.duration".to_owned()]
             )
         );
         let mut spec = paper_a();

@@ -280,7 +280,7 @@ mod tests {
     use super::*;
     use crate::reference::paper_a;
 
-    fn named(waves: &WavesSpec) -> Option<(String, Vec<&'static str>)> {
+    fn named(waves: &WavesSpec) -> Option<(String, Vec<String>)> {
         match components_of(waves) {
             Err(SimError::InvalidInput {
                 field, involves, ..
@@ -334,13 +334,19 @@ mod tests {
         waves.frequency_min = Some(0.31);
         assert!(components_of(&waves).is_ok());
         waves.frequency_min = Some(0.32);
-        let expected = Some(("waves.frequency_min".into(), vec!["waves.peak_period"]));
+        let expected = Some((
+            "waves.frequency_min".into(),
+            vec!["waves.peak_period".to_owned()],
+        ));
         assert_eq!(named(&waves), expected);
         waves.frequency_min = None;
         waves.frequency_max = Some(0.041);
         assert!(components_of(&waves).is_ok());
         waves.frequency_max = Some(0.04);
-        let expected = Some(("waves.frequency_max".into(), vec!["waves.peak_period"]));
+        let expected = Some((
+            "waves.frequency_max".into(),
+            vec!["waves.peak_period".to_owned()],
+        ));
         assert_eq!(named(&waves), expected);
     }
 }

@@ -299,8 +299,10 @@ pub struct SegmentSpec {
     pub diameter: f64,
     #[serde(default)]
     pub effective_area: Option<f64>,
-    /// EA (N).
-    pub axial_stiffness: f64,
+    /// EA (N); a case file gives it or `effective_area` (and derives it from
+    /// `mooring.youngs_modulus`).
+    #[serde(default)]
+    pub axial_stiffness: Option<f64>,
     #[serde(default)]
     pub maximum_tension: Option<f64>,
 }

@@ -16,7 +16,7 @@ use spardyn_hydro::{Hull, MassProperties, solid_cylinder_inertia};
 
 use crate::error::{SimError, shown};
 use crate::model::section_of;
-use crate::spec::{AdditionalPoint, CaseSpec, InertiaSpec};
+use crate::spec::{AdditionalPoint, CaseSpec, Imbalance, InertiaSpec};
 
 /// The keys the platform's inertia estimate is judged with.
 pub(crate) const INERTIA_INPUTS: &[&str] = &[
@@ -86,14 +86,17 @@ fn lumped_masses(spec: &CaseSpec) -> Result<Vec<MassProperties>, SimError> {
         if lumped.name.is_empty() {
             return Err(bad("name", "\"\"".into(), "must not be empty"));
         }
-        if spec.spar.masses[..index]
+        if let Some(earlier) = spec.spar.masses[..index]
             .iter()
-            .any(|other| other.name == lumped.name)
+            .position(|other| other.name == lumped.name)
         {
-            return Err(bad(
-                "name",
-                format!("\"{}\"", lumped.name),
-                "must be unique among spar.masses",
+            return Err(SimError::stated(
+                key("name"),
+                format!(
+                    "duplicate name \"{}\": spar.masses[{earlier}] has it too",
+                    lumped.name
+                ),
+                Vec::new(),
             ));
         }
         if !(lumped.mass.is_finite() && lumped.mass > 0.0) {
@@ -161,9 +164,82 @@ pub fn system_mass_properties(spec: &CaseSpec) -> Result<(Hull, MassProperties),
     Ok((hull, system))
 }
 
+/// The hull's rules across fields, judged before it is built: the draft within the hull's
+/// length and above the seabed, the platform's CG within the hull and, with `spar.masses`,
+/// the platform's weight given (`imbalance = "ballast"` would move the system's CG, which
+/// places the hull and the fairleads).
+fn spar_rules(spec: &CaseSpec) -> Result<(), SimError> {
+    let spar = &spec.spar;
+    let length: f64 = spar.sections.iter().map(|section| section.length).sum();
+    if !(spar.draft < length) {
+        return Err(SimError::invalid_input(
+            "spar.draft",
+            spar.draft,
+            format!(
+                "must be less than the spar's length {} m (the sum of the section lengths)",
+                shown(length)
+            ),
+            &["spar.sections"],
+        ));
+    }
+    let depth = spec.site.water_depth;
+    if !(spar.draft < depth) {
+        return Err(SimError::invalid_input(
+            "spar.draft",
+            spar.draft,
+            format!(
+                "must be less than site.water_depth = {} m (keel above the seabed)",
+                shown(depth)
+            ),
+            &["site.water_depth"],
+        ));
+    }
+    if !(spar.cg_above_keel < length) {
+        return Err(SimError::invalid_input(
+            "spar.cg_above_keel",
+            spar.cg_above_keel,
+            format!("must be less than the spar's length {} m", shown(length)),
+            &["spar.sections"],
+        ));
+    }
+    if !spar.masses.is_empty() && spar.imbalance == Imbalance::Ballast {
+        return Err(SimError::invalid_input(
+            "spar.imbalance",
+            "ballast",
+            "cannot be used with spar.masses: give the platform's weight (the ballast is the \
+             platform's, and the system's CG, which places the hull and the fairleads, would \
+             move with it)",
+            &["spar.masses"],
+        ));
+    }
+    Ok(())
+}
+
+/// The hull with its CG at the system's, and the system of the platform and `spar.masses`
+/// (`None` without lumped masses: the platform is the system, whose weight `imbalance` may
+/// still change), after [`spar_rules`].
+///
+/// # Errors
+/// An input error naming the key: a rule of the hull's fields, the hull, `spar.weight`, the
+/// platform's inertia, a lumped mass, the system's CG.
+pub(crate) fn structure_of(spec: &CaseSpec) -> Result<(Hull, Option<MassProperties>), SimError> {
+    spar_rules(spec)?;
+    let (platform_hull, system) = system_mass_properties(spec)?;
+    if spec.spar.masses.is_empty() {
+        return Ok((platform_hull, None));
+    }
+    let above_keel = cg_on_the_axis(&system, &platform_hull)?;
+    let hull = Hull::new(
+        platform_hull.sections().to_vec(),
+        spec.spar.draft,
+        above_keel,
+    )?;
+    Ok((hull, Some(system)))
+}
+
 /// The height above the keel (m) of the `system`'s CG, which must lie on the axis of `hull`
 /// (within 1e-9 of its height) and within its height: an error naming `spar.masses` otherwise.
-pub(crate) fn cg_on_the_axis(system: &MassProperties, hull: &Hull) -> Result<f64, SimError> {
+fn cg_on_the_axis(system: &MassProperties, hull: &Hull) -> Result<f64, SimError> {
     let centre = system.centre;
     let off_axis = centre.x.hypot(centre.y);
     if off_axis > 1e-9 * hull.height() {
@@ -187,19 +263,21 @@ pub(crate) fn cg_on_the_axis(system: &MassProperties, hull: &Hull) -> Result<f64
     }
     let above_keel = centre.z + hull.draft();
     if !(above_keel > 0.0 && above_keel < hull.height()) {
-        return Err(SimError::invalid_input(
+        return Err(SimError::stated(
             "spar.masses",
-            format!("a system CG {} m above the keel", shown(above_keel)).as_str(),
-            &format!(
-                "must put the system's CG within the hull's height (0, {}) m",
+            format!(
+                "put the system's CG {} m above the keel, outside the hull's height (0, {}) m",
+                shown(above_keel),
                 shown(hull.height())
             ),
-            &[
+            [
                 "spar.weight",
                 "spar.cg_above_keel",
                 "spar.draft",
                 "spar.sections",
-            ],
+            ]
+            .map(str::to_owned)
+            .to_vec(),
         ));
     }
     Ok(above_keel)

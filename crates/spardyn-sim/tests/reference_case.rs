@@ -58,7 +58,8 @@ fn the_mooring_crates_table_1_is_the_reference_cases_mooring() {
         );
         assert_eq!(table_1.diameter, case.diameter, "{}", case.name);
         assert_eq!(
-            table_1.axial_stiffness, case.axial_stiffness,
+            Some(table_1.axial_stiffness),
+            case.axial_stiffness,
             "{}",
             case.name
         );

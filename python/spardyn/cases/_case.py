@@ -180,7 +180,8 @@ class Case:
         ``top_diameter``, ``drag_coefficient`` and ``inertia_coefficient`` explicit (the
         ``diameter`` shorthand expanded, the coefficients defaulting to ``[hydrodynamics]``);
         each segment's (of ``[mooring]`` and of every ``[[mooring.lines]]``) ``axial_stiffness``
-        explicit (``youngs_modulus * effective_area`` when not given), its optional keys present
+        explicit (``youngs_modulus * effective_area`` when not given; ``None`` without either,
+        which the core refuses), its optional keys present
         as ``None`` when absent and ``minimum_breaking_load`` (a design key,
         :mod:`spardyn.design.utilisation`) left out (the first segment's ``length`` is ``None``
         when it is derived from the initial configuration); the mooring's optional keys left out
@@ -211,7 +212,7 @@ class Case:
                 segment.pop("minimum_breaking_load", None)  # a design key: the core has no use for it
                 for key in ("length", "effective_area", "maximum_tension"):
                     segment.setdefault(key, None)
-                if segment.get("axial_stiffness") is None:
+                if segment.get("axial_stiffness") is None and segment["effective_area"] is not None:
                     segment["axial_stiffness"] = modulus * segment["effective_area"]
         if data["waves"]["kind"] != "regular":
             for key in ("frequency_min", "frequency_max", "spreading_exponent"):

@@ -25,7 +25,7 @@ fn segment(name: &str, length: f64, weight_per_length: f64, axial_stiffness: f64
         weight_per_length,
         diameter: 0.09,
         effective_area: None,
-        axial_stiffness,
+        axial_stiffness: Some(axial_stiffness),
         maximum_tension: None,
     }
 }
@@ -252,7 +252,7 @@ fn bad_lines_are_refused_naming_the_key_and_the_numbers() {
         match name {
             "length" => s.length = Some(value),
             "weight_per_length" => s.weight_per_length = value,
-            _ => s.axial_stiffness = value,
+            _ => s.axial_stiffness = Some(value),
         }
         assert_refused(
             &spec,
