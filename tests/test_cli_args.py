@@ -150,7 +150,7 @@ def test_bad_arguments_exit_2(argv: list[str], message: str, capsys: pytest.Capt
     ("options", "expected"),
     [
         (["--case", "paper-Z"], 'spardyn: error: shipped:paper-Z: no shipped case named "paper-Z"'),
-        (["--set", "waves.height=-1"], "spardyn: error: shipped:paper-A: waves.height: must be >= 0, got -1.0"),
+        (["--set", "waves.height=-1"], "spardyn: error: shipped:paper-A: waves.height: must be >= 0 (got -1)"),
         (["--set", "waves.height"], "spardyn: error: shipped:paper-A: waves.height: an override is DOTTED.PATH=VALUE"),
         (["--set", "waves.hieght=1"], "spardyn: error: shipped:paper-A: waves.hieght: unknown key"),
     ],
@@ -191,7 +191,7 @@ def test_the_installed_command_exits_2(tmp_path: Path) -> None:
         timeout=120,
     )
     assert done.returncode == 2
-    assert done.stderr == f"spardyn: error: {bad}: waves.period: must be > 0, got -3.0\n"
+    assert done.stderr == f"spardyn: error: {bad}: waves.period: must be > 0 (got -3)\n"
 
 
 # --- mooring -------------------------------------------------------------------------------

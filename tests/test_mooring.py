@@ -95,7 +95,7 @@ def test_bad_numbers_reaching_the_core_are_input_errors():
         _native.mooring_curve(case, np.array([np.nan]))
     case["mooring"]["segments"][1]["weight_per_length"] = -1.0
     with pytest.raises(
-        InputError, match=r"mooring\.segments\[1\]\.weight_per_length: must be finite and positive \(got -1\)"
+        InputError, match=r"mooring\.segments\[1\]\.weight_per_length: must be > 0 \(got -1\)"
     ):
         _native.mooring_curve(case, np.array([0.0]))
     with pytest.raises(InputError, match=r"unknown field `not`"):

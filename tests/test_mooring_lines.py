@@ -176,16 +176,16 @@ BAD = {
         "mooring.fairlead_depth",
         "at or below the seabed: its depth below the still water at the zero pose, 321 m, must be",
     ),
-    "zero length": (_with(segments=[dict(CHAIN, length=0.0)]), "mooring.segments[0].length", "must be > 0, got 0.0"),
+    "zero length": (_with(segments=[dict(CHAIN, length=0.0)]), "mooring.segments[0].length", "must be > 0 (got 0)"),
     "negative weight": (
         _with(segments=[dict(CHAIN, weight_per_length=-1.0)]),
         "mooring.segments[0].weight_per_length",
-        "must be > 0, got -1.0",
+        "must be > 0 (got -1)",
     ),
     "zero EA": (
         _with(segments=[dict(CHAIN, axial_stiffness=0.0)]),
         "mooring.segments[0].axial_stiffness",
-        "must be > 0, got 0.0",
+        "must be > 0 (got 0)",
     ),
     "a length missing": (
         _with(segments=[{k: v for k, v in CHAIN.items() if k != "length"}]),
@@ -251,14 +251,11 @@ def test_bad_lines_name_the_key_and_the_numbers(label: str, tmp_path: Path) -> N
     assert words in error.reason, error
 
 
-# The rules a single value keeps, which the case file's schema checks.
-_SCHEMA_RULES = {"zero length", "negative weight", "zero EA"}
-
-
-@pytest.mark.parametrize("label", sorted(set(BAD) - _SCHEMA_RULES))
+@pytest.mark.parametrize("label", BAD)
 def test_a_hand_made_case_meets_the_same_rules_in_the_core(label: str, tmp_path: Path) -> None:
-    # A case dict straight to the core (as ensembles of hand-made dicts are): the rules across
-    # fields are the core's alone, so it is refused for the same key and in the same words.
+    # A case dict straight to the core (as ensembles of hand-made dicts are): the ranges and the
+    # rules across fields are the core's alone, so it is refused for the same key and in the
+    # same words.
     change, field, words = BAD[label]
     native = _load(_oc3(), tmp_path).native()
     change(native)

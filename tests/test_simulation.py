@@ -305,7 +305,7 @@ def test_a_sea_error_reaching_the_core_is_worded_by_its_key() -> None:
     # It read "hydrodynamics: waves.significant_height = ...", as if [hydrodynamics] held it.
     case = copy.deepcopy(spardyn.load_case("paper-jonswap", SHORT).native())
     case["waves"]["significant_height"] = -1.0
-    with pytest.raises(InputError, match=r"^waves.significant_height = -1 must be positive and finite$"):
+    with pytest.raises(InputError, match=r"^waves.significant_height: must be > 0 \(got -1\)$"):
         _native.simulate(case)
 
 
@@ -553,11 +553,11 @@ def test_the_core_checks_what_the_case_files_check() -> None:
         _native.simulate(short)
     short["simulation"]["output_window"] = [0.0, 600.0]
     short["hydrodynamics"]["strip_count"] = 10**9
-    with pytest.raises(InputError, match="^hydrodynamics.strip_count = 1000000000 is above the maximum 10000$"):
+    with pytest.raises(InputError, match=r"^hydrodynamics.strip_count: must be in \[1, 10000\] \(got 1e9\)$"):
         _native.simulate(short)
     short["hydrodynamics"]["strip_count"] = 22
     short["simulation"]["tangent_interval"] = 0
-    with pytest.raises(InputError, match=r"^simulation\.tangent_interval: must be positive"):
+    with pytest.raises(InputError, match=r"^simulation\.tangent_interval: must be in \[1, 1e7\] \(got 0\)$"):
         _native.simulate(short)
 
 

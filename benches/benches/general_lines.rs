@@ -26,7 +26,7 @@ fn segment(name: &str, length: f64, weight_per_length: f64, axial_stiffness: f64
         weight_per_length,
         diameter: 0.1,
         effective_area: None,
-        axial_stiffness,
+        axial_stiffness: Some(axial_stiffness),
         maximum_tension: None,
     }
 }

@@ -8,6 +8,7 @@ import numpy.typing as npt
 
 __all__ = [
     "__version__",
+    "case_ranges",
     "case_warnings",
     "check_case",
     "ensemble",
@@ -102,6 +103,11 @@ def rao(
     """The complex RAO (len(omegas), 6) at the angular frequencies ``omegas`` (rad/s), per unit
     wave amplitude (m/m, rad/m), about the still-water equilibrium; ``drag`` is
     ``"linearized"`` (for the case's sea state) or ``"none"``."""
+
+def case_ranges() -> list[tuple[str, list[tuple[str, float]]]]:
+    """The range of every ranged case key, in file order: ``(key, bounds)``, the bounds in JSON
+    Schema's words (``minimum``, ``exclusiveMinimum``, ``maximum``, ``exclusiveMaximum``);
+    ``[]`` in a key stands for an entry of an array of tables."""
 
 def case_warnings(case: dict[str, Any]) -> list[tuple[str, str, list[str]]]:
     """The physically doubtful inputs of ``case``: ``(field, reason, involves)`` triples,

@@ -18,7 +18,7 @@ mod structure;
 #[pymodule(gil_used = false)]
 mod _native {
     #[pymodule_export]
-    use super::case::{case_warnings, check_case};
+    use super::case::{case_ranges, case_warnings, check_case};
     #[pymodule_export]
     use super::ensemble::ensemble;
     #[pymodule_export]

@@ -16,6 +16,7 @@ pub mod mooring_at;
 pub mod parallel;
 mod peak_period;
 pub mod plausibility;
+pub mod ranges;
 pub mod reference;
 pub mod rules;
 pub mod sea;

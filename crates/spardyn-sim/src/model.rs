@@ -175,6 +175,7 @@ impl Spar {
 
     /// Assembles the case and solves its still-water equilibrium.
     pub fn build(spec: &CaseSpec) -> Result<Self, SimError> {
+        crate::ranges::check(spec)?;
         let site = &spec.site;
         let fluid = Fluid::new(site.water_density, site.gravity, site.water_depth)?;
         let (hull, system) = structure_of(spec)?;
@@ -513,6 +514,7 @@ impl Spar {
 
 /// The case's lines at the zero pose and mooring system, without the rest of the model.
 pub fn build_mooring_of(spec: &CaseSpec) -> Result<(Vec<LineSetup>, MooringSystem), SimError> {
+    crate::ranges::check(spec)?;
     build_mooring(spec, &Spar::build_hull(spec)?)
 }
 

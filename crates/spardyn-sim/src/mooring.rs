@@ -109,19 +109,6 @@ fn paper_key(force: Option<f64>, angle: Option<f64>) -> Option<&'static str> {
     }
 }
 
-/// The finite, positive value of a key.
-fn positive(keyed: &Keyed<f64>) -> Result<f64, SimError> {
-    if keyed.value.is_finite() && keyed.value > 0.0 {
-        Ok(keyed.value)
-    } else {
-        Err(invalid(
-            &keyed.key,
-            keyed.value,
-            "must be finite and positive",
-        ))
-    }
-}
-
 /// The dotted keys `names`, owned (the keys an input error was judged with).
 fn keys(names: &[&str]) -> Vec<String> {
     names.iter().map(|&name| name.to_owned()).collect()
@@ -391,13 +378,6 @@ impl LineKeys<'_> {
                     Vec::new(),
                 )
             })?;
-        if !(radius.value.is_finite() && radius.value >= 0.0) {
-            return Err(invalid(
-                &radius.key,
-                radius.value,
-                "must be finite and non-negative",
-            ));
-        }
         // The line's own vertical position beats the common one; at either level exactly one.
         let levels = [
             self.own
@@ -498,8 +478,7 @@ impl LineKeys<'_> {
         ))
     }
 
-    /// The line's segments and their key: at least one, names unique, each with its axial
-    /// stiffness (or the effective area it comes from).
+    /// The line's segments and their key: at least one, names unique.
     fn segments(&self) -> Result<(Vec<SegmentSpec>, String), SimError> {
         let Some(picked) = self
             .pick("segments", |l| &l.segments, &self.m().segments)
@@ -523,27 +502,13 @@ impl LineKeys<'_> {
                     Vec::new(),
                 ));
             }
-            if s.axial_stiffness.is_none() {
-                return Err(match s.effective_area {
-                    None => SimError::stated(
-                        format!("{here}.effective_area"),
-                        "required key missing (or give axial_stiffness)",
-                        Vec::new(),
-                    ),
-                    Some(_) => SimError::stated(
-                        format!("{here}.axial_stiffness"),
-                        "required key missing (a case file derives it as youngs_modulus x \
-                         effective_area)",
-                        Vec::new(),
-                    ),
-                });
-            }
         }
         Ok((picked.value, picked.key))
     }
 
-    /// The line's segments with their values checked; `derived_first`: the paper's way, whose
-    /// first length is left out; else every length is given, where `anchor_key` is.
+    /// The line's segments, each with its axial stiffness; `derived_first`: the paper's way,
+    /// whose first length is left out; else every length is given, where `anchor_key` is.
+    /// (Their values' ranges are [`crate::ranges`]'.)
     fn line_segments(
         &self,
         specs: &[SegmentSpec],
@@ -584,17 +549,21 @@ impl LineKeys<'_> {
                     ));
                 }
             };
-            let axial_stiffness = s.axial_stiffness.unwrap_or(f64::NAN);
-            for (name, value) in [
-                ("length", length),
-                ("weight_per_length", s.weight_per_length),
-                ("axial_stiffness", axial_stiffness),
-            ] {
-                positive(&Keyed {
-                    key: format!("{here}.{name}"),
-                    value,
-                })?;
-            }
+            let Some(axial_stiffness) = s.axial_stiffness else {
+                return Err(match s.effective_area {
+                    None => SimError::stated(
+                        format!("{here}.effective_area"),
+                        "required key missing (or give axial_stiffness)",
+                        Vec::new(),
+                    ),
+                    Some(_) => SimError::stated(
+                        format!("{here}.axial_stiffness"),
+                        "required key missing (a case file derives it as youngs_modulus x \
+                         effective_area)",
+                        Vec::new(),
+                    ),
+                });
+            };
             segments.push(Segment {
                 name: s.name.clone(),
                 length,
@@ -744,10 +713,7 @@ impl LineKeys<'_> {
             Way::Anchored(given) => {
                 let segments = self.line_segments(&specs, &segments_key, false, given.key())?;
                 let (anchor, radius) = match &given {
-                    AnchorGiven::Radius(r) => {
-                        let radius = positive(r)?;
-                        (radial * radius, radius)
-                    }
+                    AnchorGiven::Radius(r) => (radial * r.value, r.value),
                     AnchorGiven::Coordinates(keyed) => {
                         let [x, y] = keyed.value;
                         if !(x.is_finite() && y.is_finite()) {
@@ -1105,15 +1071,6 @@ fn point(
             ));
         }
     };
-    for (name, value) in [("mass", p.mass), ("volume", p.volume)] {
-        if !(value.is_finite() && value >= 0.0) {
-            return Err(invalid(
-                &format!("{here}.{name}"),
-                value,
-                "must be finite and non-negative",
-            ));
-        }
-    }
     let weight = (p.mass - site.water_density * p.volume) * site.gravity;
     if weight == 0.0 {
         return Err(SimError::stated(

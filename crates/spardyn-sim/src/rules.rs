@@ -9,13 +9,15 @@ use crate::damping;
 use crate::error::{SimError, shown};
 use crate::model::{axial_models, strip_count_rule};
 use crate::mooring::check_lines;
+use crate::ranges;
 use crate::sea::check_waves;
 use crate::simulate::{validate_length, validate_record};
 use crate::spec::{CaseSpec, SimulationSpec};
 use crate::structure::structure_of;
 
 /// The first rule `spec` breaks, as an input error naming the key, the reason with the value,
-/// and the other keys it was judged with; in file order: `[spar]` (the hull's fields, the
+/// and the other keys it was judged with: the single values' [`ranges`], then in file order
+/// `[spar]` (the hull's fields, the
 /// lumped masses and the system's CG), `[mooring]` (each line's keys, checked without solving
 /// it), `[hydrodynamics]` (the strip count against the hull, the axial models), `[waves]`,
 /// `[damping]`, then `[simulation]` (the run's length before its ramp, the ramp before the
@@ -24,6 +26,7 @@ use crate::structure::structure_of;
 /// # Errors
 /// [`SimError::InvalidInput`] (or an input error of the hull) for the first broken rule.
 pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
+    ranges::check(spec)?;
     let (hull, _) = structure_of(spec)?;
     check_lines(spec, &hull)?;
     strip_count_rule(spec)?;
@@ -93,10 +96,13 @@ mod tests {
         spec.spar.cg_above_keel = 300.0;
         assert_eq!(broken(&spec).0, "spar.cg_above_keel");
         let mut spec = paper_a();
-        spec.hydrodynamics.strip_count = 0;
+        let mut halves = vec![spec.spar.sections[0].clone(); 2];
+        halves.iter_mut().for_each(|half| half.length /= 2.0);
+        spec.spar.sections = halves;
+        spec.hydrodynamics.strip_count = 1;
         let (field, message, involves) = broken(&spec);
         assert_eq!(field, "hydrodynamics.strip_count");
-        assert!(message.contains("number of hull sections (1: one interval each) (got 0)"));
+        assert!(message.contains("number of hull sections (2: one interval each) (got 1)"));
         assert_eq!(involves, ["spar.sections"]);
     }
 

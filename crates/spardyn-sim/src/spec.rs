@@ -1,7 +1,8 @@
 //! The case specification: the plain data a case file resolves to.
 //!
-//! Python reads and validates the TOML case file (`spardyn.cases`) and hands the core this
-//! structure with every default filled in; its field names are the case file's keys. The core
+//! Python reads the TOML case file, checks its keys and types (`spardyn.cases`) and hands the
+//! core this structure with every default filled in; its field names are the case file's keys.
+//! The core judges the values ([`crate::ranges`], [`crate::rules`]). The core
 //! never reads files. Everything is SI (m, kg, s, N), angles in degrees as in the case file.
 use serde::Deserialize;
 

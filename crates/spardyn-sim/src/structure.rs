@@ -74,8 +74,8 @@ pub(crate) fn platform_inertia(
     Ok(inertia)
 }
 
-/// The lumped masses of `spar.masses` as rigid parts, validated: mass positive and finite,
-/// position finite, inertias non-negative and finite, names unique and non-empty.
+/// The lumped masses of `spar.masses` as rigid parts: names unique and non-empty, positions
+/// finite (the masses' and inertias' ranges are [`crate::ranges`]').
 fn lumped_masses(spec: &CaseSpec) -> Result<Vec<MassProperties>, SimError> {
     let mut parts = Vec::with_capacity(spec.spar.masses.len());
     for (index, lumped) in spec.spar.masses.iter().enumerate() {
@@ -99,13 +99,6 @@ fn lumped_masses(spec: &CaseSpec) -> Result<Vec<MassProperties>, SimError> {
                 Vec::new(),
             ));
         }
-        if !(lumped.mass.is_finite() && lumped.mass > 0.0) {
-            return Err(bad(
-                "mass",
-                shown(lumped.mass),
-                "must be positive and finite",
-            ));
-        }
         if lumped.position.iter().any(|p| !p.is_finite()) {
             return Err(bad(
                 "position",
@@ -116,15 +109,6 @@ fn lumped_masses(spec: &CaseSpec) -> Result<Vec<MassProperties>, SimError> {
         let inertia = lumped
             .inertia
             .map_or([0.0; 3], |i| [i.roll, i.pitch, i.yaw]);
-        for (name, value) in ["roll", "pitch", "yaw"].iter().zip(inertia) {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(bad(
-                    &format!("inertia.{name}"),
-                    shown(value),
-                    "must be >= 0 and finite",
-                ));
-            }
-        }
         parts.push(MassProperties::principal(
             lumped.mass,
             Vector3::from(lumped.position),
@@ -139,21 +123,13 @@ fn lumped_masses(spec: &CaseSpec) -> Result<Vec<MassProperties>, SimError> {
 /// too (reference frame, module docs).
 ///
 /// # Errors
-/// An input error naming the key: the hull, `spar.weight`, the platform's inertia, a lumped
-/// mass's field.
+/// An input error naming the key: a value out of its range ([`crate::ranges`]), the hull, the
+/// platform's inertia, a lumped mass's field.
 pub fn system_mass_properties(spec: &CaseSpec) -> Result<(Hull, MassProperties), SimError> {
+    crate::ranges::check(spec)?;
     let sections = spec.spar.sections.iter().map(section_of).collect();
     let hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
-    let weight = spec.spar.weight;
-    if !(weight.is_finite() && weight > 0.0) {
-        return Err(SimError::invalid_input(
-            "spar.weight",
-            weight,
-            "must be positive and finite",
-            &[],
-        ));
-    }
-    let mass = weight / spec.site.gravity;
+    let mass = spec.spar.weight / spec.site.gravity;
     let mut parts = vec![MassProperties::principal(
         mass,
         Vector3::new(0.0, 0.0, hull.cg_elevation()),

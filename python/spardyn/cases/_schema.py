@@ -1,8 +1,8 @@
 """The case file's schema: tables of fields, in file order, and the validation of a table
-against it (types, ranges of single values, required and unknown keys). The ranges of
-``[damping]``'s and ``[simulation]``'s values, of the axial coefficients and of a wave table's
-entries are the core's (``spardyn._native.check_case``): their fields here check the type
-alone."""
+against it (types, required and unknown keys). The values' ranges are the core's
+(``spardyn._native.check_case``, the ranges listed by ``spardyn._native.case_ranges``): a field
+here checks its type alone, but for ``minimum_breaking_load``, a key of the design checks the
+core never reads."""
 
 from __future__ import annotations
 
@@ -71,8 +71,6 @@ class _Tagged:
     variants: Mapping[str, _Table] = field(default_factory=dict)
 
 
-_positive = _number(gt=0.0)
-_nonnegative = _number(ge=0.0)
 _finite = _number()
 # A whole number the core holds unsigned (64 bits): its range, where it has one of its own, is
 # the core's (``spardyn._native.check_case``).
@@ -80,26 +78,26 @@ _COUNT = _integer(ge=0, le=2**64 - 1)
 
 _SECTION = _Table(
     {
-        "length": _Field(_positive),
-        "diameter": _Field(_positive, _ABSENT),
-        "bottom_diameter": _Field(_positive, _ABSENT),
-        "top_diameter": _Field(_positive, _ABSENT),
-        "drag_coefficient": _Field(_nonnegative, _ABSENT),
-        "inertia_coefficient": _Field(_number(ge=1.0), _ABSENT),
+        "length": _Field(_finite),
+        "diameter": _Field(_finite, _ABSENT),
+        "bottom_diameter": _Field(_finite, _ABSENT),
+        "top_diameter": _Field(_finite, _ABSENT),
+        "drag_coefficient": _Field(_finite, _ABSENT),
+        "inertia_coefficient": _Field(_finite, _ABSENT),
     }
 )
 
 _SEGMENT = _Table(
     {
         "name": _Field(_string(nonempty=True)),
-        "length": _Field(_positive, _ABSENT),
-        "weight_per_length": _Field(_positive),
-        "diameter": _Field(_positive),
-        "effective_area": _Field(_positive, _ABSENT),
-        "axial_stiffness": _Field(_positive, _ABSENT),
-        "maximum_tension": _Field(_positive, _ABSENT),
+        "length": _Field(_finite, _ABSENT),
+        "weight_per_length": _Field(_finite),
+        "diameter": _Field(_finite),
+        "effective_area": _Field(_finite, _ABSENT),
+        "axial_stiffness": _Field(_finite, _ABSENT),
+        "maximum_tension": _Field(_finite, _ABSENT),
         # The ULS check's strength (spardyn.design.utilisation); not read by the core.
-        "minimum_breaking_load": _Field(_positive, _ABSENT),
+        "minimum_breaking_load": _Field(_number(gt=0.0), _ABSENT),
     }
 )
 
@@ -108,10 +106,10 @@ _SEGMENT = _Table(
 _MASS = _Table(
     {
         "name": _Field(_string(nonempty=True)),
-        "mass": _Field(_positive),
+        "mass": _Field(_finite),
         "position": _Field(_numbers(_finite, length=3, what="an array [x, y, z] of three coordinates (m)")),
         "inertia": _Table(
-            {"roll": _Field(_nonnegative, 0.0), "pitch": _Field(_nonnegative, 0.0), "yaw": _Field(_nonnegative, 0.0)}
+            {"roll": _Field(_finite, 0.0), "pitch": _Field(_finite, 0.0), "yaw": _Field(_finite, 0.0)}
         ),
     }
 )
@@ -120,12 +118,11 @@ _POINT = _Table(
     {
         "name": _Field(_string(nonempty=True)),
         "after": _Field(_string(nonempty=True)),
-        "mass": _Field(_nonnegative, 0.0),
-        "volume": _Field(_nonnegative, 0.0),
+        "mass": _Field(_finite, 0.0),
+        "volume": _Field(_finite, 0.0),
     }
 )
 
-_FAIRLEAD_ANGLE = _number(gt=0.0, lt=90.0)
 _ANGLE_FROM = _choice("horizontal", "vertical")
 
 # A line's own keys ([[mooring.lines]]): each overrides [mooring]'s (docs/case-format.md).
@@ -134,12 +131,12 @@ _LINE = _Table(
         "heading": _Field(_finite, _ABSENT),
         "anchor": _Field(_numbers(_finite, length=2, what="an array [x, y] of two coordinates (m)"), _ABSENT),
         "fairlead": _Field(_numbers(_finite, length=3, what="an array [x, y, z] of three coordinates (m)"), _ABSENT),
-        "anchor_radius": _Field(_positive, _ABSENT),
-        "fairlead_radius": _Field(_nonnegative, _ABSENT),
+        "anchor_radius": _Field(_finite, _ABSENT),
+        "fairlead_radius": _Field(_finite, _ABSENT),
         "fairlead_above_cg": _Field(_finite, _ABSENT),
         "fairlead_depth": _Field(_finite, _ABSENT),
-        "initial_horizontal_force": _Field(_positive, _ABSENT),
-        "fairlead_angle": _Field(_FAIRLEAD_ANGLE, _ABSENT),
+        "initial_horizontal_force": _Field(_finite, _ABSENT),
+        "fairlead_angle": _Field(_finite, _ABSENT),
         "fairlead_angle_from": _Field(_ANGLE_FROM, _ABSENT),
         "segments": _Tables(_SEGMENT, required=False),
         "points": _Tables(_POINT, required=False),
@@ -156,28 +153,28 @@ def _irregular(spectrum: Mapping[str, _Field]) -> _Table:
         {
             **spectrum,
             "heading": _Field(_finite, 0.0),
-            "seed": _Field(_integer(ge=0, le=2**64 - 1), 0),
-            "component_count": _Field(_integer(ge=1, le=100000), 200),
+            "seed": _Field(_COUNT, 0),
+            "component_count": _Field(_COUNT, 200),
             "discretization": _Field(_choice("equal_frequency", "equal_energy"), "equal_frequency"),
-            "frequency_min": _Field(_nonnegative, _ABSENT),
-            "frequency_max": _Field(_positive, _ABSENT),
-            "spreading_exponent": _Field(_positive, _ABSENT),
-            "direction_count": _Field(_integer(ge=1, le=360), 1),
+            "frequency_min": _Field(_finite, _ABSENT),
+            "frequency_max": _Field(_finite, _ABSENT),
+            "spreading_exponent": _Field(_finite, _ABSENT),
+            "direction_count": _Field(_COUNT, 1),
         }
     )
 
 
-_PARAMETRIC = {"significant_height": _Field(_positive), "peak_period": _Field(_positive)}
+_PARAMETRIC = {"significant_height": _Field(_finite), "peak_period": _Field(_finite)}
 
 _WAVE_KINDS = {
     "regular": _Table(
         {
-            "height": _Field(_nonnegative),
-            "period": _Field(_positive),
+            "height": _Field(_finite),
+            "period": _Field(_finite),
             "heading": _Field(_finite, 0.0),
         }
     ),
-    "jonswap": _irregular({**_PARAMETRIC, "gamma": _Field(_number(ge=1.0, le=100.0), 3.3)}),
+    "jonswap": _irregular({**_PARAMETRIC, "gamma": _Field(_finite, 3.3)}),
     "pierson_moskowitz": _irregular(_PARAMETRIC),
     "table": _irregular(
         {
@@ -193,19 +190,19 @@ _SCHEMA = _Table(
         "description": _Field(_string(), ""),
         "site": _Table(
             {
-                "water_depth": _Field(_positive),
-                "water_density": _Field(_positive, 1025.0),
-                "gravity": _Field(_positive, 9.81),
+                "water_depth": _Field(_finite),
+                "water_density": _Field(_finite, 1025.0),
+                "gravity": _Field(_finite, 9.81),
             }
         ),
         "spar": _Table(
             {
-                "weight": _Field(_positive),
-                "draft": _Field(_positive),
-                "cg_above_keel": _Field(_positive),
+                "weight": _Field(_finite),
+                "draft": _Field(_finite),
+                "cg_above_keel": _Field(_finite),
                 "inertia": _StringOrTable(
                     ("solid_cylinder",),
-                    _Table({"roll": _Field(_positive), "pitch": _Field(_positive), "yaw": _Field(_positive)}),
+                    _Table({"roll": _Field(_finite), "pitch": _Field(_finite), "yaw": _Field(_finite)}),
                     "solid_cylinder",
                 ),
                 "imbalance": _Field(_choice("sink", "ballast"), "sink"),
@@ -218,21 +215,21 @@ _SCHEMA = _Table(
         ),
         "mooring": _Table(
             {
-                "initial_horizontal_force": _Field(_positive, _ABSENT),
-                "fairlead_angle": _Field(_FAIRLEAD_ANGLE, _ABSENT),
+                "initial_horizontal_force": _Field(_finite, _ABSENT),
+                "fairlead_angle": _Field(_finite, _ABSENT),
                 "fairlead_angle_from": _Field(_ANGLE_FROM, "horizontal"),
                 "headings": _Field(_numbers(_finite, min_length=1, what="a non-empty array of numbers"), _ABSENT),
-                "fairlead_radius": _Field(_nonnegative, _ABSENT),
+                "fairlead_radius": _Field(_finite, _ABSENT),
                 "fairlead_above_cg": _Field(_finite, _ABSENT),
                 "fairlead_depth": _Field(_finite, _ABSENT),
-                "anchor_radius": _Field(_positive, _ABSENT),
-                "youngs_modulus": _Field(_positive, 2.0e11),
-                "maximum_strain": _Field(_number(gt=0.0, le=0.2), 0.02),
+                "anchor_radius": _Field(_finite, _ABSENT),
+                "youngs_modulus": _Field(_finite, 2.0e11),
+                "maximum_strain": _Field(_finite, 0.02),
                 "model": _Field(_choice("exact", "paper"), "exact"),
                 "stretch": _Field(_choice("exact", "paper"), "exact"),
                 "evaluation": _Field(_choice("table", "solve"), "table"),
-                "table_spacing": _Field(_number(gt=0.0, le=100.0), 0.5),
-                "table_tolerance": _Field(_number(gt=0.0, le=1.0), 1e-6),
+                "table_spacing": _Field(_finite, 0.5),
+                "table_tolerance": _Field(_finite, 1e-6),
                 "segments": _Tables(_SEGMENT, required=False),
                 "points": _Tables(_POINT, required=False),
                 "lines": _Tables(_LINE, required=False),
@@ -240,11 +237,11 @@ _SCHEMA = _Table(
         ),
         "hydrodynamics": _Table(
             {
-                "drag_coefficient": _Field(_nonnegative, 1.0),
-                "inertia_coefficient": _Field(_number(ge=1.0), 2.0),
+                "drag_coefficient": _Field(_finite, 1.0),
+                "inertia_coefficient": _Field(_finite, 2.0),
                 "stretching": _Field(_choice("wheeler", "none", "extrapolation"), "wheeler"),
                 "heave_added_mass": _Field(_choice("keel_disk", "none", "lateral", "ends"), "keel_disk"),
-                "strip_count": _Field(_integer(ge=1, le=10000), 22),
+                "strip_count": _Field(_COUNT, 22),
                 "axial_added_mass_coefficient": _Field(_finite, _ABSENT),
                 "axial_drag_coefficient": _Field(_finite, 0.0),
             }
@@ -252,10 +249,10 @@ _SCHEMA = _Table(
         "waves": _Tagged("kind", "regular", _WAVE_KINDS),
         "current": _Table(
             {
-                "speed": _Field(_nonnegative, 0.0),
+                "speed": _Field(_finite, 0.0),
                 "heading": _Field(_finite, 0.0),
                 "profile": _Field(_choice("uniform", "power_law"), "uniform"),
-                "exponent": _Field(_positive, 1.0 / 7.0),
+                "exponent": _Field(_finite, 1.0 / 7.0),
             }
         ),
         "damping": _Table(
@@ -274,10 +271,10 @@ _SCHEMA = _Table(
                 "duration": _Field(_finite),
                 "start": _Field(_choice("ramp", "abrupt"), "ramp"),
                 "ramp_duration": _Field(_finite, _ABSENT),
-                "tolerance": _Field(_number(gt=0.0, le=0.1), 1.0e-4),
-                "maximum_iterations": _Field(_integer(ge=1, le=10_000), 30),
+                "tolerance": _Field(_finite, 1.0e-4),
+                "maximum_iterations": _Field(_COUNT, 30),
                 "iteration": _Field(_choice("newton", "paper"), "newton"),
-                "tangent_interval": _Field(_integer(ge=1, le=10_000_000), 20),
+                "tangent_interval": _Field(_COUNT, 20),
                 "initial_position": _Field(_choice("equilibrium", "design"), "equilibrium"),
                 "initial_displacement": _Field(_numbers(_finite, length=6, what="an array of six numbers"), [0.0] * 6),
                 "initial_velocity": _Field(_numbers(_finite, length=6, what="an array of six numbers"), [0.0] * 6),

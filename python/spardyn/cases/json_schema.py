@@ -1,11 +1,13 @@
 """The case file's JSON Schema (draft 2020-12), generated from the one schema the loader checks
-(:mod:`spardyn.cases._schema`): the same keys, types, ranges, choices and defaults, with each
-key's unit (:data:`spardyn.units.CASE_KEY_UNITS`) in its description. Editors that validate
+(:mod:`spardyn.cases._schema`: the keys, types, choices and defaults) and the core's ranges of
+single values (``spardyn._native.case_ranges``), with each key's unit
+(:data:`spardyn.units.CASE_KEY_UNITS`) in its description. Editors that validate
 TOML against a JSON Schema (Even Better TOML / taplo) check a case file as it is typed; the
 schema is shipped as ``spardyn/data/case.schema.json`` and ``spardyn docs schema`` prints it.
 
 What a JSON Schema cannot say is left to the loader: the checks across fields
-(``spar.draft`` below the hull's top, a line's ``anchor`` or ``heading``), ``extends`` (a file
+(``spar.draft`` below the hull's top, a line's ``anchor`` or ``heading``), the ranges the core
+judges with them (``[damping]``'s, the run's length and record), ``extends`` (a file
 that extends another gives only the keys it changes, so none is required in it), and the
 ``name``, which defaults to the file's stem.
 """
@@ -15,6 +17,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
+from spardyn import _native
 from spardyn.cases._fields import JSON_SCHEMAS
 from spardyn.cases._schema import _ABSENT, _REQUIRED, _SCHEMA, _Field, _StringOrTable, _Table, _Tables, _Tagged
 from spardyn.units import CASE_KEY_UNITS
@@ -25,8 +28,16 @@ SCHEMA_ID = "https://spardyn.invalid/case.schema.json"
 """The schema's ``$id``: a name, not a place to fetch it from (the schema is shipped)."""
 
 
+# The core's range of each ranged key; a line's own key (``mooring.lines[].fairlead_angle``) has
+# the range of the same key of ``[mooring]``.
+_RANGES = {key: dict(bounds) for key, bounds in _native.case_ranges()}
+
+
 def _field(field: _Field, key: str) -> dict[str, Any]:
     schema = dict(JSON_SCHEMAS[field.check])
+    bounds = _RANGES.get(key.replace("mooring.lines[].", "mooring."), {})
+    whole = schema.get("type") == "integer"
+    schema.update({word: int(bound) if whole else bound for word, bound in bounds.items()})
     notes = [schema.pop("description")] if "description" in schema else []
     unit = CASE_KEY_UNITS.get(key)
     if unit is not None:

@@ -254,11 +254,7 @@ fn bad_lines_are_refused_naming_the_key_and_the_numbers() {
             "weight_per_length" => s.weight_per_length = value,
             _ => s.axial_stiffness = Some(value),
         }
-        assert_refused(
-            &spec,
-            &format!("mooring.segments[0].{name}"),
-            "must be finite and positive",
-        );
+        assert_refused(&spec, &format!("mooring.segments[0].{name}"), "must be > 0");
     }
     // Buoys that float the line.
     let mut spec = oc3();
