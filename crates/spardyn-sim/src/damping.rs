@@ -18,15 +18,7 @@ use crate::spec::DampingSpec;
 /// # Errors
 /// [`SimError::InvalidInput`] naming `damping.ratio` or `damping.rayleigh_periods`.
 pub fn rules(damping: &DampingSpec) -> Result<Option<[f64; 2]>, SimError> {
-    let ratio = damping.ratio;
-    if !(ratio.is_finite() && (0.0..1.0).contains(&ratio)) {
-        return Err(SimError::invalid_input(
-            "damping.ratio",
-            ratio,
-            "must be in [0, 1)",
-            &[],
-        ));
-    }
+    crate::ranges::judge("damping.ratio", "damping.ratio", damping.ratio)?;
     match damping.rayleigh_periods {
         Some([t1, t2]) if !(t1 > 0.0 && t2 > t1 && t2.is_finite()) => Err(SimError::invalid_input(
             "damping.rayleigh_periods",

@@ -3,14 +3,15 @@
 //! case does), and a front end reads them to describe the keys (`spardyn._native.case_ranges`,
 //! the case file's JSON Schema).
 //!
-//! The ranges of `[damping]` and of the run's length and record (`simulation.time_step`,
-//! `duration`, `ramp_duration`, `output_window`, `record_interval`) are judged with the rules
-//! across those keys ([`crate::damping::rules`], [`crate::simulate`]). The models built from a
-//! case (a hull, a spectrum, a mooring line) check their own inputs again, as the libraries
-//! they are.
+//! The ranges of `damping.ratio` and of the run's length and record (`simulation.time_step`,
+//! `duration`, `ramp_duration`, `output_window`, `record_interval`) are judged, by [`judge`],
+//! with the rules across those keys ([`crate::damping::rules`], [`crate::simulate`]), which a
+//! run checks before anything is built. The models built from a case (a hull, a spectrum, a
+//! mooring line) check their own inputs again, as the libraries they are.
 use spardyn_hydro::morison::MAXIMUM_STRIPS;
 
 use crate::error::{SimError, shown};
+use crate::simulate::MAXIMUM_STEPS;
 use crate::spec::{CaseSpec, InertiaSpec, PointSpec, SegmentSpec, WaveKind};
 
 /// The values a key may take: a lower and an upper bound, each inclusive or not (JSON
@@ -111,9 +112,24 @@ pub const RANGES: &[(&str, Range)] = &[
     ("waves.direction_count", from_to(1.0, 360.0)),
     ("current.speed", NON_NEGATIVE),
     ("current.exponent", POSITIVE),
+    (
+        "damping.ratio",
+        Range {
+            lower: Some((0.0, true)),
+            upper: Some((1.0, false)),
+        },
+    ),
+    ("simulation.time_step", POSITIVE),
+    ("simulation.duration", POSITIVE),
+    ("simulation.ramp_duration", NON_NEGATIVE),
     ("simulation.tolerance", above_up_to(0.0, 0.1, true)),
     ("simulation.maximum_iterations", from_to(1.0, 10_000.0)),
     ("simulation.tangent_interval", from_to(1.0, 1e7)),
+    ("simulation.output_window[]", NON_NEGATIVE),
+    (
+        "simulation.record_interval",
+        from_to(1.0, MAXIMUM_STEPS as f64),
+    ),
 ];
 
 impl Range {
@@ -167,6 +183,24 @@ fn range_of(pattern: &str) -> Range {
         .unwrap_or_else(|| unreachable!("{pattern} is not a key of RANGES"))
 }
 
+/// `value` of `key` against `pattern`'s range ([`RANGES`]; `key` is `pattern` with its `[]`
+/// filled in).
+///
+/// # Errors
+/// [`SimError::InvalidInput`] naming `key`, the range and the value.
+pub(crate) fn judge(pattern: &str, key: &str, value: f64) -> Result<(), SimError> {
+    let range = range_of(pattern);
+    if range.contains(value) {
+        return Ok(());
+    }
+    Err(SimError::invalid_input(
+        key,
+        value,
+        format!("must be {}", range.words()),
+        &[],
+    ))
+}
+
 /// Judges values against their keys' ranges, naming each one's key (the pattern's `[]`
 /// filled in, a line's own key under `mooring.lines[i]`).
 struct Judge;
@@ -174,16 +208,7 @@ struct Judge;
 impl Judge {
     /// `value` of `key` against `pattern`'s range.
     fn value(&self, pattern: &str, key: &str, value: f64) -> Result<(), SimError> {
-        let range = range_of(pattern);
-        if range.contains(value) {
-            return Ok(());
-        }
-        Err(SimError::invalid_input(
-            key,
-            value,
-            format!("must be {}", range.words()),
-            &[],
-        ))
+        judge(pattern, key, value)
     }
 
     /// A segment's values, `here` its key (`mooring.lines[1].segments[0]`).
@@ -254,7 +279,8 @@ struct LineKeys<'a> {
 }
 
 /// The first value of `spec` outside its key's range ([`RANGES`]), in file order (but for
-/// `[hydrodynamics]`' coefficients, judged before the sections' that default to them).
+/// `[hydrodynamics]`' coefficients, judged before the sections' that default to them), of
+/// the keys not judged with their tables' rules (module docs).
 ///
 /// # Errors
 /// [`SimError::InvalidInput`] naming the key, the range and the value.

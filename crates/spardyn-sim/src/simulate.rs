@@ -15,6 +15,7 @@ use crate::error::{Shown, SimError, shown};
 use crate::huge_pages::history_buffer;
 use crate::instruction_set::{InstructionSet, within};
 use crate::model::Spar;
+use crate::ranges::judge;
 use crate::spec::{CaseSpec, InitialPosition, IterationSpec, SimulationSpec, StartSpec};
 use crate::summary::{Responses, Summary, SummaryAccumulator};
 
@@ -219,22 +220,8 @@ fn judged(field: &str, value: &dyn Shown, reason: &str, involves: &[&'static str
 
 /// A positive step shorter than the run, and at most [`MAXIMUM_STEPS`] of them.
 pub(crate) fn validate_length(s: &SimulationSpec) -> Result<(), SimError> {
-    if !(s.time_step.is_finite() && s.time_step > 0.0) {
-        return Err(judged(
-            "time_step",
-            &s.time_step,
-            "must be positive and finite",
-            &[],
-        ));
-    }
-    if !(s.duration.is_finite() && s.duration > 0.0) {
-        return Err(judged(
-            "duration",
-            &s.duration,
-            "must be positive and finite",
-            &[],
-        ));
-    }
+    judge("simulation.time_step", "simulation.time_step", s.time_step)?;
+    judge("simulation.duration", "simulation.duration", s.duration)?;
     if s.time_step >= s.duration {
         let reason = format!(
             "must be less than simulation.duration = {} s",
@@ -262,32 +249,23 @@ pub(crate) fn validate_length(s: &SimulationSpec) -> Result<(), SimError> {
 /// with `0 <= t0 < t1 <= duration` spanning at least one step (so that its statistics have a
 /// sample), and the initial state's rules ([`validate_initial_state`]).
 pub(crate) fn validate_record(s: &SimulationSpec) -> Result<(), SimError> {
-    if !(s.ramp_duration.is_finite() && s.ramp_duration >= 0.0) {
-        return Err(judged(
-            "ramp_duration",
-            &s.ramp_duration,
-            "must be finite and non-negative",
-            &[],
-        ));
-    }
-    if !(1..=MAXIMUM_STEPS).contains(&s.record_interval) {
-        return Err(judged(
-            "record_interval",
-            &s.record_interval,
-            "must be a whole number of steps in [1, 1e7]",
-            &[],
-        ));
-    }
+    judge(
+        "simulation.ramp_duration",
+        "simulation.ramp_duration",
+        s.ramp_duration,
+    )?;
+    judge(
+        "simulation.record_interval",
+        "simulation.record_interval",
+        s.record_interval as f64,
+    )?;
     let [t0, t1] = s.output_window;
     for (end, t) in s.output_window.iter().enumerate() {
-        if !(t.is_finite() && *t >= 0.0) {
-            return Err(judged(
-                &format!("output_window[{end}]"),
-                t,
-                "must be finite and >= 0",
-                &[],
-            ));
-        }
+        judge(
+            "simulation.output_window[]",
+            &format!("simulation.output_window[{end}]"),
+            *t,
+        )?;
     }
     let window = format!("[{}, {}]", shown(t0), shown(t1));
     let window = window.as_str();

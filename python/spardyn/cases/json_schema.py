@@ -6,8 +6,7 @@ TOML against a JSON Schema (Even Better TOML / taplo) check a case file as it is
 schema is shipped as ``spardyn/data/case.schema.json`` and ``spardyn docs schema`` prints it.
 
 What a JSON Schema cannot say is left to the loader: the checks across fields
-(``spar.draft`` below the hull's top, a line's ``anchor`` or ``heading``), the ranges the core
-judges with them (``[damping]``'s, the run's length and record), ``extends`` (a file
+(``spar.draft`` below the hull's top, a line's ``anchor`` or ``heading``), ``extends`` (a file
 that extends another gives only the keys it changes, so none is required in it), and the
 ``name``, which defaults to the file's stem.
 """
@@ -35,9 +34,11 @@ _RANGES = {key: dict(bounds) for key, bounds in _native.case_ranges()}
 
 def _field(field: _Field, key: str) -> dict[str, Any]:
     schema = dict(JSON_SCHEMAS[field.check])
-    bounds = _RANGES.get(key.replace("mooring.lines[].", "mooring."), {})
+    ranged = key.replace("mooring.lines[].", "mooring.")
     whole = schema.get("type") == "integer"
-    schema.update({word: int(bound) if whole else bound for word, bound in bounds.items()})
+    schema.update({word: int(bound) if whole else bound for word, bound in _RANGES.get(ranged, {}).items()})
+    if f"{ranged}[]" in _RANGES:  # each entry of an array of numbers
+        schema["items"] = {**schema["items"], **_RANGES[f"{ranged}[]"]}
     notes = [schema.pop("description")] if "description" in schema else []
     unit = CASE_KEY_UNITS.get(key)
     if unit is not None:
