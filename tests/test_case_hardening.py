@@ -50,6 +50,7 @@ def test_the_cli_reports_a_deep_override_in_one_line() -> None:
         capture_output=True,
         text=True,
         timeout=120,
+        check=False,
     )
     assert done.returncode != 0
     assert "Traceback" not in done.stderr
@@ -123,6 +124,7 @@ def test_the_duration_alone_can_be_changed_on_the_shipped_case(duration: float) 
         capture_output=True,
         text=True,
         timeout=300,
+        check=False,
     )
     assert done.returncode == 0, done.stderr
     # The command ran the case the override describes: the same numbers as the Python API's.

@@ -612,7 +612,7 @@ def test_checks_across_fields_blame_the_last_setter_and_say_where_each_came_from
     (tmp_path / "grandchild.toml").write_text('extends = "child.toml"\n[waves]\nheight = 3.0\n')
     child = str(tmp_path / "child.toml")
     for name in ("child.toml", "grandchild.toml"):
-        error = case_error(lambda: load_case(tmp_path / name))
+        error = case_error(lambda name=name: load_case(tmp_path / name))
         assert (error.file, error.field) == (child, "simulation.output_window")
         assert error.reason.endswith(
             f"(simulation.output_window set in {tmp_path / 'windowed.toml'}; simulation.duration set in {child})"

@@ -7,7 +7,7 @@ from __future__ import annotations
 import tomllib
 from pathlib import Path
 
-import cf_xarray  # noqa: F401  (the .cf accessor)
+import cf_xarray
 import cf_xarray.units
 import numpy as np
 import pint_xarray  # noqa: F401  (the .pint accessor)

@@ -189,6 +189,7 @@ def test_the_installed_command_exits_2(tmp_path: Path) -> None:
         capture_output=True,
         text=True,
         timeout=120,
+        check=False,
     )
     assert done.returncode == 2
     assert done.stderr == f"spardyn: error: {bad}: waves.period: must be > 0 (got -3)\n"
@@ -347,14 +348,14 @@ def test_dataset_from_arrays_checks_shapes() -> None:
     from spardyn.results import dataset_from_arrays
 
     n = 5
-    good = dict(
-        time=np.arange(n),
-        displacement=np.zeros((n, 6)),
-        velocity=np.zeros((n, 6)),
-        wave_elevation=np.zeros(n),
-        fairlead_tension=np.zeros((n, 3)),
-        iterations=np.ones(n, dtype=int),
-    )
+    good = {
+        "time": np.arange(n),
+        "displacement": np.zeros((n, 6)),
+        "velocity": np.zeros((n, 6)),
+        "wave_elevation": np.zeros(n),
+        "fairlead_tension": np.zeros((n, 3)),
+        "iterations": np.ones(n, dtype=int),
+    }
     dataset = dataset_from_arrays(**good, attrs={"coupled": True, "window": [1.0, 2.0], "none": None})
     assert dataset.sizes == {"time": n, "dof": 6, "line": 3}
     assert list(dataset["dof_unit"].values) == ["m", "m", "m", "rad", "rad", "rad"]
@@ -374,14 +375,13 @@ def test_summary_table_marks_missing_values() -> None:
     from spardyn.results import summary_table
 
     table = summary_table({"pitch": {"max": -0.0385, "min": float("nan")}, "surge": {"max": -15.769}})
-    header, surge, pitch = table.splitlines()
+    _header, surge, pitch = table.splitlines()
     assert surge.split() == ["surge", "m", "-15.769", "-", "-", "-", "-", "-"]
     assert pitch.split() == ["pitch", "rad", "-0.0385", "-", "-", "-", "-", "-"]
 
 
 def test_time_histories_overlays_variants(fake_core: Any, tmp_path: Path) -> None:
     from conftest import FakeResult
-
     from spardyn import plots
     from spardyn.errors import InputError
 

@@ -10,6 +10,7 @@ import subprocess
 import sys
 
 import pytest
+
 from subprocesses import python_env
 
 HEAVY = ("xarray", "pandas", "matplotlib", "scipy", "dask", "distributed", "tqdm")

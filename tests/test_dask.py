@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from spardyn.cases import load_case
 from spardyn.sweeps import main, sweep
 

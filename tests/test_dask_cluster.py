@@ -17,6 +17,7 @@ import time
 from collections.abc import Iterator
 
 import pytest
+
 from spardyn.cases import load_case
 from spardyn.errors import ClusterError, InputError
 from spardyn.sweeps import sweep

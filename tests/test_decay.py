@@ -15,9 +15,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import spardyn
 from hypothesis import given
 from hypothesis import strategies as st
+
+import spardyn
 from spardyn.cases import load_case
 from spardyn.decay import NOISE_FLOOR, log_decrement
 from spardyn.errors import CaseError, InputError

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 import spardyn
 from spardyn.cli import main
 from spardyn.design import load_sensitivity_spec

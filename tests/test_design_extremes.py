@@ -12,6 +12,7 @@ import scipy.stats
 import xarray as xr
 from hypothesis import given
 from hypothesis import strategies as st
+
 from spardyn.design import fit_gumbel, gumbel_extremes, line_utilisation, reduce_over, uls_check
 from spardyn.design.extremes import GumbelFit, ReduceSpec, reduce_spec
 from spardyn.design.utilisation import partial_factors

@@ -11,6 +11,7 @@ import pytest
 import rainflow
 from hypothesis import given
 from hypothesis import strategies as st
+
 from spardyn.design import (
     TN_CURVES,
     chain_area,

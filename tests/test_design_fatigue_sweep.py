@@ -10,8 +10,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import spardyn
 import xarray as xr
+
+import spardyn
 from spardyn.design import tension_damage, tn_curve
 from spardyn.design.fatigue import SECONDS_PER_YEAR
 from spardyn.design.line_fatigue import fatigue_table, load_fatigue_study

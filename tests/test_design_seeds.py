@@ -13,8 +13,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import spardyn
 import xarray as xr
+
+import spardyn
 from spardyn import load_case
 from spardyn.design import extremes_summary, extremes_table, fatigue_spec, reduce_over, tension_damage, tn_curve
 from spardyn.design.extremes import ReduceSpec

@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 import xarray as xr
 from SALib.analyze import sobol
+
 from spardyn import load_case
 from spardyn.cli import main
 from spardyn.design import analyse, load_sensitivity_spec, run_sensitivity, sensitivity_spec

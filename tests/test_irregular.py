@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 import spardyn
 from spardyn import _native
 from spardyn.errors import CaseError

@@ -15,6 +15,7 @@ import tomllib
 from pathlib import Path
 
 import pytest
+
 from spardyn.moordyn import DEFAULT_GRAVITY, MoorDynError, parse_moordyn, read_moordyn
 
 OC3 = Path(__file__).parent / "data" / "oc3-hywind-moordyn.dat"

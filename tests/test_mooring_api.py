@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 import spardyn
 from spardyn import _native, mooring
 from spardyn.cases import load_case

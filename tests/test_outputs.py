@@ -14,6 +14,7 @@ from typing import Any
 
 import pytest
 import xarray as xr
+
 from spardyn import cli
 from spardyn.errors import InputError
 from spardyn.outputs import check_directory, check_file, replacing

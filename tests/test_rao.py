@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 import spardyn
 from spardyn.errors import InputError
 
@@ -144,6 +145,7 @@ def test_a_larger_sea_damps_the_resonance_more(dof: str) -> None:
 
 def test_run_writes_the_sea_state_figures_of_an_irregular_case(tmp_path) -> None:
     from matplotlib import image
+
     from spardyn import cli
 
     out = tmp_path / "run"

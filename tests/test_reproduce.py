@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+
 from spardyn import _native, cli, reproduce
 from spardyn._format import jsonable
 from spardyn.cases import load_case

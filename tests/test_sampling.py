@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 import scipy.stats
 from scipy.stats import qmc
+
 from spardyn.cases import load_case
 from spardyn.errors import CaseError
 from spardyn.sweeps import load_sweep_spec, sweep

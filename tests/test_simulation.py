@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+
 import spardyn
 from closed_forms import steady_amplitudes, steady_pitch_amplitude
 from spardyn import _native

@@ -13,8 +13,9 @@ from typing import Any
 
 import numpy as np
 import pytest
-import spardyn
 from scipy.signal import welch
+
+import spardyn
 from spardyn.dofs import DOFS
 from spardyn.simulation import WINDOW_STATISTICS
 

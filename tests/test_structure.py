@@ -119,8 +119,8 @@ def test_an_off_axis_cg_is_reported_and_refused_by_the_model() -> None:
             ">= 0",
         ),
         (
-            '[[spar.masses]]\nname = "x"\nmass = 1.0\nposition = [0.0, 0.0, 0.0]\n'
-            '[[spar.masses]]\nname = "x"\nmass = 1.0\nposition = [0.0, 0.0, 0.0]\n',
+            ('[[spar.masses]]\nname = "x"\nmass = 1.0\nposition = [0.0, 0.0, 0.0]\n'
+            '[[spar.masses]]\nname = "x"\nmass = 1.0\nposition = [0.0, 0.0, 0.0]\n'),
             "spar.masses[1].name",
             "duplicate",
         ),

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
+
 from spardyn import _native
 from spardyn.cases import load_case
 from spardyn.errors import InputError
@@ -79,7 +80,7 @@ def test_a_sweep_killed_mid_run_resumes_to_the_uninterrupted_result(tmp_path):
     assert not out.exists()
 
     resumed = spardyn("sweep", str(spec), "--set", DURATION, "--out", str(out), "--resume", "--json")
-    stdout, stderr = resumed.communicate(timeout=240)
+    _stdout, stderr = resumed.communicate(timeout=240)
     assert resumed.returncode == 0, stderr
     assert f"resuming from {journal}: {kept} members kept" in stderr
     assert not journal.exists()  # removed once the output is written

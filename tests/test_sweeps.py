@@ -444,8 +444,8 @@ def test_random_and_members_specs(tmp_path, short_case):
             "is given twice",
         ),
         (
-            'base = "paper-A"\n[random]\ncount = 2\nseed = 1\n[random.parameters]\n'
-            '"waves.height" = [1, 2]\nwaves.height = [3, 4]\n',
+            ('base = "paper-A"\n[random]\ncount = 2\nseed = 1\n[random.parameters]\n'
+            '"waves.height" = [1, 2]\nwaves.height = [3, 4]\n'),
             'random.parameters."waves.height"',
             "is given twice",
         ),

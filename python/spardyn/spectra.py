@@ -113,7 +113,7 @@ def _samples_per_segment(segment: float, fs: float, samples: int) -> int:
     """Welch's ``nperseg`` for segments of ``segment`` s, at most the record."""
     if not (math.isfinite(segment) and segment * fs >= 2.0):
         raise ValueError(f"segment = {segment} s: must span at least 2 samples ({2.0 / fs} s)")
-    return min(int(round(segment * fs)), samples)
+    return min(round(segment * fs), samples)
 
 
 def _sampling(data: xr.Dataset) -> float:

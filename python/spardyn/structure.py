@@ -69,8 +69,8 @@ def info_text(name: str, state: dict[str, Any]) -> str:
     inertia = state["inertia"]
     lines = [
         f"case {name}",
-        f"system mass {state['mass']:.6g} kg, weight {state['weight']:.6g} N, buoyancy {state['buoyancy']:.6g} N "
-        f"(displaced volume {state['displaced_volume']:.6g} m3)",
+        (f"system mass {state['mass']:.6g} kg, weight {state['weight']:.6g} N, buoyancy {state['buoyancy']:.6g} N "
+        f"(displaced volume {state['displaced_volume']:.6g} m3)"),
         f"CG [{cg[0]:.6g}, {cg[1]:.6g}, {cg[2]:.6g}] m from the still-water level on the axis",
         "inertia about the CG (kg m2): "
         f"roll {inertia[0, 0]:.6g}, pitch {inertia[1, 1]:.6g}, yaw {inertia[2, 2]:.6g}"
@@ -88,8 +88,8 @@ def info_text(name: str, state: dict[str, Any]) -> str:
         lines += [
             f"{title}: {pose} (m, rad)",
             f"  fairlead tensions (kN): {tensions}",
-            f"  mooring stiffness (lines only, about the CG): K11 {k[0, 0]:.6g} N/m, K33 {k[2, 2]:.6g} N/m, "
-            f"K55 {k[4, 4]:.6g} N m/rad, K66 {k[5, 5]:.6g} N m/rad",
+            (f"  mooring stiffness (lines only, about the CG): K11 {k[0, 0]:.6g} N/m, K33 {k[2, 2]:.6g} N/m, "
+            f"K55 {k[4, 4]:.6g} N m/rad, K66 {k[5, 5]:.6g} N m/rad"),
         ]
     periods = ", ".join(f"{dof} {value:.4g}" for dof, value in state["periods"].items())
     lines.append(f"natural periods (s, eigen, at the equilibrium): {periods}")

@@ -13,8 +13,8 @@ docs/validation.md (``spardyn reproduce`` writes it there).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -174,7 +174,7 @@ def markdown(result: Mapping[str, Any], level: int = 2) -> str:
     lines += [
         "",
         f"System: {result['mass']:,.0f} kg, CG at z = {result['cg'][2]:.3f} m (from the still-water level, up).",
-        f"Still-water equilibrium from the undisplaced position: surge {pose[0]:.3f} m, heave {pose[2]:.4f} m, "
-        f"pitch {np.degrees(pose[4]):.3f} deg. Fairlead tensions: {tensions} kN there, {undisplaced} kN undisplaced.",
+        (f"Still-water equilibrium from the undisplaced position: surge {pose[0]:.3f} m, heave {pose[2]:.4f} m, "
+        f"pitch {np.degrees(pose[4]):.3f} deg. Fairlead tensions: {tensions} kN there, {undisplaced} kN undisplaced."),
     ]
     return "\n".join(lines) + "\n"

@@ -95,8 +95,8 @@ def decay_table(result: Decay) -> str:
     means."""
     unit = DECAY_UNITS[result.dof]
     lines = [
-        f"case {result.case.name}: {result.dof} decay from {result.amplitude:g} {unit} "
-        f"(natural period {result.natural_period:.6g} s)",
+        (f"case {result.case.name}: {result.dof} decay from {result.amplitude:g} {unit} "
+        f"(natural period {result.natural_period:.6g} s)"),
         f"{'cycle':>5}  {'start (s)':>10}  {'peak (' + unit + ')':>12}  {'period (s)':>10}  {'damping ratio':>13}",
     ]
     for cycle, (start, peak, period, ratio) in enumerate(

@@ -111,15 +111,15 @@ def fatigue_table(fatigue: xr.Dataset) -> str:
     lines = range(fatigue.sizes["line"])
     columns = "".join(f"{f'line {line}':>12}" for line in lines)
     out = [
-        f"fatigue of {attrs['base_case']}'s lines over {fatigue.sizes['sea_state']} sea states "
-        f"({attrs['curve']}, area {attrs['area']:g} m^2, design life {attrs['design_life_years']:g} years)",
+        (f"fatigue of {attrs['base_case']}'s lines over {fatigue.sizes['sea_state']} sea states "
+        f"({attrs['curve']}, area {attrs['area']:g} m^2, design life {attrs['design_life_years']:g} years)"),
         "damage of each record (Miner's sum):",
         f"  {'sea state':<10}{'hs (m)':>8}{'tp (s)':>8}{'p':>8}  {'status':<8}" + columns,
     ]
     for index in range(fatigue.sizes["sea_state"]):
         hs, tp, p = (float(fatigue[key].values[index]) for key in ("hs", "tp", "probability"))
         damage = "".join(_cell(float(value), 12) for value in fatigue["damage"].values[index])
-        out.append(f"  {index:<10}{hs:>8g}{tp:>8g}{p:>8g}  {str(fatigue['status'].values[index]):<8}" + damage)
+        out.append(f"  {index:<10}{hs:>8g}{tp:>8g}{p:>8g}  {fatigue['status'].values[index]!s:<8}" + damage)
     out.append(f"damage-equivalent load (N; m = {attrs['m']:g}, N_ref = {attrs['reference_cycles']:g}):")
     for index in range(fatigue.sizes["sea_state"]):
         out.append(f"  {index:<44}" + "".join(_cell(float(value), 12) for value in fatigue["del"].values[index]))

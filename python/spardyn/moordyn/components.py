@@ -13,7 +13,6 @@ from dataclasses import dataclass
 
 from spardyn.moordyn.sections import MoorDynError, _integer, _nonzero, _number, _positive, _Section
 
-
 # The columns after Name, Diam, MassDen and EA: v1's (9 columns in all) and v2's (10 to 13).
 _V1_TYPE_EXTRAS = ("BA/-zeta", "Can", "Cat", "Cdn", "Cdt")
 _V2_TYPE_EXTRAS = ("BA/-zeta", "EI", "Cd", "Ca", "CdAx", "CaAx", "Cl", "dF", "cF")

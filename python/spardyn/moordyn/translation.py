@@ -11,15 +11,15 @@ from typing import Any
 
 from spardyn._format import toml_dumps
 from spardyn.moordyn.chains import _Chain, _fmt, _ids, _named, _System
-from spardyn.moordyn.components import _bodies, _Line, _lines, _line_types, _LineType, _Point, _points
+from spardyn.moordyn.components import _bodies, _Line, _line_types, _lines, _LineType, _Point, _points
 from spardyn.moordyn.environment import (
     _OPTION_KEYS,
     DEFAULT_GRAVITY,
     DEFAULT_WATER_DENSITY,
     _deepest_fixed_point,
     _options,
-    _setting,
     _Setting,
+    _setting,
 )
 from spardyn.moordyn.sections import _SECTION_NAMES, MoorDynError, _Row, _Section, _split_sections
 

@@ -257,8 +257,8 @@ def validation_markdown(report: Mapping[str, Any]) -> str:
         "",
         "## A second validation",
         "",
-        "The field's reference spar, computed by the same command (`--set` and `--quick` apply to the paper's "
-        "cases only: this is the shipped `oc3-hywind` as it is).",
+        ("The field's reference spar, computed by the same command (`--set` and `--quick` apply to the paper's "
+        "cases only: this is the shipped `oc3-hywind` as it is)."),
         "",
         validation_oc3.markdown(report["oc3_hywind"], level=3),
     ]

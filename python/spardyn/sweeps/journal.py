@@ -32,7 +32,7 @@ import numpy as np
 
 from spardyn.dofs import DOFS
 from spardyn.errors import InputError
-from spardyn.sweeps.dataset import STATS, STATISTICS_TABLES
+from spardyn.sweeps.dataset import STATISTICS_TABLES, STATS
 
 _HEADER = "sweep.json"
 _FORMAT = 1
@@ -50,9 +50,12 @@ def kept_members(path: str | os.PathLike[str]) -> int:
     """How many members the journal at ``path`` holds (0 when there is none)."""
     members: set[int] = set()
     for file in sorted(Path(path).glob("chunk-*.npz")):
-        with contextlib.suppress(OSError, ValueError, KeyError, zipfile.BadZipFile):
-            with file.open("rb") as stream, np.load(stream, allow_pickle=False) as stored:
-                members.update(stored["indices"].tolist())
+        with (
+            contextlib.suppress(OSError, ValueError, KeyError, zipfile.BadZipFile),
+            file.open("rb") as stream,
+            np.load(stream, allow_pickle=False) as stored,
+        ):
+            members.update(stored["indices"].tolist())
     return len(members)
 
 
