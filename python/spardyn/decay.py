@@ -180,9 +180,16 @@ def _still_water(case: Case, dof: str, amplitude: float, period: float) -> Case:
     )
 
 
-def decay(case: Case | str = "paper-A", dof: str = "surge", amplitude: float | None = None) -> Decay:
+def decay(
+    case: Case | str = "paper-A",
+    dof: str = "surge",
+    amplitude: float | None = None,
+    *,
+    instruction_set: str | None = None,
+) -> Decay:
     """A free decay of ``case`` in ``dof`` from ``amplitude`` (m or deg; default
-    :data:`DEFAULT_AMPLITUDES`), read cycle by cycle (module docstring).
+    :data:`DEFAULT_AMPLITUDES`), read cycle by cycle (module docstring), run on the hot loops'
+    build ``instruction_set`` (``None``: the default), as :func:`spardyn.simulate`'s.
 
     Raises :class:`~spardyn.errors.InputError` for an unknown DOF, an amplitude that is not a
     positive finite number, a DOF without restoring (an infinite natural period) or a record
@@ -200,7 +207,7 @@ def decay(case: Case | str = "paper-A", dof: str = "surge", amplitude: float | N
     if not math.isfinite(period):
         raise InputError(f"decay: the {dof} of case {case.name} has no restoring (an infinite natural period)")
     displaced = _still_water(case, dof, float(amplitude), period)
-    result = simulate(displaced)
+    result = simulate(displaced, instruction_set=instruction_set)
     time = result.dataset["time"].to_numpy()
     record = result.dataset["displacement"].sel(dof=dof).to_numpy()
     if UNITS[dof] == "deg":

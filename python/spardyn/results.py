@@ -205,8 +205,13 @@ def summary_table(summary: Mapping[str, Mapping[str, Any]], *, degrees: bool = F
 
 def run_summary(result: Any) -> dict[str, Any]:
     """What ``run --json`` prints and ``summary.json`` holds: each DOF's statistics
-    (``result.summary``) beside ``tensions`` and ``wave_elevation`` (``result.statistics``)."""
-    return {**result.summary, **getattr(result, "statistics", {})}
+    (``result.summary``) beside ``tensions`` and ``wave_elevation`` (``result.statistics``) and
+    ``instruction_set``, the hot loops' build that ran (the dataset's attribute)."""
+    summary = {**result.summary, **getattr(result, "statistics", {})}
+    dataset = getattr(result, "dataset", None)
+    if dataset is not None and "instruction_set" in dataset.attrs:
+        summary["instruction_set"] = str(dataset.attrs["instruction_set"])
+    return summary
 
 
 _TENSION_COLUMNS = ("mean", "std", "max", "min", "mpm", "tz", "upcrossings")

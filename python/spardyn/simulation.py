@@ -65,6 +65,21 @@ def _as_case(case: Case | str, overrides: Sequence[str] | dict[str, Any]) -> Cas
     return load_case(case, overrides)
 
 
+def check_instruction_set(instruction_set: str | None = None) -> str:
+    """The hot loops' build ``instruction_set`` names (``None``: the default,
+    :data:`spardyn.instruction_set`), checked by the core as a run checks it (an empty
+    ensemble: nothing runs). Raises :class:`~spardyn.errors.InputError` naming
+    ``instruction_set`` (or ``SPARDYN_ISA``, for the default) for a name of no build, or of one
+    the processor lacks: what runs many members calls it first, so that a bad name is one error,
+    not every member's."""
+    from spardyn.errors import InputError
+
+    if instruction_set is not None and not isinstance(instruction_set, str):
+        kind = type(instruction_set).__name__
+        raise InputError(f"instruction_set: must be a build's name (baseline, avx2, avx512) or None, got {kind}")
+    return str(_native.ensemble([], instruction_set=instruction_set)["instruction_set"])
+
+
 def simulate(
     case: Case | str = "paper-A",
     overrides: Sequence[str] | dict[str, Any] = (),

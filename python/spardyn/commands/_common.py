@@ -36,6 +36,24 @@ def add_case_options(parser: argparse.ArgumentParser, case_help: str = f"(defaul
     )
 
 
+INSTRUCTION_SETS = ("baseline", "avx2", "avx512")
+"""The builds of the hot loops, from the least to the best (``spardyn.instruction_set``)."""
+
+
+def add_instruction_set_option(parser: argparse.ArgumentParser) -> None:
+    """``--instruction-set NAME``: the hot loops' build of the runs (``args.instruction_set``,
+    ``None`` for the default). One the processor lacks is the core's ``InputError``."""
+    parser.add_argument(
+        "--instruction-set",
+        choices=INSTRUCTION_SETS,
+        metavar="NAME",
+        help=(
+            "the hot loops' build: baseline, avx2 or avx512 (default: SPARDYN_ISA, else the best the processor "
+            "has); the results record it"
+        ),
+    )
+
+
 def add_degrees_option(parser: argparse.ArgumentParser, what: str = "the printed table") -> None:
     """``--degrees``: rotations in degrees in ``what`` (files and JSON stay in rad)."""
     parser.add_argument(

@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from spardyn.cases import Case
-from spardyn.commands._common import add_case_options, load, print_json
+from spardyn.commands._common import add_case_options, add_instruction_set_option, load, print_json
 from spardyn.decay import DEFAULT_AMPLITUDES, Decay
 from spardyn.decay import UNITS as DECAY_UNITS
 from spardyn.dofs import DOFS
@@ -20,6 +20,7 @@ from spardyn.terminal import progress_callback
 def register(commands: Any) -> None:
     periods = commands.add_parser("periods", help="natural periods at t = 0 and in the steady state (Table 3)")
     add_case_options(periods)
+    add_instruction_set_option(periods)
     periods.add_argument("--json", action="store_true", help="print the periods as one JSON object")
     periods.set_defaults(handler=_periods)
 
@@ -28,6 +29,7 @@ def register(commands: Any) -> None:
         "decay", help="free decay in still water: period and damping ratio cycle by cycle (OC3 load case 1.4)"
     )
     add_case_options(decay)
+    add_instruction_set_option(decay)
     decay.add_argument("--dof", required=True, choices=DOFS, help="the degree of freedom displaced and read")
     decay.add_argument(
         "--amplitude",
@@ -77,7 +79,7 @@ def _periods(args: argparse.Namespace) -> int:
     at_equilibrium = case.core(_native.periods, about=None)
     initial = _periods_by_dof(at_equilibrium)
     with progress_callback(f"simulating {case.name} to its steady state") as progress:
-        result = simulate(case, progress=progress)
+        result = simulate(case, progress=progress, instruction_set=args.instruction_set)
     periods = {"t0": initial, "steady": _periods_by_dof(steady_periods(case, result=result))}
     if args.json:
         # The eigenproblem's mode shapes at t = 0 (about the still-water equilibrium), {mode:
@@ -111,7 +113,7 @@ def _decay(args: argparse.Namespace) -> int:
     case = load(args)
     from spardyn.decay import decay, decay_figure
 
-    result = decay(case, args.dof, args.amplitude)
+    result = decay(case, args.dof, args.amplitude, instruction_set=args.instruction_set)
     if args.json:
         print_json(result.summary())
     else:

@@ -10,6 +10,7 @@ from typing import Any
 from spardyn.commands._common import (
     add_case_options,
     add_degrees_option,
+    add_instruction_set_option,
     add_netcdf3_option,
     load,
     netcdf_format,
@@ -41,6 +42,7 @@ def register(commands: Any) -> None:
         default="linearized",
         help="drag of the frequency-domain RAO drawn with --out for an irregular sea (default: linearized)",
     )
+    add_instruction_set_option(run)
     add_degrees_option(run)
     add_netcdf3_option(run)
     run.set_defaults(handler=handle)
@@ -56,7 +58,7 @@ def handle(args: argparse.Namespace) -> int:
     from spardyn.simulation import simulate
 
     with progress_callback(f"simulating {case.name}") as progress:
-        result = simulate(case, progress=progress)
+        result = simulate(case, progress=progress, instruction_set=args.instruction_set)
     if args.json:
         print_json(run_summary(result))
     else:

@@ -12,6 +12,7 @@ from spardyn.commands._common import (
     DEFAULT_CASE,
     add_case_options,
     add_degrees_option,
+    add_instruction_set_option,
     add_netcdf3_option,
     dispatch,
     positive_int,
@@ -27,6 +28,7 @@ def register(commands: Any) -> None:
     reproduce.add_argument("--out", type=Path, metavar="DIR", help="write the comparison and figures here")
     reproduce.add_argument("--json", action="store_true", help="print the comparison as one JSON object")
     reproduce.add_argument("--quick", action="store_true", help="shorter runs, for a smoke test")
+    add_instruction_set_option(reproduce)
     reproduce.set_defaults(handler=_reproduce)
 
     sweep = commands.add_parser("sweep", help="run a parameter sweep described by a TOML file")
@@ -49,6 +51,7 @@ def register(commands: Any) -> None:
         help="with --out, take the members an interrupted run kept in FILE.nc.journal and compute the rest",
     )
     sweep.add_argument("--json", action="store_true", help="print the sweep's summary as one JSON object")
+    add_instruction_set_option(sweep)
     add_degrees_option(sweep)
     add_netcdf3_option(sweep)
     sweep.set_defaults(handler=dispatch("spardyn.sweeps"))
@@ -62,6 +65,7 @@ def register(commands: Any) -> None:
     sensitivity.add_argument("--out", type=Path, metavar="FILE.nc", help="write the members' sweep dataset here")
     sensitivity.add_argument("--json", action="store_true", help="print the indices as one JSON object")
     sensitivity.add_argument("--plot", type=Path, metavar="FILE", help="draw the indices into an image file")
+    add_instruction_set_option(sensitivity)
     sensitivity.set_defaults(handler=dispatch("spardyn.design.sensitivity"))
 
 
@@ -75,7 +79,13 @@ def _reproduce(args: argparse.Namespace) -> int:
     from spardyn import reproduce
 
     with progress_callback("reproducing Agarwal & Jain (2003)") as progress:
-        report = reproduce.reproduce(args.out, quick=args.quick, progress=progress, overrides=tuple(args.set or ()))
+        report = reproduce.reproduce(
+            args.out,
+            quick=args.quick,
+            progress=progress,
+            overrides=tuple(args.set or ()),
+            instruction_set=args.instruction_set,
+        )
     if args.json:
         print_json(report)
     else:

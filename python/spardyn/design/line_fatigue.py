@@ -19,18 +19,23 @@ from spardyn.design.fatigue import SECONDS_PER_YEAR, FatigueSpec
 from spardyn.design.line_tensions import window_tension
 from spardyn.design.sea_states import run_members
 from spardyn.errors import CaseError, InputError
+from spardyn.simulation import check_instruction_set
 
 __all__ = ["fatigue_summary", "fatigue_table", "load_fatigue_study", "scatter_fatigue"]
 
 
-def scatter_fatigue(base: Case | str, spec: FatigueSpec, threads: int | None = None) -> xr.Dataset:
+def scatter_fatigue(
+    base: Case | str, spec: FatigueSpec, threads: int | None = None, instruction_set: str | None = None
+) -> xr.Dataset:
     """Each line's fatigue over the design life of ``spec`` (dimensions ``sea_state`` and
     ``line``): ``damage`` (each sea state's record, Miner's sum), ``del`` (N), ``life_damage``
     and ``life_years`` per line; ``hs``, ``tp``, ``probability`` and the members' ``status`` and
     ``message`` per sea state. A failed sea state of probability 0 is left out; another is an
-    :class:`~spardyn.errors.InputError` naming ``fatigue.scatter[k]`` and why it failed."""
+    :class:`~spardyn.errors.InputError` naming ``fatigue.scatter[k]`` and why it failed.
+    ``instruction_set``: the hot loops' build of every sea state (``None``: the default), as
+    :func:`spardyn.simulate`'s; the attribute ``instruction_set`` names it."""
     case = base if isinstance(base, Case) else load_case(base)
-    runs = run_members(case, spec.members, threads)
+    runs = run_members(case, spec.members, threads, instruction_set)
     for index, (run, probability) in enumerate(zip(runs, spec.probabilities, strict=True)):
         if not run.ok and probability > 0.0:
             raise InputError(
@@ -69,6 +74,7 @@ def scatter_fatigue(base: Case | str, spec: FatigueSpec, threads: int | None = N
             "design_life_years": spec.design_life / SECONDS_PER_YEAR,
             "m": spec.curve.m,
             "reference_cycles": spec.reference_cycles,
+            "instruction_set": check_instruction_set(instruction_set),
         },
     )
 

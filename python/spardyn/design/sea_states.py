@@ -45,20 +45,28 @@ def _cores() -> int:
         return os.cpu_count() or 1
 
 
-def _run(base: Case, overrides: Mapping[str, Any]) -> MemberRun:
+def _run(base: Case, overrides: Mapping[str, Any], instruction_set: str | None) -> MemberRun:
     from spardyn.simulation import simulate
 
     try:
-        return MemberRun(dict(overrides), simulate(base.with_overrides(dict(overrides))))
+        case = base.with_overrides(dict(overrides))
+        return MemberRun(dict(overrides), simulate(case, instruction_set=instruction_set))
     except SpardynError as error:
         return MemberRun(dict(overrides), None, f"{type(error).__name__}: {error}")
 
 
-def run_members(base: Case, members: Sequence[Mapping[str, Any]], threads: int | None = None) -> list[MemberRun]:
+def run_members(
+    base: Case, members: Sequence[Mapping[str, Any]], threads: int | None = None, instruction_set: str | None = None
+) -> list[MemberRun]:
     """Simulate ``base`` with each member's overrides, ``threads`` at a time (default: all
-    cores), in member order whatever order they finish in."""
+    cores), in member order whatever order they finish in, each on the hot loops' build
+    ``instruction_set`` (``None``: the default; a bad name is one
+    :class:`~spardyn.errors.InputError`, raised before any member runs)."""
+    from spardyn.simulation import check_instruction_set
+
     if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or threads < 1):
         raise InputError(f"threads: must be a whole number >= 1, got {threads!r}")
+    check_instruction_set(instruction_set)
     workers = min(threads or _cores(), max(len(members), 1))
     with ThreadPoolExecutor(max_workers=workers) as pool:
-        return list(pool.map(lambda overrides: _run(base, overrides), members))
+        return list(pool.map(lambda overrides: _run(base, overrides, instruction_set), members))

@@ -26,6 +26,7 @@ from spardyn.design.sea_states import run_members
 from spardyn.design.utilisation import segment_uls
 from spardyn.dofs import DOFS, UNITS
 from spardyn.errors import InputError
+from spardyn.simulation import check_instruction_set
 
 __all__ = ["SEED", "SeedStudy", "seed_study", "uls"]
 
@@ -51,18 +52,21 @@ def seed_study(
     fractile: float = 0.9,
     method: str = "mle",
     threads: int | None = None,
+    instruction_set: str | None = None,
 ) -> SeedStudy:
     """Run ``base`` (an irregular sea) once per seed and fit the extremes. Failed seeds keep
     NaN and their message and are left out of the fits; fewer than
     :data:`~spardyn.design.extremes.MINIMUM_SEEDS` seeds, or a regular sea, is an
-    :class:`~spardyn.errors.InputError` naming ``seeds`` or ``waves.kind``."""
+    :class:`~spardyn.errors.InputError` naming ``seeds`` or ``waves.kind``. ``instruction_set``:
+    the hot loops' build of every seed (``None``: the default), as :func:`spardyn.simulate`'s,
+    named by the per-seed dataset's attribute ``instruction_set``."""
     case = base if isinstance(base, Case) else load_case(base)
     if case.data["waves"]["kind"] == "regular":
         raise InputError(f"waves.kind: case {case.name} has a regular wave, the same for every seed")
     seeds = list(seeds)
     if len(seeds) < MINIMUM_SEEDS or len(set(seeds)) != len(seeds):
         raise InputError(f"seeds: a Gumbel fit needs at least {MINIMUM_SEEDS} distinct seeds, got {seeds!r}")
-    runs = run_members(case, [{SEED: seed} for seed in seeds], threads)
+    runs = run_members(case, [{SEED: seed} for seed in seeds], threads, instruction_set)
     lines = line_count(case.data)
     data: dict[str, Any] = {}
     for dof in DOFS:
@@ -78,6 +82,7 @@ def seed_study(
     data["message"] = ((SEED,), np.array([run.error for run in runs], dtype=object))
     per_seed = xr.Dataset(data, coords={SEED: np.array(seeds), "line": np.arange(lines)})
     per_seed.attrs["base_case"] = case.name
+    per_seed.attrs["instruction_set"] = check_instruction_set(instruction_set)
     return SeedStudy(case, per_seed, reduce_over(per_seed, SEED, fractile=fractile, method=method))
 
 

@@ -406,13 +406,15 @@ def sweep_evaluator(
     threads: int | None = None,
     dask: str | Client | None = None,
     progress: bool | Callable[[float], None] | None = None,
+    instruction_set: str | None = None,
 ) -> Evaluate:
     """The members run as one sweep of the spec's base case (``spardyn.sweep``), locally on
-    ``threads`` or on Dask. The outputs are checked first on a one-member sweep of the base
-    case, so a name that is not a statistic fails before the study runs."""
+    ``threads`` or on Dask, on the hot loops' build ``instruction_set`` (``None``: the
+    default). The outputs are checked first on a one-member sweep of the base case, so a name
+    that is not a statistic fails before the study runs."""
     from spardyn.sweeps import sweep
 
-    probe = sweep(spec.base, members=[{}], threads=threads)
+    probe = sweep(spec.base, members=[{}], threads=threads, instruction_set=instruction_set)
     _output_values(spec, probe)
 
     def evaluate(members: list[dict[str, Any]]) -> xr.Dataset:
@@ -423,6 +425,7 @@ def sweep_evaluator(
             dask=dask,
             chunk_size=spec.chunk_size,
             progress=progress or False,
+            instruction_set=instruction_set,
         )
 
     return evaluate
@@ -444,18 +447,19 @@ def run_sensitivity(
     dask: str | Client | None = None,
     progress: bool | Callable[[float], None] | None = None,
     evaluate: Evaluate | None = None,
+    instruction_set: str | None = None,
 ) -> SensitivityResult:
     """Sample, run the members, analyse: what ``spardyn sensitivity`` does.
 
-    ``evaluate`` runs the members (default: :func:`sweep_evaluator` of ``threads``, ``dask`` and
-    ``progress``; a test passes a closed-form function instead). ``summary``: ``method``,
+    ``evaluate`` runs the members (default: :func:`sweep_evaluator` of ``threads``, ``dask``,
+    ``progress`` and ``instruction_set``, the hot loops' build, ``None`` the default; a test passes a closed-form function instead). ``summary``: ``method``,
     ``members``, ``failed``, ``samples``, ``parameters``, ``outputs``, ``used`` (members in each
     output's estimate) and ``indices`` ``{output: {parameter: {...}}}`` (:func:`analyse`);
     :func:`json_summary` is the part ``--json`` prints.
     """
     threads = spec.threads if threads is None else threads
     if evaluate is None:
-        evaluate = sweep_evaluator(spec, threads, dask, progress)
+        evaluate = sweep_evaluator(spec, threads, dask, progress, instruction_set)
     unit = unit_samples(spec)
     dataset = evaluate(member_overrides(spec, unit))
     analysed = analyse(spec, unit, _output_values(spec, dataset))
@@ -565,7 +569,7 @@ def plot(summary: Mapping[str, Any], path: str | os.PathLike[str]) -> None:
 
 def main(args: argparse.Namespace) -> int:
     """``spardyn sensitivity SPEC.toml [--method sobol|morris] [--threads N] [--dask ADDRESS|local]
-    [--out FILE] [--json] [--plot FILE]``: ``--out`` writes the members' sweep dataset (netCDF),
+    [--instruction-set NAME] [--out FILE] [--json] [--plot FILE]``: ``--out`` writes the members' sweep dataset (netCDF),
     ``--plot`` the indices' figure. Exit status 0, 2 on a bad spec, 130 when interrupted."""
     from spardyn.sweeps import write_netcdf
 
@@ -577,7 +581,13 @@ def main(args: argparse.Namespace) -> int:
         if target is not None and not Path(target).parent.is_dir():
             raise InputError(f"--{option} {target}: no such directory {Path(target).parent}")
     try:
-        result = run_sensitivity(spec, threads=args.threads, dask=args.dask, progress=sys.stderr.isatty())
+        result = run_sensitivity(
+            spec,
+            threads=args.threads,
+            dask=args.dask,
+            progress=sys.stderr.isatty(),
+            instruction_set=getattr(args, "instruction_set", None),
+        )
     except KeyboardInterrupt:
         print("spardyn: sensitivity study interrupted", file=sys.stderr)
         return 130

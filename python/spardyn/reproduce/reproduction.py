@@ -27,6 +27,7 @@ from spardyn.reproduce.runs import ABRUPT, DESIGN_START, Runs
 from spardyn.reproduce.table3 import table3
 from spardyn.reproduce.tables import response_tables
 from spardyn.reproduce.validation import validation_markdown
+from spardyn.simulation import check_instruction_set
 
 __all__ = ["reproduce", "write_files"]
 
@@ -63,6 +64,7 @@ def reproduce(
     overrides: Sequence[str] = (),
     docs: str | Path | None = None,
     paper: Mapping[str, Any] | None = None,
+    instruction_set: str | None = None,
 ) -> dict[str, Any]:
     """Run the paper's section 11 and compare; returns ``{"table3": rows, ..., "table8": rows,
     "fig7": rows, "demonstrations": {...}, "choices": [...], "oc3_hywind": {...}, "settings": {...}}``
@@ -75,13 +77,16 @@ def reproduce(
     a bool is accepted and draws nothing (the command line draws the bar). ``overrides``:
     ``--set`` strings applied to every run. ``docs``: also write the validation notes to this
     path. ``paper``: the paper's numbers (default :func:`paper_results`, the shipped data file).
+    ``instruction_set``: the hot loops' build of every run (``None``: the default), as
+    :func:`spardyn.simulate`'s.
     """
     callback = progress if callable(progress) else None
     started = time.perf_counter()
     if out is not None and Path(out).exists() and not Path(out).is_dir():
         raise InputError(f"--out {out}: not a directory")
     paper = paper_results() if paper is None else paper
-    runs = Runs(quick=quick, user_overrides=tuple(overrides))
+    check_instruction_set(instruction_set)  # one error for a bad name, not one a run
+    runs = Runs(quick=quick, user_overrides=tuple(overrides), instruction_set=instruction_set)
     plan(paper, runs)
     total = len(runs.planned) + (figure_count(paper) if out is not None else 0)
 

@@ -44,10 +44,12 @@ def run_key(name: str, overrides: Mapping[str, Any]) -> str:
 @dataclass
 class Runs:
     """The runs of one reproduction. ``case(name, overrides)`` builds a case the way every study
-    does (``--set`` first, then the quick settings it leaves, then the study's overrides)."""
+    does (``--set`` first, then the quick settings it leaves, then the study's overrides);
+    every run on the hot loops' build ``instruction_set`` (``None``: the default)."""
 
     quick: bool = False
     user_overrides: tuple[str, ...] = ()
+    instruction_set: str | None = None
     results: dict[str, Result | SpardynError] = field(default_factory=dict)
     planned: list[tuple[str, dict[str, Any]]] = field(default_factory=list)
     unplanned: int = 0
@@ -74,7 +76,9 @@ class Runs:
         cases = {run_key(name, overrides): self.case(name, overrides) for name, overrides in todo}
         workers = max(1, min(len(cases), os.cpu_count() or 1))
         with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
-            futures = {pool.submit(simulate, case): key for key, case in cases.items()}
+            futures = {
+                pool.submit(simulate, case, instruction_set=self.instruction_set): key for key, case in cases.items()
+            }
             try:
                 for done, future in enumerate(concurrent.futures.as_completed(futures), start=1):
                     try:
@@ -95,7 +99,7 @@ class Runs:
         if key not in self.results:
             self.unplanned += 1
             try:
-                self.results[key] = simulate(self.case(name, overrides))
+                self.results[key] = simulate(self.case(name, overrides), instruction_set=self.instruction_set)
             except SpardynError as error:
                 self.results[key] = error
         return self.results[key]

@@ -54,12 +54,14 @@ def _report_warnings(dataset: xr.Dataset) -> None:
         )
 
 
-def _fatigue(spec: SweepSpec, threads: int | None, out: Path | None, as_json: bool) -> int:
+def _fatigue(
+    spec: SweepSpec, threads: int | None, out: Path | None, as_json: bool, instruction_set: str | None = None
+) -> int:
     """A ``[fatigue]`` spec: each sea state run once, every line's damage and life; the table
     (or ``--json``: ``spec``, ``out`` and ``fatigue``) on stdout, the dataset into ``out``."""
     from spardyn.design.line_fatigue import fatigue_summary, fatigue_table
 
-    fatigue = spec.run(threads=threads)
+    fatigue = spec.run(threads=threads, instruction_set=instruction_set)
     if out is not None:
         write_netcdf(fatigue, out)
     if as_json:
@@ -74,10 +76,11 @@ def _fatigue(spec: SweepSpec, threads: int | None, out: Path | None, as_json: bo
 
 def main(args: argparse.Namespace) -> int:
     """``spardyn sweep SPEC.toml [--case NAME|PATH] [--set ...] [--threads N] [--dask ADDRESS]
-    [--out FILE.nc [--resume]] [--json]``.
+    [--instruction-set NAME] [--out FILE.nc [--resume]] [--json]``.
 
     ``args`` has ``spec``, ``threads``, ``dask``, ``out`` and ``json`` (and ``case``: a base
     case instead of the spec's; ``set``: overrides applied to the base case;
+    ``instruction_set``: the hot loops' build, ``None`` for the default;
     ``connect_timeout`` and ``worker_timeout``: seconds, over the spec's ``[options]``;
     ``resume``). With ``out``, each finished chunk is kept in the journal ``OUT.journal`` as the
     sweep goes (:mod:`spardyn.sweeps.journal`), removed once ``out`` is written; ``resume``
@@ -107,8 +110,9 @@ def main(args: argparse.Namespace) -> int:
     except InputError as error:
         print(f"spardyn: error: {error}", file=sys.stderr)
         return 2
+    instruction_set = getattr(args, "instruction_set", None)
     if spec.fatigue is not None:
-        return _fatigue(spec, args.threads, out, args.json)
+        return _fatigue(spec, args.threads, out, args.json, instruction_set)
     journal = None if out is None else journal_path(out)
     if resume and journal is not None and journal.is_dir():
         print(f"spardyn: resuming from {journal}: {kept_members(journal)} members kept", file=sys.stderr)
@@ -121,6 +125,7 @@ def main(args: argparse.Namespace) -> int:
             worker_timeout=getattr(args, "worker_timeout", None),
             journal=journal,
             resume=resume,
+            instruction_set=instruction_set,
         )
     except KeyboardInterrupt:
         kept = f"; the finished members are kept in {journal} (--resume)" if journal is not None else ""

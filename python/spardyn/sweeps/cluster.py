@@ -32,11 +32,15 @@ _LARGEST_TASK = 1024
 _POLL_SECONDS = 0.5  # how often a sweep waiting on its tasks checks that the cluster has workers
 
 
-def _run_chunk(cases: list[dict[str, Any]], threads: int | None, histories: bool) -> dict[str, Any]:
-    """One Dask task: a chunk of native case dicts through the rayon ensemble on the worker."""
+def _run_chunk(
+    cases: list[dict[str, Any]], threads: int | None, histories: bool, instruction_set: str | None = None
+) -> dict[str, Any]:
+    """One Dask task: a chunk of native case dicts through the rayon ensemble on the worker, on
+    the hot loops' build ``instruction_set`` (``None``: the worker's default, its own
+    ``SPARDYN_ISA`` or the best its processor has)."""
     from spardyn import _native
 
-    return _native.ensemble(cases, threads=threads, histories=histories)
+    return _native.ensemble(cases, threads=threads, histories=histories, instruction_set=instruction_set)
 
 
 def _checked_address(address: str) -> str:
@@ -136,8 +140,10 @@ def _run_dask(
     progress: _Progress,
     cluster: _Cluster,
     todo: np.ndarray,
+    instruction_set: str | None = None,
 ) -> dict[str, Any]:
-    """Run the members ``todo`` (indices; the others are done already) as Dask tasks."""
+    """Run the members ``todo`` (indices; the others are done already) as Dask tasks, each on
+    the hot loops' build ``instruction_set`` (:func:`_run_chunk`)."""
     from distributed import wait
     from distributed.scheduler import KilledWorker
 
@@ -192,7 +198,9 @@ def _run_dask(
                 progress.set(done)
                 if not natives:
                     continue
-                future = client.submit(_run_chunk, natives, per_task, results.histories, pure=False)
+                future = client.submit(
+                    _run_chunk, natives, per_task, results.histories, instruction_set, pure=False
+                )
                 pending[future] = (indices, len(natives))
                 collect(in_flight - 1)
             collect(0)

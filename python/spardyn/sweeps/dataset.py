@@ -91,6 +91,7 @@ class _Results:
         self.tension: list[tuple[np.ndarray, dict[str, np.ndarray]]] = []
         self.history: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # (members, time, x)
         self.threads: set[int] = set()
+        self.instruction_sets: set[str] = set()  # the hot loops' builds the chunks ran
         self.journal: Journal | None = None  # where each chunk's result is kept as it comes in
 
     def fail(self, member: int, kind: str, message: str) -> None:
@@ -120,6 +121,7 @@ class _Results:
                 (members, np.asarray(result["time"], dtype=float), np.asarray(result["displacement"], dtype=float))
             )
         self.threads.add(int(result["threads"]))
+        self.instruction_sets.add(str(result["instruction_set"]))
 
     def _tensions(self) -> dict[str, np.ndarray]:
         """Each per-line variable, ``(members, lines)``, NaN where a member has fewer lines."""

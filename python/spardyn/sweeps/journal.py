@@ -4,8 +4,9 @@ killed (SIGKILL, a crash, a power loss) can be resumed and compute only what is 
 The journal is a directory beside the output, ``FILE.nc.journal/``:
 
 - ``sweep.json``: what the sweep is (a SHA-256 of the base case's TOML, every member's
-  overrides, ``histories`` and the spardyn version), so that a journal is only resumed by the
-  sweep that wrote it;
+  overrides, ``histories``, the instruction set asked for and the spardyn version), so that a
+  journal is only resumed by the sweep that wrote it (a build's last bits differ from another's:
+  a resumed dataset is one build's);
 - one ``chunk-PID-N.npz`` per finished chunk: the core's result for those members as it came
   back (numbers as float64 arrays, text as JSON; no pickles), written to a temporary name,
   flushed to the disk and renamed, so a file there is complete.
@@ -59,12 +60,13 @@ def kept_members(path: str | os.PathLike[str]) -> int:
     return len(members)
 
 
-def _fingerprint(base_toml: str, overrides: list[dict[str, Any]], histories: bool, version: str) -> str:
-    text = json.dumps(
-        {"base": base_toml, "members": overrides, "histories": histories, "version": version},
-        sort_keys=True,
-        default=repr,
-    )
+def _fingerprint(
+    base_toml: str, overrides: list[dict[str, Any]], histories: bool, version: str, instruction_set: str | None
+) -> str:
+    what: dict[str, Any] = {"base": base_toml, "members": overrides, "histories": histories, "version": version}
+    if instruction_set is not None:  # absent for the default: the journals of earlier versions still match
+        what["instruction_set"] = instruction_set
+    text = json.dumps(what, sort_keys=True, default=repr)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
@@ -95,11 +97,13 @@ class Journal:
         histories: bool,
         version: str,
         resume: bool,
+        instruction_set: str | None = None,
     ) -> Journal:
         """The journal at ``path`` for this sweep: kept when ``resume`` (and refused when another
-        sweep wrote it), else started afresh."""
+        sweep wrote it), else started afresh. ``instruction_set``: the build asked for (``None``:
+        the default)."""
         path = Path(path)
-        journal = cls(path, _fingerprint(base_toml, overrides, histories, version))
+        journal = cls(path, _fingerprint(base_toml, overrides, histories, version, instruction_set))
         header = path / _HEADER
         if resume and path.exists():
             try:
@@ -108,8 +112,8 @@ class Journal:
                 raise InputError(f"--resume: {path} is not a sweep journal ({error})") from None
             if not isinstance(written, dict) or written.get("fingerprint") != journal.fingerprint:
                 raise InputError(
-                    f"--resume: the journal {path} is of another sweep (the spec, its base case, --set "
-                    "or the spardyn version differ); remove it, or run without --resume to start afresh"
+                    f"--resume: the journal {path} is of another sweep (the spec, its base case, --set, "
+                    "--instruction-set or the spardyn version differ); remove it, or run without --resume to start afresh"
                 )
             return journal
         if path.is_dir() and (path / _HEADER).is_file():
@@ -142,6 +146,7 @@ class Journal:
                 arrays[f"{table}.{stat}"] = np.asarray(values, dtype=np.float64)
         text: dict[str, Any] = {key: list(result[key]) for key in _TEXT}
         text["threads"] = int(result["threads"])
+        text["instruction_set"] = str(result["instruction_set"])
         arrays["text"] = np.array(json.dumps(text))
         name = next(self._names)
         partial = self.path / f".{name}.partial"
@@ -171,6 +176,7 @@ def _read_chunk(file: Path) -> tuple[np.ndarray, dict[str, Any]]:
         text = json.loads(str(stored["text"]))
         result: dict[str, Any] = {key: text[key] for key in _TEXT}
         result["threads"] = int(text["threads"])
+        result["instruction_set"] = str(text["instruction_set"])  # a journal without it: computed again
         result["summary"] = {dof: {stat: stored[f"{dof}.{stat}"] for stat in STATS} for dof in DOFS}
         result.update({key: stored[key] for key in _ARRAYS if key in stored.files})
         for table in STATISTICS_TABLES:

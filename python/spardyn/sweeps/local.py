@@ -43,8 +43,10 @@ def _run_local(
     chunk_size: int,
     progress: _Progress,
     todo: np.ndarray,
+    instruction_set: str | None = None,
 ) -> dict[str, Any]:
-    """Run the members ``todo`` (indices; the others are done already) in chunks."""
+    """Run the members ``todo`` (indices; the others are done already) in chunks, each on the
+    hot loops' build ``instruction_set`` (``None``: this process's default)."""
     from spardyn import _native
 
     done = len(plan.overrides) - len(todo)
@@ -54,7 +56,13 @@ def _run_local(
         progress.set(done)
         if natives:
             report = (lambda n, d=done: progress.set(d + n)) if progress.wanted else None
-            result = _native.ensemble(natives, threads=threads, histories=results.histories, progress=report)
+            result = _native.ensemble(
+                natives,
+                threads=threads,
+                histories=results.histories,
+                progress=report,
+                instruction_set=instruction_set,
+            )
             _collected(base, plan, results, indices, result)
             done += len(natives)
         progress.set(done)

@@ -53,6 +53,7 @@ def sweep(
     worker_timeout: float | None = None,
     journal: str | os.PathLike[str] | None = None,
     resume: bool = False,
+    instruction_set: str | None = None,
 ) -> xr.Dataset:
     """Run every member of a sweep and return the labelled results.
 
@@ -97,13 +98,19 @@ def sweep(
         With ``journal``: take the chunks it kept (of this same sweep, else
         :class:`~spardyn.errors.InputError`) and compute only the other members. The dataset
         is the uninterrupted run's, value for value.
+    instruction_set:
+        The hot loops' build every member runs, ``"baseline"``, ``"avx2"`` or ``"avx512"``, as
+        :func:`spardyn.simulate`'s; ``None``: the default (:data:`spardyn.instruction_set`
+        here; on Dask each worker's own). Locally it is checked before any member runs. The
+        dataset's ``instruction_set`` attribute names the build that ran.
 
     Returns
     -------
     xarray.Dataset
         Variables ``<dof>_<stat>``, ``tension_max``/``tension_min`` (N, ``line`` dimension),
         ``mean_iterations``, ``status``, ``error_kind``, ``message`` and, with ``histories``,
-        ``displacement``; attributes ``base_case``, ``threads``, ``wall_seconds`` and more.
+        ``displacement``; attributes ``base_case``, ``threads``, ``instruction_set``,
+        ``wall_seconds`` and more.
         A member that does not validate, or fails in the core, has status ``"failed"``, its
         error and NaN numbers; the others are unaffected.
 
@@ -114,7 +121,8 @@ def sweep(
         the base case does not have, a bad random range) or a base case that does not load.
     InputError
         ``threads`` (1 to 1024) or ``chunk_size`` (1 to 1e6) not a whole number in range; a bad
-        ``dask`` value, or a timeout that is not a number of seconds > 0.
+        ``dask`` value, or a timeout that is not a number of seconds > 0; an
+        ``instruction_set`` of no build, or of one the processor lacks.
     ClusterError
         No scheduler at the address within ``connect_timeout``, or no workers for
         ``worker_timeout`` (an ``InputError`` too).
@@ -128,18 +136,43 @@ def sweep(
         plan = _plan(base, grid, members, random)
     except _SpecError as error:
         raise CaseError("sweep()", error.field, error.reason) from None
-    return _execute(base, plan, threads, bool(histories), cluster, chunk_size, progress, start, {}, journal, resume)
+    return _execute(
+        base, plan, threads, bool(histories), cluster, chunk_size, progress, start, {}, journal, resume, instruction_set
+    )
 
 
 def _opened_journal(
-    path: str | os.PathLike[str], resume: bool, base: Case, plan: _Plan, histories: bool
+    path: str | os.PathLike[str],
+    resume: bool,
+    base: Case,
+    plan: _Plan,
+    histories: bool,
+    instruction_set: str | None,
 ) -> Journal:
     from spardyn import _native
 
     version = str(getattr(_native, "__version__", ""))
     return Journal.open(
-        path, base_toml=base.to_toml(), overrides=plan.overrides, histories=histories, version=version, resume=resume
+        path,
+        base_toml=base.to_toml(),
+        overrides=plan.overrides,
+        histories=histories,
+        version=version,
+        resume=resume,
+        instruction_set=instruction_set,
     )
+
+
+def _build(instruction_set: str | None, local: bool) -> str:
+    """The hot loops' build ``instruction_set`` names (``None``: the default). Locally it is
+    checked now, before any member runs (:func:`~spardyn.simulation.check_instruction_set`); on
+    Dask each worker checks it against its own processor."""
+    from spardyn import _native
+    from spardyn.simulation import check_instruction_set
+
+    if local or not (instruction_set is None or isinstance(instruction_set, str)):
+        return check_instruction_set(instruction_set)
+    return instruction_set or str(_native.instruction_set)
 
 
 def _replayed(journal: Journal, base: Case, plan: _Plan, results: _Results) -> np.ndarray:
@@ -181,14 +214,16 @@ def _execute(
     extra_attrs: Mapping[str, Any],
     journal: str | os.PathLike[str] | None = None,
     resume: bool = False,
+    instruction_set: str | None = None,
 ) -> xr.Dataset:
     from spardyn import _native
 
+    build = _build(instruction_set, cluster is None)
     count = len(plan.overrides)
     results = _Results(count, line_count(base.data), histories)
     todo = np.arange(count, dtype=np.intp)
     if journal is not None:
-        kept = _opened_journal(journal, resume, base, plan, histories)
+        kept = _opened_journal(journal, resume, base, plan, histories, instruction_set)
         todo = _replayed(kept, base, plan, results)
         results.journal = kept
     with _callback(progress, count, base.name) as callback:
@@ -196,11 +231,11 @@ def _execute(
         counted.set(count - len(todo))
         if cluster is None:
             size = chunk_size or _local_chunk(threads, journal is not None)
-            run = _run_local(base, plan, results, threads, size, counted, todo)
+            run = _run_local(base, plan, results, threads, size, counted, todo, instruction_set)
         else:
             from spardyn.sweeps.cluster import _run_dask
 
-            run = _run_dask(base, plan, results, threads, chunk_size, counted, cluster, todo)
+            run = _run_dask(base, plan, results, threads, chunk_size, counted, cluster, todo, instruction_set)
 
     failed = int(np.count_nonzero(results.status != "ok"))
     attrs: dict[str, Any] = {
@@ -216,6 +251,9 @@ def _execute(
         "warned": int(np.count_nonzero(results.warning != "")),
         "histories": int(histories),
         "spardyn_version": str(getattr(_native, "__version__", "")),
+        # The builds the members ran (several only on a Dask cluster of unlike workers left to
+        # their defaults); with no member in the core, the one asked for.
+        "instruction_set": ", ".join(sorted(results.instruction_sets)) or build,
         **extra_attrs,
         **run,
         "wall_seconds": time.perf_counter() - start,

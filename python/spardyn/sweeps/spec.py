@@ -78,8 +78,10 @@ class SweepSpec:
         worker_timeout: float | None = None,
         journal: str | os.PathLike[str] | None = None,
         resume: bool = False,
+        instruction_set: str | None = None,
     ) -> xr.Dataset:
-        """:func:`sweep` of this spec; arguments given here win over the ``[options]``.
+        """:func:`sweep` of this spec; arguments given here win over the ``[options]``;
+        ``instruction_set``: the hot loops' build (``None``: the default), as :func:`sweep`'s.
 
         A ``[fatigue]`` spec runs each sea state once on local threads and returns
         :func:`spardyn.design.line_fatigue.scatter_fatigue`'s dataset (``sea_state``, ``line``);
@@ -88,7 +90,8 @@ class SweepSpec:
         threads = _positive("threads", threads if threads is not None else self.threads)
         if self.fatigue is not None:
             refused = (("dask", dask is not None), ("histories", bool(histories)), ("journal", journal is not None))
-            return self._fatigue(threads, [name for name, given in (*refused, ("resume", resume)) if given], start)
+            refused_names = [name for name, given in (*refused, ("resume", resume)) if given]
+            return self._fatigue(threads, refused_names, start, instruction_set)
         chunk_size = _positive("chunk_size", chunk_size if chunk_size is not None else self.chunk_size)
         cluster = _Cluster.of(
             dask,
@@ -101,9 +104,13 @@ class SweepSpec:
             raise CaseError(str(self.path), error.field, error.reason) from None
         keep = self.histories if histories is None else bool(histories)
         extra = {"spec": str(self.path), "spec_toml": self.text}
-        return _execute(self.base, plan, threads, keep, cluster, chunk_size, progress, start, extra, journal, resume)
+        return _execute(
+            self.base, plan, threads, keep, cluster, chunk_size, progress, start, extra, journal, resume, instruction_set
+        )
 
-    def _fatigue(self, threads: int | None, refused: list[str], start: float) -> xr.Dataset:
+    def _fatigue(
+        self, threads: int | None, refused: list[str], start: float, instruction_set: str | None = None
+    ) -> xr.Dataset:
         """The ``[fatigue]`` spec's run: :func:`~spardyn.design.line_fatigue.scatter_fatigue`."""
         if refused:
             raise InputError(
@@ -112,7 +119,7 @@ class SweepSpec:
             )
         from spardyn.design.line_fatigue import scatter_fatigue
 
-        fatigue = scatter_fatigue(self.base, self.fatigue, threads)
+        fatigue = scatter_fatigue(self.base, self.fatigue, threads, instruction_set=instruction_set)
         fatigue.attrs.update(spec=str(self.path), wall_seconds=time.perf_counter() - start)
         return fatigue
 
