@@ -101,16 +101,17 @@ def fake_core(monkeypatch: pytest.MonkeyPatch) -> types.SimpleNamespace:
     module; returns a namespace recording the calls."""
     import spardyn._native
 
-    calls = types.SimpleNamespace(mooring=[], simulate=[], progress=[], steady=[])
+    calls = types.SimpleNamespace(mooring=[], simulate=[], progress=[], steady=[], instruction_set=[])
 
     def mooring_curve(case: dict[str, Any], excursions: np.ndarray, line: int = 0) -> dict[str, Any]:
         assert isinstance(excursions, np.ndarray) and excursions.dtype == np.float64 and isinstance(line, int)
         calls.mooring.append((case, excursions, line))
         return fake_curve(case, excursions)
 
-    def simulate(case: Any, progress: Any = None) -> FakeResult:
+    def simulate(case: Any, progress: Any = None, instruction_set: str | None = None) -> FakeResult:
         calls.simulate.append(case)
         calls.progress.append(progress)
+        calls.instruction_set.append(instruction_set)
         return FakeResult(case)
 
     simulation = types.ModuleType("spardyn.simulation")

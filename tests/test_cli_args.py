@@ -265,7 +265,8 @@ def test_run_json_and_outputs(fake_core: Any, tmp_path: Path, capsys: pytest.Cap
     out = tmp_path / "run"
     assert cli.main(["run", "--json", "--out", str(out)]) == 0
     summary = json.loads(capsys.readouterr().out)
-    assert set(summary) == {*DOFS, "tensions", "wave_elevation"} and summary["surge"]["amplitude"] == 0.5
+    assert set(summary) == {*DOFS, "tensions", "wave_elevation", "instruction_set"}
+    assert summary["surge"]["amplitude"] == 0.5 and fake_core.instruction_set == [None]  # the default
     assert summary["tensions"]["0"]["anchor"]["mean"] == 2.9e6 and summary["wave_elevation"]["hs"] == 2.83
     assert json.loads((out / "summary.json").read_text()) == summary
     with xr.open_dataset(out / "timeseries.nc", engine="h5netcdf") as dataset:  # netCDF4 by default

@@ -14,7 +14,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import spardyn
 from spardyn.cases import load_case
+from spardyn.errors import InputError
 from spardyn.sweeps import main, sweep
 
 distributed = pytest.importorskip("distributed")
@@ -95,6 +97,19 @@ def test_members_with_histories_on_dask_by_address(client, base):
     assert remote["status"].values.tolist() == ["ok", "failed", "ok", "failed", "ok"]
     assert remote["error_kind"].values.tolist() == ["", "CaseError", "", "CatenaryError", ""]
     assert_same(local, remote)
+
+
+def test_the_instruction_set_travels_to_the_workers(client, base):
+    # The dataset's build is what the workers' ensembles answer: "baseline" only if the name
+    # reached them (their default is the best their processor has).
+    grid = {"waves.height": [3.0, 5.0]}
+    local = sweep(base, grid=grid, instruction_set="baseline")
+    remote = sweep(base, grid=grid, dask=client, instruction_set="baseline")
+    assert remote.attrs["instruction_set"] == local.attrs["instruction_set"] == "baseline"
+    assert_same(local, remote)
+    if spardyn.instruction_set != "avx512":  # one the workers lack: their input error, here
+        with pytest.raises(InputError, match=r"^instruction_set: this processor does not have it"):
+            sweep(base, grid=grid, dask=client, instruction_set="avx512")
 
 
 def test_command_on_dask(client, base, tmp_path, capsys):

@@ -130,6 +130,13 @@ def test_a_journal_of_another_sweep_is_refused(tmp_path):
         sweep(base, grid={"waves.height": [4.0]}, journal=journal, resume=True)
     with pytest.raises(InputError, match="is of another sweep"):
         sweep(base.with_overrides({"damping.ratio": 0.02}), grid={"waves.height": [3.0]}, journal=journal, resume=True)
+    # Another build: its last bits differ, so its chunks are not this sweep's.
+    first = sweep(base, grid={"waves.height": [3.0]}, journal=journal, instruction_set="baseline")
+    assert first.attrs["instruction_set"] == "baseline"
+    with pytest.raises(InputError, match="is of another sweep"):
+        sweep(base, grid={"waves.height": [3.0]}, journal=journal, resume=True)
+    again = sweep(base, grid={"waves.height": [3.0]}, journal=journal, resume=True, instruction_set="baseline")
+    assert_identical(first, again)  # its build too, read back from the journal
     (tmp_path / "plain").mkdir()
     (tmp_path / "plain" / "notes.txt").write_text("mine")
     with pytest.raises(InputError, match="not a sweep journal"):
