@@ -21,6 +21,10 @@
 The subcommands live in :mod:`spardyn.commands`, one module a group; this module builds the
 parser from them and runs the one asked for.
 
+The commands that run the time-domain simulation (``run``, ``periods``, ``decay``, ``reproduce``,
+``sweep``, ``sensitivity``) take ``--instruction-set baseline|avx2|avx512``, the hot loops'
+build (default: ``SPARDYN_ISA``, else the best the processor has).
+
 Every command but ``import`` and ``validate`` takes ``--case`` (a shipped case name or a TOML file, default ``paper-A``) and
 repeatable ``--set`` overrides. A bad case or a failed solve prints ``spardyn: error: ...`` and
 exits with status 2.
