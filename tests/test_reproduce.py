@@ -322,16 +322,19 @@ def test_the_command_prints_one_json_object(
     # `spardyn reproduce` (spardyn.cli) calls the library and prints; the library prints nothing.
     calls = []
 
-    def fake(out: Any, quick: bool, progress: Any, overrides: Any) -> dict[str, Any]:
-        calls.append((out, quick, overrides))
+    def fake(out: Any, quick: bool, progress: Any, overrides: Any, instruction_set: Any) -> dict[str, Any]:
+        calls.append((out, quick, overrides, instruction_set))
         return report
 
     monkeypatch.setattr(reproduce, "reproduce", fake)
     assert cli.main(["reproduce", "--quick", "--json", "--set", "waves.height=6"]) == 0
     printed = json.loads(capsys.readouterr().out)
     assert set(printed) >= {*reproduce.TABLES, "fig7", "demonstrations"}
-    # --set reaches every run.
-    assert calls == [(None, True, ("waves.height=6",))]
+    # --set reaches every run, and so does --instruction-set (None: the default).
+    assert calls == [(None, True, ("waves.height=6",), None)]
+    assert cli.main(["reproduce", "--quick", "--json", "--instruction-set", "baseline"]) == 0
+    assert calls[-1] == (None, True, (), "baseline")
+    capsys.readouterr()
     assert cli.main(["reproduce", "--quick"]) == 0
     text = capsys.readouterr().out
     assert "Table 3" in text and "Table 8" in text
