@@ -170,7 +170,7 @@ def _build(instruction_set: str | None, local: bool) -> str:
     from spardyn import _native
     from spardyn.simulation import check_instruction_set
 
-    if local or not (instruction_set is None or isinstance(instruction_set, str)):
+    if local or not isinstance(instruction_set, (str, type(None))):  # a wrong type: refused here too
         return check_instruction_set(instruction_set)
     return instruction_set or str(_native.instruction_set)
 
