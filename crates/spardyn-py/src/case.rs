@@ -33,34 +33,12 @@ pub fn check_case(case: &Bound<'_, PyAny>) -> PyResult<()> {
 }
 
 /// The range of every ranged case key (`spardyn_sim::ranges::RANGES`, in file order): `(key,
-/// bounds)`, the bounds in JSON Schema's words (`minimum`, `exclusiveMinimum`, `maximum`,
-/// `exclusiveMaximum`), `[]` in a key standing for an entry of an array of tables.
+/// bounds)`, the bounds in JSON Schema's words (`Range::bounds`), `[]` in a key standing for an
+/// entry of an array of tables.
 #[pyfunction]
 pub fn case_ranges() -> Vec<(&'static str, Vec<(&'static str, f64)>)> {
     spardyn_sim::ranges::RANGES
         .iter()
-        .map(|(key, range)| {
-            let lower = range.lower.map(|(bound, allowed)| {
-                (
-                    if allowed {
-                        "minimum"
-                    } else {
-                        "exclusiveMinimum"
-                    },
-                    bound,
-                )
-            });
-            let upper = range.upper.map(|(bound, allowed)| {
-                (
-                    if allowed {
-                        "maximum"
-                    } else {
-                        "exclusiveMaximum"
-                    },
-                    bound,
-                )
-            });
-            (*key, lower.into_iter().chain(upper).collect())
-        })
+        .map(|(key, range)| (*key, range.bounds()))
         .collect()
 }

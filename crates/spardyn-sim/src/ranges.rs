@@ -153,6 +153,29 @@ impl Range {
         above && below && !value.is_nan()
     }
 
+    /// The bounds in JSON Schema's words: `minimum` or `exclusiveMinimum`, then `maximum` or
+    /// `exclusiveMaximum`, each where the range has it.
+    #[must_use]
+    pub fn bounds(&self) -> Vec<(&'static str, f64)> {
+        let lower = self.lower.map(|(bound, allowed)| {
+            let word = if allowed {
+                "minimum"
+            } else {
+                "exclusiveMinimum"
+            };
+            (word, bound)
+        });
+        let upper = self.upper.map(|(bound, allowed)| {
+            let word = if allowed {
+                "maximum"
+            } else {
+                "exclusiveMaximum"
+            };
+            (word, bound)
+        });
+        lower.into_iter().chain(upper).collect()
+    }
+
     /// The range in words: `> 0`, `>= 1`, `in (0, 0.2]`.
     fn words(&self) -> String {
         match (self.lower, self.upper) {
@@ -519,6 +542,15 @@ mod tests {
         let mut spec = paper_a();
         spec.waves.period = 0.0;
         assert_eq!(refused(&spec).0, "waves.period");
+    }
+
+    #[test]
+    fn the_bounds_are_json_schemas_words() {
+        assert_eq!(
+            range_of("mooring.maximum_strain").bounds(),
+            [("exclusiveMinimum", 0.0), ("maximum", 0.2)]
+        );
+        assert_eq!(range_of("waves.height").bounds(), [("minimum", 0.0)]);
     }
 
     #[test]
