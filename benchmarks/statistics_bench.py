@@ -2,9 +2,9 @@
 
     python benchmarks/statistics_bench.py [--members 8] [--rounds 5]
 
-paper-A, 3600 s at dt = 0.05 s, summary only, one thread, no ramp: its output window set to the
-shipped last third (2400-3600 s) and to the whole record, each against a window of the last
-second, rounds alternated, the median kept. What the difference measures is every window
+paper-A, 3600 s at dt = 0.05 s, summary only, one thread, no ramp: its output window set to each
+third of the record (the last, 2400-3600 s, is the shipped window) and to the whole record, each
+against a window of the last second, rounds alternated, the median kept. What the difference measures is every window
 statistic (max, min, mean, std, up-crossings, MPM of the six DOFs and of each line's fairlead and
 anchor tension, the elevation's Hs and Welch Tp) over the extra steps: an upper bound of what the
 statistics add to a member. The figures, and the machine they came from, are in benches/README.md.
@@ -38,7 +38,13 @@ def main() -> None:
     args = parser.parse_args()
     warnings.simplefilter("ignore")  # a window inside no ramp: nothing to warn of here
     baseline_window = [3599.0, 3600.0]
-    for name, window in (("shipped window, last third", [2400.0, 3600.0]), ("whole record", [0.0, 3600.0])):
+    windows = (
+        ("first third", [0.0, 1200.0]),
+        ("second third", [1200.0, 2400.0]),
+        ("shipped window, last third", [2400.0, 3600.0]),
+        ("whole record", [0.0, 3600.0]),
+    )
+    for name, window in windows:
         wide, narrow = [], []
         for _ in range(args.rounds):
             wide.append(per_member(window, args.members))
