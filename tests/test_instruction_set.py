@@ -154,6 +154,14 @@ def test_a_sweep_runs_and_records_the_build_it_is_given(tmp_path) -> None:
     assert open_dataset(path).attrs["instruction_set"] == "baseline"
 
 
+def test_a_specs_options_choose_the_build_and_the_argument_wins(tmp_path) -> None:
+    spec = tmp_path / "spec.toml"
+    spec.write_text('base = "paper-A"\nmembers = [{}]\n[options]\ninstruction_set = "baseline"\n')
+    loaded = spardyn.load_sweep_spec(spec).with_base(spardyn.load_case("paper-A", SHORT))
+    assert loaded.run().attrs["instruction_set"] == "baseline"
+    assert loaded.run(instruction_set=spardyn.instruction_set).attrs["instruction_set"] == spardyn.instruction_set
+
+
 def test_a_sweep_refuses_a_bad_name_before_any_member_runs(monkeypatch) -> None:
     base = spardyn.load_case("paper-A", SHORT)
     sent: list[int] = []  # the members each ensemble call was sent

@@ -430,6 +430,11 @@ def test_random_and_members_specs(tmp_path, short_case):
             "options.progress",
             "unknown key",
         ),
+        (
+            'base = "paper-A"\n[grid]\n"waves.height" = [1.0]\n[options]\ninstruction_set = "sse2"\n',
+            "options.instruction_set",
+            'must be "baseline" or "avx2" or "avx512", got the string "sse2"',
+        ),
         ('base = "paper-A"\nmembers = [1, 2]\n', "members[0]", "table of overrides"),
         ('base = "paper-A"\n[grid\n', "", "not valid TOML"),
         # Both spellings of one path: 3.0 was silently dropped.

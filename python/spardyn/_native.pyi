@@ -13,6 +13,7 @@ __all__ = [
     "check_case",
     "ensemble",
     "instruction_set",
+    "instruction_sets",
     "line_profile",
     "mass_properties",
     "mooring_at",
@@ -31,6 +32,10 @@ instruction_set: str
 """The default build of the hot loops, ``"baseline"``, ``"avx2"`` or ``"avx512"``: the one the
 environment variable ``SPARDYN_ISA`` names (read when the module is loaded), else the best the
 processor has. ``simulate`` and ``ensemble`` take another as their ``instruction_set``."""
+
+instruction_sets: tuple[str, ...]
+"""Every build of the hot loops the extension has, from the least to the best (``"baseline"``,
+``"avx2"``, ``"avx512"``): the names ``instruction_set`` arguments take."""
 
 def mooring_curve(case: dict[str, Any], excursions: npt.NDArray[np.float64], line: int = 0) -> dict[str, Any]:
     """Force-excursion curve of line ``line`` of ``case`` (paper section 7, Fig. 7)."""

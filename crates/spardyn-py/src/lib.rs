@@ -43,6 +43,10 @@ mod _native {
         // each call, and leaves the best here.
         let default = instruction_set::process_default()
             .unwrap_or_else(|_| spardyn_sim::instruction_set::InstructionSet::best());
-        m.add("instruction_set", default.name())
+        m.add("instruction_set", default.name())?;
+        // Every build's name, from the least to the best, as a tuple.
+        let [baseline, avx2, avx512] =
+            spardyn_sim::instruction_set::InstructionSet::ALL.map(|isa| isa.name());
+        m.add("instruction_sets", (baseline, avx2, avx512))
     }
 }

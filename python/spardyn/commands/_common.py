@@ -13,6 +13,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from spardyn._format import jsonable
+from spardyn._native import instruction_sets
 from spardyn.cases import Case, load_case
 
 DEFAULT_CASE = "paper-A"
@@ -36,16 +37,12 @@ def add_case_options(parser: argparse.ArgumentParser, case_help: str = f"(defaul
     )
 
 
-INSTRUCTION_SETS = ("baseline", "avx2", "avx512")
-"""The builds of the hot loops, from the least to the best (``spardyn.instruction_set``)."""
-
-
 def add_instruction_set_option(parser: argparse.ArgumentParser) -> None:
     """``--instruction-set NAME``: the hot loops' build of the runs (``args.instruction_set``,
     ``None`` for the default). One the processor lacks is the core's ``InputError``."""
     parser.add_argument(
         "--instruction-set",
-        choices=INSTRUCTION_SETS,
+        choices=instruction_sets,
         metavar="NAME",
         help=(
             "the hot loops' build: baseline, avx2 or avx512 (default: SPARDYN_ISA, else the best the processor "

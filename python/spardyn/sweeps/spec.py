@@ -10,6 +10,7 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from spardyn._native import instruction_sets
 from spardyn.cases import Case, load_case
 from spardyn.cases._fields import _kind
 from spardyn.cases._reading import _parse_toml, _read
@@ -55,6 +56,7 @@ class SweepSpec:
     connect_timeout: float | None = None
     worker_timeout: float | None = None
     fatigue: Any = None
+    instruction_set: str | None = None
 
     @property
     def kind(self) -> str:
@@ -81,13 +83,15 @@ class SweepSpec:
         instruction_set: str | None = None,
     ) -> xr.Dataset:
         """:func:`sweep` of this spec; arguments given here win over the ``[options]``;
-        ``instruction_set``: the hot loops' build (``None``: the default), as :func:`sweep`'s.
+        ``instruction_set``: the hot loops' build (``None``: the spec's, else the default), as
+        :func:`sweep`'s.
 
         A ``[fatigue]`` spec runs each sea state once on local threads and returns
         :func:`spardyn.design.line_fatigue.scatter_fatigue`'s dataset (``sea_state``, ``line``);
         ``dask``, ``histories``, ``journal`` and ``resume`` do not apply to it and are refused."""
         start = time.perf_counter()
         threads = _positive("threads", threads if threads is not None else self.threads)
+        instruction_set = instruction_set if instruction_set is not None else self.instruction_set
         if self.fatigue is not None:
             refused = (("dask", dask is not None), ("histories", bool(histories)), ("journal", journal is not None))
             refused_names = [name for name, given in (*refused, ("resume", resume)) if given]
@@ -160,12 +164,15 @@ _OPTIONS = {
     "chunk_size": f"an integer in [1, {_MAXIMA['chunk_size']}]",
     "connect_timeout": "a number of seconds > 0",
     "worker_timeout": "a number of seconds > 0",
+    "instruction_set": " or ".join(f'"{name}"' for name in instruction_sets),
 }
 
 
 def _good_option(key: str, value: Any) -> bool:
     if key == "histories":
         return isinstance(value, bool)
+    if key == "instruction_set":
+        return value in instruction_sets
     if key in _MAXIMA:
         return _is_integer(value) and 1 <= value <= _MAXIMA[key]
     return _is_real(value) and math.isfinite(value) and value > 0
@@ -201,9 +208,11 @@ def _fatigue_spec(
         if key in table:
             raise CaseError(source, key, "not with [fatigue]: its scatter diagram gives the members, one a sea state")
     for key in options:
-        if key != "threads":
+        if key not in ("threads", "instruction_set"):
             raise CaseError(
-                source, f"options.{key}", "does not apply to a [fatigue] spec (of [options], only threads does)"
+                source,
+                f"options.{key}",
+                "does not apply to a [fatigue] spec (of [options], only threads and instruction_set do)",
             )
     fatigue = fatigue_spec(table["fatigue"], source)
     for key in _SEA_STATE_KEYS:
@@ -216,7 +225,14 @@ def _fatigue_spec(
                 f"its sea states set {key}, which case {base.name} does not have "
                 '(an irregular sea: waves.kind = "jonswap" or "pierson_moskowitz")',
             ) from None
-    return SweepSpec(path=path, base=base, threads=options.get("threads"), text=text, fatigue=fatigue)
+    return SweepSpec(
+        path=path,
+        base=base,
+        threads=options.get("threads"),
+        text=text,
+        fatigue=fatigue,
+        instruction_set=options.get("instruction_set"),
+    )
 
 
 def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
@@ -290,6 +306,7 @@ def load_sweep_spec(path: str | os.PathLike[str]) -> SweepSpec:
         chunk_size=options.get("chunk_size"),
         connect_timeout=options.get("connect_timeout"),
         worker_timeout=options.get("worker_timeout"),
+        instruction_set=options.get("instruction_set"),
         text=text,
         reduce=reduce,
     )
