@@ -106,6 +106,8 @@ def test_every_run_was_planned_and_ran(report: dict[str, Any]) -> None:
     # An unplanned run is run serially, outside the parallel batch: it would slow the command.
     assert report["settings"]["unplanned_runs"] == 0
     assert report["settings"]["quick"] is True
+    # The build the runs took: the default, as every run's result records it.
+    assert report["settings"]["instruction_set"] == _native.instruction_set
 
 
 def test_files_are_written(written: tuple[dict[str, Any], Path]) -> None:
@@ -338,6 +340,7 @@ def test_the_command_prints_one_json_object(
     assert cli.main(["reproduce", "--quick"]) == 0
     text = capsys.readouterr().out
     assert "Table 3" in text and "Table 8" in text
+    assert f"runs in {report['settings']['elapsed_s']:.1f} s on the {_native.instruction_set} build" in text
 
 
 def test_the_command_rejects_another_case(capsys: Any) -> None:

@@ -80,7 +80,7 @@ def terminal_tables(report: Mapping[str, Any], paper: Mapping[str, Any] | None =
     settings = report["settings"]
     lines += [
         "",
-        f"{settings['runs']} runs in {settings['elapsed_s']:.1f} s"
+        f"{settings['runs']} runs in {settings['elapsed_s']:.1f} s on the {settings['instruction_set']} build"
         + (" (quick: not the reproduction)" if settings["quick"] else ""),
     ]
     return "\n".join(lines).lstrip("\n")

@@ -85,7 +85,7 @@ def reproduce(
     if out is not None and Path(out).exists() and not Path(out).is_dir():
         raise InputError(f"--out {out}: not a directory")
     paper = paper_results() if paper is None else paper
-    check_instruction_set(instruction_set)  # one error for a bad name, not one a run
+    build = check_instruction_set(instruction_set)  # one error for a bad name, not one a run
     runs = Runs(quick=quick, user_overrides=tuple(overrides), instruction_set=instruction_set)
     plan(paper, runs)
     total = len(runs.planned) + (figure_count(paper) if out is not None else 0)
@@ -130,6 +130,7 @@ def reproduce(
         "runs": len(runs.results),
         "unplanned_runs": runs.unplanned,
         "source": paper.get("source", ""),
+        "instruction_set": build,
     }
     report["settings"]["elapsed_s"] = time.perf_counter() - started
     if out is not None:
