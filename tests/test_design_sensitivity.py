@@ -18,7 +18,8 @@ from SALib.analyze import sobol
 from spardyn import load_case
 from spardyn.cli import main
 from spardyn.design import analyse, load_sensitivity_spec, run_sensitivity, sensitivity_spec
-from spardyn.design.sensitivity import json_summary, member_overrides, unit_samples
+from spardyn.design.sensitivity import member_overrides, unit_samples
+from spardyn.design.sensitivity_report import json_summary
 from spardyn.errors import CaseError
 
 SHORT = ["simulation.duration=100", "simulation.output_window=[50,100]"]

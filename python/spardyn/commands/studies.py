@@ -66,7 +66,7 @@ def register(commands: Any) -> None:
     sensitivity.add_argument("--json", action="store_true", help="print the indices as one JSON object")
     sensitivity.add_argument("--plot", type=Path, metavar="FILE", help="draw the indices into an image file")
     add_instruction_set_option(sensitivity)
-    sensitivity.set_defaults(handler=dispatch("spardyn.design.sensitivity"))
+    sensitivity.set_defaults(handler=dispatch("spardyn.design.sensitivity_report"))
 
 
 def _reproduce(args: argparse.Namespace) -> int:

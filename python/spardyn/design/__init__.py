@@ -14,7 +14,8 @@ global sensitivity (docs/design.md).
   every segment, every line's fatigue.
 - :mod:`~spardyn.design.sensitivity`: Sobol and Morris studies with SALib, run as one sweep, of
   parameters with ranges or distributions (:mod:`spardyn.parameter_distributions`, shared with
-  random sweeps; :mod:`~spardyn.design.parameter_distributions` is its first name).
+  random sweeps; :mod:`~spardyn.design.parameter_distributions` is its first name); its
+  report (JSON, table, figure) and command in :mod:`~spardyn.design.sensitivity_report`.
 """
 
 from spardyn.design.cycle_counting import rainflow_cycles
