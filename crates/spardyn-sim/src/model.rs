@@ -168,8 +168,10 @@ impl Spar {
     /// the hydrostatics and the fairleads are placed from.
     ///
     /// # Errors
-    /// An input error naming the key (the hull, the lumped masses, the platform's inertia).
+    /// An input error naming the key (a value out of its range, the hull, the lumped masses,
+    /// the platform's inertia).
     pub fn build_hull(spec: &CaseSpec) -> Result<Hull, SimError> {
+        crate::ranges::check(spec)?;
         Ok(structure_of(spec)?.0)
     }
 
@@ -514,7 +516,6 @@ impl Spar {
 
 /// The case's lines at the zero pose and mooring system, without the rest of the model.
 pub fn build_mooring_of(spec: &CaseSpec) -> Result<(Vec<LineSetup>, MooringSystem), SimError> {
-    crate::ranges::check(spec)?;
     build_mooring(spec, &Spar::build_hull(spec)?)
 }
 

@@ -224,71 +224,65 @@ pub(crate) fn judge(pattern: &str, key: &str, value: f64) -> Result<(), SimError
     ))
 }
 
-/// Judges values against their keys' ranges, naming each one's key (the pattern's `[]`
-/// filled in, a line's own key under `mooring.lines[i]`).
-struct Judge;
+/// `value` of `key`, a key of [`RANGES`] without `[]`, against its range.
+fn judge_key(key: &str, value: f64) -> Result<(), SimError> {
+    judge(key, key, value)
+}
 
-impl Judge {
-    /// `value` of `key` against `pattern`'s range.
-    fn value(&self, pattern: &str, key: &str, value: f64) -> Result<(), SimError> {
-        judge(pattern, key, value)
-    }
-
-    /// A segment's values, `here` its key (`mooring.lines[1].segments[0]`).
-    fn segment(&self, here: &str, segment: &SegmentSpec) -> Result<(), SimError> {
-        let given = [
-            ("length", segment.length),
-            ("weight_per_length", Some(segment.weight_per_length)),
-            ("diameter", Some(segment.diameter)),
-            ("effective_area", segment.effective_area),
-            ("axial_stiffness", segment.axial_stiffness),
-            ("maximum_tension", segment.maximum_tension),
-        ];
-        for (name, value) in given {
-            if let Some(value) = value {
-                self.value(
-                    &format!("mooring.segments[].{name}"),
-                    &format!("{here}.{name}"),
-                    value,
-                )?;
-            }
-        }
-        Ok(())
-    }
-
-    /// A point's values, `here` its key.
-    fn point(&self, here: &str, point: &PointSpec) -> Result<(), SimError> {
-        for (name, value) in [("mass", point.mass), ("volume", point.volume)] {
-            self.value(
-                &format!("mooring.points[].{name}"),
+/// A segment's values, `here` its key (`mooring.lines[1].segments[0]`).
+fn segment_values(here: &str, segment: &SegmentSpec) -> Result<(), SimError> {
+    let given = [
+        ("length", segment.length),
+        ("weight_per_length", Some(segment.weight_per_length)),
+        ("diameter", Some(segment.diameter)),
+        ("effective_area", segment.effective_area),
+        ("axial_stiffness", segment.axial_stiffness),
+        ("maximum_tension", segment.maximum_tension),
+    ];
+    for (name, value) in given {
+        if let Some(value) = value {
+            judge(
+                &format!("mooring.segments[].{name}"),
                 &format!("{here}.{name}"),
                 value,
             )?;
         }
-        Ok(())
     }
+    Ok(())
+}
 
-    /// The keys a line may have of its own or take from `[mooring]` (`here`: `mooring` or
-    /// `mooring.lines[i]`).
-    fn line(&self, here: &str, line: LineKeys<'_>) -> Result<(), SimError> {
-        for (name, value) in [
-            ("initial_horizontal_force", line.initial_horizontal_force),
-            ("fairlead_angle", line.fairlead_angle),
-            ("fairlead_radius", line.fairlead_radius),
-            ("anchor_radius", line.anchor_radius),
-        ] {
-            if let Some(value) = value {
-                self.value(&format!("mooring.{name}"), &format!("{here}.{name}"), value)?;
-            }
-        }
-        for (index, segment) in line.segments.iter().flatten().enumerate() {
-            self.segment(&format!("{here}.segments[{index}]"), segment)?;
-        }
-        for (index, point) in line.points.iter().flatten().enumerate() {
-            self.point(&format!("{here}.points[{index}]"), point)?;
-        }
-        Ok(())
+/// A point's values, `here` its key.
+fn point_values(here: &str, point: &PointSpec) -> Result<(), SimError> {
+    for (name, value) in [("mass", point.mass), ("volume", point.volume)] {
+        judge(
+            &format!("mooring.points[].{name}"),
+            &format!("{here}.{name}"),
+            value,
+        )?;
     }
+    Ok(())
+}
+
+/// The keys a line may have of its own or take from `[mooring]` (`here`: `mooring` or
+/// `mooring.lines[i]`), named under `here`.
+fn line_values(here: &str, line: LineKeys<'_>) -> Result<(), SimError> {
+    for (name, value) in [
+        ("initial_horizontal_force", line.initial_horizontal_force),
+        ("fairlead_angle", line.fairlead_angle),
+        ("fairlead_radius", line.fairlead_radius),
+        ("anchor_radius", line.anchor_radius),
+    ] {
+        if let Some(value) = value {
+            judge(&format!("mooring.{name}"), &format!("{here}.{name}"), value)?;
+        }
+    }
+    for (index, segment) in line.segments.iter().flatten().enumerate() {
+        segment_values(&format!("{here}.segments[{index}]"), segment)?;
+    }
+    for (index, point) in line.points.iter().flatten().enumerate() {
+        point_values(&format!("{here}.points[{index}]"), point)?;
+    }
+    Ok(())
 }
 
 /// The ranged keys of `[mooring]` or of one `[[mooring.lines]]` table.
@@ -308,7 +302,6 @@ struct LineKeys<'a> {
 /// # Errors
 /// [`SimError::InvalidInput`] naming the key, the range and the value.
 pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
-    let judge = Judge;
     let site = &spec.site;
     let spar = &spec.spar;
     for (key, value) in [
@@ -319,12 +312,12 @@ pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
         ("spar.draft", spar.draft),
         ("spar.cg_above_keel", spar.cg_above_keel),
     ] {
-        judge.value(key, key, value)?;
+        judge_key(key, value)?;
     }
     if let InertiaSpec::Given { roll, pitch, yaw } = spar.inertia {
-        judge.value("spar.inertia.roll", "spar.inertia.roll", roll)?;
-        judge.value("spar.inertia.pitch", "spar.inertia.pitch", pitch)?;
-        judge.value("spar.inertia.yaw", "spar.inertia.yaw", yaw)?;
+        judge_key("spar.inertia.roll", roll)?;
+        judge_key("spar.inertia.pitch", pitch)?;
+        judge_key("spar.inertia.yaw", yaw)?;
     }
     // A section's coefficients default to these (a front end fills them in): a value out of
     // range is named where it was given.
@@ -338,7 +331,7 @@ pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
             spec.hydrodynamics.inertia_coefficient,
         ),
     ] {
-        judge.value(key, key, value)?;
+        judge_key(key, value)?;
     }
     for (index, section) in spec.spar.sections.iter().enumerate() {
         for (name, value) in [
@@ -350,7 +343,7 @@ pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
             ("inertia_coefficient", Some(section.inertia_coefficient)),
         ] {
             if let Some(value) = value {
-                judge.value(
+                judge(
                     &format!("spar.sections[].{name}"),
                     &format!("spar.sections[{index}].{name}"),
                     value,
@@ -360,14 +353,14 @@ pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
     }
     for (index, lumped) in spar.masses.iter().enumerate() {
         let here = format!("spar.masses[{index}]");
-        judge.value("spar.masses[].mass", &format!("{here}.mass"), lumped.mass)?;
+        judge("spar.masses[].mass", &format!("{here}.mass"), lumped.mass)?;
         if let Some(inertia) = lumped.inertia {
             for (name, value) in [
                 ("roll", inertia.roll),
                 ("pitch", inertia.pitch),
                 ("yaw", inertia.yaw),
             ] {
-                judge.value(
+                judge(
                     &format!("spar.masses[].inertia.{name}"),
                     &format!("{here}.inertia.{name}"),
                     value,
@@ -376,7 +369,7 @@ pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
         }
     }
     let m = &spec.mooring;
-    judge.line(
+    line_values(
         "mooring",
         LineKeys {
             initial_horizontal_force: m.initial_horizontal_force,
@@ -393,10 +386,10 @@ pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
         ("mooring.table_spacing", m.table_spacing),
         ("mooring.table_tolerance", m.table_tolerance),
     ] {
-        judge.value(key, key, value)?;
+        judge_key(key, value)?;
     }
     for (index, own) in m.lines.iter().enumerate() {
-        judge.line(
+        line_values(
             &format!("mooring.lines[{index}]"),
             LineKeys {
                 initial_horizontal_force: own.initial_horizontal_force,
@@ -409,7 +402,7 @@ pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
         )?;
     }
     let h = &spec.hydrodynamics;
-    judge.value(
+    judge(
         "hydrodynamics.strip_count",
         "hydrodynamics.strip_count",
         h.strip_count as f64,
@@ -442,10 +435,10 @@ pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
         }
     }
     for (key, value) in waves {
-        judge.value(key, key, value)?;
+        judge_key(key, value)?;
     }
-    judge.value("current.speed", "current.speed", spec.current.speed)?;
-    judge.value(
+    judge_key("current.speed", spec.current.speed)?;
+    judge(
         "current.exponent",
         "current.exponent",
         spec.current.exponent,
@@ -456,7 +449,7 @@ pub fn check(spec: &CaseSpec) -> Result<(), SimError> {
         ("simulation.maximum_iterations", s.maximum_iterations as f64),
         ("simulation.tangent_interval", s.tangent_interval as f64),
     ] {
-        judge.value(key, key, value)?;
+        judge_key(key, value)?;
     }
     Ok(())
 }
@@ -551,6 +544,60 @@ mod tests {
             [("exclusiveMinimum", 0.0), ("maximum", 0.2)]
         );
         assert_eq!(range_of("waves.height").bounds(), [("minimum", 0.0)]);
+    }
+
+    /// Every key [`check`] judges is a key of [`RANGES`]: a case with each optional table and
+    /// key given, and one of each wave kind, passes (a pattern missing from the table would
+    /// panic instead).
+    #[test]
+    fn every_key_judged_has_its_range() {
+        use crate::spec::{InertiaSpec, PointMassSpec, PrincipalInertiaSpec};
+        let mut spec = paper_a();
+        spec.spar.inertia = InertiaSpec::Given {
+            roll: 1e10,
+            pitch: 1e10,
+            yaw: 1e9,
+        };
+        spec.spar.masses = vec![PointMassSpec {
+            name: "tower".into(),
+            mass: 1e5,
+            position: [0.0, 0.0, 10.0],
+            inertia: Some(PrincipalInertiaSpec {
+                roll: 1.0,
+                pitch: 1.0,
+                yaw: 1.0,
+            }),
+        }];
+        let point = PointSpec {
+            name: "clump".into(),
+            after: "clump".into(),
+            mass: 1e3,
+            volume: 0.1,
+        };
+        spec.mooring.points = Some(vec![point.clone()]);
+        spec.mooring.anchor_radius = Some(1000.0);
+        let segments = spec.mooring.segments.clone();
+        spec.mooring.headings = None;
+        spec.mooring.lines = vec![crate::spec::LineSpec {
+            heading: Some(0.0),
+            anchor_radius: Some(1000.0),
+            fairlead_radius: Some(20.0),
+            initial_horizontal_force: Some(1e6),
+            fairlead_angle: Some(30.0),
+            segments,
+            points: Some(vec![point]),
+            ..Default::default()
+        }];
+        spec.mooring.segments.as_mut().unwrap()[0].maximum_tension = Some(1e7);
+        check(&spec).unwrap();
+        let mut spec = paper_jonswap();
+        (spec.waves.frequency_min, spec.waves.frequency_max) = (Some(0.02), Some(0.4));
+        spec.waves.spreading_exponent = Some(2.0);
+        check(&spec).unwrap();
+        for kind in [WaveKind::PiersonMoskowitz, WaveKind::Table] {
+            spec.waves.kind = kind;
+            check(&spec).unwrap();
+        }
     }
 
     #[test]

@@ -127,6 +127,11 @@ fn lumped_masses(spec: &CaseSpec) -> Result<Vec<MassProperties>, SimError> {
 /// platform's inertia, a lumped mass's field.
 pub fn system_mass_properties(spec: &CaseSpec) -> Result<(Hull, MassProperties), SimError> {
     crate::ranges::check(spec)?;
+    platform_and_masses(spec)
+}
+
+/// [`system_mass_properties`] of a case whose values are in range (its callers checked them).
+fn platform_and_masses(spec: &CaseSpec) -> Result<(Hull, MassProperties), SimError> {
     let sections = spec.spar.sections.iter().map(section_of).collect();
     let hull = Hull::new(sections, spec.spar.draft, spec.spar.cg_above_keel)?;
     let mass = spec.spar.weight / spec.site.gravity;
@@ -193,14 +198,15 @@ fn spar_rules(spec: &CaseSpec) -> Result<(), SimError> {
 
 /// The hull with its CG at the system's, and the system of the platform and `spar.masses`
 /// (`None` without lumped masses: the platform is the system, whose weight `imbalance` may
-/// still change), after [`spar_rules`].
+/// still change), after [`spar_rules`]; the values' ranges are its callers' to check first
+/// ([`crate::ranges::check`]).
 ///
 /// # Errors
 /// An input error naming the key: a rule of the hull's fields, the hull, `spar.weight`, the
 /// platform's inertia, a lumped mass, the system's CG.
 pub(crate) fn structure_of(spec: &CaseSpec) -> Result<(Hull, Option<MassProperties>), SimError> {
     spar_rules(spec)?;
-    let (platform_hull, system) = system_mass_properties(spec)?;
+    let (platform_hull, system) = platform_and_masses(spec)?;
     if spec.spar.masses.is_empty() {
         return Ok((platform_hull, None));
     }
